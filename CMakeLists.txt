@@ -1,0 +1,52 @@
+cmake_minimum_required(VERSION 3.25)
+project(sgfpt VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "" FORCE)
+endif()
+# -O3 but never -ffast-math: it would change the paper's arithmetic.
+set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
+
+option(SGFPT_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(SGFPT_NATIVE "Compile for this machine's CPU (-march=native)" OFF)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(nlohmann_json 3.11 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(fmt REQUIRED)
+
+add_library(sgfpt_warnings INTERFACE)
+target_compile_options(sgfpt_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
+if(SGFPT_NATIVE)
+  target_compile_options(sgfpt_warnings INTERFACE -march=native)
+endif()
+
+# The core: mathematics only (no JSON, files, threads).
+add_library(sgfpt_core
+  src/sgfpt/sigmoid/sigmoid.cpp
+  src/sgfpt/sigmoid/fixed_point.cpp
+  src/sgfpt/simulation.cpp
+)
+target_include_directories(sgfpt_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(sgfpt_core PUBLIC Eigen3::Eigen PRIVATE sgfpt_warnings)
+
+# Descriptors, result writers: the only code that knows JSON and files.
+add_library(sgfpt_experiment
+  src/experiment/descriptor.cpp
+  src/experiment/descriptor_error.cpp
+  src/experiment/resolved.cpp
+  src/experiment/run_writer.cpp
+)
+target_link_libraries(sgfpt_experiment PUBLIC sgfpt_core nlohmann_json::nlohmann_json fmt::fmt PRIVATE sgfpt_warnings)
+
+add_executable(sgfpt src/cli/main.cpp)
+target_link_libraries(sgfpt PRIVATE sgfpt_experiment CLI11::CLI11 sgfpt_warnings)
+
+if(SGFPT_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,126 @@
+// Typed, validated configuration of one experiment (SPEC 9). Made by src/experiment from JSON;
+// the core only ever sees this. Every field here is already resolved (defaults filled in).
+#pragma once
+
+#include <array>
+#include <string>
+#include <vector>
+
+namespace sgfpt {
+
+struct PlantParams {  // SPEC 1, paper Table I (exact values)
+  double m = 0.5;
+  double L = 1.5;
+  double g = 9.81;
+};
+
+struct HarmonicTerm {  // a sin(omega t + phase)
+  double amplitude = 0.0;
+  double omega = 0.0;
+  double phase = 0.0;
+};
+
+struct NominalCoordinate {  // SPEC 2: offset + sum of harmonic terms
+  double offset = 0.0;
+  std::vector<HarmonicTerm> terms;
+};
+
+enum class Membership { triangle, gaussian };
+
+struct FuzzyPartition {  // SPEC 5.1
+  Membership membership = Membership::triangle;
+  int rules = 9;
+  std::array<double, 2> range{-3.141592653589793, 3.141592653589793};
+  double sigma = 0.0;  // gaussian only; resolved to half the node spacing when not given
+};
+
+enum class ModelKind { exact, analytic, affine, soft, fully_soft };
+
+struct ModelConfig {  // SPEC 5, paper Table I (approximate values)
+  ModelKind kind = ModelKind::affine;
+  double m = 1.0;
+  double L = 1.0;
+  double g = 10.0;
+  std::array<double, 2> h_const{1.0, 1.0};
+  FuzzyPartition fuzzy_sin;
+  FuzzyPartition fuzzy_cos;
+};
+
+enum class SigmoidKind { atanh_tanh, tanh_generated, stretched, generated };
+enum class Generator { tanh, logistic, algebraic, atan };
+
+struct SigmoidConfig {  // SPEC 4.2
+  SigmoidKind kind = SigmoidKind::atanh_tanh;
+  double D = 0.3;            // atanh_tanh, tanh_generated, generated
+  double K = 0.5;            // tanh_generated, generated, stretched
+  double B = 1.0;            // stretched
+  double a = 1.0;            // stretched
+  double b = 1.0;            // stretched
+  Generator g = Generator::tanh;  // generated
+};
+
+enum class AdaptationKind { none, sgfpt, rfpt };
+enum class DeformationMode { mimo, siso };
+enum class TunerKind { none, forgetting_buffer };
+
+struct TunerConfig {  // SPEC 4.4
+  TunerKind kind = TunerKind::none;
+  double beta = 0.9;
+  double decrease = 0.95;
+  double increase = 1.001;
+  double alpha_min = 0.01;
+  std::array<double, 2> alpha_max{1.0, 1.0};  // resolved: the initial scaling unless given
+};
+
+struct AdaptationConfig {  // SPEC 4.1, 4.3
+  AdaptationKind kind = AdaptationKind::none;
+  DeformationMode mode = DeformationMode::mimo;
+  double A = -4.0;           // sgfpt default -4; rfpt default 1e-5
+  double threshold = 1e-12;  // epsilon
+  SigmoidConfig sigmoid;
+  std::array<double, 2> scaling{1.0, 1.0};  // initial diag(alpha)
+  double rfpt_K = 1e5;
+  double rfpt_B = -1.0;
+  TunerConfig tuner;
+};
+
+enum class Response { end_of_cycle, start_of_cycle, mean };
+
+struct ControllerConfig {
+  double period = 1e-3;  // T, paper Table II
+  Response response = Response::end_of_cycle;
+  ModelConfig model;
+  AdaptationConfig adaptation;
+};
+
+enum class IntegratorKind { euler, semi_implicit_euler, rk4 };
+
+struct IntegratorConfig {  // SPEC 8
+  IntegratorKind kind = IntegratorKind::euler;
+  double step = 1e-4;
+};
+
+struct ExperimentConfig {
+  std::string name;
+  std::string description;
+  double duration = 10.0;
+  PlantParams plant;
+  std::array<NominalCoordinate, 2> trajectory;
+  // Resolved: the nominal q(0), dq(0) when the descriptor gives none.
+  std::array<double, 2> initial_q{0.0, 0.0};
+  std::array<double, 2> initial_qdot{0.0, 0.0};
+  double lambda = 4.0;  // paper Table II
+  ControllerConfig controller;
+  IntegratorConfig integrator;
+  double metrics_from = 0.0;
+  int output_every = 1;
+};
+
+// Number of control cycles N = duration / T (SPEC 3); duration is rounded to a whole number of
+// periods when within 1e-9 relative, else the last partial period is dropped.
+long control_cycle_count(double duration, double period);
+
+// Fixed-step substeps per control period (T / step, validated to be integral within 1e-9).
+long substeps_per_period(double period, double step);
+
+}  // namespace sgfpt

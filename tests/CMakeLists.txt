@@ -1,0 +1,19 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# One executable per unit; each is registered test by test with ctest.
+function(sgfpt_test name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE sgfpt_experiment GTest::gtest GTest::gtest_main sgfpt_warnings)
+  target_compile_definitions(${name} PRIVATE
+    SGFPT_EXE="$<TARGET_FILE:sgfpt>"
+    SGFPT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  add_dependencies(${name} sgfpt)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+endfunction()
+
+file(GLOB SGFPT_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
+foreach(src IN LISTS SGFPT_TEST_SOURCES)
+  get_filename_component(name ${src} NAME_WE)
+  sgfpt_test(${name} ${src})
+endforeach()
