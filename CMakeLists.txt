@@ -12,6 +12,7 @@ endif()
 set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
 
 option(SGFPT_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(SGFPT_SUNDIALS "Build the SUNDIALS integrators (CVODE, ARKODE)" ON)
 option(SGFPT_NATIVE "Compile for this machine's CPU (-march=native)" OFF)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
@@ -25,10 +26,15 @@ if(SGFPT_NATIVE)
   target_compile_options(sgfpt_warnings INTERFACE -march=native)
 endif()
 
+if(SGFPT_SUNDIALS AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/integrators/CMakeLists.txt)
+  add_subdirectory(integrators)
+endif()
+
 # The core: mathematics only (no JSON, files, threads).
 add_library(sgfpt_core
   src/sgfpt/sigmoid/sigmoid.cpp
   src/sgfpt/sigmoid/fixed_point.cpp
+  src/sgfpt/controller.cpp
   src/sgfpt/simulation.cpp
 )
 target_include_directories(sgfpt_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR})
@@ -38,6 +44,7 @@ target_link_libraries(sgfpt_core PUBLIC Eigen3::Eigen PRIVATE sgfpt_warnings)
 add_library(sgfpt_experiment
   src/experiment/descriptor.cpp
   src/experiment/descriptor_error.cpp
+  src/experiment/descriptor_reader.cpp
   src/experiment/resolved.cpp
   src/experiment/run_writer.cpp
 )

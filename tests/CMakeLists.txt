@@ -17,3 +17,7 @@ foreach(src IN LISTS SGFPT_TEST_SOURCES)
   get_filename_component(name ${src} NAME_WE)
   sgfpt_test(${name} ${src})
 endforeach()
+
+if(SGFPT_SUNDIALS AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/sundials/CMakeLists.txt)
+  add_subdirectory(sundials)
+endif()

@@ -1,0 +1,22 @@
+// Classical fourth-order Runge–Kutta (SPEC 8).
+#pragma once
+
+namespace sgfpt {
+
+struct Rk4 {
+  static constexpr const char* name = "rk4";
+  static constexpr int order = 4;
+  static constexpr int rhs_per_step = 4;
+
+  template <class System, class State>
+  static void step(System& f, State& x, double dt) {
+    const double half = dt / 2.0;
+    const State k1 = f(x);
+    const State k2 = f(State(x + half * k1));
+    const State k3 = f(State(x + half * k2));
+    const State k4 = f(State(x + dt * k3));
+    x = x + (dt / 6.0) * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
+  }
+};
+
+}  // namespace sgfpt

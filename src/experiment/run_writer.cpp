@@ -1,0 +1,153 @@
+#include "experiment/run_writer.hpp"
+
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+#include <fstream>
+#include <random>
+
+#include <fmt/format.h>
+
+#include "experiment/enum_names.hpp"
+#include "experiment/resolved.hpp"
+
+namespace sgfpt::experiment {
+namespace fs = std::filesystem;
+
+CsvSeriesWriter::CsvSeriesWriter(const fs::path& file) : path_(file) {
+  f_ = std::fopen(file.c_str(), "wb");
+  if (!f_) throw IoError(fmt::format("cannot create {}: {}", file.string(), std::strerror(errno)));
+  std::setvbuf(f_, nullptr, _IOFBF, 1 << 20);
+  if (std::fprintf(f_, "%s\n", kSeriesHeader) < 0) failed_ = true;
+}
+
+CsvSeriesWriter::~CsvSeriesWriter() {
+  if (f_) std::fclose(f_);
+}
+
+void CsvSeriesWriter::row(const Row& r) {
+  char buf[1024];
+  char* p = buf;
+  auto put = [&p](double v) { p = fmt::format_to(p, "{},", v); };
+  put(r.t);
+  for (int i = 0; i < 4; ++i) put(r.x[i]);
+  const ControlOutput& u = r.control;
+  for (const Vec2* v : {&r.q_nominal, &u.desired, &u.deformed, &r.response, &u.Q, &u.alpha, &u.buffer})
+    for (int j = 0; j < 2; ++j) put((*v)[j]);
+  p[-1] = '\n';
+  if (std::fwrite(buf, 1, static_cast<size_t>(p - buf), f_) != static_cast<size_t>(p - buf))
+    failed_ = true;
+}
+
+void CsvSeriesWriter::close() {
+  if (!f_) return;
+  const bool flush_failed = std::fflush(f_) != 0 || std::ferror(f_);
+  const int err = errno;
+  const bool close_failed = std::fclose(f_) != 0;
+  f_ = nullptr;
+  if (failed_ || flush_failed || close_failed)
+    throw IoError(fmt::format("cannot write {}: {}", path_.string(), std::strerror(err)));
+}
+
+nlohmann::json summary_json(const ExperimentConfig& c, const RunSummary& s) {
+  using nlohmann::json;
+  auto pair = [&](const Vec2& v) {
+    return s.metric_samples ? json::array({v[0], v[1]}) : json::array({nullptr, nullptr});
+  };
+  return json{
+      {"name", c.name},
+      {"status", to_string(s.status)},
+      {"message", s.message},
+      {"t_end", s.t_end},
+      {"control_steps", s.control_steps},
+      {"integrator", {{"kind", std::string(name_of(c.integrator.kind))},
+                      {"steps", s.integrator_steps},
+                      {"rhs_evaluations", s.rhs_evaluations}}},
+      {"metrics", {{"from", c.metrics_from},
+                   {"samples", s.metric_samples},
+                   {"max_abs_error", pair(s.max_abs_error)},
+                   {"rms_error", pair(s.rms_error)}}},
+      {"final_state", json::array({s.final_state[0], s.final_state[1], s.final_state[2],
+                                   s.final_state[3]})},
+      {"wall_time_s", s.wall_time_s},
+  };
+}
+
+namespace {
+
+std::string unique_suffix() {
+  std::random_device rd;
+  return fmt::format("{}-{:08x}", ::getpid(), rd());
+}
+
+}  // namespace
+
+StagedDirectory::StagedDirectory(fs::path final_dir, bool force)
+    : final_(std::move(final_dir)), force_(force) {
+  if (final_.filename().empty()) final_ = final_.parent_path();
+  std::error_code ec;
+  if (fs::exists(final_, ec) && !force_)
+    throw IoError(fmt::format("{} exists; pass --force to replace it", final_.string()));
+  const fs::path parent = final_.has_parent_path() ? final_.parent_path() : fs::path(".");
+  fs::create_directories(parent, ec);
+  if (ec) throw IoError(fmt::format("cannot create {}: {}", parent.string(), ec.message()));
+  tmp_ = parent / fmt::format(".{}.tmp-{}", final_.filename().string(), unique_suffix());
+  if (!fs::create_directory(tmp_, ec) || ec)
+    throw IoError(fmt::format("cannot create {}: {}", tmp_.string(), ec.message()));
+}
+
+StagedDirectory::~StagedDirectory() {
+  if (committed_) return;
+  std::error_code ec;
+  fs::remove_all(tmp_, ec);
+}
+
+void StagedDirectory::commit() {
+  std::error_code ec;
+  fs::path old;
+  if (fs::exists(final_, ec)) {
+    if (!force_) throw IoError(fmt::format("{} appeared meanwhile; not replaced", final_.string()));
+    old = final_.parent_path() / fmt::format(".{}.old-{}", final_.filename().string(), unique_suffix());
+    fs::rename(final_, old, ec);
+    if (ec) throw IoError(fmt::format("cannot move {} aside: {}", final_.string(), ec.message()));
+  }
+  fs::rename(tmp_, final_, ec);
+  if (ec) throw IoError(fmt::format("cannot rename {} to {}: {}", tmp_.string(), final_.string(), ec.message()));
+  committed_ = true;
+  if (!old.empty()) fs::remove_all(old, ec);
+}
+
+void write_file_atomically(const fs::path& file, const std::string& text) {
+  const fs::path tmp = file.parent_path() / fmt::format(".{}.tmp-{}", file.filename().string(), unique_suffix());
+  {
+    std::ofstream o(tmp, std::ios::binary);
+    o << text;
+    o.flush();
+    if (!o) {
+      std::error_code ec;
+      fs::remove(tmp, ec);
+      throw IoError(fmt::format("cannot write {}", file.string()));
+    }
+  }
+  std::error_code ec;
+  fs::rename(tmp, file, ec);
+  if (ec) {
+    fs::remove(tmp, ec);
+    throw IoError(fmt::format("cannot rename {} to {}", tmp.string(), file.string()));
+  }
+}
+
+RunSummary run_experiment(const ExperimentConfig& c, const fs::path& out, bool force) {
+  StagedDirectory dir(out, force);
+  write_file_atomically(dir.path() / "experiment.json", to_json(c).dump(2) + "\n");
+  Simulation sim(c);
+  CsvSeriesWriter series(dir.path() / "series.csv");
+  RunSummary s = sim.run(&series);
+  series.close();
+  write_file_atomically(dir.path() / "summary.json", summary_json(c, s).dump(2) + "\n");
+  dir.commit();
+  return s;
+}
+
+}  // namespace sgfpt::experiment

@@ -1,0 +1,58 @@
+// The controller's approximate dynamic model (SPEC 5): Q = Ĥ(q) r + ĥ(q, dq).
+#pragma once
+
+#include <cmath>
+
+#include "sgfpt/config.hpp"
+#include "sgfpt/fuzzy/fuzzy_approximator.hpp"
+#include "sgfpt/plant/pendulum.hpp"
+
+namespace sgfpt {
+
+class ApproximateModel {
+ public:
+  ApproximateModel(const ModelConfig& c, const PlantParams& plant)
+      : kind_(c.kind),
+        m_(c.kind == ModelKind::exact ? plant.m : c.m),
+        L_(c.kind == ModelKind::exact ? plant.L : c.L),
+        g_(c.kind == ModelKind::exact ? plant.g : c.g),
+        h_const_(c.h_const[0], c.h_const[1]),
+        mus_(c.fuzzy_sin, [](double x) { return std::sin(x); }),
+        muc_(c.fuzzy_cos, [](double x) { return std::cos(x); }) {}
+
+  // The torque that realises the (deformed) acceleration r according to the model.
+  Vec2 torque(const Vec2& q, const Vec2& dq, const Vec2& r) const {
+    const double mL2 = m_ * (L_ * L_);
+    switch (kind_) {
+      case ModelKind::exact:
+      case ModelKind::analytic: {
+        const double s = std::sin(q[0]), c = std::cos(q[0]);
+        return inertia(mL2, s, r) + pendulum_h(m_, L_, g_, s, c, dq[0], dq[1]);
+      }
+      case ModelKind::affine:  // paper III.A
+        return inertia(mL2, std::sin(q[0]), r) + h_const_;
+      case ModelKind::soft:  // paper III.B: μs in the inertia matrix only
+        return inertia(mL2, mus_(q[0]), r) + h_const_;
+      case ModelKind::fully_soft: {  // paper III.C: μs, μc in every term
+        const double s = mus_(q[0]), c = muc_(q[0]);
+        return inertia(mL2, s, r) + pendulum_h(m_, L_, g_, s, c, dq[0], dq[1]);
+      }
+    }
+    return Vec2::Constant(std::nan(""));
+  }
+
+  const FuzzyApproximator& mu_s() const { return mus_; }
+  const FuzzyApproximator& mu_c() const { return muc_; }
+
+ private:
+  static Vec2 inertia(double mL2, double s, const Vec2& r) {  // Ĥ r, Ĥ = diag(mL², mL² s²)
+    return Vec2(mL2 * r[0], mL2 * (s * s) * r[1]);
+  }
+
+  ModelKind kind_;
+  double m_, L_, g_;
+  Vec2 h_const_;
+  FuzzyApproximator mus_, muc_;
+};
+
+}  // namespace sgfpt

@@ -1,0 +1,77 @@
+#include "sgfpt/sigmoid/fixed_point.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace sgfpt {
+namespace {
+
+constexpr double kResidual = 1e-14;  // SPEC 4.2: |F(x) − x| <= 1e-14
+constexpr int kScanPoints = 20000;  // fine enough to separate the paper's fixed points
+
+// Residual F(x) − x, or NaN outside F's domain.
+double residual(const Sigmoid& F, double x) {
+  bool ok = true;
+  const double y = F(x, ok);
+  return ok ? y - x : std::nan("");
+}
+
+// Bisection on a bracket [a, b] with a sign change; exact in the limit of doubles.
+double bisect(const Sigmoid& F, double a, double b, double ra) {
+  for (int i = 0; i < 200; ++i) {
+    const double m = a + (b - a) / 2.0;
+    if (m <= a || m >= b) break;
+    const double rm = residual(F, m);
+    if (std::fabs(rm) <= kResidual && i > 60) return m;
+    if ((rm < 0.0) == (ra < 0.0)) { a = m; ra = rm; } else { b = m; }
+  }
+  const double rb = residual(F, b);
+  return std::fabs(ra) <= std::fabs(rb) ? a : b;
+}
+
+}  // namespace
+
+void fixed_point_scan_range(const SigmoidConfig& c, double& lo, double& hi) {
+  switch (c.kind) {
+    case SigmoidKind::atanh_tanh:  // |F| <= atanh(1/2) < 0.55
+      lo = -1.0; hi = 1.0; return;
+    case SigmoidKind::stretched: {  // F ∈ [K − |B|, K + |B|]
+      const double r = std::fabs(c.B) + 1.0;
+      lo = c.K - r; hi = c.K + r; return;
+    }
+    case SigmoidKind::tanh_generated:
+    case SigmoidKind::generated: {
+      const double r = 60.0 + std::fabs(c.D) + std::fabs(c.K);
+      lo = -r; hi = r; return;
+    }
+  }
+}
+
+std::vector<FixedPoint> fixed_points(const Sigmoid& F, double lo, double hi) {
+  std::vector<FixedPoint> out;
+  const double dx = (hi - lo) / kScanPoints;
+  double x0 = lo, r0 = residual(F, lo);
+  for (int i = 1; i <= kScanPoints; ++i) {
+    const double x1 = lo + dx * i, r1 = residual(F, x1);
+    if (std::isfinite(r0) && std::isfinite(r1)) {
+      double x = std::nan("");
+      if (r0 == 0.0) x = x0;
+      else if ((r0 < 0.0) != (r1 < 0.0) && r1 != 0.0) x = bisect(F, x0, x1, r0);
+      if (!std::isnan(x)) out.push_back({x, F.derivative(x)});
+    }
+    x0 = x1; r0 = r1;
+  }
+  if (std::isfinite(r0) && r0 == 0.0) out.push_back({x0, F.derivative(x0)});
+  return out;
+}
+
+std::optional<FixedPoint> contractive_fixed_point(const Sigmoid& F) {
+  double lo = 0, hi = 0;
+  fixed_point_scan_range(F.config(), lo, hi);
+  std::optional<FixedPoint> best;
+  for (const FixedPoint& p : fixed_points(F, lo, hi))
+    if (p.contractive() && (!best || std::fabs(p.x) < std::fabs(best->x))) best = p;
+  return best;
+}
+
+}  // namespace sgfpt

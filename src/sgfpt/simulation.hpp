@@ -1,0 +1,88 @@
+// One experiment: the control cycle of SPEC 6 driving the plant through a fixed-step
+// integrator, with rows streamed to a sink and the run's status (SPEC 1, 10).
+#pragma once
+
+#include <string>
+#include <variant>
+
+#include "integrators/euler.hpp"
+#include "integrators/rk4.hpp"
+#include "integrators/semi_implicit_euler.hpp"
+#include "sgfpt/config.hpp"
+#include "sgfpt/controller.hpp"
+#include "sgfpt/metrics.hpp"
+#include "sgfpt/plant/pendulum.hpp"
+#include "sgfpt/trajectory.hpp"
+
+namespace sgfpt {
+
+enum class RunStatus { ok, diverged, singular, domain_error };
+const char* to_string(RunStatus s);
+
+// One row of series.csv (SPEC 10): cycle k's values.
+struct Row {
+  long k = 0;
+  double t = 0.0;
+  Vec4 x;                  // state at t_k
+  Vec2 q_nominal;          // qN(t_k)
+  ControlOutput control;   // ddqDes_k, r_k, Q_k, α, buffer
+  Vec2 response;           // f_k
+};
+
+class RowSink {
+ public:
+  virtual ~RowSink() = default;
+  virtual void row(const Row& r) = 0;
+};
+
+struct RunSummary {
+  RunStatus status = RunStatus::ok;
+  std::string message;
+  double t_end = 0.0;
+  long control_steps = 0;
+  long integrator_steps = 0;
+  long rhs_evaluations = 0;
+  Vec2 max_abs_error = Vec2::Zero();
+  Vec2 rms_error = Vec2::Zero();
+  long metric_samples = 0;
+  Vec4 final_state = Vec4::Zero();
+  double wall_time_s = 0.0;
+};
+
+class Simulation {
+ public:
+  explicit Simulation(const ExperimentConfig& config);
+
+  // One control cycle; rows go to sink (may be null) every output.every-th cycle.
+  // Returns false once the run has finished or failed.
+  bool step(RowSink* sink);
+  // The whole run, timed.
+  RunSummary run(RowSink* sink);
+
+  bool finished() const { return done_; }
+  long cycle() const { return k_; }
+  long cycles_total() const { return N_; }
+  const Vec4& state() const { return x_; }
+  // The summary so far (final once finished()).
+  RunSummary summary() const;
+  const Controller& controller() const { return controller_; }
+
+ private:
+  bool fail(RunStatus s, std::string message);
+
+  ExperimentConfig c_;
+  NominalTrajectory nominal_;
+  Controller controller_;
+  TrackingMetrics metrics_;
+  PendulumRhs rhs_;
+  std::variant<Euler, SemiImplicitEuler, Rk4> integrator_;
+  long N_, substeps_, k_ = 0, integrator_steps_ = 0;
+  double T_, dt_;
+  Vec4 x_;
+  Vec2 f_prev_ = Vec2::Zero();
+  bool done_ = false;
+  RunStatus status_ = RunStatus::ok;
+  std::string message_;
+};
+
+}  // namespace sgfpt

@@ -1,0 +1,79 @@
+// A control cycle allocates nothing on the heap: counted across a steady run, like Drake's
+// simulator_limit_malloc_test.
+#include <atomic>
+#include <cstdlib>
+#include <new>
+
+#include <gtest/gtest.h>
+
+#include "experiment/descriptor.hpp"
+#include "experiment/run_writer.hpp"
+#include "sgfpt/simulation.hpp"
+
+namespace {
+std::atomic<long> g_allocations{0};
+}  // namespace
+
+void* operator new(std::size_t n) {
+  ++g_allocations;
+  if (void* p = std::malloc(n ? n : 1)) return p;
+  throw std::bad_alloc();
+}
+void* operator new[](std::size_t n) { return operator new(n); }
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete[](void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+
+namespace {
+
+struct CountingSink final : sgfpt::RowSink {
+  long rows = 0;
+  double checksum = 0;
+  void row(const sgfpt::Row& r) override { ++rows; checksum += r.control.Q[0]; }
+};
+
+sgfpt::ExperimentConfig paper(const char* name) {
+  return sgfpt::experiment::load_descriptor(std::string(SGFPT_SOURCE_DIR) + "/experiments/paper/" + name);
+}
+
+}  // namespace
+
+class ZeroAllocation : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(ZeroAllocation, SteadyControlCyclesDoNotAllocate) {
+  for (auto kind : {sgfpt::IntegratorKind::euler, sgfpt::IntegratorKind::semi_implicit_euler,
+                    sgfpt::IntegratorKind::rk4}) {
+    sgfpt::ExperimentConfig c = paper(GetParam());
+    c.integrator.kind = kind;
+    sgfpt::Simulation sim(c);
+    CountingSink sink;
+    for (int i = 0; i < 10; ++i) sim.step(&sink);  // warm-up
+    const long before = g_allocations.load();
+    for (int i = 0; i < 2000; ++i) ASSERT_TRUE(sim.step(&sink));
+    EXPECT_EQ(g_allocations.load() - before, 0) << GetParam();
+    EXPECT_EQ(sink.rows, 2010);
+  }
+}
+
+TEST_P(ZeroAllocation, StreamingSeriesToAFileDoesNotAllocatePerRow) {
+  sgfpt::ExperimentConfig c = paper(GetParam());
+  sgfpt::Simulation sim(c);
+  sgfpt::experiment::CsvSeriesWriter sink("/dev/null");
+  for (int i = 0; i < 10; ++i) sim.step(&sink);
+  const long before = g_allocations.load();
+  for (int i = 0; i < 2000; ++i) ASSERT_TRUE(sim.step(&sink));
+  EXPECT_EQ(g_allocations.load() - before, 0);
+  sink.close();
+}
+
+TEST(AllocationCounter, CountsAnAllocation) {  // the counter itself works
+  const long before = g_allocations.load();
+  auto* p = new int(3);
+  EXPECT_EQ(g_allocations.load() - before, 1);
+  delete p;
+}
+
+INSTANTIATE_TEST_SUITE_P(PaperRuns, ZeroAllocation,
+                         ::testing::Values("affine_adaptive.json", "soft_adaptive.json",
+                                           "fully_soft_adaptive.json", "fully_soft_nonadaptive.json"));
