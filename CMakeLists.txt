@@ -41,17 +41,19 @@ target_include_directories(sgfpt_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src ${C
 target_link_libraries(sgfpt_core PUBLIC Eigen3::Eigen PRIVATE sgfpt_warnings)
 
 # Descriptors, result writers: the only code that knows JSON and files.
-add_library(sgfpt_experiment
-  src/experiment/descriptor.cpp
-  src/experiment/descriptor_error.cpp
-  src/experiment/descriptor_reader.cpp
-  src/experiment/resolved.cpp
-  src/experiment/run_writer.cpp
-)
+# Every .cpp of src/experiment belongs to it.
+file(GLOB SGFPT_EXPERIMENT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/experiment/*.cpp)
+add_library(sgfpt_experiment ${SGFPT_EXPERIMENT_SOURCES})
 target_link_libraries(sgfpt_experiment PUBLIC sgfpt_core nlohmann_json::nlohmann_json fmt::fmt PRIVATE sgfpt_warnings)
 
-add_executable(sgfpt src/cli/main.cpp)
+# Each subcommand is a src/cli/cmd_*.cpp that registers itself.
+file(GLOB SGFPT_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/cli/*.cpp)
+add_executable(sgfpt ${SGFPT_CLI_SOURCES})
 target_link_libraries(sgfpt PRIVATE sgfpt_experiment CLI11::CLI11 sgfpt_warnings)
+
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/benchmarks/CMakeLists.txt)
+  add_subdirectory(benchmarks)
+endif()
 
 if(SGFPT_BUILD_TESTS)
   enable_testing()

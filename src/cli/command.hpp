@@ -1,0 +1,28 @@
+// Subcommands of the `sgfpt` executable register themselves here (one file per subcommand).
+// Exit codes: 0 ok, 1 file-system or internal error, 2 bad input, 3 a run ended not ok.
+#pragma once
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+namespace sgfpt::cli {
+
+inline constexpr int kExitOk = 0, kExitIo = 1, kExitBadInput = 2, kExitRunFailed = 3;
+
+struct Command {
+  // Adds the subcommand and its options to the app; returns the action to run when it was
+  // chosen (called after parsing; exceptions are turned into messages and exit codes by main).
+  std::function<std::function<int()>(CLI::App&)> setup;
+  int order = 100;  // position in --help
+};
+
+std::vector<Command>& commands();
+
+struct Registrar {
+  explicit Registrar(Command c) { commands().push_back(std::move(c)); }
+};
+
+}  // namespace sgfpt::cli
