@@ -7,7 +7,9 @@ namespace sgfpt {
 namespace {
 
 constexpr double kResidual = 1e-14;  // SPEC 4.2: |F(x) − x| <= 1e-14
-constexpr int kScanPoints = 20000;  // fine enough to separate the paper's fixed points
+// Scan spacing: fine enough to separate the paper's fixed points, bounded in cost.
+constexpr double kScanStep = 1e-3;
+constexpr long kMinScanPoints = 1000, kMaxScanPoints = 40000;
 
 // Residual F(x) − x, or NaN outside F's domain.
 double residual(const Sigmoid& F, double x) {
@@ -49,10 +51,11 @@ void fixed_point_scan_range(const SigmoidConfig& c, double& lo, double& hi) {
 
 std::vector<FixedPoint> fixed_points(const Sigmoid& F, double lo, double hi) {
   std::vector<FixedPoint> out;
-  const double dx = (hi - lo) / kScanPoints;
+  const long n = std::clamp(static_cast<long>((hi - lo) / kScanStep), kMinScanPoints, kMaxScanPoints);
+  const double dx = (hi - lo) / static_cast<double>(n);
   double x0 = lo, r0 = residual(F, lo);
-  for (int i = 1; i <= kScanPoints; ++i) {
-    const double x1 = lo + dx * i, r1 = residual(F, x1);
+  for (long i = 1; i <= n; ++i) {
+    const double x1 = lo + dx * static_cast<double>(i), r1 = residual(F, x1);
     if (std::isfinite(r0) && std::isfinite(r1)) {
       double x = std::nan("");
       if (r0 == 0.0) x = x0;

@@ -1,0 +1,392 @@
+// Parsing and validation of the experiment descriptor (SPEC 9; defaults from SPEC 1-8).
+#include "experiment/descriptor.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cerrno>
+#include <cmath>
+#include <cstring>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <string_view>
+#include <system_error>
+#include <vector>
+
+#include "experiment/descriptor_reader.hpp"
+#include "sgfpt/sigmoid/fixed_point.hpp"
+
+namespace sgfpt::experiment {
+
+namespace {
+
+using detail::any_finite;
+using detail::Issues;
+using detail::non_negative;
+using detail::number_text;
+using detail::Object;
+using detail::positive;
+using detail::Range;
+using nlohmann::json;
+using Keys = std::span<const std::string_view>;
+
+constexpr std::string_view kTopKeys[] = {"name",       "description",   "duration",   "plant",
+                                         "trajectory", "initial_state", "kinematics", "controller",
+                                         "integrator", "metrics",       "output"};
+constexpr std::string_view kPlantKeys[] = {"m", "L", "g"};
+constexpr std::string_view kTrajectoryKeys[] = {"q1", "q2"};
+constexpr std::string_view kCoordinateKeys[] = {"offset", "terms"};
+constexpr std::string_view kTermKeys[] = {"amplitude", "omega", "phase"};
+constexpr std::string_view kInitialKeys[] = {"q", "qdot"};
+constexpr std::string_view kLambdaKeys[] = {"lambda"};
+constexpr std::string_view kControllerKeys[] = {"period", "response", "model", "adaptation"};
+constexpr std::string_view kModelKeys[] = {"kind", "m", "L", "g", "h_const", "fuzzy"};
+constexpr std::string_view kFuzzyKeys[] = {"sin", "cos"};
+constexpr std::string_view kPartitionKeys[] = {"membership", "rules", "range", "sigma"};
+constexpr std::string_view kTunerKeys[] = {"kind",      "beta",     "decrease",
+                                           "increase", "alpha_min", "alpha_max"};
+constexpr std::string_view kIntegratorKeys[] = {"kind", "step"};
+constexpr std::string_view kMetricsKeys[] = {"from"};
+constexpr std::string_view kOutputKeys[] = {"every"};
+constexpr std::string_view kLaterIntegrators[] = {"cvode", "arkode"};
+
+// Adaptation keys per kind (index = AdaptationKind); kAdaptationAll is their union.
+constexpr std::string_view kAdaptationNone[] = {"kind", "scaling", "tuner"};
+constexpr std::string_view kAdaptationSgfpt[] = {"kind",    "mode",    "A",    "threshold",
+                                                 "sigmoid", "scaling", "tuner"};
+constexpr std::string_view kAdaptationRfpt[] = {"kind",      "K",       "B",    "A",
+                                                "threshold", "scaling", "tuner"};
+constexpr std::string_view kAdaptationAll[] = {"kind",    "mode",    "A",     "threshold", "sigmoid",
+                                               "scaling", "tuner",   "K",     "B"};
+constexpr Keys kAdaptationKeys[] = {kAdaptationNone, kAdaptationSgfpt, kAdaptationRfpt};
+
+// Sigmoid keys per kind (index = SigmoidKind).
+constexpr std::string_view kSigmoidAtanhTanh[] = {"kind", "D"};
+constexpr std::string_view kSigmoidTanhGenerated[] = {"kind", "K", "D"};
+constexpr std::string_view kSigmoidStretched[] = {"kind", "B", "a", "b", "K"};
+constexpr std::string_view kSigmoidGenerated[] = {"kind", "g", "K", "D"};
+constexpr std::string_view kSigmoidAll[] = {"kind", "D", "K", "B", "a", "b", "g"};
+constexpr Keys kSigmoidKeys[] = {kSigmoidAtanhTanh, kSigmoidTanhGenerated, kSigmoidStretched,
+                                 kSigmoidGenerated};
+
+// Keys of `all` that are not in `allowed`.
+std::vector<std::string_view> foreign_keys(Keys all, Keys allowed) {
+  std::vector<std::string_view> out;
+  for (std::string_view k : all) {
+    if (std::find(allowed.begin(), allowed.end(), k) == allowed.end()) out.push_back(k);
+  }
+  return out;
+}
+
+void read_plant(const Object& o, PlantParams& p) {
+  o.check_keys(kPlantKeys);
+  o.number("m", p.m, positive);
+  o.number("L", p.L, positive);
+  o.number("g", p.g);
+}
+
+void read_coordinate(const Object& o, NominalCoordinate& c) {
+  o.check_keys(kCoordinateKeys);
+  o.number("offset", c.offset);
+  const json* terms = o.get("terms");
+  if (terms == nullptr) return;
+  if (!terms->is_array()) {
+    o.issues().add(o.at("terms"), "expected an array of terms {amplitude, omega, phase}, got " +
+                                      detail::type_name(*terms));
+    return;
+  }
+  for (std::size_t i = 0; i < terms->size(); ++i) {
+    const Object t(&(*terms)[i], o.at("terms") + "/" + std::to_string(i), o.issues());
+    if (!t.is_object()) continue;
+    t.check_keys(kTermKeys);
+    HarmonicTerm term;
+    t.required_number("amplitude", term.amplitude);
+    t.required_number("omega", term.omega, non_negative);
+    t.number("phase", term.phase);
+    c.terms.push_back(term);
+  }
+}
+
+void read_trajectory(const Object& root, std::array<NominalCoordinate, 2>& trajectory) {
+  if (!root.has("trajectory")) {
+    root.missing("trajectory", "an object with q1 and q2");
+    return;
+  }
+  const Object o = root.object("trajectory");
+  if (!o.is_object()) return;
+  o.check_keys(kTrajectoryKeys);
+  for (std::size_t j = 0; j < 2; ++j) {
+    const std::string key = j == 0 ? "q1" : "q2";
+    if (!o.has(key)) {
+      o.missing(key, "an object {offset, terms}");
+      continue;
+    }
+    read_coordinate(o.object(key), trajectory[j]);
+  }
+}
+
+// The nominal trajectory at t = 0 (SPEC 2): q = offset + sum a sin(phase), dq = sum a w cos(phase).
+void read_initial_state(const Object& o, ExperimentConfig& c) {
+  o.check_keys(kInitialKeys);
+  for (std::size_t j = 0; j < 2; ++j) {
+    c.initial_q[j] = c.trajectory[j].offset;
+    c.initial_qdot[j] = 0.0;
+    for (const HarmonicTerm& t : c.trajectory[j].terms) {
+      c.initial_q[j] += t.amplitude * std::sin(t.phase);
+      c.initial_qdot[j] += t.amplitude * t.omega * std::cos(t.phase);
+    }
+  }
+  o.pair("q", c.initial_q);
+  o.pair("qdot", c.initial_qdot);
+}
+
+void read_partition(const Object& o, FuzzyPartition& p) {
+  o.check_keys(kPartitionKeys);
+  const bool membership_ok = o.enumeration("membership", p.membership);
+  const bool rules_ok = o.integer("rules", p.rules, detail::at_least(2));
+  bool range_ok = o.pair("range", p.range);
+  if (range_ok && !(p.range[0] < p.range[1])) {
+    o.issues().add(o.at("range"), std::string("expected a range [lo, hi] with lo < hi, got ") +
+                                      (p.range[0] == p.range[1] ? "an empty" : "a reversed") +
+                                      " range [" + number_text(p.range[0]) + ", " +
+                                      number_text(p.range[1]) + "]");
+    range_ok = false;
+  }
+  p.sigma = 0.0;
+  if (!membership_ok) return;
+  if (p.membership != Membership::gaussian) {
+    if (o.has("sigma")) {
+      o.issues().add(o.at("sigma"), "'sigma' applies only to membership 'gaussian', not '" +
+                                        std::string(name_of(p.membership)) + "'");
+    }
+    return;
+  }
+  if (rules_ok && range_ok) p.sigma = (p.range[1] - p.range[0]) / (p.rules - 1) / 2.0;
+  o.number("sigma", p.sigma, positive);
+}
+
+void read_model(const Object& o, ModelConfig& m) {
+  o.check_keys(kModelKeys);
+  o.enumeration("kind", m.kind, /*required=*/true);
+  o.number("m", m.m, positive);
+  o.number("L", m.L, positive);
+  o.number("g", m.g);
+  o.pair("h_const", m.h_const);
+  const Object fuzzy = o.object("fuzzy");
+  fuzzy.check_keys(kFuzzyKeys);
+  read_partition(fuzzy.object("sin"), m.fuzzy_sin);
+  read_partition(fuzzy.object("cos"), m.fuzzy_cos);
+}
+
+void read_sigmoid(const Object& o, SigmoidConfig& s) {
+  if (!o.enumeration("kind", s.kind)) {
+    o.check_keys(kSigmoidAll);
+    return;
+  }
+  const Keys allowed = kSigmoidKeys[static_cast<std::size_t>(s.kind)];
+  const std::string owner = "sigmoid kind '" + std::string(name_of(s.kind)) + "'";
+  o.check_keys(allowed, foreign_keys(kSigmoidAll, allowed), owner);
+  const std::size_t before = o.issues().size();
+  switch (s.kind) {
+    case SigmoidKind::atanh_tanh:  // paper eq. 8, Table II
+      s.D = 0.3;
+      o.number("D", s.D);
+      break;
+    case SigmoidKind::generated:
+      o.enumeration("g", s.g);
+      [[fallthrough]];
+    case SigmoidKind::tanh_generated:  // paper Fig. 1
+      s.K = 0.5;
+      s.D = 0.6;
+      o.number("K", s.K);
+      o.number("D", s.D);
+      break;
+    case SigmoidKind::stretched:  // paper eq. 7
+      o.required_number("B", s.B);
+      o.required_number("a", s.a, positive);
+      o.required_number("b", s.b, positive);
+      o.required_number("K", s.K);
+      break;
+  }
+  if (o.issues().size() != before) return;
+  bool found = false;
+  std::string detail;  // the non-contractive fixed points, or why none could be computed
+  try {
+    const Sigmoid F(s);
+    found = contractive_fixed_point(F).has_value();
+    if (!found) {
+      double lo = 0.0, hi = 0.0;
+      fixed_point_scan_range(s, lo, hi);
+      const std::vector<FixedPoint> points = fixed_points(F, lo, hi);
+      for (std::size_t i = 0; i < points.size() && i < 4; ++i) {
+        detail += (i == 0 ? "; fixed points: x = " : ", x = ") + number_text(points[i].x) +
+                  " (F' = " + number_text(points[i].slope) + ")";
+      }
+      if (points.empty()) detail = "; F(x) = x has no solution";
+    }
+  } catch (const std::exception& e) {
+    detail = std::string("; ") + e.what();
+  }
+  if (!found) {
+    o.issues().add(o.pointer(), "this sigmoid has no contractive fixed point (|F'(x*)| < 1), "
+                                "which the fixed point transformation needs" + detail);
+  }
+}
+
+void read_tuner(const Object& o, TunerConfig& t, const std::array<double, 2>& scaling,
+                bool scaling_ok) {
+  o.check_keys(kTunerKeys);  // every field is accepted (and carried) whatever the kind
+  o.enumeration("kind", t.kind);
+  o.number("beta", t.beta, Range{0.0, 1.0});
+  o.number("decrease", t.decrease, Range{0.0, 1.0, true, false});
+  o.number("increase", t.increase, detail::at_least(1.0));
+  const bool min_ok = o.number("alpha_min", t.alpha_min, positive);
+  t.alpha_max = scaling;
+  bool max_ok = scaling_ok;
+  const json* alpha_max = o.get("alpha_max");
+  if (alpha_max != nullptr && alpha_max->is_number()) {
+    double both = 0.0;
+    max_ok = detail::check_number(*alpha_max, o.at("alpha_max"), positive, o.issues(), both);
+    t.alpha_max = {both, both};
+  } else if (alpha_max != nullptr) {
+    max_ok = o.pair("alpha_max", t.alpha_max, positive);
+  }
+  if (t.kind == TunerKind::forgetting_buffer && min_ok && max_ok &&
+      (t.alpha_max[0] < t.alpha_min || t.alpha_max[1] < t.alpha_min)) {
+    o.issues().add(o.at("alpha_max"),
+                   "alpha_max [" + number_text(t.alpha_max[0]) + ", " +
+                       number_text(t.alpha_max[1]) + "]" +
+                       (alpha_max == nullptr ? " (by default the scaling)" : "") +
+                       " must be >= alpha_min " + number_text(t.alpha_min));
+  }
+}
+
+void read_adaptation(const Object& o, AdaptationConfig& a) {
+  const bool kind_ok = o.enumeration("kind", a.kind);
+  if (kind_ok) {
+    const Keys allowed = kAdaptationKeys[static_cast<std::size_t>(a.kind)];
+    o.check_keys(allowed, foreign_keys(kAdaptationAll, allowed),
+                 "adaptation kind '" + std::string(name_of(a.kind)) + "'");
+  } else {
+    o.check_keys(kAdaptationAll);
+  }
+  const bool scaling_ok = o.pair("scaling", a.scaling, positive);
+  if (kind_ok && a.kind == AdaptationKind::sgfpt) {  // SPEC 4.1
+    o.enumeration("mode", a.mode);
+    o.number("A", a.A);  // any finite A; A > 0 diverges at run time (a status, not an error)
+    o.number("threshold", a.threshold, non_negative);
+    read_sigmoid(o.object("sigmoid"), a.sigmoid);
+  } else if (kind_ok && a.kind == AdaptationKind::rfpt) {  // SPEC 4.3
+    a.A = 1e-5;
+    o.number("K", a.rfpt_K);
+    o.number("B", a.rfpt_B);
+    o.number("A", a.A);
+    o.number("threshold", a.threshold, non_negative);
+  }
+  read_tuner(o.object("tuner"), a.tuner, a.scaling, scaling_ok);
+}
+
+bool read_controller(const Object& o, ControllerConfig& c) {
+  o.check_keys(kControllerKeys);
+  const bool period_ok = o.number("period", c.period, positive);
+  o.enumeration("response", c.response);
+  read_model(o.object("model"), c.model);
+  read_adaptation(o.object("adaptation"), c.adaptation);
+  return period_ok;
+}
+
+void read_integrator(const Object& o, IntegratorConfig& i, const double* period) {
+  const json* kind = o.get("kind");
+  if (kind != nullptr && kind->is_string()) {
+    const std::string name = kind->get<std::string>();
+    for (std::string_view later : kLaterIntegrators) {
+      if (name != later) continue;
+      o.issues().add(o.at("kind"), "integrator '" + name + "' is not available yet; expected one of " +
+                                       detail::join(EnumNames<IntegratorKind>::names));
+      return;  // its own keys (rtol, ...) are not checked until it exists
+    }
+  }
+  o.check_keys(kIntegratorKeys);
+  o.enumeration("kind", i.kind, /*required=*/true);
+  if (!o.number("step", i.step, positive) || period == nullptr) return;
+  // SPEC 6: T must be an integer multiple of the step, within 1e-9 relative.
+  const double T = *period;
+  const std::string both = "step " + number_text(i.step) + " and controller period " +
+                           number_text(T);
+  if (i.step > T * (1.0 + 1e-9)) {
+    o.issues().add(o.at("step"), both + ": the step must not exceed the period");
+    return;
+  }
+  const double n = std::round(T / i.step);
+  if (std::abs(n * i.step - T) > 1e-9 * T) {
+    o.issues().add(o.at("step"), both + ": the period must be an integer multiple of the step "
+                                        "(within 1e-9 relative); ratio is " +
+                                        number_text(T / i.step));
+  }
+}
+
+}  // namespace
+
+ExperimentConfig parse_descriptor(const json& j) {
+  Issues issues;
+  ExperimentConfig c;
+  const Object root(&j, "", issues);
+  if (!root.is_object()) throw DescriptorError(issues.take());
+  root.check_keys(kTopKeys);
+  root.required_string("name", c.name);
+  root.string("description", c.description);
+  const bool duration_ok = root.required_number("duration", c.duration, positive);
+  read_plant(root.object("plant"), c.plant);
+  read_trajectory(root, c.trajectory);
+  read_initial_state(root.object("initial_state"), c);
+  const Object kinematics = root.object("kinematics");
+  kinematics.check_keys(kLambdaKeys);
+  kinematics.number("lambda", c.lambda, positive);  // paper Table II
+  const bool period_ok = read_controller(root.object("controller"), c.controller);
+  read_integrator(root.object("integrator"), c.integrator,
+                  period_ok ? &c.controller.period : nullptr);
+  if (duration_ok && period_ok && c.duration < c.controller.period * (1.0 - 1e-9)) {
+    issues.add("/duration", "duration " + number_text(c.duration) +
+                                " is shorter than one controller period " +
+                                number_text(c.controller.period));
+  }
+  const Object metrics = root.object("metrics");
+  metrics.check_keys(kMetricsKeys);
+  // A `from` past the end is allowed: the metrics then have no samples (null in summary.json).
+  metrics.number("from", c.metrics_from, non_negative);
+  const Object output = root.object("output");
+  output.check_keys(kOutputKeys);
+  output.integer("every", c.output_every, detail::at_least(1));
+  if (!issues.empty()) throw DescriptorError(issues.take());
+  return c;
+}
+
+ExperimentConfig load_descriptor(const std::filesystem::path& file) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(file, ec)) {
+    throw DescriptorError({{"", "cannot read '" + file.string() + "': it is a directory"}});
+  }
+  std::ifstream in(file, std::ios::binary);
+  if (!in) {
+    throw DescriptorError({{"", "cannot read '" + file.string() + "': " + std::strerror(errno)}});
+  }
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (in.bad()) throw DescriptorError({{"", "cannot read '" + file.string() + "'"}});
+  json j;
+  try {
+    j = detail::parse_strict(text.str());
+  } catch (const json::parse_error& e) {
+    throw DescriptorError({{"", file.string() + ": invalid JSON (byte " + std::to_string(e.byte) +
+                                    "): " + e.what()}});
+  } catch (const json::exception& e) {
+    throw DescriptorError({{"", file.string() + ": invalid JSON: " + e.what()}});
+  } catch (const DescriptorError& e) {
+    std::vector<Issue> issues = e.issues();
+    for (Issue& issue : issues) issue.message = file.string() + ": " + issue.message;
+    throw DescriptorError(std::move(issues));
+  }
+  return parse_descriptor(j);
+}
+
+}  // namespace sgfpt::experiment

@@ -1,0 +1,30 @@
+// Experiment descriptor (SPEC 9): JSON -> validated, fully resolved ExperimentConfig.
+// This layer is the only code that knows JSON; the core sees only sgfpt::ExperimentConfig.
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "experiment/descriptor_error.hpp"
+#include "sgfpt/config.hpp"
+
+namespace sgfpt::experiment {
+
+// Validates the whole descriptor and fills in every default (SPEC 1-9). Throws DescriptorError
+// listing every problem found (unknown keys, wrong types, out-of-range values, inconsistent
+// fields), each at its JSON pointer.
+ExperimentConfig parse_descriptor(const nlohmann::json& j);
+
+// Reads and parses a descriptor file. An unreadable file, a JSON syntax error (with line, column
+// and byte), a duplicate key or a number out of double range is a DescriptorError too.
+ExperimentConfig load_descriptor(const std::filesystem::path& file);
+
+// The entry of `known` closest to `key` when it is close: equal ignoring case, or within
+// Levenshtein distance 2 (ignoring case) and that distance is smaller than both lengths (so
+// that "x" does not suggest "A"). "" when nothing is close.
+std::string did_you_mean(const std::string& key, const std::vector<std::string>& known);
+
+}  // namespace sgfpt::experiment

@@ -1,0 +1,347 @@
+#include "experiment/descriptor_reader.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <charconv>
+#include <climits>
+#include <cmath>
+#include <set>
+
+#include "experiment/descriptor.hpp"
+
+namespace sgfpt::experiment {
+
+namespace {
+
+std::string lower(std::string_view s) {
+  std::string out(s);
+  for (char& c : out) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return out;
+}
+
+std::size_t levenshtein(std::string_view a, std::string_view b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diagonal = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t above = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0u : 1u)});
+      diagonal = above;
+    }
+  }
+  return row[b.size()];
+}
+
+}  // namespace
+
+std::string did_you_mean(const std::string& key, const std::vector<std::string>& known) {
+  const std::string k = lower(key);
+  std::string best;
+  std::size_t best_distance = 3;  // only distances <= 2 qualify
+  for (const std::string& candidate : known) {
+    const std::string c = lower(candidate);
+    if (c == k) return candidate;
+    const std::size_t d = levenshtein(k, c);
+    if (d < best_distance && d < k.size() && d < c.size()) {
+      best = candidate;
+      best_distance = d;
+    }
+  }
+  return best;
+}
+
+}  // namespace sgfpt::experiment
+
+namespace sgfpt::experiment::detail {
+
+std::string pointer_token(std::string_view key) {
+  std::string out;
+  for (char c : key) {
+    if (c == '~') out += "~0";
+    else if (c == '/') out += "~1";
+    else out += c;
+  }
+  return out;
+}
+
+std::string type_name(const json& value) {
+  switch (value.type()) {
+    case json::value_t::null: return "null";
+    case json::value_t::object: return "an object";
+    case json::value_t::array: return "an array";
+    case json::value_t::string: return "a string";
+    case json::value_t::boolean: return "a boolean";
+    case json::value_t::number_integer:
+    case json::value_t::number_unsigned:
+    case json::value_t::number_float: return "a number";
+    default: return "an unsupported value";
+  }
+}
+
+std::string number_text(double x) {
+  std::array<char, 32> buffer{};
+  const auto result = std::to_chars(buffer.data(), buffer.data() + buffer.size(), x);
+  return std::string(buffer.data(), result.ptr);
+}
+
+std::string join(std::span<const std::string_view> names) {
+  std::string out;
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    if (i > 0) out += ", ";
+    out += names[i];
+  }
+  return out;
+}
+
+bool Range::contains(double x) const {
+  const bool above = lo_open ? x > lo : x >= lo;
+  const bool below = hi_open ? x < hi : x <= hi;
+  return above && below;
+}
+
+std::string Range::text() const {
+  const bool has_lo = std::isfinite(lo);
+  const bool has_hi = std::isfinite(hi);
+  if (has_lo && has_hi) {
+    return std::string("in ") + (lo_open ? "(" : "[") + number_text(lo) + ", " + number_text(hi) +
+           (hi_open ? ")" : "]");
+  }
+  if (has_lo) return (lo_open ? "> " : ">= ") + number_text(lo);
+  if (has_hi) return (hi_open ? "< " : "<= ") + number_text(hi);
+  return "";
+}
+
+namespace {
+
+std::string expected_number(const Range& range) {
+  const std::string bound = range.text();
+  return bound.empty() ? "expected a finite number" : "expected a number " + bound;
+}
+
+}  // namespace
+
+bool check_number(const json& value, const std::string& pointer, const Range& range,
+                  Issues& issues, double& out) {
+  if (!value.is_number()) {
+    issues.add(pointer, "expected a number, got " + type_name(value) +
+                            (value.is_string() ? " \"" + value.get<std::string>() + "\"" : ""));
+    return false;
+  }
+  const double x = value.get<double>();
+  if (!std::isfinite(x)) {
+    issues.add(pointer, expected_number(range) + ", got a non-finite value");
+    return false;
+  }
+  if (!range.contains(x)) {
+    issues.add(pointer, expected_number(range) + ", got " + number_text(x));
+    return false;
+  }
+  out = x;
+  return true;
+}
+
+Object::Object(const json* value, std::string pointer, Issues& issues)
+    : pointer_(std::move(pointer)), issues_(&issues) {
+  if (value == nullptr) return;
+  if (value->is_object()) {
+    object_ = value;
+  } else {
+    issues_->add(pointer_, "expected an object, got " + type_name(*value));
+  }
+}
+
+const json* Object::get(std::string_view key) const {
+  if (object_ == nullptr) return nullptr;
+  const auto it = object_->find(key);
+  return it == object_->end() ? nullptr : &*it;
+}
+
+void Object::missing(std::string_view key, std::string_view expected) const {
+  issues_->add(at(key), "required key '" + std::string(key) + "' is missing (expected " +
+                            std::string(expected) + ")");
+}
+
+void Object::check_keys(std::span<const std::string_view> allowed,
+                        std::span<const std::string_view> foreign,
+                        std::string_view foreign_owner) const {
+  if (object_ == nullptr) return;
+  const auto contains = [](std::span<const std::string_view> set, const std::string& key) {
+    return std::find(set.begin(), set.end(), key) != set.end();
+  };
+  for (const auto& item : object_->items()) {
+    const std::string& key = item.key();
+    if (contains(allowed, key)) continue;
+    if (contains(foreign, key)) {
+      issues_->add(at(key), "'" + key + "' does not apply to " + std::string(foreign_owner));
+      continue;
+    }
+    const std::string suggestion =
+        did_you_mean(key, std::vector<std::string>(allowed.begin(), allowed.end()));
+    std::string message = "unknown key '" + key + "'";
+    if (!suggestion.empty()) message += "; did you mean '" + suggestion + "'?";
+    else message += "; expected one of " + join(allowed);
+    issues_->add(at(key), std::move(message));
+  }
+}
+
+bool Object::number(std::string_view key, double& out, const Range& range) const {
+  const json* value = get(key);
+  return value == nullptr || check_number(*value, at(key), range, *issues_, out);
+}
+
+bool Object::required_number(std::string_view key, double& out, const Range& range) const {
+  if (!has(key)) {
+    missing(key, expected_number(range).substr(9));  // drop "expected "
+    return false;
+  }
+  return number(key, out, range);
+}
+
+bool Object::integer(std::string_view key, int& out, const Range& range) const {
+  const json* value = get(key);
+  if (value == nullptr) return true;
+  double x = 0.0;
+  Issues local;
+  if (!check_number(*value, at(key), any_finite, local, x) || std::floor(x) != x) {
+    issues_->add(at(key), "expected an integer, got " +
+                              (value->is_number() ? value->dump() : type_name(*value)));
+    return false;
+  }
+  if (!range.contains(x) || x < double(INT_MIN) || x > double(INT_MAX)) {
+    const std::string bound = range.text();
+    issues_->add(at(key), "expected an integer" + (bound.empty() ? "" : " " + bound) +
+                              ", got " + value->dump());
+    return false;
+  }
+  out = static_cast<int>(x);
+  return true;
+}
+
+bool Object::string(std::string_view key, std::string& out) const {
+  const json* value = get(key);
+  if (value == nullptr) return true;
+  if (!value->is_string()) {
+    issues_->add(at(key), "expected a string, got " + type_name(*value));
+    return false;
+  }
+  out = value->get<std::string>();
+  return true;
+}
+
+bool Object::required_string(std::string_view key, std::string& out) const {
+  if (!has(key)) {
+    missing(key, "a non-empty string");
+    return false;
+  }
+  std::string s;
+  if (!string(key, s)) return false;
+  if (s.empty()) {
+    issues_->add(at(key), "expected a non-empty string");
+    return false;
+  }
+  out = std::move(s);
+  return true;
+}
+
+bool Object::pair(std::string_view key, std::array<double, 2>& out, const Range& range) const {
+  const json* value = get(key);
+  if (value == nullptr) return true;
+  if (!value->is_array() || value->size() != 2) {
+    issues_->add(at(key), "expected an array of 2 numbers, got " +
+                              (value->is_array() ? "an array of " + std::to_string(value->size())
+                                                 : type_name(*value)));
+    return false;
+  }
+  std::array<double, 2> result{};
+  bool ok = true;
+  for (std::size_t i = 0; i < 2; ++i) {
+    ok = check_number((*value)[i], at(key) + "/" + std::to_string(i), range, *issues_,
+                      result[i]) && ok;
+  }
+  if (ok) out = result;
+  return ok;
+}
+
+bool Object::choice(std::string_view key, std::span<const std::string_view> names,
+                    std::string_view what, std::size_t& out, bool required) const {
+  const json* value = get(key);
+  if (value == nullptr) {
+    if (required) missing(key, "one of " + join(names));
+    return !required;
+  }
+  if (!value->is_string()) {
+    issues_->add(at(key), "expected a string (one of " + join(names) + "), got " +
+                              type_name(*value));
+    return false;
+  }
+  const std::string name = value->get<std::string>();
+  const auto it = std::find(names.begin(), names.end(), name);
+  if (it != names.end()) {
+    out = static_cast<std::size_t>(it - names.begin());
+    return true;
+  }
+  std::string message =
+      "unknown " + std::string(what) + " '" + name + "'; expected one of " + join(names);
+  const std::string suggestion =
+      did_you_mean(name, std::vector<std::string>(names.begin(), names.end()));
+  if (!suggestion.empty()) message += "; did you mean '" + suggestion + "'?";
+  issues_->add(at(key), std::move(message));
+  return false;
+}
+
+json parse_strict(const std::string& text) {
+  struct Frame {
+    bool is_object = false;
+    std::string pointer;
+    std::set<std::string> keys;
+    std::string key;  // current member (objects)
+    long index = -1;  // current element (arrays)
+  };
+  std::vector<Frame> stack;
+  Issues duplicates;
+  // The pointer of the value that starts now, inside the innermost container.
+  const auto child_pointer = [&stack]() -> std::string {
+    if (stack.empty()) return "";
+    Frame& parent = stack.back();
+    if (parent.is_object) return parent.pointer + "/" + pointer_token(parent.key);
+    ++parent.index;
+    return parent.pointer + "/" + std::to_string(parent.index);
+  };
+  const json::parser_callback_t callback = [&](int, json::parse_event_t event, json& parsed) {
+    switch (event) {
+      case json::parse_event_t::object_start:
+      case json::parse_event_t::array_start: {
+        Frame frame;
+        frame.is_object = event == json::parse_event_t::object_start;
+        frame.pointer = child_pointer();
+        stack.push_back(std::move(frame));
+        break;
+      }
+      case json::parse_event_t::object_end:
+      case json::parse_event_t::array_end:
+        if (!stack.empty()) stack.pop_back();
+        break;
+      case json::parse_event_t::key:
+        if (!stack.empty() && parsed.is_string()) {
+          Frame& frame = stack.back();
+          frame.key = parsed.get<std::string>();
+          if (!frame.keys.insert(frame.key).second) {
+            duplicates.add(frame.pointer + "/" + pointer_token(frame.key),
+                           "duplicate key '" + frame.key + "'");
+          }
+        }
+        break;
+      case json::parse_event_t::value:
+        if (!stack.empty() && !stack.back().is_object) ++stack.back().index;
+        break;
+    }
+    return true;
+  };
+  json j = json::parse(text, callback);
+  if (!duplicates.empty()) throw DescriptorError(duplicates.take());
+  return j;
+}
+
+}  // namespace sgfpt::experiment::detail

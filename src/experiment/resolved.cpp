@@ -1,0 +1,112 @@
+#include "experiment/resolved.hpp"
+
+#include <string>
+
+#include "experiment/enum_names.hpp"
+
+namespace sgfpt::experiment {
+
+namespace {
+
+using nlohmann::json;
+
+json pair(const std::array<double, 2>& v) { return json::array({v[0], v[1]}); }
+
+json name(auto value) { return std::string(name_of(value)); }
+
+json coordinate(const NominalCoordinate& c) {
+  json terms = json::array();
+  for (const HarmonicTerm& t : c.terms) {
+    terms.push_back({{"amplitude", t.amplitude}, {"omega", t.omega}, {"phase", t.phase}});
+  }
+  return {{"offset", c.offset}, {"terms", std::move(terms)}};
+}
+
+json partition(const FuzzyPartition& p) {
+  json j = {{"membership", name(p.membership)}, {"rules", p.rules}, {"range", pair(p.range)}};
+  if (p.membership == Membership::gaussian) j["sigma"] = p.sigma;
+  return j;
+}
+
+json model(const ModelConfig& m) {
+  return {{"kind", name(m.kind)},
+          {"m", m.m},
+          {"L", m.L},
+          {"g", m.g},
+          {"h_const", pair(m.h_const)},
+          {"fuzzy", {{"sin", partition(m.fuzzy_sin)}, {"cos", partition(m.fuzzy_cos)}}}};
+}
+
+json sigmoid(const SigmoidConfig& s) {
+  json j = {{"kind", name(s.kind)}};
+  switch (s.kind) {
+    case SigmoidKind::atanh_tanh:
+      j["D"] = s.D;
+      break;
+    case SigmoidKind::generated:
+      j["g"] = name(s.g);
+      [[fallthrough]];
+    case SigmoidKind::tanh_generated:
+      j["K"] = s.K;
+      j["D"] = s.D;
+      break;
+    case SigmoidKind::stretched:
+      j["B"] = s.B;
+      j["a"] = s.a;
+      j["b"] = s.b;
+      j["K"] = s.K;
+      break;
+  }
+  return j;
+}
+
+json tuner(const TunerConfig& t) {
+  return {{"kind", name(t.kind)},           {"beta", t.beta},
+          {"decrease", t.decrease},         {"increase", t.increase},
+          {"alpha_min", t.alpha_min},       {"alpha_max", pair(t.alpha_max)}};
+}
+
+json adaptation(const AdaptationConfig& a) {
+  json j = {{"kind", name(a.kind)}, {"scaling", pair(a.scaling)}, {"tuner", tuner(a.tuner)}};
+  switch (a.kind) {
+    case AdaptationKind::none:
+      break;
+    case AdaptationKind::sgfpt:
+      j["mode"] = name(a.mode);
+      j["A"] = a.A;
+      j["threshold"] = a.threshold;
+      j["sigmoid"] = sigmoid(a.sigmoid);
+      break;
+    case AdaptationKind::rfpt:
+      j["K"] = a.rfpt_K;
+      j["B"] = a.rfpt_B;
+      j["A"] = a.A;
+      j["threshold"] = a.threshold;
+      break;
+  }
+  return j;
+}
+
+}  // namespace
+
+json to_json(const ExperimentConfig& c) {
+  return {
+      {"name", c.name},
+      {"description", c.description},
+      {"duration", c.duration},
+      {"plant", {{"m", c.plant.m}, {"L", c.plant.L}, {"g", c.plant.g}}},
+      {"trajectory", {{"q1", coordinate(c.trajectory[0])}, {"q2", coordinate(c.trajectory[1])}}},
+      {"initial_state", {{"q", pair(c.initial_q)}, {"qdot", pair(c.initial_qdot)}}},
+      {"kinematics", {{"lambda", c.lambda}}},
+      {"controller",
+       {{"period", c.controller.period},
+        {"response", name(c.controller.response)},
+        {"model", model(c.controller.model)},
+        {"adaptation", adaptation(c.controller.adaptation)}}},
+      {"integrator", {{"kind", name(c.integrator.kind)}, {"step", c.integrator.step}}},
+      {"metrics", {{"from", c.metrics_from}}},
+      {"output", {{"every", c.output_every}}},
+  };
+}
+
+}  // namespace sgfpt::experiment

@@ -1,0 +1,62 @@
+// Execution of a suite into DIR (issue 4): DIR/suite.json (the resolved suite), DIR/<run id>/
+// (the files of `sgfpt run`, each directory appearing only by an atomic rename, so a present
+// directory with summary.json is complete) and DIR/summary.csv (assembled in run order from the
+// runs' summary.json files once every run is done, written under a temporary name and renamed),
+// so DIR's bytes do not depend on the thread or rank count, except the wall times.
+#pragma once
+
+#include <filesystem>
+#include <stdexcept>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "experiment/suite.hpp"
+#include "experiment/suite_progress.hpp"
+
+namespace sgfpt::experiment {
+
+// A wrong use of an output directory (exists without --resume/--force, another suite's); exit 2.
+class SuiteUsageError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+struct SuiteOptions {
+  std::filesystem::path out;
+  int jobs = 0;  // 0: all cores
+  bool resume = false, quiet = false, force = false;
+};
+
+// The first line of summary.csv.
+std::string summary_header(const Suite& suite);
+// One row of summary.csv from the run's values and its summary.json.
+std::string summary_row(const Suite& suite, const SuiteRun& run, const nlohmann::json& summary);
+
+// Creates (or with --force recreates) DIR and writes suite.json; with --resume checks that
+// DIR/suite.json is this suite's and removes the temporary leftovers of a killed suite.
+void prepare_output(const Suite& suite, const SuiteOptions& o);
+
+struct RunResult {
+  std::string id;
+  std::string status;  // summary.json's
+  double wall_time_s = 0.0;
+  bool skipped = false;  // found complete
+};
+
+// DIR/<id>/summary.json, or a null json when the run is not complete.
+nlohmann::json read_run_summary(const std::filesystem::path& run_dir);
+// Runs run `index` into DIR/<id>/ unless it is complete there already (an incomplete directory
+// is replaced). Throws IoError on file-system failure.
+RunResult execute_run(const Suite& suite, long index, const std::filesystem::path& out);
+
+// Writes DIR/summary.csv; returns how many runs did not end ok.
+long assemble_summary(const Suite& suite, const std::filesystem::path& out);
+
+int resolve_jobs(int jobs);
+
+// prepare_output, every run on `jobs` OpenMP threads, assemble_summary. Exit code 0 when every
+// run ended ok, 3 otherwise.
+int run_suite(const Suite& suite, const SuiteOptions& o);
+
+}  // namespace sgfpt::experiment

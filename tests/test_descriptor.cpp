@@ -1,0 +1,346 @@
+// The descriptor layer (SPEC 9): defaults, resolution, round trip, and one error per bad field.
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+
+#include <gtest/gtest.h>
+
+#include "descriptor_cases.hpp"
+#include "experiment/descriptor.hpp"
+#include "experiment/resolved.hpp"
+
+namespace {
+
+using namespace sgfpt;
+using experiment::DescriptorError;
+using experiment::parse_descriptor;
+using experiment::to_json;
+using nlohmann::json;
+namespace cases = sgfpt::descriptor_cases;
+using cases::base_descriptor;
+using cases::erase_at;
+using cases::minimal_descriptor;
+using cases::set_at;
+
+constexpr double kPi = 3.141592653589793;
+
+std::vector<experiment::Issue> issues_of(const json& j) {
+  try {
+    parse_descriptor(j);
+  } catch (const DescriptorError& e) {
+    return e.issues();
+  }
+  return {};
+}
+
+TEST(Descriptor, MinimalResolvesToSpecDefaults) {
+  const ExperimentConfig c = parse_descriptor(minimal_descriptor());
+  EXPECT_EQ(c.name, "minimal");
+  EXPECT_EQ(c.description, "");
+  EXPECT_EQ(c.duration, 10.0);
+  // SPEC 1: exact plant
+  EXPECT_EQ(c.plant.m, 0.5);
+  EXPECT_EQ(c.plant.L, 1.5);
+  EXPECT_EQ(c.plant.g, 9.81);
+  EXPECT_EQ(c.lambda, 4.0);  // SPEC 3, paper Table II
+  // SPEC 5, 5.1: approximate model, paper Table I; 9 triangles over [-pi, pi]
+  const ControllerConfig& k = c.controller;
+  EXPECT_EQ(k.period, 1e-3);
+  EXPECT_EQ(k.response, Response::end_of_cycle);
+  EXPECT_EQ(k.model.kind, ModelKind::affine);
+  EXPECT_EQ(k.model.m, 1.0);
+  EXPECT_EQ(k.model.L, 1.0);
+  EXPECT_EQ(k.model.g, 10.0);
+  EXPECT_EQ(k.model.h_const, (std::array<double, 2>{1.0, 1.0}));
+  for (const FuzzyPartition* p : {&k.model.fuzzy_sin, &k.model.fuzzy_cos}) {
+    EXPECT_EQ(p->membership, Membership::triangle);
+    EXPECT_EQ(p->rules, 9);
+    EXPECT_EQ(p->range, (std::array<double, 2>{-kPi, kPi}));
+  }
+  // SPEC 9: adaptation and tuner default to none
+  EXPECT_EQ(k.adaptation.kind, AdaptationKind::none);
+  EXPECT_EQ(k.adaptation.scaling, (std::array<double, 2>{1.0, 1.0}));
+  EXPECT_EQ(k.adaptation.tuner.kind, TunerKind::none);
+  // SPEC 8, 6: paper step
+  EXPECT_EQ(c.integrator.kind, IntegratorKind::euler);
+  EXPECT_EQ(c.integrator.step, 1e-4);
+  EXPECT_EQ(c.metrics_from, 0.0);
+  EXPECT_EQ(c.output_every, 1);
+}
+
+TEST(Descriptor, SgfptAndTunerDefaults) {
+  json j = minimal_descriptor();
+  set_at(j, "/controller/adaptation", {{"kind", "sgfpt"}, {"tuner", {{"kind", "forgetting_buffer"}}}});
+  const AdaptationConfig a = parse_descriptor(j).controller.adaptation;
+  EXPECT_EQ(a.kind, AdaptationKind::sgfpt);
+  EXPECT_EQ(a.mode, DeformationMode::mimo);
+  EXPECT_EQ(a.A, -4.0);  // SPEC 4.1
+  EXPECT_EQ(a.threshold, 1e-12);
+  EXPECT_EQ(a.sigmoid.kind, SigmoidKind::atanh_tanh);  // paper eq. 8
+  EXPECT_EQ(a.sigmoid.D, 0.3);                         // paper Table II
+  EXPECT_EQ(a.scaling, (std::array<double, 2>{1.0, 1.0}));
+  EXPECT_EQ(a.tuner.kind, TunerKind::forgetting_buffer);  // SPEC 4.4
+  EXPECT_EQ(a.tuner.beta, 0.9);
+  EXPECT_EQ(a.tuner.decrease, 0.95);
+  EXPECT_EQ(a.tuner.increase, 1.001);
+  EXPECT_EQ(a.tuner.alpha_min, 0.01);
+  EXPECT_EQ(a.tuner.alpha_max, (std::array<double, 2>{1.0, 1.0}));
+}
+
+TEST(Descriptor, AlphaMaxDefaultsToEachInitialScaling) {
+  json j = minimal_descriptor();
+  set_at(j, "/controller/adaptation",
+         {{"kind", "sgfpt"}, {"scaling", {2.0, 3.0}}, {"tuner", {{"kind", "forgetting_buffer"}}}});
+  EXPECT_EQ(parse_descriptor(j).controller.adaptation.tuner.alpha_max,
+            (std::array<double, 2>{2.0, 3.0}));
+  set_at(j, "/controller/adaptation/tuner/alpha_max", 5.0);  // a number applies to both
+  EXPECT_EQ(parse_descriptor(j).controller.adaptation.tuner.alpha_max,
+            (std::array<double, 2>{5.0, 5.0}));
+}
+
+TEST(Descriptor, RfptDefaults) {
+  json j = minimal_descriptor();
+  set_at(j, "/controller/adaptation", {{"kind", "rfpt"}});
+  const AdaptationConfig a = parse_descriptor(j).controller.adaptation;
+  EXPECT_EQ(a.kind, AdaptationKind::rfpt);
+  EXPECT_EQ(a.rfpt_K, 1e5);  // SPEC 9
+  EXPECT_EQ(a.rfpt_B, -1.0);
+  EXPECT_EQ(a.A, 1e-5);
+  EXPECT_EQ(a.threshold, 1e-12);
+}
+
+TEST(Descriptor, SigmoidKindDefaults) {
+  json j = minimal_descriptor();
+  set_at(j, "/controller/adaptation", {{"kind", "sgfpt"}, {"sigmoid", {{"kind", "tanh_generated"}}}});
+  SigmoidConfig s = parse_descriptor(j).controller.adaptation.sigmoid;
+  EXPECT_EQ(s.K, 0.5);  // paper Fig. 1
+  EXPECT_EQ(s.D, 0.6);
+  set_at(j, "/controller/adaptation/sigmoid", {{"kind", "generated"}});
+  s = parse_descriptor(j).controller.adaptation.sigmoid;
+  EXPECT_EQ(s.g, Generator::tanh);
+  EXPECT_EQ(s.K, 0.5);
+  EXPECT_EQ(s.D, 0.6);
+}
+
+TEST(Descriptor, GaussianSigmaDefaultsToHalfTheNodeSpacing) {
+  json j = minimal_descriptor();
+  set_at(j, "/controller/model/fuzzy", {{"sin", {{"membership", "gaussian"}}},
+                                        {"cos", {{"membership", "gaussian"}, {"rules", 5},
+                                                 {"range", {0.0, 2.0}}}}});
+  const ModelConfig m = parse_descriptor(j).controller.model;
+  EXPECT_DOUBLE_EQ(m.fuzzy_sin.sigma, 2 * kPi / 8 / 2);
+  EXPECT_DOUBLE_EQ(m.fuzzy_cos.sigma, 0.25);
+  EXPECT_EQ(m.fuzzy_cos.rules, 5);
+}
+
+TEST(Descriptor, IntegralFloatsAreIntegers) {
+  json j = minimal_descriptor();
+  set_at(j, "/output/every", 10.0);
+  set_at(j, "/controller/model/fuzzy/sin/rules", 7.0);
+  const ExperimentConfig c = parse_descriptor(j);
+  EXPECT_EQ(c.output_every, 10);
+  EXPECT_EQ(c.controller.model.fuzzy_sin.rules, 7);
+}
+
+TEST(Descriptor, PositiveAIsAccepted) {  // diverges at run time: a status, not a descriptor error
+  json j = base_descriptor();
+  set_at(j, "/controller/adaptation/A", 2.0);
+  EXPECT_EQ(parse_descriptor(j).controller.adaptation.A, 2.0);
+}
+
+TEST(Descriptor, InitialStateResolvesToTheNominalAtZero) {
+  json j = minimal_descriptor();
+  // q1N = 0.9 + 0.3 sin(1.2 t) + 0.2 sin(2 t + pi/2), q2N = 0.5 sin(0.9 t)
+  j["trajectory"]["q1"]["terms"].push_back({{"amplitude", 0.2}, {"omega", 2.0}, {"phase", kPi / 2}});
+  ExperimentConfig c = parse_descriptor(j);
+  EXPECT_DOUBLE_EQ(c.initial_q[0], 0.9 + 0.2);
+  EXPECT_DOUBLE_EQ(c.initial_q[1], 0.0);
+  EXPECT_NEAR(c.initial_qdot[0], 0.3 * 1.2 + 0.2 * 2.0 * std::cos(kPi / 2), 1e-15);
+  EXPECT_DOUBLE_EQ(c.initial_qdot[1], 0.5 * 0.9);
+  // each missing part resolves on its own
+  set_at(j, "/initial_state", {{"q", {0.95, -0.05}}});
+  c = parse_descriptor(j);
+  EXPECT_EQ(c.initial_q, (std::array<double, 2>{0.95, -0.05}));
+  EXPECT_DOUBLE_EQ(c.initial_qdot[1], 0.45);
+  set_at(j, "/initial_state", {{"qdot", {0.0, 0.0}}});
+  c = parse_descriptor(j);
+  EXPECT_DOUBLE_EQ(c.initial_q[0], 1.1);
+  EXPECT_EQ(c.initial_qdot, (std::array<double, 2>{0.0, 0.0}));
+}
+
+// Field-by-field equality of two configs.
+void expect_same(const ExperimentConfig& a, const ExperimentConfig& b) {
+  EXPECT_EQ(a.name, b.name);
+  EXPECT_EQ(a.description, b.description);
+  EXPECT_EQ(a.duration, b.duration);
+  EXPECT_EQ(a.plant.m, b.plant.m);
+  EXPECT_EQ(a.plant.L, b.plant.L);
+  EXPECT_EQ(a.plant.g, b.plant.g);
+  for (std::size_t j = 0; j < 2; ++j) {
+    EXPECT_EQ(a.trajectory[j].offset, b.trajectory[j].offset);
+    ASSERT_EQ(a.trajectory[j].terms.size(), b.trajectory[j].terms.size());
+    for (std::size_t i = 0; i < a.trajectory[j].terms.size(); ++i) {
+      EXPECT_EQ(a.trajectory[j].terms[i].amplitude, b.trajectory[j].terms[i].amplitude);
+      EXPECT_EQ(a.trajectory[j].terms[i].omega, b.trajectory[j].terms[i].omega);
+      EXPECT_EQ(a.trajectory[j].terms[i].phase, b.trajectory[j].terms[i].phase);
+    }
+  }
+  EXPECT_EQ(a.initial_q, b.initial_q);
+  EXPECT_EQ(a.initial_qdot, b.initial_qdot);
+  EXPECT_EQ(a.lambda, b.lambda);
+  const ControllerConfig &x = a.controller, &y = b.controller;
+  EXPECT_EQ(x.period, y.period);
+  EXPECT_EQ(x.response, y.response);
+  EXPECT_EQ(x.model.kind, y.model.kind);
+  EXPECT_EQ(x.model.m, y.model.m);
+  EXPECT_EQ(x.model.L, y.model.L);
+  EXPECT_EQ(x.model.g, y.model.g);
+  EXPECT_EQ(x.model.h_const, y.model.h_const);
+  const std::pair<const FuzzyPartition*, const FuzzyPartition*> partitions[] = {
+      {&x.model.fuzzy_sin, &y.model.fuzzy_sin}, {&x.model.fuzzy_cos, &y.model.fuzzy_cos}};
+  for (const auto& [p, q] : partitions) {
+    EXPECT_EQ(p->membership, q->membership);
+    EXPECT_EQ(p->rules, q->rules);
+    EXPECT_EQ(p->range, q->range);
+    EXPECT_EQ(p->sigma, q->sigma);
+  }
+  const AdaptationConfig &u = x.adaptation, &v = y.adaptation;
+  EXPECT_EQ(u.kind, v.kind);
+  EXPECT_EQ(u.mode, v.mode);
+  EXPECT_EQ(u.A, v.A);
+  EXPECT_EQ(u.threshold, v.threshold);
+  EXPECT_EQ(u.sigmoid.kind, v.sigmoid.kind);
+  EXPECT_EQ(u.sigmoid.D, v.sigmoid.D);
+  EXPECT_EQ(u.sigmoid.K, v.sigmoid.K);
+  EXPECT_EQ(u.sigmoid.B, v.sigmoid.B);
+  EXPECT_EQ(u.sigmoid.a, v.sigmoid.a);
+  EXPECT_EQ(u.sigmoid.b, v.sigmoid.b);
+  EXPECT_EQ(u.sigmoid.g, v.sigmoid.g);
+  EXPECT_EQ(u.scaling, v.scaling);
+  EXPECT_EQ(u.rfpt_K, v.rfpt_K);
+  EXPECT_EQ(u.rfpt_B, v.rfpt_B);
+  EXPECT_EQ(u.tuner.kind, v.tuner.kind);
+  EXPECT_EQ(u.tuner.beta, v.tuner.beta);
+  EXPECT_EQ(u.tuner.decrease, v.tuner.decrease);
+  EXPECT_EQ(u.tuner.increase, v.tuner.increase);
+  EXPECT_EQ(u.tuner.alpha_min, v.tuner.alpha_min);
+  EXPECT_EQ(u.tuner.alpha_max, v.tuner.alpha_max);
+  EXPECT_EQ(a.integrator.kind, b.integrator.kind);
+  EXPECT_EQ(a.integrator.step, b.integrator.step);
+  EXPECT_EQ(a.metrics_from, b.metrics_from);
+  EXPECT_EQ(a.output_every, b.output_every);
+}
+
+std::vector<json> round_trip_descriptors() {
+  std::vector<json> out{base_descriptor(), minimal_descriptor()};
+  json j = base_descriptor();
+  set_at(j, "/controller/adaptation",
+         {{"kind", "rfpt"}, {"K", 2e4}, {"scaling", {0.3, 0.7}}, {"tuner", {{"beta", 0.5}}}});
+  set_at(j, "/controller/model/fuzzy/cos", {{"membership", "gaussian"}, {"rules", 11}});
+  set_at(j, "/integrator", {{"kind", "rk4"}, {"step", 1e-3 / 3}});
+  out.push_back(j);
+  j = base_descriptor();
+  set_at(j, "/controller/adaptation/mode", "siso");
+  set_at(j, "/controller/adaptation/sigmoid",
+         {{"kind", "stretched"}, {"B", 0.7}, {"a", 1.3}, {"b", 0.1}, {"K", 0.05}});
+  set_at(j, "/controller/response", "mean");
+  set_at(j, "/trajectory/q1/terms/0/phase", 0.1 + 0.2);  // not a short decimal
+  out.push_back(j);
+  j = base_descriptor();
+  set_at(j, "/controller/adaptation/sigmoid", {{"kind", "generated"}, {"g", "atan"}});
+  set_at(j, "/controller/adaptation/tuner/alpha_max", 4.0);
+  set_at(j, "/output/every", 10);
+  out.push_back(j);
+  return out;
+}
+
+TEST(Descriptor, RoundTripThroughTheResolvedDescriptor) {
+  for (const json& j : round_trip_descriptors()) {
+    SCOPED_TRACE(j.dump());
+    const ExperimentConfig c = parse_descriptor(j);
+    const json resolved = to_json(c);
+    const json reread = json::parse(resolved.dump());  // through text: doubles survive exactly
+    EXPECT_EQ(reread, resolved);
+    const ExperimentConfig c2 = parse_descriptor(reread);
+    expect_same(c, c2);
+    EXPECT_EQ(to_json(c2), resolved);
+  }
+}
+
+TEST(Descriptor, ResolvedDescriptorIsExplicitAndHasOnlyTheChosenKindsKeys) {
+  const json r = to_json(parse_descriptor(minimal_descriptor()));
+  EXPECT_EQ(r["initial_state"]["q"], json({0.9, 0.0}));
+  EXPECT_EQ(r["controller"]["adaptation"], json::parse(R"({"kind": "none", "scaling": [1.0, 1.0],
+      "tuner": {"kind": "none", "beta": 0.9, "decrease": 0.95, "increase": 1.001,
+                "alpha_min": 0.01, "alpha_max": [1.0, 1.0]}})"));
+  EXPECT_EQ(r["controller"]["model"]["fuzzy"]["sin"],
+            json::parse(R"({"membership": "triangle", "rules": 9,
+                            "range": [-3.141592653589793, 3.141592653589793]})"));
+  const json b = to_json(parse_descriptor(base_descriptor()));
+  EXPECT_EQ(b["controller"]["adaptation"]["sigmoid"], json::parse(R"({"kind": "atanh_tanh", "D": 0.3})"));
+  EXPECT_FALSE(b["controller"]["adaptation"].contains("K"));
+}
+
+TEST(Descriptor, DidYouMean) {
+  using experiment::did_you_mean;
+  const std::vector<std::string> keys{"lambda", "period", "step", "A", "threshold"};
+  EXPECT_EQ(did_you_mean("lamda", keys), "lambda");
+  EXPECT_EQ(did_you_mean("LAMBDA", keys), "lambda");  // case-insensitive match
+  EXPECT_EQ(did_you_mean("a", keys), "A");
+  EXPECT_EQ(did_you_mean("perod", keys), "period");
+  EXPECT_EQ(did_you_mean("stpe", keys), "step");       // two edits
+  EXPECT_EQ(did_you_mean("treshhold", keys), "threshold");
+  EXPECT_EQ(did_you_mean("duration", keys), "");
+  EXPECT_EQ(did_you_mean("B", keys), "");              // one edit, but all of it
+  EXPECT_EQ(did_you_mean("xyzzy", {}), "");
+}
+
+TEST(Descriptor, BaseDescriptorIsValid) { EXPECT_NO_THROW(parse_descriptor(base_descriptor())); }
+
+TEST(Descriptor, AllProblemsAreReportedAtOnce) {
+  json j = base_descriptor();
+  set_at(j, "/kinematics/lambda", -1);
+  set_at(j, "/plant/mass", 1);
+  set_at(j, "/output/every", 0);
+  erase_at(j, "/name");
+  const auto issues = issues_of(j);
+  ASSERT_EQ(issues.size(), 4u);
+  try {
+    parse_descriptor(j);
+  } catch (const DescriptorError& e) {
+    EXPECT_EQ(std::count(e.what(), e.what() + std::strlen(e.what()), '\n'), 3);
+    EXPECT_NE(std::string(e.what()).find("/kinematics/lambda: expected a number > 0, got -1"),
+              std::string::npos) << e.what();
+  }
+}
+
+TEST(Descriptor, RootMustBeAnObject) {
+  const auto issues = issues_of(json::array({1, 2}));
+  ASSERT_EQ(issues.size(), 1u);
+  EXPECT_EQ(issues[0].pointer, "");
+}
+
+class BadDescriptor : public ::testing::TestWithParam<cases::BadCase> {};
+
+TEST_P(BadDescriptor, IsRejectedAtItsPointer) {
+  const cases::BadCase& bad = GetParam();
+  json j = base_descriptor();
+  bad.mutate(j);
+  EXPECT_THROW(parse_descriptor(j), DescriptorError);
+  const auto issues = issues_of(j);
+  std::string all;
+  bool found = false;
+  for (const auto& issue : issues) {
+    all += experiment::to_string(issue) + "\n";
+    found = found || (issue.pointer == bad.pointer &&
+                      issue.message.find(bad.message) != std::string::npos);
+  }
+  EXPECT_TRUE(found) << "expected an issue at " << bad.pointer << " containing \"" << bad.message
+                     << "\"; got:\n" << all;
+}
+
+INSTANTIATE_TEST_SUITE_P(Table, BadDescriptor, ::testing::ValuesIn(cases::bad_cases()),
+                         [](const auto& p) { return p.param.name; });
+
+}  // namespace

@@ -1,0 +1,141 @@
+// The files of one run (SPEC 10): streamed series that parses back to the same doubles, the
+// resolved descriptor, the summary, and the staged (atomic) output directory.
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "experiment/descriptor.hpp"
+#include "experiment/resolved.hpp"
+#include "experiment/run_writer.hpp"
+
+namespace fs = std::filesystem;
+using namespace sgfpt;
+
+namespace {
+
+struct Capture final : RowSink {
+  std::vector<Row> rows;
+  void row(const Row& r) override { rows.push_back(r); }
+};
+
+ExperimentConfig short_run() {
+  ExperimentConfig c = experiment::load_descriptor(std::string(SGFPT_SOURCE_DIR) +
+                                                   "/experiments/paper/fully_soft_adaptive.json");
+  c.duration = 0.3;
+  return c;
+}
+
+fs::path scratch(const char* name) {
+  const fs::path p = fs::temp_directory_path() / (std::string("sgfpt_out_") + name + "_" + std::to_string(::getpid()));
+  fs::remove_all(p);
+  fs::create_directories(p);
+  return p;
+}
+
+std::vector<std::string> split(const std::string& line) {
+  std::vector<std::string> out;
+  std::stringstream ss(line);
+  for (std::string cell; std::getline(ss, cell, ',');) out.push_back(cell);
+  return out;
+}
+
+}  // namespace
+
+TEST(RunOutput, SeriesParsesBackToTheSameDoubles) {
+  const ExperimentConfig c = short_run();
+  const fs::path dir = scratch("series") / "run";
+  const RunSummary s = experiment::run_experiment(c, dir, false);
+  ASSERT_EQ(s.status, RunStatus::ok);
+
+  Simulation sim(c);
+  Capture cap;
+  sim.run(&cap);
+  std::ifstream in(dir / "series.csv");
+  std::string line;
+  std::getline(in, line);
+  EXPECT_EQ(line, experiment::kSeriesHeader);
+  size_t k = 0;
+  while (std::getline(in, line)) {
+    ASSERT_LT(k, cap.rows.size());
+    const auto cells = split(line);
+    ASSERT_EQ(cells.size(), 19u);
+    const Row& r = cap.rows[k++];
+    const double expect[19] = {r.t, r.x[0], r.x[1], r.x[2], r.x[3], r.q_nominal[0], r.q_nominal[1],
+                               r.control.desired[0], r.control.desired[1], r.control.deformed[0],
+                               r.control.deformed[1], r.response[0], r.response[1], r.control.Q[0],
+                               r.control.Q[1], r.control.alpha[0], r.control.alpha[1],
+                               r.control.buffer[0], r.control.buffer[1]};
+    for (int i = 0; i < 19; ++i) EXPECT_EQ(std::strtod(cells[i].c_str(), nullptr), expect[i]) << k << ":" << i;
+  }
+  EXPECT_EQ(k, 300u);
+  fs::remove_all(dir.parent_path());
+}
+
+TEST(RunOutput, ExperimentJsonRepeatsTheRun) {
+  const ExperimentConfig c = short_run();
+  const fs::path dir = scratch("resolved") / "run";
+  experiment::run_experiment(c, dir, false);
+  const ExperimentConfig again = experiment::load_descriptor(dir / "experiment.json");
+  EXPECT_EQ(experiment::to_json(again), experiment::to_json(c));
+  const auto summary = nlohmann::json::parse(std::ifstream(dir / "summary.json"));
+  for (const char* key : {"name", "status", "message", "t_end", "control_steps", "integrator",
+                          "metrics", "final_state", "wall_time_s"})
+    EXPECT_TRUE(summary.contains(key)) << key;
+  EXPECT_EQ(summary["integrator"]["kind"], "euler");
+  EXPECT_EQ(summary["final_state"].size(), 4u);
+  EXPECT_EQ(summary["metrics"]["max_abs_error"][0], nullptr);  // no instants with t >= 5 s
+  fs::remove_all(dir.parent_path());
+}
+
+TEST(RunOutput, ExistingDirectoryIsRefusedUnlessForced) {
+  const fs::path root = scratch("force");
+  const fs::path dir = root / "run";
+  fs::create_directories(dir);
+  std::ofstream(dir / "keep.txt") << "mine";
+  EXPECT_THROW(experiment::run_experiment(short_run(), dir, false), experiment::IoError);
+  EXPECT_TRUE(fs::exists(dir / "keep.txt"));
+  experiment::run_experiment(short_run(), dir, true);
+  EXPECT_FALSE(fs::exists(dir / "keep.txt"));
+  EXPECT_TRUE(fs::exists(dir / "series.csv"));
+  // nothing but the final directory is left beside it
+  size_t entries = 0;
+  for (const auto& e : fs::directory_iterator(root)) { (void)e; ++entries; }
+  EXPECT_EQ(entries, 1u);
+  fs::remove_all(root);
+}
+
+TEST(RunOutput, CliRefusesAnExistingDirectoryWithExitTwo) {
+  const fs::path root = scratch("cli");
+  fs::create_directories(root / "run");
+  const std::string cmd = std::string(SGFPT_EXE) + " run --quiet " + SGFPT_SOURCE_DIR +
+                          "/experiments/paper/affine_adaptive.json --out " + (root / "run").string() +
+                          " 2>/dev/null";
+  const int rc = std::system(cmd.c_str());
+  EXPECT_TRUE(WIFEXITED(rc));
+  EXPECT_EQ(WEXITSTATUS(rc), 2);
+  EXPECT_TRUE(fs::is_empty(root / "run"));
+  fs::remove_all(root);
+}
+
+TEST(RunOutput, NumericalFailureKeepsWhatItWrote) {
+  ExperimentConfig c = short_run();
+  c.duration = 10.0;
+  c.controller.adaptation.A = 4.0;  // diverges
+  const fs::path dir = scratch("fail") / "run";
+  const RunSummary s = experiment::run_experiment(c, dir, false);
+  EXPECT_EQ(s.status, RunStatus::diverged);
+  const auto summary = nlohmann::json::parse(std::ifstream(dir / "summary.json"));
+  EXPECT_EQ(summary["status"], "diverged");
+  std::ifstream in(dir / "series.csv");
+  long lines = 0;
+  for (std::string l; std::getline(in, l);) ++lines;
+  EXPECT_EQ(lines - 1, s.control_steps);
+  fs::remove_all(dir.parent_path());
+}

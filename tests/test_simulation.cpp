@@ -1,0 +1,145 @@
+// The control cycle (SPEC 6, 7) and the run statuses (SPEC 1).
+#include <cmath>
+#include <fstream>
+#include <vector>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "experiment/descriptor.hpp"
+#include "sgfpt/simulation.hpp"
+
+using namespace sgfpt;
+using nlohmann::json;
+
+namespace {
+
+json paper(const char* name) {
+  std::ifstream in(std::string(SGFPT_SOURCE_DIR) + "/experiments/paper/" + name);
+  return json::parse(in);
+}
+
+struct Capture final : RowSink {
+  std::vector<Row> rows;
+  void row(const Row& r) override { rows.push_back(r); }
+};
+
+struct Outcome {
+  RunSummary summary;
+  std::vector<Row> rows;
+};
+
+Outcome run(const json& j) {
+  Simulation sim(experiment::parse_descriptor(j));
+  Capture c;
+  Outcome o{sim.run(&c), {}};
+  o.rows = std::move(c.rows);
+  return o;
+}
+
+bool all_finite(const Row& r) {
+  const ControlOutput& u = r.control;
+  return r.x.allFinite() && u.desired.allFinite() && u.deformed.allFinite() && u.Q.allFinite() &&
+         r.response.allFinite() && u.alpha.allFinite() && u.buffer.allFinite();
+}
+
+}  // namespace
+
+TEST(Simulation, ExactModelRealisesTheInputItWasGiven) {
+  // With the plant's own model, the acceleration at t_k under Q_k is exactly r_k (SPEC 5, 7).
+  json j = paper("affine_nonadaptive.json");
+  j["controller"]["model"]["kind"] = "exact";
+  j["controller"]["response"] = "start_of_cycle";
+  j["duration"] = 1.0;
+  const Outcome o = run(j);
+  ASSERT_EQ(o.summary.status, RunStatus::ok);
+  for (const Row& r : o.rows)
+    for (int i = 0; i < 2; ++i)
+      EXPECT_NEAR(r.response[i], r.control.deformed[i], 1e-9 * (1 + std::fabs(r.control.deformed[i])));
+}
+
+TEST(Simulation, ExactModelTracksFarBetterThanTheAffineOne) {
+  json exact = paper("affine_nonadaptive.json");
+  exact["controller"]["model"]["kind"] = "exact";
+  const Outcome a = run(paper("affine_nonadaptive.json")), e = run(exact);
+  EXPECT_LT(e.summary.max_abs_error.maxCoeff(), 1e-2 * a.summary.max_abs_error.maxCoeff());
+}
+
+TEST(Simulation, MeanResponseIsTheVelocityIncrementOverThePeriod) {
+  json j = paper("soft_adaptive.json");
+  j["controller"]["response"] = "mean";
+  j["duration"] = 0.05;
+  const Outcome o = run(j);
+  ASSERT_EQ(o.rows.size(), 50u);
+  for (size_t k = 0; k + 1 < o.rows.size(); ++k)
+    for (int i = 0; i < 2; ++i)
+      EXPECT_NEAR(o.rows[k].response[i],
+                  (o.rows[k + 1].x[2 + i] - o.rows[k].x[2 + i]) / 1e-3, 1e-9);
+}
+
+TEST(Simulation, FirstCycleUsesTheDesiredAccelerationUndeformed) {
+  const Outcome o = run(paper("fully_soft_adaptive.json"));
+  EXPECT_EQ(o.rows[0].control.deformed, o.rows[0].control.desired);
+  EXPECT_NE(o.rows[1].control.deformed, o.rows[1].control.desired);
+}
+
+TEST(Simulation, OutputEveryKeepsEveryNthCycle) {
+  json j = paper("affine_adaptive.json");
+  j["output"]["every"] = 7;
+  j["duration"] = 0.1;  // 100 cycles: k = 0, 7, …, 98
+  const Outcome o = run(j);
+  ASSERT_EQ(o.rows.size(), 15u);
+  EXPECT_EQ(o.rows[3].k, 21);
+  EXPECT_EQ(o.summary.control_steps, 100);
+}
+
+TEST(Status, SingularAtTheStartWhenSinQ1IsZero) {
+  json j = paper("affine_adaptive.json");
+  j["initial_state"]["q"] = {0.0, 0.0};
+  const Outcome o = run(j);
+  EXPECT_EQ(o.summary.status, RunStatus::singular);
+  EXPECT_EQ(o.summary.t_end, 0.0);
+  EXPECT_TRUE(o.rows.empty());
+  EXPECT_NE(o.summary.message.find("sin q1"), std::string::npos);
+}
+
+TEST(Status, PositiveAOnAnIncreasingSigmoidDiverges) {  // SPEC 4.1: A must be negative
+  json j = paper("affine_adaptive.json");
+  j["controller"]["adaptation"]["A"] = 4.0;
+  const Outcome o = run(j);
+  EXPECT_EQ(o.summary.status, RunStatus::diverged);
+  EXPECT_GT(o.summary.t_end, 0.0);
+  EXPECT_LT(o.summary.t_end, 10.0);
+  // series keeps cycles 0 … k−1, all finite; t_end = t_k
+  ASSERT_EQ(static_cast<long>(o.rows.size()), o.summary.control_steps);
+  EXPECT_DOUBLE_EQ(o.summary.t_end, static_cast<double>(o.rows.size()) * 1e-3);
+  for (const Row& r : o.rows) ASSERT_TRUE(all_finite(r)) << r.t;
+  EXPECT_TRUE(o.summary.final_state.allFinite());
+}
+
+TEST(Status, TanhGeneratedLeavesItsDomainOnALargeResponseError) {
+  json j = paper("affine_adaptive.json");
+  j["controller"]["adaptation"]["sigmoid"] = {{"kind", "tanh_generated"}, {"K", 0.5}, {"D", 0.6}};
+  const Outcome o = run(j);
+  EXPECT_EQ(o.summary.status, RunStatus::domain_error);
+  EXPECT_EQ(o.summary.control_steps, static_cast<long>(o.rows.size()));
+  EXPECT_DOUBLE_EQ(o.summary.t_end, 1e-3 * static_cast<double>(o.rows.size()));
+}
+
+TEST(Status, RunsThatCompleteReportOk) {
+  const Outcome o = run(paper("soft_nonadaptive.json"));
+  EXPECT_EQ(o.summary.status, RunStatus::ok);
+  EXPECT_DOUBLE_EQ(o.summary.t_end, 10.0);
+  EXPECT_EQ(o.summary.integrator_steps, 100000);
+  EXPECT_EQ(o.summary.rhs_evaluations, 100000);
+  EXPECT_EQ(o.summary.metric_samples, 5000);  // t_k >= 5 s
+}
+
+TEST(Status, Rk4CountsFourEvaluationsPerStep) {
+  json j = paper("soft_nonadaptive.json");
+  j["integrator"] = {{"kind", "rk4"}, {"step", 2.5e-4}};
+  j["duration"] = 1.0;
+  const Outcome o = run(j);
+  EXPECT_EQ(o.summary.integrator_steps, 4000);
+  EXPECT_EQ(o.summary.rhs_evaluations, 16000);
+}
