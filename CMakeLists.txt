@@ -12,7 +12,6 @@ endif()
 set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
 
 option(SGFPT_BUILD_TESTS "Build the GoogleTest suite" ON)
-option(SGFPT_SUNDIALS "Build the SUNDIALS integrators (CVODE, ARKODE)" ON)
 option(SGFPT_NATIVE "Compile for this machine's CPU (-march=native)" OFF)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
@@ -26,19 +25,18 @@ if(SGFPT_NATIVE)
   target_compile_options(sgfpt_warnings INTERFACE -march=native)
 endif()
 
-if(SGFPT_SUNDIALS AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/integrators/CMakeLists.txt)
-  add_subdirectory(integrators)
-endif()
+add_subdirectory(integrators)  # SUNDIALS CVODE/ARKODE wrappers (target sgfpt_sundials)
 
 # The core: mathematics only (no JSON, files, threads).
 add_library(sgfpt_core
   src/sgfpt/sigmoid/sigmoid.cpp
   src/sgfpt/sigmoid/fixed_point.cpp
   src/sgfpt/controller.cpp
+  src/sgfpt/plant/pendulum_ode.cpp
   src/sgfpt/simulation.cpp
 )
 target_include_directories(sgfpt_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(sgfpt_core PUBLIC Eigen3::Eigen PRIVATE sgfpt_warnings)
+target_link_libraries(sgfpt_core PUBLIC Eigen3::Eigen sgfpt_sundials PRIVATE sgfpt_warnings)
 
 # Descriptors, result writers: the only code that knows JSON and files.
 # Every .cpp of src/experiment belongs to it.
@@ -59,3 +57,6 @@ if(SGFPT_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
+
+# Experiment suites: OpenMP, optional MPI (issue 4).
+include(cmake/suite.cmake)

@@ -18,6 +18,4 @@ foreach(src IN LISTS SGFPT_TEST_SOURCES)
   sgfpt_test(${name} ${src})
 endforeach()
 
-if(SGFPT_SUNDIALS AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/sundials/CMakeLists.txt)
-  add_subdirectory(sundials)
-endif()
+add_subdirectory(sundials)

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "experiment/descriptor_reader.hpp"
+#include "integrators/erk_tables.hpp"
 #include "sgfpt/sigmoid/fixed_point.hpp"
 
 namespace sgfpt::experiment {
@@ -45,10 +46,16 @@ constexpr std::string_view kFuzzyKeys[] = {"sin", "cos"};
 constexpr std::string_view kPartitionKeys[] = {"membership", "rules", "range", "sigma"};
 constexpr std::string_view kTunerKeys[] = {"kind",      "beta",     "decrease",
                                            "increase", "alpha_min", "alpha_max"};
-constexpr std::string_view kIntegratorKeys[] = {"kind", "step"};
+// Integrator keys per kind (index = IntegratorKind); kIntegratorAll is their union.
+constexpr std::string_view kFixedStepKeys[] = {"kind", "step"};
+constexpr std::string_view kCvodeKeys[] = {"kind", "method", "rtol", "atol", "max_steps"};
+constexpr std::string_view kArkodeKeys[] = {"kind", "table", "step", "rtol", "atol", "max_steps"};
+constexpr std::span<const std::string_view> kIntegratorKeys[] = {
+    kFixedStepKeys, kFixedStepKeys, kFixedStepKeys, kCvodeKeys, kArkodeKeys};
+constexpr std::string_view kIntegratorAll[] = {"kind", "step",      "method", "rtol",
+                                               "atol", "max_steps", "table"};
 constexpr std::string_view kMetricsKeys[] = {"from"};
 constexpr std::string_view kOutputKeys[] = {"every"};
-constexpr std::string_view kLaterIntegrators[] = {"cvode", "arkode"};
 
 // Adaptation keys per kind (index = AdaptationKind); kAdaptationAll is their union.
 constexpr std::string_view kAdaptationNone[] = {"kind", "scaling", "tuner"};
@@ -295,19 +302,42 @@ bool read_controller(const Object& o, ControllerConfig& c) {
   return period_ok;
 }
 
-void read_integrator(const Object& o, IntegratorConfig& i, const double* period) {
-  const json* kind = o.get("kind");
-  if (kind != nullptr && kind->is_string()) {
-    const std::string name = kind->get<std::string>();
-    for (std::string_view later : kLaterIntegrators) {
-      if (name != later) continue;
-      o.issues().add(o.at("kind"), "integrator '" + name + "' is not available yet; expected one of " +
-                                       detail::join(EnumNames<IntegratorKind>::names));
-      return;  // its own keys (rtol, ...) are not checked until it exists
-    }
+// SUNDIALS settings (SPEC 8): tolerances > 0, max_steps >= 1, a known explicit table.
+void read_sundials(const Object& o, IntegratorConfig& i) {
+  o.number("rtol", i.rtol, positive);
+  o.number("atol", i.atol, positive);
+  int max_steps = static_cast<int>(i.max_steps);
+  if (o.integer("max_steps", max_steps, detail::at_least(1.0))) i.max_steps = max_steps;
+  if (i.kind == IntegratorKind::cvode) {
+    o.enumeration("method", i.method);
+    return;
   }
-  o.check_keys(kIntegratorKeys);
-  o.enumeration("kind", i.kind, /*required=*/true);
+  i.fixed_step = o.has("step");
+  if (!o.string("table", i.table)) return;
+  if (!is_erk_table_name(i.table)) {
+    std::vector<std::string> known(erk_table_names().begin(), erk_table_names().end());
+    const std::string close = did_you_mean(i.table, known);
+    std::string list;
+    for (const std::string& n : known) list += (list.empty() ? "" : ", ") + n;
+    o.issues().add(o.at("table"), "unknown explicit Butcher table '" + i.table + "'" +
+                                      (close.empty() ? "" : "; did you mean '" + close + "'?") +
+                                      " expected one of " + list);
+  } else if (!i.fixed_step && erk_table_info(i.table).embedding_order == 0) {
+    o.issues().add(o.at("table"), "table '" + i.table + "' has no embedded method, so it "
+                                  "cannot adapt its step; give a fixed \"step\"");
+  }
+}
+
+void read_integrator(const Object& o, IntegratorConfig& i, const double* period) {
+  if (o.enumeration("kind", i.kind, /*required=*/true)) {
+    const Keys allowed = kIntegratorKeys[static_cast<std::size_t>(i.kind)];
+    o.check_keys(allowed, foreign_keys(kIntegratorAll, allowed),
+                 "integrator '" + std::string(name_of(i.kind)) + "'");
+  } else {
+    o.check_keys(kIntegratorAll);
+  }
+  if (i.kind == IntegratorKind::cvode || i.kind == IntegratorKind::arkode) read_sundials(o, i);
+  if (!is_fixed_step(i)) return;
   if (!o.number("step", i.step, positive) || period == nullptr) return;
   // SPEC 6: T must be an integer multiple of the step, within 1e-9 relative.
   const double T = *period;

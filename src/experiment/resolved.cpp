@@ -89,6 +89,23 @@ json adaptation(const AdaptationConfig& a) {
 
 }  // namespace
 
+namespace {
+
+json integrator(const IntegratorConfig& i) {
+  json j{{"kind", name(i.kind)}};
+  if (is_fixed_step(i)) j["step"] = i.step;
+  if (i.kind == IntegratorKind::cvode || i.kind == IntegratorKind::arkode) {
+    j["rtol"] = i.rtol;
+    j["atol"] = i.atol;
+    j["max_steps"] = i.max_steps;
+  }
+  if (i.kind == IntegratorKind::cvode) j["method"] = name(i.method);
+  if (i.kind == IntegratorKind::arkode) j["table"] = i.table;
+  return j;
+}
+
+}  // namespace
+
 json to_json(const ExperimentConfig& c) {
   return {
       {"name", c.name},
@@ -103,7 +120,7 @@ json to_json(const ExperimentConfig& c) {
         {"response", name(c.controller.response)},
         {"model", model(c.controller.model)},
         {"adaptation", adaptation(c.controller.adaptation)}}},
-      {"integrator", {{"kind", name(c.integrator.kind)}, {"step", c.integrator.step}}},
+      {"integrator", integrator(c.integrator)},
       {"metrics", {{"from", c.metrics_from}}},
       {"output", {{"every", c.output_every}}},
   };

@@ -93,12 +93,26 @@ struct ControllerConfig {
   AdaptationConfig adaptation;
 };
 
-enum class IntegratorKind { euler, semi_implicit_euler, rk4 };
+enum class IntegratorKind { euler, semi_implicit_euler, rk4, cvode, arkode };
+enum class CvodeMethod { adams, bdf };
 
 struct IntegratorConfig {  // SPEC 8
   IntegratorKind kind = IntegratorKind::euler;
-  double step = 1e-4;
+  double step = 1e-4;  // fixed-step kinds; arkode: its fixed step when `fixed_step`
+  // cvode / arkode [R]: tolerances of the adaptive step, max internal steps per control period.
+  CvodeMethod method = CvodeMethod::adams;
+  double rtol = 1e-8;
+  double atol = 1e-10;
+  long max_steps = 10000;
+  std::string table = "ARKODE_DORMAND_PRINCE_7_4_5";  // arkode: an explicit Butcher table
+  bool fixed_step = false;                             // arkode: fixed step instead of adaptive
 };
+
+// Whether the kind takes fixed steps that must divide the control period.
+constexpr bool is_fixed_step(const IntegratorConfig& i) {
+  return i.kind == IntegratorKind::euler || i.kind == IntegratorKind::semi_implicit_euler ||
+         i.kind == IntegratorKind::rk4 || (i.kind == IntegratorKind::arkode && i.fixed_step);
+}
 
 struct ExperimentConfig {
   std::string name;

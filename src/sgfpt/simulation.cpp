@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cmath>
 #include <string>
+#include <type_traits>
 
 namespace sgfpt {
 namespace {
@@ -54,6 +55,10 @@ Simulation::Simulation(const ExperimentConfig& config)
     case IntegratorKind::euler: integrator_ = Euler{}; break;
     case IntegratorKind::semi_implicit_euler: integrator_ = SemiImplicitEuler{}; break;
     case IntegratorKind::rk4: integrator_ = Rk4{}; break;
+    case IntegratorKind::cvode:
+    case IntegratorKind::arkode:
+      integrator_ = std::make_unique<SundialsStepper>(config.integrator, config.plant);
+      break;
   }
   done_ = N_ <= 0;
 }
@@ -82,15 +87,7 @@ bool Simulation::step(RowSink* sink) {
   // Zero-order hold: Q_k is constant while the plant is integrated over [t_k, t_{k+1}].
   rhs_.Q = u.Q;
   Vec4 x = x_;
-  std::visit([&](auto& integrator) {
-    for (long i = 0; i < substeps_; ++i) integrator.step(rhs_, x, dt_);
-  }, integrator_);
-  integrator_steps_ += substeps_;
-  if (rhs_.singular)
-    return fail(RunStatus::singular, "the plant met |sin q1| < 1e-9" + at_time(k, t));
-  if (!finite(x) || std::fabs(x[2]) > kMaxRate || std::fabs(x[3]) > kMaxRate)
-    return fail(RunStatus::diverged,
-                "the state is not finite or |dq| > 1e6 after integration" + at_time(k, t));
+  if (!integrate(x, k, t)) return false;
 
   // The response observed for r_k (SPEC 7).
   Vec2 f;
@@ -126,6 +123,30 @@ bool Simulation::step(RowSink* sink) {
   return !done_;
 }
 
+bool Simulation::integrate(Vec4& x, long k, double t) {
+  const bool ok = std::visit([&](auto& integrator) {
+    using I = std::decay_t<decltype(integrator)>;
+    if constexpr (std::is_same_v<I, std::unique_ptr<SundialsStepper>>) {
+      std::string why;
+      if (integrator->advance(rhs_.Q, t, static_cast<double>(k + 1) * T_, x, why)) return true;
+      if (integrator->singular())
+        return fail(RunStatus::singular, "the plant met |sin q1| < 1e-9" + at_time(k, t));
+      return fail(RunStatus::diverged, "the integrator failed" + at_time(k, t) + ": " + why);
+    } else {
+      for (long i = 0; i < substeps_; ++i) integrator.step(rhs_, x, dt_);
+      integrator_steps_ += substeps_;
+      return true;
+    }
+  }, integrator_);
+  if (!ok) return false;
+  if (rhs_.singular)
+    return fail(RunStatus::singular, "the plant met |sin q1| < 1e-9" + at_time(k, t));
+  if (!finite(x) || std::fabs(x[2]) > kMaxRate || std::fabs(x[3]) > kMaxRate)
+    return fail(RunStatus::diverged,
+                "the state is not finite or |dq| > 1e6 after integration" + at_time(k, t));
+  return true;
+}
+
 RunSummary Simulation::run(RowSink* sink) {
   const auto start = std::chrono::steady_clock::now();
   while (step(sink)) {}
@@ -142,8 +163,13 @@ RunSummary Simulation::summary() const {
                   : message_;
   s.t_end = static_cast<double>(k_) * T_;
   s.control_steps = k_;
-  s.integrator_steps = integrator_steps_;
-  s.rhs_evaluations = rhs_.evaluations;
+  if (const auto* sun = std::get_if<std::unique_ptr<SundialsStepper>>(&integrator_)) {
+    s.integrator_steps = (*sun)->steps();
+    s.rhs_evaluations = (*sun)->rhs_evaluations();
+  } else {
+    s.integrator_steps = integrator_steps_;
+    s.rhs_evaluations = rhs_.evaluations;
+  }
   s.max_abs_error = metrics_.max_abs();
   s.rms_error = metrics_.rms();
   s.metric_samples = metrics_.count();

@@ -2,6 +2,7 @@
 // integrator, with rows streamed to a sink and the run's status (SPEC 1, 10).
 #pragma once
 
+#include <memory>
 #include <string>
 #include <variant>
 
@@ -12,6 +13,7 @@
 #include "sgfpt/controller.hpp"
 #include "sgfpt/metrics.hpp"
 #include "sgfpt/plant/pendulum.hpp"
+#include "sgfpt/plant/pendulum_ode.hpp"
 #include "sgfpt/trajectory.hpp"
 
 namespace sgfpt {
@@ -69,13 +71,16 @@ class Simulation {
 
  private:
   bool fail(RunStatus s, std::string message);
+  // Integrates x over [t, t + T] under rhs_.Q; false with a run status set on failure.
+  bool integrate(Vec4& x, long k, double t);
 
   ExperimentConfig c_;
   NominalTrajectory nominal_;
   Controller controller_;
   TrackingMetrics metrics_;
   PendulumRhs rhs_;
-  std::variant<Euler, SemiImplicitEuler, Rk4> integrator_;
+  // Chosen once from the Config; visited once per control cycle, never per substep.
+  std::variant<Euler, SemiImplicitEuler, Rk4, std::unique_ptr<SundialsStepper>> integrator_;
   long N_, substeps_, k_ = 0, integrator_steps_ = 0;
   double T_, dt_;
   Vec4 x_;
