@@ -1,0 +1,24 @@
+find_package(benchmark REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(FUZZYLITE REQUIRED IMPORTED_TARGET fuzzylite)
+
+add_executable(sgfpt_bench
+  bench_controller.cpp
+  bench_plant.cpp
+  bench_run.cpp
+  bench_fuzzy.cpp
+  bench_sigmoid.cpp
+  bench_inputs.cpp
+)
+target_link_libraries(sgfpt_bench PRIVATE sgfpt_experiment benchmark::benchmark_main PkgConfig::FUZZYLITE sgfpt_warnings)
+target_compile_definitions(sgfpt_bench PRIVATE SGFPT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# fuzzylite's headers are not -Wshadow/-Wconversion clean; they are a system dependency.
+target_include_directories(sgfpt_bench SYSTEM PRIVATE ${FUZZYLITE_INCLUDE_DIRS})
+
+# `cmake --build --preset release --target bench` runs them all and writes JSON with the
+# machine's context to results/bench/.
+add_custom_target(bench
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${PROJECT_SOURCE_DIR}/results/bench
+  COMMAND $<TARGET_FILE:sgfpt_bench> --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
+          --benchmark_out=${PROJECT_SOURCE_DIR}/results/bench/latest.json --benchmark_out_format=json
+  DEPENDS sgfpt_bench USES_TERMINAL)

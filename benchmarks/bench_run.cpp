@@ -1,0 +1,45 @@
+// A whole 10 s paper run (1e4 control cycles, 1e5 Euler substeps) in process: without output,
+// and with the series streamed to a file.
+#include <filesystem>
+
+#include <benchmark/benchmark.h>
+
+#include "bench_inputs.hpp"
+#include "experiment/run_writer.hpp"
+
+namespace {
+
+using namespace sgfpt;
+
+void BM_PaperRun(benchmark::State& state, const char* name) {
+  const ExperimentConfig c = bench::paper_config(name);
+  for (auto _ : state) {
+    Simulation sim(c);
+    RunSummary s = sim.run(nullptr);
+    benchmark::DoNotOptimize(s.final_state);
+  }
+  state.SetItemsProcessed(state.iterations());
+  state.counters["substeps_per_s"] =
+      benchmark::Counter(static_cast<double>(state.iterations()) * 1e5, benchmark::Counter::kIsRate);
+}
+BENCHMARK_CAPTURE(BM_PaperRun, affine_adaptive, "affine_adaptive")->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_PaperRun, soft_adaptive, "soft_adaptive")->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_PaperRun, fully_soft_adaptive, "fully_soft_adaptive")->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_PaperRun, fully_soft_nonadaptive, "fully_soft_nonadaptive")->Unit(benchmark::kMillisecond);
+
+void BM_PaperRunWithSeries(benchmark::State& state, const char* name) {
+  const ExperimentConfig c = bench::paper_config(name);
+  const auto file = std::filesystem::temp_directory_path() / "sgfpt_bench_series.csv";
+  for (auto _ : state) {
+    Simulation sim(c);
+    experiment::CsvSeriesWriter series(file);
+    RunSummary s = sim.run(&series);
+    series.close();
+    benchmark::DoNotOptimize(s.final_state);
+  }
+  std::filesystem::remove(file);
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK_CAPTURE(BM_PaperRunWithSeries, fully_soft_adaptive, "fully_soft_adaptive")->Unit(benchmark::kMillisecond);
+
+}  // namespace
