@@ -82,9 +82,11 @@ void BM_FuzzyFuzzylite(benchmark::State& state, Membership m) {
     const double xi = x[i++ & 1023];
     in->setValue(xi);
     engine->process();
-    double y = out->getValue();
-    benchmark::DoNotOptimize(y);
+    const double y = out->getValue();
+    // Use y before DoNotOptimize: Google Benchmark 1.7's "+m,r" constraint may hand a double
+    // back clobbered on GCC.
     max_diff = std::max(max_diff, std::fabs(y - mu(xi)));
+    benchmark::DoNotOptimize(y);
   }
   state.SetItemsProcessed(state.iterations());
   state.counters["max_diff_vs_ours"] = max_diff;  // the two evaluate the same rule base

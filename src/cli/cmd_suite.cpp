@@ -1,0 +1,52 @@
+// `sgfpt suite SUITE.json --out DIR [-j N] [--resume] [--quiet] [--force]`: every run of a suite
+// (experiments, grids, Monte Carlo) into DIR, on N threads, or spread over MPI ranks when built
+// with SGFPT_MPI and started by mpirun.
+#include <memory>
+
+#include <fmt/format.h>
+
+#include "cli/command.hpp"
+#include "experiment/suite.hpp"
+#include "experiment/suite_runner.hpp"
+#ifdef SGFPT_WITH_MPI
+#include "experiment/mpi/suite_mpi.hpp"
+#endif
+
+namespace sgfpt::cli {
+namespace {
+
+namespace ex = sgfpt::experiment;
+
+struct SuiteCliOptions {
+  std::string file, out;
+  ex::SuiteOptions run;
+};
+
+int suite(SuiteCliOptions& o) {
+  o.run.out = o.out;
+  try {
+#ifdef SGFPT_WITH_MPI
+    if (ex::mpi_launched()) return ex::run_suite_mpi(o.file, o.run);
+#endif
+    const ex::Suite s = ex::Suite::load(o.file);  // validates every run before touching disk
+    return ex::run_suite(s, o.run);
+  } catch (const ex::SuiteUsageError& e) {
+    fmt::print(stderr, "error: {}\n", e.what());
+    return kExitBadInput;
+  }
+}
+
+const Registrar suite_command{{[](CLI::App& app) -> std::function<int()> {
+  auto o = std::make_shared<SuiteCliOptions>();
+  CLI::App* sub = app.add_subcommand("suite", "run every experiment of a suite (list, grid, Monte Carlo) into DIR");
+  sub->add_option("suite", o->file, "suite file (JSON)")->required();
+  sub->add_option("--out,-o", o->out, "output directory")->required();
+  sub->add_option("-j,--jobs", o->run.jobs, "simulations at once (default: all cores)")->check(CLI::NonNegativeNumber);
+  auto* resume = sub->add_flag("--resume", o->run.resume, "complete an interrupted suite in DIR");
+  sub->add_flag("--force", o->run.force, "replace an existing DIR")->excludes(resume);
+  sub->add_flag("--quiet,-q", o->run.quiet, "no progress on stderr");
+  return [o] { return suite(*o); };
+}, 30}};
+
+}  // namespace
+}  // namespace sgfpt::cli

@@ -1,0 +1,108 @@
+// Helpers for the suite tests: temporary directories, running the sgfpt executable, and the
+// comparison of two suite output directories byte for byte except the wall times.
+#pragma once
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+namespace suite_test {
+namespace fs = std::filesystem;
+
+inline std::string read_text(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+inline void write_text(const fs::path& p, const std::string& text) {
+  std::ofstream(p, std::ios::binary) << text;
+}
+
+// A fresh directory under the system's temporary directory, removed at the end.
+struct TempDir {
+  fs::path path;
+  explicit TempDir(const std::string& name)
+      : path(fs::temp_directory_path() / ("sgfpt_" + name + "_" + std::to_string(::getpid()))) {
+    fs::remove_all(path);
+    fs::create_directories(path);
+  }
+  ~TempDir() { fs::remove_all(path); }
+  fs::path operator/(const std::string& p) const { return path / p; }
+};
+
+struct Result {
+  int code = -1;
+  std::string err;
+};
+
+// Runs `sgfpt <args>` (a shell command line), stderr captured, stdout discarded.
+inline Result sgfpt(const std::string& args, const fs::path& scratch) {
+  const fs::path err = scratch / "stderr.txt";
+  const std::string cmd = std::string("'") + SGFPT_EXE + "' " + args + " >/dev/null 2>'" + err.string() + "'";
+  const int status = std::system(cmd.c_str());
+  Result r;
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  r.err = read_text(err);
+  return r;
+}
+
+// summary.csv without its last column (wall_time_s).
+inline std::string without_wall_times(const std::string& csv) {
+  std::istringstream in(csv);
+  std::string line, out;
+  while (std::getline(in, line)) out += line.substr(0, line.rfind(',')) + "\n";
+  return out;
+}
+
+// Files below `root`, relative, sorted.
+inline std::vector<std::string> files_below(const fs::path& root) {
+  std::vector<std::string> out;
+  for (const auto& e : fs::recursive_directory_iterator(root))
+    if (e.is_regular_file()) out.push_back(fs::relative(e.path(), root).string());
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+// "" when a and b hold the same files with the same bytes, wall times aside; else the first
+// difference.
+inline std::string compare_dirs(const fs::path& a, const fs::path& b) {
+  const auto fa = files_below(a), fb = files_below(b);
+  if (fa != fb) return "different file lists (" + std::to_string(fa.size()) + " vs " + std::to_string(fb.size()) + ")";
+  for (const std::string& f : fa) {
+    std::string ta = read_text(a / f), tb = read_text(b / f);
+    if (f == "summary.csv") {
+      ta = without_wall_times(ta), tb = without_wall_times(tb);
+    } else if (fs::path(f).filename() == "summary.json") {
+      auto ja = nlohmann::json::parse(ta), jb = nlohmann::json::parse(tb);
+      ja.erase("wall_time_s"), jb.erase("wall_time_s");
+      ta = ja.dump(), tb = jb.dump();
+    }
+    if (ta != tb) return f + " differs";
+  }
+  return "";
+}
+
+// A short descriptor for fast suites (inline JSON text): fully soft adaptive SGFPT.
+inline std::string quick_base(double duration, int every) {
+  return R"({"name": "quick", "duration": )" + std::to_string(duration) +
+         R"(, "trajectory": {"q1": {"offset": 0.9, "terms": [{"amplitude": 0.3, "omega": 1.2}]},
+                        "q2": {"offset": 0.0, "terms": [{"amplitude": 0.5, "omega": 0.9}]}},
+   "initial_state": {"q": [0.95, -0.05], "qdot": [0.0, 0.0]},
+   "controller": {"model": {"kind": "fully_soft"},
+                  "adaptation": {"kind": "sgfpt", "A": -8.0, "tuner": {"kind": "forgetting_buffer"}}},
+   "integrator": {"kind": "euler", "step": 1e-4}, "metrics": {"from": 0.5},
+   "output": {"every": )" + std::to_string(every) + "}}";
+}
+
+}  // namespace suite_test

@@ -1,0 +1,33 @@
+// `mpirun -n 2 sgfpt suite ...` writes the same DIR as the threaded run (built with SGFPT_MPI).
+#include <gtest/gtest.h>
+
+#include "suite_test_util.hpp"
+
+using suite_test::TempDir;
+
+TEST(SuiteMpi, TwoRanksWriteTheSameDirectoryAsThreads) {
+#ifndef SGFPT_MPIEXEC
+  GTEST_SKIP() << "built without SGFPT_MPI";
+#else
+  TempDir t("suite_mpi");
+  suite_test::write_text(t / "m.suite.json", R"({"name": "m", "grid": {"base": )" + suite_test::quick_base(2.0, 10) +
+      R"(, "parameters": {"/controller/adaptation/A": [-2, -8, 4], "/kinematics/lambda": [2, 4, 16]}},
+      "monte_carlo": {"base": )" + suite_test::quick_base(2.0, 10) + R"(, "samples": 8, "seed": 3,
+      "parameters": {"/plant/m": {"uniform": [0.4, 0.6]}}}})");
+  const std::string suite = (t / "m.suite.json").string();
+  const auto threads = suite_test::sgfpt("suite " + suite + " --out " + (t / "threads").string() + " -j 2 -q", t.path);
+  ASSERT_EQ(threads.code, 3) << threads.err;  // A = 4 and lambda = 16 diverge
+  const std::string mpirun = std::string("OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 '") + SGFPT_MPIEXEC +
+                             "' --allow-run-as-root --oversubscribe -n 2 '" + SGFPT_EXE + "' ";
+  const std::string cmd = mpirun + "suite " + suite + " --out " + (t / "mpi").string() + " -j 1 2>'" +
+                          (t / "mpi_err.txt").string() + "' >/dev/null";
+  const int status = std::system(cmd.c_str());
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 3) << suite_test::read_text(t / "mpi_err.txt");
+  EXPECT_EQ(suite_test::compare_dirs(t / "threads", t / "mpi"), "");
+  // Two threads in the worker rank as well.
+  const std::string cmd2 = mpirun + "suite " + suite + " --out " + (t / "mpi2").string() + " -j 2 -q 2>/dev/null >/dev/null";
+  (void)std::system(cmd2.c_str());
+  EXPECT_EQ(suite_test::compare_dirs(t / "threads", t / "mpi2"), "");
+#endif
+}
