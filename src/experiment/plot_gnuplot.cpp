@@ -57,7 +57,7 @@ std::string script_text(const Figure& f) {
       "set encoding utf8\n"
       "set datafile separator ','\n"
       "set grid\n"
-      "set key box opaque\n"
+      "set key box opaque spacing 1.3\n"
       "{2}"
       "unset output\n",
       f.name, quote(f.name + ".png"), f.body);

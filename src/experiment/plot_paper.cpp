@@ -112,15 +112,14 @@ PaperSet prepare_paper(const fs::path& dir) {
       RunPlot r = run_plot_of(run);
       r.data = "data/" + name + ".csv";
       const bool adaptive = std::string(variant) == "adaptive";
-      r.label = fmt::format("{} controller, {} ({})", adaptive ? "adaptive" : "non-adaptive",
-                            m.caption, name);
+      r.label = name;
       const int n = m.first_figure;
       auto add = [&](int number_, Figure f, const std::string& what) {
         captions += fmt::format("| {}.png | Fig. {}: {}, {} |\n", f.name, number_, what, m.caption);
         set.figures.push_back(std::move(f));
       };
       auto fig = [&](int k, const char* what) {
-        r.title_prefix = fmt::format("Fig. {}: ", n + k);
+        r.title_prefix = fmt::format("Fig. {}, ", n + k);
         return fmt::format("fig{:02d}_{}_{}", n + k, name, what);
       };
       if (!adaptive) {

@@ -12,10 +12,10 @@ namespace {
 // Two stacked panels sharing the time axis, the legends in the right margin.
 std::string two_panels(const RunPlot& r, const std::string& what) {
   return fmt::format(
-      "set multiplot layout 2,1 title {} noenhanced font ',18'\n"
-      "set lmargin at screen 0.10\n"
+      "set multiplot layout 2,1 title {} noenhanced font ',17'\n"
+      "set lmargin at screen 0.12\n"
       "set rmargin at screen 0.76\n"
-      "set key outside right top Left reverse spacing 1.3\n",
+      "set key outside right top Left reverse\n",
       quote(r.title_prefix + r.label + ": " + what));
 }
 
@@ -86,20 +86,22 @@ Figure accelerations_figure(const RunPlot& r, const std::string& name) {
 Figure tuning_figure(const RunPlot& r, const std::string& name) {
   const std::string d = quote(r.data);
   std::string b = two_panels(r, "tuned parameters and forgetting buffer");
-  b += "set format x ''\nset ylabel 'α_j (s^2/rad)'\n";
+  b += "set format x ''\nset ylabel 'α_j (s^2/rad)'\nset yrange [0:*]\n";
   b += "plot " + curve(d, "'t':'alpha1'", kColors[0], "α_1") + ", \\\n  " +
        curve("''", "'t':'alpha2'", kColors[1], "α_2") + "\n";
   b += "set format x '% g'\nset xlabel 't (s)'\nset ylabel 'buffer b_j (rad^2/s^4)'\n";
   // The buffer's start-up transient is orders of magnitude larger than its later content: the
   // y range is that of t >= 10 % of the run, so that the negative excursions stay visible.
   b += fmt::format(
-      "stats {0} using 't' name 'T' nooutput\n"
+      "set yrange [*:*]\nstats {0} using 't' name 'T' nooutput\n"
       "stats {0} using (column('t') >= 0.1*T_max ? column('buffer1') : NaN) name 'B1' nooutput\n"
       "stats {0} using (column('t') >= 0.1*T_max ? column('buffer2') : NaN) name 'B2' nooutput\n"
       "lo = B1_min < B2_min ? B1_min : B2_min; hi = B1_max > B2_max ? B1_max : B2_max\n"
       "if (hi > lo) {{ pad = 0.08*(hi - lo); set yrange [lo - pad:hi + pad]; "
-      "set label 2 'start-up transient clipped' at graph 0.01, graph 0.06 left front "
-      "tc rgb '#555555' }}\n",
+      "set style textbox opaque noborder; "
+      "set label 2 'start-up transient clipped' at graph 0.01, graph 0.92 left front boxed "
+      "tc rgb '#555555' }} else {{ set yrange [lo - 1:hi + 1] }}\n"
+      "set format y '%.1t×10^{{%T}}'\n",
       d);
   b += "plot " + curve(d, "'t':'buffer1'", kColors[2], "b_1") + ", \\\n  " +
        curve("''", "'t':'buffer2'", kColors[3], "b_2") + "\n";

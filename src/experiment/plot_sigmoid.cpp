@@ -110,11 +110,14 @@ std::vector<Figure> prepare_fixed_point(const fs::path& sigmoid_json, const fs::
     fp += fmt::format("{},{},{}\n", number(p.x), number(p.slope), p.contractive() ? 1 : 0);
   write_file_atomically(out / (name + "_points.dat"), fp);
 
-  std::string body = title_line("Fixed points of " + formula(s) + " (" +
-                                std::string(name_of(s.kind)) + ")");
+  // A page title (the plot is square and narrower than the title).
+  std::string body = "set label 10 " + quote("Fixed points of " + formula(s) + " (" +
+                                             std::string(name_of(s.kind)) + ")") +
+                     " at screen 0.5, screen 0.955 center noenhanced font ',17'\n";
   body += "set xlabel 'x (dimensionless)'\nset ylabel 'F(x) (dimensionless)'\n"
-          "set key top left\nset size ratio -1\n";
-  body += fmt::format("set xrange [{}:{}]\n", number(a), number(b));
+          "set lmargin at screen 0.10\nset rmargin at screen 0.56\nset tmargin at screen 0.90\nset bmargin at screen 0.12\n"
+          "set key at screen 0.58, screen 0.90 top left Left reverse\n";
+  body += fmt::format("set xrange [{0}:{1}]\nset yrange [{0}:{1}]\n", number(a), number(b));
   body += fmt::format("plot {0} using 1:2 with lines lw 2.5 lc rgb '{1}' title 'F(x)', \\\n"
                       "  {0} using 1:1 with lines dt 2 lc rgb '#777777' title 'identity y = x'",
                       quote(name + ".dat"), kColors[0]);
@@ -124,7 +127,7 @@ std::vector<Figure> prepare_fixed_point(const fs::path& sigmoid_json, const fs::
     body += fmt::format(
         ", \\\n  {} every ::{}::{} using 1:1 with points pt {} ps 3 lc rgb '{}' title {}",
         quote(name + "_points.dat"), i, i, c ? 7 : 6, c ? kColors[1] : kColors[6],
-        quote(fmt::format("{} x* = {:.4f}, F'(x*) = {:.3f}", c ? "contractive" : "repelling",
+        quote(fmt::format("{}: x* = {:.4f}, F' = {:.3f}", c ? "contractive" : "repelling",
                           p.x, p.slope)));
   }
   body += "\n";
@@ -163,10 +166,13 @@ std::vector<Figure> prepare_fuzzy(const fs::path& model_json, const fs::path& ou
     return fmt::format("{} {} rules on [{:.3g}, {:.3g}]", p.rules, name_of(p.membership),
                        p.range[0], p.range[1]);
   };
-  std::string body = title_line("sin(x), μs(x), cos(x), μc(x): μs " + describe(m.fuzzy_sin) +
-                                ", μc " + describe(m.fuzzy_cos));
+  const std::string rules = describe(m.fuzzy_sin) == describe(m.fuzzy_cos)
+                                ? describe(m.fuzzy_sin)
+                                : "μs " + describe(m.fuzzy_sin) + ", μc " + describe(m.fuzzy_cos);
+  std::string body = "set label 10 " + quote("sin(x), μs(x), cos(x), μc(x): " + rules) +
+                     " at screen 0.5, screen 0.955 center noenhanced font ',17'\n";
   body += "set xlabel 'x (rad)'\nset ylabel 'function value (dimensionless)'\n"
-          "set key outside right top\nset rmargin at screen 0.80\n";
+          "set key outside right top\nset rmargin at screen 0.74\nset tmargin at screen 0.90\n";
   body += fmt::format("set xrange [{}:{}]\nset yrange [-1.15:1.15]\n", number(a), number(b));
   const std::string d = quote(name + ".dat"), n = quote(name + "_nodes.dat");
   body += fmt::format(

@@ -12,7 +12,7 @@
 namespace sgfpt::experiment::plot {
 
 // The shape of a suite, detected from its files: a Monte Carlo study when suite.json has a
-// "monte_carlo" key; a grid when summary.csv has exactly two varied columns with 2..25 distinct
+// non-empty "monte_carlo" entry; a grid when summary.csv has exactly two varied columns with 2..25 distinct
 // values each; otherwise a list.
 enum class SuiteShape { list, grid, monte_carlo };
 

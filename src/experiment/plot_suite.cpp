@@ -66,10 +66,13 @@ Figure bars(const fs::path& dir, const Table& t, const std::string& name) {
     data += fmt::format(",{}\n", csv_value(wall ? to_number(r[*wall]) : std::nullopt));
   }
   write_file_atomically(dir / "metrics.dat", data);
-  const bool many = t.rows.size() > 12;
+  size_t longest = 0;
+  for (const auto& r : t.rows) longest = std::max(longest, r[run].size());
+  const bool many = t.rows.size() > 12 || longest * t.rows.size() > 90;  // labels would collide
   std::string b = fmt::format(
-      "set multiplot layout 2,1 title {} noenhanced font ',18'\n"
-      "set lmargin at screen 0.10\nset rmargin at screen 0.80\n"
+      "set multiplot title {} noenhanced font ',18'\n"
+      "set lmargin at screen 0.12\nset rmargin at screen 0.80\n"
+      "set tmargin at screen 0.91\nset bmargin at screen 0.52\n"
       "set style fill solid 0.85 border -1\nset key outside right top\n"
       "set xrange [-0.6:{}]\nset xtics 1 noenhanced {}\nset format x ''\n",
       quote(name + ": tracking error and cost per run"), number(double(t.rows.size()) - 0.4),
@@ -79,8 +82,12 @@ Figure bars(const fs::path& dir, const Table& t, const std::string& name) {
   for (int k = 0; k < 4; ++k)
     b += fmt::format("{}'metrics.dat' using ($1{:+.2f}):{}:(0.18) with boxes lc rgb '{}' title {}",
                      k ? ", \\\n  " : "", -0.3 + 0.2 * k, 3 + k, kColors[k], quote(kMetricTitles[k]));
-  b += "\nunset logscale y\nset format y '% g'\nset ylabel 'wall time (s)'\nset yrange [0:*]\n"
-       "set format x '% g'\n";
+  b += "\nunset logscale y\nset format y '%.3g'\nset ylabel 'wall time (s)'\nset yrange [0:*]\n"
+       "set format x '% g'\nset tmargin at screen 0.47\n"
+       "stats 'metrics.dat' using 7 name 'W' nooutput\n"
+       "if (W_max > 0) { set ytics 10**floor(log10(W_max/2.5)) }\n";
+  b += many ? "set bmargin at screen 0.24\n" : "set bmargin at screen 0.12\n";
+  b += "set xlabel 'run'\n";
   b += fmt::format("plot 'metrics.dat' using 1:7:(0.6):xtic(2) with boxes lc rgb '{}' title "
                    "'wall time'\nunset multiplot\n", kColors[4]);
   return {"metrics", b};
@@ -114,18 +121,20 @@ Figure heatmap(const fs::path& dir, const Table& t, const std::string& name) {
     for (size_t i = 0; i < vals.size(); ++i) s += fmt::format("{}{} {}", i ? ", " : "", quote(vals[i]), i);
     return s + ")";
   };
-  std::string b = title_line(name + ": max tracking error max(max|e_1|, max|e_2|) over the grid");
+  std::string b = title_line(name + ": max tracking error, max over t and both joints, per grid point");
   b += "set xlabel " + quote(t.header[v[0]]) + " noenhanced\nset ylabel " + quote(t.header[v[1]]) +
        " noenhanced\n";
-  b += "set xtics " + tics(xs) + "\nset ytics " + tics(ys) + "\nunset grid\nunset key\n";
+  b += "set xtics " + tics(xs) + "\nset ytics " + tics(ys) +
+       "\nset xtics noenhanced\nset ytics noenhanced\nunset grid\nunset key\n";
   b += fmt::format("set xrange [-0.5:{}]\nset yrange [-0.5:{}]\n", number(double(xs.size()) - 0.5),
                    number(double(ys.size()) - 0.5));
   b += "set logscale cb\nset format cb '10^{%L}'\nset cblabel 'max tracking error (rad)'\n"
        "set palette defined (0 '#440154', 1 '#3b528b', 2 '#21918c', 3 '#5ec962', 4 '#fde725')\n"
-       "set object 1 rectangle from graph 0,0 to graph 1,1 behind fc rgb '#dddddd' fs solid\n";
+       "set object 1 rectangle from graph 0,0 to graph 1,1 behind fc rgb '#dddddd' fs solid\n"
+       "set style textbox opaque margins 2,2 noborder\n";
   b += "plot 'heatmap.dat' using 1:2:3 with image";
   if (xs.size() * ys.size() <= 100)
-    b += ", \\\n  '' using 1:2:4 with labels font ',11' tc rgb 'white' front";
+    b += ", \\\n  '' using 1:2:4 with labels boxed font ',13' tc rgb 'black'";
   b += "\n";
   return {"heatmap", b};
 }
@@ -134,6 +143,7 @@ Figure histograms(const fs::path& dir, const Table& t, const std::string& name) 
   std::string data = "# per metric (index 0..3): log10 bin centre,count,bin width\n";
   size_t n_ok = 0;
   for (const auto& r : t.rows) n_ok += ok(t, r) ? 1 : 0;
+  std::vector<double> tic_steps;
   for (const char* metric : kMetrics) {
     const size_t c = t.require(metric);
     std::vector<double> logs;
@@ -148,6 +158,10 @@ Figure histograms(const fs::path& dir, const Table& t, const std::string& name) 
     for (size_t i = 0; i < bins; ++i)
       data += fmt::format("{},{},{}\n", number(*lo + width * (double(i) + 0.5)), count[i], number(width));
     data += "\n\n";
+    double step = 0.1;  // at most ~6 tics per panel
+    for (double s : {0.1, 0.2, 0.5, 1.0, 2.0, 5.0})
+      if (step = s; (*hi - *lo + width) / s <= 6.0) break;
+    tic_steps.push_back(step);
   }
   write_file_atomically(dir / "histograms.dat", data);
   std::string b = fmt::format(
@@ -156,9 +170,9 @@ Figure histograms(const fs::path& dir, const Table& t, const std::string& name) 
       quote(fmt::format("{}: distribution of the tracking errors ({} of {} runs ok)", name, n_ok,
                         t.rows.size())));
   for (int k = 0; k < 4; ++k)
-    b += fmt::format("set xlabel 'log_{{10}} {} (rad)'\nplot 'histograms.dat' index {} using 1:2:3 "
-                     "with boxes lc rgb '{}' title {}\n", kMetricTitles[k], k, kColors[k],
-                     quote(kMetricTitles[k]));
+    b += fmt::format("set xtics {}\nset xlabel 'log_{{10}} {} (rad)'\nplot 'histograms.dat' index {} "
+                     "using 1:2:3 with boxes lc rgb '{}' title {}\n", number(tic_steps[size_t(k)]),
+                     kMetricTitles[k], k, kColors[k], quote(kMetricTitles[k]));
   b += "unset multiplot\n";
   return {"histograms", b};
 }
@@ -173,7 +187,10 @@ bool is_metric_column(const std::string& n) {
 }
 
 SuiteShape suite_shape(const Table& t, const nlohmann::json& suite) {
-  if (suite.is_object() && suite.contains("monte_carlo")) return SuiteShape::monte_carlo;
+  // The resolved suite.json lists its blocks: "monte_carlo": [] when there is none.
+  if (suite.is_object() && suite.contains("monte_carlo") && !suite["monte_carlo"].is_null() &&
+      !suite["monte_carlo"].empty() && suite["monte_carlo"] != false)
+    return SuiteShape::monte_carlo;
   const std::vector<size_t> v = varied_columns(t);
   if (v.size() != 2) return SuiteShape::list;
   const size_t nx = distinct(t, v[0]).size(), ny = distinct(t, v[1]).size();

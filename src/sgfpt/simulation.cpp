@@ -1,5 +1,6 @@
 #include "sgfpt/simulation.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <string>
@@ -10,8 +11,8 @@ namespace {
 
 constexpr double kMaxRate = 1e6;  // SPEC 1: |dq| above this is divergence
 
-bool finite(const Vec2& v) { return std::isfinite(v[0]) && std::isfinite(v[1]); }
-bool finite(const Vec4& v) { return finite(Vec2(v.head<2>())) && finite(Vec2(v.tail<2>())); }
+template <class V>
+bool finite(const V& v) { return v.allFinite(); }
 
 std::string at_time(long k, double t) {
   return " in control cycle " + std::to_string(k) + " (t = " + std::to_string(t) + " s)";
@@ -77,7 +78,8 @@ bool Simulation::step(RowSink* sink) {
   const Vec2 q = x_.head<2>(), dq = x_.tail<2>();
   const NominalSample nominal = nominal_.at(t);
 
-  const ControlOutput u = controller_.step(k, nominal, q, dq, f_prev_);
+  const ControlOutput u =
+      open_loop_ ? recorded_input(k) : controller_.step(k, nominal, q, dq, f_prev_);
   if (!u.in_domain)
     return fail(RunStatus::domain_error,
                 "the sigmoid's argument left its domain" + at_time(k, t));
@@ -90,7 +92,7 @@ bool Simulation::step(RowSink* sink) {
   if (!integrate(x, k, t)) return false;
 
   // The response observed for r_k (SPEC 7).
-  Vec2 f;
+  Vec2 f = Vec2::Zero();
   bool singular = false;
   switch (c_.controller.response) {
     case Response::end_of_cycle:
@@ -121,6 +123,20 @@ bool Simulation::step(RowSink* sink) {
   k_ = k + 1;
   if (k_ >= N_) done_ = true;
   return !done_;
+}
+
+void Simulation::drive_open_loop(std::span<const Vec2> inputs) {
+  open_loop_ = true;
+  inputs_ = inputs;
+  N_ = std::min(N_, static_cast<long>(inputs.size()));
+  if (k_ >= N_) done_ = true;
+}
+
+ControlOutput Simulation::recorded_input(long k) const {
+  ControlOutput u;
+  u.desired = u.deformed = u.alpha = u.buffer = Vec2::Zero();
+  u.Q = inputs_[static_cast<std::size_t>(k)];
+  return u;
 }
 
 bool Simulation::integrate(Vec4& x, long k, double t) {

@@ -1,0 +1,90 @@
+// `sgfpt plot DIR | --fixed-point SIGMOID.json --out DIR | --fuzzy MODEL.json --out DIR |
+//  --paper DIR [--gnuplot PATH]`: PNG figures drawn by gnuplot, each beside its .gp script.
+// Exit codes: those of command.hpp, plus 4 when gnuplot is missing (the data and the .gp
+// scripts are written all the same, so `gnuplot NAME.gp` can draw them later).
+#include <filesystem>
+#include <memory>
+
+#include <fmt/format.h>
+
+#include "cli/command.hpp"
+#include "experiment/plot.hpp"
+#include "experiment/plot_paper.hpp"
+
+namespace sgfpt::cli {
+namespace {
+
+namespace plot = sgfpt::experiment::plot;
+namespace fs = std::filesystem;
+
+struct PlotOptions {
+  std::string dir, fixed_point, fuzzy, out, paper, gnuplot;
+  bool quiet = false;
+};
+
+int run(const PlotOptions& o) {
+  const int modes = !o.dir.empty() + !o.fixed_point.empty() + !o.fuzzy.empty() + !o.paper.empty();
+  if (modes != 1) {
+    fmt::print(stderr, "error: give exactly one of DIR, --fixed-point, --fuzzy, --paper\n");
+    return kExitBadInput;
+  }
+  if ((!o.fixed_point.empty() || !o.fuzzy.empty()) == o.out.empty()) {
+    fmt::print(stderr, "error: --out DIR goes with --fixed-point or --fuzzy (and only with them)\n");
+    return kExitBadInput;
+  }
+  fs::path dir;
+  std::vector<plot::Figure> figures;
+  std::string table;
+  try {
+    if (!o.dir.empty()) {
+      dir = o.dir;
+      figures = plot::prepare_directory(dir);
+    } else if (!o.paper.empty()) {
+      dir = o.paper;
+      plot::PaperSet set = plot::prepare_paper(dir);
+      figures = std::move(set.figures);
+      table = std::move(set.table);
+    } else {
+      dir = o.out;
+      figures = o.fuzzy.empty() ? plot::prepare_fixed_point(o.fixed_point, dir)
+                                : plot::prepare_fuzzy(o.fuzzy, dir);
+    }
+    if (!table.empty() && !o.quiet) fmt::print("{}\n", table);
+    plot::draw(dir, figures, o.gnuplot);
+  } catch (const plot::PlotInputError& e) {
+    fmt::print(stderr, "error: {}\n", e.what());
+    return kExitBadInput;
+  } catch (const plot::GnuplotMissing& e) {
+    fmt::print(stderr, "error: {}\n", e.what());
+    for (const plot::Figure& f : figures)
+      fmt::print(stderr, "  script written: {}\n", (dir / (f.name + ".gp")).string());
+    return plot::kExitNoGnuplot;
+  }
+  if (!o.quiet)
+    for (const plot::Figure& f : figures) fmt::print("{}\n", (dir / (f.name + ".png")).string());
+  return kExitOk;
+}
+
+const Registrar plot_command{{[](CLI::App& app) -> std::function<int()> {
+  auto o = std::make_shared<PlotOptions>();
+  CLI::App* sub = app.add_subcommand(
+      "plot", "draw PNG figures with gnuplot (a run, suite or accuracy directory; a sigmoid's "
+              "fixed points; a fuzzy model; the paper's figure set); exit 4 if gnuplot is missing");
+  sub->add_option("dir", o->dir, "a run, suite or accuracy-study directory");
+  sub->add_option("--fixed-point", o->fixed_point,
+                  "sigmoid object as at /controller/adaptation/sigmoid (or a descriptor): draw "
+                  "F(x), the identity and the fixed points into --out");
+  sub->add_option("--fuzzy", o->fuzzy,
+                  "model object as at /controller/model (or a descriptor): draw sin, mu_s, cos, "
+                  "mu_c into --out");
+  sub->add_option("--out,-o", o->out, "output directory for --fixed-point / --fuzzy");
+  sub->add_option("--paper", o->paper,
+                  "paper results directory (the six paper runs in DIR/runs/ or DIR/): draw "
+                  "fig01..fig14 and write summary.md");
+  sub->add_option("--gnuplot", o->gnuplot, "the gnuplot program (default: gnuplot on PATH)");
+  sub->add_flag("--quiet,-q", o->quiet, "print nothing on success");
+  return [o] { return run(*o); };
+}, 40}};
+
+}  // namespace
+}  // namespace sgfpt::cli

@@ -1,0 +1,275 @@
+// End-to-end tests of `sgfpt plot` (issue 5): every expected PNG of a run, a suite, an accuracy
+// study, a sigmoid and a fuzzy model is a 1200x800 PNG with drawn (coloured) pixels in its plot
+// area; a missing gnuplot gives the install hint and exit code 4, with the scripts written.
+// PNGs are decoded for real: IDAT inflated by zlib (libz.so.1, opened at run time so that the
+// test needs no link flag), scanlines unfiltered, pixels counted.
+#include <dlfcn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdint>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// Runs a shell command line; returns the exit status (stderr to `err` when given).
+int sh(const std::string& cmd, const fs::path& err = {}) {
+  const std::string line = cmd + (err.empty() ? " >/dev/null 2>&1" : " >/dev/null 2>'" + err.string() + "'");
+  const int rc = std::system(line.c_str());
+  return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
+}
+
+std::string exe() { return std::string("'") + SGFPT_EXE + "'"; }
+
+uint32_t be32(const std::string& s, size_t at) {
+  uint32_t v = 0;
+  for (size_t i = 0; i < 4; ++i) v = (v << 8) | static_cast<unsigned char>(s[at + i]);
+  return v;
+}
+
+struct Image {
+  uint32_t width = 0, height = 0;
+  size_t channels = 0;
+  std::vector<unsigned char> pixels;  // unfiltered, channels bytes per pixel
+};
+
+// Decodes an 8-bit RGB or RGBA PNG; fails the test (returns empty) otherwise.
+Image decode_png(const fs::path& file) {
+  const std::string s = slurp(file);
+  Image img;
+  EXPECT_GE(s.size(), 33u) << file;
+  if (s.size() < 33) return img;
+  EXPECT_EQ(s.substr(0, 8), std::string("\x89PNG\r\n\x1a\n", 8)) << file;
+  EXPECT_EQ(s.substr(12, 4), "IHDR") << file;
+  img.width = be32(s, 16);
+  img.height = be32(s, 20);
+  const int depth = static_cast<unsigned char>(s[24]), type = static_cast<unsigned char>(s[25]);
+  EXPECT_EQ(depth, 8) << file;
+  EXPECT_TRUE(type == 2 || type == 6) << file << ": colour type " << type;
+  img.channels = type == 6 ? 4 : 3;
+  std::string idat;
+  for (size_t at = 8; at + 12 <= s.size();) {
+    const uint32_t len = be32(s, at);
+    if (s.compare(at + 4, 4, "IDAT") == 0) idat += s.substr(at + 8, len);
+    at += 12 + len;
+  }
+  using Uncompress = int (*)(unsigned char*, unsigned long*, const unsigned char*, unsigned long);
+  static void* zlib = dlopen("libz.so.1", RTLD_NOW);
+  EXPECT_NE(zlib, nullptr) << "libz.so.1 (Debian zlib1g) is needed to decode the PNGs";
+  if (!zlib) return img;
+  const auto uncompress = reinterpret_cast<Uncompress>(dlsym(zlib, "uncompress"));
+  const size_t stride = img.width * img.channels;
+  std::vector<unsigned char> raw(img.height * (stride + 1));
+  unsigned long raw_size = raw.size();
+  const int rc = uncompress(raw.data(), &raw_size,
+                            reinterpret_cast<const unsigned char*>(idat.data()), idat.size());
+  EXPECT_EQ(rc, 0) << file << ": zlib error";
+  EXPECT_EQ(raw_size, raw.size()) << file;
+  if (rc != 0 || raw_size != raw.size()) return img;
+  img.pixels.assign(img.height * stride, 0);
+  const size_t bpp = img.channels;
+  for (size_t y = 0; y < img.height; ++y) {
+    const unsigned char filter = raw[y * (stride + 1)];
+    const unsigned char* in = &raw[y * (stride + 1) + 1];
+    unsigned char* out = &img.pixels[y * stride];
+    const unsigned char* up = y ? &img.pixels[(y - 1) * stride] : nullptr;
+    for (size_t x = 0; x < stride; ++x) {
+      const int a = x >= bpp ? out[x - bpp] : 0, b = up ? up[x] : 0,
+                c = (up && x >= bpp) ? up[x - bpp] : 0;
+      int pred = 0;
+      switch (filter) {
+        case 1: pred = a; break;
+        case 2: pred = b; break;
+        case 3: pred = (a + b) / 2; break;
+        case 4: {
+          const int p = a + b - c, pa = std::abs(p - a), pb = std::abs(p - b), pc = std::abs(p - c);
+          pred = (pa <= pb && pa <= pc) ? a : (pb <= pc ? b : c);
+          break;
+        }
+        default: break;
+      }
+      out[x] = static_cast<unsigned char>(in[x] + pred);
+    }
+  }
+  return img;
+}
+
+// Saturated (non-grey) pixels in the central part of the image, where every figure's plot area
+// is: data curves are coloured, while background, grid, axes and text are white, grey or black.
+size_t coloured_pixels(const Image& img) {
+  size_t n = 0;
+  for (uint32_t y = img.height / 8; y < img.height * 7 / 8; ++y)
+    for (uint32_t x = img.width / 6; x < img.width * 3 / 4; ++x) {
+      const unsigned char* p = &img.pixels[(y * img.width + x) * img.channels];
+      const int hi = std::max({p[0], p[1], p[2]}), lo = std::min({p[0], p[1], p[2]});
+      if (hi - lo > 80 && (img.channels == 3 || p[3] > 128)) ++n;
+    }
+  return n;
+}
+
+void expect_figure(const fs::path& dir, const std::string& name, size_t min_coloured = 1500) {
+  SCOPED_TRACE(name);
+  ASSERT_TRUE(fs::exists(dir / (name + ".gp"))) << dir / (name + ".gp");
+  ASSERT_TRUE(fs::exists(dir / (name + ".png"))) << dir / (name + ".png");
+  const Image img = decode_png(dir / (name + ".png"));
+  EXPECT_EQ(img.width, 1200u);
+  EXPECT_EQ(img.height, 800u);
+  if (!img.pixels.empty()) {
+    EXPECT_GT(coloured_pixels(img), min_coloured) << "blank plot area";
+  }
+}
+
+class PlotTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("sgfpt_test_plot_" + std::to_string(::getpid()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override {
+    if (!dir_.empty() && !HasFailure()) fs::remove_all(dir_);
+  }
+  // A 0.5 s run of the paper's affine adaptive experiment.
+  fs::path small_run() {
+    nlohmann::json e = nlohmann::json::parse(
+        slurp(fs::path(SGFPT_SOURCE_DIR) / "experiments/paper/affine_adaptive.json"));
+    e["duration"] = 0.5;
+    e["metrics"]["from"] = 0.1;
+    std::ofstream(dir_ / "small.json") << e.dump(2);
+    EXPECT_EQ(sh(exe() + " run '" + (dir_ / "small.json").string() + "' --out '" +
+                 (dir_ / "run").string() + "'"), 0);
+    return dir_ / "run";
+  }
+  fs::path dir_;
+};
+
+// Tests that draw need gnuplot (Debian gnuplot-nox); the missing-gnuplot test does not.
+#define REQUIRE_GNUPLOT() \
+  if (sh("command -v gnuplot") != 0) GTEST_SKIP() << "gnuplot not installed"
+
+TEST_F(PlotTest, BlankPlotHasNoColouredPixels) {  // the pixel count is a real check
+  REQUIRE_GNUPLOT();
+  std::ofstream(dir_ / "blank.gp")
+      << "set terminal pngcairo size 1200,800 enhanced font 'Sans,16' linewidth 2\n"
+         "set output 'blank.png'\nset grid\nset key box\nset xrange [0:10]\nset yrange [0:1]\n"
+         "set title 'blank'\nset xlabel 't (s)'\nplot NaN title 'nothing'\n";
+  ASSERT_EQ(sh("cd '" + dir_.string() + "' && gnuplot blank.gp"), 0);
+  const Image img = decode_png(dir_ / "blank.png");
+  EXPECT_EQ(img.width, 1200u);
+  EXPECT_LT(coloured_pixels(img), 100u);
+}
+
+constexpr const char* kRunFigures[] = {"tracking", "tracking_error", "accelerations", "tuning"};
+
+TEST_F(PlotTest, RunDirectoryGetsEveryFigure) {
+  REQUIRE_GNUPLOT();
+  const fs::path run = small_run();
+  ASSERT_EQ(sh(exe() + " plot '" + run.string() + "'"), 0);
+  for (const char* f : kRunFigures) expect_figure(run, f);
+  // The scripts read the data in place, so they redraw from their directory.
+  EXPECT_NE(slurp(run / "tracking.gp").find("'series.csv'"), std::string::npos);
+  fs::remove(run / "tuning.png");
+  EXPECT_EQ(sh("cd '" + run.string() + "' && gnuplot tuning.gp"), 0);
+  expect_figure(run, "tuning");
+}
+
+TEST_F(PlotTest, MissingGnuplotExitsFourAndKeepsTheScripts) {
+  const fs::path run = small_run();
+  const fs::path err = dir_ / "err.txt";
+  for (const std::string& how : {exe() + " plot '" + run.string() + "' --gnuplot /nonexistent/gnuplot",
+                                 "env PATH=/nonexistent " + exe() + " plot '" + run.string() + "'"}) {
+    SCOPED_TRACE(how);
+    for (const char* f : kRunFigures) fs::remove(run / (std::string(f) + ".gp"));
+    EXPECT_EQ(sh(how, err), 4);
+    EXPECT_NE(slurp(err).find("apt-get install gnuplot-nox"), std::string::npos) << slurp(err);
+    for (const char* f : kRunFigures) {
+      EXPECT_TRUE(fs::exists(run / (std::string(f) + ".gp"))) << f;
+      EXPECT_FALSE(fs::exists(run / (std::string(f) + ".png"))) << f;
+    }
+  }
+}
+
+TEST_F(PlotTest, FixedPointsAndFuzzyModel) {
+  REQUIRE_GNUPLOT();
+  std::ofstream(dir_ / "sigmoid.json") << R"({"kind": "tanh_generated", "K": 0.5, "D": 0.6})";
+  ASSERT_EQ(sh(exe() + " plot --fixed-point '" + (dir_ / "sigmoid.json").string() + "' --out '" +
+               (dir_ / "fp").string() + "'"), 0);
+  expect_figure(dir_ / "fp", "fixed_point");
+  // Paper Fig. 1: two fixed points, the contractive one at about 0.7.
+  const std::string points = slurp(dir_ / "fp" / "fixed_point_points.dat");
+  EXPECT_NE(points.find("0.71309"), std::string::npos) << points;
+  EXPECT_EQ(std::count(points.begin(), points.end(), '\n'), 3) << points;
+
+  const fs::path model = fs::path(SGFPT_SOURCE_DIR) / "experiments/paper/fully_soft_adaptive.json";
+  nlohmann::json m = nlohmann::json::parse(slurp(model))["controller"]["model"];
+  std::ofstream(dir_ / "model.json") << m.dump();
+  ASSERT_EQ(sh(exe() + " plot --fuzzy '" + (dir_ / "model.json").string() + "' --out '" +
+               (dir_ / "fz").string() + "'"), 0);
+  expect_figure(dir_ / "fz", "fuzzy");
+}
+
+TEST_F(PlotTest, BadSigmoidIsExitTwoWithItsPointer) {
+  std::ofstream(dir_ / "bad.json") << R"({"kind": "tanh_generated", "K": "half"})";
+  const fs::path err = dir_ / "err.txt";
+  EXPECT_EQ(sh(exe() + " plot --fixed-point '" + (dir_ / "bad.json").string() + "' --out '" +
+               (dir_ / "o").string() + "'", err), 2);
+  EXPECT_NE(slurp(err).find("/K:"), std::string::npos) << slurp(err);
+  EXPECT_EQ(sh(exe() + " plot '" + dir_.string() + "'", err), 2);  // nothing to draw
+}
+
+TEST_F(PlotTest, SuiteGridListMonteCarloAndAccuracy) {
+  REQUIRE_GNUPLOT();
+  const std::string head = "run,status,/a,/b,max_abs_error_1,max_abs_error_2,rms_error_1,"
+                           "rms_error_2,integrator_steps,rhs_evaluations,wall_time_s\n";
+  std::string grid = head, mc = head;
+  for (int i = 0; i < 12; ++i) {
+    const double e = 1e-5 * (1 + i);
+    grid += fmt::format("r{},ok,{},{},{},{},{},{},100,100,0.01\n", i, i / 3, i % 3, e, 2 * e, e / 2, e);
+  }
+  for (int i = 0; i < 60; ++i) {
+    const double e = 1e-5 * (1 + (i * 7919 % 97) / 10.0);
+    mc += fmt::format("m{},ok,0.{},1.{},{},{},{},{},100,100,0.01\n", i, i, i, e, e, e, e);
+  }
+  const std::pair<std::string, std::string> cases[] = {{"grid", grid}, {"mc", mc}};
+  for (const auto& [name, csv] : cases) {
+    fs::create_directories(dir_ / name);
+    std::ofstream(dir_ / name / "summary.csv") << csv;
+    std::ofstream(dir_ / name / "suite.json")
+        << (name == "mc" ? R"({"name": "mc", "monte_carlo": {"samples": 60}})" : R"({"name": "g"})");
+    ASSERT_EQ(sh(exe() + " plot '" + (dir_ / name).string() + "'"), 0) << name;
+  }
+  expect_figure(dir_ / "grid", "heatmap");
+  expect_figure(dir_ / "grid", "metrics");
+  expect_figure(dir_ / "mc", "histograms");
+
+  std::string acc = "integrator,setting,mode,error_max,error_rms,error_final,rhs_evaluations,steps,wall_time_s\n";
+  for (const char* integ : {"euler", "rk4"})
+    for (int k = 1; k <= 4; ++k)
+      acc += fmt::format("{},step,closed_loop,{},1e-3,1e-3,{},{},{}\n", integ, 1e-2 / (k * k),
+                         1000 * k, 1000 * k, 0.001 * k);
+  fs::create_directories(dir_ / "acc");
+  std::ofstream(dir_ / "acc" / "accuracy.csv") << acc;
+  ASSERT_EQ(sh(exe() + " plot '" + (dir_ / "acc").string() + "'"), 0);
+  expect_figure(dir_ / "acc", "work_precision", 400);  // 2 short lines of 4 points
+}
+
+}  // namespace
