@@ -6,7 +6,6 @@
 namespace sgfpt {
 namespace {
 
-constexpr double kResidual = 1e-14;  // SPEC 4.2: |F(x) − x| <= 1e-14
 // Scan spacing: fine enough to separate the paper's fixed points, bounded in cost.
 constexpr double kScanStep = 1e-3;
 constexpr long kMinScanPoints = 1000, kMaxScanPoints = 40000;
@@ -18,13 +17,15 @@ double residual(const Sigmoid& F, double x) {
   return ok ? y - x : std::nan("");
 }
 
-// Bisection on a bracket [a, b] with a sign change; exact in the limit of doubles.
+// Bisection on a bracket [a, b] with a sign change, to the limit of doubles: the result is the
+// root's neighbouring double with the smaller residual, whatever the bracket. (Closed loops
+// with the forgetting-buffer tuner are sensitive to the last bit of x*.)
 double bisect(const Sigmoid& F, double a, double b, double ra) {
-  for (int i = 0; i < 200; ++i) {
+  for (int i = 0; i < 2200; ++i) {
     const double m = a + (b - a) / 2.0;
     if (m <= a || m >= b) break;
     const double rm = residual(F, m);
-    if (std::fabs(rm) <= kResidual && i > 60) return m;
+    if (rm == 0.0) return m;
     if ((rm < 0.0) == (ra < 0.0)) { a = m; ra = rm; } else { b = m; }
   }
   const double rb = residual(F, b);
