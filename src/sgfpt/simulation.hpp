@@ -3,6 +3,7 @@
 #pragma once
 
 #include <memory>
+#include <span>
 #include <string>
 #include <variant>
 
@@ -61,6 +62,13 @@ class Simulation {
   // The whole run, timed.
   RunSummary run(RowSink* sink);
 
+  // Open loop (SPEC 12, accuracy studies): from the next cycle on, cycle k holds the recorded
+  // Q_k = inputs[k] instead of running the controller (whose rows then show zero ddqDes, r, α
+  // and buffer), and the run ends after inputs.size() cycles at most. Not copied: `inputs`
+  // must outlive the simulation.
+  void drive_open_loop(std::span<const Vec2> inputs);
+  bool open_loop() const { return open_loop_; }
+
   bool finished() const { return done_; }
   long cycle() const { return k_; }
   long cycles_total() const { return N_; }
@@ -73,6 +81,7 @@ class Simulation {
   bool fail(RunStatus s, std::string message);
   // Integrates x over [t, t + T] under rhs_.Q; false with a run status set on failure.
   bool integrate(Vec4& x, long k, double t);
+  ControlOutput recorded_input(long k) const;
 
   ExperimentConfig c_;
   NominalTrajectory nominal_;
@@ -86,6 +95,8 @@ class Simulation {
   Vec4 x_;
   Vec2 f_prev_ = Vec2::Zero();
   bool done_ = false;
+  bool open_loop_ = false;
+  std::span<const Vec2> inputs_;
   RunStatus status_ = RunStatus::ok;
   std::string message_;
 };
