@@ -13,6 +13,8 @@ set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
 
 option(SGFPT_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(SGFPT_NATIVE "Compile for this machine's CPU (-march=native)" OFF)
+option(SGFPT_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+option(SGFPT_FUZZ "Build only the libFuzzer targets of fuzz/ (clang; preset fuzz)" OFF)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3.11 REQUIRED)
@@ -43,13 +45,21 @@ target_link_libraries(sgfpt_core PUBLIC Eigen3::Eigen sgfpt_sundials PRIVATE sgf
 file(GLOB SGFPT_EXPERIMENT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/experiment/*.cpp)
 add_library(sgfpt_experiment ${SGFPT_EXPERIMENT_SOURCES})
 target_link_libraries(sgfpt_experiment PUBLIC sgfpt_core nlohmann_json::nlohmann_json fmt::fmt PRIVATE sgfpt_warnings)
+find_package(PkgConfig REQUIRED)  # fuzzylite: FLL/FIS files (issue 7); an imported target, so its headers are SYSTEM includes
+pkg_check_modules(FUZZYLITE REQUIRED IMPORTED_TARGET fuzzylite)
+target_link_libraries(sgfpt_experiment PUBLIC PkgConfig::FUZZYLITE)
+
+if(SGFPT_FUZZ)  # the libraries and fuzz/ only: no CLI, tests or benchmarks (issue 8)
+  add_subdirectory(fuzz)
+  return()
+endif()
 
 # Each subcommand is a src/cli/cmd_*.cpp that registers itself.
 file(GLOB SGFPT_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/cli/*.cpp)
 add_executable(sgfpt ${SGFPT_CLI_SOURCES})
 target_link_libraries(sgfpt PRIVATE sgfpt_experiment CLI11::CLI11 sgfpt_warnings)
 
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/benchmarks/CMakeLists.txt)
+if(SGFPT_BUILD_BENCHMARKS AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/benchmarks/CMakeLists.txt)
   add_subdirectory(benchmarks)
 endif()
 

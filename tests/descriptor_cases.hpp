@@ -84,6 +84,11 @@ inline BadCase erase_case(std::string name, std::string path, std::string messag
   return {std::move(name), [path](json& j) { erase_at(j, path); }, path, std::move(message)};
 }
 
+// A file of tests/data/fuzzy (absolute, so that it does not depend on the descriptor's place).
+inline std::string fuzzy_data(const std::string& name) {
+  return std::string(SGFPT_SOURCE_DIR) + "/tests/data/fuzzy/" + name;
+}
+
 inline std::vector<BadCase> bad_cases() {
   const std::string adaptation = "/controller/adaptation";
   const std::string sigmoid = adaptation + "/sigmoid";
@@ -226,6 +231,25 @@ inline std::vector<BadCase> bad_cases() {
       // there is exactly one fixed point x*. F(-1) - (-1) = -0.1 < 0 and
       // F(-1.1) - (-1.1) = -3 tanh(-0.1) - 1.1 + 1.1 = 0.299 > 0, so x* is in (-1.1, -1) and
       // |x* + 1| < 0.1, hence |F'(x*)| = 3 sech^2(x* + 1) > 3 sech^2(0.1) = 2.97 > 1.
+      // fuzzy systems from files (issue 7): every problem at .../file, exit 2 from the CLI
+      set_case("FuzzyFileNotFoundAbsolute", sin, {{"file", "/nonexistent/sgfpt/mu_s.fll"}}, sin + "/file",
+               "No such file"),
+      set_case("FuzzyFileUnknownExtension", sin, {{"file", fuzzy_data("README.md")}},
+               sin + "/file", "expected a fuzzylite .fll or a MATLAB .fis file"),
+      set_case("FuzzyFileParseFailure", sin, {{"file", fuzzy_data("bad_parse.fll")}},
+               sin + "/file", "cannot parse"),
+      set_case("FuzzyFileTwoInputs", sin, {{"file", fuzzy_data("two_inputs.fll")}},
+               sin + "/file", "has 2 input variables and 1 output variable"),
+      set_case("FuzzyFileNoVariables", "/controller/model/fuzzy/cos",
+               {{"file", fuzzy_data("no_variables.fis")}}, "/controller/model/fuzzy/cos/file",
+               "exactly one input and one output"),
+      set_case("FuzzyFileNotReady", sin, {{"file", fuzzy_data("not_ready.fll")}}, sin + "/file",
+               "not ready: Output variable <y> has no defuzzifier"),
+      set_case("FuzzyFileNotString", sin, {{"file", 9}}, sin + "/file", "expected a string"),
+      set_case("FuzzyFileWithPartitionRules", sin, {{"file", fuzzy_data("mamdani.fll")}, {"rules", 9}},
+               sin + "/rules", "does not apply to a fuzzy system read from a file"),
+      set_case("FuzzyPartitionWithFile", sin, {{"rules", 9}, {"membership", "triangle"}, {"file", 1}},
+               sin + "/file", "expected a string"),
       set_case("NoContractiveFixedPoint", sigmoid,
                {{"kind", "stretched"}, {"B", -3.0}, {"a", 1.0}, {"b", 1.0}, {"K", -1.1}}, sigmoid,
                "no contractive fixed point"),

@@ -13,6 +13,7 @@
 #include <system_error>
 #include <vector>
 
+#include "experiment/descriptor_fuzzy.hpp"
 #include "experiment/descriptor_reader.hpp"
 #include "integrators/erk_tables.hpp"
 #include "sgfpt/sigmoid/fixed_point.hpp"
@@ -43,7 +44,6 @@ constexpr std::string_view kLambdaKeys[] = {"lambda"};
 constexpr std::string_view kControllerKeys[] = {"period", "response", "model", "adaptation"};
 constexpr std::string_view kModelKeys[] = {"kind", "m", "L", "g", "h_const", "fuzzy"};
 constexpr std::string_view kFuzzyKeys[] = {"sin", "cos"};
-constexpr std::string_view kPartitionKeys[] = {"membership", "rules", "range", "sigma"};
 constexpr std::string_view kTunerKeys[] = {"kind",      "beta",     "decrease",
                                            "increase", "alpha_min", "alpha_max"};
 // Integrator keys per kind (index = IntegratorKind); kIntegratorAll is their union.
@@ -147,32 +147,7 @@ void read_initial_state(const Object& o, ExperimentConfig& c) {
   o.pair("qdot", c.initial_qdot);
 }
 
-void read_partition(const Object& o, FuzzyPartition& p) {
-  o.check_keys(kPartitionKeys);
-  const bool membership_ok = o.enumeration("membership", p.membership);
-  const bool rules_ok = o.integer("rules", p.rules, detail::at_least(2));
-  bool range_ok = o.pair("range", p.range);
-  if (range_ok && !(p.range[0] < p.range[1])) {
-    o.issues().add(o.at("range"), std::string("expected a range [lo, hi] with lo < hi, got ") +
-                                      (p.range[0] == p.range[1] ? "an empty" : "a reversed") +
-                                      " range [" + number_text(p.range[0]) + ", " +
-                                      number_text(p.range[1]) + "]");
-    range_ok = false;
-  }
-  p.sigma = 0.0;
-  if (!membership_ok) return;
-  if (p.membership != Membership::gaussian) {
-    if (o.has("sigma")) {
-      o.issues().add(o.at("sigma"), "'sigma' applies only to membership 'gaussian', not '" +
-                                        std::string(name_of(p.membership)) + "'");
-    }
-    return;
-  }
-  if (rules_ok && range_ok) p.sigma = (p.range[1] - p.range[0]) / (p.rules - 1) / 2.0;
-  o.number("sigma", p.sigma, positive);
-}
-
-void read_model(const Object& o, ModelConfig& m) {
+void read_model(const Object& o, ModelConfig& m, const std::filesystem::path& base) {
   o.check_keys(kModelKeys);
   o.enumeration("kind", m.kind, /*required=*/true);
   o.number("m", m.m, positive);
@@ -181,8 +156,8 @@ void read_model(const Object& o, ModelConfig& m) {
   o.pair("h_const", m.h_const);
   const Object fuzzy = o.object("fuzzy");
   fuzzy.check_keys(kFuzzyKeys);
-  read_partition(fuzzy.object("sin"), m.fuzzy_sin);
-  read_partition(fuzzy.object("cos"), m.fuzzy_cos);
+  detail::read_fuzzy_slot(fuzzy.object("sin"), m.fuzzy_sin, base);
+  detail::read_fuzzy_slot(fuzzy.object("cos"), m.fuzzy_cos, base);
 }
 
 void read_sigmoid(const Object& o, SigmoidConfig& s) {
@@ -293,11 +268,11 @@ void read_adaptation(const Object& o, AdaptationConfig& a) {
   read_tuner(o.object("tuner"), a.tuner, a.scaling, scaling_ok);
 }
 
-bool read_controller(const Object& o, ControllerConfig& c) {
+bool read_controller(const Object& o, ControllerConfig& c, const std::filesystem::path& base) {
   o.check_keys(kControllerKeys);
   const bool period_ok = o.number("period", c.period, positive);
   o.enumeration("response", c.response);
-  read_model(o.object("model"), c.model);
+  read_model(o.object("model"), c.model, base);
   read_adaptation(o.object("adaptation"), c.adaptation);
   return period_ok;
 }
@@ -357,7 +332,7 @@ void read_integrator(const Object& o, IntegratorConfig& i, const double* period)
 
 }  // namespace
 
-ExperimentConfig parse_descriptor(const json& j) {
+ExperimentConfig parse_descriptor(const json& j, const std::filesystem::path& base) {
   Issues issues;
   ExperimentConfig c;
   const Object root(&j, "", issues);
@@ -372,7 +347,7 @@ ExperimentConfig parse_descriptor(const json& j) {
   const Object kinematics = root.object("kinematics");
   kinematics.check_keys(kLambdaKeys);
   kinematics.number("lambda", c.lambda, positive);  // paper Table II
-  const bool period_ok = read_controller(root.object("controller"), c.controller);
+  const bool period_ok = read_controller(root.object("controller"), c.controller, base);
   read_integrator(root.object("integrator"), c.integrator,
                   period_ok ? &c.controller.period : nullptr);
   if (duration_ok && period_ok && c.duration < c.controller.period * (1.0 - 1e-9)) {
@@ -416,7 +391,7 @@ ExperimentConfig load_descriptor(const std::filesystem::path& file) {
     for (Issue& issue : issues) issue.message = file.string() + ": " + issue.message;
     throw DescriptorError(std::move(issues));
   }
-  return parse_descriptor(j);
+  return parse_descriptor(j, file.parent_path());
 }
 
 }  // namespace sgfpt::experiment

@@ -15,10 +15,11 @@ namespace sgfpt::experiment {
 
 // Validates the whole descriptor and fills in every default (SPEC 1-9). Throws DescriptorError
 // listing every problem found (unknown keys, wrong types, out-of-range values, inconsistent
-// fields), each at its JSON pointer.
-ExperimentConfig parse_descriptor(const nlohmann::json& j);
+// fields), each at its JSON pointer. Fuzzy files (/controller/model/fuzzy/{sin,cos}/file) are
+// read relative to `base` (empty: the current directory).
+ExperimentConfig parse_descriptor(const nlohmann::json& j, const std::filesystem::path& base = {});
 
-// Reads and parses a descriptor file. An unreadable file, a JSON syntax error (with line, column
+// Reads and parses a descriptor file (fuzzy files relative to its directory). An unreadable file, a JSON syntax error (with line, column
 // and byte), a duplicate key or a number out of double range is a DescriptorError too.
 ExperimentConfig load_descriptor(const std::filesystem::path& file);
 

@@ -3,6 +3,7 @@
 #include <string>
 
 #include "experiment/enum_names.hpp"
+#include "sgfpt/fuzzy/fuzzy_system.hpp"
 
 namespace sgfpt::experiment {
 
@@ -23,6 +24,7 @@ json coordinate(const NominalCoordinate& c) {
 }
 
 json partition(const FuzzyPartition& p) {
+  if (p.system) return {{"file", p.system->origin}};  // absolute: see descriptor_fuzzy.cpp
   json j = {{"membership", name(p.membership)}, {"rules", p.rules}, {"range", pair(p.range)}};
   if (p.membership == Membership::gaussian) j["sigma"] = p.sigma;
   return j;

@@ -41,6 +41,18 @@ struct Reader {
     }
   }
 
+  static void absolutize_fuzzy_files(json& d, const fs::path& base) {
+    const json::json_pointer fuzzy("/controller/model/fuzzy");
+    if (!d.contains(fuzzy) || !d[fuzzy].is_object()) return;
+    for (const char* f : {"sin", "cos"}) {
+      if (!d[fuzzy].contains(f)) continue;  // operator[] would insert a null
+      json& slot = d[fuzzy][f];
+      if (!slot.is_object() || !slot.contains("file") || !slot["file"].is_string()) continue;
+      const fs::path path = slot["file"].get<std::string>();
+      if (path.is_relative()) slot["file"] = (base / path).lexically_normal().string();
+    }
+  }
+
   // A descriptor given inline or as a path (relative to the suite file). Returns false after
   // adding issues when it cannot be read or is invalid.
   bool descriptor(const ordered_json& v, const std::string& ptr, json& out, ExperimentConfig& c) {
@@ -71,6 +83,9 @@ struct Reader {
                    type_name(json(v)));
       return false;
     }
+    // Fuzzy files are relative to their descriptor: make them absolute, so that the runs
+    // generated from `out` (parsed later without a base directory) find them.
+    absolutize_fuzzy_files(out, file.empty() ? dir : (fs::path(file).is_absolute() ? fs::path(file) : dir / file).parent_path());
     try {
       c = parse_descriptor(out);
     } catch (const DescriptorError& e) {

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <array>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -27,11 +28,16 @@ struct NominalCoordinate {  // SPEC 2: offset + sum of harmonic terms
 
 enum class Membership { triangle, gaussian };
 
+struct FuzzySystem;  // sgfpt/fuzzy/fuzzy_system.hpp
+
 struct FuzzyPartition {  // SPEC 5.1
   Membership membership = Membership::triangle;
   int rules = 9;
   std::array<double, 2> range{-3.141592653589793, 3.141592653589793};
   double sigma = 0.0;  // gaussian only; resolved to half the node spacing when not given
+  // A fuzzy system read from a file instead of the built-in partition (the experiment layer
+  // sets it; `rules` and `range` then tell its rule count and input range, for display).
+  std::shared_ptr<const FuzzySystem> system;
 };
 
 enum class ModelKind { exact, analytic, affine, soft, fully_soft };

@@ -1,52 +1,95 @@
 // Zero-order Takagi–Sugeno approximator of a scalar function (SPEC 5.1): rules
-// "if x is M_i then y = y_i" on uniform nodes c_i, weighted-average defuzzification.
+// "if x is M_i then y = y_i" on uniform nodes c_i, weighted-average defuzzification — or, when
+// the partition carries a fuzzy system read from a file, that system (compiled, or one instance
+// of its external engine per approximator: copies make their own).
 #pragma once
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <memory>
+#include <utility>
 #include <vector>
 
 #include "sgfpt/config.hpp"
+#include "sgfpt/fuzzy/fuzzy_system.hpp"
+#include "sgfpt/fuzzy/uniform_partition.hpp"
 
 namespace sgfpt {
 
 class FuzzyApproximator {
  public:
-  // Consequents y_i = f(c_i) of the approximated function f at the nodes.
+  // Consequents y_i = f(c_i) of the approximated function f at the nodes (unused for a file).
   template <class Function>
-  FuzzyApproximator(const FuzzyPartition& p, Function&& f)
-      : membership_(p.membership), lo_(p.range[0]), hi_(p.range[1]),
-        h_((p.range[1] - p.range[0]) / (p.rules - 1)),
-        sigma_(p.sigma > 0.0 ? p.sigma : h_ / 2.0) {  // default: half the node spacing
-    nodes_.resize(static_cast<size_t>(p.rules));
-    y_.resize(nodes_.size());
-    for (size_t i = 0; i < nodes_.size(); ++i) {
-      nodes_[i] = lo_ + h_ * static_cast<double>(i);
-      y_[i] = f(nodes_[i]);
+  FuzzyApproximator(const FuzzyPartition& p, Function&& f) : system_(p.system) {
+    if (system_) {
+      init_system();
+      return;
     }
-    nodes_.back() = hi_;
-    y_.back() = f(hi_);
+    kind_ = p.membership == Membership::triangle ? Kind::triangle : Kind::gaussian;
+    lo_ = p.range[0];
+    hi_ = p.range[1];
+    h_ = (p.range[1] - p.range[0]) / (p.rules - 1);
+    sigma_ = p.sigma > 0.0 ? p.sigma : h_ / 2.0;  // default: half the node spacing
+    nodes_ = uniform_nodes(lo_, hi_, static_cast<size_t>(p.rules));
+    y_.resize(nodes_.size());
+    for (size_t i = 0; i < nodes_.size(); ++i) y_[i] = f(nodes_[i]);
     two_sigma2_ = 2.0 * sigma_ * sigma_;
   }
 
+  FuzzyApproximator(const FuzzyApproximator& o)
+      : kind_(o.kind_), lo_(o.lo_), hi_(o.hi_), h_(o.h_), sigma_(o.sigma_),
+        two_sigma2_(o.two_sigma2_), nodes_(o.nodes_), y_(o.y_), system_(o.system_),
+        compiled_(o.compiled_), engine_(o.kind_ == Kind::engine ? o.system_->make_evaluator()
+                                                                 : nullptr) {}
+  FuzzyApproximator(FuzzyApproximator&&) noexcept = default;
+  FuzzyApproximator& operator=(FuzzyApproximator o) noexcept {
+    swap(o);
+    return *this;
+  }
+  ~FuzzyApproximator() = default;
+
+  // Built-in partitions clamp x to their range; a file's system does what the file says.
+  // Evaluating the external engine of a file mutates it: one approximator per thread.
   double operator()(double x) const {
-    x = std::clamp(x, lo_, hi_);  // inputs outside the range are clamped to it
-    return membership_ == Membership::triangle ? triangle(x) : gaussian(x);
+    switch (kind_) {
+      case Kind::triangle:  // only the two rules around x fire, with degrees 1 − w and w
+        return uniform_interpolation(std::clamp(x, lo_, hi_), lo_, h_, nodes_, y_);
+      case Kind::gaussian:
+        return gaussian(std::clamp(x, lo_, hi_));
+      case Kind::compiled:
+        return (*compiled_)(x);
+      case Kind::engine:
+        return engine_->evaluate(x);
+    }
+    return std::numeric_limits<double>::quiet_NaN();
   }
 
+  // Built-in: the nodes and consequents. Compiled file: each rule's peak and its consequent
+  // there. External engine: none.
   const std::vector<double>& nodes() const { return nodes_; }
   const std::vector<double>& consequents() const { return y_; }
   double membership(size_t i, double x) const;
+  // The system read from a file, when there is one.
+  const FuzzySystem* system() const { return system_.get(); }
 
  private:
-  // Triangles forming a partition of unity: only the two rules around x fire, with degrees
-  // 1 − w and w, so the weighted average is the linear interpolation of the consequents.
-  double triangle(double x) const {
-    const size_t last = nodes_.size() - 2;
-    size_t i = static_cast<size_t>(std::floor((x - lo_) / h_));
-    if (i > last) i = last;
-    const double w = (x - nodes_[i]) / h_;
-    return (1.0 - w) * y_[i] + w * y_[i + 1];
+  enum class Kind { triangle, gaussian, compiled, engine };
+
+  void init_system() {
+    lo_ = system_->input_range[0];
+    hi_ = system_->input_range[1];
+    if (!system_->compiled) {
+      kind_ = Kind::engine;
+      engine_ = system_->make_evaluator();
+      return;
+    }
+    kind_ = Kind::compiled;
+    compiled_ = &*system_->compiled;
+    for (const TakagiSugenoRule& r : compiled_->rules) {
+      nodes_.push_back(r.antecedent.center());
+      y_.push_back(r.consequent.at(nodes_.back()));
+    }
   }
 
   double gaussian(double x) const {
@@ -60,18 +103,44 @@ class FuzzyApproximator {
     return num / den;
   }
 
-  Membership membership_;
-  double lo_, hi_, h_, sigma_, two_sigma2_ = 0.0;
+  void swap(FuzzyApproximator& o) noexcept {
+    std::swap(kind_, o.kind_);
+    std::swap(lo_, o.lo_);
+    std::swap(hi_, o.hi_);
+    std::swap(h_, o.h_);
+    std::swap(sigma_, o.sigma_);
+    std::swap(two_sigma2_, o.two_sigma2_);
+    nodes_.swap(o.nodes_);
+    y_.swap(o.y_);
+    system_.swap(o.system_);
+    std::swap(compiled_, o.compiled_);
+    engine_.swap(o.engine_);
+  }
+
+  Kind kind_ = Kind::triangle;
+  double lo_ = 0.0, hi_ = 0.0, h_ = 0.0, sigma_ = 0.0, two_sigma2_ = 0.0;
   std::vector<double> nodes_, y_;
+  std::shared_ptr<const FuzzySystem> system_;
+  const TakagiSugenoSystem* compiled_ = nullptr;  // in *system_
+  std::unique_ptr<ScalarEvaluator> engine_;       // this approximator's own instance
 };
 
 inline double FuzzyApproximator::membership(size_t i, double x) const {
-  x = std::clamp(x, lo_, hi_);
-  if (membership_ == Membership::gaussian) {
-    const double d = x - nodes_[i];
-    return std::exp(-(d * d) / two_sigma2_);
+  switch (kind_) {
+    case Kind::triangle:
+      x = std::clamp(x, lo_, hi_);
+      return std::max(0.0, 1.0 - std::fabs(x - nodes_[i]) / h_);
+    case Kind::gaussian: {
+      x = std::clamp(x, lo_, hi_);
+      const double d = x - nodes_[i];
+      return std::exp(-(d * d) / two_sigma2_);
+    }
+    case Kind::compiled:
+      return compiled_->rules[i].antecedent.membership(x, compiled_->tolerance);
+    case Kind::engine:
+      break;
   }
-  return std::max(0.0, 1.0 - std::fabs(x - nodes_[i]) / h_);
+  return std::numeric_limits<double>::quiet_NaN();
 }
 
 }  // namespace sgfpt

@@ -1,0 +1,65 @@
+// `sgfpt accuracy STUDY.json --out DIR [--force] [--quiet] [--gnuplot PATH]` (SPEC 12, issue 3):
+// candidate integrators against a tight CVODE reference, closed and open loop. Exit codes:
+// 0 the study completed (candidate runs that failed numerically are rows with empty errors,
+// listed in DIR/failures.csv), 2 an invalid study (nothing written), 3 the reference run
+// failed (nothing written), 1 a file-system error.
+#include <filesystem>
+#include <memory>
+
+#include <fmt/format.h>
+
+#include "cli/command.hpp"
+#include "experiment/accuracy.hpp"
+
+namespace sgfpt::cli {
+namespace {
+
+namespace ex = sgfpt::experiment;
+
+struct AccuracyOptions {
+  std::string file, out, gnuplot;
+  bool force = false, quiet = false;
+};
+
+int run(const AccuracyOptions& o) {
+  const ex::AccuracyStudy study = ex::load_study(o.file);  // validates before touching disk
+  if (std::filesystem::exists(o.out) && !o.force) {
+    fmt::print(stderr, "error: {} exists; pass --force to replace it\n", o.out);
+    return kExitBadInput;
+  }
+  ex::AccuracyProgress progress;
+  if (!o.quiet) progress = [](const std::string& line) { fmt::print(stderr, "{}\n", line); };
+  ex::AccuracyResult result;
+  try {
+    result = ex::run_study(study, progress);
+  } catch (const ex::ReferenceFailed& e) {
+    fmt::print(stderr, "{}: {}\n", study.name, e.what());
+    return kExitRunFailed;
+  }
+  const std::string figure = ex::write_study(study, result, o.out, o.force, o.gnuplot);
+  for (const std::string& w : ex::reference_warnings(result)) fmt::print(stderr, "warning: {}\n", w);
+  if (!figure.empty()) fmt::print(stderr, "warning: {}\n", figure);
+  if (!o.quiet) {
+    long failed = 0;
+    for (const ex::AccuracyRow& r : result.rows) failed += r.error ? 0 : 1;
+    fmt::print("{}: {} candidate runs ({} failed) in {:.1f} s -> {}\n", study.name,
+               result.rows.size(), failed, result.wall_time_s, o.out);
+  }
+  return kExitOk;
+}
+
+const Registrar accuracy_command{{[](CLI::App& app) -> std::function<int()> {
+  auto o = std::make_shared<AccuracyOptions>();
+  CLI::App* sub = app.add_subcommand(
+      "accuracy", "accuracy study: candidate integrators against a tight CVODE reference, closed "
+                  "and open loop (accuracy.csv, orders.csv, reference.json, work_precision.png)");
+  sub->add_option("study", o->file, "accuracy study (JSON)")->required();
+  sub->add_option("--out,-o", o->out, "output directory (must not exist unless --force)")->required();
+  sub->add_flag("--force", o->force, "replace an existing output directory");
+  sub->add_flag("--quiet,-q", o->quiet, "no progress lines (warnings are still printed)");
+  sub->add_option("--gnuplot", o->gnuplot, "the gnuplot program (default: gnuplot on PATH)");
+  return [o] { return run(*o); };
+}, 35}};
+
+}  // namespace
+}  // namespace sgfpt::cli

@@ -1,0 +1,95 @@
+// `sgfpt fuzzy export MODEL.json --format fll|fis [--function sin|cos] [--out PATH]`: the
+// built-in approximators μs, μc (SPEC 5.1) as fuzzylite FLL or MATLAB FIS files. MODEL.json is
+// a whole descriptor or a /controller/model object. With --function, that one system goes to
+// --out FILE (or stdout); without, both go to --out DIR as mu_s.EXT and mu_c.EXT.
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <string>
+
+#include <fmt/format.h>
+
+#include "cli/command.hpp"
+#include "experiment/fuzzy_export.hpp"
+#include "experiment/run_writer.hpp"
+
+namespace sgfpt::cli {
+namespace {
+
+namespace ex = sgfpt::experiment;
+namespace fs = std::filesystem;
+
+struct ExportOptions {
+  std::string model, format, function, out;
+};
+
+double sine(double x) { return std::sin(x); }
+double cosine(double x) { return std::cos(x); }
+
+void write(const fs::path& file, const std::string& text) {
+  std::ofstream o(file, std::ios::binary);
+  o << text;
+  o.close();
+  if (!o) throw ex::IoError("cannot write " + file.string());
+}
+
+int export_fuzzy(const ExportOptions& o) {
+  const ModelConfig m = ex::load_model_file(o.model);
+  const ex::FuzzyFormat format = o.format == "fll" ? ex::FuzzyFormat::fll : ex::FuzzyFormat::fis;
+  const std::string ext = o.format;
+  struct Slot {
+    std::string key, name;
+    const FuzzyPartition* p;
+    double (*f)(double);
+  };
+  const Slot slots[] = {{"sin", "mu_s", &m.fuzzy_sin, sine}, {"cos", "mu_c", &m.fuzzy_cos, cosine}};
+  if (o.function.empty() && o.out.empty()) {
+    fmt::print(stderr, "error: give --function sin|cos, or --out DIR for both\n");
+    return kExitBadInput;
+  }
+  for (const Slot& s : slots) {
+    if (!o.function.empty() && o.function != s.key) continue;
+    if (s.p->system) {
+      fmt::print(stderr, "error: /controller/model/fuzzy/{} is read from a file; only built-in "
+                         "partitions are exported\n", s.key);
+      return kExitBadInput;
+    }
+  }
+  for (const Slot& s : slots) {
+    if (!o.function.empty() && o.function != s.key) continue;
+    const std::string text = ex::export_fuzzy(
+        *s.p, s.f, format, s.name,
+        fmt::format("{} of {}: the built-in approximator of {}(x) (sgfpt, SPEC 5.1)", s.name,
+                    fs::path(o.model).filename().string(), s.key));
+    if (!o.function.empty()) {
+      if (o.out.empty()) {
+        std::cout << text;
+      } else {
+        write(o.out, text);
+      }
+      return kExitOk;
+    }
+    std::error_code ec;
+    fs::create_directories(o.out, ec);
+    if (ec) throw ex::IoError(fmt::format("cannot create {}: {}", o.out, ec.message()));
+    write(fs::path(o.out) / (s.name + "." + ext), text);
+  }
+  return kExitOk;
+}
+
+const Registrar fuzzy_command{{[](CLI::App& app) -> std::function<int()> {
+  auto o = std::make_shared<ExportOptions>();
+  CLI::App* sub = app.add_subcommand("fuzzy", "fuzzy approximators: export the built-in ones as FLL / FIS files");
+  sub->require_subcommand(1);
+  CLI::App* exp = sub->add_subcommand("export", "write mu_s / mu_c of MODEL.json (a descriptor or a /controller/model object) as fuzzylite FLL or MATLAB FIS");
+  exp->add_option("model", o->model, "descriptor or model object (JSON)")->required();
+  exp->add_option("--format", o->format, "fll or fis")->required()->check(CLI::IsMember({"fll", "fis"}));
+  exp->add_option("--function", o->function, "only mu_s (sin) or mu_c (cos)")->check(CLI::IsMember({"sin", "cos"}));
+  exp->add_option("--out,-o", o->out, "with --function: the file (default stdout); without: the directory for mu_s.EXT, mu_c.EXT");
+  return [o] { return export_fuzzy(*o); };
+}, 60}};
+
+}  // namespace
+}  // namespace sgfpt::cli

@@ -1,0 +1,257 @@
+// One typed test suite over every integrator kind (issue 3; the shape of Drake's
+// explicit_error_controlled_integrator_test): fixed-step kinds show their convergence order,
+// adaptive kinds meet their tolerance, on two problems with a known solution:
+//  * the harmonic oscillator y'' = −y (exact: cos t), through the generic interfaces (the
+//    fixed-step templates on a callable, the SUNDIALS wrappers on an OdeSystem);
+//  * the pendulum plant in open loop under a constant Q, through the Simulation exactly as an
+//    accuracy study drives it, against CVODE at rtol 1e-13 (exact Q(t) for a known q(t) would
+//    need a continuous input; a held constant Q keeps the problem smooth, and a long period of
+//    0.2 s means few re-initialisations, so that the reference is good to ~1e-12).
+#include <cmath>
+#include <cstdio>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "experiment/accuracy.hpp"
+#include "experiment/descriptor.hpp"
+#include "integrators/arkode.hpp"
+#include "integrators/cvode.hpp"
+
+namespace {
+
+using namespace sgfpt;
+namespace ex = sgfpt::experiment;
+
+// ---- the integrator kinds ----
+
+template <IntegratorKind K>
+struct FixedKind {
+  static constexpr bool fixed = true;
+  static IntegratorConfig config(double h) {
+    IntegratorConfig c;
+    c.kind = K;
+    c.step = h;
+    return c;
+  }
+  static int order() { return K == IntegratorKind::rk4 ? 4 : 1; }
+};
+using EulerKind = FixedKind<IntegratorKind::euler>;
+using SemiImplicitEulerKind = FixedKind<IntegratorKind::semi_implicit_euler>;
+using Rk4Kind = FixedKind<IntegratorKind::rk4>;
+
+template <CvodeMethod M>
+struct CvodeKind {
+  static constexpr bool fixed = false;
+  static IntegratorConfig config(double rtol) {
+    IntegratorConfig c;
+    c.kind = IntegratorKind::cvode;
+    c.method = M;
+    c.rtol = rtol;
+    c.atol = rtol * 1e-2;
+    c.max_steps = 100000;
+    return c;
+  }
+};
+
+// The table names as types (a string cannot be a template argument portably).
+#define SGFPT_TABLE(Name, id) struct Name { static constexpr const char* name = "ARKODE_" id; };
+SGFPT_TABLE(HeunEuler, "HEUN_EULER_2_1_2")
+SGFPT_TABLE(BogackiShampine, "BOGACKI_SHAMPINE_4_2_3")
+SGFPT_TABLE(KnothWolke, "KNOTH_WOLKE_3_3")
+SGFPT_TABLE(Zonneveld, "ZONNEVELD_5_3_4")
+SGFPT_TABLE(SayfyAburub, "SAYFY_ABURUB_6_3_4")  // run on ARKStep (ERKStep 6.4 mishandles it)
+SGFPT_TABLE(DormandPrince, "DORMAND_PRINCE_7_4_5")
+SGFPT_TABLE(Verner, "VERNER_8_5_6")
+#undef SGFPT_TABLE
+
+template <class Table, bool Fixed>
+struct ArkodeKind {
+  static constexpr bool fixed = Fixed;
+  static IntegratorConfig config(double setting) {
+    IntegratorConfig c;
+    c.kind = IntegratorKind::arkode;
+    c.table = Table::name;
+    c.fixed_step = Fixed;
+    c.step = setting;
+    c.rtol = setting;
+    c.atol = setting * 1e-2;
+    c.max_steps = 100000;
+    return c;
+  }
+  static int order() { return erk_table_info(Table::name).order; }
+};
+
+// ---- problem 1: the harmonic oscillator through the generic interfaces ----
+
+constexpr double kOscillatorEnd = 2.0;
+
+struct OscillatorOde final : OdeSystem {
+  int dimension() const override { return 2; }
+  bool rhs(double, const double* y, double* ydot) override {
+    ydot[0] = y[1];
+    ydot[1] = -y[0];
+    return true;
+  }
+};
+
+double oscillator_error(const double* y) {
+  return std::max(std::fabs(y[0] - std::cos(kOscillatorEnd)),
+                  std::fabs(y[1] + std::sin(kOscillatorEnd)));
+}
+
+template <class Stepper>
+double fixed_template_error(double h) {
+  auto f = [](const Vec2& x) { return Vec2(x[1], -x[0]); };
+  Vec2 x(1.0, 0.0);
+  for (long i = 0, n = std::lround(kOscillatorEnd / h); i < n; ++i) Stepper::step(f, x, h);
+  return oscillator_error(x.data());
+}
+
+template <class Kind>
+double oscillator_run(double setting) {
+  const IntegratorConfig c = Kind::config(setting);
+  switch (c.kind) {
+    case IntegratorKind::euler: return fixed_template_error<Euler>(setting);
+    case IntegratorKind::semi_implicit_euler: return fixed_template_error<SemiImplicitEuler>(setting);
+    case IntegratorKind::rk4: return fixed_template_error<Rk4>(setting);
+    default: break;
+  }
+  OscillatorOde ode;
+  double y[2] = {1.0, 0.0};
+  IntegrationStatus status;
+  if (c.kind == IntegratorKind::cvode) {
+    CvodeIntegrator::Settings s;
+    s.method = c.method == CvodeMethod::adams ? CvodeIntegrator::Settings::Method::adams
+                                              : CvodeIntegrator::Settings::Method::bdf;
+    s.rtol = c.rtol;
+    s.atol = {c.atol};
+    s.max_steps = c.max_steps;
+    CvodeIntegrator cvode(ode, s);
+    cvode.reset(0.0, y);
+    status = cvode.advance_to(kOscillatorEnd, y);
+  } else {
+    ArkodeIntegrator::Settings s;
+    s.table = c.table;
+    s.fixed_step = c.fixed_step ? c.step : 0.0;
+    s.rtol = c.rtol;
+    s.atol = {c.atol};
+    s.max_steps = c.max_steps;
+    ArkodeIntegrator arkode(ode, s);
+    arkode.reset(0.0, y);
+    status = arkode.advance_to(kOscillatorEnd, y);
+  }
+  EXPECT_TRUE(status.ok()) << status.message;
+  return oscillator_error(y);
+}
+
+// ---- problem 2: the pendulum in open loop under a constant Q ----
+
+constexpr double kPeriod = 0.2;
+
+ExperimentConfig pendulum_experiment() {
+  return ex::parse_descriptor(nlohmann::json::parse(R"({
+    "name": "constant_Q", "duration": 2.0,
+    "trajectory": {"q1": {"offset": 0.9, "terms": []}, "q2": {"offset": 0.0, "terms": []}},
+    "initial_state": {"q": [0.95, -0.05], "qdot": [0.8, 1.0]},
+    "controller": {"period": 0.2, "model": {"kind": "affine"}},
+    "integrator": {"kind": "euler", "step": 0.2}})"));
+}
+
+const std::vector<Vec2>& constant_inputs() {
+  static const std::vector<Vec2> Q(10, Vec2(5.5, 0.2));  // q1 swings about asin(5.5/(m g L))
+  return Q;
+}
+
+const ex::Trajectory& pendulum_reference() {
+  static const ex::Trajectory ref = [] {
+    IntegratorConfig c = CvodeKind<CvodeMethod::adams>::config(1e-13);
+    c.atol = 1e-15;
+    return ex::simulate(pendulum_experiment(), c, &constant_inputs());
+  }();
+  return ref;
+}
+
+template <class Kind>
+double pendulum_run(double setting) {
+  const ex::Trajectory t = ex::simulate(pendulum_experiment(), Kind::config(setting), &constant_inputs());
+  EXPECT_TRUE(t.ok()) << t.summary.message;
+  const auto e = ex::compare(t, pendulum_reference());
+  return e ? e->max : NAN;
+}
+
+// ---- the checks ----
+
+double fitted_slope(const std::vector<double>& steps, const std::vector<double>& errors) {
+  double sx = 0, sy = 0, sxx = 0, sxy = 0;
+  for (std::size_t i = 0; i < steps.size(); ++i) {
+    const double x = std::log(steps[i]), y = std::log(errors[i]);
+    sx += x; sy += y; sxx += x * x; sxy += x * y;
+  }
+  const double n = static_cast<double>(steps.size());
+  return (n * sxy - sx * sy) / (n * sxx - sx * sx);
+}
+
+// Coarsest step per order: errors stay well above round-off and the reference's error, and
+// in the asymptotic regime. Pendulum steps divide the period (0.2 / n).
+double oscillator_coarsest(int order) {
+  constexpr double h[] = {0, 2e-3, 2e-2, 5e-2, 1e-1, 2e-1, 2.5e-1};
+  return h[order];
+}
+double pendulum_coarsest(int order) {
+  constexpr double n[] = {0, 200, 20, 10, 5, 2, 1};
+  return kPeriod / n[order];
+}
+
+template <class Kind>
+void expect_order(double (*run)(double), double coarsest, const char* problem) {
+  std::vector<double> steps, errors;
+  for (double h = coarsest; steps.size() < 4; h /= 2) {
+    steps.push_back(h);
+    errors.push_back(run(h));
+  }
+  const double slope = fitted_slope(steps, errors);
+  std::printf("%s order %d: %.3g %.3g %.3g %.3g slope %.3f\n", problem, Kind::order(), errors[0], errors[1], errors[2], errors[3], slope);
+  EXPECT_NEAR(slope, Kind::order(), 0.3)
+      << problem << ": errors " << errors[0] << " … " << errors[3] << " for steps " << steps[0]
+      << " … " << steps[3];
+}
+
+template <class Kind>
+void expect_tolerance(double (*run)(double), double factor, const char* problem) {
+  for (double rtol : {1e-6, 1e-8, 1e-10}) {
+    const double error = run(rtol);
+    std::printf("%s rtol %g: %.3g (%.3g x)\n", problem, rtol, error, error / rtol);
+    EXPECT_LE(error, factor * rtol) << problem << " at rtol " << rtol;
+  }
+}
+
+template <class Kind>
+class EveryIntegrator : public ::testing::Test {};
+
+using Kinds = ::testing::Types<
+    EulerKind, SemiImplicitEulerKind, Rk4Kind, CvodeKind<CvodeMethod::adams>,
+    CvodeKind<CvodeMethod::bdf>, ArkodeKind<HeunEuler, true>, ArkodeKind<BogackiShampine, true>,
+    ArkodeKind<KnothWolke, true>, ArkodeKind<Zonneveld, true>, ArkodeKind<SayfyAburub, true>,
+    ArkodeKind<DormandPrince, true>, ArkodeKind<Verner, true>, ArkodeKind<DormandPrince, false>,
+    ArkodeKind<BogackiShampine, false>>;
+TYPED_TEST_SUITE(EveryIntegrator, Kinds);
+
+TYPED_TEST(EveryIntegrator, HarmonicOscillator) {
+  if constexpr (TypeParam::fixed)
+    expect_order<TypeParam>(&oscillator_run<TypeParam>, oscillator_coarsest(TypeParam::order()),
+                            "oscillator");
+  else  // global error over 2 time units: within a small multiple of the tolerance
+    expect_tolerance<TypeParam>(&oscillator_run<TypeParam>, 100.0, "oscillator");
+}
+
+TYPED_TEST(EveryIntegrator, OpenLoopPendulumUnderConstantQ) {
+  ASSERT_TRUE(pendulum_reference().ok());
+  if constexpr (TypeParam::fixed)
+    expect_order<TypeParam>(&pendulum_run<TypeParam>, pendulum_coarsest(TypeParam::order()),
+                            "pendulum");
+  else  // 10 re-initialisations (one per period): the local errors add up
+    expect_tolerance<TypeParam>(&pendulum_run<TypeParam>, 100.0, "pendulum");
+}
+
+}  // namespace
