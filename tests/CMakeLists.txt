@@ -19,3 +19,10 @@ foreach(src IN LISTS SGFPT_TEST_SOURCES)
 endforeach()
 
 add_subdirectory(sundials)
+
+# GCC 12 at -O1 and above (asan preset) inlines the replaced operator new/delete of this test
+# and then warns falsely that free() releases memory from operator new (both are the test's own
+# malloc/free pair).
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  set_source_files_properties(test_allocations.cpp PROPERTIES COMPILE_OPTIONS -Wno-mismatched-new-delete)
+endif()

@@ -354,6 +354,10 @@ ExperimentConfig parse_descriptor(const json& j, const std::filesystem::path& ba
     issues.add("/duration", "duration " + number_text(c.duration) +
                                 " is shorter than one controller period " +
                                 number_text(c.controller.period));
+  } else if (duration_ok && period_ok && !(c.duration / c.controller.period <= 1e12)) {
+    // The cycle counter is a long; 1e12 cycles is far beyond any run that could finish.
+    issues.add("/duration", "duration " + number_text(c.duration) + " is more than 1e12 controller periods " +
+                                number_text(c.controller.period));
   }
   const Object metrics = root.object("metrics");
   metrics.check_keys(kMetricsKeys);

@@ -1,6 +1,8 @@
 // Reading of /controller/model/fuzzy/{sin, cos}: built-in partitions and fuzzy files.
 #include "experiment/descriptor_fuzzy.hpp"
 
+#include <cmath>
+
 #include <string>
 #include <string_view>
 
@@ -17,7 +19,8 @@ constexpr std::string_view kFileKeys[] = {"file"};
 void read_partition(const Object& o, FuzzyPartition& p) {
   o.check_keys(kPartitionKeys, kFileKeys, "a built-in partition");
   const bool membership_ok = o.enumeration("membership", p.membership);
-  const bool rules_ok = o.integer("rules", p.rules, at_least(2));
+  // At most 1e5 rules: a partition is built per simulation, so the bound keeps that cheap.
+  const bool rules_ok = o.integer("rules", p.rules, Range{2.0, 100000.0});
   bool range_ok = o.pair("range", p.range);
   if (range_ok && !(p.range[0] < p.range[1])) {
     o.issues().add(o.at("range"), std::string("expected a range [lo, hi] with lo < hi, got ") +
@@ -36,6 +39,11 @@ void read_partition(const Object& o, FuzzyPartition& p) {
     return;
   }
   if (rules_ok && range_ok) p.sigma = (p.range[1] - p.range[0]) / (p.rules - 1) / 2.0;
+  if (!o.has("sigma") && rules_ok && range_ok && !(std::isfinite(p.sigma) && p.sigma > 0.0)) {
+    o.issues().add(o.at("range"), "the default sigma (half the node spacing) of this range is " +
+                                      number_text(p.sigma) + "; give a wider range or a sigma");
+    return;
+  }
   o.number("sigma", p.sigma, positive);
 }
 

@@ -121,20 +121,23 @@ void StagedDirectory::commit() {
 void write_file_atomically(const fs::path& file, const std::string& text) {
   const fs::path tmp = file.parent_path() / fmt::format(".{}.tmp-{}", file.filename().string(), unique_suffix());
   {
+    errno = 0;
     std::ofstream o(tmp, std::ios::binary);
     o << text;
-    o.flush();
+    o.close();  // flushes; a failed write (a full disk) or close shows as the failbit
     if (!o) {
+      const int err = errno != 0 ? errno : EIO;
       std::error_code ec;
       fs::remove(tmp, ec);
-      throw IoError(fmt::format("cannot write {}", file.string()));
+      throw IoError(fmt::format("cannot write {}: {}", file.string(), std::strerror(err)));
     }
   }
   std::error_code ec;
   fs::rename(tmp, file, ec);
   if (ec) {
+    const std::string why = ec.message();
     fs::remove(tmp, ec);
-    throw IoError(fmt::format("cannot rename {} to {}", tmp.string(), file.string()));
+    throw IoError(fmt::format("cannot rename {} to {}: {}", tmp.string(), file.string(), why));
   }
 }
 

@@ -52,7 +52,10 @@ void fixed_point_scan_range(const SigmoidConfig& c, double& lo, double& hi) {
 
 std::vector<FixedPoint> fixed_points(const Sigmoid& F, double lo, double hi) {
   std::vector<FixedPoint> out;
-  const long n = std::clamp(static_cast<long>((hi - lo) / kScanStep), kMinScanPoints, kMaxScanPoints);
+  // Clamped as a double first: a huge sigmoid parameter makes the span infinite (issue 8).
+  const double span = (hi - lo) / kScanStep;
+  const long n = span < static_cast<double>(kMaxScanPoints)
+                     ? std::max(static_cast<long>(span), kMinScanPoints) : kMaxScanPoints;
   const double dx = (hi - lo) / static_cast<double>(n);
   double x0 = lo, r0 = residual(F, lo);
   for (long i = 1; i <= n; ++i) {

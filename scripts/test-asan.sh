@@ -1,0 +1,12 @@
+#!/usr/bin/env bash
+# Builds sgfpt with AddressSanitizer + UndefinedBehaviorSanitizer (preset asan: -O1 -g, no
+# benchmarks, in build/asan) and runs the whole test suite under it (issue 8). Any sanitizer
+# report (-fno-sanitize-recover=all, halt_on_error) or leak fails a test.
+#   scripts/test-asan.sh        SGFPT_JOBS=N to build and test on N cores
+set -euo pipefail
+cd "$(dirname "$0")/.."
+scripts/install-deps.sh
+jobs=${SGFPT_JOBS:-$(nproc)}
+cmake --preset asan
+cmake --build --preset asan -j"$jobs"
+ctest --preset asan -j"$jobs"
