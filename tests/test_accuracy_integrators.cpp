@@ -17,6 +17,7 @@
 #include "experiment/descriptor.hpp"
 #include "integrators/arkode.hpp"
 #include "integrators/cvode.hpp"
+#include "sgfpt/plant/pendulum_ode.hpp"
 
 namespace {
 
@@ -119,28 +120,11 @@ double oscillator_run(double setting) {
   }
   OscillatorOde ode;
   double y[2] = {1.0, 0.0};
-  IntegrationStatus status;
-  if (c.kind == IntegratorKind::cvode) {
-    CvodeIntegrator::Settings s;
-    s.method = c.method == CvodeMethod::adams ? CvodeIntegrator::Settings::Method::adams
-                                              : CvodeIntegrator::Settings::Method::bdf;
-    s.rtol = c.rtol;
-    s.atol = {c.atol};
-    s.max_steps = c.max_steps;
-    CvodeIntegrator cvode(ode, s);
-    cvode.reset(0.0, y);
-    status = cvode.advance_to(kOscillatorEnd, y);
-  } else {
-    ArkodeIntegrator::Settings s;
-    s.table = c.table;
-    s.fixed_step = c.fixed_step ? c.step : 0.0;
-    s.rtol = c.rtol;
-    s.atol = {c.atol};
-    s.max_steps = c.max_steps;
-    ArkodeIntegrator arkode(ode, s);
-    arkode.reset(0.0, y);
-    status = arkode.advance_to(kOscillatorEnd, y);
-  }
+  auto integrator = make_sundials_integrator(c, ode);
+  const IntegrationStatus status = std::visit([&](auto& i) {
+    i.reset(0.0, y);
+    return i.advance_to(kOscillatorEnd, y);
+  }, integrator);
   EXPECT_TRUE(status.ok()) << status.message;
   return oscillator_error(y);
 }

@@ -1,9 +1,9 @@
 #include "sgfpt/plant/pendulum_ode.hpp"
 
 namespace sgfpt {
-namespace {
 
-std::variant<CvodeIntegrator, ArkodeIntegrator> make(const IntegratorConfig& c, OdeSystem& ode) {
+std::variant<CvodeIntegrator, ArkodeIntegrator> make_sundials_integrator(const IntegratorConfig& c,
+                                                                         OdeSystem& ode) {
   if (c.kind == IntegratorKind::cvode) {
     CvodeIntegrator::Settings s;
     s.method = c.method == CvodeMethod::adams ? CvodeIntegrator::Settings::Method::adams
@@ -22,10 +22,8 @@ std::variant<CvodeIntegrator, ArkodeIntegrator> make(const IntegratorConfig& c, 
   return ArkodeIntegrator(ode, s);
 }
 
-}  // namespace
-
 SundialsStepper::SundialsStepper(const IntegratorConfig& c, const PlantParams& p)
-    : ode_(std::make_unique<PendulumOde>(p)), integrator_(make(c, *ode_)) {}
+    : ode_(std::make_unique<PendulumOde>(p)), integrator_(make_sundials_integrator(c, *ode_)) {}
 
 bool SundialsStepper::advance(const Vec2& Q, double t0, double t1, Vec4& x, std::string& message) {
   ode_->Q = Q;

@@ -32,6 +32,10 @@ class PendulumOde final : public OdeSystem {
   PlantParams params_;
 };
 
+// A CVODE or ARKODE integrator of any ODE system, configured by the descriptor's settings.
+std::variant<CvodeIntegrator, ArkodeIntegrator> make_sundials_integrator(const IntegratorConfig& c,
+                                                                         OdeSystem& ode);
+
 class SundialsStepper {
  public:
   SundialsStepper(const IntegratorConfig& c, const PlantParams& p);
