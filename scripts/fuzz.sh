@@ -26,9 +26,12 @@ status=0
 for target in descriptor suite; do
   echo "fuzzing the $target parser for $per s" >&2
   # -timeout: a single input taking 10 s is a hang; the new inputs go to corpus/<target>.
+  # git keeps no empty directory: pass the regression inputs only where there are some.
+  inputs=("corpus/$target" "seeds/$target")
+  [ -d "tests/fuzz_regressions/$target" ] && inputs+=("../../tests/fuzz_regressions/$target")
   (cd "$build" && ./fuzz/fuzz_$target -max_total_time="$per" -timeout=10 -rss_limit_mb=2048 \
       -dict=../../fuzz/descriptor.dict -artifact_prefix="artifacts/$target-" -print_final_stats=1 \
-      "corpus/$target" "seeds/$target" "../../tests/fuzz_regressions/$target") || status=1
+      "${inputs[@]}") || status=1
 done
 if [ $status -ne 0 ]; then
   echo "the fuzzer found a problem: see $build/artifacts/" >&2
