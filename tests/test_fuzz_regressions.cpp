@@ -54,7 +54,10 @@ TEST(FuzzRegressions, SuiteInputsAreAcceptedOrRejected) {
 TEST(FuzzRegressions, PendingInputs) {
   std::string names;
   for (const char* kind : {"descriptor", "suite"})
-    for (const fs::path& f : files_in(kRegressions / "pending" / kind)) names += " " + f.filename().string();
+    for (const fs::path& f : files_in(kRegressions / "pending" / kind)) {
+      names += ' ';  // not " " + string: GCC 12 warns (-Wrestrict) falsely on that
+      names += f.filename().string();
+    }
   if (!names.empty()) GTEST_SKIP() << "not replayed until fixed (tests/fuzz_regressions/pending/):" << names;
 }
 
