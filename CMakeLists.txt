@@ -45,6 +45,8 @@ target_link_libraries(sgfpt_core PUBLIC Eigen3::Eigen sgfpt_sundials PRIVATE sgf
 file(GLOB SGFPT_EXPERIMENT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/experiment/*.cpp)
 add_library(sgfpt_experiment ${SGFPT_EXPERIMENT_SOURCES})
 target_link_libraries(sgfpt_experiment PUBLIC sgfpt_core nlohmann_json::nlohmann_json fmt::fmt PRIVATE sgfpt_warnings)
+# The version goes into output markers and --version.
+set_source_files_properties(src/experiment/output_dir.cpp PROPERTIES COMPILE_DEFINITIONS SGFPT_VERSION="${PROJECT_VERSION}")
 find_package(PkgConfig REQUIRED)  # fuzzylite: FLL/FIS files (issue 7); an imported target, so its headers are SYSTEM includes
 pkg_check_modules(FUZZYLITE REQUIRED IMPORTED_TARGET fuzzylite)
 target_link_libraries(sgfpt_experiment PUBLIC PkgConfig::FUZZYLITE)

@@ -65,11 +65,15 @@ inline std::string without_wall_times(const std::string& csv) {
   return out;
 }
 
-// Files below `root`, relative, sorted.
+// Files below `root`, relative, sorted; without inputs/ (the copies of the input files, which
+// depend on how the suite was given, not on what it computed).
 inline std::vector<std::string> files_below(const fs::path& root) {
   std::vector<std::string> out;
   for (const auto& e : fs::recursive_directory_iterator(root))
-    if (e.is_regular_file()) out.push_back(fs::relative(e.path(), root).string());
+    if (e.is_regular_file()) {
+      const std::string rel = fs::relative(e.path(), root).string();
+      if (!rel.starts_with("inputs/")) out.push_back(rel);
+    }
   std::sort(out.begin(), out.end());
   return out;
 }

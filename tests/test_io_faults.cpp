@@ -22,6 +22,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "experiment/output_dir.hpp"
 #include "suite_test_util.hpp"
 
 namespace {
@@ -88,6 +89,7 @@ class IoFault : public ::testing::Test {
     ASSERT_TRUE(fs::exists(d / "suite.json"));
     EXPECT_FALSE(fs::exists(d / "summary.csv"));
     for (const std::string& name : entries(d)) {
+      if (name == sgfpt::experiment::kMarkerName || name == "inputs") continue;
       EXPECT_FALSE(name.starts_with(".")) << "leftover " << name;
       if (fs::is_directory(d / name)) {
         EXPECT_TRUE(fs::exists(d / name / "summary.json")) << name;
@@ -127,9 +129,10 @@ TEST_F(IoFault, RunOnAFullDiskWhileStreamingTheSeries) {
 TEST_F(IoFault, RunOnADiskThatFillsUpAtSummaryJson) {
   Tmpfs disk(dir() / "disk", "64k");
   MOUNT_OR_SKIP(disk);
-  // Leave two pages: experiment.json and series.csv take one each, summary.json finds none.
+  // Leave three pages: the marker, experiment.json and series.csv take one each, summary.json
+  // finds none.
   const auto page = static_cast<std::size_t>(::sysconf(_SC_PAGESIZE));
-  write_text(disk.dir / "filler", std::string(64 * 1024 - 2 * page, '\0'));
+  write_text(disk.dir / "filler", std::string(64 * 1024 - 3 * page, '\0'));
   const auto r = sgfpt(run(disk.dir / "out", "small.json"));
   EXPECT_EQ(r.code, 1);
   EXPECT_NE(r.err.find("summary.json: No space left on device"), std::string::npos) << r.err;
@@ -140,12 +143,13 @@ TEST_F(IoFault, RunWithForceOnAFullDiskKeepsTheOldDirectory) {
   Tmpfs disk(dir() / "disk", "64k");
   MOUNT_OR_SKIP(disk);
   fs::create_directories(disk.dir / "out");
+  sgfpt::experiment::write_marker(disk.dir / "out", sgfpt::experiment::OutputKind::run);
   write_text(disk.dir / "out" / "summary.json", "old");
   const auto r = sgfpt(run(disk.dir / "out") + " --force");
   EXPECT_EQ(r.code, 1);
   EXPECT_NE(r.err.find("No space left on device"), std::string::npos) << r.err;
   EXPECT_EQ(entries(disk.dir), Strings{"out"});
-  EXPECT_EQ(entries(disk.dir / "out"), Strings{"summary.json"});
+  EXPECT_EQ(entries(disk.dir / "out"), (Strings{".sgfpt-output.json", "summary.json"}));
   EXPECT_EQ(read_text(disk.dir / "out" / "summary.json"), "old");
 }
 
@@ -182,7 +186,7 @@ TEST_F(IoFault, SuiteIntoADirectoryUnderAFileOrUnderProc) {
   write_text(dir() / "file", "x");
   auto r = sgfpt(suite(dir() / "file" / "out"));
   EXPECT_EQ(r.code, 1);
-  EXPECT_NE(r.err.find("error: cannot create " + (dir() / "file" / "out").string() + ": Not a directory"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("error: cannot create " + (dir() / "file").string() + ": Not a directory"), std::string::npos) << r.err;
   const fs::path proc = "/proc/sgfpt_io_fault_" + std::to_string(::getpid());
   r = sgfpt(suite(proc / "out"));
   EXPECT_EQ(r.code, 1);

@@ -99,8 +99,17 @@ TEST(RunOutput, ExistingDirectoryIsRefusedUnlessForced) {
   const fs::path dir = root / "run";
   fs::create_directories(dir);
   std::ofstream(dir / "keep.txt") << "mine";
-  EXPECT_THROW(experiment::run_experiment(short_run(), dir, false), experiment::IoError);
+  EXPECT_THROW(experiment::run_experiment(short_run(), dir, false), experiment::OutputRefused);
   EXPECT_TRUE(fs::exists(dir / "keep.txt"));
+  // Not written by sgfpt: even a forced run leaves it alone.
+  EXPECT_THROW(experiment::run_experiment(short_run(), dir, true), experiment::OutputRefused);
+  std::string kept;
+  std::getline(std::ifstream(dir / "keep.txt"), kept);
+  EXPECT_EQ(kept, "mine");
+  fs::remove_all(dir);
+  // A run directory of sgfpt's own is replaced by a forced run.
+  experiment::run_experiment(short_run(), dir, false);
+  std::ofstream(dir / "keep.txt") << "added later";
   experiment::run_experiment(short_run(), dir, true);
   EXPECT_FALSE(fs::exists(dir / "keep.txt"));
   EXPECT_TRUE(fs::exists(dir / "series.csv"));

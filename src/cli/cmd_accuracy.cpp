@@ -5,11 +5,14 @@
 // failed (nothing written), 1 a file-system error.
 #include <filesystem>
 #include <memory>
+#include <vector>
 
 #include <fmt/format.h>
 
 #include "cli/command.hpp"
 #include "experiment/accuracy.hpp"
+#include "experiment/output_dir.hpp"
+#include "experiment/resolved.hpp"
 
 namespace sgfpt::cli {
 namespace {
@@ -23,10 +26,9 @@ struct AccuracyOptions {
 
 int run(const AccuracyOptions& o) {
   const ex::AccuracyStudy study = ex::load_study(o.file);  // validates before touching disk
-  if (std::filesystem::exists(o.out) && !o.force) {
-    fmt::print(stderr, "error: {} exists; pass --force to replace it\n", o.out);
-    return kExitBadInput;
-  }
+  std::vector<std::filesystem::path> inputs = ex::input_files(study.experiment);
+  inputs.emplace_back(o.file);
+  (void)ex::check_output(o.out, ex::OutputKind::accuracy, o.force, inputs);  // before the work
   ex::AccuracyProgress progress;
   if (!o.quiet) progress = [](const std::string& line) { fmt::print(stderr, "{}\n", line); };
   ex::AccuracyResult result;
@@ -55,7 +57,7 @@ const Registrar accuracy_command{{[](CLI::App& app) -> std::function<int()> {
                   "and open loop (accuracy.csv, orders.csv, reference.json, work_precision.png)");
   sub->add_option("study", o->file, "accuracy study (JSON)")->required();
   sub->add_option("--out,-o", o->out, "output directory (must not exist unless --force)")->required();
-  sub->add_flag("--force", o->force, "replace an existing output directory");
+  sub->add_flag("--force", o->force, "replace an existing accuracy-study directory written by sgfpt (nothing else)");
   sub->add_flag("--quiet,-q", o->quiet, "no progress lines (warnings are still printed)");
   sub->add_option("--gnuplot", o->gnuplot, "the gnuplot program (default: gnuplot on PATH)");
   return [o] { return run(*o); };

@@ -2,12 +2,14 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <vector>
 
 #include <fmt/format.h>
 
 #include "cli/command.hpp"
 #include "experiment/descriptor.hpp"
 #include "experiment/resolved.hpp"
+#include "experiment/output_dir.hpp"
 #include "experiment/run_writer.hpp"
 
 namespace sgfpt::cli {
@@ -22,10 +24,9 @@ struct RunOptions {
 
 int run(const RunOptions& o) {
   const ExperimentConfig c = ex::load_descriptor(o.file);  // validates before touching disk
-  if (std::filesystem::exists(o.out) && !o.force) {
-    fmt::print(stderr, "error: {} exists; pass --force to replace it\n", o.out);
-    return kExitBadInput;
-  }
+  std::vector<std::filesystem::path> inputs = ex::input_files(c);
+  inputs.emplace_back(o.file);
+  (void)ex::check_output(o.out, ex::OutputKind::run, o.force, inputs);  // OutputRefused: exit 2
   const RunSummary s = ex::run_experiment(c, o.out, o.force);
   if (!o.quiet) {
     fmt::print("{}: {} (t_end = {} s, {} control cycles)\n", c.name, to_string(s.status), s.t_end,
@@ -48,7 +49,7 @@ const Registrar run_command{{[](CLI::App& app) -> std::function<int()> {
   CLI::App* sub = app.add_subcommand("run", "run one experiment into DIR (series.csv, summary.json, experiment.json)");
   sub->add_option("experiment", o->file, "experiment descriptor (JSON)")->required();
   sub->add_option("--out,-o", o->out, "output directory (must not exist unless --force)")->required();
-  sub->add_flag("--force", o->force, "replace an existing output directory");
+  sub->add_flag("--force", o->force, "replace an existing run directory written by sgfpt (nothing else)");
   sub->add_flag("--quiet,-q", o->quiet, "print nothing on success");
   return [o] { return run(*o); };
 }, 10}};

@@ -1,6 +1,7 @@
 // `sgfpt suite SUITE.json --out DIR [-j N] [--resume] [--quiet] [--force]`: every run of a suite
 // (experiments, grids, Monte Carlo) into DIR, on N threads, or spread over MPI ranks when built
 // with SGFPT_MPI and started by mpirun.
+#include <filesystem>
 #include <memory>
 
 #include <fmt/format.h>
@@ -19,16 +20,20 @@ namespace ex = sgfpt::experiment;
 
 struct SuiteCliOptions {
   std::string file, out;
+  long max_runs = ex::kDefaultMaxRuns;
   ex::SuiteOptions run;
 };
 
 int suite(SuiteCliOptions& o) {
   o.run.out = o.out;
   try {
+    // The cheap check first: a refused DIR is said before a large suite is expanded.
+    const std::filesystem::path suite_file[] = {o.file};
+    ex::check_suite_output(o.run, suite_file);
 #ifdef SGFPT_WITH_MPI
-    if (ex::mpi_launched()) return ex::run_suite_mpi(o.file, o.run);
+    if (ex::mpi_launched()) return ex::run_suite_mpi(o.file, o.run, o.max_runs);
 #endif
-    const ex::Suite s = ex::Suite::load(o.file);  // validates every run before touching disk
+    const ex::Suite s = ex::Suite::load(o.file, o.max_runs);  // validates every run before touching disk
     return ex::run_suite(s, o.run);
   } catch (const ex::SuiteUsageError& e) {
     fmt::print(stderr, "error: {}\n", e.what());
@@ -43,7 +48,9 @@ const Registrar suite_command{{[](CLI::App& app) -> std::function<int()> {
   sub->add_option("--out,-o", o->out, "output directory")->required();
   sub->add_option("-j,--jobs", o->run.jobs, "simulations at once (default: all cores)")->check(CLI::NonNegativeNumber);
   auto* resume = sub->add_flag("--resume", o->run.resume, "complete an interrupted suite in DIR");
-  sub->add_flag("--force", o->run.force, "replace an existing DIR")->excludes(resume);
+  sub->add_flag("--force", o->run.force, "replace an existing suite directory written by sgfpt (built beside it, swapped in when complete)")->excludes(resume);
+  sub->add_option("--max-runs", o->max_runs, "refuse suites of more runs than this (default 1e6)")
+      ->check(CLI::Range(1L, ex::kMaxRunsCeiling));
   sub->add_flag("--quiet,-q", o->run.quiet, "no progress on stderr");
   return [o] { return suite(*o); };
 }, 30}};

@@ -1,6 +1,7 @@
 // Subcommands of the `sgfpt` executable register themselves here (one file per subcommand).
 // Exit codes: 0 ok, 1 file-system or internal error, 2 bad input, 3 a run ended not ok,
-// 4 gnuplot missing (sgfpt plot; the data and .gp scripts are still written).
+// 4 gnuplot missing (sgfpt plot; the data and .gp scripts are still written), 130 / 143
+// stopped by SIGINT / SIGTERM.
 #pragma once
 
 #include <functional>

@@ -6,6 +6,8 @@
 
 #include "cli/command.hpp"
 #include "experiment/descriptor_error.hpp"
+#include "experiment/interrupt.hpp"
+#include "experiment/output_dir.hpp"
 #include "experiment/run_writer.hpp"
 
 namespace sgfpt::cli {
@@ -19,7 +21,7 @@ int main(int argc, char** argv) {
   namespace cli = sgfpt::cli;
   namespace ex = sgfpt::experiment;
   CLI::App app{"sgfpt — adaptive control by sigmoid generated fixed point transformations"};
-  app.set_version_flag("--version", "sgfpt 0.1.0");
+  app.set_version_flag("--version", std::string("sgfpt ") + ex::version());
   app.require_subcommand(1);
 
   auto& cmds = cli::commands();
@@ -37,6 +39,7 @@ int main(int argc, char** argv) {
     const int rc = app.exit(e);
     return rc == 0 ? cli::kExitOk : cli::kExitBadInput;
   }
+  ex::install_interrupt_handlers();
   try {
     for (auto& [sub, action] : actions)
       if (sub->parsed()) return action();
@@ -44,6 +47,12 @@ int main(int argc, char** argv) {
     for (const ex::Issue& i : e.issues())
       fmt::print(stderr, "error: {}: {}\n", i.pointer.empty() ? "/" : i.pointer, i.message);
     return cli::kExitBadInput;
+  } catch (const ex::OutputRefused& e) {
+    fmt::print(stderr, "error: {}\n", e.what());
+    return cli::kExitBadInput;
+  } catch (const ex::Interrupted& e) {
+    fmt::print(stderr, "{}\n", e.what());
+    return 128 + e.signal();
   } catch (const ex::IoError& e) {
     fmt::print(stderr, "error: {}\n", e.what());
     return cli::kExitIo;

@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include "experiment/accuracy.hpp"
+#include "experiment/interrupt.hpp"
 
 namespace sgfpt::experiment {
 namespace {
@@ -38,7 +39,8 @@ Trajectory simulate(const ExperimentConfig& experiment, const IntegratorConfig& 
   t.q.reserve(static_cast<std::size_t>(sim.cycles_total()) + 1);
   t.Q.reserve(static_cast<std::size_t>(sim.cycles_total()));
   Recorder recorder(&t);
-  t.summary = sim.run(&recorder);
+  t.summary = sim.run(&recorder, interrupt_flag());
+  if (!sim.finished()) throw_if_interrupted("accuracy study stopped");
   t.q.push_back(t.summary.final_state.head<2>());  // q at t_end (t_N when the run completed)
   return t;
 }

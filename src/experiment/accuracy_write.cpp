@@ -128,7 +128,7 @@ json reference_json(const AccuracyStudy& s, const AccuracyResult& r) {
 
 std::string write_study(const AccuracyStudy& s, const AccuracyResult& r,
                         const std::filesystem::path& out, bool force, const std::string& gnuplot) {
-  StagedDirectory dir(out, force);
+  StagedDirectory dir(out, OutputKind::accuracy, force);
   const auto& d = dir.path();
   write_file_atomically(d / "accuracy.csv", accuracy_csv(r));
   write_file_atomically(d / "orders.csv", orders_csv(r));

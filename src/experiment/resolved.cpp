@@ -128,4 +128,11 @@ json to_json(const ExperimentConfig& c) {
   };
 }
 
+std::vector<std::filesystem::path> input_files(const ExperimentConfig& c) {
+  std::vector<std::filesystem::path> files;
+  for (const FuzzyPartition* p : {&c.controller.model.fuzzy_sin, &c.controller.model.fuzzy_cos})
+    if (p->system && !p->system->origin.empty()) files.emplace_back(p->system->origin);
+  return files;
+}
+
 }  // namespace sgfpt::experiment

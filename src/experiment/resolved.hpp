@@ -2,6 +2,9 @@
 // with every default filled in, so that the run can be repeated from it alone.
 #pragma once
 
+#include <filesystem>
+#include <vector>
+
 #include <nlohmann/json.hpp>
 
 #include "sgfpt/config.hpp"
@@ -13,5 +16,8 @@ namespace sgfpt::experiment {
 // to_json(parse_descriptor(to_json(c))) == to_json(c). Doubles are written so that they parse
 // back to the same value.
 nlohmann::json to_json(const ExperimentConfig& c);
+
+// The files a resolved descriptor reads besides itself (fuzzy systems), absolute.
+std::vector<std::filesystem::path> input_files(const ExperimentConfig& c);
 
 }  // namespace sgfpt::experiment

@@ -5,11 +5,11 @@
 #include <cerrno>
 #include <cstring>
 #include <fstream>
-#include <random>
 
 #include <fmt/format.h>
 
 #include "experiment/enum_names.hpp"
+#include "experiment/interrupt.hpp"
 #include "experiment/resolved.hpp"
 
 namespace sgfpt::experiment {
@@ -74,50 +74,6 @@ nlohmann::json summary_json(const ExperimentConfig& c, const RunSummary& s) {
   };
 }
 
-namespace {
-
-std::string unique_suffix() {
-  std::random_device rd;
-  return fmt::format("{}-{:08x}", ::getpid(), rd());
-}
-
-}  // namespace
-
-StagedDirectory::StagedDirectory(fs::path final_dir, bool force)
-    : final_(std::move(final_dir)), force_(force) {
-  if (final_.filename().empty()) final_ = final_.parent_path();
-  std::error_code ec;
-  if (fs::exists(final_, ec) && !force_)
-    throw IoError(fmt::format("{} exists; pass --force to replace it", final_.string()));
-  const fs::path parent = final_.has_parent_path() ? final_.parent_path() : fs::path(".");
-  fs::create_directories(parent, ec);
-  if (ec) throw IoError(fmt::format("cannot create {}: {}", parent.string(), ec.message()));
-  tmp_ = parent / fmt::format(".{}.tmp-{}", final_.filename().string(), unique_suffix());
-  if (!fs::create_directory(tmp_, ec) || ec)
-    throw IoError(fmt::format("cannot create {}: {}", tmp_.string(), ec.message()));
-}
-
-StagedDirectory::~StagedDirectory() {
-  if (committed_) return;
-  std::error_code ec;
-  fs::remove_all(tmp_, ec);
-}
-
-void StagedDirectory::commit() {
-  std::error_code ec;
-  fs::path old;
-  if (fs::exists(final_, ec)) {
-    if (!force_) throw IoError(fmt::format("{} appeared meanwhile; not replaced", final_.string()));
-    old = final_.parent_path() / fmt::format(".{}.old-{}", final_.filename().string(), unique_suffix());
-    fs::rename(final_, old, ec);
-    if (ec) throw IoError(fmt::format("cannot move {} aside: {}", final_.string(), ec.message()));
-  }
-  fs::rename(tmp_, final_, ec);
-  if (ec) throw IoError(fmt::format("cannot rename {} to {}: {}", tmp_.string(), final_.string(), ec.message()));
-  committed_ = true;
-  if (!old.empty()) fs::remove_all(old, ec);
-}
-
 void write_file_atomically(const fs::path& file, const std::string& text) {
   const fs::path tmp = file.parent_path() / fmt::format(".{}.tmp-{}", file.filename().string(), unique_suffix());
   {
@@ -141,12 +97,13 @@ void write_file_atomically(const fs::path& file, const std::string& text) {
   }
 }
 
-RunSummary run_experiment(const ExperimentConfig& c, const fs::path& out, bool force) {
-  StagedDirectory dir(out, force);
+RunSummary run_experiment(const ExperimentConfig& c, const fs::path& out, bool replace) {
+  StagedDirectory dir(out, OutputKind::run, replace);
   write_file_atomically(dir.path() / "experiment.json", to_json(c).dump(2) + "\n");
   Simulation sim(c);
   CsvSeriesWriter series(dir.path() / "series.csv");
-  RunSummary s = sim.run(&series);
+  RunSummary s = sim.run(&series, interrupt_flag());
+  if (!sim.finished()) throw_if_interrupted(fmt::format("run {} stopped at t = {} s", c.name, s.t_end));
   series.close();
   write_file_atomically(dir.path() / "summary.json", summary_json(c, s).dump(2) + "\n");
   dir.commit();

@@ -9,15 +9,11 @@
 
 #include <nlohmann/json.hpp>
 
+#include "experiment/io_error.hpp"
+#include "experiment/output_dir.hpp"
 #include "sgfpt/simulation.hpp"
 
 namespace sgfpt::experiment {
-
-// A file-system failure (cannot create, write or rename); the CLI exits 1.
-class IoError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
 
 inline constexpr const char* kSeriesHeader =
     "t,q1,q2,dq1,dq2,q1_nom,q2_nom,ddq1_des,ddq2_des,ddq1_def,ddq2_def,ddq1_real,ddq2_real,"
@@ -42,28 +38,13 @@ class CsvSeriesWriter final : public RowSink {
 
 nlohmann::json summary_json(const ExperimentConfig& c, const RunSummary& s);
 
-// A directory filled under a temporary name next to `final_dir` and renamed to it by commit().
-// Destroyed without commit(), it removes the temporary directory.
-class StagedDirectory {
- public:
-  StagedDirectory(std::filesystem::path final_dir, bool force);
-  ~StagedDirectory();
-  StagedDirectory(const StagedDirectory&) = delete;
-  StagedDirectory& operator=(const StagedDirectory&) = delete;
-
-  const std::filesystem::path& path() const { return tmp_; }
-  void commit();
-
- private:
-  std::filesystem::path final_, tmp_;
-  bool force_, committed_ = false;
-};
-
 // Writes text to `file` through a temporary name and a rename.
 void write_file_atomically(const std::filesystem::path& file, const std::string& text);
 
-// Runs one experiment into `out` (SPEC 10). Throws IoError on file-system failure; a numerical
-// failure is the summary's status.
-RunSummary run_experiment(const ExperimentConfig& c, const std::filesystem::path& out, bool force);
+// Runs one experiment into `out` (SPEC 10), staged and put in place whole (with `replace`, over
+// an existing run directory). Throws IoError on file-system failure and Interrupted when a
+// signal stops it (its temporary directory is removed); a numerical failure is the summary's
+// status.
+RunSummary run_experiment(const ExperimentConfig& c, const std::filesystem::path& out, bool replace);
 
 }  // namespace sgfpt::experiment

@@ -16,7 +16,6 @@ namespace {
 using nlohmann::json;
 using nlohmann::ordered_json;
 
-constexpr long kMaxRuns = 10'000'000;
 constexpr std::size_t kMaxReportedRuns = 10;
 
 // Sets `value` at `p` in `d`; the first missing part of the path is copied from `resolved`.
@@ -54,7 +53,16 @@ std::string safe_id(const std::string& name) {
     if (!ok) ch = '_';
   }
   if (!id.empty() && id[0] == '.') id[0] = '_';
+  if (id.size() > 128) id.resize(128);  // a file name, far below NAME_MAX with a block suffix
   return id;
+}
+
+bool is_valid_suite_name(const std::string& name) {
+  if (name.empty() || name.size() > 64 || name[0] == '.') return false;
+  return std::all_of(name.begin(), name.end(), [](char ch) {
+    return (ch >= 'a' && ch <= 'z') || (ch >= 'A' && ch <= 'Z') || (ch >= '0' && ch <= '9') ||
+           ch == '_' || ch == '-' || ch == '.';
+  });
 }
 
 std::vector<double> monte_carlo_values(std::uint64_t seed, long sample,
@@ -89,8 +97,8 @@ void Suite::finish() {
     long n = 1;
     if (b.kind == SuiteBlock::Kind::grid) {
       for (const GridParameter& p : b.grid) {
-        n = p.values.size() > static_cast<std::size_t>(kMaxRuns / n) ? kMaxRuns + 1 : n * static_cast<long>(p.values.size());
-        if (n > kMaxRuns) break;
+        n = p.values.size() > static_cast<std::size_t>(max_runs_ / n) ? max_runs_ + 1 : n * static_cast<long>(p.values.size());
+        if (n > max_runs_) break;
       }
     } else {
       n = b.samples;
@@ -102,8 +110,9 @@ void Suite::finish() {
     for (const SampledParameter& p : b.sampled)
       if (std::find(columns_.begin(), columns_.end(), p.pointer) == columns_.end()) columns_.push_back(p.pointer);
     total_ += n;
-    if (total_ > kMaxRuns) {
-      issues.push_back({b.pointer, fmt::format("more than {} runs", kMaxRuns)});
+    if (total_ > max_runs_) {
+      issues.push_back({b.pointer, fmt::format("the suite has more than {} runs (the limit; `sgfpt suite "
+                                               "--max-runs N` allows up to N)", max_runs_)});
       throw DescriptorError(std::move(issues));
     }
   }

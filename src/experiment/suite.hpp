@@ -12,9 +12,12 @@
 //    "monte_carlo": {"name": "mc", "base": ..., "samples": N, "seed": S,
 //                    "parameters": {"/ptr": {"uniform": [a, b]} | {"normal": [mean, sd]}, ...}}
 //            or an array of such blocks}
-// Paths are relative to the suite file. Run order: experiments, then grid blocks, then Monte
+// Paths are relative to the file that contains them: a descriptor path and a fuzzy file given
+// in a grid value to the suite file, a fuzzy file inside a descriptor file to that descriptor. Run order: experiments, then grid blocks, then Monte
 // Carlo blocks, each in document order; a grid's product varies its last parameter fastest.
-// Run ids: a listed experiment's name (characters outside [A-Za-z0-9._-] become '_'); for a
+// Suite and block names are 1-64 characters of [A-Za-z0-9._-], not starting with a dot.
+// Run ids: a listed experiment's name (characters outside [A-Za-z0-9._-] become '_', a leading
+// dot too, and it is cut to 128 characters); for a
 // block "<block name>-<index>", the index zero-padded to max(4, digits of count - 1). Ids must be
 // unique. Parameter values apply to the base as written; where a pointer's path is missing from
 // it, the missing part is taken from the base's resolved form (its defaults), so a pointer must
@@ -69,12 +72,23 @@ struct SuiteRun {
   std::vector<nlohmann::json> values;
 };
 
+// At most this many runs in a suite unless the user allows more (`suite --max-runs`).
+inline constexpr long kDefaultMaxRuns = 1'000'000;
+// The structural bound, whatever --max-runs says (run ids, progress and summary.csv stay sane).
+inline constexpr long kMaxRunsCeiling = 1'000'000'000;
+
+// A suite or block name (it becomes part of file names): 1-64 characters of [A-Za-z0-9._-],
+// not starting with a dot.
+bool is_valid_suite_name(const std::string& name);
+
 class Suite {
  public:
   // Reads, validates and checks every generated descriptor; throws DescriptorError (pointers
   // into the suite file; a generated run's problem names the run and the inner pointer).
-  static Suite load(const std::filesystem::path& file);
-  static Suite from_json(const nlohmann::ordered_json& j, const std::filesystem::path& base_dir);
+  // More than `max_runs` runs are refused before any run is generated.
+  static Suite load(const std::filesystem::path& file, long max_runs = kDefaultMaxRuns);
+  static Suite from_json(const nlohmann::ordered_json& j, const std::filesystem::path& base_dir,
+                         long max_runs = kDefaultMaxRuns);
 
   const std::string& name() const { return name_; }
   long size() const { return total_; }
@@ -86,6 +100,9 @@ class Suite {
   // The resolved suite (DIR/suite.json): paths replaced by inline descriptors, every block an
   // array with its name, seed and so on; loading it gives the same runs.
   const nlohmann::ordered_json& resolved() const { return resolved_; }
+  // Every file the suite reads, absolute and without repeats: the suite file itself (when
+  // loaded from one), the descriptors it names, the fuzzy files of its runs.
+  const std::vector<std::filesystem::path>& input_files() const { return input_files_; }
 
  private:
   void finish();  // columns, counts, run id checks, validation of every run
@@ -96,7 +113,9 @@ class Suite {
   std::vector<SuiteBlock> blocks_;
   std::vector<std::string> columns_;
   long total_ = 0;
+  long max_runs_ = kDefaultMaxRuns;
   nlohmann::ordered_json resolved_;
+  std::vector<std::filesystem::path> input_files_;
 };
 
 // Values of Monte Carlo sample `sample` for `params` (index i = parameter i): a pure function.

@@ -3,7 +3,6 @@
 #include <cerrno>
 #include <cstring>
 #include <fstream>
-#include <regex>
 #include <sstream>
 #include <string_view>
 
@@ -21,11 +20,18 @@ using nlohmann::json;
 using nlohmann::ordered_json;
 namespace fs = std::filesystem;
 
-constexpr long kMaxRuns = 10'000'000;
-
 struct Reader {
   fs::path dir;
+  long max_runs = kDefaultMaxRuns;
   std::vector<Issue> issues;
+  std::vector<fs::path> files;  // every file read or referenced, in order of appearance
+
+  void note_file(const fs::path& f) {
+    std::error_code ec;
+    fs::path abs = fs::absolute(f, ec).lexically_normal();
+    if (ec) abs = f;
+    if (std::find(files.begin(), files.end(), abs) == files.end()) files.push_back(abs);
+  }
 
   void add(std::string pointer, std::string message) {
     issues.push_back({std::move(pointer), std::move(message)});
@@ -60,6 +66,7 @@ struct Reader {
     if (v.is_string()) {
       file = v.get<std::string>();
       const fs::path p = fs::path(file).is_absolute() ? fs::path(file) : dir / file;
+      note_file(p);
       std::ifstream in(p, std::ios::binary);
       if (!in) {
         add(ptr, "cannot read '" + p.string() + "': " + std::strerror(errno));
@@ -95,7 +102,28 @@ struct Reader {
       }
       return false;
     }
+    for (const fs::path& f : input_files(c)) note_file(f);
     return true;
+  }
+
+  // A grid value that sets or holds a fuzzy slot's "file": relative to the suite file, like
+  // every path written in it, and kept absolute (the runs are parsed without a directory).
+  void absolutize_grid_value(const std::string& key, ordered_json& value) {
+    json probe;
+    try {
+      probe[json::json_pointer(key)] = json(value);
+    } catch (const json::exception&) {
+      return;  // not a path into objects: it cannot reach a fuzzy slot
+    }
+    absolutize_fuzzy_files(probe, dir);
+    const json::json_pointer fuzzy("/controller/model/fuzzy");
+    if (!probe.contains(fuzzy) || !probe[fuzzy].is_object()) return;
+    for (const char* f : {"sin", "cos"}) {
+      const json* slot = probe[fuzzy].contains(f) ? &probe[fuzzy][f] : nullptr;
+      if (slot && slot->is_object() && slot->contains("file") && (*slot)["file"].is_string())
+        note_file((*slot)["file"].get<std::string>());
+    }
+    value = ordered_json(probe.at(json::json_pointer(key)));
   }
 
   // A parameter key: a JSON pointer that exists in the resolved base.
@@ -128,10 +156,10 @@ struct Reader {
 
   std::string block_name(const ordered_json& b, const std::string& ptr, const char* fallback) {
     if (!b.contains("name")) return fallback;
-    static const std::regex safe("[A-Za-z0-9_-]+");
     const ordered_json& n = b["name"];
-    if (!n.is_string() || !std::regex_match(n.get<std::string>(), safe)) {
-      add(ptr + "/name", "expected a block name of letters, digits, '_' or '-'");
+    if (!n.is_string() || !is_valid_suite_name(n.get<std::string>())) {
+      add(ptr + "/name", "expected a block name of 1 to 64 letters, digits, '.', '_' or '-', not "
+                         "starting with '.' (it becomes part of file names), got " + json(n).dump());
       return fallback;
     }
     return n.get<std::string>();
@@ -202,7 +230,7 @@ struct Reader {
     block.pointer = ptr;
     block.name = block_name(b, ptr, grid ? "grid" : "mc");
     if (!grid) {
-      block.samples = integer(b, "samples", ptr, 1, kMaxRuns, 0, true);
+      block.samples = integer(b, "samples", ptr, 1, max_runs, 0, true);
       block.seed = static_cast<std::uint64_t>(integer(b, "seed", ptr, 0, std::numeric_limits<long>::max(), 0, false));
     }
     const std::size_t before = issues.size();
@@ -226,7 +254,9 @@ struct Reader {
         add(kptr, v.is_array() ? "empty list of values: an empty grid has no runs"
                                : "expected a non-empty array of values, got " + type_name(json(v)));
       } else {
-        block.grid.push_back({key, v});
+        ordered_json values = v;
+        for (ordered_json& value : values) absolutize_grid_value(key, value);
+        block.grid.push_back({key, std::move(values)});
       }
     }
     if (issues.size() == before) out.push_back(std::move(block));
@@ -246,7 +276,7 @@ struct Reader {
 
 }  // namespace
 
-Suite Suite::load(const fs::path& file) {
+Suite Suite::load(const fs::path& file, long max_runs) {
   std::ifstream in(file, std::ios::binary);
   if (!in) throw DescriptorError({{"", "cannot read '" + file.string() + "': " + std::strerror(errno)}});
   std::ostringstream text;
@@ -258,16 +288,24 @@ Suite Suite::load(const fs::path& file) {
   } catch (const json::exception& e) {
     throw DescriptorError({{"", file.string() + ": invalid JSON: " + e.what()}});
   }
-  return from_json(j, file.parent_path());
+  Suite s = from_json(j, file.parent_path(), max_runs);
+  std::error_code ec;
+  fs::path abs = fs::absolute(file, ec).lexically_normal();
+  s.input_files_.erase(std::remove(s.input_files_.begin(), s.input_files_.end(), abs), s.input_files_.end());
+  s.input_files_.insert(s.input_files_.begin(), ec ? file : abs);
+  return s;
 }
 
-Suite Suite::from_json(const ordered_json& j, const fs::path& base_dir) {
-  Reader r{base_dir, {}};
+Suite Suite::from_json(const ordered_json& j, const fs::path& base_dir, long max_runs) {
   Suite s;
+  s.max_runs_ = std::clamp(max_runs, 1L, kMaxRunsCeiling);
+  Reader r{base_dir, s.max_runs_, {}, {}};
   if (!j.is_object()) throw DescriptorError({{"", "expected a suite (an object), got " + type_name(json(j))}});
   r.check_keys(j, "", {"name", "description", "experiments", "grid", "monte_carlo"});
-  if (!j.contains("name") || !j["name"].is_string() || j["name"].get<std::string>().empty())
-    r.add("/name", "expected the suite's name (a non-empty string)");
+  if (!j.contains("name") || !j["name"].is_string() || !is_valid_suite_name(j["name"].get<std::string>()))
+    r.add("/name", "expected the suite's name, a non-empty string of at most 64 letters, digits, "
+                   "'.', '_' or '-', not starting with '.' (it names files), got " +
+                       (j.contains("name") ? json(j["name"]).dump() : std::string("nothing")));
   else
     s.name_ = j["name"].get<std::string>();
   if (j.contains("description")) {
@@ -288,6 +326,7 @@ Suite Suite::from_json(const ordered_json& j, const fs::path& base_dir) {
   r.blocks(j, "grid", SuiteBlock::Kind::grid, s.blocks_);
   r.blocks(j, "monte_carlo", SuiteBlock::Kind::monte_carlo, s.blocks_);
   if (!r.issues.empty()) throw DescriptorError(std::move(r.issues));
+  s.input_files_ = std::move(r.files);
   s.finish();
   return s;
 }

@@ -163,9 +163,13 @@ bool Simulation::integrate(Vec4& x, long k, double t) {
   return true;
 }
 
-RunSummary Simulation::run(RowSink* sink) {
+RunSummary Simulation::run(RowSink* sink, const std::atomic<bool>* stop) {
   const auto start = std::chrono::steady_clock::now();
-  while (step(sink)) {}
+  if (stop == nullptr) {
+    while (step(sink)) {}
+  } else {
+    while (!stop->load(std::memory_order_relaxed) && step(sink)) {}
+  }
   RunSummary s = summary();
   s.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return s;

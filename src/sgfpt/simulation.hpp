@@ -2,6 +2,7 @@
 // integrator, with rows streamed to a sink and the run's status (SPEC 1, 10).
 #pragma once
 
+#include <atomic>
 #include <memory>
 #include <span>
 #include <string>
@@ -59,8 +60,9 @@ class Simulation {
   // One control cycle; rows go to sink (may be null) every output.every-th cycle.
   // Returns false once the run has finished or failed.
   bool step(RowSink* sink);
-  // The whole run, timed.
-  RunSummary run(RowSink* sink);
+  // The whole run, timed. With `stop`, it ends early at the first cycle boundary where *stop is
+  // true (the summary then says "running", finished() is false): how a signal stops a run.
+  RunSummary run(RowSink* sink, const std::atomic<bool>* stop = nullptr);
 
   // Open loop (SPEC 12, accuracy studies): from the next cycle on, cycle k holds the recorded
   // Q_k = inputs[k] instead of running the controller (whose rows then show zero ddqDes, r, α

@@ -9,16 +9,19 @@
 
 #include <fmt/format.h>
 
+#include "experiment/interrupt.hpp"
 #include "experiment/run_writer.hpp"
 
 namespace sgfpt::experiment {
 namespace {
 
+namespace fs = std::filesystem;
+
 // Messages: a request from a worker thread {finished run index or -1, outcome}, answered by
 // an assignment {run index, or -1: stop}; one "done" from each worker rank when its threads
 // have stopped.
 enum Tag : int { kRequest = 1, kAssign = 2, kDone = 3 };
-enum Outcome : long { kNone = -1, kRan = 0, kIoFailed = 2 };
+enum Outcome : long { kNone = -1, kRan = 0, kIoFailed = 2, kInterrupted = 3 };
 
 struct MpiSession {
   int provided = 0;
@@ -28,10 +31,11 @@ struct MpiSession {
   MpiSession& operator=(const MpiSession&) = delete;
 };
 
-// Rank 0: answers requests until every worker rank reports done.
-long dispatch(const Suite& suite, const SuiteOptions& o, int workers, bool& io_failed) {
+// Rank 0: answers requests until every worker rank reports done; returns the runs complete.
+long dispatch(const Suite& suite, const SuiteOptions& o, const fs::path& dir, int workers,
+              bool& io_failed, bool& interrupted) {
   SuiteProgress progress(suite.size(), o.quiet);
-  long next = 0;
+  long next = 0, complete = 0;
   while (workers > 0) {
     int flag = 0;
     MPI_Status st;
@@ -49,29 +53,32 @@ long dispatch(const Suite& suite, const SuiteOptions& o, int workers, bool& io_f
     long msg[2] = {-1, kNone};
     MPI_Recv(msg, 2, MPI_LONG, st.MPI_SOURCE, kRequest, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
     if (msg[1] == kIoFailed) io_failed = true;
+    if (msg[1] == kInterrupted || interrupt_flag()->load()) interrupted = true;
     if (msg[0] >= 0 && msg[1] == kRan) {
+      ++complete;
       const std::string id = suite.run_id(msg[0]);
-      const nlohmann::json s = read_run_summary(o.out / id);
+      const nlohmann::json s = read_run_summary(dir / id);
       progress.finished(id, s.is_null() ? "?" : s.value("status", "?"), s.is_null() ? 0.0 : s.value("wall_time_s", 0.0));
     }
     long assign = -1;
-    while (!io_failed && next < suite.size()) {
+    while (!io_failed && !interrupted && next < suite.size()) {
       const long i = next++;
-      const nlohmann::json s = read_run_summary(o.out / suite.run_id(i));
+      const nlohmann::json s = read_run_summary(dir / suite.run_id(i));
       if (s.is_null()) {
         assign = i;
         break;
       }
       progress.skipped(s.value("status", "") == "ok");  // complete already (--resume)
+      ++complete;
     }
     MPI_Send(&assign, 1, MPI_LONG, st.MPI_SOURCE, kAssign, MPI_COMM_WORLD);
   }
   progress.close();
-  return next;
+  return complete;
 }
 
 // Ranks 1..R-1: each thread asks for a run, runs it, reports it with its next request.
-void work(const Suite& suite, const SuiteOptions& o, int threads) {
+void work(const Suite& suite, const fs::path& dir, int threads) {
 #pragma omp parallel num_threads(threads)
   {
     long msg[2] = {-1, kNone};
@@ -85,8 +92,10 @@ void work(const Suite& suite, const SuiteOptions& o, int threads) {
       if (assign < 0) break;
       msg[0] = assign;
       try {
-        (void)execute_run(suite, assign, o.out);
+        (void)execute_run(suite, assign, dir);
         msg[1] = kRan;
+      } catch (const Interrupted&) {
+        msg[1] = kInterrupted;  // rank 0 then hands out no more runs
       } catch (const std::exception& e) {
         fmt::print(stderr, "error: {}\n", e.what());
         msg[1] = kIoFailed;
@@ -97,6 +106,15 @@ void work(const Suite& suite, const SuiteOptions& o, int threads) {
   MPI_Send(&done, 1, MPI_LONG, 0, kDone, MPI_COMM_WORLD);
 }
 
+// Rank 0's string to every rank.
+std::string broadcast(std::string text, int rank) {
+  long n = static_cast<long>(text.size());
+  MPI_Bcast(&n, 1, MPI_LONG, 0, MPI_COMM_WORLD);
+  if (rank != 0) text.assign(static_cast<std::size_t>(n), '\0');
+  MPI_Bcast(text.data(), static_cast<int>(n), MPI_CHAR, 0, MPI_COMM_WORLD);
+  return text;
+}
+
 }  // namespace
 
 bool mpi_launched() {
@@ -105,26 +123,32 @@ bool mpi_launched() {
   return false;
 }
 
-int run_suite_mpi(const std::filesystem::path& suite_file, const SuiteOptions& o) {
+int run_suite_mpi(const std::filesystem::path& suite_file, const SuiteOptions& o, long max_runs) {
   MpiSession mpi;
   int rank = 0, size = 1;
   MPI_Comm_rank(MPI_COMM_WORLD, &rank);
   MPI_Comm_size(MPI_COMM_WORLD, &size);
   std::optional<Suite> suite;
   try {
-    suite.emplace(Suite::load(suite_file));
+    suite.emplace(Suite::load(suite_file, max_runs));
   } catch (const DescriptorError&) {
     if (rank == 0) throw;  // the same error on every rank: reported once
     return 2;
   }
   if (size == 1) return run_suite(*suite, o);
 
-  // Rank 0 prepares DIR; the others wait for its verdict (0: go on, else the exit code).
+  // Rank 0 prepares DIR; the others wait for its verdict (0: go on, else the exit code), then
+  // for the directory the runs go into.
   int code = 0;
+  SuiteOutput out;
   if (rank == 0) {
     try {
-      prepare_output(*suite, o);
+      out = prepare_output(*suite, o);
     } catch (const SuiteUsageError&) {
+      code = 2;
+      MPI_Bcast(&code, 1, MPI_INT, 0, MPI_COMM_WORLD);
+      throw;
+    } catch (const OutputRefused&) {
       code = 2;
       MPI_Bcast(&code, 1, MPI_INT, 0, MPI_COMM_WORLD);
       throw;
@@ -136,19 +160,24 @@ int run_suite_mpi(const std::filesystem::path& suite_file, const SuiteOptions& o
   }
   MPI_Bcast(&code, 1, MPI_INT, 0, MPI_COMM_WORLD);
   if (code != 0) return code;
+  const fs::path dir = broadcast(rank == 0 ? out.work_dir().string() : std::string(), rank);
 
   if (rank == 0) {
-    bool io_failed = false;
-    dispatch(*suite, o, size - 1, io_failed);
+    bool io_failed = false, interrupted = false;
+    const long complete = dispatch(*suite, o, dir, size - 1, io_failed, interrupted);
     try {
       if (io_failed) {
         code = 1;
+      } else if (interrupted) {
+        code = 128 + (interrupt_signal() != 0 ? interrupt_signal() : 2);
+        fmt::print(stderr, "interrupted: {}\n", interrupted_message(*suite, out, complete));
       } else {
-        const long failures = assemble_summary(*suite, o.out);
+        const long failures = assemble_summary(*suite, dir);
+        out.commit();
         code = failures == 0 ? 0 : 3;
         if (!o.quiet)
           fmt::print(stderr, "{}: {} runs on {} ranks, {} not ok -> {}\n", suite->name(), suite->size(),
-                     size, failures, (o.out / "summary.csv").string());
+                     size, failures, (out.final_dir() / "summary.csv").string());
       }
     } catch (const std::exception& e) {
       fmt::print(stderr, "error: {}\n", e.what());
@@ -157,7 +186,7 @@ int run_suite_mpi(const std::filesystem::path& suite_file, const SuiteOptions& o
   } else {
     int threads = resolve_jobs(o.jobs);
     if (threads > 1 && mpi.provided < MPI_THREAD_SERIALIZED) threads = 1;
-    work(*suite, o, threads);
+    work(*suite, dir, threads);
   }
   MPI_Bcast(&code, 1, MPI_INT, 0, MPI_COMM_WORLD);
   return code;

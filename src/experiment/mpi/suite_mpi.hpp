@@ -16,6 +16,9 @@ bool mpi_launched();
 
 // Loads the suite on every rank (only rank 0 reports its errors) and runs it; every rank
 // returns the same exit code.
-int run_suite_mpi(const std::filesystem::path& suite_file, const SuiteOptions& o);
+// A signal stops the dispatch: ranks finish (or abandon) their runs and every rank returns
+// 128 + the signal.
+int run_suite_mpi(const std::filesystem::path& suite_file, const SuiteOptions& o,
+                  long max_runs = kDefaultMaxRuns);
 
 }  // namespace sgfpt::experiment

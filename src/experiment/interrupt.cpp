@@ -1,0 +1,53 @@
+#include "experiment/interrupt.hpp"
+
+#include <signal.h>
+
+#include <cstring>
+
+namespace sgfpt::experiment {
+namespace {
+
+std::atomic<bool> g_flag{false};
+std::atomic<int> g_signal{0};
+static_assert(std::atomic<bool>::is_always_lock_free && std::atomic<int>::is_always_lock_free,
+              "the signal handler needs lock-free atomics");
+
+extern "C" void on_signal(int sig) {
+  if (g_flag.load()) {  // the second Ctrl-C: stop now, the default way
+    ::signal(sig, SIG_DFL);
+    ::raise(sig);
+    return;
+  }
+  g_signal.store(sig);
+  g_flag.store(true);
+}
+
+}  // namespace
+
+void install_interrupt_handlers() {
+  struct sigaction sa;
+  std::memset(&sa, 0, sizeof sa);
+  sa.sa_handler = on_signal;
+  sigemptyset(&sa.sa_mask);
+  sa.sa_flags = SA_RESTART;  // file writes go on; the work loop polls the flag
+  ::sigaction(SIGINT, &sa, nullptr);
+  ::sigaction(SIGTERM, &sa, nullptr);
+}
+
+const std::atomic<bool>* interrupt_flag() { return &g_flag; }
+
+int interrupt_signal() { return g_signal.load(); }
+
+void simulate_interrupt(int signal) {
+  g_signal.store(signal);
+  g_flag.store(signal != 0);
+}
+
+void throw_if_interrupted(const std::string& what) {
+  if (!g_flag.load(std::memory_order_relaxed)) return;
+  const int sig = g_signal.load();
+  const char* name = sig == SIGINT ? "SIGINT" : sig == SIGTERM ? "SIGTERM" : "a signal";
+  throw Interrupted(sig, std::string("interrupted by ") + name + (what.empty() ? "" : ": " + what));
+}
+
+}  // namespace sgfpt::experiment
