@@ -4,7 +4,6 @@
 // --out FILE (or stdout); without, both go to --out DIR as mu_s.EXT and mu_c.EXT.
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <memory>
 #include <string>
@@ -13,6 +12,7 @@
 
 #include "cli/command.hpp"
 #include "experiment/fuzzy_export.hpp"
+#include "experiment/output_dir.hpp"
 #include "experiment/run_writer.hpp"
 
 namespace sgfpt::cli {
@@ -27,13 +27,6 @@ struct ExportOptions {
 
 double sine(double x) { return std::sin(x); }
 double cosine(double x) { return std::cos(x); }
-
-void write(const fs::path& file, const std::string& text) {
-  std::ofstream o(file, std::ios::binary);
-  o << text;
-  o.close();
-  if (!o) throw ex::IoError("cannot write " + file.string());
-}
 
 int export_fuzzy(const ExportOptions& o) {
   const ModelConfig m = ex::load_model_file(o.model);
@@ -57,6 +50,13 @@ int export_fuzzy(const ExportOptions& o) {
       return kExitBadInput;
     }
   }
+  if (!o.function.empty() && !o.out.empty()) {
+    std::error_code ec;
+    if (fs::exists(fs::symlink_status(o.out, ec)))  // never overwrites a file it did not make
+      throw ex::OutputRefused(fmt::format("{} exists; give a new file name", o.out));
+  } else if (!o.out.empty()) {
+    ex::prepare_file_directory(o.out, ex::OutputKind::fuzzy_export);
+  }
   for (const Slot& s : slots) {
     if (!o.function.empty() && o.function != s.key) continue;
     const std::string text = ex::export_fuzzy(
@@ -67,14 +67,11 @@ int export_fuzzy(const ExportOptions& o) {
       if (o.out.empty()) {
         std::cout << text;
       } else {
-        write(o.out, text);
+        ex::write_file_atomically(o.out, text);
       }
       return kExitOk;
     }
-    std::error_code ec;
-    fs::create_directories(o.out, ec);
-    if (ec) throw ex::IoError(fmt::format("cannot create {}: {}", o.out, ec.message()));
-    write(fs::path(o.out) / (s.name + "." + ext), text);
+    ex::write_file_atomically(fs::path(o.out) / (s.name + "." + ext), text);
   }
   return kExitOk;
 }
@@ -87,7 +84,7 @@ const Registrar fuzzy_command{{[](CLI::App& app) -> std::function<int()> {
   exp->add_option("model", o->model, "descriptor or model object (JSON)")->required();
   exp->add_option("--format", o->format, "fll or fis")->required()->check(CLI::IsMember({"fll", "fis"}));
   exp->add_option("--function", o->function, "only mu_s (sin) or mu_c (cos)")->check(CLI::IsMember({"sin", "cos"}));
-  exp->add_option("--out,-o", o->out, "with --function: the file (default stdout); without: the directory for mu_s.EXT, mu_c.EXT");
+  exp->add_option("--out,-o", o->out, "with --function: a new file (default stdout); without: the directory for mu_s.EXT, mu_c.EXT (new, or one this command made)");
   return [o] { return export_fuzzy(*o); };
 }, 60}};
 

@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 
 #include "cli/command.hpp"
+#include "experiment/output_dir.hpp"
 #include "experiment/plot.hpp"
 #include "experiment/plot_paper.hpp"
 
@@ -46,8 +47,13 @@ int run(const PlotOptions& o) {
       table = std::move(set.table);
     } else {
       dir = o.out;
+      // A new directory (created and marked once the input is valid) or a plot directory of
+      // sgfpt's own: nothing else is written into.
+      namespace ex = sgfpt::experiment;
+      const bool fresh = ex::check_file_directory(dir, ex::OutputKind::plot);
       figures = o.fuzzy.empty() ? plot::prepare_fixed_point(o.fixed_point, dir)
                                 : plot::prepare_fuzzy(o.fuzzy, dir);
+      if (fresh) ex::write_marker(dir, ex::OutputKind::plot);
     }
     if (!table.empty() && !o.quiet) fmt::print("{}\n", table);
     plot::draw(dir, figures, o.gnuplot);

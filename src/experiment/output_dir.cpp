@@ -187,19 +187,13 @@ OutputTarget check_output(const fs::path& out, OutputKind kind, bool replace,
   return t;
 }
 
-void prepare_file_directory(const fs::path& dir_given, OutputKind kind) {
+bool check_file_directory(const fs::path& dir_given, OutputKind kind) {
   const fs::path dir = without_trailing_separators(dir_given);
   std::error_code ec;
   const fs::file_status st = fs::symlink_status(dir, ec);
   if (st.type() == fs::file_type::symlink)
     throw OutputRefused(fmt::format("{} is a symbolic link; give a real directory", dir.string()));
-  if (st.type() == fs::file_type::not_found || st.type() == fs::file_type::none) {
-    if (dir.has_parent_path()) fs::create_directories(dir.parent_path(), ec);
-    if (!fs::create_directory(dir, ec) || ec)
-      throw IoError(fmt::format("cannot create {}: {}", dir.string(), ec.message()));
-    write_marker(dir, kind);
-    return;
-  }
+  if (st.type() == fs::file_type::not_found || st.type() == fs::file_type::none) return true;
   if (st.type() != fs::file_type::directory)
     throw OutputRefused(fmt::format("{} exists and is not a directory", dir.string()));
   const std::optional<std::string> marker = marker_kind(dir);
@@ -208,6 +202,17 @@ void prepare_file_directory(const fs::path& dir_given, OutputKind kind) {
         "{} exists and is not an sgfpt {} directory ({}); give a new directory, and sgfpt "
         "creates it", dir.string(), kind_name(kind), marker ? "it is a " + *marker + " directory"
                                                            : std::string("no sgfpt marker")));
+  return false;
+}
+
+void prepare_file_directory(const fs::path& dir_given, OutputKind kind) {
+  if (!check_file_directory(dir_given, kind)) return;
+  const fs::path dir = without_trailing_separators(dir_given);
+  std::error_code ec;
+  if (dir.has_parent_path()) fs::create_directories(dir.parent_path(), ec);
+  if (!fs::create_directory(dir, ec) || ec)
+    throw IoError(fmt::format("cannot create {}: {}", dir.string(), ec ? ec.message() : "it appeared meanwhile"));
+  write_marker(dir, kind);
 }
 
 bool is_temporary_name(std::string_view name) {

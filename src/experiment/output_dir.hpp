@@ -53,6 +53,9 @@ OutputTarget check_output(const std::filesystem::path& out, OutputKind kind, boo
 // fuzzy export --out): `dir` must not exist (it is then created and marked `kind`) or be a
 // directory marked `kind`. Throws OutputRefused otherwise.
 void prepare_file_directory(const std::filesystem::path& dir, OutputKind kind);
+// The check of prepare_file_directory alone (for a command that validates its input before it
+// creates anything): true when `dir` does not exist yet, and must then be marked once created.
+bool check_file_directory(const std::filesystem::path& dir, OutputKind kind);
 
 // Whether `name` is one of sgfpt's temporary names (".X.tmp-PID-HEX", ".X.old-PID-HEX").
 bool is_temporary_name(std::string_view name);

@@ -55,7 +55,11 @@ struct Reader {
       json& slot = d[fuzzy][f];
       if (!slot.is_object() || !slot.contains("file") || !slot["file"].is_string()) continue;
       const fs::path path = slot["file"].get<std::string>();
-      if (path.is_relative()) slot["file"] = (base / path).lexically_normal().string();
+      // Absolute, so that the resolved suite (suite.json) does not depend on the current
+      // directory and --resume from elsewhere finds the same suite.
+      std::error_code ec;
+      const fs::path abs = fs::absolute(base / path, ec);
+      if (path.is_relative()) slot["file"] = (ec ? base / path : abs).lexically_normal().string();
     }
   }
 

@@ -322,8 +322,8 @@ int run_suite(const Suite& suite, const SuiteOptions& o) {
   const long failures = assemble_summary(suite, out.work_dir());
   out.commit();
   if (!o.quiet)
-    fmt::print(stderr, "{}: {} runs, {} not ok -> {}\n", suite.name(), n, failures,
-               (out.final_dir() / "summary.csv").string());
+    fmt::print(stderr, "{}: {} runs on {} threads, {} not ok -> {}\n", suite.name(), n, jobs,
+               failures, (out.final_dir() / "summary.csv").string());
   return failures == 0 ? 0 : 3;
 }
 
