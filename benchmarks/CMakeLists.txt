@@ -9,6 +9,7 @@ add_executable(sgfpt_bench
   bench_fuzzy.cpp
   bench_sigmoid.cpp
   bench_inputs.cpp
+  bench_parse.cpp
 )
 target_link_libraries(sgfpt_bench PRIVATE sgfpt_experiment benchmark::benchmark_main PkgConfig::FUZZYLITE sgfpt_warnings)
 target_compile_definitions(sgfpt_bench PRIVATE SGFPT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -1,11 +1,6 @@
 // Loading a study file and writing the resolved study back (study.json); see accuracy.hpp.
-#include <cerrno>
-#include <cstring>
-#include <fstream>
-#include <sstream>
-
 #include "experiment/accuracy.hpp"
-#include "experiment/descriptor_reader.hpp"
+#include "experiment/input_file.hpp"
 #include "experiment/resolved.hpp"
 
 namespace sgfpt::experiment {
@@ -14,19 +9,7 @@ using nlohmann::json;
 namespace fs = std::filesystem;
 
 AccuracyStudy load_study(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  std::error_code ec;
-  if (!in || fs::is_directory(file, ec))
-    throw DescriptorError({{"", "cannot read '" + file.string() + "': " +
-                                    (in ? std::string("it is a directory") : std::strerror(errno))}});
-  std::ostringstream text;
-  text << in.rdbuf();
-  json j;
-  try {
-    j = detail::parse_strict(text.str());
-  } catch (const json::exception& e) {
-    throw DescriptorError({{"", file.string() + ": invalid JSON: " + e.what()}});
-  }
+  const json j = read_json_file(file, "accuracy study");
   return parse_study(j, file.has_parent_path() ? file.parent_path() : fs::path("."));
 }
 

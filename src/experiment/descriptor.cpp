@@ -3,18 +3,14 @@
 
 #include <algorithm>
 #include <array>
-#include <cerrno>
 #include <cmath>
-#include <cstring>
-#include <fstream>
-#include <sstream>
 #include <string>
 #include <string_view>
-#include <system_error>
 #include <vector>
 
 #include "experiment/descriptor_fuzzy.hpp"
 #include "experiment/descriptor_reader.hpp"
+#include "experiment/input_file.hpp"
 #include "integrators/erk_tables.hpp"
 #include "sgfpt/sigmoid/fixed_point.hpp"
 
@@ -371,31 +367,7 @@ ExperimentConfig parse_descriptor(const json& j, const std::filesystem::path& ba
 }
 
 ExperimentConfig load_descriptor(const std::filesystem::path& file) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(file, ec)) {
-    throw DescriptorError({{"", "cannot read '" + file.string() + "': it is a directory"}});
-  }
-  std::ifstream in(file, std::ios::binary);
-  if (!in) {
-    throw DescriptorError({{"", "cannot read '" + file.string() + "': " + std::strerror(errno)}});
-  }
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) throw DescriptorError({{"", "cannot read '" + file.string() + "'"}});
-  json j;
-  try {
-    j = detail::parse_strict(text.str());
-  } catch (const json::parse_error& e) {
-    throw DescriptorError({{"", file.string() + ": invalid JSON (byte " + std::to_string(e.byte) +
-                                    "): " + e.what()}});
-  } catch (const json::exception& e) {
-    throw DescriptorError({{"", file.string() + ": invalid JSON: " + e.what()}});
-  } catch (const DescriptorError& e) {
-    std::vector<Issue> issues = e.issues();
-    for (Issue& issue : issues) issue.message = file.string() + ": " + issue.message;
-    throw DescriptorError(std::move(issues));
-  }
-  return parse_descriptor(j, file.parent_path());
+  return parse_descriptor(read_json_file(file, "descriptor"), file.parent_path());
 }
 
 }  // namespace sgfpt::experiment

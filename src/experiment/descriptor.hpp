@@ -19,8 +19,10 @@ namespace sgfpt::experiment {
 // read relative to `base` (empty: the current directory).
 ExperimentConfig parse_descriptor(const nlohmann::json& j, const std::filesystem::path& base = {});
 
-// Reads and parses a descriptor file (fuzzy files relative to its directory). An unreadable file, a JSON syntax error (with line, column
-// and byte), a duplicate key or a number out of double range is a DescriptorError too.
+// Reads and parses a descriptor file (fuzzy files relative to its directory). An unreadable file
+// (or anything but a regular file of at most 64 MiB: input_file.hpp), a JSON syntax error (with
+// line, column and byte), a duplicate key, nesting deeper than 64 levels or a number out of
+// double range is a DescriptorError too.
 ExperimentConfig load_descriptor(const std::filesystem::path& file);
 
 // The entry of `known` closest to `key` when it is close: equal ignoring case, or within

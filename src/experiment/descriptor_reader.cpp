@@ -5,7 +5,7 @@
 #include <charconv>
 #include <climits>
 #include <cmath>
-#include <set>
+#include <unordered_set>
 
 #include "experiment/descriptor.hpp"
 
@@ -292,30 +292,37 @@ bool Object::choice(std::string_view key, std::span<const std::string_view> name
 }
 
 json parse_strict(const std::string& text) {
+  // One frame per open container, holding only its own position: the pointer of a value is
+  // built from the frames when an issue names it, so the work stays linear in the input.
   struct Frame {
     bool is_object = false;
-    std::string pointer;
-    std::set<std::string> keys;
     std::string key;  // current member (objects)
     long index = -1;  // current element (arrays)
+    std::unordered_set<std::string> keys;
   };
   std::vector<Frame> stack;
+  stack.reserve(kMaxJsonDepth);
   Issues duplicates;
-  // The pointer of the value that starts now, inside the innermost container.
-  const auto child_pointer = [&stack]() -> std::string {
-    if (stack.empty()) return "";
-    Frame& parent = stack.back();
-    if (parent.is_object) return parent.pointer + "/" + pointer_token(parent.key);
-    ++parent.index;
-    return parent.pointer + "/" + std::to_string(parent.index);
+  // The pointer of the current member or element of each open container.
+  const auto pointer = [&stack]() {
+    std::string out;
+    for (const Frame& f : stack) {  // appended piecewise: GCC 12 warns falsely on "/" + string
+      out += '/';
+      out += f.is_object ? pointer_token(f.key) : std::to_string(f.index);
+    }
+    return out;
   };
   const json::parser_callback_t callback = [&](int, json::parse_event_t event, json& parsed) {
     switch (event) {
       case json::parse_event_t::object_start:
       case json::parse_event_t::array_start: {
+        if (!stack.empty() && !stack.back().is_object) ++stack.back().index;
+        if (stack.size() == kMaxJsonDepth) {  // before the parser builds anything deeper
+          throw DescriptorError({{pointer(), "objects and arrays nested deeper than 64 levels; "
+                                             "expected at most 64"}});
+        }
         Frame frame;
         frame.is_object = event == json::parse_event_t::object_start;
-        frame.pointer = child_pointer();
         stack.push_back(std::move(frame));
         break;
       }
@@ -327,10 +334,8 @@ json parse_strict(const std::string& text) {
         if (!stack.empty() && parsed.is_string()) {
           Frame& frame = stack.back();
           frame.key = parsed.get<std::string>();
-          if (!frame.keys.insert(frame.key).second) {
-            duplicates.add(frame.pointer + "/" + pointer_token(frame.key),
-                           "duplicate key '" + frame.key + "'");
-          }
+          if (!frame.keys.insert(frame.key).second)
+            duplicates.add(pointer(), "duplicate key '" + frame.key + "'");
         }
         break;
       case json::parse_event_t::value:

@@ -114,8 +114,13 @@ class Object {
 bool check_number(const json& value, const std::string& pointer, const Range& range,
                   Issues& issues, double& out);
 
+// Objects and arrays nest at most this deep (the root container is level 1).
+inline constexpr std::size_t kMaxJsonDepth = 64;
+
 // nlohmann::json::parse, plus a DescriptorError listing every duplicate key (which the plain
-// parser would silently resolve to the last value). Syntax errors throw json::parse_error.
+// parser would silently resolve to the last value), or naming the pointer where a 65th level of
+// nesting starts (thrown as soon as the parser reaches it). Linear in the size of `text`.
+// Syntax errors throw json::parse_error.
 json parse_strict(const std::string& text);
 
 // "a, b, c" for messages.

@@ -3,14 +3,12 @@
 
 #include <algorithm>
 #include <cstddef>
-#include <fstream>
-#include <sstream>
 #include <vector>
 
 #include <fmt/format.h>
 
 #include "experiment/descriptor.hpp"
-#include "experiment/descriptor_reader.hpp"
+#include "experiment/input_file.hpp"
 
 #include "sgfpt/fuzzy/fuzzy_approximator.hpp"
 
@@ -87,16 +85,7 @@ std::string fis(const Rules& r, const std::string& name) {
 }  // namespace
 
 ModelConfig load_model_file(const std::filesystem::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw DescriptorError({{"", "cannot read '" + file.string() + "'"}});
-  std::ostringstream text;
-  text << in.rdbuf();
-  nlohmann::json j;
-  try {
-    j = detail::parse_strict(text.str());
-  } catch (const nlohmann::json::exception& e) {
-    throw DescriptorError({{"", file.string() + ": invalid JSON: " + e.what()}});
-  }
+  const nlohmann::json j = read_json_file(file, "model");
   const std::filesystem::path base = file.parent_path();
   if (j.is_object() && j.contains("controller")) return parse_descriptor(j, base).controller.model;
   nlohmann::json d = {{"name", "model"},

@@ -4,14 +4,15 @@
 
 #include <algorithm>
 #include <cctype>
-#include <cerrno>
-#include <cstring>
-#include <fstream>
+#include <cmath>
 #include <mutex>
 #include <sstream>
 
 #include <fl/Headers.h>
 #include <fmt/format.h>
+
+#include "experiment/descriptor_error.hpp"
+#include "experiment/input_file.hpp"
 
 namespace sgfpt::experiment {
 
@@ -222,18 +223,13 @@ std::shared_ptr<const FuzzySystem> load_fuzzy_system(const std::filesystem::path
     throw FuzzyFileError(fmt::format("'{}': expected a fuzzylite .fll or a MATLAB .fis file",
                                      file.string()));
   }
-  std::error_code ec;
-  if (std::filesystem::is_directory(file, ec))
-    throw FuzzyFileError(fmt::format("cannot read '{}': it is a directory", file.string()));
-  std::ifstream in(file, std::ios::binary);
-  if (!in) {
-    throw FuzzyFileError(
-        fmt::format("cannot read fuzzy system '{}': {}", file.string(), std::strerror(errno)));
+  std::string text;
+  try {
+    text = read_input_file(file, "fuzzy system");
+  } catch (const DescriptorError& e) {
+    throw FuzzyFileError(e.issues().front().message);
   }
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) throw FuzzyFileError(fmt::format("cannot read '{}'", file.string()));
-  return fuzzy_system_from_text(text.str(), *format, file.string());
+  return fuzzy_system_from_text(text, *format, file.string());
 }
 
 }  // namespace sgfpt::experiment

@@ -7,6 +7,8 @@
 
 #include <fmt/format.h>
 
+#include "experiment/descriptor_error.hpp"
+#include "experiment/input_file.hpp"
 #include "experiment/plot_gnuplot.hpp"
 #include "experiment/run_writer.hpp"
 
@@ -97,9 +99,12 @@ std::optional<double> to_number(const std::string& field) {
 
 nlohmann::json read_json(const fs::path& file) {
   try {
-    return nlohmann::json::parse(read_text(file));
-  } catch (const nlohmann::json::exception& e) {
-    throw PlotInputError(fmt::format("{}: invalid JSON: {}", file.string(), e.what()));
+    return read_json_file(file, "JSON file");
+  } catch (const DescriptorError& e) {
+    std::string message;
+    for (const Issue& i : e.issues())
+      message += (message.empty() ? "" : "; ") + (i.pointer.empty() ? i.message : to_string(i));
+    throw PlotInputError(message);
   }
 }
 

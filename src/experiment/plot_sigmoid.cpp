@@ -3,14 +3,12 @@
 // pointer in a minimal descriptor, and the issues' pointers are made relative to the file again.
 #include <algorithm>
 #include <cmath>
-#include <fstream>
-#include <sstream>
 
 #include <fmt/format.h>
 
 #include "experiment/descriptor.hpp"
-#include "experiment/descriptor_reader.hpp"
 #include "experiment/enum_names.hpp"
+#include "experiment/input_file.hpp"
 #include "experiment/plot.hpp"
 #include "experiment/run_writer.hpp"
 #include "sgfpt/fuzzy/fuzzy_approximator.hpp"
@@ -22,22 +20,11 @@ using nlohmann::json;
 
 namespace {
 
-json load_strict(const fs::path& file) {  // the errors of load_descriptor, for a fragment
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw DescriptorError({{"", "cannot read '" + file.string() + "'"}});
-  std::ostringstream text;
-  text << in.rdbuf();
-  try {
-    return detail::parse_strict(text.str());
-  } catch (const json::exception& e) {
-    throw DescriptorError({{"", file.string() + ": invalid JSON: " + e.what()}});
-  }
-}
-
 // Parses `fragment` as the object at `pointer` of a descriptor (or, when the file is a whole
 // descriptor, that descriptor itself).
-ExperimentConfig parse_fragment(const fs::path& file, const json::json_pointer& pointer) {
-  const json fragment = load_strict(file);
+ExperimentConfig parse_fragment(const fs::path& file, const json::json_pointer& pointer,
+                                std::string_view what) {
+  const json fragment = read_json_file(file, what);
   if (fragment.is_object() && fragment.contains("controller")) return parse_descriptor(fragment);
   json d = {{"name", "plot"},
             {"duration", 1.0},
@@ -81,7 +68,7 @@ std::string formula(const SigmoidConfig& s) {
 std::vector<Figure> prepare_fixed_point(const fs::path& sigmoid_json, const fs::path& out,
                                         const std::string& name) {
   const SigmoidConfig s =
-      parse_fragment(sigmoid_json, json::json_pointer("/controller/adaptation/sigmoid"))
+      parse_fragment(sigmoid_json, json::json_pointer("/controller/adaptation/sigmoid"), "sigmoid")
           .controller.adaptation.sigmoid;
   const Sigmoid F(s);
   double lo = 0.0, hi = 0.0;
@@ -137,7 +124,7 @@ std::vector<Figure> prepare_fixed_point(const fs::path& sigmoid_json, const fs::
 std::vector<Figure> prepare_fuzzy(const fs::path& model_json, const fs::path& out,
                                   const std::string& name) {
   const ModelConfig m =
-      parse_fragment(model_json, json::json_pointer("/controller/model")).controller.model;
+      parse_fragment(model_json, json::json_pointer("/controller/model"), "model").controller.model;
   const FuzzyApproximator mus(m.fuzzy_sin, [](double x) { return std::sin(x); });
   const FuzzyApproximator muc(m.fuzzy_cos, [](double x) { return std::cos(x); });
   const double a = std::min(m.fuzzy_sin.range[0], m.fuzzy_cos.range[0]);

@@ -9,6 +9,7 @@
 
 #include "experiment/descriptor.hpp"
 #include "experiment/descriptor_reader.hpp"
+#include "experiment/input_file.hpp"
 #include "experiment/resolved.hpp"
 #include "experiment/suite.hpp"
 
@@ -60,20 +61,10 @@ struct Reader {
     if (v.is_string()) {
       file = v.get<std::string>();
       const fs::path p = fs::path(file).is_absolute() ? fs::path(file) : dir / file;
-      std::ifstream in(p, std::ios::binary);
-      if (!in) {
-        add(ptr, "cannot read '" + p.string() + "': " + std::strerror(errno));
-        return false;
-      }
-      std::ostringstream text;
-      text << in.rdbuf();
       try {
-        out = detail::parse_strict(text.str());
-      } catch (const json::exception& e) {
-        add(ptr, p.string() + ": invalid JSON: " + e.what());
-        return false;
+        out = read_json_file(p, "descriptor");
       } catch (const DescriptorError& e) {
-        for (const Issue& i : e.issues()) add(ptr, p.string() + ": " + to_string(i));
+        for (const Issue& i : e.issues()) add(ptr, i.pointer.empty() ? i.message : to_string(i));
         return false;
       }
     } else if (v.is_object()) {
@@ -247,14 +238,11 @@ struct Reader {
 }  // namespace
 
 Suite Suite::load(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw DescriptorError({{"", "cannot read '" + file.string() + "': " + std::strerror(errno)}});
-  std::ostringstream text;
-  text << in.rdbuf();
+  const std::string text = read_input_file(file, "suite");
+  (void)parse_json_text(text, file);  // syntax, duplicate keys, nesting depth, with pointers
   ordered_json j;
   try {
-    (void)detail::parse_strict(text.str());  // syntax errors and duplicate keys, with pointers
-    j = ordered_json::parse(text.str());     // document order matters for grids and samples
+    j = ordered_json::parse(text);  // document order matters for grids and samples
   } catch (const json::exception& e) {
     throw DescriptorError({{"", file.string() + ": invalid JSON: " + e.what()}});
   }
