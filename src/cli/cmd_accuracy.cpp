@@ -10,6 +10,7 @@
 
 #include "cli/command.hpp"
 #include "experiment/accuracy.hpp"
+#include "experiment/work_limit.hpp"
 
 namespace sgfpt::cli {
 namespace {
@@ -18,10 +19,11 @@ namespace ex = sgfpt::experiment;
 
 struct AccuracyOptions {
   std::string file, out, gnuplot;
-  bool force = false, quiet = false;
+  bool force = false, quiet = false, no_work_limit = false;
 };
 
 int run(const AccuracyOptions& o) {
+  ex::set_work_limit(!o.no_work_limit);
   const ex::AccuracyStudy study = ex::load_study(o.file);  // validates before touching disk
   if (std::filesystem::exists(o.out) && !o.force) {
     fmt::print(stderr, "error: {} exists; pass --force to replace it\n", o.out);
@@ -58,6 +60,7 @@ const Registrar accuracy_command{{[](CLI::App& app) -> std::function<int()> {
   sub->add_flag("--force", o->force, "replace an existing output directory");
   sub->add_flag("--quiet,-q", o->quiet, "no progress lines (warnings are still printed)");
   sub->add_option("--gnuplot", o->gnuplot, "the gnuplot program (default: gnuplot on PATH)");
+  sub->add_flag("--no-work-limit", o->no_work_limit, kNoWorkLimitHelp);
   return [o] { return run(*o); };
 }, 35}};
 

@@ -9,6 +9,7 @@
 #include "experiment/descriptor.hpp"
 #include "experiment/resolved.hpp"
 #include "experiment/run_writer.hpp"
+#include "experiment/work_limit.hpp"
 
 namespace sgfpt::cli {
 namespace {
@@ -17,10 +18,11 @@ namespace ex = sgfpt::experiment;
 
 struct RunOptions {
   std::string file, out;
-  bool force = false, quiet = false;
+  bool force = false, quiet = false, no_work_limit = false;
 };
 
 int run(const RunOptions& o) {
+  ex::set_work_limit(!o.no_work_limit);
   const ExperimentConfig c = ex::load_descriptor(o.file);  // validates before touching disk
   if (std::filesystem::exists(o.out) && !o.force) {
     fmt::print(stderr, "error: {} exists; pass --force to replace it\n", o.out);
@@ -50,15 +52,22 @@ const Registrar run_command{{[](CLI::App& app) -> std::function<int()> {
   sub->add_option("--out,-o", o->out, "output directory (must not exist unless --force)")->required();
   sub->add_flag("--force", o->force, "replace an existing output directory");
   sub->add_flag("--quiet,-q", o->quiet, "print nothing on success");
+  sub->add_flag("--no-work-limit", o->no_work_limit, kNoWorkLimitHelp);
   return [o] { return run(*o); };
 }, 10}};
 
 const Registrar validate_command{{[](CLI::App& app) -> std::function<int()> {
-  auto file = std::make_shared<std::string>();
-  CLI::App* sub = app.add_subcommand("validate", "print the resolved descriptor (every default filled in), or its errors");
-  sub->add_option("experiment", *file, "experiment descriptor (JSON)")->required();
-  return [file] {
-    std::cout << ex::to_json(ex::load_descriptor(*file)).dump(2) << "\n";
+  auto o = std::make_shared<RunOptions>();
+  CLI::App* sub = app.add_subcommand(
+      "validate", "print the resolved descriptor (every default filled in), or its errors; the "
+                  "estimated work and series.csv size on stderr");
+  sub->add_option("experiment", o->file, "experiment descriptor (JSON)")->required();
+  sub->add_flag("--no-work-limit", o->no_work_limit, kNoWorkLimitHelp);
+  return [o] {
+    ex::set_work_limit(!o->no_work_limit);
+    const ExperimentConfig c = ex::load_descriptor(o->file);
+    std::cout << ex::to_json(c).dump(2) << "\n" << std::flush;
+    fmt::print(stderr, "{}", ex::describe_work(c, ex::estimate_work(c)));  // stdout stays JSON
     return kExitOk;
   };
 }, 20}};

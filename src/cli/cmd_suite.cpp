@@ -8,6 +8,7 @@
 #include "cli/command.hpp"
 #include "experiment/suite.hpp"
 #include "experiment/suite_runner.hpp"
+#include "experiment/work_limit.hpp"
 #ifdef SGFPT_WITH_MPI
 #include "experiment/mpi/suite_mpi.hpp"
 #endif
@@ -20,9 +21,11 @@ namespace ex = sgfpt::experiment;
 struct SuiteCliOptions {
   std::string file, out;
   ex::SuiteOptions run;
+  bool no_work_limit = false;
 };
 
 int suite(SuiteCliOptions& o) {
+  ex::set_work_limit(!o.no_work_limit);
   o.run.out = o.out;
   try {
 #ifdef SGFPT_WITH_MPI
@@ -45,6 +48,7 @@ const Registrar suite_command{{[](CLI::App& app) -> std::function<int()> {
   auto* resume = sub->add_flag("--resume", o->run.resume, "complete an interrupted suite in DIR");
   sub->add_flag("--force", o->run.force, "replace an existing DIR")->excludes(resume);
   sub->add_flag("--quiet,-q", o->run.quiet, "no progress on stderr");
+  sub->add_flag("--no-work-limit", o->no_work_limit, kNoWorkLimitHelp);
   return [o] { return suite(*o); };
 }, 30}};
 

@@ -11,6 +11,7 @@
 #include "experiment/descriptor_fuzzy.hpp"
 #include "experiment/descriptor_reader.hpp"
 #include "experiment/input_file.hpp"
+#include "experiment/work_limit.hpp"
 #include "integrators/erk_tables.hpp"
 #include "sgfpt/sigmoid/fixed_point.hpp"
 
@@ -299,7 +300,9 @@ void read_sundials(const Object& o, IntegratorConfig& i) {
   }
 }
 
-void read_integrator(const Object& o, IntegratorConfig& i, const double* period) {
+// Returns whether the kind, and a fixed step, are valid.
+bool read_integrator(const Object& o, IntegratorConfig& i, const double* period) {
+  const std::size_t before = o.issues().size();
   if (o.enumeration("kind", i.kind, /*required=*/true)) {
     const Keys allowed = kIntegratorKeys[static_cast<std::size_t>(i.kind)];
     o.check_keys(allowed, foreign_keys(kIntegratorAll, allowed),
@@ -308,21 +311,61 @@ void read_integrator(const Object& o, IntegratorConfig& i, const double* period)
     o.check_keys(kIntegratorAll);
   }
   if (i.kind == IntegratorKind::cvode || i.kind == IntegratorKind::arkode) read_sundials(o, i);
-  if (!is_fixed_step(i)) return;
-  if (!o.number("step", i.step, positive) || period == nullptr) return;
+  if (!is_fixed_step(i)) return o.issues().size() == before;
+  if (!o.number("step", i.step, positive) || period == nullptr) return false;
   // SPEC 6: T must be an integer multiple of the step, within 1e-9 relative.
   const double T = *period;
   const std::string both = "step " + number_text(i.step) + " and controller period " +
                            number_text(T);
   if (i.step > T * (1.0 + 1e-9)) {
     o.issues().add(o.at("step"), both + ": the step must not exceed the period");
-    return;
+    return false;
   }
   const double n = std::round(T / i.step);
+  if (!(n <= kMaxSubstepsPerPeriod)) {  // also keeps the substep count (a long) from overflowing
+    o.issues().add(o.at("step"), both + ": " + number_text(n) +
+                                     " substeps per period, more than the limit of 1e6; "
+                                     "expected a step >= period / 1e6 = " +
+                                     number_text(T / kMaxSubstepsPerPeriod));
+    return false;
+  }
   if (std::abs(n * i.step - T) > 1e-9 * T) {
     o.issues().add(o.at("step"), both + ": the period must be an integer multiple of the step "
                                         "(within 1e-9 relative); ratio is " +
                                         number_text(T / i.step));
+    return false;
+  }
+  return o.issues().size() == before;
+}
+
+// The work limit (work_limit.hpp) of a descriptor whose duration, period and integrator are
+// valid: a fixed step's integrator steps are blamed on the step unless the cycles alone exceed
+// the limit.
+void check_work(const ExperimentConfig& c, Issues& issues) {
+  if (!work_limit_enabled()) return;
+  const WorkEstimate w = estimate_work(c);
+  const double cycles = static_cast<double>(w.cycles);
+  const std::string cycles_text = count(cycles) + " control cycles of period " +
+                                  number_text(c.controller.period);
+  const std::string escape = " (or pass --no-work-limit to run it anyway)";
+  if (!w.integrator_steps) {
+    if (cycles <= kMaxAdaptiveCycles) return;
+    issues.add("/duration", "duration " + number_text(c.duration) + " is " + cycles_text +
+                                ", more than the work limit of 1e9 control cycles per run of an "
+                                "adaptive-step integrator; expected a shorter duration" + escape);
+    return;
+  }
+  if (*w.integrator_steps <= kMaxIntegratorSteps) return;
+  const std::string estimate = cycles_text + " x " + count(*w.substeps) +
+                               " substeps = " + count(*w.integrator_steps) +
+                               " integrator steps, more than the work limit of 1e10 integrator "
+                               "steps per run";
+  if (cycles > kMaxIntegratorSteps) {
+    issues.add("/duration", "duration " + number_text(c.duration) + " is " + estimate +
+                                "; expected a shorter duration" + escape);
+  } else {
+    issues.add("/integrator/step", "step " + number_text(c.integrator.step) + ": " + estimate +
+                                       "; expected a larger step or a shorter duration" + escape);
   }
 }
 
@@ -344,8 +387,9 @@ ExperimentConfig parse_descriptor(const json& j, const std::filesystem::path& ba
   kinematics.check_keys(kLambdaKeys);
   kinematics.number("lambda", c.lambda, positive);  // paper Table II
   const bool period_ok = read_controller(root.object("controller"), c.controller, base);
-  read_integrator(root.object("integrator"), c.integrator,
-                  period_ok ? &c.controller.period : nullptr);
+  const bool integrator_ok = read_integrator(root.object("integrator"), c.integrator,
+                                             period_ok ? &c.controller.period : nullptr);
+  bool cycles_ok = false;
   if (duration_ok && period_ok && c.duration < c.controller.period * (1.0 - 1e-9)) {
     issues.add("/duration", "duration " + number_text(c.duration) +
                                 " is shorter than one controller period " +
@@ -354,6 +398,8 @@ ExperimentConfig parse_descriptor(const json& j, const std::filesystem::path& ba
     // The cycle counter is a long; 1e12 cycles is far beyond any run that could finish.
     issues.add("/duration", "duration " + number_text(c.duration) + " is more than 1e12 controller periods " +
                                 number_text(c.controller.period));
+  } else {
+    cycles_ok = duration_ok && period_ok;
   }
   const Object metrics = root.object("metrics");
   metrics.check_keys(kMetricsKeys);
@@ -362,6 +408,7 @@ ExperimentConfig parse_descriptor(const json& j, const std::filesystem::path& ba
   const Object output = root.object("output");
   output.check_keys(kOutputKeys);
   output.integer("every", c.output_every, detail::at_least(1));
+  if (cycles_ok && integrator_ok) check_work(c, issues);
   if (!issues.empty()) throw DescriptorError(issues.take());
   return c;
 }
