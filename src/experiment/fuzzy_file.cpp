@@ -148,6 +148,149 @@ std::string compile_into(const fl::Engine& e, TakagiSugenoSystem& ts) {
   return "";
 }
 
+// fuzzylite logs through FL_LOG on std::cout (e.g. a rule its importer cannot load, which it
+// then keeps unloaded): turned off once, before the first import. Every such problem is found
+// by check_engine instead.
+void silence_fuzzylite() {
+  static std::once_flag once;
+  std::call_once(once, [] {
+    fl::fuzzylite::setLogging(false);
+    fl::fuzzylite::setDebugging(false);
+  });
+}
+
+// Line numbers of the parts of a file, found the way fuzzylite's importers read it (fuzzylite
+// reports none): 0 when not found.
+class SourceLines {
+ public:
+  SourceLines(const std::string& text, FuzzyFormat format) : fll_(format == FuzzyFormat::fll) {
+    std::istringstream in(text);
+    std::size_t number = 0;
+    for (std::string line; std::getline(in, line);) {
+      ++number;
+      if (fll_) line = line.substr(0, line.find('#'));
+      const std::string t = trim(line);
+      if (t.empty()) continue;
+      const std::size_t sep = fll_ ? t.find(':') : t.find('=');
+      lines_.push_back({number, trim(t.substr(0, sep)),
+                        sep == std::string::npos ? "" : trim(t.substr(sep + 1))});
+    }
+  }
+  // The variable's "range" / "Range" line.
+  std::size_t range(bool input, std::size_t index, const std::string& name) const {
+    const auto [begin, end] = block(input, index, name);
+    for (std::size_t i = begin; i < end; ++i)
+      if (lines_[i].key == (fll_ ? "range" : "Range")) return lines_[i].number;
+    return 0;
+  }
+  // The line of the variable's term number `term`.
+  std::size_t term(bool input, std::size_t index, const std::string& name, std::size_t term) const {
+    const auto [begin, end] = block(input, index, name);
+    std::size_t seen = 0;
+    for (std::size_t i = begin; i < end; ++i) {
+      const std::string& k = lines_[i].key;
+      if ((fll_ ? k == "term" : k.rfind("MF", 0) == 0) && seen++ == term) return lines_[i].number;
+    }
+    return 0;
+  }
+  // The line of rule number `rule`, counted over all rule blocks.
+  std::size_t rule(std::size_t rule) const {
+    std::size_t seen = 0;
+    bool in_rules = fll_;
+    for (const Line& l : lines_) {
+      if (!fll_ && l.key.rfind('[', 0) == 0) in_rules = l.key.rfind("[Rules]", 0) == 0;
+      else if (in_rules && (!fll_ || l.key == "rule") && seen++ == rule) return l.number;
+    }
+    return 0;
+  }
+
+ private:
+  struct Line {
+    std::size_t number;
+    std::string key, value;
+  };
+  static std::string trim(const std::string& s) {
+    const std::size_t a = s.find_first_not_of(" \t\r");
+    return a == std::string::npos ? "" : s.substr(a, s.find_last_not_of(" \t\r") - a + 1);
+  }
+  static bool starts_block(const Line& l, bool fll) {
+    return fll ? l.key == "InputVariable" || l.key == "OutputVariable" || l.key == "RuleBlock"
+               : l.key.rfind('[', 0) == 0;
+  }
+  // [begin, end) of the lines of a variable's block (FLL: by name; FIS: [Input<index + 1>]).
+  std::pair<std::size_t, std::size_t> block(bool input, std::size_t index,
+                                            const std::string& name) const {
+    const std::string fis = fmt::format("[{}{}]", input ? "Input" : "Output", index + 1);
+    for (std::size_t i = 0; i < lines_.size(); ++i) {
+      const Line& l = lines_[i];
+      const bool start = fll_ ? l.key == (input ? "InputVariable" : "OutputVariable") &&
+                                    fl::Op::validName(l.value) == name
+                              : l.key == fis;
+      if (!start) continue;
+      std::size_t end = i + 1;
+      while (end < lines_.size() && !starts_block(lines_[end], fll_)) ++end;
+      return {i + 1, end};
+    }
+    return {0, 0};
+  }
+  bool fll_;
+  std::vector<Line> lines_;
+};
+
+// What fuzzylite accepts silently but cannot evaluate: non-finite or empty ranges, terms
+// without (finite) parameters, rules it could not load. One line per problem.
+std::vector<std::string> check_engine(fl::Engine& e, const SourceLines& lines,
+                                      const std::string& origin) {
+  std::vector<std::string> problems;
+  const auto add = [&](std::size_t line, const std::string& what) {
+    problems.push_back(line > 0 ? fmt::format("{}:{}: {}", origin, line, what)
+                                : fmt::format("'{}': {}", origin, what));
+  };
+  const auto variable = [&](const fl::Variable& v, bool input, std::size_t index) {
+    const char* kind = input ? "input" : "output";
+    const double lo = v.getMinimum(), hi = v.getMaximum();
+    if (!(std::isfinite(lo) && std::isfinite(hi) && lo < hi))
+      add(lines.range(input, index, v.getName()),
+          fmt::format("{} variable '{}' has range [{}, {}]; expected finite numbers lo < hi", kind,
+                      v.getName(), fl::Op::str(lo), fl::Op::str(hi)));
+    for (std::size_t t = 0; t < v.numberOfTerms(); ++t) {
+      const fl::Term* term = v.getTerm(t);
+      const std::string parameters = term->parameters();
+      bool finite = true;  // a missing parameter reads as nan (a Function's are a formula)
+      if (dynamic_cast<const fl::Function*>(term) == nullptr) {
+        std::istringstream tokens(parameters);
+        for (std::string token; tokens >> token;) finite = finite && token != "nan";
+      }
+      if (parameters.empty() || !finite)
+        add(lines.term(input, index, v.getName(), t),
+            fmt::format("term '{}' ({}) of {} variable '{}' has {}", term->getName(),
+                        term->className(), kind, v.getName(),
+                        parameters.empty() ? std::string("no parameters; expected its parameters")
+                                           : "parameters '" + parameters +
+                                                 "'; expected numbers (a missing one reads as nan)"));
+    }
+  };
+  for (std::size_t i = 0; i < e.numberOfInputVariables(); ++i)
+    variable(*e.getInputVariable(i), true, i);
+  for (std::size_t i = 0; i < e.numberOfOutputVariables(); ++i)
+    variable(*e.getOutputVariable(i), false, i);
+  std::size_t number = 0;
+  for (std::size_t b = 0; b < e.numberOfRuleBlocks(); ++b) {
+    for (fl::Rule* rule : e.getRuleBlock(b)->rules()) {
+      const std::size_t line = lines.rule(number++);
+      if (rule->isLoaded()) continue;
+      std::string why = "fuzzylite could not load it";
+      try {
+        rule->load(&e);  // again, for fuzzylite's reason
+      } catch (const std::exception& ex) {
+        why = "fuzzylite: " + message_of(ex);
+      }
+      if (!rule->isLoaded()) add(line, fmt::format("rule '{}' is invalid: {}", rule->getText(), why));
+    }
+  }
+  return problems;
+}
+
 }  // namespace
 
 std::optional<FuzzyFormat> fuzzy_format_of(const std::filesystem::path& file) {
@@ -171,6 +314,7 @@ std::optional<TakagiSugenoSystem> compile_takagi_sugeno(const fl::Engine& engine
 
 std::unique_ptr<fl::Engine> import_fuzzy_engine(const std::string& text, FuzzyFormat format,
                                                 const std::string& origin) {
+  silence_fuzzylite();
   std::unique_ptr<fl::Engine> e;
   try {
     e.reset(format == FuzzyFormat::fll ? fl::FllImporter().fromString(text)
@@ -184,6 +328,13 @@ std::unique_ptr<fl::Engine> import_fuzzy_engine(const std::string& text, FuzzyFo
     throw FuzzyFileError(fmt::format(
         "'{}' has {} and {}; a fuzzy approximator needs exactly one input and one output",
         origin, plural(ins, "input variable"), plural(outs, "output variable")));
+  }
+  const std::vector<std::string> problems = check_engine(*e, SourceLines(text, format), origin);
+  if (!problems.empty()) {
+    std::string all;
+    for (std::size_t i = 0; i < problems.size() && i < 10; ++i) all += (i ? "; " : "") + problems[i];
+    if (problems.size() > 10) all += fmt::format("; and {} more", problems.size() - 10);
+    throw FuzzyFileError(all);
   }
   std::string status;
   if (!e->isReady(&status)) {
