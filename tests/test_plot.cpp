@@ -272,4 +272,68 @@ TEST_F(PlotTest, SuiteGridListMonteCarloAndAccuracy) {
   expect_figure(dir_ / "acc", "work_precision", 400);  // 2 short lines of 4 points
 }
 
+// Plots of nothing (issue: data safety, item 10): exit 3 with our message, no gnuplot error.
+// A run that fails in its first control cycle: the plant starts at q1 = 0, where the observed
+// response start_of_cycle is singular.
+nlohmann::json failing_run(const std::string& name) {
+  nlohmann::json e = nlohmann::json::parse(
+      slurp(fs::path(SGFPT_SOURCE_DIR) / "experiments/paper/affine_adaptive.json"));
+  e["name"] = name;
+  e["duration"] = 0.2;
+  e["initial_state"] = {{"q", {0.0, 0.0}}, {"qdot", {0.0, 0.0}}};
+  e["controller"]["response"] = "start_of_cycle";
+  return e;
+}
+
+void expect_nothing_drawn(const fs::path& dir, const fs::path& err, const std::string& says) {
+  const std::string text = slurp(err);
+  EXPECT_NE(text.find(says), std::string::npos) << text;
+  EXPECT_NE(text.find("nothing to draw"), std::string::npos) << text;
+  EXPECT_EQ(text.find("gnuplot"), std::string::npos) << text;
+  for (const auto& f : fs::directory_iterator(dir))
+    EXPECT_NE(f.path().extension(), ".png") << f.path();
+}
+
+TEST_F(PlotTest, RunWithoutDataRowsExitsThree) {
+  REQUIRE_GNUPLOT();
+  std::ofstream(dir_ / "fail.json") << failing_run("fail").dump();
+  ASSERT_EQ(sh(exe() + " run '" + (dir_ / "fail.json").string() + "' --out '" +
+               (dir_ / "fail").string() + "'"), 3);
+  ASSERT_EQ(sh(exe() + " plot '" + (dir_ / "fail").string() + "'", dir_ / "err.txt"), 3)
+      << slurp(dir_ / "err.txt");
+  expect_nothing_drawn(dir_ / "fail", dir_ / "err.txt",
+                       (dir_ / "fail" / "series.csv").string() +
+                           ": no data rows (the run ended 'singular' before its first row: ");
+  const fs::path run = small_run();  // hand-made: a complete run with its rows removed
+  const std::string series = slurp(run / "series.csv");
+  std::ofstream(run / "series.csv") << series.substr(0, series.find('\n') + 1);
+  ASSERT_EQ(sh(exe() + " plot '" + run.string() + "'", dir_ / "err.txt"), 3);
+  expect_nothing_drawn(run, dir_ / "err.txt", "series.csv: no data rows; nothing to draw");
+}
+
+TEST_F(PlotTest, SuiteWithoutMetricsExitsThreeAndAPartialOneIsDrawn) {
+  REQUIRE_GNUPLOT();
+  nlohmann::json ok = nlohmann::json::parse(
+      slurp(fs::path(SGFPT_SOURCE_DIR) / "experiments/paper/affine_adaptive.json"));
+  ok["duration"] = 0.2;
+  ok["metrics"]["from"] = 0.0;
+  const nlohmann::json none = {{"name", "none"}, {"experiments", {failing_run("a"), failing_run("b")}}};
+  const nlohmann::json some = {{"name", "some"}, {"experiments", {failing_run("a"), ok}}};
+  std::ofstream(dir_ / "none.suite.json") << none.dump();
+  std::ofstream(dir_ / "some.suite.json") << some.dump();
+  for (const char* name : {"none", "some"})
+    ASSERT_EQ(sh(exe() + " suite '" + (dir_ / (std::string(name) + ".suite.json")).string() +
+                 "' --out '" + (dir_ / name).string() + "' -j 1 --quiet"), 3) << name;
+  ASSERT_EQ(sh(exe() + " plot '" + (dir_ / "none").string() + "'", dir_ / "err.txt"), 3)
+      << slurp(dir_ / "err.txt");
+  expect_nothing_drawn(dir_ / "none", dir_ / "err.txt",
+                       (dir_ / "none" / "summary.csv").string() +
+                           ": none of its 2 runs has metrics (2 singular)");
+  // Some runs with metrics: those are drawn, the failed one is a labelled gap.
+  ASSERT_EQ(sh(exe() + " plot '" + (dir_ / "some").string() + "'", dir_ / "err.txt"), 0)
+      << slurp(dir_ / "err.txt");
+  expect_figure(dir_ / "some", "metrics", 300);
+  EXPECT_NE(slurp(dir_ / "some" / "metrics.dat").find("a (singular),NaN"), std::string::npos);
+}
+
 }  // namespace

@@ -1,7 +1,8 @@
 // `sgfpt plot DIR | --fixed-point SIGMOID.json --out DIR | --fuzzy MODEL.json --out DIR |
 //  --paper DIR [--gnuplot PATH]`: PNG figures drawn by gnuplot, each beside its .gp script.
-// Exit codes: those of command.hpp, plus 4 when gnuplot is missing (the data and the .gp
-// scripts are written all the same, so `gnuplot NAME.gp` can draw them later).
+// Exit codes: those of command.hpp, 3 when there is nothing to draw (a run without data rows, a
+// suite without metrics), plus 4 when gnuplot is missing (the data and the .gp scripts are
+// written all the same, so `gnuplot NAME.gp` can draw them later).
 #include <filesystem>
 #include <memory>
 
@@ -54,6 +55,9 @@ int run(const PlotOptions& o) {
   } catch (const plot::PlotInputError& e) {
     fmt::print(stderr, "error: {}\n", e.what());
     return kExitBadInput;
+  } catch (const plot::NothingToDraw& e) {
+    fmt::print(stderr, "error: {}\n", e.what());
+    return kExitRunFailed;
   } catch (const plot::GnuplotMissing& e) {
     fmt::print(stderr, "error: {}\n", e.what());
     for (const plot::Figure& f : figures)

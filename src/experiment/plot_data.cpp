@@ -89,6 +89,15 @@ Table read_table(const fs::path& file) {
   return t;
 }
 
+bool has_data_row(const fs::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw PlotInputError(fmt::format("cannot read {}", file.string()));
+  int lines = 0;
+  for (std::string line; lines < 2 && std::getline(in, line);)
+    if (!line.empty() && line != "\r") ++lines;
+  return lines == 2;
+}
+
 std::optional<double> to_number(const std::string& field) {
   if (field.empty()) return std::nullopt;
   char* end = nullptr;

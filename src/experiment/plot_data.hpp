@@ -27,6 +27,9 @@ struct Table {
 // Throws PlotInputError (unreadable, no header, a row with the wrong field count).
 Table read_table(const std::filesystem::path& file);
 
+// Whether a CSV file has a data row after its header (reads no further than that row).
+bool has_data_row(const std::filesystem::path& file);
+
 // A field as a number: nothing when empty, "null", not a number or not finite.
 std::optional<double> to_number(const std::string& field);
 

@@ -28,6 +28,13 @@ class PlotInputError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// The data holds nothing to draw: a run without data rows, a suite whose runs have no metrics
+// (exit 3, as for a run that did not end ok; nothing is written).
+class NothingToDraw : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
 // One figure: NAME.png drawn by NAME.gp in a directory. `body` is the gnuplot text after the
 // common preamble (terminal pngcairo 1200x800, output, CSV separator, grid).
 struct Figure {

@@ -132,6 +132,18 @@ RunPlot run_plot_of(const fs::path& dir) {
 
 std::vector<Figure> run_figures(const fs::path& dir) {
   const RunPlot r = run_plot_of(dir);
+  if (!has_data_row(dir / "series.csv")) {  // gnuplot would fail on it with its own message
+    const nlohmann::json s = read_json(dir / "summary.json");
+    std::string why;
+    if (s.is_object() && s.contains("status") && s["status"].is_string() && s["status"] != "ok") {
+      why = fmt::format(" (the run ended '{}' before its first row", s["status"].get<std::string>());
+      if (s.contains("message") && s["message"].is_string() && !s["message"].get<std::string>().empty())
+        why += ": " + s["message"].get<std::string>();
+      why += ")";
+    }
+    throw NothingToDraw(fmt::format("{}: no data rows{}; nothing to draw",
+                                    (dir / "series.csv").string(), why));
+  }
   return {tracking_figure(r), tracking_error_figure(r), accelerations_figure(r), tuning_figure(r)};
 }
 

@@ -206,6 +206,20 @@ bool is_suite_dir(const fs::path& dir) {
 std::vector<Figure> suite_figures(const fs::path& dir) {
   const Table t = read_table(dir / "summary.csv");
   if (t.rows.empty()) throw PlotInputError(fmt::format("{}: no runs to draw", t.file));
+  // Runs without metrics (failed ones) are drawn as gaps and labelled; when no run has any, there
+  // is nothing to draw and gnuplot would fail on empty data.
+  bool any = false;
+  for (const char* c : kMetrics)
+    for (const auto& r : t.rows) any = any || to_number(r[t.require(c)]).has_value();
+  if (!any) {
+    std::map<std::string, size_t> statuses;
+    const auto s = t.column("status");
+    for (const auto& r : t.rows) ++statuses[s ? r[*s] : "unknown"];
+    std::string list;
+    for (const auto& [status, n] : statuses) list += fmt::format("{}{} {}", list.empty() ? "" : ", ", n, status);
+    throw NothingToDraw(fmt::format("{}: none of its {} runs has metrics ({}); nothing to draw",
+                                    t.file, t.rows.size(), list));
+  }
   const nlohmann::json suite = read_json(dir / "suite.json");
   const std::string name = suite_name(dir, suite);
   switch (suite_shape(t, suite)) {
