@@ -54,7 +54,7 @@ void BM_ParseNestedTerms(benchmark::State& state) {
   note += std::string(64 - 6 + 1, '}');
   parse_and_validate(state, descriptor_with_terms(state.range(0), note), false);
 }
-BENCHMARK(BM_ParseNestedTerms)->RangeMultiplier(4)->Range(1 << 6, 1 << 14)
+BENCHMARK(BM_ParseNestedTerms)->RangeMultiplier(4)->Range(1 << 5, 1 << 13)
     ->Unit(benchmark::kMillisecond)->Complexity(benchmark::oN);
 
 }  // namespace

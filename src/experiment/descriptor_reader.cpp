@@ -291,61 +291,80 @@ bool Object::choice(std::string_view key, std::span<const std::string_view> name
   return false;
 }
 
-json parse_strict(const std::string& text) {
-  // One frame per open container, holding only its own position: the pointer of a value is
-  // built from the frames when an issue names it, so the work stays linear in the input.
+namespace {
+
+// The SAX events of nlohmann's DOM parser, watched on the way: one frame per open container,
+// holding only its own position (the pointer of a value is built from the frames when an issue
+// names it), so the work stays linear in the input. (json::parse with a callback is not: it
+// scans the parent's members at the end of every object.)
+class StrictSax {
+ public:
+  explicit StrictSax(json& result) : dom_(result) { stack_.reserve(kMaxJsonDepth); }
+
+  bool null() { return value(), dom_.null(); }
+  bool boolean(bool b) { return value(), dom_.boolean(b); }
+  bool number_integer(json::number_integer_t n) { return value(), dom_.number_integer(n); }
+  bool number_unsigned(json::number_unsigned_t n) { return value(), dom_.number_unsigned(n); }
+  bool number_float(json::number_float_t x, const json::string_t& s) {
+    return value(), dom_.number_float(x, s);
+  }
+  bool string(json::string_t& s) { return value(), dom_.string(s); }
+  bool binary(json::binary_t& b) { return value(), dom_.binary(b); }
+  bool start_object(std::size_t n) { return open(true), dom_.start_object(n); }
+  bool start_array(std::size_t n) { return open(false), dom_.start_array(n); }
+  bool end_object() { return stack_.pop_back(), dom_.end_object(); }
+  bool end_array() { return stack_.pop_back(), dom_.end_array(); }
+  bool key(json::string_t& k) {
+    Frame& frame = stack_.back();
+    frame.key = k;
+    if (!frame.keys.insert(k).second) duplicates_.add(pointer(), "duplicate key '" + k + "'");
+    return dom_.key(k);
+  }
+  template <class Exception>  // the exact type (parse_error, out_of_range): it is thrown
+  bool parse_error(std::size_t position, const std::string& token, const Exception& e) {
+    return dom_.parse_error(position, token, e);  // throws it, as json::parse does
+  }
+  Issues& duplicates() { return duplicates_; }
+
+ private:
   struct Frame {
     bool is_object = false;
     std::string key;  // current member (objects)
     long index = -1;  // current element (arrays)
     std::unordered_set<std::string> keys;
   };
-  std::vector<Frame> stack;
-  stack.reserve(kMaxJsonDepth);
-  Issues duplicates;
+  void value() {
+    if (!stack_.empty() && !stack_.back().is_object) ++stack_.back().index;
+  }
+  void open(bool is_object) {
+    value();
+    if (stack_.size() == kMaxJsonDepth) {  // before the parser builds anything deeper
+      throw DescriptorError(
+          {{pointer(), "objects and arrays nested deeper than 64 levels; expected at most 64"}});
+    }
+    stack_.push_back({is_object, {}, -1, {}});
+  }
   // The pointer of the current member or element of each open container.
-  const auto pointer = [&stack]() {
+  std::string pointer() const {
     std::string out;
-    for (const Frame& f : stack) {  // appended piecewise: GCC 12 warns falsely on "/" + string
+    for (const Frame& f : stack_) {  // appended piecewise: GCC 12 warns falsely on "/" + string
       out += '/';
       out += f.is_object ? pointer_token(f.key) : std::to_string(f.index);
     }
     return out;
-  };
-  const json::parser_callback_t callback = [&](int, json::parse_event_t event, json& parsed) {
-    switch (event) {
-      case json::parse_event_t::object_start:
-      case json::parse_event_t::array_start: {
-        if (!stack.empty() && !stack.back().is_object) ++stack.back().index;
-        if (stack.size() == kMaxJsonDepth) {  // before the parser builds anything deeper
-          throw DescriptorError({{pointer(), "objects and arrays nested deeper than 64 levels; "
-                                             "expected at most 64"}});
-        }
-        Frame frame;
-        frame.is_object = event == json::parse_event_t::object_start;
-        stack.push_back(std::move(frame));
-        break;
-      }
-      case json::parse_event_t::object_end:
-      case json::parse_event_t::array_end:
-        if (!stack.empty()) stack.pop_back();
-        break;
-      case json::parse_event_t::key:
-        if (!stack.empty() && parsed.is_string()) {
-          Frame& frame = stack.back();
-          frame.key = parsed.get<std::string>();
-          if (!frame.keys.insert(frame.key).second)
-            duplicates.add(pointer(), "duplicate key '" + frame.key + "'");
-        }
-        break;
-      case json::parse_event_t::value:
-        if (!stack.empty() && !stack.back().is_object) ++stack.back().index;
-        break;
-    }
-    return true;
-  };
-  json j = json::parse(text, callback);
-  if (!duplicates.empty()) throw DescriptorError(duplicates.take());
+  }
+  nlohmann::detail::json_sax_dom_parser<json> dom_;
+  std::vector<Frame> stack_;
+  Issues duplicates_;
+};
+
+}  // namespace
+
+json parse_strict(const std::string& text) {
+  json j;
+  StrictSax sax(j);
+  json::sax_parse(text, &sax);
+  if (!sax.duplicates().empty()) throw DescriptorError(sax.duplicates().take());
   return j;
 }
 
