@@ -13,6 +13,7 @@
 #include "experiment/accuracy.hpp"
 #include "experiment/output_dir.hpp"
 #include "experiment/resolved.hpp"
+#include "experiment/work_limit.hpp"
 
 namespace sgfpt::cli {
 namespace {
@@ -21,10 +22,11 @@ namespace ex = sgfpt::experiment;
 
 struct AccuracyOptions {
   std::string file, out, gnuplot;
-  bool force = false, quiet = false;
+  bool force = false, quiet = false, no_work_limit = false;
 };
 
 int run(const AccuracyOptions& o) {
+  ex::set_work_limit(!o.no_work_limit);
   const ex::AccuracyStudy study = ex::load_study(o.file);  // validates before touching disk
   std::vector<std::filesystem::path> inputs = ex::input_files(study.experiment);
   inputs.emplace_back(o.file);
@@ -60,6 +62,7 @@ const Registrar accuracy_command{{[](CLI::App& app) -> std::function<int()> {
   sub->add_flag("--force", o->force, "replace an existing accuracy-study directory written by sgfpt (nothing else)");
   sub->add_flag("--quiet,-q", o->quiet, "no progress lines (warnings are still printed)");
   sub->add_option("--gnuplot", o->gnuplot, "the gnuplot program (default: gnuplot on PATH)");
+  sub->add_flag("--no-work-limit", o->no_work_limit, kNoWorkLimitHelp);
   return [o] { return run(*o); };
 }, 35}};
 

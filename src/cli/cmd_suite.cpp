@@ -9,6 +9,7 @@
 #include "cli/command.hpp"
 #include "experiment/suite.hpp"
 #include "experiment/suite_runner.hpp"
+#include "experiment/work_limit.hpp"
 #ifdef SGFPT_WITH_MPI
 #include "experiment/mpi/suite_mpi.hpp"
 #endif
@@ -22,9 +23,11 @@ struct SuiteCliOptions {
   std::string file, out;
   long max_runs = ex::kDefaultMaxRuns;
   ex::SuiteOptions run;
+  bool no_work_limit = false;
 };
 
 int suite(SuiteCliOptions& o) {
+  ex::set_work_limit(!o.no_work_limit);
   o.run.out = o.out;
   try {
     // The cheap check first: a refused DIR is said before a large suite is expanded.
@@ -52,6 +55,7 @@ const Registrar suite_command{{[](CLI::App& app) -> std::function<int()> {
   sub->add_option("--max-runs", o->max_runs, "refuse suites of more runs than this (default 1e6)")
       ->check(CLI::Range(1L, ex::kMaxRunsCeiling));
   sub->add_flag("--quiet,-q", o->run.quiet, "no progress on stderr");
+  sub->add_flag("--no-work-limit", o->no_work_limit, kNoWorkLimitHelp);
   return [o] { return suite(*o); };
 }, 30}};
 
