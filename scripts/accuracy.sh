@@ -6,8 +6,9 @@
 #   scripts/accuracy.sh                      # Release build in build/release (the preset)
 #   BUILD_DIR=build/acc JOBS=2 scripts/accuracy.sh
 #
-# Takes about 2 minutes of runs on one core (each study ~15 s) plus the build. Wall times in the
-# CSV files depend on the machine and its load; everything else is deterministic.
+# Takes about 2 minutes of runs on one core (each study ~15 s) plus the build. The studies are
+# written with --no-timings, so the committed files do not depend on the machine (a fresh
+# clone's tree stays clean); run `sgfpt accuracy` without it to see wall times.
 set -euo pipefail
 
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -33,14 +34,14 @@ start=$SECONDS
 for name in affine_nonadaptive affine_adaptive soft_nonadaptive soft_adaptive \
             fully_soft_nonadaptive fully_soft_adaptive; do
   echo "== $name"
-  "$sgfpt" accuracy "experiments/studies/$name.accuracy.json" --out "$out/$name" --force --quiet
+  "$sgfpt" accuracy "experiments/studies/$name.accuracy.json" --out "$out/$name" --force --quiet --no-timings
 done
 echo "== six studies in $((SECONDS - start)) s"
 
 # The README's numbers: the paper's Euler at 1e-4 s, and per mode the cheapest setting whose
-# error_max is at most 1e-6 rad, by right-hand-side evaluations and by wall time.
+# error_max is at most 1e-6 rad, by right-hand-side evaluations.
 echo
-echo "run | mode | euler 1e-4 error_max | reference self-convergence | cheapest <= 1e-6 (rhs) | fastest <= 1e-6 (wall)"
+echo "run | mode | euler 1e-4 error_max | reference self-convergence | cheapest <= 1e-6 (rhs)"
 for name in affine_nonadaptive affine_adaptive soft_nonadaptive soft_adaptive \
             fully_soft_nonadaptive fully_soft_adaptive; do
   for mode in closed_loop open_loop; do
@@ -51,13 +52,11 @@ for name in affine_nonadaptive affine_adaptive soft_nonadaptive soft_adaptive \
         if ($1 == "euler" && $2 == "1e-04") euler = $4
         if ($4 != "" && $4 + 0 <= 1e-6) {
           if (best_rhs == "" || $7 + 0 < best_rhs + 0) { best_rhs = $7; rhs_who = $1 " " $2 }
-          if (best_wall == "" || $9 + 0 < best_wall + 0) { best_wall = $9; wall_who = $1 " " $2 }
         }
       }
       END {
-        printf "%s | %s | %.3g | %s | %s (%d rhs) | %s (%.4f s)\n", name, mode, euler, sc,
-               rhs_who == "" ? "none" : rhs_who, best_rhs, wall_who == "" ? "none" : wall_who,
-               best_wall
+        printf "%s | %s | %.3g | %s | %s (%d rhs)\n", name, mode, euler, sc,
+               rhs_who == "" ? "none" : rhs_who, best_rhs
       }' "$out/$name/accuracy.csv"
   done
 done

@@ -197,3 +197,21 @@ TEST_F(AccuracyCli, ShortStudyEndToEnd) {
 }
 
 }  // namespace
+
+// --no-timings: the same study twice gives the same bytes in every file (no wall time anywhere),
+// and the work-precision figure is still drawn from the rhs counts.
+TEST_F(AccuracyCli, NoTimingsMakesTheStudyFilesReproducible) {
+  const fs::path study = write("study.json", valid_study());
+  for (const char* out : {"a", "b"})
+    ASSERT_EQ(sgfpt("accuracy '" + study.string() + "' --out '" + (dir_ / out).string() + "' --quiet --no-timings"), 0) << err_;
+  for (const char* f : {"accuracy.csv", "reference.json", "orders.csv", "work_precision.dat", "work_precision.gp"})
+    EXPECT_EQ(read_text(dir_ / "a" / f), read_text(dir_ / "b" / f)) << f;
+  const auto rows = read_csv(dir_ / "a" / "accuracy.csv");
+  ASSERT_GT(rows.size(), 1u);
+  EXPECT_EQ(rows[0].back(), "wall_time_s");
+  for (std::size_t i = 1; i < rows.size(); ++i) EXPECT_EQ(rows[i].back(), "") << i;
+  const auto reference = nlohmann::json::parse(read_text(dir_ / "a" / "reference.json"));
+  EXPECT_TRUE(reference["study_wall_time_s"].is_null());
+  EXPECT_TRUE(reference["cost"]["wall_time_s"].is_null());
+  EXPECT_EQ(read_text(dir_ / "a" / "work_precision.gp").find("wall time"), std::string::npos);
+}

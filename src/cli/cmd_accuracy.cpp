@@ -22,7 +22,7 @@ namespace ex = sgfpt::experiment;
 
 struct AccuracyOptions {
   std::string file, out, gnuplot;
-  bool force = false, quiet = false, no_work_limit = false;
+  bool force = false, quiet = false, no_timings = false, no_work_limit = false;
 };
 
 int run(const AccuracyOptions& o) {
@@ -40,6 +40,8 @@ int run(const AccuracyOptions& o) {
     fmt::print(stderr, "{}: {}\n", study.name, e.what());
     return kExitRunFailed;
   }
+  const double wall_time_s = result.wall_time_s;  // still said on the terminal
+  if (o.no_timings) ex::drop_timings(result);
   const std::string figure = ex::write_study(study, result, o.out, o.force, o.gnuplot);
   for (const std::string& w : ex::reference_warnings(result)) fmt::print(stderr, "warning: {}\n", w);
   if (!figure.empty()) fmt::print(stderr, "warning: {}\n", figure);
@@ -47,7 +49,7 @@ int run(const AccuracyOptions& o) {
     long failed = 0;
     for (const ex::AccuracyRow& r : result.rows) failed += r.error ? 0 : 1;
     fmt::print("{}: {} candidate runs ({} failed) in {:.1f} s -> {}\n", study.name,
-               result.rows.size(), failed, result.wall_time_s, o.out);
+               result.rows.size(), failed, wall_time_s, o.out);
   }
   return kExitOk;
 }
@@ -63,6 +65,9 @@ const Registrar accuracy_command{{[](CLI::App& app) -> std::function<int()> {
   sub->add_flag("--quiet,-q", o->quiet, "no progress lines (warnings are still printed)");
   sub->add_option("--gnuplot", o->gnuplot, "the gnuplot program (default: gnuplot on PATH)");
   sub->add_flag("--no-work-limit", o->no_work_limit, kNoWorkLimitHelp);
+  sub->add_flag("--no-timings", o->no_timings,
+                "leave wall times out (empty cells, null; no wall-time panel): output that does "
+                "not depend on the machine, as for committed results");
   return [o] { return run(*o); };
 }, 35}};
 

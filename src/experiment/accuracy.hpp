@@ -144,6 +144,11 @@ inline constexpr const char* kAccuracyHeader =
 inline constexpr const char* kOrdersHeader = "integrator,mode,order";
 inline constexpr const char* kFailuresHeader = "integrator,setting,mode,status,t_end,message";
 
+// For results that must not depend on the machine (committed tables, `--no-timings`): every
+// wall time becomes NaN, written as an empty CSV cell or null, and the work-precision figure
+// leaves out its wall-time panel.
+void drop_timings(AccuracyResult& r);
+
 std::string accuracy_csv(const AccuracyResult& r);
 std::string orders_csv(const AccuracyResult& r);
 std::string failures_csv(const AccuracyResult& r);

@@ -1,5 +1,8 @@
 // The files of an accuracy study (accuracy.hpp): accuracy.csv, orders.csv, failures.csv,
 // reference.json, study.json and the work-precision figure, staged and renamed into place.
+#include <cmath>
+#include <limits>
+
 #include <fmt/format.h>
 
 #include "experiment/accuracy.hpp"
@@ -27,6 +30,13 @@ json optional_number(const std::optional<double>& x) { return x ? json(*x) : jso
 
 }  // namespace
 
+void drop_timings(AccuracyResult& r) {
+  const double none = std::numeric_limits<double>::quiet_NaN();
+  r.wall_time_s = r.reference.wall_time_s = none;
+  for (SelfConvergence& sc : r.self_convergence) sc.tight.wall_time_s = none;
+  for (AccuracyRow& row : r.rows) row.summary.wall_time_s = none;
+}
+
 std::string accuracy_csv(const AccuracyResult& r) {
   std::string out = std::string(kAccuracyHeader) + "\n";
   for (const AccuracyRow& row : r.rows) {
@@ -36,7 +46,7 @@ std::string accuracy_csv(const AccuracyResult& r) {
                        field(e ? std::optional(e->rms) : std::nullopt),
                        field(e ? std::optional(e->final) : std::nullopt),
                        row.summary.rhs_evaluations, row.summary.integrator_steps,
-                       number_text(row.summary.wall_time_s));
+                       std::isnan(row.summary.wall_time_s) ? "" : number_text(row.summary.wall_time_s));
   }
   return out;
 }

@@ -288,7 +288,8 @@ DirectoryLock& DirectoryLock::operator=(DirectoryLock&& o) noexcept {
   return *this;
 }
 
-StagedDirectory::StagedDirectory(fs::path final_dir, OutputKind kind, bool replace)
+StagedDirectory::StagedDirectory(fs::path final_dir, OutputKind kind, bool replace,
+                                 bool clean_stale)
     : final_(without_trailing_separators(final_dir)), kind_(kind), replace_(replace) {
   std::error_code ec;
   if (fs::exists(fs::symlink_status(final_, ec)) && !replace_)
@@ -296,7 +297,7 @@ StagedDirectory::StagedDirectory(fs::path final_dir, OutputKind kind, bool repla
   const fs::path parent = final_.has_parent_path() ? final_.parent_path() : fs::path(".");
   fs::create_directories(parent, ec);
   if (ec) throw IoError(fmt::format("cannot create {}: {}", parent.string(), ec.message()));
-  remove_stale_siblings(parent, final_.filename().string());
+  if (clean_stale) remove_stale_siblings(parent, final_.filename().string());
   tmp_ = parent / fmt::format(".{}.tmp-{}", final_.filename().string(), unique_suffix());
   if (!fs::create_directory(tmp_, ec) || ec)
     throw IoError(fmt::format("cannot create {}: {}", tmp_.string(), ec.message()));

@@ -87,9 +87,13 @@ class DirectoryLock {
 // atomically (renameat2 RENAME_EXCHANGE) and the old one removed after the swap. Killed at any
 // moment, the final name holds the old result or the new one, whole. Destroyed without
 // commit(), it removes its temporary directory. `final_dir` must have passed check_output.
+// With `clean_stale`, the temporaries that killed sgfpt processes left beside `final_dir` are
+// removed first (a scan of the parent: off for the runs of a suite, whose leftovers --resume
+// removes once, under the suite's lock).
 class StagedDirectory {
  public:
-  StagedDirectory(std::filesystem::path final_dir, OutputKind kind, bool replace);
+  StagedDirectory(std::filesystem::path final_dir, OutputKind kind, bool replace,
+                  bool clean_stale = true);
   ~StagedDirectory();
   StagedDirectory(const StagedDirectory&) = delete;
   StagedDirectory& operator=(const StagedDirectory&) = delete;

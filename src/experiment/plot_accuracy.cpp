@@ -1,5 +1,6 @@
 // The work-precision figure of an accuracy study (SPEC 12, issue 5).
 #include <algorithm>
+#include <limits>
 
 #include <fmt/format.h>
 
@@ -56,6 +57,7 @@ std::vector<Figure> accuracy_figures(const fs::path& dir) {
     std::vector<Point> points;
   };
   std::vector<Line> lines;
+  bool has_wall = false;  // a study written with --no-timings has none: one panel
   for (const auto& r : t.rows) {
     std::string key = r[integrator];
     if (modes.size() > 1) key += " (" + r[*mode] + ")";
@@ -68,7 +70,8 @@ std::vector<Figure> accuracy_figures(const fs::path& dir) {
                                       modes.size() > 1 ? index(modes, r[*mode]) : 0, {}});
     }
     const auto w = to_number(r[wall]), n = to_number(r[rhs]), e = to_number(r[error]);
-    if (w && n && e) it->points.push_back({*w, *n, *e});
+    if (n && e) it->points.push_back({w ? *w : std::numeric_limits<double>::quiet_NaN(), *n, *e});
+    has_wall = has_wall || (w && n && e);
   }
   if (lines.empty()) throw PlotInputError(fmt::format("{}: no rows to draw", t.file));
   std::string data = "# one block per line (index i): wall_time_s,rhs_evaluations,error_max\n";
@@ -93,9 +96,11 @@ std::vector<Figure> accuracy_figures(const fs::path& dir) {
                        4 + int(lines[i].integrator % 5) * 2 + int(lines[i].mode % 2),
                        lines[i].mode + 1, kColors[lines[i].integrator % 8], quote(lines[i].key));
   };
-  for (int panel = 0; panel < 2; ++panel) {  // two panels side by side
+  for (int panel = has_wall ? 0 : 1; panel < 2; ++panel) {  // two panels side by side
     b += panel == 0 ? "set xlabel 'wall time (s)'\nset lmargin at screen 0.11\nset rmargin at screen 0.48\n"
-                    : "set xlabel 'right-hand-side evaluations'\nset lmargin at screen 0.60\n"
+         : has_wall ? "set xlabel 'right-hand-side evaluations'\nset lmargin at screen 0.60\n"
+                      "set rmargin at screen 0.97\n"
+                    : "set xlabel 'right-hand-side evaluations'\nset lmargin at screen 0.11\n"
                       "set rmargin at screen 0.97\n";
     b += "plot ";
     for (size_t i = 0; i < lines.size(); ++i)

@@ -97,8 +97,9 @@ void write_file_atomically(const fs::path& file, const std::string& text) {
   }
 }
 
-RunSummary run_experiment(const ExperimentConfig& c, const fs::path& out, bool replace) {
-  StagedDirectory dir(out, OutputKind::run, replace);
+RunSummary run_experiment(const ExperimentConfig& c, const fs::path& out, bool replace,
+                          bool clean_stale) {
+  StagedDirectory dir(out, OutputKind::run, replace, clean_stale);
   write_file_atomically(dir.path() / "experiment.json", to_json(c).dump(2) + "\n");
   Simulation sim(c);
   CsvSeriesWriter series(dir.path() / "series.csv");

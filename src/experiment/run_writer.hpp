@@ -45,6 +45,8 @@ void write_file_atomically(const std::filesystem::path& file, const std::string&
 // an existing run directory). Throws IoError on file-system failure and Interrupted when a
 // signal stops it (its temporary directory is removed); a numerical failure is the summary's
 // status.
-RunSummary run_experiment(const ExperimentConfig& c, const std::filesystem::path& out, bool replace);
+// `clean_stale` as for StagedDirectory.
+RunSummary run_experiment(const ExperimentConfig& c, const std::filesystem::path& out, bool replace,
+                          bool clean_stale = true);
 
 }  // namespace sgfpt::experiment

@@ -244,7 +244,7 @@ RunResult execute_run(const Suite& suite, long index, const fs::path& out) {
   const fs::path dir = out / r.id;
   json s = read_run_summary(dir);
   if (s.is_null()) {
-    const RunSummary summary = run_experiment(suite.config(index), dir, /*force=*/true);
+    const RunSummary summary = run_experiment(suite.config(index), dir, /*replace=*/true, /*clean_stale=*/false);
     r.status = to_string(summary.status);
     r.wall_time_s = summary.wall_time_s;
   } else {
