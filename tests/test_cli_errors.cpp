@@ -11,6 +11,8 @@
 
 #include <gtest/gtest.h>
 
+#include "cli_test_util.hpp"
+
 #include "descriptor_cases.hpp"
 #include "experiment/descriptor.hpp"
 #include "experiment/resolved.hpp"
@@ -21,59 +23,11 @@ namespace fs = std::filesystem;
 namespace cases = sgfpt::descriptor_cases;
 using nlohmann::json;
 
-struct Result {
-  int status = -1;  // exit status, or -1 when the process did not exit normally
-  std::string out, err;
-};
+using cli_test::quoted;
+using cli_test::Result;
+using cli_test::slurp;
 
-std::string slurp(const fs::path& file) {
-  std::ifstream in(file);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
-// Single-quoted for the shell (built by appending: GCC 12 -O3 warns falsely on "'" + s + "'").
-std::string quoted(const fs::path& p) {
-  std::string out(1, '\'');
-  out += p.string();
-  out += '\'';
-  return out;
-}
-
-class Cli : public ::testing::Test {
- protected:
-  void SetUp() override {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    std::string name = std::string(info->test_suite_name()) + "_" + info->name();
-    for (char& c : name) {
-      if (c == '/') c = '_';
-    }
-    dir_ = fs::temp_directory_path() /
-           ("sgfpt_cli_" + std::to_string(::getpid()) + "_" + name);
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
-  fs::path write(const std::string& name, const std::string& text) const {
-    const fs::path path = dir_ / name;
-    std::ofstream(path) << text;
-    return path;
-  }
-  Result sgfpt(const std::string& args) const {
-    const fs::path out = dir_ / "stdout.txt", err = dir_ / "stderr.txt";
-    const std::string command = std::string("'") + SGFPT_EXE + "' " + args + " > " +
-                                quoted(out) + " 2> " + quoted(err);
-    const int raw = std::system(command.c_str());
-    Result r;
-    if (raw != -1 && WIFEXITED(raw)) r.status = WEXITSTATUS(raw);
-    r.out = slurp(out);
-    r.err = slurp(err);
-    return r;
-  }
-  fs::path dir_;
-};
+class Cli : public cli_test::ScratchTest {};
 
 class CliBadDescriptor : public Cli, public ::testing::WithParamInterface<cases::BadCase> {};
 

@@ -13,6 +13,7 @@
 
 #include <gtest/gtest.h>
 
+#include "cli_test_util.hpp"
 #include "descriptor_cases.hpp"
 #include "experiment/fuzzy_file.hpp"
 
@@ -24,45 +25,17 @@ using nlohmann::json;
 using sgfpt::descriptor_cases::base_descriptor;
 using sgfpt::descriptor_cases::fuzzy_data;
 
-std::string slurp(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
+using cli_test::Result;
+using cli_test::slurp;
 
-class FuzzyProblems : public ::testing::Test {
+class FuzzyProblems : public cli_test::ScratchTest {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("sgfpt_fuzzy_problems_" + std::to_string(::getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
   // `sgfpt validate` of the base descriptor with /controller/model/fuzzy/sin/file = file.
-  struct Result {
-    int status = -1;
-    std::string out, err;
-  };
   Result validate(const std::string& file) const {
     json j = base_descriptor();
     j["controller"]["model"]["fuzzy"]["sin"] = {{"file", file}};
-    std::ofstream(dir_ / "d.json") << j.dump();
-    std::string command(1, '\'');  // appended: GCC 12 -O3 warns falsely on "'" + string
-    command += SGFPT_EXE;
-    command += "' validate '" + (dir_ / "d.json").string() + "' > '" + (dir_ / "out").string() +
-               "' 2> '" + (dir_ / "err").string() + "'";
-    const int raw = std::system(command.c_str());
-    Result r;
-    if (raw != -1 && WIFEXITED(raw)) r.status = WEXITSTATUS(raw);
-    r.out = slurp(dir_ / "out");
-    r.err = slurp(dir_ / "err");
-    return r;
+    return sgfpt("validate " + cli_test::quoted(write("d.json", j.dump())));
   }
-  fs::path dir_;
 };
 
 TEST_F(FuzzyProblems, ValidateExitsTwoWithNothingOnStdout) {

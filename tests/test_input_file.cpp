@@ -16,6 +16,7 @@
 
 #include <gtest/gtest.h>
 
+#include "cli_test_util.hpp"
 #include "descriptor_cases.hpp"
 #include "experiment/descriptor.hpp"
 #include "experiment/descriptor_reader.hpp"
@@ -27,19 +28,9 @@ namespace fs = std::filesystem;
 namespace ex = sgfpt::experiment;
 using nlohmann::json;
 
-std::string slurp(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
-std::string quoted(const fs::path& p) {
-  std::string out(1, '\'');
-  out += p.string();
-  out += '\'';
-  return out;
-}
+using cli_test::quoted;
+using cli_test::Result;
+using cli_test::slurp;
 
 // The one issue of a DescriptorError thrown by f, or a failure.
 template <class F>
@@ -58,46 +49,13 @@ std::size_t tokens(const std::string& pointer) {
   return static_cast<std::size_t>(std::count(pointer.begin(), pointer.end(), '/'));
 }
 
-class InputFile : public ::testing::Test {
+class InputFile : public cli_test::ScratchTest {
  protected:
-  void SetUp() override {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    std::string name = std::string(info->test_suite_name()) + "_" + info->name();
-    for (char& c : name)
-      if (c == '/') c = '_';
-    dir_ = fs::temp_directory_path() / ("sgfpt_input_" + std::to_string(::getpid()) + "_" + name);
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
-  fs::path write(const std::string& name, const std::string& text) const {
-    std::ofstream(dir_ / name, std::ios::binary) << text;
-    return dir_ / name;
-  }
   fs::path fifo(const std::string& name) const {
     const fs::path p = dir_ / name;
     EXPECT_EQ(::mkfifo(p.c_str(), 0600), 0);
     return p;
   }
-  // Runs `sgfpt ARGS` under `timeout` (a blocked read shows as exit 124): exit status, stdout,
-  // stderr.
-  struct Result {
-    int status = -1;
-    std::string out, err;
-  };
-  Result sgfpt(const std::string& args) const {
-    const fs::path out = dir_ / "stdout.txt", err = dir_ / "stderr.txt";
-    const std::string command = "timeout 60 '" + std::string(SGFPT_EXE) + "' " + args + " > " +
-                                quoted(out) + " 2> " + quoted(err) + " < /dev/null";
-    const int raw = std::system(command.c_str());
-    Result r;
-    if (raw != -1 && WIFEXITED(raw)) r.status = WEXITSTATUS(raw);
-    r.out = slurp(out);
-    r.err = slurp(err);
-    return r;
-  }
-  fs::path dir_;
 };
 
 TEST_F(InputFile, ReadsARegularFileWhole) {

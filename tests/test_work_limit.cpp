@@ -13,6 +13,8 @@
 
 #include <gtest/gtest.h>
 
+#include "cli_test_util.hpp"
+
 #include "descriptor_cases.hpp"
 #include "experiment/accuracy.hpp"
 #include "experiment/descriptor.hpp"
@@ -158,43 +160,8 @@ TEST(WorkLimit, EveryCommittedInputStillLoads) {
 }
 
 // End to end.
-struct Result {
-  int status = -1;
-  std::string out, err;
-};
-
-class WorkLimitCli : public ::testing::Test {
- protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("sgfpt_work_cli_" + std::to_string(::getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  fs::path write(const std::string& name, const std::string& text) const {
-    std::ofstream(dir_ / name) << text;
-    return dir_ / name;
-  }
-  Result sgfpt(const std::string& args) const {
-    const fs::path out = dir_ / "stdout.txt", err = dir_ / "stderr.txt";
-    std::string command(1, '\'');  // appended: GCC 12 -O3 warns falsely on "'" + string
-    command += SGFPT_EXE;
-    command += "' " + args + " > '" + out.string() + "' 2> '" + err.string() + "'";
-    const int raw = std::system(command.c_str());
-    Result r;
-    if (raw != -1 && WIFEXITED(raw)) r.status = WEXITSTATUS(raw);
-    std::ifstream o(out), e(err);
-    std::ostringstream so, se;
-    so << o.rdbuf();
-    se << e.rdbuf();
-    r.out = so.str();
-    r.err = se.str();
-    return r;
-  }
-  fs::path dir_;
-};
+using cli_test::Result;
+class WorkLimitCli : public cli_test::ScratchTest {};
 
 TEST_F(WorkLimitCli, HugeRunsExitTwoUnlessNoWorkLimit) {
   std::string file(1, '\'');
