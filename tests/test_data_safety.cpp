@@ -4,10 +4,12 @@
 // directory.
 #include <signal.h>
 #include <spawn.h>
+#include <sys/mount.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <chrono>
+#include <cstring>
 #include <filesystem>
 #include <string>
 #include <thread>
@@ -139,7 +141,10 @@ class DataSafety : public ::testing::Test {
 TEST_F(DataSafety, ForcedSuiteIntoTheCurrentDirectoryIsRefused) {
   fs::create_directories(dir() / "sb");
   write_text(dir() / "sb" / "precious", "x");
-  const auto r = sh(suite_args(".") + " --force", dir() / "sb");
+  auto r = sh(suite_args(".") + " --force", dir() / "sb");
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_NE(r.err.find("name the directory itself"), std::string::npos) << r.err;
+  r = sh(suite_args("../sb") + " --force", dir() / "sb");  // the same place, named
   EXPECT_EQ(r.code, 2) << r.err;
   EXPECT_NE(r.err.find("current directory"), std::string::npos) << r.err;
   EXPECT_EQ(entries(dir() / "sb"), std::vector<std::string>{"precious"});
@@ -176,8 +181,8 @@ TEST_F(DataSafety, ForeignDirectoriesAndFilesAreRefused) {
     fs::path out;
     const char* why;
   };
-  for (const Case& c : {Case{dir() / "checkout", "no sgfpt marker"}, Case{dir() / "plain", "not a directory"},
-                        Case{dir() / "empty", "no sgfpt marker"}, Case{dir() / "suite", "sgfpt suite directory"}}) {
+  for (const Case& c : {Case{dir() / "checkout", "no valid sgfpt marker"}, Case{dir() / "plain", "not a directory"},
+                        Case{dir() / "empty", "no valid sgfpt marker"}, Case{dir() / "suite", "sgfpt suite directory"}}) {
     const auto r = sh(run_args(c.out) + " --force", dir());
     EXPECT_EQ(r.code, 2) << c.out << "\n" << r.err;
     EXPECT_NE(r.err.find(c.why), std::string::npos) << r.err;
@@ -199,10 +204,10 @@ TEST_F(DataSafety, HomeCurrentDirectoryAncestorsAndInputDirectoriesAreRefusedEve
   EXPECT_EQ(r.code, 2) << r.err;
   EXPECT_NE(r.err.find("home directory"), std::string::npos) << r.err;
   fs::create_directories(dir() / "outer" / "inner");
-  r = sh("run ../../e.json --out .. --force -q", dir() / "outer" / "inner");
+  r = sh("run ../../e.json --out ../../outer --force -q", dir() / "outer" / "inner");
   EXPECT_EQ(r.code, 2) << r.err;
   EXPECT_NE(r.err.find("current directory or one of its ancestors"), std::string::npos) << r.err;
-  r = sh("run ../../e.json --out ../inner/../.. --force -q", dir() / "outer" / "inner");  // `..` resolved
+  r = sh("run ../../e.json --out ../inner/../../outer --force -q", dir() / "outer" / "inner");  // `..` resolved
   EXPECT_EQ(r.code, 2) << r.err;
   EXPECT_NE(r.err.find("current directory or one of its ancestors"), std::string::npos) << r.err;
   write_text(dir() / "holder" / "mine.json", descriptor(0.05, 10));
@@ -424,6 +429,131 @@ TEST_F(DataSafety, PlotAndFuzzyExportWriteOnlyIntoDirectoriesTheyMade) {
   r = sh("plot --fixed-point bad.json --out fresh -q", dir());
   EXPECT_EQ(r.code, 2) << r.err;
   EXPECT_FALSE(fs::exists(dir() / "fresh"));
+}
+
+// The findings of an adversarial review, one test each.
+
+TEST_F(DataSafety, AMissingDirectoryFollowedByDotDotIsResolvedBeforeTheChecks) {
+  ASSERT_EQ(sh(run_args(dir() / "r2"), dir()).code, 0);
+  write_text(dir() / "r2" / "my.json", descriptor(0.05, 10));
+  auto r = sh("run r2/my.json --out nd/../r2 --force -q", dir());
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_NE(r.err.find("holds the input file"), std::string::npos) << r.err;
+  EXPECT_TRUE(fs::exists(dir() / "r2" / "my.json"));
+  EXPECT_FALSE(fs::exists(dir() / "nd"));
+  // The current directory, reached through a missing directory and `..`.
+  r = sh("run ../e.json --out nd/../../r2 --force -q", dir() / "r2");
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_NE(r.err.find("current directory"), std::string::npos) << r.err;
+  // The home directory, the same way.
+  r = sh(run_args(dir() / "nope" / ".." / "r2") + " --force", dir(), "HOME='" + (dir() / "r2").string() + "'");
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_NE(r.err.find("home directory"), std::string::npos) << r.err;
+  EXPECT_TRUE(fs::exists(dir() / "r2" / "my.json"));
+  EXPECT_FALSE(fs::exists(dir() / "nope"));
+}
+
+TEST_F(DataSafety, ALastComponentDotOrDotDotIsRefusedBeforeAnyWork) {
+  ASSERT_EQ(sh(run_args(dir() / "r1"), dir()).code, 0);
+  fs::create_directory_symlink(dir() / "r1", dir() / "lnk");
+  for (const char* out : {"r1/.", "lnk/.", "newdir/..", "r1/.."}) {
+    const auto r = sh(run_args(dir() / out) + " --force", dir());
+    EXPECT_EQ(r.code, 2) << out << "\n" << r.err;
+    EXPECT_NE(r.err.find("name the directory itself"), std::string::npos) << r.err;
+  }
+  for (const std::string& args : {std::string("plot --fixed-point sigmoid.json --out nd/.. -q"),
+                                 "fuzzy export '" + (kSource / "experiments/paper/soft_adaptive.json").string() +
+                                     "' --format fll --out nd2/.."}) {
+    write_text(dir() / "sigmoid.json", R"({"kind": "atanh_tanh", "D": 0.3})");
+    const auto r = sh(args, dir());
+    EXPECT_EQ(r.code, 2) << args << "\n" << r.err;
+  }
+  EXPECT_FALSE(fs::exists(dir() / "newdir"));
+  EXPECT_FALSE(fs::exists(dir() / "nd"));
+  EXPECT_FALSE(fs::exists(dir() / "nd2"));
+  EXPECT_FALSE(fs::exists(dir() / "fixed_point.gp"));
+  EXPECT_FALSE(has_temporary(dir() / "r1"));
+}
+
+TEST_F(DataSafety, PlotWritesOnlyIntoDirectoriesSgfptWrote) {
+  ASSERT_EQ(sh(run_args(dir() / "r1"), dir()).code, 0);
+  fs::create_directories(dir() / "foreign");
+  for (const char* f : {"series.csv", "summary.json", "experiment.json"})
+    fs::copy_file(dir() / "r1" / f, dir() / "foreign" / f);
+  write_text(dir() / "foreign" / "tracking.png", "precious");
+  auto r = sh("plot foreign -q", dir());
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_NE(r.err.find("no valid sgfpt marker"), std::string::npos) << r.err;
+  EXPECT_EQ(read_text(dir() / "foreign" / "tracking.png"), "precious");
+  // --paper: a directory with figure names but no marker is refused.
+  fs::create_directories(dir() / "paper");
+  write_text(dir() / "paper" / "summary.md", "my notes");
+  r = sh("plot --paper paper -q", dir());
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_EQ(read_text(dir() / "paper" / "summary.md"), "my notes");
+}
+
+TEST_F(DataSafety, SuiteInputsAreRecordedWhereTheKernelReadsThem) {
+  ASSERT_EQ(sh(suite_args(dir() / "OLD"), dir()).code, 0);
+  fs::create_directories(dir() / "OLD" / "deep");
+  nlohmann::json mine = nlohmann::json::parse(descriptor(0.05, 10));
+  mine["name"] = "mine";
+  write_text(dir() / "OLD" / "tiny.json", mine.dump());
+  fs::create_directories(dir() / "lx");
+  write_text(dir() / "lx" / "tiny.json", descriptor(0.05, 10));  // the decoy a lexical path names
+  fs::create_directory_symlink(dir() / "OLD" / "deep", dir() / "lx" / "lnk");
+  write_text(dir() / "lx" / "x.suite.json", R"({"name": "x", "experiments": ["lnk/../tiny.json"]})");
+  const auto r = sh("suite lx/x.suite.json --out OLD --force -q", dir());
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_NE(r.err.find("holds the input file"), std::string::npos) << r.err;
+  EXPECT_TRUE(fs::exists(dir() / "OLD" / "tiny.json"));
+}
+
+TEST_F(DataSafety, ReplacingNeverEntersAMountPoint) {
+  ASSERT_EQ(sh(run_args(dir() / "r6"), dir()).code, 0);
+  fs::create_directories(dir() / "r6" / "mnt");
+  fs::create_directories(dir() / "precious");
+  write_text(dir() / "precious" / "data.txt", "x");
+  if (::mount((dir() / "precious").c_str(), (dir() / "r6" / "mnt").c_str(), nullptr, MS_BIND, nullptr) != 0)
+    GTEST_SKIP() << "cannot bind-mount (needs root): " << std::strerror(errno);
+  const auto r = sh(run_args(dir() / "r6") + " --force", dir());
+  EXPECT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(read_text(dir() / "precious" / "data.txt"), "x");
+  // The old tree stays where the mount keeps it, under the temporary name; unmount it.
+  for (const std::string& e : entries(dir()))
+    if (ex::is_temporary_name(e) && fs::exists(dir() / e / "mnt")) ::umount2((dir() / e / "mnt").c_str(), MNT_DETACH);
+  ::umount2((dir() / "r6" / "mnt").c_str(), MNT_DETACH);
+  EXPECT_EQ(read_text(dir() / "precious" / "data.txt"), "x");
+}
+
+TEST_F(DataSafety, TwoSigtermsAtOnceStillStopCleanly) {
+  write_text(dir() / "slow.suite.json", grid_suite("slow", 1500.0, 4));
+  Child c("suite slow.suite.json --out out -q -j 2", dir());
+  ASSERT_TRUE(eventually([&] { return fs::exists(dir() / "out") && has_temporary(dir() / "out"); }));
+  ::kill(c.pid, SIGTERM);  // as `timeout` does: the process, then its group
+  ::kill(c.pid, SIGTERM);
+  EXPECT_EQ(c.wait(), 143);
+  EXPECT_NE(read_text(c.err).find("interrupted by SIGTERM"), std::string::npos) << read_text(c.err);
+  EXPECT_FALSE(has_temporary(dir() / "out"));
+}
+
+TEST_F(DataSafety, RunIdsThatAreTheSuitesOwnFileNamesAreRefused) {
+  for (const char* name : {"summary.csv", "suite.json", "inputs", "metrics.png"}) {
+    nlohmann::json d = nlohmann::json::parse(descriptor(0.05, 10));
+    d["name"] = name;
+    write_text(dir() / "t.suite.json", nlohmann::json{{"name", "t"}, {"experiments", {d}}}.dump());
+    const auto r = sh(suite_args(dir() / "SJ", "t.suite.json"), dir());
+    EXPECT_EQ(r.code, 2) << name << "\n" << r.err;
+    EXPECT_NE(r.err.find("error: /experiments/0: "), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(dir() / "SJ"));
+  }
+}
+
+TEST_F(DataSafety, StaleCleanupLeavesForeignFilesThatLookLikeTemporaries) {
+  const fs::path file = dir() / (".out.tmp-" + std::to_string(dead_pid()) + "-abc");
+  write_text(file, "mine");
+  ASSERT_EQ(sh(run_args(dir() / "out"), dir()).code, 0);
+  EXPECT_EQ(read_text(file), "mine");
 }
 
 TEST(TemporaryNames, OnlySgfptsOwnPatternIsRecognised) {

@@ -30,7 +30,7 @@ int run(const AccuracyOptions& o) {
   const ex::AccuracyStudy study = ex::load_study(o.file);  // validates before touching disk
   std::vector<std::filesystem::path> inputs = ex::input_files(study.experiment);
   inputs.emplace_back(o.file);
-  (void)ex::check_output(o.out, ex::OutputKind::accuracy, o.force, inputs);  // before the work
+  const ex::OutputTarget out = ex::check_output(o.out, ex::OutputKind::accuracy, o.force, inputs);  // before the work
   ex::AccuracyProgress progress;
   if (!o.quiet) progress = [](const std::string& line) { fmt::print(stderr, "{}\n", line); };
   ex::AccuracyResult result;
@@ -42,7 +42,7 @@ int run(const AccuracyOptions& o) {
   }
   const double wall_time_s = result.wall_time_s;  // still said on the terminal
   if (o.no_timings) ex::drop_timings(result);
-  const std::string figure = ex::write_study(study, result, o.out, o.force, o.gnuplot);
+  const std::string figure = ex::write_study(study, result, out.resolved, o.force, o.gnuplot);
   for (const std::string& w : ex::reference_warnings(result)) fmt::print(stderr, "warning: {}\n", w);
   if (!figure.empty()) fmt::print(stderr, "warning: {}\n", figure);
   if (!o.quiet) {

@@ -50,12 +50,14 @@ int export_fuzzy(const ExportOptions& o) {
       return kExitBadInput;
     }
   }
+  fs::path out;
   if (!o.function.empty() && !o.out.empty()) {
+    out = ex::real_output_path(o.out);
     std::error_code ec;
-    if (fs::exists(fs::symlink_status(o.out, ec)))  // never overwrites a file it did not make
+    if (fs::exists(fs::symlink_status(out, ec)))  // never overwrites a file it did not make
       throw ex::OutputRefused(fmt::format("{} exists; give a new file name", o.out));
   } else if (!o.out.empty()) {
-    ex::prepare_file_directory(o.out, ex::OutputKind::fuzzy_export);
+    out = ex::prepare_file_directory(o.out, ex::OutputKind::fuzzy_export);
   }
   for (const Slot& s : slots) {
     if (!o.function.empty() && o.function != s.key) continue;
@@ -67,11 +69,11 @@ int export_fuzzy(const ExportOptions& o) {
       if (o.out.empty()) {
         std::cout << text;
       } else {
-        ex::write_file_atomically(o.out, text);
+        ex::write_file_atomically(out, text);
       }
       return kExitOk;
     }
-    ex::write_file_atomically(fs::path(o.out) / (s.name + "." + ext), text);
+    ex::write_file_atomically(out / (s.name + "." + ext), text);
   }
   return kExitOk;
 }

@@ -9,6 +9,7 @@
 #include "cli/command.hpp"
 #include "experiment/descriptor.hpp"
 #include "experiment/resolved.hpp"
+#include "experiment/interrupt.hpp"
 #include "experiment/output_dir.hpp"
 #include "experiment/run_writer.hpp"
 #include "experiment/work_limit.hpp"
@@ -28,8 +29,9 @@ int run(const RunOptions& o) {
   const ExperimentConfig c = ex::load_descriptor(o.file);  // validates before touching disk
   std::vector<std::filesystem::path> inputs = ex::input_files(c);
   inputs.emplace_back(o.file);
-  (void)ex::check_output(o.out, ex::OutputKind::run, o.force, inputs);  // OutputRefused: exit 2
-  const RunSummary s = ex::run_experiment(c, o.out, o.force);
+  const ex::OutputTarget out = ex::check_output(o.out, ex::OutputKind::run, o.force, inputs);
+  ex::throw_if_interrupted("before the run started");
+  const RunSummary s = ex::run_experiment(c, out.resolved, o.force);
   if (!o.quiet) {
     fmt::print("{}: {} (t_end = {} s, {} control cycles)\n", c.name, to_string(s.status), s.t_end,
                s.control_steps);

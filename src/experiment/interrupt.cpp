@@ -1,6 +1,7 @@
 #include "experiment/interrupt.hpp"
 
 #include <signal.h>
+#include <time.h>
 
 #include <cstring>
 
@@ -9,15 +10,28 @@ namespace {
 
 std::atomic<bool> g_flag{false};
 std::atomic<int> g_signal{0};
+std::atomic<long long> g_first_ns{0};  // CLOCK_MONOTONIC of the first signal
+
+long long monotonic_ns() {
+  timespec ts{};
+  ::clock_gettime(CLOCK_MONOTONIC, &ts);  // async-signal-safe
+  return static_cast<long long>(ts.tv_sec) * 1'000'000'000LL + ts.tv_nsec;
+}
 static_assert(std::atomic<bool>::is_always_lock_free && std::atomic<int>::is_always_lock_free,
               "the signal handler needs lock-free atomics");
 
 extern "C" void on_signal(int sig) {
-  if (g_flag.load()) {  // the second Ctrl-C: stop now, the default way
-    ::signal(sig, SIG_DFL);
-    ::raise(sig);
+  if (g_flag.load()) {
+    // A second Ctrl-C, a second later or more, stops now, the default way. Repeats within the
+    // second (`timeout` signals the process and then its group) and further SIGTERMs are the
+    // same request: the clean stop goes on.
+    if (sig == SIGINT && monotonic_ns() - g_first_ns.load() >= 1'000'000'000LL) {
+      ::signal(sig, SIG_DFL);
+      ::raise(sig);
+    }
     return;
   }
+  g_first_ns.store(monotonic_ns());
   g_signal.store(sig);
   g_flag.store(true);
 }

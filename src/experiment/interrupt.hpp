@@ -8,8 +8,8 @@
 
 namespace sgfpt::experiment {
 
-// Installs the handlers (once, from main). A second signal of the same kind while the first is
-// being handled ends the process at once, the default way.
+// Installs the handlers (once, from main). A second SIGINT at least a second after the first
+// ends the process at once, the default way; other repeats are ignored.
 void install_interrupt_handlers();
 
 // Set by the handlers; null-free, always valid. The core's Simulation::run polls it.

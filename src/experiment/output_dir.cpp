@@ -7,12 +7,14 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <algorithm>
 #include <charconv>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
 #include <random>
+#include <vector>
 #include <sstream>
 
 #include <fmt/format.h>
@@ -36,6 +38,7 @@ std::string_view kind_name(OutputKind k) {
     case OutputKind::accuracy: return "accuracy";
     case OutputKind::plot: return "plot";
     case OutputKind::fuzzy_export: return "fuzzy_export";
+    case OutputKind::paper: return "paper";
   }
   return "?";
 }
@@ -61,6 +64,19 @@ fs::path resolved_path(const fs::path& p) {
   fs::path r = fs::weakly_canonical(abs, ec);
   return ec ? abs.lexically_normal() : r;
 }
+
+}  // namespace
+
+fs::path real_output_path(const fs::path& given) {
+  const fs::path p = without_trailing_separators(given);
+  if (p == p.root_path()) return p;  // "/"
+  const std::string name = p.filename().string();
+  if (name == "." || name == "..")
+    throw OutputRefused(fmt::format("{} ends in '{}'; name the directory itself", given.string(), name));
+  return resolved_path(p.has_parent_path() ? p.parent_path() : fs::path(".")) / name;
+}
+
+namespace {
 
 // Whether `ancestor` is `p` or one of its ancestors (both resolved).
 bool contains(const fs::path& ancestor, const fs::path& p) {
@@ -96,7 +112,8 @@ void remove_stale_siblings(const fs::path& parent, const std::string& name) {
     const std::string entry = it->path().filename().string();
     if (!entry.starts_with(prefix) || !is_temporary_name(entry)) continue;
     if (pid_alive(temporary_name_pid(entry))) continue;
-    remove_temporary(it->path());
+    std::error_code dir_ec;
+    if (fs::is_directory(fs::symlink_status(it->path(), dir_ec))) remove_temporary(it->path());
   }
 }
 
@@ -146,12 +163,12 @@ OutputTarget check_output(const fs::path& out, OutputKind kind, bool replace,
   OutputTarget t;
   t.path = without_trailing_separators(out);
   const std::string shown = t.path.string();
+  t.resolved = real_output_path(out);  // every check below is of the place itself
   std::error_code ec;
-  const fs::file_status st = fs::symlink_status(t.path, ec);
+  const fs::file_status st = fs::symlink_status(t.resolved, ec);
   if (st.type() == fs::file_type::symlink)
     throw OutputRefused(fmt::format("{} is a symbolic link; sgfpt writes only to a real path "
                                     "(give the directory it points to, or a new path)", shown));
-  t.resolved = resolved_path(t.path);
   t.exists = st.type() != fs::file_type::not_found && st.type() != fs::file_type::none;
   if (!t.exists) return t;
 
@@ -176,9 +193,9 @@ OutputTarget check_output(const fs::path& out, OutputKind kind, bool replace,
       throw OutputRefused(fmt::format("{} holds the input file {}; refusing to replace it",
                                       shown, input.string()));
   }
-  const std::optional<std::string> marker = marker_kind(t.path);
+  const std::optional<std::string> marker = marker_kind(t.resolved);
   if (!marker)
-    throw OutputRefused(fmt::format("{} has no sgfpt marker ({}): it was not written by sgfpt "
+    throw OutputRefused(fmt::format("{} has no valid sgfpt marker ({}): it was not written by sgfpt "
                                     "(or by a version before markers); refusing to replace it",
                                     shown, kMarkerName));
   if (*marker != kind_name(kind))
@@ -187,32 +204,38 @@ OutputTarget check_output(const fs::path& out, OutputKind kind, bool replace,
   return t;
 }
 
-bool check_file_directory(const fs::path& dir_given, OutputKind kind) {
-  const fs::path dir = without_trailing_separators(dir_given);
+fs::path check_file_directory(const fs::path& dir_given, OutputKind kind, bool& fresh) {
+  const fs::path dir = real_output_path(dir_given);
   std::error_code ec;
   const fs::file_status st = fs::symlink_status(dir, ec);
+  fresh = false;
   if (st.type() == fs::file_type::symlink)
-    throw OutputRefused(fmt::format("{} is a symbolic link; give a real directory", dir.string()));
-  if (st.type() == fs::file_type::not_found || st.type() == fs::file_type::none) return true;
+    throw OutputRefused(fmt::format("{} is a symbolic link; give a real directory", dir_given.string()));
+  if (st.type() == fs::file_type::not_found || st.type() == fs::file_type::none) {
+    fresh = true;
+    return dir;
+  }
   if (st.type() != fs::file_type::directory)
-    throw OutputRefused(fmt::format("{} exists and is not a directory", dir.string()));
+    throw OutputRefused(fmt::format("{} exists and is not a directory", dir_given.string()));
   const std::optional<std::string> marker = marker_kind(dir);
   if (!marker || *marker != kind_name(kind))
     throw OutputRefused(fmt::format(
         "{} exists and is not an sgfpt {} directory ({}); give a new directory, and sgfpt "
-        "creates it", dir.string(), kind_name(kind), marker ? "it is a " + *marker + " directory"
-                                                           : std::string("no sgfpt marker")));
-  return false;
+        "creates it", dir_given.string(), kind_name(kind), marker ? "it is a " + *marker + " directory"
+                                                           : std::string("no valid sgfpt marker")));
+  return dir;
 }
 
-void prepare_file_directory(const fs::path& dir_given, OutputKind kind) {
-  if (!check_file_directory(dir_given, kind)) return;
-  const fs::path dir = without_trailing_separators(dir_given);
+fs::path prepare_file_directory(const fs::path& dir_given, OutputKind kind) {
+  bool fresh = false;
+  const fs::path dir = check_file_directory(dir_given, kind, fresh);
+  if (!fresh) return dir;
   std::error_code ec;
-  if (dir.has_parent_path()) fs::create_directories(dir.parent_path(), ec);
+  fs::create_directories(dir.parent_path(), ec);
   if (!fs::create_directory(dir, ec) || ec)
     throw IoError(fmt::format("cannot create {}: {}", dir.string(), ec ? ec.message() : "it appeared meanwhile"));
   write_marker(dir, kind);
+  return dir;
 }
 
 bool is_temporary_name(std::string_view name) {
@@ -246,16 +269,94 @@ long temporary_name_pid(std::string_view name) {
 }
 
 bool remove_temporary(const fs::path& path) {
-  if (!is_temporary_name(path.filename().string())) return false;
+  const std::string name = path.filename().string();
+  if (!is_temporary_name(name)) return false;
   std::error_code ec;
   const fs::file_status st = fs::symlink_status(path, ec);
   if (ec) return false;
   if (st.type() == fs::file_type::directory) {
     if (!marker_kind(path) && !fs::is_empty(path, ec)) return false;  // not ours
-    fs::remove_all(path, ec);
+    return remove_owned_tree(path);
+  }
+  // Files: only the temporary names of the files sgfpt writes into its directories.
+  for (const char* ours : {".summary.csv.tmp-", ".suite.json.tmp-", ".marker.tmp-",
+                           ".manifest.json.tmp-"})
+    if (name.starts_with(ours) && st.type() == fs::file_type::regular) return fs::remove(path, ec) && !ec;
+  return false;
+}
+
+namespace {
+
+// "\040" and the like of /proc/self/mountinfo back to bytes.
+std::string unescape_mount_path(const std::string& s) {
+  std::string out;
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    if (s[i] == '\\' && i + 3 < s.size()) {
+      const std::string oct = s.substr(i + 1, 3);
+      if (oct.size() == 3 && std::all_of(oct.begin(), oct.end(), [](char c) { return c >= '0' && c <= '7'; })) {
+        out.push_back(static_cast<char>(std::stoi(oct, nullptr, 8)));
+        i += 3;
+        continue;
+      }
+    }
+    out.push_back(s[i]);
+  }
+  return out;
+}
+
+// The mount points strictly inside `root` (resolved).
+std::vector<fs::path> mounts_below(const fs::path& root) {
+  std::vector<fs::path> found;
+  std::ifstream in("/proc/self/mountinfo");
+  for (std::string line; std::getline(in, line);) {
+    std::istringstream fields(line);
+    std::string id, parent, dev, mount_root, mount_point;
+    if (!(fields >> id >> parent >> dev >> mount_root >> mount_point)) continue;
+    const fs::path m = unescape_mount_path(mount_point);
+    if (m != root && contains(root, m)) found.push_back(m);
+  }
+  return found;
+}
+
+// Removes `dir` recursively without following links, leaving every mount point below it (and so
+// its ancestors) in place. Returns whether everything went.
+bool remove_leaving_mounts(const fs::path& dir, const std::vector<fs::path>& mounts) {
+  bool all = true;
+  std::error_code ec;
+  for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
+    const fs::path p = it->path();
+    const fs::file_status st = fs::symlink_status(p, ec);
+    if (std::find(mounts.begin(), mounts.end(), p) != mounts.end()) {
+      all = false;  // another file system's data: never ours to remove
+      continue;
+    }
+    if (st.type() == fs::file_type::directory) {
+      if (!remove_leaving_mounts(p, mounts)) {
+        all = false;
+        continue;
+      }
+    }
+    std::error_code rm;
+    fs::remove(p, rm);
+    if (rm) all = false;
+  }
+  if (ec) return false;
+  return all;
+}
+
+}  // namespace
+
+bool remove_owned_tree(const fs::path& dir) {
+  const fs::path root = resolved_path(dir);
+  const std::vector<fs::path> mounts = mounts_below(root);
+  std::error_code ec;
+  if (mounts.empty()) {
+    fs::remove_all(root, ec);
     return !ec;
   }
-  return fs::remove(path, ec) && !ec;  // a file or a link (the link, not its target)
+  if (!remove_leaving_mounts(root, mounts)) return false;
+  fs::remove(root, ec);
+  return !ec;
 }
 
 DirectoryLock::DirectoryLock(const fs::path& dir) {
@@ -290,11 +391,11 @@ DirectoryLock& DirectoryLock::operator=(DirectoryLock&& o) noexcept {
 
 StagedDirectory::StagedDirectory(fs::path final_dir, OutputKind kind, bool replace,
                                  bool clean_stale)
-    : final_(without_trailing_separators(final_dir)), kind_(kind), replace_(replace) {
+    : final_(real_output_path(final_dir)), kind_(kind), replace_(replace) {
   std::error_code ec;
   if (fs::exists(fs::symlink_status(final_, ec)) && !replace_)
     throw OutputRefused(fmt::format("{} exists; pass --force to replace it", final_.string()));
-  const fs::path parent = final_.has_parent_path() ? final_.parent_path() : fs::path(".");
+  const fs::path parent = final_.parent_path();
   fs::create_directories(parent, ec);
   if (ec) throw IoError(fmt::format("cannot create {}: {}", parent.string(), ec.message()));
   if (clean_stale) remove_stale_siblings(parent, final_.filename().string());
@@ -304,15 +405,13 @@ StagedDirectory::StagedDirectory(fs::path final_dir, OutputKind kind, bool repla
   try {
     write_marker(tmp_, kind_);
   } catch (...) {
-    fs::remove_all(tmp_, ec);  // our own, just made
+    remove_owned_tree(tmp_);  // our own, just made
     throw;
   }
 }
 
 StagedDirectory::~StagedDirectory() {
-  if (committed_) return;
-  std::error_code ec;
-  fs::remove_all(tmp_, ec);  // sgfpt's own temporary directory
+  if (!committed_) remove_owned_tree(tmp_);  // sgfpt's own temporary directory
 }
 
 void StagedDirectory::commit() {
@@ -323,7 +422,8 @@ void StagedDirectory::commit() {
     // NOREPLACE: a directory that appeared meanwhile (even an empty one) is never replaced.
     if (::renameat2(AT_FDCWD, tmp_.c_str(), AT_FDCWD, final_.c_str(), RENAME_NOREPLACE) != 0) {
       const int err = errno;
-      if (err == EEXIST) throw IoError(fmt::format("{} appeared meanwhile; not replaced", final_.string()));
+      if (err == EEXIST || err == ENOTEMPTY)
+        throw OutputRefused(fmt::format("{} appeared meanwhile (another process?); not replaced", final_.string()));
       if (err != EINVAL && err != ENOSYS)
         throw IoError(fmt::format("cannot rename {} to {}: {}", tmp_.string(), final_.string(), std::strerror(err)));
       fs::rename(tmp_, final_, ec);  // a file system without renameat2 flags
@@ -333,14 +433,15 @@ void StagedDirectory::commit() {
     return;
   }
   // The target is checked again just before the swap: only a marked directory of this kind.
-  if (!replace_) throw IoError(fmt::format("{} appeared meanwhile; not replaced", final_.string()));
+  if (!replace_)
+    throw OutputRefused(fmt::format("{} appeared meanwhile (another process?); not replaced", final_.string()));
   const std::optional<std::string> marker = marker_kind(final_);
   if (st.type() != fs::file_type::directory || !marker || *marker != kind_name(kind_))
     throw OutputRefused(fmt::format("{} is not an sgfpt {} directory; refusing to replace it",
                                     final_.string(), kind_name(kind_)));
   if (::renameat2(AT_FDCWD, tmp_.c_str(), AT_FDCWD, final_.c_str(), RENAME_EXCHANGE) == 0) {
     committed_ = true;
-    fs::remove_all(tmp_, ec);  // now the old result, under our temporary name
+    remove_owned_tree(tmp_);  // now the old result, under our temporary name
     return;
   }
   const int err = errno;
@@ -358,7 +459,7 @@ void StagedDirectory::commit() {
     throw IoError(fmt::format("cannot rename {} to {}: {}", tmp_.string(), final_.string(), ec.message()));
   }
   committed_ = true;
-  fs::remove_all(old, ec);
+  remove_owned_tree(old);
 }
 
 }  // namespace sgfpt::experiment

@@ -18,7 +18,7 @@
 
 namespace sgfpt::experiment {
 
-enum class OutputKind { run, suite, accuracy, plot, fuzzy_export };
+enum class OutputKind { run, suite, accuracy, plot, fuzzy_export, paper };
 std::string_view kind_name(OutputKind k);
 
 inline constexpr const char* kMarkerName = ".sgfpt-output.json";
@@ -49,13 +49,19 @@ struct OutputTarget {
 OutputTarget check_output(const std::filesystem::path& out, OutputKind kind, bool replace,
                           std::span<const std::filesystem::path> inputs);
 
+// The output path as the kernel will reach it: its parent resolved (symbolic links, `..`), its
+// last component kept as it is (never followed). A last component "." or ".." is refused
+// (OutputRefused): the directory must be named.
+std::filesystem::path real_output_path(const std::filesystem::path& given);
+
 // For commands that write named files into a directory instead of replacing it (plot --out,
 // fuzzy export --out): `dir` must not exist (it is then created and marked `kind`) or be a
-// directory marked `kind`. Throws OutputRefused otherwise.
-void prepare_file_directory(const std::filesystem::path& dir, OutputKind kind);
+// directory marked `kind`. Throws OutputRefused otherwise; returns the real path to write to.
+std::filesystem::path prepare_file_directory(const std::filesystem::path& dir, OutputKind kind);
 // The check of prepare_file_directory alone (for a command that validates its input before it
-// creates anything): true when `dir` does not exist yet, and must then be marked once created.
-bool check_file_directory(const std::filesystem::path& dir, OutputKind kind);
+// creates anything): the real path; `fresh` when it does not exist yet and must be marked once
+// created.
+std::filesystem::path check_file_directory(const std::filesystem::path& dir, OutputKind kind, bool& fresh);
 
 // Whether `name` is one of sgfpt's temporary names (".X.tmp-PID-HEX", ".X.old-PID-HEX").
 bool is_temporary_name(std::string_view name);
@@ -63,8 +69,14 @@ bool is_temporary_name(std::string_view name);
 long temporary_name_pid(std::string_view name);
 
 // Removes `path` recursively if it is an sgfpt temporary directory (a temporary name and a
-// marker, or empty) or an sgfpt temporary file; returns whether it did. Anything else is left.
+// marker, or empty) or the temporary of a file sgfpt writes into its directories; returns
+// whether it did. Anything else is left.
 bool remove_temporary(const std::filesystem::path& path);
+
+// Removes a directory of sgfpt's own recursively, never following a link and never entering a
+// mount point below it (a bind mount inside a run directory is another file system's data: it
+// and its ancestors are left). Returns whether everything was removed.
+bool remove_owned_tree(const std::filesystem::path& dir);
 
 // An advisory lock (flock) on DIR's marker, held for the object's lifetime; a second holder in
 // another process is refused with OutputRefused (exit 2).

@@ -57,6 +57,13 @@ std::string safe_id(const std::string& name) {
   return id;
 }
 
+bool is_reserved_run_id(const std::string& id) {
+  if (id == "summary.csv" || id == "suite.json" || id == "inputs") return true;
+  for (const char* ext : {".png", ".gp", ".dat"})  // sgfpt plot's files in a suite directory
+    if (id.ends_with(ext)) return true;
+  return false;
+}
+
 bool is_valid_suite_name(const std::string& name) {
   if (name.empty() || name.size() > 64 || name[0] == '.') return false;
   return std::all_of(name.begin(), name.end(), [](char ch) {
@@ -90,6 +97,11 @@ void Suite::finish() {
                             "run id '" + experiment_ids_[i] + "' (from the name) is also that of /experiments/" +
                                 std::to_string(k) + "; names must be distinct"});
   }
+  for (std::size_t i = 0; i < experiment_ids_.size(); ++i)
+    if (is_reserved_run_id(experiment_ids_[i]))
+      issues.push_back({"/experiments/" + std::to_string(i),
+                        "run id '" + experiment_ids_[i] + "' (from the name) is the name of a file of the "
+                        "suite directory (summary.csv, suite.json, inputs, figures); rename the experiment"});
   std::set<std::string> block_names;
   for (SuiteBlock& b : blocks_) {
     if (!block_names.insert(b.name).second)

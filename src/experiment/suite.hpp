@@ -80,6 +80,8 @@ inline constexpr long kMaxRunsCeiling = 1'000'000'000;
 // A suite or block name (it becomes part of file names): 1-64 characters of [A-Za-z0-9._-],
 // not starting with a dot.
 bool is_valid_suite_name(const std::string& name);
+// A run id that would be the name of one of the suite directory's own files.
+bool is_reserved_run_id(const std::string& id);
 
 class Suite {
  public:

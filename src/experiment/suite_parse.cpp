@@ -23,10 +23,12 @@ struct Reader {
   std::vector<Issue> issues;
   std::vector<fs::path> files;  // every file read or referenced, in order of appearance
 
+  // Resolved the way the kernel opens it (symbolic links, then `..`), so that the copy in
+  // inputs/ and the places --force protects are those of the file really read.
   void note_file(const fs::path& f) {
     std::error_code ec;
-    fs::path abs = fs::absolute(f, ec).lexically_normal();
-    if (ec) abs = f;
+    fs::path abs = fs::weakly_canonical(fs::absolute(f, ec), ec);
+    if (ec) abs = fs::absolute(f, ec).lexically_normal();
     if (std::find(files.begin(), files.end(), abs) == files.end()) files.push_back(abs);
   }
 
@@ -278,9 +280,10 @@ Suite Suite::load(const fs::path& file, long max_runs) {
   }
   Suite s = from_json(j, file.parent_path(), max_runs);
   std::error_code ec;
-  fs::path abs = fs::absolute(file, ec).lexically_normal();
+  fs::path abs = fs::weakly_canonical(fs::absolute(file, ec), ec);
+  if (ec) abs = fs::absolute(file, ec).lexically_normal();
   s.input_files_.erase(std::remove(s.input_files_.begin(), s.input_files_.end(), abs), s.input_files_.end());
-  s.input_files_.insert(s.input_files_.begin(), ec ? file : abs);
+  s.input_files_.insert(s.input_files_.begin(), abs);
   return s;
 }
 

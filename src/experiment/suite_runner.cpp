@@ -72,12 +72,6 @@ std::string summary_row(const Suite& suite, const SuiteRun& run, const json& s) 
 
 namespace {
 
-fs::path strip_separators(const fs::path& p) {
-  std::string t = p.string();
-  while (t.size() > 1 && t.back() == '/') t.pop_back();
-  return t;
-}
-
 std::string read_bytes(const fs::path& file, bool& ok) {
   std::ifstream in(file, std::ios::binary);
   std::ostringstream text;
@@ -161,35 +155,32 @@ void check_inputs_unchanged(const fs::path& dir, const Suite& suite) {
 
 }  // namespace
 
-void check_suite_output(const SuiteOptions& o, std::span<const fs::path> inputs) {
+fs::path check_suite_output(const SuiteOptions& o, std::span<const fs::path> inputs) {
+  const fs::path dir = real_output_path(o.out);
+  std::error_code ec;
+  const fs::file_status st = fs::symlink_status(dir, ec);
   if (!o.resume) {
-    std::error_code ec;
-    const fs::file_status st = fs::symlink_status(strip_separators(o.out), ec);
     if (!o.force && st.type() == fs::file_type::directory)
       throw OutputRefused(fmt::format("{} exists; pass --resume to complete it or --force to replace "
                                       "it (only an sgfpt suite directory is replaced)", o.out.string()));
-    (void)check_output(o.out, OutputKind::suite, o.force, inputs);
-    return;
+    return check_output(o.out, OutputKind::suite, o.force, inputs).resolved;
   }
   // --resume never removes DIR, only its temporary leftovers: DIR must be absent (a fresh
   // start) or an sgfpt suite directory.
-  const fs::path dir = strip_separators(o.out);
-  std::error_code ec;
-  const fs::file_status st = fs::symlink_status(dir, ec);
-  if (st.type() == fs::file_type::not_found || st.type() == fs::file_type::none) return;
+  if (st.type() == fs::file_type::not_found || st.type() == fs::file_type::none) return dir;
   if (st.type() == fs::file_type::symlink)
     throw OutputRefused(fmt::format("{} is a symbolic link; give the directory it points to", dir.string()));
   const std::optional<std::string> marker = marker_kind(dir);
   if (st.type() != fs::file_type::directory || !marker || *marker != "suite")
     throw OutputRefused(fmt::format("{} is not an sgfpt suite directory ({}); --resume completes only a suite "
                                     "that sgfpt began there", dir.string(),
-                                    marker ? "it is a " + *marker + " directory" : std::string("no ") + kMarkerName));
+                                    marker ? "it is a " + *marker + " directory" : std::string("no valid ") + kMarkerName));
+  return dir;
 }
 
 SuiteOutput prepare_output(const Suite& suite, const SuiteOptions& o) {
-  check_suite_output(o, suite.input_files());
   SuiteOutput out;
-  out.final_ = strip_separators(o.out);
+  out.final_ = check_suite_output(o, suite.input_files());
   std::error_code ec;
   const fs::file_status st = fs::symlink_status(out.final_, ec);
   const bool exists = st.type() != fs::file_type::not_found && st.type() != fs::file_type::none;
@@ -290,6 +281,7 @@ std::string interrupted_message(const Suite& suite, const SuiteOutput& out, long
 }
 
 int run_suite(const Suite& suite, const SuiteOptions& o) {
+  throw_if_interrupted("before the suite started");
   SuiteOutput out = prepare_output(suite, o);
   const long n = suite.size();
   const int jobs = static_cast<int>(std::min<long>(resolve_jobs(o.jobs), n));

@@ -55,8 +55,10 @@ std::string summary_header(const Suite& suite);
 // One row of summary.csv from the run's values and its summary.json.
 std::string summary_row(const Suite& suite, const SuiteRun& run, const nlohmann::json& summary);
 
-// The output directory checks of check_output (before the suite is expanded; `inputs` as known).
-void check_suite_output(const SuiteOptions& o, std::span<const std::filesystem::path> inputs);
+// The output directory checks of check_output (before the suite is expanded; `inputs` as known);
+// returns the real path of DIR.
+std::filesystem::path check_suite_output(const SuiteOptions& o,
+                                         std::span<const std::filesystem::path> inputs);
 
 // Creates DIR (or with --force a staged replacement beside it), marked and locked, with
 // suite.json and inputs/ (a copy of every input file and inputs/manifest.json). With --resume:
