@@ -6,7 +6,6 @@ namespace sgfpt {
 struct Euler {
   static constexpr const char* name = "euler";
   static constexpr int order = 1;
-  static constexpr int rhs_per_step = 1;
 
   // f: any callable State -> State (the system x' = f(x)); inlined, no virtual call.
   template <class System, class State>

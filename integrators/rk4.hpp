@@ -6,7 +6,6 @@ namespace sgfpt {
 struct Rk4 {
   static constexpr const char* name = "rk4";
   static constexpr int order = 4;
-  static constexpr int rhs_per_step = 4;
 
   template <class System, class State>
   static void step(System& f, State& x, double dt) {

@@ -7,7 +7,6 @@ namespace sgfpt {
 struct SemiImplicitEuler {
   static constexpr const char* name = "semi_implicit_euler";
   static constexpr int order = 1;
-  static constexpr int rhs_per_step = 1;
 
   // The state's first half are positions, its second half their velocities; f(x) returns
   // (dq, ddq), of which only the accelerations are used.

@@ -48,9 +48,6 @@ class Controller {
     return out;
   }
 
-  const ApproximateModel& model() const { return model_; }
-  double fixed_point() const { return sgfpt_.fixed_point(); }
-
  private:
   AdaptationKind kind_;
   KinematicBlock kinematics_;

@@ -19,7 +19,6 @@ class KinematicBlock {
     const double L = lambda_, L3 = L * L * L, L2x3 = 3.0 * L * L, Lx3 = 3.0 * L;
     return n.ddq + L3 * eint_ + L2x3 * e + Lx3 * de;              // eq. 10d
   }
-  const Vec2& integral() const { return eint_; }
 
  private:
   double lambda_, T_;

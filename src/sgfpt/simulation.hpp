@@ -69,7 +69,6 @@ class Simulation {
   // and buffer), and the run ends after inputs.size() cycles at most. Not copied: `inputs`
   // must outlive the simulation.
   void drive_open_loop(std::span<const Vec2> inputs);
-  bool open_loop() const { return open_loop_; }
 
   bool finished() const { return done_; }
   long cycle() const { return k_; }
@@ -77,7 +76,6 @@ class Simulation {
   const Vec4& state() const { return x_; }
   // The summary so far (final once finished()).
   RunSummary summary() const;
-  const Controller& controller() const { return controller_; }
 
  private:
   bool fail(RunStatus s, std::string message);

@@ -37,8 +37,6 @@ class SgfptDeformation {
     return r_prev + step * v / norm;
   }
 
-  double fixed_point() const { return x_star_; }
-
  private:
   Sigmoid F_;
   double A_, eps_, x_star_;

@@ -41,9 +41,6 @@ class ApproximateModel {
     return Vec2::Constant(std::nan(""));
   }
 
-  const FuzzyApproximator& mu_s() const { return mus_; }
-  const FuzzyApproximator& mu_c() const { return muc_; }
-
  private:
   static Vec2 inertia(double mL2, double s, const Vec2& r) {  // Ĥ r, Ĥ = diag(mL², mL² s²)
     return Vec2(mL2 * r[0], mL2 * (s * s) * r[1]);
