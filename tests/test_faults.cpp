@@ -66,6 +66,13 @@ std::vector<FaultCase> fault_cases() {
        "|sin q1| < 1e-9", 0.0, 0.0},
       {"InitialQ1Pi", [](json& j) { j["initial_state"]["q"] = {M_PI, 0.0}; }, "singular",
        "|sin q1| < 1e-9", 0.0, 0.0},
+      // The SUNDIALS path detects it through its own system (the run must not say "diverged").
+      {"StartsOnQ1ZeroCvode", with([](json& j) { through_zero(j); j.erase("initial_state"); },
+                                   {{"kind", "cvode"}}),
+       "singular", "|sin q1| < 1e-9", 0.0, 0.0},
+      {"StartsOnQ1ZeroArkode", with([](json& j) { through_zero(j); j.erase("initial_state"); },
+                                    {{"kind", "arkode"}}),
+       "singular", "|sin q1| < 1e-9", 0.0, 0.0},
       // Fig. 1's F(x) = atanh(tanh(x) - 0.5) + 0.6 is undefined once tanh(x) - 0.5 < -1.
       {"TanhGeneratedLeavesItsDomain",
        [](json& j) { j["controller"]["adaptation"]["sigmoid"] = {{"kind", "tanh_generated"}, {"K", 0.5}, {"D", 0.6}}; },

@@ -149,14 +149,16 @@ bool Simulation::integrate(Vec4& x, long k, double t) {
         return fail(RunStatus::singular, "the plant met |sin q1| < 1e-9" + at_time(k, t));
       return fail(RunStatus::diverged, "the integrator failed" + at_time(k, t) + ": " + why);
     } else {
+      // rhs_ is the fixed-step integrators' system only; SUNDIALS has its own (above), which
+      // stops the integration at a singular evaluation.
       for (long i = 0; i < substeps_; ++i) integrator.step(rhs_, x, dt_);
       integrator_steps_ += substeps_;
+      if (rhs_.singular)
+        return fail(RunStatus::singular, "the plant met |sin q1| < 1e-9" + at_time(k, t));
       return true;
     }
   }, integrator_);
   if (!ok) return false;
-  if (rhs_.singular)
-    return fail(RunStatus::singular, "the plant met |sin q1| < 1e-9" + at_time(k, t));
   if (!finite(x) || std::fabs(x[2]) > kMaxRate || std::fabs(x[3]) > kMaxRate)
     return fail(RunStatus::diverged,
                 "the state is not finite or |dq| > 1e6 after integration" + at_time(k, t));
