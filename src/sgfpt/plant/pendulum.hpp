@@ -5,6 +5,7 @@
 
 #include <Eigen/Core>
 
+#include "integrators/ode_system.hpp"
 #include "sgfpt/config.hpp"
 
 namespace sgfpt {
@@ -30,9 +31,14 @@ inline Vec2 pendulum_acceleration(const PlantParams& p, double q1, double dq1, d
   return Vec2((Q[0] - h[0]) / mL2, (Q[1] - h[1]) / (mL2 * (s * s)));
 }
 
-// The plant under a held input Q as a first-order system x' = f(x), for the integrators.
-// Records (sticky) whether any evaluation met the singular configuration.
-struct PendulumRhs {
+// The plant under a held input Q as a first-order system x' = f(x), for every integrator:
+// the fixed-step ones (templates) call operator() directly, inlined, never through the
+// vtable; SUNDIALS calls rhs() through the OdeSystem interface, which evaluates the same
+// operator(). Records (sticky) whether any evaluation met the singular configuration.
+struct PendulumRhs final : OdeSystem {
+  PendulumRhs() = default;
+  explicit PendulumRhs(const PlantParams& p) : params(p) {}
+
   PlantParams params;
   Vec2 Q = Vec2::Zero();
   bool singular = false;
@@ -42,6 +48,13 @@ struct PendulumRhs {
     ++evaluations;
     const Vec2 a = pendulum_acceleration(params, x[0], x[2], x[3], Q, singular);
     return Vec4(x[2], x[3], a[0], a[1]);
+  }
+
+  int dimension() const override { return 4; }
+  bool rhs(double, const double* y, double* ydot) override {
+    Eigen::Map<Vec4> out(ydot);
+    out = (*this)(Vec4(Eigen::Map<const Vec4>(y)));
+    return !singular;  // singular H: stop the integrator, the run reports it
   }
 };
 

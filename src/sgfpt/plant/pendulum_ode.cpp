@@ -23,7 +23,7 @@ std::variant<CvodeIntegrator, ArkodeIntegrator> make_sundials_integrator(const I
 }
 
 SundialsStepper::SundialsStepper(const IntegratorConfig& c, const PlantParams& p)
-    : ode_(std::make_unique<PendulumOde>(p)), integrator_(make_sundials_integrator(c, *ode_)) {}
+    : ode_(std::make_unique<PendulumRhs>(p)), integrator_(make_sundials_integrator(c, *ode_)) {}
 
 bool SundialsStepper::advance(const Vec2& Q, double t0, double t1, Vec4& x, std::string& message) {
   ode_->Q = Q;
