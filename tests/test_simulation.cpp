@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "experiment/descriptor.hpp"
+#include "sgfpt/sigmoid/fixed_point.hpp"
 #include "sgfpt/simulation.hpp"
 
 using namespace sgfpt;
@@ -91,6 +92,37 @@ TEST(Simulation, OutputEveryKeepsEveryNthCycle) {
   ASSERT_EQ(o.rows.size(), 15u);
   EXPECT_EQ(o.rows[3].k, 21);
   EXPECT_EQ(o.summary.control_steps, 100);
+}
+
+// x* is computed once, by the descriptor parser, and is the very double the Controller would
+// compute itself (the paper's series depend on it).
+TEST(FixedPoint, TheParsedConfigCarriesTheSigmoidsContractiveFixedPoint) {
+  const ExperimentConfig c = experiment::parse_descriptor(paper("fully_soft_adaptive.json"));
+  const AdaptationConfig& a = c.controller.adaptation;
+  ASSERT_TRUE(a.fixed_point.has_value());
+  EXPECT_EQ(a.fixed_point->sigmoid, a.sigmoid);
+  EXPECT_EQ(a.fixed_point->x, contractive_fixed_point(Sigmoid(a.sigmoid))->x);
+  EXPECT_FALSE(experiment::parse_descriptor(paper("fully_soft_nonadaptive.json"))
+                   .controller.adaptation.fixed_point.has_value());
+}
+
+// A Config without x*, or with the x* of another sigmoid (changed after parsing), runs as if
+// the descriptor had said so: the Controller then computes x* for the current sigmoid.
+TEST(FixedPoint, TheControllerComputesItWhenAbsentOrStale) {
+  json j = paper("affine_adaptive.json");
+  j["duration"] = 0.5;
+  const ExperimentConfig parsed = experiment::parse_descriptor(j);
+  ExperimentConfig absent = parsed;
+  absent.controller.adaptation.fixed_point.reset();
+  EXPECT_EQ(Simulation(absent).run(nullptr).final_state, Simulation(parsed).run(nullptr).final_state);
+
+  j["controller"]["adaptation"]["sigmoid"] = {{"kind", "atanh_tanh"}, {"D", 0.5}};
+  const ExperimentConfig other = experiment::parse_descriptor(j);
+  ASSERT_NE(other.controller.adaptation.fixed_point->x, parsed.controller.adaptation.fixed_point->x);
+  ExperimentConfig stale = parsed;
+  stale.controller.adaptation.sigmoid = other.controller.adaptation.sigmoid;  // x* of D = 0.3
+  EXPECT_EQ(Simulation(stale).run(nullptr).final_state, Simulation(other).run(nullptr).final_state);
+  EXPECT_NE(Simulation(stale).run(nullptr).final_state, Simulation(parsed).run(nullptr).final_state);
 }
 
 TEST(Status, SingularAtTheStartWhenSinQ1IsZero) {

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -157,10 +158,11 @@ void read_model(const Object& o, ModelConfig& m, const std::filesystem::path& ba
   detail::read_fuzzy_slot(fuzzy.object("cos"), m.fuzzy_cos, base);
 }
 
-void read_sigmoid(const Object& o, SigmoidConfig& s) {
+// Returns the sigmoid's contractive fixed point x* when the sigmoid is valid.
+std::optional<double> read_sigmoid(const Object& o, SigmoidConfig& s) {
   if (!o.enumeration("kind", s.kind)) {
     o.check_keys(kSigmoidAll);
-    return;
+    return std::nullopt;
   }
   const Keys allowed = kSigmoidKeys[static_cast<std::size_t>(s.kind)];
   const std::string owner = "sigmoid kind '" + std::string(name_of(s.kind)) + "'";
@@ -187,13 +189,13 @@ void read_sigmoid(const Object& o, SigmoidConfig& s) {
       o.required_number("K", s.K);
       break;
   }
-  if (o.issues().size() != before) return;
-  bool found = false;
+  if (o.issues().size() != before) return std::nullopt;
+  std::optional<double> x_star;
   std::string detail;  // the non-contractive fixed points, or why none could be computed
   try {
     const Sigmoid F(s);
-    found = contractive_fixed_point(F).has_value();
-    if (!found) {
+    if (const auto p = contractive_fixed_point(F)) x_star = p->x;
+    if (!x_star) {
       double lo = 0.0, hi = 0.0;
       fixed_point_scan_range(s, lo, hi);
       const std::vector<FixedPoint> points = fixed_points(F, lo, hi);
@@ -206,10 +208,11 @@ void read_sigmoid(const Object& o, SigmoidConfig& s) {
   } catch (const std::exception& e) {
     detail = std::string("; ") + e.what();
   }
-  if (!found) {
+  if (!x_star) {
     o.issues().add(o.pointer(), "this sigmoid has no contractive fixed point (|F'(x*)| < 1), "
                                 "which the fixed point transformation needs" + detail);
   }
+  return x_star;
 }
 
 void read_tuner(const Object& o, TunerConfig& t, const std::array<double, 2>& scaling,
@@ -254,7 +257,8 @@ void read_adaptation(const Object& o, AdaptationConfig& a) {
     o.enumeration("mode", a.mode);
     o.number("A", a.A);  // any finite A; A > 0 diverges at run time (a status, not an error)
     o.number("threshold", a.threshold, non_negative);
-    read_sigmoid(o.object("sigmoid"), a.sigmoid);
+    if (const auto x_star = read_sigmoid(o.object("sigmoid"), a.sigmoid))
+      a.fixed_point = SigmoidFixedPoint{a.sigmoid, *x_star};  // the Controller's x*, once
   } else if (kind_ok && a.kind == AdaptationKind::rfpt) {  // SPEC 4.3
     a.A = 1e-5;
     o.number("K", a.rfpt_K);

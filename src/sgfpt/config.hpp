@@ -4,6 +4,7 @@
 
 #include <array>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -63,6 +64,14 @@ struct SigmoidConfig {  // SPEC 4.2
   double a = 1.0;            // stretched
   double b = 1.0;            // stretched
   Generator g = Generator::tanh;  // generated
+
+  bool operator==(const SigmoidConfig&) const = default;
+};
+
+// The contractive fixed point x* of a sigmoid (SPEC 4.2), with the sigmoid it belongs to.
+struct SigmoidFixedPoint {
+  SigmoidConfig sigmoid;
+  double x = 0.0;
 };
 
 enum class AdaptationKind { none, sgfpt, rfpt };
@@ -88,6 +97,10 @@ struct AdaptationConfig {  // SPEC 4.1, 4.3
   double rfpt_K = 1e5;
   double rfpt_B = -1.0;
   TunerConfig tuner;
+  // x* of `sigmoid` when already known: the descriptor parser computes it once, while it
+  // validates the sigmoid. The Controller takes it only if it belongs to the current `sigmoid`
+  // (a Config built, or a sigmoid changed, by hand gets x* computed there instead).
+  std::optional<SigmoidFixedPoint> fixed_point;
 };
 
 enum class Response { end_of_cycle, start_of_cycle, mean };

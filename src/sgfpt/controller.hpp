@@ -2,6 +2,8 @@
 // deformation, tuner and approximate model. Holds the controller's memory (r_{k−1}, eint, α).
 #pragma once
 
+#include <variant>
+
 #include "sgfpt/adaptation/forgetting_buffer.hpp"
 #include "sgfpt/adaptation/rfpt.hpp"
 #include "sgfpt/adaptation/sgfpt.hpp"
@@ -23,8 +25,10 @@ struct ControlOutput {
 
 class Controller {
  public:
-  // Throws std::invalid_argument when the sigmoid has no contractive fixed point (the
-  // descriptor layer rejects such configurations before this point).
+  // SGFPT: x* is the one the Config carries when it was computed for this sigmoid (the
+  // descriptor parser fills it in), else it is computed here; throws std::invalid_argument
+  // when the sigmoid has no contractive fixed point (the descriptor layer rejects such
+  // configurations before this point).
   Controller(const ExperimentConfig& c);
 
   // Cycle k at t_k with the measured state and the response f_{k−1} observed for r_{k−1}.
@@ -33,13 +37,15 @@ class Controller {
     ControlOutput out;
     out.desired = kinematics_.desired_acceleration(nominal, q, dq);
     out.alpha = tuner_.alpha();
-    if (k == 0 || kind_ == AdaptationKind::none) {
+    const auto* sgfpt = std::get_if<SgfptDeformation>(&deformation_);
+    const auto* rfpt = std::get_if<RfptDeformation>(&deformation_);
+    if (k == 0 || (sgfpt == nullptr && rfpt == nullptr)) {  // the first cycle, or no adaptation
       out.deformed = out.desired;
-    } else if (kind_ == AdaptationKind::sgfpt) {
-      out.deformed = sgfpt_.deformed_acceleration(r_prev_, f_prev, out.desired, out.alpha,
+    } else if (sgfpt != nullptr) {
+      out.deformed = sgfpt->deformed_acceleration(r_prev_, f_prev, out.desired, out.alpha,
                                                   out.in_domain);
     } else {
-      out.deformed = rfpt_.deformed_acceleration(r_prev_, f_prev, out.desired);
+      out.deformed = rfpt->deformed_acceleration(r_prev_, f_prev, out.desired);
     }
     tuner_.update(k, out.deformed, r_prev_);
     out.buffer = tuner_.buffer();
@@ -48,11 +54,12 @@ class Controller {
     return out;
   }
 
+  // The adaptive deformation of the configured kind only (none: std::monostate).
+  using Deformation = std::variant<std::monostate, SgfptDeformation, RfptDeformation>;
+
  private:
-  AdaptationKind kind_;
   KinematicBlock kinematics_;
-  SgfptDeformation sgfpt_;
-  RfptDeformation rfpt_;
+  Deformation deformation_;
   ForgettingBufferTuner tuner_;
   ApproximateModel model_;
   Vec2 r_prev_ = Vec2::Zero();
