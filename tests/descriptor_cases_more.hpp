@@ -126,8 +126,12 @@ inline std::vector<BadCase> more_bad_cases() {
                "/integrator/max_steps", ">= 1"),
       set_case("CvodeMaxStepsFractional", "/integrator", with(cvode, "max_steps", 10.5),
                "/integrator/max_steps", "expected an integer"),
-      set_case("CvodeMaxStepsBeyondInt", "/integrator", with(cvode, "max_steps", 1e12),
+      // max_steps is a long (SUNDIALS' mxstep): 1e12 is valid (test_descriptor.cpp), 2^63 is not.
+      set_case("CvodeMaxStepsBeyondLong", "/integrator", with(cvode, "max_steps", 1e19),
                "/integrator/max_steps", "expected an integer"),
+      set_case("ArkodeMaxStepsBeyondLong", "/integrator",
+               with(arkode, "max_steps", 9223372036854775808ull), "/integrator/max_steps",
+               "expected an integer"),
       set_case("CvodeMethodNumber", "/integrator", with(cvode, "method", 1), "/integrator/method",
                "expected"),
       set_case("CvodeTakesNoTable", "/integrator", with(cvode, "table", "ARKODE_DORMAND_PRINCE_7_4_5"),

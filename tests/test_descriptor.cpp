@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <limits>
 
 #include <gtest/gtest.h>
 
@@ -141,6 +142,20 @@ TEST(Descriptor, IntegralFloatsAreIntegers) {
   const ExperimentConfig c = parse_descriptor(j);
   EXPECT_EQ(c.output_every, 10);
   EXPECT_EQ(c.controller.model.fuzzy_sin.rules, 7);
+}
+
+// max_steps is read as the long SUNDIALS takes, exactly (not through an int or a double).
+TEST(Descriptor, MaxStepsIsALong) {
+  for (const long n : {3'000'000'000L, 9'007'199'254'740'993L, std::numeric_limits<long>::max()}) {
+    json j = base_descriptor();
+    set_at(j, "/integrator", {{"kind", "cvode"}, {"max_steps", n}});
+    EXPECT_EQ(parse_descriptor(j).integrator.max_steps, n);
+    set_at(j, "/integrator", {{"kind", "arkode"}, {"max_steps", n}});
+    EXPECT_EQ(parse_descriptor(j).integrator.max_steps, n);
+  }
+  json j = base_descriptor();
+  set_at(j, "/integrator", {{"kind", "cvode"}, {"max_steps", 1e12}});  // an integral float
+  EXPECT_EQ(parse_descriptor(j).integrator.max_steps, 1'000'000'000'000L);
 }
 
 TEST(Descriptor, PositiveAIsAccepted) {  // diverges at run time: a status, not a descriptor error

@@ -282,8 +282,7 @@ bool read_controller(const Object& o, ControllerConfig& c, const std::filesystem
 void read_sundials(const Object& o, IntegratorConfig& i) {
   o.number("rtol", i.rtol, positive);
   o.number("atol", i.atol, positive);
-  int max_steps = static_cast<int>(i.max_steps);
-  if (o.integer("max_steps", max_steps, detail::at_least(1.0))) i.max_steps = max_steps;
+  o.integer("max_steps", i.max_steps, detail::at_least(1.0));  // SUNDIALS' mxstep is a long
   if (i.kind == IntegratorKind::cvode) {
     o.enumeration("method", i.method);
     return;

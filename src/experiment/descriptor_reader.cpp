@@ -199,23 +199,60 @@ bool Object::required_number(std::string_view key, double& out, const Range& ran
   return number(key, out, range);
 }
 
+namespace {
+
+// A JSON integer, or a float with an integral value, within `range` and [lo, hi]. JSON integers
+// are taken exactly (not through a double, which would round those above 2^53).
+bool read_integer(const json& value, const std::string& pointer, const Range& range,
+                  long long lo, long long hi, Issues& issues, long long& out) {
+  double x = 0.0;
+  Issues local;
+  if (!check_number(value, pointer, any_finite, local, x) || std::floor(x) != x) {
+    issues.add(pointer, "expected an integer, got " +
+                            (value.is_number() ? value.dump() : type_name(value)));
+    return false;
+  }
+  bool representable = false;  // within [lo, hi], so that `out` holds it exactly
+  long long n = 0;
+  if (value.is_number_unsigned()) {
+    const auto u = value.get<unsigned long long>();
+    representable = u <= static_cast<unsigned long long>(hi);
+    n = representable ? static_cast<long long>(u) : 0;
+  } else if (value.is_number_integer()) {
+    n = value.get<long long>();
+    representable = n >= lo && n <= hi;
+  } else {  // an integral double: [-2^63, 2^63) converts exactly, then the bounds
+    representable = x >= -0x1p63 && x < 0x1p63;
+    n = representable ? static_cast<long long>(x) : 0;
+    representable = representable && n >= lo && n <= hi;
+  }
+  if (!representable || !range.contains(x)) {
+    const std::string bound = range.text();
+    issues.add(pointer, "expected an integer" + (bound.empty() ? "" : " " + bound) + ", got " +
+                            value.dump());
+    return false;
+  }
+  out = n;
+  return true;
+}
+
+}  // namespace
+
 bool Object::integer(std::string_view key, int& out, const Range& range) const {
   const json* value = get(key);
   if (value == nullptr) return true;
-  double x = 0.0;
-  Issues local;
-  if (!check_number(*value, at(key), any_finite, local, x) || std::floor(x) != x) {
-    issues_->add(at(key), "expected an integer, got " +
-                              (value->is_number() ? value->dump() : type_name(*value)));
-    return false;
-  }
-  if (!range.contains(x) || x < double(INT_MIN) || x > double(INT_MAX)) {
-    const std::string bound = range.text();
-    issues_->add(at(key), "expected an integer" + (bound.empty() ? "" : " " + bound) +
-                              ", got " + value->dump());
-    return false;
-  }
-  out = static_cast<int>(x);
+  long long n = 0;
+  if (!read_integer(*value, at(key), range, INT_MIN, INT_MAX, *issues_, n)) return false;
+  out = static_cast<int>(n);
+  return true;
+}
+
+bool Object::integer(std::string_view key, long& out, const Range& range) const {
+  const json* value = get(key);
+  if (value == nullptr) return true;
+  long long n = 0;
+  if (!read_integer(*value, at(key), range, LONG_MIN, LONG_MAX, *issues_, n)) return false;
+  out = static_cast<long>(n);
   return true;
 }
 

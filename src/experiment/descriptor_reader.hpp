@@ -87,8 +87,10 @@ class Object {
 
   bool number(std::string_view key, double& out, const Range& range = any_finite) const;
   bool required_number(std::string_view key, double& out, const Range& range = any_finite) const;
-  // A JSON integer, or a float with an integral value, within `range` and the range of int.
+  // A JSON integer, or a float with an integral value, within `range` and the range of `out`'s
+  // type (int or long).
   bool integer(std::string_view key, int& out, const Range& range = any_finite) const;
+  bool integer(std::string_view key, long& out, const Range& range = any_finite) const;
   bool string(std::string_view key, std::string& out) const;
   bool required_string(std::string_view key, std::string& out) const;  // non-empty
   // An array of exactly 2 numbers, each within `range`.
