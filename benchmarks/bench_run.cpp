@@ -1,5 +1,5 @@
-// A whole 10 s paper run (1e4 control cycles, 1e5 Euler substeps) in process: without output,
-// and with the series streamed to a file.
+// A whole 10 s paper run (the paper's descriptors: 1e4 control cycles, 1e5 Euler substeps) in
+// process: without output, and with the series streamed to a file.
 #include <filesystem>
 
 #include <benchmark/benchmark.h>
@@ -11,8 +11,19 @@ namespace {
 
 using namespace sgfpt;
 
+// Integrator substeps of one run: control cycles x fixed steps per cycle.
+double substeps_per_run(const ExperimentConfig& c) {
+  return static_cast<double>(control_cycle_count(c.duration, c.controller.period)) *
+         static_cast<double>(substeps_per_period(c.controller.period, c.integrator.step));
+}
+
 void BM_PaperRun(benchmark::State& state, const char* name) {
   const ExperimentConfig c = bench::paper_config(name);
+  if (!is_fixed_step(c.integrator)) {
+    state.SkipWithError("the substep rate needs a fixed-step integrator");
+    return;
+  }
+  const double substeps = substeps_per_run(c);
   for (auto _ : state) {
     Simulation sim(c);
     RunSummary s = sim.run(nullptr);
@@ -20,7 +31,7 @@ void BM_PaperRun(benchmark::State& state, const char* name) {
   }
   state.SetItemsProcessed(state.iterations());
   state.counters["substeps_per_s"] =
-      benchmark::Counter(static_cast<double>(state.iterations()) * 1e5, benchmark::Counter::kIsRate);
+      benchmark::Counter(static_cast<double>(state.iterations()) * substeps, benchmark::Counter::kIsRate);
 }
 BENCHMARK_CAPTURE(BM_PaperRun, affine_adaptive, "affine_adaptive")->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_PaperRun, soft_adaptive, "soft_adaptive")->Unit(benchmark::kMillisecond);
