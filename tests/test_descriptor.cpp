@@ -241,8 +241,20 @@ void expect_same(const ExperimentConfig& a, const ExperimentConfig& b) {
   EXPECT_EQ(u.tuner.increase, v.tuner.increase);
   EXPECT_EQ(u.tuner.alpha_min, v.tuner.alpha_min);
   EXPECT_EQ(u.tuner.alpha_max, v.tuner.alpha_max);
-  EXPECT_EQ(a.integrator.kind, b.integrator.kind);
-  EXPECT_EQ(a.integrator.step, b.integrator.step);
+  ASSERT_EQ(u.fixed_point.has_value(), v.fixed_point.has_value());
+  if (u.fixed_point) {
+    EXPECT_EQ(u.fixed_point->sigmoid, v.fixed_point->sigmoid);
+    EXPECT_EQ(u.fixed_point->x, v.fixed_point->x);
+  }
+  const IntegratorConfig &i = a.integrator, &k = b.integrator;
+  EXPECT_EQ(i.kind, k.kind);
+  EXPECT_EQ(i.step, k.step);
+  EXPECT_EQ(i.method, k.method);
+  EXPECT_EQ(i.rtol, k.rtol);
+  EXPECT_EQ(i.atol, k.atol);
+  EXPECT_EQ(i.max_steps, k.max_steps);
+  EXPECT_EQ(i.table, k.table);
+  EXPECT_EQ(i.fixed_step, k.fixed_step);
   EXPECT_EQ(a.metrics_from, b.metrics_from);
   EXPECT_EQ(a.output_every, b.output_every);
 }
@@ -267,6 +279,19 @@ std::vector<json> round_trip_descriptors() {
   set_at(j, "/controller/adaptation/tuner/alpha_max", 4.0);
   set_at(j, "/output/every", 10);
   out.push_back(j);
+  // The SUNDIALS integrators' settings (SPEC 8); max_steps beyond the range of int.
+  j = base_descriptor();
+  set_at(j, "/integrator", {{"kind", "cvode"}, {"method", "bdf"}, {"rtol", 1e-7},
+                            {"atol", 0.1 * 3e-9}, {"max_steps", 3'000'000'000L}});
+  out.push_back(j);
+  set_at(j, "/integrator", {{"kind", "cvode"}});  // the defaults, resolved
+  out.push_back(j);
+  set_at(j, "/integrator", {{"kind", "arkode"}, {"table", "ARKODE_BOGACKI_SHAMPINE_4_2_3"},
+                            {"rtol", 1e-5}, {"atol", 1e-7}, {"max_steps", 777}});
+  out.push_back(j);
+  set_at(j, "/integrator", {{"kind", "arkode"}, {"table", "ARKODE_KNOTH_WOLKE_3_3"},
+                            {"step", 1e-3 / 3}});  // fixed step, a table without an embedding
+  out.push_back(j);
   return out;
 }
 
@@ -274,6 +299,8 @@ TEST(Descriptor, RoundTripThroughTheResolvedDescriptor) {
   for (const json& j : round_trip_descriptors()) {
     SCOPED_TRACE(j.dump());
     const ExperimentConfig c = parse_descriptor(j);
+    if (c.integrator.kind == IntegratorKind::cvode || c.integrator.kind == IntegratorKind::arkode)
+      EXPECT_EQ(to_json(c)["integrator"]["max_steps"], j["integrator"].value("max_steps", 10000L));
     const json resolved = to_json(c);
     const json reread = json::parse(resolved.dump());  // through text: doubles survive exactly
     EXPECT_EQ(reread, resolved);
