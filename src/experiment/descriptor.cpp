@@ -420,4 +420,28 @@ ExperimentConfig load_descriptor(const std::filesystem::path& file) {
   return parse_descriptor(read_json_file(file, "descriptor"), file.parent_path());
 }
 
+ExperimentConfig load_descriptor_fragment(const std::filesystem::path& file,
+                                          std::string_view pointer, std::string_view what) {
+  const json fragment = read_json_file(file, what);
+  const std::filesystem::path base = file.parent_path();
+  if (fragment.is_object() && fragment.contains("controller")) return parse_descriptor(fragment, base);
+  json d = {{"name", "fragment"},
+            {"duration", 1.0},
+            {"trajectory", {{"q1", {{"offset", 0.9}}}, {"q2", {{"offset", 0.0}}}}},
+            {"controller", {{"model", {{"kind", "affine"}}}, {"adaptation", {{"kind", "sgfpt"}}}}},
+            {"integrator", {{"kind", "euler"}}}};
+  const std::string prefix(pointer);
+  d[json::json_pointer(prefix)] = fragment;
+  try {
+    return parse_descriptor(d, base);
+  } catch (const DescriptorError& e) {
+    std::vector<Issue> issues = e.issues();
+    for (Issue& i : issues) {
+      if (i.pointer.rfind(prefix, 0) == 0) i.pointer = i.pointer.substr(prefix.size());
+      i.message = file.string() + ": " + i.message;
+    }
+    throw DescriptorError(std::move(issues));
+  }
+}
+
 }  // namespace sgfpt::experiment

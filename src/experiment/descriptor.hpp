@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -24,6 +25,16 @@ ExperimentConfig parse_descriptor(const nlohmann::json& j, const std::filesystem
 // line, column and byte), a duplicate key, nesting deeper than 64 levels or a number out of
 // double range is a DescriptorError too.
 ExperimentConfig load_descriptor(const std::filesystem::path& file);
+
+// Reads a file holding one object of a descriptor given alone (a sigmoid at
+// "/controller/adaptation/sigmoid", a model at "/controller/model", ...) and validates it by the
+// descriptor's own rules: the object is placed at `pointer` in a minimal valid descriptor (SGFPT
+// adaptation, so that a sigmoid is checked) and the issues' pointers are made relative to the
+// file again, their messages prefixed with its name. A file that is a whole descriptor (an object
+// with "controller") is parsed as that descriptor. Fuzzy files are read relative to the file's
+// directory; `what` names the file's content in read errors.
+ExperimentConfig load_descriptor_fragment(const std::filesystem::path& file,
+                                          std::string_view pointer, std::string_view what);
 
 // The entry of `known` closest to `key` when it is close: equal ignoring case, or within
 // Levenshtein distance 2 (ignoring case) and that distance is smaller than both lengths (so

@@ -8,7 +8,6 @@
 #include <fmt/format.h>
 
 #include "experiment/descriptor.hpp"
-#include "experiment/input_file.hpp"
 
 #include "sgfpt/fuzzy/fuzzy_approximator.hpp"
 
@@ -85,25 +84,7 @@ std::string fis(const Rules& r, const std::string& name) {
 }  // namespace
 
 ModelConfig load_model_file(const std::filesystem::path& file) {
-  const nlohmann::json j = read_json_file(file, "model");
-  const std::filesystem::path base = file.parent_path();
-  if (j.is_object() && j.contains("controller")) return parse_descriptor(j, base).controller.model;
-  nlohmann::json d = {{"name", "model"},
-                      {"duration", 1.0},
-                      {"trajectory", {{"q1", {{"offset", 0.0}}}, {"q2", {{"offset", 0.0}}}}},
-                      {"controller", {{"model", j}}},
-                      {"integrator", {{"kind", "euler"}}}};
-  try {
-    return parse_descriptor(d, base).controller.model;
-  } catch (const DescriptorError& e) {
-    std::vector<Issue> issues = e.issues();
-    const std::string prefix = "/controller/model";
-    for (Issue& i : issues) {
-      if (i.pointer.rfind(prefix, 0) == 0) i.pointer = i.pointer.substr(prefix.size());
-      i.message = file.string() + ": " + i.message;
-    }
-    throw DescriptorError(std::move(issues));
-  }
+  return load_descriptor_fragment(file, "/controller/model", "model").controller.model;
 }
 
 std::string export_fuzzy(const FuzzyPartition& p, double (*f)(double), FuzzyFormat format,

@@ -1,6 +1,5 @@
 // `sgfpt plot --fixed-point SIGMOID.json` (paper Fig. 1) and `--fuzzy MODEL.json` (Fig. 6).
-// The JSON objects are validated by the descriptor's own rules: the fragment is placed at its
-// pointer in a minimal descriptor, and the issues' pointers are made relative to the file again.
+// The JSON objects are validated by the descriptor's own rules (load_descriptor_fragment).
 #include <algorithm>
 #include <cmath>
 
@@ -8,7 +7,6 @@
 
 #include "experiment/descriptor.hpp"
 #include "experiment/enum_names.hpp"
-#include "experiment/input_file.hpp"
 #include "experiment/plot.hpp"
 #include "experiment/run_writer.hpp"
 #include "sgfpt/fuzzy/fuzzy_approximator.hpp"
@@ -16,34 +14,8 @@
 
 namespace sgfpt::experiment::plot {
 namespace fs = std::filesystem;
-using nlohmann::json;
 
 namespace {
-
-// Parses `fragment` as the object at `pointer` of a descriptor (or, when the file is a whole
-// descriptor, that descriptor itself).
-ExperimentConfig parse_fragment(const fs::path& file, const json::json_pointer& pointer,
-                                std::string_view what) {
-  const json fragment = read_json_file(file, what);
-  if (fragment.is_object() && fragment.contains("controller")) return parse_descriptor(fragment);
-  json d = {{"name", "plot"},
-            {"duration", 1.0},
-            {"trajectory", {{"q1", {{"offset", 0.9}}}, {"q2", {{"offset", 0.0}}}}},
-            {"controller", {{"model", {{"kind", "affine"}}}, {"adaptation", {{"kind", "sgfpt"}}}}},
-            {"integrator", {{"kind", "euler"}}}};
-  d[pointer] = fragment;
-  try {
-    return parse_descriptor(d);
-  } catch (const DescriptorError& e) {
-    std::vector<Issue> issues = e.issues();
-    const std::string prefix = pointer.to_string();
-    for (Issue& i : issues) {
-      if (i.pointer.rfind(prefix, 0) == 0) i.pointer = i.pointer.substr(prefix.size());
-      i.message = file.string() + ": " + i.message;
-    }
-    throw DescriptorError(std::move(issues));
-  }
-}
 
 std::string csv_number(double x) { return std::isfinite(x) ? number(x) : "NaN"; }
 
@@ -68,7 +40,7 @@ std::string formula(const SigmoidConfig& s) {
 std::vector<Figure> prepare_fixed_point(const fs::path& sigmoid_json, const fs::path& out,
                                         const std::string& name) {
   const SigmoidConfig s =
-      parse_fragment(sigmoid_json, json::json_pointer("/controller/adaptation/sigmoid"), "sigmoid")
+      load_descriptor_fragment(sigmoid_json, "/controller/adaptation/sigmoid", "sigmoid")
           .controller.adaptation.sigmoid;
   const Sigmoid F(s);
   double lo = 0.0, hi = 0.0;
@@ -124,7 +96,7 @@ std::vector<Figure> prepare_fixed_point(const fs::path& sigmoid_json, const fs::
 std::vector<Figure> prepare_fuzzy(const fs::path& model_json, const fs::path& out,
                                   const std::string& name) {
   const ModelConfig m =
-      parse_fragment(model_json, json::json_pointer("/controller/model"), "model").controller.model;
+      load_descriptor_fragment(model_json, "/controller/model", "model").controller.model;
   const FuzzyApproximator mus(m.fuzzy_sin, [](double x) { return std::sin(x); });
   const FuzzyApproximator muc(m.fuzzy_cos, [](double x) { return std::cos(x); });
   const double a = std::min(m.fuzzy_sin.range[0], m.fuzzy_cos.range[0]);
