@@ -16,6 +16,7 @@
 #include "experiment/accuracy.hpp"
 #include "experiment/descriptor.hpp"
 #include "integrators/arkode.hpp"
+#include "integrators/convergence_order.hpp"
 #include "integrators/cvode.hpp"
 #include "sgfpt/plant/pendulum_ode.hpp"
 
@@ -166,16 +167,6 @@ double pendulum_run(double setting) {
 
 // ---- the checks ----
 
-double fitted_slope(const std::vector<double>& steps, const std::vector<double>& errors) {
-  double sx = 0, sy = 0, sxx = 0, sxy = 0;
-  for (std::size_t i = 0; i < steps.size(); ++i) {
-    const double x = std::log(steps[i]), y = std::log(errors[i]);
-    sx += x; sy += y; sxx += x * x; sxy += x * y;
-  }
-  const double n = static_cast<double>(steps.size());
-  return (n * sxy - sx * sy) / (n * sxx - sx * sx);
-}
-
 // Coarsest step per order: errors stay well above round-off and the reference's error, and
 // in the asymptotic regime. Pendulum steps divide the period (0.2 / n).
 double oscillator_coarsest(int order) {
@@ -194,7 +185,7 @@ void expect_order(double (*run)(double), double coarsest, const char* problem) {
     steps.push_back(h);
     errors.push_back(run(h));
   }
-  const double slope = fitted_slope(steps, errors);
+  const double slope = log_log_slope(steps, errors).value_or(NAN);
   std::printf("%s order %d: %.3g %.3g %.3g %.3g slope %.3f\n", problem, Kind::order(), errors[0], errors[1], errors[2], errors[3], slope);
   EXPECT_NEAR(slope, Kind::order(), 0.3)
       << problem << ": errors " << errors[0] << " … " << errors[3] << " for steps " << steps[0]

@@ -5,6 +5,7 @@
 #include <Eigen/Core>
 #include <gtest/gtest.h>
 
+#include "integrators/convergence_order.hpp"
 #include "integrators/euler.hpp"
 #include "integrators/rk4.hpp"
 #include "integrators/semi_implicit_euler.hpp"
@@ -29,16 +30,11 @@ double error_at_one(double dt) {
   return std::fabs(x[0] - std::cos(2.0));
 }
 
-// Least-squares slope of log(error) over log(step).
 template <class Integrator>
 double fitted_order(const std::vector<double>& steps) {
-  double sx = 0, sy = 0, sxx = 0, sxy = 0;
-  for (double h : steps) {
-    const double x = std::log(h), y = std::log(error_at_one<Integrator>(h));
-    sx += x; sy += y; sxx += x * x; sxy += x * y;
-  }
-  const double n = static_cast<double>(steps.size());
-  return (n * sxy - sx * sy) / (n * sxx - sx * sx);
+  std::vector<double> errors;
+  for (double h : steps) errors.push_back(error_at_one<Integrator>(h));
+  return log_log_slope(steps, errors).value_or(NAN);
 }
 
 }  // namespace

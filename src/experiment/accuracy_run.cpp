@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include "experiment/accuracy.hpp"
+#include "integrators/convergence_order.hpp"
 #include "experiment/interrupt.hpp"
 
 namespace sgfpt::experiment {
@@ -62,18 +63,14 @@ std::optional<TrajectoryError> compare(const Trajectory& a, const Trajectory& re
 
 OrderFit fit_order(const AccuracyResult& r, const std::string& label, AccuracyMode mode,
                    double floor) {
-  OrderFit fit{label, mode, std::nullopt, 0};
-  double sx = 0, sy = 0, sxx = 0, sxy = 0;
+  std::vector<double> steps, errors;
   for (const AccuracyRow& row : r.rows) {
     if (row.label != label || row.mode != mode || !row.error || !(row.error->max > floor))
       continue;
-    const double x = std::log(row.setting), y = std::log(row.error->max);
-    sx += x; sy += y; sxx += x * x; sxy += x * y;
-    ++fit.points;
+    steps.push_back(row.setting);
+    errors.push_back(row.error->max);
   }
-  const double n = fit.points, det = n * sxx - sx * sx;
-  if (fit.points >= 2 && det > 0) fit.order = (n * sxy - sx * sy) / det;
-  return fit;
+  return OrderFit{label, mode, log_log_slope(steps, errors), static_cast<int>(steps.size())};
 }
 
 AccuracyResult run_study(const AccuracyStudy& s, const AccuracyProgress& progress) {

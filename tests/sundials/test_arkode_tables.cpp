@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "integrators/arkode.hpp"
+#include "integrators/convergence_order.hpp"
 #include "integrators/sundials_support.hpp"
 #include "test_problems.hpp"
 
@@ -87,28 +88,18 @@ TEST_P(ErkOrder, FixedStepLadderShowsTheTableOrder) {
   // pre-asymptotic regime and round-off is narrow in double precision.)
   int n0 = 1;
   while (fixed_step_error(table, n0) > 1e-6) n0 *= 2;
-  std::vector<double> log_h, log_e;
+  std::vector<double> h, e;
   for (int k = 0; k < 6; ++k) {
     const int steps = static_cast<int>(std::lround(n0 * std::pow(1.25, k)));
-    const double e = fixed_step_error(table, steps);
-    if (e < 1e-12) break;
-    log_h.push_back(std::log(kEnd / steps));
-    log_e.push_back(std::log(e));
+    const double err = fixed_step_error(table, steps);
+    if (err < 1e-12) break;
+    h.push_back(kEnd / steps);
+    e.push_back(err);
   }
-  ASSERT_GE(log_h.size(), 3u) << "ladder too short above round-off";
-  // Least-squares slope of log error over log step.
-  double mh = 0, me = 0;
-  for (std::size_t i = 0; i < log_h.size(); ++i) mh += log_h[i], me += log_e[i];
-  mh /= static_cast<double>(log_h.size());
-  me /= static_cast<double>(log_e.size());
-  double sxy = 0, sxx = 0;
-  for (std::size_t i = 0; i < log_h.size(); ++i) {
-    sxy += (log_h[i] - mh) * (log_e[i] - me);
-    sxx += (log_h[i] - mh) * (log_h[i] - mh);
-  }
-  const double slope = sxy / sxx;
+  ASSERT_GE(h.size(), 3u) << "ladder too short above round-off";
+  const double slope = sgfpt::log_log_slope(h, e).value_or(NAN);
   std::printf("%-30s q = %d  fitted order %.3f  (errors %.2e .. %.2e)\n", table.c_str(), q,
-              slope, std::exp(log_e.front()), std::exp(log_e.back()));
+              slope, e.front(), e.back());
   EXPECT_NEAR(slope, q, 0.3);
 }
 
