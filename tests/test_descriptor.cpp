@@ -299,8 +299,9 @@ TEST(Descriptor, RoundTripThroughTheResolvedDescriptor) {
   for (const json& j : round_trip_descriptors()) {
     SCOPED_TRACE(j.dump());
     const ExperimentConfig c = parse_descriptor(j);
-    if (c.integrator.kind == IntegratorKind::cvode || c.integrator.kind == IntegratorKind::arkode)
+    if (c.integrator.kind == IntegratorKind::cvode || c.integrator.kind == IntegratorKind::arkode) {
       EXPECT_EQ(to_json(c)["integrator"]["max_steps"], j["integrator"].value("max_steps", 10000L));
+    }
     const json resolved = to_json(c);
     const json reread = json::parse(resolved.dump());  // through text: doubles survive exactly
     EXPECT_EQ(reread, resolved);
