@@ -3,12 +3,15 @@
 // committed studies use (experiments/studies/*.accuracy.json).
 //
 // Which runs, and why: closed loop, the check holds for a non-adaptive paper run and for an
-// adaptive one with the forgetting-buffer tuner switched off. With the tuner on it cannot hold:
-// the tuner's sign test (b < 0 → decrease α, SPEC 4.4) is discontinuous, so a change of 1e-12
-// in the state can flip one decision and move the closed-loop trajectory by ~1e-5 rad; the
-// last test pins that down so that the caveat in results/accuracy/README.md stays true.
+// adaptive one with the forgetting-buffer tuner switched off. With the tuner on it holds only up
+// to a predictability horizon: the tuner's sign test (b < 0 → decrease α, SPEC 4.4) is
+// discontinuous, so a change of 1e-12 in the state eventually flips one decision and moves the
+// rest of the closed-loop trajectory by ~1e-5 rad (the caveat in results/accuracy/README.md);
+// the last test checks the agreement up to that horizon.
 // Open loop (the plant under the reference's recorded Q_k) measures integration alone, so it
 // holds for any paper run, adaptive with tuner included.
+#include <algorithm>
+#include <cstddef>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -66,10 +69,35 @@ TEST(ReferenceSelfConvergence, OpenLoopAdaptivePaperRunWithTheTuner) {
   EXPECT_LT(self_convergence(paper("fully_soft_adaptive"), true), 1e-9);
 }
 
-// Documents the caveat rather than a requirement: with the tuner on, closed loop, the
-// reference does not self-converge (measured ~1e-5 rad on fully_soft_adaptive).
-TEST(ReferenceSelfConvergence, ClosedLoopWithTheTunerIsNotConverged) {
-  EXPECT_GT(self_convergence(paper("fully_soft_adaptive"), false), 1e-8);
+// With the tuner on, closed loop: the tightened reference agrees with the reference (< 1e-9)
+// over the first 0.5 s, and for as long as the two runs' inputs Q_k agree (to 1e-9) — the
+// trajectories part only once the controller's inputs have, never through the integration.
+// Measured on fully_soft_adaptive: q agrees to 5e-13 until the inputs part at t = 1.07 s (q
+// parts at 1.135 s), then differs by up to 7e-6 rad. (Replaces a test that asserted the
+// difference over the whole run to be > 1e-8: true by accident of this run, not a requirement.)
+TEST(ReferenceSelfConvergence, ClosedLoopWithTheTunerAgreesUpToThePredictabilityHorizon) {
+  const ExperimentConfig c = paper("fully_soft_adaptive");
+  const IntegratorConfig ref = studies_reference();
+  IntegratorConfig tight = ref;
+  tight.rtol /= ex::kSelfConvergenceFactor;
+  const ex::Trajectory r = ex::simulate(c, ref, nullptr), t = ex::simulate(c, tight, nullptr);
+  ASSERT_TRUE(r.ok()) << r.summary.message;
+  ASSERT_TRUE(t.ok()) << t.summary.message;
+  ASSERT_EQ(r.q.size(), t.q.size());
+  ASSERT_EQ(r.Q.size(), t.Q.size());
+  const auto horizon = static_cast<std::size_t>(0.5 / c.controller.period);  // cycles in 0.5 s
+  ASSERT_LT(horizon, r.Q.size());
+  double within_horizon = 0.0, while_inputs_agree = 0.0;
+  bool inputs_agree = true;
+  for (std::size_t k = 0; k < r.Q.size(); ++k) {
+    const double dq = (t.q[k] - r.q[k]).cwiseAbs().maxCoeff();
+    if (k < horizon) within_horizon = std::max(within_horizon, dq);
+    // q_k is the state before Q_k acts: it can only differ through Q_0 … Q_{k−1}.
+    if (inputs_agree) while_inputs_agree = std::max(while_inputs_agree, dq);
+    inputs_agree = inputs_agree && (t.Q[k] - r.Q[k]).cwiseAbs().maxCoeff() <= 1e-9;
+  }
+  EXPECT_LT(within_horizon, 1e-9);
+  EXPECT_LT(while_inputs_agree, 1e-9);
 }
 
 }  // namespace
