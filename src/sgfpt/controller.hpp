@@ -37,15 +37,14 @@ class Controller {
     ControlOutput out;
     out.desired = kinematics_.desired_acceleration(nominal, q, dq);
     out.alpha = tuner_.alpha();
-    const auto* sgfpt = std::get_if<SgfptDeformation>(&deformation_);
-    const auto* rfpt = std::get_if<RfptDeformation>(&deformation_);
-    if (k == 0 || (sgfpt == nullptr && rfpt == nullptr)) {  // the first cycle, or no adaptation
+    if (k == 0 || std::holds_alternative<std::monostate>(deformation_)) {  // none, or cycle 0
       out.deformed = out.desired;
-    } else if (sgfpt != nullptr) {
+    } else if (const auto* sgfpt = std::get_if<SgfptDeformation>(&deformation_)) {
       out.deformed = sgfpt->deformed_acceleration(r_prev_, f_prev, out.desired, out.alpha,
                                                   out.in_domain);
     } else {
-      out.deformed = rfpt->deformed_acceleration(r_prev_, f_prev, out.desired);
+      out.deformed = std::get_if<RfptDeformation>(&deformation_)
+                         ->deformed_acceleration(r_prev_, f_prev, out.desired);
     }
     tuner_.update(k, out.deformed, r_prev_);
     out.buffer = tuner_.buffer();
