@@ -14,6 +14,8 @@
 
 #include <gtest/gtest.h>
 
+#include "cli_test_util.hpp"
+
 #include "descriptor_cases_more.hpp"
 #include "experiment/descriptor.hpp"
 #include "experiment/suite.hpp"
@@ -36,33 +38,14 @@ bool has_issue(const std::vector<ex::Issue>& issues, const std::string& pointer,
   return found;
 }
 
-class Scratch : public ::testing::Test {
+class Scratch : public cli_test::ScratchTest {
  protected:
-  void SetUp() override {
-    std::string name = ::testing::UnitTest::GetInstance()->current_test_info()->name();
-    for (char& c : name) if (c == '/') c = '_';
-    dir_ = fs::temp_directory_path() / ("sgfpt_more_" + std::to_string(::getpid()) + "_" + name);
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
-  fs::path write(const std::string& name, const std::string& text) const {
-    std::ofstream(dir_ / name, std::ios::binary) << text;
-    return dir_ / name;
-  }
   // Runs `sgfpt <args>`; returns the exit status (-1 if it did not exit), stderr in err.
   int sgfpt(const std::string& args, std::string& err) const {
-    const fs::path e = dir_ / "stderr.txt";
-    const std::string cmd = std::string("'") + SGFPT_EXE + "' " + args + " >/dev/null 2>'" + e.string() + "'";
-    const int raw = std::system(cmd.c_str());
-    std::ifstream in(e);
-    std::ostringstream text;
-    text << in.rdbuf();
-    err = text.str();
-    return WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+    const cli_test::Result r = ScratchTest::sgfpt(args);
+    err = r.err;
+    return r.status;
   }
-  fs::path dir_;
 };
 
 class MoreBadDescriptor : public Scratch, public ::testing::WithParamInterface<cases::BadCase> {};
