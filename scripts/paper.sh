@@ -6,8 +6,9 @@
 #
 # Output (results/paper/): fig01_fixed_points.png ... fig14_*.png named after the paper's figure
 # numbers, each with its gnuplot script (.gp), data/<run>.csv (every 10th control cycle, what the
-# figures read), summary.md (the table), and the run directories (their full series.csv files are
-# not meant to be committed).
+# figures read), summary.md (the table), and the paper suite in runs/ (not committed: its wall
+# times differ from machine to machine). results/paper carries sgfpt's "paper" marker, so a
+# rerun replaces what it wrote and nothing else.
 set -euo pipefail
 
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
