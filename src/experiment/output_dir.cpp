@@ -119,27 +119,33 @@ void remove_stale_siblings(const fs::path& parent, const std::string& name) {
 
 }  // namespace
 
-void write_marker(const fs::path& dir, OutputKind kind) {
-  const nlohmann::json m = {{"sgfpt_output", std::string(kind_name(kind))},
-                            {"version", version()}};
-  const fs::path tmp = dir / fmt::format(".marker.tmp-{}", unique_suffix());
+void write_file_atomically(const fs::path& file, const std::string& text) {
+  const fs::path tmp = file.parent_path() / fmt::format(".{}.tmp-{}", file.filename().string(), unique_suffix());
   {
+    errno = 0;
     std::ofstream o(tmp, std::ios::binary);
-    o << m.dump() << "\n";
-    o.close();
+    o << text;
+    o.close();  // flushes; a failed write (a full disk) or close shows as the failbit
     if (!o) {
+      const int err = errno != 0 ? errno : EIO;
       std::error_code ec;
       fs::remove(tmp, ec);
-      throw IoError(fmt::format("cannot write {}: {}", (dir / kMarkerName).string(),
-                                std::strerror(errno != 0 ? errno : EIO)));
+      throw IoError(fmt::format("cannot write {}: {}", file.string(), std::strerror(err)));
     }
   }
   std::error_code ec;
-  fs::rename(tmp, dir / kMarkerName, ec);
+  fs::rename(tmp, file, ec);
   if (ec) {
+    const std::string why = ec.message();
     fs::remove(tmp, ec);
-    throw IoError(fmt::format("cannot write {}", (dir / kMarkerName).string()));
+    throw IoError(fmt::format("cannot rename {} to {}: {}", tmp.string(), file.string(), why));
   }
+}
+
+void write_marker(const fs::path& dir, OutputKind kind) {
+  const nlohmann::json m = {{"sgfpt_output", std::string(kind_name(kind))},
+                            {"version", version()}};
+  write_file_atomically(dir / kMarkerName, m.dump() + "\n");
 }
 
 std::optional<std::string> marker_kind(const fs::path& dir) {
@@ -268,6 +274,10 @@ long temporary_name_pid(std::string_view name) {
   return 0;
 }
 
+namespace {
+bool remove_owned_tree(const fs::path& dir);
+}  // namespace
+
 bool remove_temporary(const fs::path& path) {
   const std::string name = path.filename().string();
   if (!is_temporary_name(name)) return false;
@@ -279,8 +289,7 @@ bool remove_temporary(const fs::path& path) {
     return remove_owned_tree(path);
   }
   // Files: only the temporary names of the files sgfpt writes into its directories.
-  for (const char* ours : {".summary.csv.tmp-", ".suite.json.tmp-", ".marker.tmp-",
-                           ".manifest.json.tmp-"})
+  for (const char* ours : {".summary.csv.tmp-", ".suite.json.tmp-", "..sgfpt-output.json.tmp-"})
     if (name.starts_with(ours) && st.type() == fs::file_type::regular) return fs::remove(path, ec) && !ec;
   return false;
 }
@@ -344,9 +353,12 @@ bool remove_leaving_mounts(const fs::path& dir, const std::vector<fs::path>& mou
   return all;
 }
 
-}  // namespace
-
+// Removes one of sgfpt's temporary directories (the only trees sgfpt ever removes: a staging
+// directory, or an old result swapped under a temporary name) recursively, never following a
+// link and never entering a mount point below it (a bind mount inside a run directory is another
+// file system's data: it and its ancestors are left). Returns whether everything was removed.
 bool remove_owned_tree(const fs::path& dir) {
+  if (!is_temporary_name(dir.filename().string())) return false;
   const fs::path root = resolved_path(dir);
   const std::vector<fs::path> mounts = mounts_below(root);
   std::error_code ec;
@@ -358,6 +370,8 @@ bool remove_owned_tree(const fs::path& dir) {
   fs::remove(root, ec);
   return !ec;
 }
+
+}  // namespace
 
 DirectoryLock::DirectoryLock(const fs::path& dir) {
   const fs::path file = dir / kMarkerName;

@@ -32,6 +32,9 @@ class OutputRefused : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// Writes text to `file` through a temporary name (".NAME.tmp-PID-HEX") and a rename.
+void write_file_atomically(const std::filesystem::path& file, const std::string& text);
+
 // Writes DIR/kMarkerName (through a temporary name and a rename).
 void write_marker(const std::filesystem::path& dir, OutputKind kind);
 // The kind named by DIR's marker, or nullopt when DIR has no readable marker.
@@ -73,10 +76,6 @@ long temporary_name_pid(std::string_view name);
 // whether it did. Anything else is left.
 bool remove_temporary(const std::filesystem::path& path);
 
-// Removes a directory of sgfpt's own recursively, never following a link and never entering a
-// mount point below it (a bind mount inside a run directory is another file system's data: it
-// and its ancestors are left). Returns whether everything was removed.
-bool remove_owned_tree(const std::filesystem::path& dir);
 
 // An advisory lock (flock) on DIR's marker, held for the object's lifetime; a second holder in
 // another process is refused with OutputRefused (exit 2).

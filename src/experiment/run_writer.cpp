@@ -4,7 +4,6 @@
 
 #include <cerrno>
 #include <cstring>
-#include <fstream>
 
 #include <fmt/format.h>
 
@@ -72,29 +71,6 @@ nlohmann::json summary_json(const ExperimentConfig& c, const RunSummary& s) {
                                    s.final_state[3]})},
       {"wall_time_s", s.wall_time_s},
   };
-}
-
-void write_file_atomically(const fs::path& file, const std::string& text) {
-  const fs::path tmp = file.parent_path() / fmt::format(".{}.tmp-{}", file.filename().string(), unique_suffix());
-  {
-    errno = 0;
-    std::ofstream o(tmp, std::ios::binary);
-    o << text;
-    o.close();  // flushes; a failed write (a full disk) or close shows as the failbit
-    if (!o) {
-      const int err = errno != 0 ? errno : EIO;
-      std::error_code ec;
-      fs::remove(tmp, ec);
-      throw IoError(fmt::format("cannot write {}: {}", file.string(), std::strerror(err)));
-    }
-  }
-  std::error_code ec;
-  fs::rename(tmp, file, ec);
-  if (ec) {
-    const std::string why = ec.message();
-    fs::remove(tmp, ec);
-    throw IoError(fmt::format("cannot rename {} to {}: {}", tmp.string(), file.string(), why));
-  }
 }
 
 RunSummary run_experiment(const ExperimentConfig& c, const fs::path& out, bool replace,

@@ -38,8 +38,6 @@ class CsvSeriesWriter final : public RowSink {
 
 nlohmann::json summary_json(const ExperimentConfig& c, const RunSummary& s);
 
-// Writes text to `file` through a temporary name and a rename.
-void write_file_atomically(const std::filesystem::path& file, const std::string& text);
 
 // Runs one experiment into `out` (SPEC 10), staged and put in place whole (with `replace`, over
 // an existing run directory). Throws IoError on file-system failure and Interrupted when a
