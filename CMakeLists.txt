@@ -31,10 +31,13 @@ add_subdirectory(integrators)  # SUNDIALS CVODE/ARKODE wrappers (target sgfpt_su
 
 # The core: mathematics only (no JSON, files, threads).
 add_library(sgfpt_core
-  src/sgfpt/sigmoid/sigmoid.cpp
+  src/sgfpt/params.cpp
+  src/sgfpt/registry.cpp
+  src/sgfpt/builtins.cpp
   src/sgfpt/sigmoid/fixed_point.cpp
-  src/sgfpt/controller.cpp
-  src/sgfpt/plant/pendulum_ode.cpp
+  src/sgfpt/law/law.cpp
+  src/sgfpt/law/fpt.cpp
+  src/sgfpt/sundials_stepper.cpp
   src/sgfpt/simulation.cpp
 )
 target_include_directories(sgfpt_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR})

@@ -20,15 +20,15 @@ void BM_ControllerStep(benchmark::State& state, ModelKind model, Adapt adapt) {
   if (adapt == Adapt::rfpt) a.A = 1e-5;
   if (adapt != Adapt::sgfpt_tuner) a.tuner.kind = TunerKind::none;
   Controller controller(c);
-  const NominalTrajectory nominal(c.trajectory);
+  const NominalTrajectory<2> nominal(c.trajectory);
   const auto& in = bench::recorded_inputs();
   // Nominal samples are precomputed: the trajectory is not part of the controller step.
-  std::vector<NominalSample> nom;
-  for (const Row& r : in.rows) nom.push_back(nominal.at(r.t));
+  std::vector<NominalSample<2>> nom;
+  for (const FptRow<2>& r : in.rows) nom.push_back(nominal.at(r.t));
   long k = 1;
   for (auto _ : state) {
-    const Row& r = in[static_cast<size_t>(k)];
-    ControlOutput u = controller.step(k, nom[static_cast<size_t>(k) & 1023], r.x.head<2>(),
+    const FptRow<2>& r = in[static_cast<size_t>(k)];
+    ControlOutput<2> u = controller.step(k, nom[static_cast<size_t>(k) & 1023], r.x.head<2>(),
                                       r.x.tail<2>(), r.response);
     benchmark::DoNotOptimize(u);
     ++k;

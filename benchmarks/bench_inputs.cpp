@@ -10,9 +10,9 @@ ExperimentConfig paper_config(const std::string& name) {
 
 namespace {
 struct Recorder final : RowSink {
-  std::vector<Row>* out;
+  std::vector<FptRow<2>>* out;
   void row(const Row& r) override {
-    if (r.k >= 1000 && out->size() < 1024) out->push_back(r);
+    if (r.k >= 1000 && out->size() < 1024) out->push_back(FptRow<2>::of(r));
   }
 };
 }  // namespace

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "sgfpt/config.hpp"
+#include "sgfpt/law/fpt_row.hpp"
 #include "sgfpt/simulation.hpp"
 
 namespace sgfpt::bench {
@@ -13,8 +14,8 @@ namespace sgfpt::bench {
 ExperimentConfig paper_config(const std::string& name);  // experiments/paper/<name>.json
 
 struct RecordedInputs {
-  std::vector<Row> rows;  // 1024 consecutive control cycles
-  const Row& operator[](size_t i) const { return rows[i & 1023]; }
+  std::vector<FptRow<2>> rows;  // 1024 consecutive control cycles
+  const FptRow<2>& operator[](size_t i) const { return rows[i & 1023]; }
 };
 
 const RecordedInputs& recorded_inputs();  // from fully_soft_adaptive, t ∈ [1, 2.024) s

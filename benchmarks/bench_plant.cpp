@@ -17,7 +17,7 @@ void BM_PlantAcceleration(benchmark::State& state) {
   size_t i = 0;
   bool singular = false;
   for (auto _ : state) {
-    const Row& r = in[i++];
+    const FptRow<2>& r = in[i++];
     Vec2 a = pendulum_acceleration(p, r.x[0], r.x[2], r.x[3], r.control.Q, singular);
     benchmark::DoNotOptimize(a);
   }
@@ -31,7 +31,7 @@ void BM_ControlCycleIntegration(benchmark::State& state) {
   PendulumRhs f;
   size_t i = 0;
   for (auto _ : state) {
-    const Row& r = in[i++];
+    const FptRow<2>& r = in[i++];
     f.Q = r.control.Q;
     Vec4 x = r.x;
     for (int s = 0; s < 10; ++s) Integrator::step(f, x, 1e-4);

@@ -18,7 +18,10 @@
 #include "integrators/arkode.hpp"
 #include "integrators/convergence_order.hpp"
 #include "integrators/cvode.hpp"
-#include "sgfpt/plant/pendulum_ode.hpp"
+#include "integrators/euler.hpp"
+#include "integrators/rk4.hpp"
+#include "integrators/semi_implicit_euler.hpp"
+#include "sgfpt/sundials_stepper.hpp"
 
 namespace {
 
@@ -143,8 +146,8 @@ ExperimentConfig pendulum_experiment() {
     "integrator": {"kind": "euler", "step": 0.2}})"));
 }
 
-const std::vector<Vec2>& constant_inputs() {
-  static const std::vector<Vec2> Q(10, Vec2(5.5, 0.2));  // q1 swings about asin(5.5/(m g L))
+const std::vector<Eigen::VectorXd>& constant_inputs() {
+  static const std::vector<Eigen::VectorXd> Q(10, Eigen::VectorXd(Vec2(5.5, 0.2)));  // q1 swings about asin(5.5/(m g L))
   return Q;
 }
 

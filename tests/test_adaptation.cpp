@@ -24,7 +24,7 @@ double x_star() { return contractive_fixed_point(Sigmoid(SigmoidConfig{}))->x; }
 }  // namespace
 
 TEST(Sgfpt, MimoStepAlongTheScaledResponseError) {  // eq. 6
-  const SgfptDeformation d(sgfpt_config(DeformationMode::mimo), x_star());
+  const SgfptDeformation<2> d(sgfpt_config(DeformationMode::mimo), x_star());
   const Vec2 r_prev(1.0, 2.0), desired(0.0, 0.0), f_prev(3.0, 4.0);  // h = (3, 4), ‖h‖ = 5
   bool ok = false;
   const Vec2 r = d.deformed_acceleration(r_prev, f_prev, desired, Vec2(1.0, 1.0), ok);
@@ -36,7 +36,7 @@ TEST(Sgfpt, MimoStepAlongTheScaledResponseError) {  // eq. 6
 }
 
 TEST(Sgfpt, ScalingTiltsTheDirection) {
-  const SgfptDeformation d(sgfpt_config(DeformationMode::mimo), x_star());
+  const SgfptDeformation<2> d(sgfpt_config(DeformationMode::mimo), x_star());
   bool ok = false;
   const Vec2 r = d.deformed_acceleration(Vec2::Zero(), Vec2(1e-3, 1e-3), Vec2::Zero(),
                                          Vec2(1.0, 0.0), ok);
@@ -45,7 +45,7 @@ TEST(Sgfpt, ScalingTiltsTheDirection) {
 }
 
 TEST(Sgfpt, BelowThresholdKeepsThePreviousInput) {
-  const SgfptDeformation d(sgfpt_config(DeformationMode::mimo), x_star());
+  const SgfptDeformation<2> d(sgfpt_config(DeformationMode::mimo), x_star());
   bool ok = false;
   const Vec2 r = d.deformed_acceleration(Vec2(0.5, -0.5), Vec2(1.0, 1.0), Vec2(1.0, 1.0),
                                          Vec2(1.0, 1.0), ok);
@@ -53,7 +53,7 @@ TEST(Sgfpt, BelowThresholdKeepsThePreviousInput) {
 }
 
 TEST(Sgfpt, SisoIsEquationThreePerComponent) {
-  const SgfptDeformation d(sgfpt_config(DeformationMode::siso), x_star());
+  const SgfptDeformation<2> d(sgfpt_config(DeformationMode::siso), x_star());
   bool ok = false;
   const Vec2 r = d.deformed_acceleration(Vec2(1.0, 2.0), Vec2(0.1, -0.2), Vec2::Zero(),
                                          Vec2(1.0, 0.5), ok);
@@ -64,7 +64,7 @@ TEST(Sgfpt, SisoIsEquationThreePerComponent) {
 
 TEST(Sgfpt, IteratesToTheSolutionOfAStaticResponse) {
   // f(r) = 0.8 r + 0.3: the fixed point of the transformation solves f(r*) = rDes.
-  const SgfptDeformation d(sgfpt_config(DeformationMode::mimo), x_star());
+  const SgfptDeformation<2> d(sgfpt_config(DeformationMode::mimo), x_star());
   const Vec2 desired(1.0, -2.0);
   Vec2 r = desired;
   for (int i = 0; i < 200; ++i) {
@@ -79,7 +79,7 @@ TEST(Rfpt, TarsTransformation) {
   AdaptationConfig a;
   a.kind = AdaptationKind::rfpt;
   a.rfpt_K = 1e5; a.rfpt_B = -1; a.A = 1e-5;
-  const RfptDeformation d(a);
+  const RfptDeformation<2> d(a);
   const Vec2 r = d.deformed_acceleration(Vec2(1.0, 2.0), Vec2(3.0, 4.0), Vec2::Zero());
   const double Bf = -std::tanh(5e-5);
   EXPECT_NEAR(r[0], (1 + Bf) * 1.0 + Bf * 1e5 * 0.6, 1e-12);
@@ -90,7 +90,7 @@ TEST(ForgettingBuffer, FluctuationDecreasesAlphaSmoothProgressRestoresIt) {
   TunerConfig c;
   c.kind = TunerKind::forgetting_buffer;
   c.alpha_max = {1.0, 1.0};
-  ForgettingBufferTuner t(c, {1.0, 1.0});
+  ForgettingBufferTuner<2> t(c, {1.0, 1.0});
   // Component 1 alternates (increments of opposite sign); component 2 moves steadily.
   Vec2 r_prev(0, 0);
   for (long k = 1; k <= 3; ++k) {
@@ -110,7 +110,7 @@ TEST(ForgettingBuffer, AlphaStaysWithinItsBounds) {
   c.kind = TunerKind::forgetting_buffer;
   c.alpha_min = 0.5;
   c.alpha_max = {1.1, 1.1};  // reached after ln 1.1 / ln 1.001 ≈ 96 increases
-  ForgettingBufferTuner t(c, {1.0, 1.0});
+  ForgettingBufferTuner<2> t(c, {1.0, 1.0});
   Vec2 r_prev(0, 0);
   for (long k = 1; k <= 200; ++k) {
     const Vec2 r((k % 2) ? 1.0 : -1.0, 0.01 * static_cast<double>(k));

@@ -30,7 +30,7 @@ namespace {
 struct CountingSink final : sgfpt::RowSink {
   long rows = 0;
   double checksum = 0;
-  void row(const sgfpt::Row& r) override { ++rows; checksum += r.control.Q[0]; }
+  void row(const sgfpt::Row& r) override { ++rows; checksum += r.Q()[0]; }
 };
 
 sgfpt::ExperimentConfig paper(const char* name) {
@@ -59,7 +59,7 @@ TEST_P(ZeroAllocation, SteadyControlCyclesDoNotAllocate) {
 TEST_P(ZeroAllocation, StreamingSeriesToAFileDoesNotAllocatePerRow) {
   sgfpt::ExperimentConfig c = paper(GetParam());
   sgfpt::Simulation sim(c);
-  sgfpt::experiment::CsvSeriesWriter sink("/dev/null");
+  sgfpt::experiment::CsvSeriesWriter sink("/dev/null", sim.header());
   for (int i = 0; i < 10; ++i) sim.step(&sink);
   const long before = g_allocations.load();
   for (int i = 0; i < 2000; ++i) ASSERT_TRUE(sim.step(&sink));

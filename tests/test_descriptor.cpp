@@ -41,9 +41,9 @@ TEST(Descriptor, MinimalResolvesToSpecDefaults) {
   EXPECT_EQ(c.description, "");
   EXPECT_EQ(c.duration, 10.0);
   // SPEC 1: exact plant
-  EXPECT_EQ(c.plant.m, 0.5);
-  EXPECT_EQ(c.plant.L, 1.5);
-  EXPECT_EQ(c.plant.g, 9.81);
+  EXPECT_EQ(c.plant.as<PlantParams>().m, 0.5);
+  EXPECT_EQ(c.plant.as<PlantParams>().L, 1.5);
+  EXPECT_EQ(c.plant.as<PlantParams>().g, 9.81);
   EXPECT_EQ(c.lambda, 4.0);  // SPEC 3, paper Table II
   // SPEC 5, 5.1: approximate model, paper Table I; 9 triangles over [-pi, pi]
   const ControllerConfig& k = c.controller;
@@ -61,7 +61,7 @@ TEST(Descriptor, MinimalResolvesToSpecDefaults) {
   }
   // SPEC 9: adaptation and tuner default to none
   EXPECT_EQ(k.adaptation.kind, AdaptationKind::none);
-  EXPECT_EQ(k.adaptation.scaling, (std::array<double, 2>{1.0, 1.0}));
+  EXPECT_EQ(k.adaptation.scaling, (std::vector<double>{1.0, 1.0}));
   EXPECT_EQ(k.adaptation.tuner.kind, TunerKind::none);
   // SPEC 8, 6: paper step
   EXPECT_EQ(c.integrator.kind, IntegratorKind::euler);
@@ -80,13 +80,13 @@ TEST(Descriptor, SgfptAndTunerDefaults) {
   EXPECT_EQ(a.threshold, 1e-12);
   EXPECT_EQ(a.sigmoid.kind, SigmoidKind::atanh_tanh);  // paper eq. 8
   EXPECT_EQ(a.sigmoid.D, 0.3);                         // paper Table II
-  EXPECT_EQ(a.scaling, (std::array<double, 2>{1.0, 1.0}));
+  EXPECT_EQ(a.scaling, (std::vector<double>{1.0, 1.0}));
   EXPECT_EQ(a.tuner.kind, TunerKind::forgetting_buffer);  // SPEC 4.4
   EXPECT_EQ(a.tuner.beta, 0.9);
   EXPECT_EQ(a.tuner.decrease, 0.95);
   EXPECT_EQ(a.tuner.increase, 1.001);
   EXPECT_EQ(a.tuner.alpha_min, 0.01);
-  EXPECT_EQ(a.tuner.alpha_max, (std::array<double, 2>{1.0, 1.0}));
+  EXPECT_EQ(a.tuner.alpha_max, (std::vector<double>{1.0, 1.0}));
 }
 
 TEST(Descriptor, AlphaMaxDefaultsToEachInitialScaling) {
@@ -94,10 +94,10 @@ TEST(Descriptor, AlphaMaxDefaultsToEachInitialScaling) {
   set_at(j, "/controller/adaptation",
          {{"kind", "sgfpt"}, {"scaling", {2.0, 3.0}}, {"tuner", {{"kind", "forgetting_buffer"}}}});
   EXPECT_EQ(parse_descriptor(j).controller.adaptation.tuner.alpha_max,
-            (std::array<double, 2>{2.0, 3.0}));
+            (std::vector<double>{2.0, 3.0}));
   set_at(j, "/controller/adaptation/tuner/alpha_max", 5.0);  // a number applies to both
   EXPECT_EQ(parse_descriptor(j).controller.adaptation.tuner.alpha_max,
-            (std::array<double, 2>{5.0, 5.0}));
+            (std::vector<double>{5.0, 5.0}));
 }
 
 TEST(Descriptor, RfptDefaults) {
@@ -176,12 +176,12 @@ TEST(Descriptor, InitialStateResolvesToTheNominalAtZero) {
   // each missing part resolves on its own
   set_at(j, "/initial_state", {{"q", {0.95, -0.05}}});
   c = parse_descriptor(j);
-  EXPECT_EQ(c.initial_q, (std::array<double, 2>{0.95, -0.05}));
+  EXPECT_EQ(c.initial_q, (std::vector<double>{0.95, -0.05}));
   EXPECT_DOUBLE_EQ(c.initial_qdot[1], 0.45);
   set_at(j, "/initial_state", {{"qdot", {0.0, 0.0}}});
   c = parse_descriptor(j);
   EXPECT_DOUBLE_EQ(c.initial_q[0], 1.1);
-  EXPECT_EQ(c.initial_qdot, (std::array<double, 2>{0.0, 0.0}));
+  EXPECT_EQ(c.initial_qdot, (std::vector<double>{0.0, 0.0}));
 }
 
 // Field-by-field equality of two configs.
@@ -189,9 +189,9 @@ void expect_same(const ExperimentConfig& a, const ExperimentConfig& b) {
   EXPECT_EQ(a.name, b.name);
   EXPECT_EQ(a.description, b.description);
   EXPECT_EQ(a.duration, b.duration);
-  EXPECT_EQ(a.plant.m, b.plant.m);
-  EXPECT_EQ(a.plant.L, b.plant.L);
-  EXPECT_EQ(a.plant.g, b.plant.g);
+  EXPECT_EQ(a.plant.as<PlantParams>().m, b.plant.as<PlantParams>().m);
+  EXPECT_EQ(a.plant.as<PlantParams>().L, b.plant.as<PlantParams>().L);
+  EXPECT_EQ(a.plant.as<PlantParams>().g, b.plant.as<PlantParams>().g);
   for (std::size_t j = 0; j < 2; ++j) {
     EXPECT_EQ(a.trajectory[j].offset, b.trajectory[j].offset);
     ASSERT_EQ(a.trajectory[j].terms.size(), b.trajectory[j].terms.size());

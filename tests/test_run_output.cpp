@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "experiment/descriptor.hpp"
+#include "sgfpt/law/fpt_row.hpp"
 #include "experiment/resolved.hpp"
 #include "experiment/run_writer.hpp"
 
@@ -21,8 +22,8 @@ using namespace sgfpt;
 namespace {
 
 struct Capture final : RowSink {
-  std::vector<Row> rows;
-  void row(const Row& r) override { rows.push_back(r); }
+  std::vector<FptRow<2>> rows;
+  void row(const Row& r) override { rows.push_back(FptRow<2>::of(r)); }
 };
 
 ExperimentConfig short_run() {
@@ -66,7 +67,7 @@ TEST(RunOutput, SeriesParsesBackToTheSameDoubles) {
     ASSERT_LT(k, cap.rows.size());
     const auto cells = split(line);
     ASSERT_EQ(cells.size(), 19u);
-    const Row& r = cap.rows[k++];
+    const FptRow<2>& r = cap.rows[k++];
     const double expect[19] = {r.t, r.x[0], r.x[1], r.x[2], r.x[3], r.q_nominal[0], r.q_nominal[1],
                                r.control.desired[0], r.control.desired[1], r.control.deformed[0],
                                r.control.deformed[1], r.response[0], r.response[1], r.control.Q[0],

@@ -1,4 +1,5 @@
 // The control cycle (SPEC 6, 7) and the run statuses (SPEC 1).
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <vector>
@@ -8,6 +9,7 @@
 
 #include "experiment/descriptor.hpp"
 #include "sgfpt/sigmoid/fixed_point.hpp"
+#include "sgfpt/law/fpt_row.hpp"
 #include "sgfpt/simulation.hpp"
 
 using namespace sgfpt;
@@ -21,13 +23,13 @@ json paper(const char* name) {
 }
 
 struct Capture final : RowSink {
-  std::vector<Row> rows;
-  void row(const Row& r) override { rows.push_back(r); }
+  std::vector<FptRow<2>> rows;
+  void row(const Row& r) override { rows.push_back(FptRow<2>::of(r)); }
 };
 
 struct Outcome {
   RunSummary summary;
-  std::vector<Row> rows;
+  std::vector<FptRow<2>> rows;
 };
 
 Outcome run(const json& j) {
@@ -38,8 +40,8 @@ Outcome run(const json& j) {
   return o;
 }
 
-bool all_finite(const Row& r) {
-  const ControlOutput& u = r.control;
+bool all_finite(const FptRow<2>& r) {
+  const ControlOutput<2>& u = r.control;
   return r.x.allFinite() && u.desired.allFinite() && u.deformed.allFinite() && u.Q.allFinite() &&
          r.response.allFinite() && u.alpha.allFinite() && u.buffer.allFinite();
 }
@@ -54,7 +56,7 @@ TEST(Simulation, ExactModelRealisesTheInputItWasGiven) {
   j["duration"] = 1.0;
   const Outcome o = run(j);
   ASSERT_EQ(o.summary.status, RunStatus::ok);
-  for (const Row& r : o.rows)
+  for (const FptRow<2>& r : o.rows)
     for (int i = 0; i < 2; ++i)
       EXPECT_NEAR(r.response[i], r.control.deformed[i], 1e-9 * (1 + std::fabs(r.control.deformed[i])));
 }
@@ -63,7 +65,7 @@ TEST(Simulation, ExactModelTracksFarBetterThanTheAffineOne) {
   json exact = paper("affine_nonadaptive.json");
   exact["controller"]["model"]["kind"] = "exact";
   const Outcome a = run(paper("affine_nonadaptive.json")), e = run(exact);
-  EXPECT_LT(e.summary.max_abs_error.maxCoeff(), 1e-2 * a.summary.max_abs_error.maxCoeff());
+  EXPECT_LT(*std::max_element(e.summary.max_abs_error.begin(), e.summary.max_abs_error.end()), 1e-2 * *std::max_element(a.summary.max_abs_error.begin(), a.summary.max_abs_error.end()));
 }
 
 TEST(Simulation, MeanResponseIsTheVelocityIncrementOverThePeriod) {
@@ -145,8 +147,8 @@ TEST(Status, PositiveAOnAnIncreasingSigmoidDiverges) {  // SPEC 4.1: A must be n
   // series keeps cycles 0 … k−1, all finite; t_end = t_k
   ASSERT_EQ(static_cast<long>(o.rows.size()), o.summary.control_steps);
   EXPECT_DOUBLE_EQ(o.summary.t_end, static_cast<double>(o.rows.size()) * 1e-3);
-  for (const Row& r : o.rows) ASSERT_TRUE(all_finite(r)) << r.t;
-  EXPECT_TRUE(o.summary.final_state.allFinite());
+  for (const FptRow<2>& r : o.rows) ASSERT_TRUE(all_finite(r)) << r.t;
+  EXPECT_TRUE(std::all_of(o.summary.final_state.begin(), o.summary.final_state.end(), [](double v) { return std::isfinite(v); }));
 }
 
 TEST(Status, TanhGeneratedLeavesItsDomainOnALargeResponseError) {

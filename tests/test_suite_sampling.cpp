@@ -39,8 +39,8 @@ TEST(SuiteSampling, CounterBasedValuesDependOnlyOnSeedIndexAndParameter) {
     EXPECT_EQ(a.values[0].get<double>(), alone[0]);
     EXPECT_EQ(a.values[1].get<double>(), alone[1]);
     EXPECT_EQ(a.values, b.values);
-    EXPECT_EQ(small.config(i).plant.m, alone[0]);
-    EXPECT_EQ(small.config(i).plant.L, alone[1]);
+    EXPECT_EQ(small.config(i).plant.as<sgfpt::PlantParams>().m, alone[0]);
+    EXPECT_EQ(small.config(i).plant.as<sgfpt::PlantParams>().L, alone[1]);
   }
   EXPECT_EQ(large.run_id(999), "mc-0999");
 }

@@ -72,15 +72,15 @@ nlohmann::json to_json(const AccuracyStudy& s);
 // The trajectory of one run at the control instants t_0 … t_N (N + 1 samples of q), the Q_k it
 // held, and its summary.
 struct Trajectory {
-  std::vector<Vec2> q;
-  std::vector<Vec2> Q;
+  std::vector<Eigen::VectorXd> q;  // n per sample
+  std::vector<Eigen::VectorXd> Q;
   RunSummary summary;
   bool ok() const { return summary.status == RunStatus::ok; }
 };
 
 // Runs `experiment` with `integrator`, closed loop, or open loop under `inputs` when given.
 Trajectory simulate(const ExperimentConfig& experiment, const IntegratorConfig& integrator,
-                    const std::vector<Vec2>* inputs);
+                    const std::vector<Eigen::VectorXd>* inputs);
 
 struct TrajectoryError {
   double max = 0.0;    // max_k ||q_k − q_ref,k||∞

@@ -18,8 +18,9 @@ struct Recorder final : RowSink {
   Trajectory* out;
   explicit Recorder(Trajectory* t) : out(t) {}
   void row(const Row& r) override {
-    out->q.push_back(r.x.head<2>());
-    out->Q.push_back(r.control.Q);
+    const auto q = r.q(), Q = r.Q();
+    out->q.push_back(Eigen::Map<const Eigen::VectorXd>(q.data(), static_cast<Eigen::Index>(q.size())));
+    out->Q.push_back(Eigen::Map<const Eigen::VectorXd>(Q.data(), static_cast<Eigen::Index>(Q.size())));
   }
 };
 
@@ -30,19 +31,24 @@ std::string setting_text(const AccuracyCandidate& c, double setting) {
 }  // namespace
 
 Trajectory simulate(const ExperimentConfig& experiment, const IntegratorConfig& integrator,
-                    const std::vector<Vec2>* inputs) {
+                    const std::vector<Eigen::VectorXd>* inputs) {
   ExperimentConfig c = experiment;
   c.integrator = integrator;
   c.output_every = 1;
   Simulation sim(c);
-  if (inputs) sim.drive_open_loop(*inputs);
+  std::vector<double> flat;  // cycle by cycle, n each
+  if (inputs) {
+    for (const Eigen::VectorXd& Q : *inputs) flat.insert(flat.end(), Q.data(), Q.data() + Q.size());
+    sim.drive_open_loop(flat);
+  }
   Trajectory t;
   t.q.reserve(static_cast<std::size_t>(sim.cycles_total()) + 1);
   t.Q.reserve(static_cast<std::size_t>(sim.cycles_total()));
   Recorder recorder(&t);
   t.summary = sim.run(&recorder, interrupt_flag());
   if (!sim.finished()) throw_if_interrupted("accuracy study stopped");
-  t.q.push_back(t.summary.final_state.head<2>());  // q at t_end (t_N when the run completed)
+  // q at t_end (t_N when the run completed)
+  t.q.push_back(Eigen::Map<const Eigen::VectorXd>(t.summary.final_state.data(), sim.joints()));
   return t;
 }
 

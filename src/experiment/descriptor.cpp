@@ -13,7 +13,9 @@
 #include "experiment/descriptor_reader.hpp"
 #include "experiment/input_file.hpp"
 #include "experiment/work_limit.hpp"
+#include "experiment/params_json.hpp"
 #include "integrators/erk_tables.hpp"
+#include "sgfpt/registry.hpp"
 #include "sgfpt/sigmoid/fixed_point.hpp"
 
 namespace sgfpt::experiment {
@@ -33,13 +35,14 @@ using Keys = std::span<const std::string_view>;
 constexpr std::string_view kTopKeys[] = {"name",       "description",   "duration",   "plant",
                                          "trajectory", "initial_state", "kinematics", "controller",
                                          "integrator", "metrics",       "output"};
-constexpr std::string_view kPlantKeys[] = {"m", "L", "g"};
-constexpr std::string_view kTrajectoryKeys[] = {"q1", "q2"};
 constexpr std::string_view kCoordinateKeys[] = {"offset", "terms"};
 constexpr std::string_view kTermKeys[] = {"amplitude", "omega", "phase"};
 constexpr std::string_view kInitialKeys[] = {"q", "qdot"};
 constexpr std::string_view kLambdaKeys[] = {"lambda"};
-constexpr std::string_view kControllerKeys[] = {"period", "response", "model", "adaptation"};
+constexpr std::string_view kControllerKeys[] = {"law", "period", "response", "model", "adaptation"};
+// A law other than fpt: these keys of `controller` beside its own parameters; the rest are fpt's.
+constexpr std::string_view kLawKeys[] = {"law", "period", "model"};
+constexpr std::string_view kFptOnlyKeys[] = {"response", "adaptation"};
 constexpr std::string_view kModelKeys[] = {"kind", "m", "L", "g", "h_const", "fuzzy"};
 constexpr std::string_view kFuzzyKeys[] = {"sin", "cos"};
 constexpr std::string_view kTunerKeys[] = {"kind",      "beta",     "decrease",
@@ -83,11 +86,24 @@ std::vector<std::string_view> foreign_keys(Keys all, Keys allowed) {
   return out;
 }
 
-void read_plant(const Object& o, PlantParams& p) {
-  o.check_keys(kPlantKeys);
-  o.number("m", p.m, positive);
-  o.number("L", p.L, positive);
-  o.number("g", p.g);
+std::vector<std::string_view> views(const std::vector<std::string>& names) {
+  return {names.begin(), names.end()};
+}
+
+// The registered plant named by /plant/kind (default pendulum) and its parameters; nullptr
+// when the kind is not a registered plant.
+const PlantEntry* read_plant(const Object& o, PlantConfig& p) {
+  const std::vector<std::string> names = plant_names();
+  const std::vector<std::string_view> known = views(names);
+  std::size_t index = static_cast<std::size_t>(
+      std::find(names.begin(), names.end(), p.kind) - names.begin());
+  if (!o.choice("kind", known, "plant kind", index, false)) return nullptr;
+  p.kind = names[index];
+  const PlantEntry* plant = find_plant(p.kind);
+  p.params = plant->default_params();
+  constexpr std::string_view kind[] = {"kind"};
+  detail::read_params(o, p.params, kind, "plant '" + p.kind + "'");
+  return plant;
 }
 
 void read_coordinate(const Object& o, NominalCoordinate& c) {
@@ -112,16 +128,25 @@ void read_coordinate(const Object& o, NominalCoordinate& c) {
   }
 }
 
-void read_trajectory(const Object& root, std::array<NominalCoordinate, 2>& trajectory) {
+// One coordinate q1 … qn per joint.
+void read_trajectory(const Object& root, std::vector<NominalCoordinate>& trajectory,
+                     std::size_t n) {
+  trajectory.assign(n, NominalCoordinate{});
+  std::vector<std::string> keys;
+  for (std::size_t j = 1; j <= n; ++j) keys.push_back("q" + std::to_string(j));
   if (!root.has("trajectory")) {
-    root.missing("trajectory", "an object with q1 and q2");
+    root.missing("trajectory", "an object with " +
+                                   (n == 1 ? std::string("q1")
+                                           : detail::join(views(std::vector<std::string>(
+                                                 keys.begin(), keys.end() - 1))) +
+                                                 " and " + keys.back()));
     return;
   }
   const Object o = root.object("trajectory");
   if (!o.is_object()) return;
-  o.check_keys(kTrajectoryKeys);
-  for (std::size_t j = 0; j < 2; ++j) {
-    const std::string key = j == 0 ? "q1" : "q2";
+  o.check_keys(views(keys));
+  for (std::size_t j = 0; j < n; ++j) {
+    const std::string& key = keys[j];
     if (!o.has(key)) {
       o.missing(key, "an object {offset, terms}");
       continue;
@@ -131,9 +156,11 @@ void read_trajectory(const Object& root, std::array<NominalCoordinate, 2>& traje
 }
 
 // The nominal trajectory at t = 0 (SPEC 2): q = offset + sum a sin(phase), dq = sum a w cos(phase).
-void read_initial_state(const Object& o, ExperimentConfig& c) {
+void read_initial_state(const Object& o, ExperimentConfig& c, std::size_t n) {
   o.check_keys(kInitialKeys);
-  for (std::size_t j = 0; j < 2; ++j) {
+  c.initial_q.assign(n, 0.0);
+  c.initial_qdot.assign(n, 0.0);
+  for (std::size_t j = 0; j < n; ++j) {
     c.initial_q[j] = c.trajectory[j].offset;
     c.initial_qdot[j] = 0.0;
     for (const HarmonicTerm& t : c.trajectory[j].terms) {
@@ -141,13 +168,37 @@ void read_initial_state(const Object& o, ExperimentConfig& c) {
       c.initial_qdot[j] += t.amplitude * t.omega * std::cos(t.phase);
     }
   }
-  o.pair("q", c.initial_q);
-  o.pair("qdot", c.initial_qdot);
+  o.numbers("q", c.initial_q, n);
+  o.numbers("qdot", c.initial_qdot, n);
 }
 
-void read_model(const Object& o, ModelConfig& m, const std::filesystem::path& base) {
+void read_model(const Object& o, ModelConfig& m, const std::filesystem::path& base,
+                const PlantEntry* plant, const PlantConfig& plant_config) {
+  if (plant == nullptr) return;  // the plant's kind is already an error
+  if (plant->analytic_models_only) {
+    // exact | analytic, with the plant's own keys defaulting to the plant's values.
+    m.params = plant_config.params;
+    constexpr std::string_view kind[] = {"kind"};
+    const std::vector<std::string> keys = detail::param_keys(m.params);
+    std::vector<std::string_view> allowed(kind, kind + 1);
+    for (const std::string& k : keys) allowed.push_back(k);
+    std::vector<std::string_view> foreign;
+    for (std::string_view k : kModelKeys)
+      if (std::find(allowed.begin(), allowed.end(), k) == allowed.end()) foreign.push_back(k);
+    o.check_keys(allowed, foreign, "plant '" + plant->name + "'");
+    if (o.enumeration("kind", m.kind, /*required=*/true) && !plant->accepts_model(m.kind)) {
+      o.issues().add(o.at("kind"), "model kind '" + std::string(name_of(m.kind)) +
+                                       "' does not apply to plant '" + plant->name +
+                                       "'; expected exact or analytic");
+    }
+    detail::read_fields(o, m.params);
+    return;
+  }
   o.check_keys(kModelKeys);
-  o.enumeration("kind", m.kind, /*required=*/true);
+  if (o.enumeration("kind", m.kind, /*required=*/true) && !plant->accepts_model(m.kind)) {
+    o.issues().add(o.at("kind"), "model kind '" + std::string(name_of(m.kind)) +
+                                     "' does not apply to plant '" + plant->name + "'");
+  }
   o.number("m", m.m, positive);
   o.number("L", m.L, positive);
   o.number("g", m.g);
@@ -215,7 +266,7 @@ std::optional<double> read_sigmoid(const Object& o, SigmoidConfig& s) {
   return x_star;
 }
 
-void read_tuner(const Object& o, TunerConfig& t, const std::array<double, 2>& scaling,
+void read_tuner(const Object& o, TunerConfig& t, const std::vector<double>& scaling,
                 bool scaling_ok) {
   o.check_keys(kTunerKeys);  // every field is accepted (and carried) whatever the kind
   o.enumeration("kind", t.kind);
@@ -229,21 +280,24 @@ void read_tuner(const Object& o, TunerConfig& t, const std::array<double, 2>& sc
   if (alpha_max != nullptr && alpha_max->is_number()) {
     double both = 0.0;
     max_ok = detail::check_number(*alpha_max, o.at("alpha_max"), positive, o.issues(), both);
-    t.alpha_max = {both, both};
+    t.alpha_max.assign(scaling.size(), both);
   } else if (alpha_max != nullptr) {
-    max_ok = o.pair("alpha_max", t.alpha_max, positive);
+    max_ok = o.numbers("alpha_max", t.alpha_max, scaling.size(), positive);
   }
-  if (t.kind == TunerKind::forgetting_buffer && min_ok && max_ok &&
-      (t.alpha_max[0] < t.alpha_min || t.alpha_max[1] < t.alpha_min)) {
+  const bool below = std::any_of(t.alpha_max.begin(), t.alpha_max.end(),
+                                 [&](double a) { return a < t.alpha_min; });
+  if (t.kind == TunerKind::forgetting_buffer && min_ok && max_ok && below) {
+    std::string list;
+    for (double a : t.alpha_max) list += (list.empty() ? "" : ", ") + number_text(a);
     o.issues().add(o.at("alpha_max"),
-                   "alpha_max [" + number_text(t.alpha_max[0]) + ", " +
-                       number_text(t.alpha_max[1]) + "]" +
+                   "alpha_max [" + list + "]" +
                        (alpha_max == nullptr ? " (by default the scaling)" : "") +
                        " must be >= alpha_min " + number_text(t.alpha_min));
   }
 }
 
-void read_adaptation(const Object& o, AdaptationConfig& a) {
+void read_adaptation(const Object& o, AdaptationConfig& a, std::size_t n) {
+  a.scaling.assign(n, 1.0);
   const bool kind_ok = o.enumeration("kind", a.kind);
   if (kind_ok) {
     const Keys allowed = kAdaptationKeys[static_cast<std::size_t>(a.kind)];
@@ -252,7 +306,7 @@ void read_adaptation(const Object& o, AdaptationConfig& a) {
   } else {
     o.check_keys(kAdaptationAll);
   }
-  const bool scaling_ok = o.pair("scaling", a.scaling, positive);
+  const bool scaling_ok = o.numbers("scaling", a.scaling, n, positive);
   if (kind_ok && a.kind == AdaptationKind::sgfpt) {  // SPEC 4.1
     o.enumeration("mode", a.mode);
     o.number("A", a.A);  // any finite A; A > 0 diverges at run time (a status, not an error)
@@ -269,12 +323,40 @@ void read_adaptation(const Object& o, AdaptationConfig& a) {
   read_tuner(o.object("tuner"), a.tuner, a.scaling, scaling_ok);
 }
 
-bool read_controller(const Object& o, ControllerConfig& c, const std::filesystem::path& base) {
+// The law named by /controller/law (default fpt) and its own keys.
+bool read_controller(const Object& o, ControllerConfig& c, const std::filesystem::path& base,
+                     const PlantEntry* plant, const PlantConfig& plant_config,
+                     const Object& root) {
+  const std::vector<std::string> names = law_names();
+  const std::vector<std::string_view> known = views(names);
+  std::size_t index = static_cast<std::size_t>(
+      std::find(names.begin(), names.end(), c.law) - names.begin());
+  const bool law_ok = o.choice("law", known, "control law", index, false);
+  if (law_ok) c.law = names[index];
+  const std::size_t n = plant ? static_cast<std::size_t>(plant->dofs) : 2;
+  if (law_ok && c.law != "fpt") {
+    const LawEntry* law = find_law(c.law);
+    c.law_params = law->default_params();
+    const std::string owner = "control law '" + c.law + "'";
+    std::vector<std::string_view> allowed(std::begin(kLawKeys), std::end(kLawKeys));
+    const std::vector<std::string> keys = detail::param_keys(c.law_params);
+    for (const std::string& k : keys) allowed.push_back(k);
+    o.check_keys(allowed, kFptOnlyKeys, owner);
+    if (root.has("kinematics"))
+      root.issues().add("/kinematics", "'kinematics' does not apply to " + owner +
+                                           " (its parameters are keys of /controller)");
+    detail::read_fields(o, c.law_params);
+    const bool period_ok = o.number("period", c.period, positive);
+    read_model(o.object("model"), c.model, base, plant, plant_config);
+    c.adaptation.scaling.assign(n, 1.0);
+    c.adaptation.tuner.alpha_max.assign(n, 1.0);
+    return period_ok;
+  }
   o.check_keys(kControllerKeys);
   const bool period_ok = o.number("period", c.period, positive);
   o.enumeration("response", c.response);
-  read_model(o.object("model"), c.model, base);
-  read_adaptation(o.object("adaptation"), c.adaptation);
+  read_model(o.object("model"), c.model, base, plant, plant_config);
+  read_adaptation(o.object("adaptation"), c.adaptation, n);
   return period_ok;
 }
 
@@ -383,13 +465,15 @@ ExperimentConfig parse_descriptor(const json& j, const std::filesystem::path& ba
   root.required_string("name", c.name);
   root.string("description", c.description);
   const bool duration_ok = root.required_number("duration", c.duration, positive);
-  read_plant(root.object("plant"), c.plant);
-  read_trajectory(root, c.trajectory);
-  read_initial_state(root.object("initial_state"), c);
+  const PlantEntry* plant = read_plant(root.object("plant"), c.plant);
+  const std::size_t n = plant ? static_cast<std::size_t>(plant->dofs) : 2;
+  read_trajectory(root, c.trajectory, n);
+  read_initial_state(root.object("initial_state"), c, n);
   const Object kinematics = root.object("kinematics");
   kinematics.check_keys(kLambdaKeys);
   kinematics.number("lambda", c.lambda, positive);  // paper Table II
-  const bool period_ok = read_controller(root.object("controller"), c.controller, base);
+  const bool period_ok =
+      read_controller(root.object("controller"), c.controller, base, plant, c.plant, root);
   const bool integrator_ok = read_integrator(root.object("integrator"), c.integrator,
                                              period_ok ? &c.controller.period : nullptr);
   bool cycles_ok = false;

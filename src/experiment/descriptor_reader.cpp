@@ -95,24 +95,6 @@ std::string join(std::span<const std::string_view> names) {
   return out;
 }
 
-bool Range::contains(double x) const {
-  const bool above = lo_open ? x > lo : x >= lo;
-  const bool below = hi_open ? x < hi : x <= hi;
-  return above && below;
-}
-
-std::string Range::text() const {
-  const bool has_lo = std::isfinite(lo);
-  const bool has_hi = std::isfinite(hi);
-  if (has_lo && has_hi) {
-    return std::string("in ") + (lo_open ? "(" : "[") + number_text(lo) + ", " + number_text(hi) +
-           (hi_open ? ")" : "]");
-  }
-  if (has_lo) return (lo_open ? "> " : ">= ") + number_text(lo);
-  if (has_hi) return (hi_open ? "< " : "<= ") + number_text(hi);
-  return "";
-}
-
 namespace {
 
 std::string expected_number(const Range& range) {
@@ -283,21 +265,30 @@ bool Object::required_string(std::string_view key, std::string& out) const {
 }
 
 bool Object::pair(std::string_view key, std::array<double, 2>& out, const Range& range) const {
+  std::vector<double> v(out.begin(), out.end());
+  if (!numbers(key, v, 2, range)) return false;
+  out = {v[0], v[1]};
+  return true;
+}
+
+bool Object::numbers(std::string_view key, std::vector<double>& out, std::size_t n,
+                     const Range& range) const {
   const json* value = get(key);
   if (value == nullptr) return true;
-  if (!value->is_array() || value->size() != 2) {
-    issues_->add(at(key), "expected an array of 2 numbers, got " +
+  if (!value->is_array() || value->size() != n) {
+    issues_->add(at(key), "expected an array of " + std::to_string(n) + " number" +
+                              (n == 1 ? "" : "s") + ", got " +
                               (value->is_array() ? "an array of " + std::to_string(value->size())
                                                  : type_name(*value)));
     return false;
   }
-  std::array<double, 2> result{};
+  std::vector<double> result(n);
   bool ok = true;
-  for (std::size_t i = 0; i < 2; ++i) {
+  for (std::size_t i = 0; i < n; ++i) {
     ok = check_number((*value)[i], at(key) + "/" + std::to_string(i), range, *issues_,
                       result[i]) && ok;
   }
-  if (ok) out = result;
+  if (ok) out = std::move(result);
   return ok;
 }
 

@@ -21,6 +21,7 @@
 
 #include "experiment/descriptor_error.hpp"
 #include "experiment/enum_names.hpp"
+#include "sgfpt/params.hpp"
 
 namespace sgfpt::experiment::detail {
 
@@ -46,20 +47,12 @@ class Issues {
   std::vector<Issue> list_;
 };
 
-// The admissible values of a number: an interval, each end open or closed, maybe infinite.
-// Non-finite numbers are always rejected.
-struct Range {
-  double lo = -std::numeric_limits<double>::infinity();
-  double hi = std::numeric_limits<double>::infinity();
-  bool lo_open = false;
-  bool hi_open = false;
-  bool contains(double x) const;
-  std::string text() const;  // "> 0", ">= 1", "in [0, 1]", "" for any finite number
-};
-inline constexpr Range any_finite{};
-inline constexpr Range positive{0.0, std::numeric_limits<double>::infinity(), true, false};
-inline constexpr Range non_negative{0.0, std::numeric_limits<double>::infinity(), false, false};
-constexpr Range at_least(double lo) { return {lo, std::numeric_limits<double>::infinity()}; }
+// The admissible values of a number (sgfpt/params.hpp).
+using sgfpt::any_finite;
+using sgfpt::at_least;
+using sgfpt::non_negative;
+using sgfpt::positive;
+using sgfpt::Range;
 
 // One JSON object of the descriptor. An absent object (nullptr) reads as an empty one, so every
 // field takes its default; a present non-object adds "expected an object" and reads as empty.
@@ -96,6 +89,9 @@ class Object {
   // An array of exactly 2 numbers, each within `range`.
   bool pair(std::string_view key, std::array<double, 2>& out,
             const Range& range = any_finite) const;
+  // An array of exactly n numbers, each within `range`.
+  bool numbers(std::string_view key, std::vector<double>& out, std::size_t n,
+               const Range& range = any_finite) const;
   // One of `names`; `out` is the index. With required, a missing key is an error.
   bool choice(std::string_view key, std::span<const std::string_view> names,
               std::string_view what, std::size_t& out, bool required) const;

@@ -3,6 +3,8 @@
 #include <string>
 
 #include "experiment/enum_names.hpp"
+#include "experiment/params_json.hpp"
+#include "sgfpt/registry.hpp"
 #include "sgfpt/fuzzy/fuzzy_system.hpp"
 
 namespace sgfpt::experiment {
@@ -12,6 +14,12 @@ namespace {
 using nlohmann::json;
 
 json pair(const std::array<double, 2>& v) { return json::array({v[0], v[1]}); }
+json array(const std::vector<double>& v) { return json(v); }
+
+json params(const AnyParams& p, json j = json::object()) {
+  detail::write_params(p, j);
+  return j;
+}
 
 json name(auto value) { return std::string(name_of(value)); }
 
@@ -30,7 +38,8 @@ json partition(const FuzzyPartition& p) {
   return j;
 }
 
-json model(const ModelConfig& m) {
+json model(const ModelConfig& m, const PlantEntry* plant) {
+  if (plant && plant->analytic_models_only) return params(m.params, {{"kind", name(m.kind)}});
   return {{"kind", name(m.kind)},
           {"m", m.m},
           {"L", m.L},
@@ -65,11 +74,11 @@ json sigmoid(const SigmoidConfig& s) {
 json tuner(const TunerConfig& t) {
   return {{"kind", name(t.kind)},           {"beta", t.beta},
           {"decrease", t.decrease},         {"increase", t.increase},
-          {"alpha_min", t.alpha_min},       {"alpha_max", pair(t.alpha_max)}};
+          {"alpha_min", t.alpha_min},       {"alpha_max", array(t.alpha_max)}};
 }
 
 json adaptation(const AdaptationConfig& a) {
-  json j = {{"kind", name(a.kind)}, {"scaling", pair(a.scaling)}, {"tuner", tuner(a.tuner)}};
+  json j = {{"kind", name(a.kind)}, {"scaling", array(a.scaling)}, {"tuner", tuner(a.tuner)}};
   switch (a.kind) {
     case AdaptationKind::none:
       break;
@@ -109,23 +118,33 @@ json integrator(const IntegratorConfig& i) {
 }  // namespace
 
 json to_json(const ExperimentConfig& c) {
-  return {
+  const PlantEntry* plant = find_plant(c.plant.kind);
+  json trajectory = json::object();
+  for (std::size_t j = 0; j < c.trajectory.size(); ++j)
+    trajectory["q" + std::to_string(j + 1)] = coordinate(c.trajectory[j]);
+  json controller = {{"law", c.controller.law},
+                     {"period", c.controller.period},
+                     {"model", model(c.controller.model, plant)}};
+  if (c.controller.law == "fpt") {
+    controller["response"] = name(c.controller.response);
+    controller["adaptation"] = adaptation(c.controller.adaptation);
+  } else {
+    detail::write_params(c.controller.law_params, controller);
+  }
+  json j = {
       {"name", c.name},
       {"description", c.description},
       {"duration", c.duration},
-      {"plant", {{"m", c.plant.m}, {"L", c.plant.L}, {"g", c.plant.g}}},
-      {"trajectory", {{"q1", coordinate(c.trajectory[0])}, {"q2", coordinate(c.trajectory[1])}}},
-      {"initial_state", {{"q", pair(c.initial_q)}, {"qdot", pair(c.initial_qdot)}}},
-      {"kinematics", {{"lambda", c.lambda}}},
-      {"controller",
-       {{"period", c.controller.period},
-        {"response", name(c.controller.response)},
-        {"model", model(c.controller.model)},
-        {"adaptation", adaptation(c.controller.adaptation)}}},
+      {"plant", params(c.plant.params, {{"kind", c.plant.kind}})},
+      {"trajectory", std::move(trajectory)},
+      {"initial_state", {{"q", array(c.initial_q)}, {"qdot", array(c.initial_qdot)}}},
+      {"controller", std::move(controller)},
       {"integrator", integrator(c.integrator)},
       {"metrics", {{"from", c.metrics_from}}},
       {"output", {{"every", c.output_every}}},
   };
+  if (c.controller.law == "fpt") j["kinematics"] = {{"lambda", c.lambda}};
+  return j;
 }
 
 std::vector<std::filesystem::path> input_files(const ExperimentConfig& c) {

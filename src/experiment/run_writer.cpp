@@ -14,11 +14,14 @@
 namespace sgfpt::experiment {
 namespace fs = std::filesystem;
 
-CsvSeriesWriter::CsvSeriesWriter(const fs::path& file) : path_(file) {
+CsvSeriesWriter::CsvSeriesWriter(const fs::path& file, const std::vector<std::string>& header)
+    : path_(file), buffer_(32 * (header.size() + 1)) {  // a shortest double is at most 24 chars
   f_ = std::fopen(file.c_str(), "wb");
   if (!f_) throw IoError(fmt::format("cannot create {}: {}", file.string(), std::strerror(errno)));
   std::setvbuf(f_, nullptr, _IOFBF, 1 << 20);
-  if (std::fprintf(f_, "%s\n", kSeriesHeader) < 0) failed_ = true;
+  std::string line;
+  for (const std::string& h : header) line += (line.empty() ? "" : ",") + h;
+  if (std::fprintf(f_, "%s\n", line.c_str()) < 0) failed_ = true;
 }
 
 CsvSeriesWriter::~CsvSeriesWriter() {
@@ -26,14 +29,11 @@ CsvSeriesWriter::~CsvSeriesWriter() {
 }
 
 void CsvSeriesWriter::row(const Row& r) {
-  char buf[1024];
+  char* const buf = buffer_.data();
   char* p = buf;
   auto put = [&p](double v) { p = fmt::format_to(p, "{},", v); };
   put(r.t);
-  for (int i = 0; i < 4; ++i) put(r.x[i]);
-  const ControlOutput& u = r.control;
-  for (const Vec2* v : {&r.q_nominal, &u.desired, &u.deformed, &r.response, &u.Q, &u.alpha, &u.buffer})
-    for (int j = 0; j < 2; ++j) put((*v)[j]);
+  for (double v : r.values) put(v);
   p[-1] = '\n';
   if (std::fwrite(buf, 1, static_cast<size_t>(p - buf), f_) != static_cast<size_t>(p - buf))
     failed_ = true;
@@ -51,8 +51,10 @@ void CsvSeriesWriter::close() {
 
 nlohmann::json summary_json(const ExperimentConfig& c, const RunSummary& s) {
   using nlohmann::json;
-  auto pair = [&](const Vec2& v) {
-    return s.metric_samples ? json::array({v[0], v[1]}) : json::array({nullptr, nullptr});
+  auto pair = [&](const std::vector<double>& v) {  // one per joint; null without samples
+    json a = json::array();
+    for (double x : v) a.push_back(s.metric_samples ? json(x) : json(nullptr));
+    return a;
   };
   return json{
       {"name", c.name},
@@ -67,8 +69,7 @@ nlohmann::json summary_json(const ExperimentConfig& c, const RunSummary& s) {
                    {"samples", s.metric_samples},
                    {"max_abs_error", pair(s.max_abs_error)},
                    {"rms_error", pair(s.rms_error)}}},
-      {"final_state", json::array({s.final_state[0], s.final_state[1], s.final_state[2],
-                                   s.final_state[3]})},
+      {"final_state", json(s.final_state)},
       {"wall_time_s", s.wall_time_s},
   };
 }
@@ -78,7 +79,7 @@ RunSummary run_experiment(const ExperimentConfig& c, const fs::path& out, bool r
   StagedDirectory dir(out, OutputKind::run, replace, clean_stale);
   write_file_atomically(dir.path() / "experiment.json", to_json(c).dump(2) + "\n");
   Simulation sim(c);
-  CsvSeriesWriter series(dir.path() / "series.csv");
+  CsvSeriesWriter series(dir.path() / "series.csv", sim.header());
   RunSummary s = sim.run(&series, interrupt_flag());
   if (!sim.finished()) throw_if_interrupted(fmt::format("run {} stopped at t = {} s", c.name, s.t_end));
   series.close();

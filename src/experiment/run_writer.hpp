@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -15,6 +16,8 @@
 
 namespace sgfpt::experiment {
 
+// The header of the pendulum's series under fpt (the paper's runs); in general a run's header is
+// Simulation::header().
 inline constexpr const char* kSeriesHeader =
     "t,q1,q2,dq1,dq2,q1_nom,q2_nom,ddq1_des,ddq2_des,ddq1_def,ddq2_def,ddq1_real,ddq2_real,"
     "Q1,Q2,alpha1,alpha2,buffer1,buffer2";
@@ -22,7 +25,8 @@ inline constexpr const char* kSeriesHeader =
 // Streams rows to a CSV file; numbers in shortest round-trip form. No allocation per row.
 class CsvSeriesWriter final : public RowSink {
  public:
-  explicit CsvSeriesWriter(const std::filesystem::path& file);
+  // header: the columns, "t" first (Simulation::header()).
+  CsvSeriesWriter(const std::filesystem::path& file, const std::vector<std::string>& header);
   ~CsvSeriesWriter() override;
   CsvSeriesWriter(const CsvSeriesWriter&) = delete;
   CsvSeriesWriter& operator=(const CsvSeriesWriter&) = delete;
@@ -34,6 +38,7 @@ class CsvSeriesWriter final : public RowSink {
   std::FILE* f_ = nullptr;
   std::filesystem::path path_;
   bool failed_ = false;
+  std::vector<char> buffer_;  // one row's text, sized for the header's columns
 };
 
 nlohmann::json summary_json(const ExperimentConfig& c, const RunSummary& s);

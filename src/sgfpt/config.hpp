@@ -6,14 +6,26 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <stdexcept>
 #include <vector>
+
+#include "sgfpt/params.hpp"
+#include "sgfpt/plant/pendulum.hpp"
 
 namespace sgfpt {
 
-struct PlantParams {  // SPEC 1, paper Table I (exact values)
-  double m = 0.5;
-  double L = 1.5;
-  double g = 9.81;
+// The plant: its kind (a registered plant, sgfpt/registry.hpp) and that plant's Params.
+struct PlantConfig {
+  std::string kind = "pendulum";
+  AnyParams params = AnyParams::of(PlantParams{});
+
+  // The parameters as the plant P's Params; throws std::logic_error when they are not.
+  template <class P>
+  const P& as() const {
+    if (const P* p = params.get<P>()) return *p;
+    throw std::logic_error("the plant's parameters are not of the requested type");
+  }
+  bool operator==(const PlantConfig&) const = default;
 };
 
 struct HarmonicTerm {  // a sin(omega t + phase)
@@ -51,6 +63,9 @@ struct ModelConfig {  // SPEC 5, paper Table I (approximate values)
   std::array<double, 2> h_const{1.0, 1.0};
   FuzzyPartition fuzzy_sin;
   FuzzyPartition fuzzy_cos;
+  // Plants other than the pendulum: the `analytic` model's parameters (the plant's Params; empty:
+  // the plant's model defaults). The pendulum's are m, L, g above.
+  AnyParams params;
 };
 
 enum class SigmoidKind { atanh_tanh, tanh_generated, stretched, generated };
@@ -84,7 +99,7 @@ struct TunerConfig {  // SPEC 4.4
   double decrease = 0.95;
   double increase = 1.001;
   double alpha_min = 0.01;
-  std::array<double, 2> alpha_max{1.0, 1.0};  // resolved: the initial scaling unless given
+  std::vector<double> alpha_max{1.0, 1.0};  // one per joint; resolved: the initial scaling unless given
 };
 
 struct AdaptationConfig {  // SPEC 4.1, 4.3
@@ -93,7 +108,7 @@ struct AdaptationConfig {  // SPEC 4.1, 4.3
   double A = -4.0;           // sgfpt default -4; rfpt default 1e-5
   double threshold = 1e-12;  // epsilon
   SigmoidConfig sigmoid;
-  std::array<double, 2> scaling{1.0, 1.0};  // initial diag(alpha)
+  std::vector<double> scaling{1.0, 1.0};  // initial diag(alpha), one per joint
   double rfpt_K = 1e5;
   double rfpt_B = -1.0;
   TunerConfig tuner;
@@ -106,6 +121,8 @@ struct AdaptationConfig {  // SPEC 4.1, 4.3
 enum class Response { end_of_cycle, start_of_cycle, mean };
 
 struct ControllerConfig {
+  std::string law = "fpt";  // a registered law (sgfpt/registry.hpp)
+  AnyParams law_params;     // a law other than fpt: its Params
   double period = 1e-3;  // T, paper Table II
   Response response = Response::end_of_cycle;
   ModelConfig model;
@@ -137,11 +154,11 @@ struct ExperimentConfig {
   std::string name;
   std::string description;
   double duration = 10.0;
-  PlantParams plant;
-  std::array<NominalCoordinate, 2> trajectory;
-  // Resolved: the nominal q(0), dq(0) when the descriptor gives none.
-  std::array<double, 2> initial_q{0.0, 0.0};
-  std::array<double, 2> initial_qdot{0.0, 0.0};
+  PlantConfig plant;
+  std::vector<NominalCoordinate> trajectory = std::vector<NominalCoordinate>(2);  // one per joint
+  // Resolved: the nominal q(0), dq(0) when the descriptor gives none. One per joint.
+  std::vector<double> initial_q{0.0, 0.0};
+  std::vector<double> initial_qdot{0.0, 0.0};
   double lambda = 4.0;  // paper Table II
   ControllerConfig controller;
   IntegratorConfig integrator;

@@ -1,7 +1,10 @@
-// The adaptive controller of one control cycle (SPEC 3–6): kinematic block, adaptive
-// deformation, tuner and approximate model. Holds the controller's memory (r_{k−1}, eint, α).
+// The law `fpt` (docs/mathematics.md §3–7): kinematic block, adaptive deformation (none | sgfpt
+// | rfpt), tuner and approximate model. Holds the controller's memory (r_{k−1}, eint, α).
 #pragma once
 
+#include <memory>
+#include <string_view>
+#include <utility>
 #include <variant>
 
 #include "sgfpt/adaptation/forgetting_buffer.hpp"
@@ -9,41 +12,67 @@
 #include "sgfpt/adaptation/sgfpt.hpp"
 #include "sgfpt/config.hpp"
 #include "sgfpt/kinematics.hpp"
+#include "sgfpt/law/law.hpp"
 #include "sgfpt/model/approximate_model.hpp"
+#include "sgfpt/model/model.hpp"
 #include "sgfpt/trajectory.hpp"
 
 namespace sgfpt {
 
+template <int N>
 struct ControlOutput {
-  Vec2 desired;   // ddqDes_k
-  Vec2 deformed;  // r_k (ddqDef)
-  Vec2 Q;         // torque held over [t_k, t_{k+1})
-  Vec2 alpha;     // the α used in this cycle
-  Vec2 buffer;    // the forgetting buffer after this cycle's update
+  Vec<N> desired;   // ddqDes_k
+  Vec<N> deformed;  // r_k (ddqDef)
+  Vec<N> Q;         // torque held over [t_k, t_{k+1})
+  Vec<N> alpha;     // the α used in this cycle
+  Vec<N> buffer;    // the forgetting buffer after this cycle's update
   bool in_domain = true;  // false: the sigmoid was evaluated outside its domain
 };
 
-class Controller {
+// x* of the adaptation's sigmoid: the one the Config carries when it was computed for this
+// sigmoid (the descriptor parser fills it in), else computed here; throws
+// std::invalid_argument when the sigmoid has no contractive fixed point.
+double fixed_point_of(const AdaptationConfig& a);
+
+// A model behind the Model<N> interface, for a law used with a model family it was not
+// compiled with.
+template <int N>
+class VirtualModel {
  public:
-  // SGFPT: x* is the one the Config carries when it was computed for this sigmoid (the
-  // descriptor parser fills it in), else it is computed here; throws std::invalid_argument
-  // when the sigmoid has no contractive fixed point (the descriptor layer rejects such
-  // configurations before this point).
-  Controller(const ExperimentConfig& c);
+  explicit VirtualModel(std::unique_ptr<Model<N>> m) : m_(std::move(m)) {}
+  Vec<N> torque(const Vec<N>& q, const Vec<N>& dq, const Vec<N>& r) const {
+    return m_->torque(q, dq, r);
+  }
+
+ private:
+  std::unique_ptr<Model<N>> m_;
+};
+
+// M: the concrete model type (its torque() is called directly, inlined where it can be).
+template <int N, class M>
+class FptLaw : public Law<N> {
+ public:
+  using V = Vec<N>;
+
+  FptLaw(const ExperimentConfig& c, M model)
+      : kinematics_(c.lambda, c.controller.period),
+        deformation_(deformation_of(c.controller.adaptation)),
+        tuner_(c.controller.adaptation.tuner, c.controller.adaptation.scaling),
+        model_(std::move(model)) {}
 
   // Cycle k at t_k with the measured state and the response f_{k−1} observed for r_{k−1}.
-  ControlOutput step(long k, const NominalSample& nominal, const Vec2& q, const Vec2& dq,
-                     const Vec2& f_prev) {
-    ControlOutput out;
-    out.desired = kinematics_.desired_acceleration(nominal, q, dq);
+  ControlOutput<N> compute(long k, const NominalSample<N>& nominal, const V& q, const V& dq,
+                           const V& f_prev) {
+    ControlOutput<N> out;
+    out.desired = kinematics_.desired_acceleration(nominal.q, nominal.dq, nominal.ddq, q, dq);
     out.alpha = tuner_.alpha();
     if (k == 0 || std::holds_alternative<std::monostate>(deformation_)) {  // none, or cycle 0
       out.deformed = out.desired;
-    } else if (const auto* sgfpt = std::get_if<SgfptDeformation>(&deformation_)) {
+    } else if (const auto* sgfpt = std::get_if<SgfptDeformation<N>>(&deformation_)) {
       out.deformed = sgfpt->deformed_acceleration(r_prev_, f_prev, out.desired, out.alpha,
                                                   out.in_domain);
     } else {
-      out.deformed = std::get_if<RfptDeformation>(&deformation_)
+      out.deformed = std::get_if<RfptDeformation<N>>(&deformation_)
                          ->deformed_acceleration(r_prev_, f_prev, out.desired);
     }
     tuner_.update(k, out.deformed, r_prev_);
@@ -53,15 +82,72 @@ class Controller {
     return out;
   }
 
+  LawColumns columns() const override {
+    LawColumns c;
+    for (const char* g : {"ddq{}_des", "ddq{}_def"})
+      for (std::string& s : joint_columns(g, N)) c.before.push_back(std::move(s));
+    for (const char* g : {"alpha{}", "buffer{}"})
+      for (std::string& s : joint_columns(g, N)) c.after.push_back(std::move(s));
+    return c;
+  }
+
+  LawStatus step(long k, const NominalSample<N>& nominal, const V& q, const V& dq,
+                 const V& f_prev, V& Q, double* before, double* after) override {
+    const ControlOutput<N> u = compute(k, nominal, q, dq, f_prev);
+    Q = u.Q;
+    for (int j = 0; j < N; ++j) {
+      before[j] = u.desired[j];
+      before[N + j] = u.deformed[j];
+      after[j] = u.alpha[j];
+      after[N + j] = u.buffer[j];
+    }
+    if (!u.in_domain) return LawStatus::domain_error;
+    if (!u.desired.allFinite() || !u.deformed.allFinite()) return LawStatus::not_finite;
+    return LawStatus::ok;
+  }
+
   // The adaptive deformation of the configured kind only (none: std::monostate).
-  using Deformation = std::variant<std::monostate, SgfptDeformation, RfptDeformation>;
+  using Deformation = std::variant<std::monostate, SgfptDeformation<N>, RfptDeformation<N>>;
 
  private:
-  KinematicBlock kinematics_;
+  static Deformation deformation_of(const AdaptationConfig& a) {
+    switch (a.kind) {
+      case AdaptationKind::none: break;
+      case AdaptationKind::sgfpt: return SgfptDeformation<N>(a, fixed_point_of(a));
+      case AdaptationKind::rfpt: return RfptDeformation<N>(a);
+    }
+    return std::monostate{};
+  }
+
+  KinematicBlock<N> kinematics_;
   Deformation deformation_;
-  ForgettingBufferTuner tuner_;
-  ApproximateModel model_;
-  Vec2 r_prev_ = Vec2::Zero();
+  ForgettingBufferTuner<N> tuner_;
+  M model_;
+  V r_prev_ = V::Zero();
+};
+
+// fpt with a model seen through the Model<N> interface: the registry's entry for `fpt` (the
+// simulation itself compiles fpt with each plant's own model family instead).
+template <int N>
+class FptAnyModel final : public FptLaw<N, VirtualModel<N>> {
+ public:
+  static constexpr std::string_view name = "fpt";
+  struct Params {  // fpt's settings are the descriptor's kinematics, response and adaptation
+    void fields(FieldVisitor&) {}
+    bool operator==(const Params&) const = default;
+  };
+  FptAnyModel(const ExperimentConfig& c, std::unique_ptr<Model<N>> m)
+      : FptLaw<N, VirtualModel<N>>(c, VirtualModel<N>(std::move(m))) {}
+};
+
+// The paper's controller: `fpt` on the pendulum with its model family.
+class Controller : public FptLaw<2, PendulumModel> {
+ public:
+  explicit Controller(const ExperimentConfig& c);
+  ControlOutput<2> step(long k, const NominalSample<2>& nominal, const Vec2& q, const Vec2& dq,
+                        const Vec2& f_prev) {
+    return compute(k, nominal, q, dq, f_prev);
+  }
 };
 
 }  // namespace sgfpt

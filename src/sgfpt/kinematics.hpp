@@ -1,28 +1,29 @@
-// The kinematic block: PID-type desired acceleration (paper eq. 10, SPEC 3).
+// The kinematic block: PID-type desired acceleration (paper eq. 10, docs/mathematics.md §3).
 #pragma once
 
-#include "sgfpt/plant/pendulum.hpp"
-#include "sgfpt/trajectory.hpp"
+#include "sgfpt/types.hpp"
 
 namespace sgfpt {
 
+template <int N, class T = double>
 class KinematicBlock {
  public:
+  using V = Vec<N, T>;
   KinematicBlock(double lambda, double period) : lambda_(lambda), T_(period) {}
 
-  // ddqDes_k from the nominal sample at t_k and the measured q, dq. Updates eint (eq. 10b,
+  // ddqDes_k from the nominal q, dq, ddq at t_k and the measured q, dq. Updates eint (eq. 10b,
   // rectangle rule including the current sample).
-  Vec2 desired_acceleration(const NominalSample& n, const Vec2& q, const Vec2& dq) {
-    const Vec2 e = n.q - q;                                       // eq. 10a
-    const Vec2 de = n.dq - dq;
+  V desired_acceleration(const V& qN, const V& dqN, const V& ddqN, const V& q, const V& dq) {
+    const V e = qN - q;                                           // eq. 10a
+    const V de = dqN - dq;
     eint_ += T_ * e;                                              // eq. 10b
     const double L = lambda_, L3 = L * L * L, L2x3 = 3.0 * L * L, Lx3 = 3.0 * L;
-    return n.ddq + L3 * eint_ + L2x3 * e + Lx3 * de;              // eq. 10d
+    return ddqN + L3 * eint_ + L2x3 * e + Lx3 * de;               // eq. 10d
   }
 
  private:
   double lambda_, T_;
-  Vec2 eint_ = Vec2::Zero();
+  V eint_ = V::Zero();
 };
 
 }  // namespace sgfpt

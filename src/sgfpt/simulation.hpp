@@ -1,36 +1,44 @@
-// One experiment: the control cycle of SPEC 6 driving the plant through a fixed-step
-// integrator, with rows streamed to a sink and the run's status (SPEC 1, 10).
+// One experiment: the control cycle (docs/mathematics.md §6) driving any registered plant
+// through an integrator under any registered law, with rows streamed to a sink and the run's
+// status (docs/outputs.md). Simulation is the plant-independent handle; SimulationOf<P>
+// (sgfpt/simulation_impl.hpp) is the compiled loop of one plant.
 #pragma once
 
 #include <atomic>
 #include <memory>
 #include <span>
 #include <string>
-#include <variant>
+#include <vector>
 
-#include "integrators/euler.hpp"
-#include "integrators/rk4.hpp"
-#include "integrators/semi_implicit_euler.hpp"
 #include "sgfpt/config.hpp"
-#include "sgfpt/controller.hpp"
-#include "sgfpt/metrics.hpp"
-#include "sgfpt/plant/pendulum.hpp"
-#include "sgfpt/plant/pendulum_ode.hpp"
-#include "sgfpt/trajectory.hpp"
 
 namespace sgfpt {
 
 enum class RunStatus { ok, diverged, singular, domain_error };
 const char* to_string(RunStatus s);
 
-// One row of series.csv (SPEC 10): cycle k's values.
+// One row of series.csv: cycle k's values. The spans point into the simulation's buffer and
+// are valid during RowSink::row only (copy what you keep).
 struct Row {
   long k = 0;
   double t = 0.0;
-  Vec4 x;                  // state at t_k
-  Vec2 q_nominal;          // qN(t_k)
-  ControlOutput control;   // ddqDes_k, r_k, Q_k, α, buffer
-  Vec2 response;           // f_k
+  int n = 0;                       // joints
+  std::span<const double> values;  // every column after t, in the order of the header
+  std::size_t response_at = 0;     // offset of ddq*_real in values
+  std::size_t Q_at = 0;            // offset of Q* in values
+
+  std::span<const double> x() const { return values.first(2 * static_cast<std::size_t>(n)); }
+  std::span<const double> q() const { return group(0); }
+  std::span<const double> dq() const { return group(1); }
+  std::span<const double> q_nominal() const { return group(2); }
+  std::span<const double> response() const { return values.subspan(response_at, width()); }
+  std::span<const double> Q() const { return values.subspan(Q_at, width()); }
+  // The g-th group of n columns (for fpt: 0 q, 1 dq, 2 q_nom, 3 ddq_des, 4 ddq_def, 5 ddq_real,
+  // 6 Q, 7 alpha, 8 buffer).
+  std::span<const double> group(std::size_t g) const { return values.subspan(g * width(), width()); }
+
+ private:
+  std::size_t width() const { return static_cast<std::size_t>(n); }
 };
 
 class RowSink {
@@ -46,59 +54,63 @@ struct RunSummary {
   long control_steps = 0;
   long integrator_steps = 0;
   long rhs_evaluations = 0;
-  Vec2 max_abs_error = Vec2::Zero();
-  Vec2 rms_error = Vec2::Zero();
+  std::vector<double> max_abs_error;  // one per joint
+  std::vector<double> rms_error;      // one per joint
   long metric_samples = 0;
-  Vec4 final_state = Vec4::Zero();
+  std::vector<double> final_state;    // q1..qn, dq1..dqn
   double wall_time_s = 0.0;
+};
+
+// The compiled loop of one plant behind the plant-independent handle.
+class SimulationBase {
+ public:
+  virtual ~SimulationBase() = default;
+  virtual bool step(RowSink* sink) = 0;
+  virtual void run_loop(RowSink* sink, const std::atomic<bool>* stop) = 0;
+  virtual void drive_open_loop(std::span<const double> inputs) = 0;
+  virtual bool finished() const = 0;
+  virtual long cycle() const = 0;
+  virtual long cycles_total() const = 0;
+  virtual int joints() const = 0;
+  virtual std::span<const double> state() const = 0;
+  virtual const std::vector<std::string>& header() const = 0;
+  virtual RunSummary summary() const = 0;
 };
 
 class Simulation {
  public:
+  // Throws std::invalid_argument when the plant or the law is not registered, or the law or
+  // model does not apply to the plant (the descriptor reader rejects such configurations).
   explicit Simulation(const ExperimentConfig& config);
+  ~Simulation();
+  Simulation(Simulation&&) noexcept;
+  Simulation& operator=(Simulation&&) noexcept;
 
   // One control cycle; rows go to sink (may be null) every output.every-th cycle.
   // Returns false once the run has finished or failed.
-  bool step(RowSink* sink);
+  bool step(RowSink* sink) { return impl_->step(sink); }
   // The whole run, timed. With `stop`, it ends early at the first cycle boundary where *stop is
   // true (the summary then says "running", finished() is false): how a signal stops a run.
   RunSummary run(RowSink* sink, const std::atomic<bool>* stop = nullptr);
 
-  // Open loop (SPEC 12, accuracy studies): from the next cycle on, cycle k holds the recorded
-  // Q_k = inputs[k] instead of running the controller (whose rows then show zero ddqDes, r, α
-  // and buffer), and the run ends after inputs.size() cycles at most. Not copied: `inputs`
-  // must outlive the simulation.
-  void drive_open_loop(std::span<const Vec2> inputs);
+  // Open loop (accuracy studies): from the next cycle on, cycle k holds the recorded
+  // Q_k = inputs[k n .. k n + n) instead of running the law (whose columns then show zeros),
+  // and the run ends after inputs.size() / n cycles at most. Not copied: `inputs` must outlive
+  // the simulation.
+  void drive_open_loop(std::span<const double> inputs) { impl_->drive_open_loop(inputs); }
 
-  bool finished() const { return done_; }
-  long cycle() const { return k_; }
-  long cycles_total() const { return N_; }
-  const Vec4& state() const { return x_; }
+  bool finished() const { return impl_->finished(); }
+  long cycle() const { return impl_->cycle(); }
+  long cycles_total() const { return impl_->cycles_total(); }
+  int joints() const { return impl_->joints(); }
+  std::span<const double> state() const { return impl_->state(); }  // q1..qn, dq1..dqn
+  // The series columns, "t" first (the pendulum under fpt: kSeriesHeader).
+  const std::vector<std::string>& header() const { return impl_->header(); }
   // The summary so far (final once finished()).
-  RunSummary summary() const;
+  RunSummary summary() const { return impl_->summary(); }
 
  private:
-  bool fail(RunStatus s, std::string message);
-  // Integrates x over [t, t + T] under rhs_.Q; false with a run status set on failure.
-  bool integrate(Vec4& x, long k, double t);
-  ControlOutput recorded_input(long k) const;
-
-  ExperimentConfig c_;
-  NominalTrajectory nominal_;
-  Controller controller_;
-  TrackingMetrics metrics_;
-  PendulumRhs rhs_;
-  // Chosen once from the Config; visited once per control cycle, never per substep.
-  std::variant<Euler, SemiImplicitEuler, Rk4, std::unique_ptr<SundialsStepper>> integrator_;
-  long N_, substeps_, k_ = 0, integrator_steps_ = 0;
-  double T_, dt_;
-  Vec4 x_;
-  Vec2 f_prev_ = Vec2::Zero();
-  bool done_ = false;
-  bool open_loop_ = false;
-  std::span<const Vec2> inputs_;
-  RunStatus status_ = RunStatus::ok;
-  std::string message_;
+  std::unique_ptr<SimulationBase> impl_;
 };
 
 }  // namespace sgfpt

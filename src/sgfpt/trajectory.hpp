@@ -1,28 +1,32 @@
-// Nominal trajectory qN(t) = offset + Σ a sin(ω t + φ) with analytic derivatives (SPEC 2).
+// Nominal trajectory qN_j(t) = offset + Σ a sin(ω t + φ) with analytic derivatives
+// (docs/mathematics.md §2), one coordinate per joint.
 #pragma once
 
-#include <array>
 #include <cmath>
 #include <vector>
 
 #include "sgfpt/config.hpp"
-#include "sgfpt/plant/pendulum.hpp"
+#include "sgfpt/types.hpp"
 
 namespace sgfpt {
 
+template <int N>
 struct NominalSample {
-  Vec2 q, dq, ddq;
+  Vec<N> q, dq, ddq;
 };
 
+template <int N>
 class NominalTrajectory {
  public:
-  explicit NominalTrajectory(const std::array<NominalCoordinate, 2>& coords) : c_(coords) {}
+  // coords.size() must be N (the descriptor reader guarantees it).
+  explicit NominalTrajectory(const std::vector<NominalCoordinate>& coords) : c_(coords) {}
 
-  NominalSample at(double t) const {
-    NominalSample s;
-    for (int j = 0; j < 2; ++j) {
-      double q = c_[j].offset, dq = 0.0, ddq = 0.0;
-      for (const HarmonicTerm& h : c_[j].terms) {
+  NominalSample<N> at(double t) const {
+    NominalSample<N> s;
+    for (int j = 0; j < N; ++j) {
+      const NominalCoordinate& c = c_[static_cast<std::size_t>(j)];
+      double q = c.offset, dq = 0.0, ddq = 0.0;
+      for (const HarmonicTerm& h : c.terms) {
         const double arg = h.omega * t + h.phase;
         const double sn = std::sin(arg), cs = std::cos(arg);
         q += h.amplitude * sn;
@@ -35,7 +39,7 @@ class NominalTrajectory {
   }
 
  private:
-  std::array<NominalCoordinate, 2> c_;
+  std::vector<NominalCoordinate> c_;
 };
 
 }  // namespace sgfpt

@@ -1,41 +1,51 @@
-// Tuning of 𝔄 = diag(α) by a forgetting buffer of the deformation's increments (SPEC 4.4 [R];
-// paper: fluctuations "revealed as a negative content in a forgetting buffer").
+// Tuning of 𝔄 = diag(α) by a forgetting buffer of the deformation's increments
+// (docs/mathematics.md §4.4; paper: fluctuations "revealed as a negative content in a
+// forgetting buffer").
 #pragma once
 
-#include <algorithm>
+#include <vector>
 
 #include "sgfpt/config.hpp"
-#include "sgfpt/plant/pendulum.hpp"
+#include "sgfpt/scalar.hpp"
+#include "sgfpt/types.hpp"
 
 namespace sgfpt {
 
+template <int N, class T = double>
 class ForgettingBufferTuner {
  public:
-  ForgettingBufferTuner(const TunerConfig& c, const std::array<double, 2>& initial_alpha)
-      : c_(c), alpha_(initial_alpha[0], initial_alpha[1]),
-        alpha_max_(c.alpha_max[0], c.alpha_max[1]), on_(c.kind == TunerKind::forgetting_buffer) {}
+  using V = Vec<N, T>;
+  // initial_alpha and c.alpha_max have N entries (the descriptor reader guarantees it).
+  ForgettingBufferTuner(const TunerConfig& c, const std::vector<double>& initial_alpha)
+      : c_(c), on_(c.kind == TunerKind::forgetting_buffer) {
+    for (int j = 0; j < N; ++j) {
+      alpha_[j] = initial_alpha[static_cast<std::size_t>(j)];
+      alpha_max_[j] = c.alpha_max[static_cast<std::size_t>(j)];
+    }
+  }
 
   // Called once per cycle k with r_k and r_{k−1}; the new α applies from cycle k+1 on.
-  void update(long k, const Vec2& r, const Vec2& r_prev) {
+  void update(long k, const V& r, const V& r_prev) {
     if (!on_ || k < 1) return;
-    const Vec2 d = r - r_prev;
+    const V d = r - r_prev;
     if (k >= 2) {
-      for (int j = 0; j < 2; ++j) {
+      for (int j = 0; j < N; ++j) {
         buffer_[j] = c_.beta * buffer_[j] + d[j] * d_prev_[j];
-        alpha_[j] = buffer_[j] < 0.0 ? std::max(c_.alpha_min, c_.decrease * alpha_[j])
-                                     : std::min(alpha_max_[j], c_.increase * alpha_[j]);
+        alpha_[j] = scalar::select(buffer_[j] < 0.0,
+                                   scalar::max(T(c_.alpha_min), T(c_.decrease * alpha_[j])),
+                                   scalar::min(T(alpha_max_[j]), T(c_.increase * alpha_[j])));
       }
     }
     d_prev_ = d;
   }
 
-  const Vec2& alpha() const { return alpha_; }
-  const Vec2& buffer() const { return buffer_; }
+  const V& alpha() const { return alpha_; }
+  const V& buffer() const { return buffer_; }
 
  private:
   TunerConfig c_;
-  Vec2 alpha_, alpha_max_;
-  Vec2 buffer_ = Vec2::Zero(), d_prev_ = Vec2::Zero();
+  V alpha_, alpha_max_;
+  V buffer_ = V::Zero(), d_prev_ = V::Zero();
   bool on_;
 };
 

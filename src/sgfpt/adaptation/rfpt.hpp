@@ -1,24 +1,33 @@
-// Tar's Robust Fixed Point Transformation, for comparison (SPEC 4.3).
+// Tar's Robust Fixed Point Transformation, for comparison (docs/mathematics.md §4.3).
 #pragma once
 
 #include <cmath>
 
 #include "sgfpt/config.hpp"
-#include "sgfpt/plant/pendulum.hpp"
+#include "sgfpt/scalar.hpp"
+#include "sgfpt/types.hpp"
 
 namespace sgfpt {
 
+template <int N, class T = double>
 class RfptDeformation {
  public:
+  using V = Vec<N, T>;
   explicit RfptDeformation(const AdaptationConfig& c)
       : K_(c.rfpt_K), B_(c.rfpt_B), A_(c.A), eps_(c.threshold) {}
 
-  Vec2 deformed_acceleration(const Vec2& r_prev, const Vec2& f_prev, const Vec2& desired) const {
-    const Vec2 h = f_prev - desired;
-    const double norm = h.norm();
-    if (!(norm > eps_)) return r_prev;
-    const double Bf = B_ * std::tanh(A_ * norm);
-    return (1.0 + Bf) * r_prev + Bf * K_ * h / norm;
+  V deformed_acceleration(const V& r_prev, const V& f_prev, const V& desired) const {
+    using std::tanh;
+    const V h = f_prev - desired;
+    const T norm = h.norm();  // over all N components
+    const auto active = norm > eps_;
+    if (scalar::none(active)) return r_prev;
+    const T Bf = B_ * tanh(A_ * norm);
+    const V r = (1.0 + Bf) * r_prev + Bf * K_ * h / norm;
+    if (scalar::all(active)) return r;
+    V out;
+    for (int j = 0; j < N; ++j) out[j] = scalar::select(active, r[j], r_prev[j]);
+    return out;
   }
 
  private:

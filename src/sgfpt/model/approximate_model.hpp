@@ -1,17 +1,19 @@
-// The controller's approximate dynamic model (SPEC 5): Q = Ĥ(q) r + ĥ(q, dq).
+// The pendulum's approximate models (docs/mathematics.md §5): exact, analytic, and the paper's
+// affine (III.A), soft (III.B) and fully soft (III.C) models with fuzzy μs ≈ sin, μc ≈ cos.
 #pragma once
 
 #include <cmath>
 
 #include "sgfpt/config.hpp"
 #include "sgfpt/fuzzy/fuzzy_approximator.hpp"
+#include "sgfpt/model/model.hpp"
 #include "sgfpt/plant/pendulum.hpp"
 
 namespace sgfpt {
 
-class ApproximateModel {
+class PendulumModel final : public Model<2> {
  public:
-  ApproximateModel(const ModelConfig& c, const PlantParams& plant)
+  PendulumModel(const ModelConfig& c, const PlantParams& plant)
       : kind_(c.kind),
         m_(c.kind == ModelKind::exact ? plant.m : c.m),
         L_(c.kind == ModelKind::exact ? plant.L : c.L),
@@ -20,8 +22,10 @@ class ApproximateModel {
         mus_(c.fuzzy_sin, [](double x) { return std::sin(x); }),
         muc_(c.fuzzy_cos, [](double x) { return std::cos(x); }) {}
 
+  static bool accepts(ModelKind) { return true; }
+
   // The torque that realises the (deformed) acceleration r according to the model.
-  Vec2 torque(const Vec2& q, const Vec2& dq, const Vec2& r) const {
+  Vec2 torque(const Vec2& q, const Vec2& dq, const Vec2& r) const override {
     const double mL2 = m_ * (L_ * L_);
     switch (kind_) {
       case ModelKind::exact:
@@ -39,6 +43,19 @@ class ApproximateModel {
       }
     }
     return Vec2::Constant(std::nan(""));
+  }
+
+  Mat<2> H(const Vec2& q) const override {
+    const double mL2 = m_ * (L_ * L_);
+    const double s = kind_ == ModelKind::soft || kind_ == ModelKind::fully_soft ? mus_(q[0])
+                                                                                : std::sin(q[0]);
+    Mat<2> m = Mat<2>::Zero();
+    m(0, 0) = mL2;
+    m(1, 1) = mL2 * (s * s);
+    return m;
+  }
+  Vec2 h(const Vec2& q, const Vec2& dq) const override {
+    return torque(q, dq, Vec2::Zero());  // ĥ = Ĥ·0 + ĥ
   }
 
  private:

@@ -1,61 +1,106 @@
-// The 2-DoF pendulum of paper eq. 9 (SPEC 1): H(q) ddq + h(q, dq) = Q.
+// The 2-DoF pendulum of paper eq. 9 (docs/mathematics.md §1): H(q) ddq + h(q, dq) = Q with
+// H = diag(m L², m L² sin² q1).
 #pragma once
 
 #include <cmath>
+#include <string_view>
+#include <type_traits>
+#include <vector>
 
-#include <Eigen/Core>
-
-#include "integrators/ode_system.hpp"
-#include "sgfpt/config.hpp"
+#include "sgfpt/params.hpp"
+#include "sgfpt/plant/plant.hpp"
 
 namespace sgfpt {
 
-using Vec2 = Eigen::Vector2d;
-using Vec4 = Eigen::Vector4d;  // state (q1, q2, dq1, dq2)
+struct PlantParams {  // paper Table I (exact values)
+  double m = 0.5;
+  double L = 1.5;
+  double g = 9.81;
 
-inline constexpr double kSingularSine = 1e-9;  // SPEC 1: |sin q1| below this is singular
+  void fields(FieldVisitor& v) {
+    v.number("m", m, positive);
+    v.number("L", L, positive);
+    v.number("g", g);
+  }
+  bool operator==(const PlantParams&) const = default;
+};
+
+inline constexpr double kSingularSine = 1e-9;  // |sin q1| below this is singular
 
 // h(q, dq) of eq. 9a for parameters (m, L, g) and the given sine/cosine of q1.
-inline Vec2 pendulum_h(double m, double L, double g, double s, double c, double dq1, double dq2) {
+template <class T>
+Vec<2, T> pendulum_h(double m, double L, double g, T s, T c, T dq1, T dq2) {
   const double mL2 = m * (L * L);
-  return Vec2(-mL2 * s * c * (dq2 * dq2) + m * g * L * s, 2.0 * mL2 * s * c * dq1 * dq2);
+  return Vec<2, T>(-mL2 * s * c * (dq2 * dq2) + m * g * L * s, 2.0 * mL2 * s * c * dq1 * dq2);
 }
 
 // ddq = H(q)⁻¹ (Q − h(q, dq)). Sets singular when |sin q1| < 1e-9 (then H is not invertible).
-inline Vec2 pendulum_acceleration(const PlantParams& p, double q1, double dq1, double dq2,
-                                  const Vec2& Q, bool& singular) {
-  const double s = std::sin(q1), c = std::cos(q1);
-  if (std::fabs(s) < kSingularSine) singular = true;
+template <class T>
+Vec<2, T> pendulum_acceleration(const PlantParams& p, std::type_identity_t<T> q1,
+                                std::type_identity_t<T> dq1, std::type_identity_t<T> dq2,
+                                const Vec<2, T>& Q, scalar::Mask<T>& singular) {
+  using std::cos, std::sin, scalar::abs;
+  const T s = sin(q1), c = cos(q1);
+  singular = singular | (abs(s) < kSingularSine);
   const double mL2 = p.m * (p.L * p.L);
-  const Vec2 h = pendulum_h(p.m, p.L, p.g, s, c, dq1, dq2);
-  return Vec2((Q[0] - h[0]) / mL2, (Q[1] - h[1]) / (mL2 * (s * s)));
+  const Vec<2, T> h = pendulum_h(p.m, p.L, p.g, s, c, dq1, dq2);
+  return Vec<2, T>((Q[0] - h[0]) / mL2, (Q[1] - h[1]) / (mL2 * (s * s)));
 }
 
-// The plant under a held input Q as a first-order system x' = f(x), for every integrator:
-// the fixed-step ones (templates) call operator() directly, inlined, never through the
-// vtable; SUNDIALS calls rhs() through the OdeSystem interface, which evaluates the same
-// operator(). Records (sticky) whether any evaluation met the singular configuration.
-struct PendulumRhs final : OdeSystem {
-  PendulumRhs() = default;
-  explicit PendulumRhs(const PlantParams& p) : params(p) {}
+inline Vec2 pendulum_acceleration(const PlantParams& p, double q1, double dq1, double dq2,
+                                  const Vec2& Q, bool& singular) {
+  return pendulum_acceleration<double>(p, q1, dq1, dq2, Q, singular);
+}
 
-  PlantParams params;
-  Vec2 Q = Vec2::Zero();
-  bool singular = false;
-  long evaluations = 0;
+class PendulumModel;  // sgfpt/model/approximate_model.hpp
 
-  Vec4 operator()(const Vec4& x) {
-    ++evaluations;
-    const Vec2 a = pendulum_acceleration(params, x[0], x[2], x[3], Q, singular);
-    return Vec4(x[2], x[3], a[0], a[1]);
+struct Pendulum {
+  static constexpr int dofs = 2;
+  static constexpr std::string_view name = "pendulum";
+  static constexpr std::string_view singular_condition = "|sin q1| < 1e-9";
+  using Params = PlantParams;
+  using Model = PendulumModel;  // exact, analytic, affine, soft, fully_soft
+
+  static Params model_defaults() { return {1.0, 1.0, 10.0}; }  // paper Table I (approximate)
+
+  template <class T>
+  static Vec<2, T> acceleration(const Params& p, const Vec<2, T>& q, const Vec<2, T>& dq,
+                                const Vec<2, T>& Q, scalar::Mask<T>& singular) {
+    return pendulum_acceleration(p, q[0], dq[0], dq[1], Q, singular);
   }
-
-  int dimension() const override { return 4; }
-  bool rhs(double, const double* y, double* ydot) override {
-    Eigen::Map<Vec4> out(ydot);
-    out = (*this)(Vec4(Eigen::Map<const Vec4>(y)));
-    return !singular;  // singular H: stop the integrator, the run reports it
+  // Ĥ r + ĥ with the diagonal H multiplied out (the paper's arithmetic, bit for bit).
+  template <class T>
+  static Vec<2, T> torque(const Params& p, const Vec<2, T>& q, const Vec<2, T>& dq,
+                          const Vec<2, T>& ddq) {
+    using std::cos, std::sin;
+    const T s = sin(q[0]), c = cos(q[0]);
+    const double mL2 = p.m * (p.L * p.L);
+    return Vec<2, T>(mL2 * ddq[0], mL2 * (s * s) * ddq[1]) +
+           pendulum_h(p.m, p.L, p.g, s, c, dq[0], dq[1]);
+  }
+  template <class T>
+  static Mat<2, T> H(const Params& p, const Vec<2, T>& q) {
+    using std::sin;
+    const T s = sin(q[0]);
+    const double mL2 = p.m * (p.L * p.L);
+    Mat<2, T> m = Mat<2, T>::Zero();
+    m(0, 0) = mL2;
+    m(1, 1) = mL2 * (s * s);
+    return m;
+  }
+  template <class T>
+  static Vec<2, T> h(const Params& p, const Vec<2, T>& q, const Vec<2, T>& dq) {
+    using std::cos, std::sin;
+    return pendulum_h(p.m, p.L, p.g, T(sin(q[0])), T(cos(q[0])), dq[0], dq[1]);
+  }
+  static std::vector<double> theta(const Params& p) {  // (m L², m g L)
+    return {p.m * (p.L * p.L), p.m * p.g * p.L};
   }
 };
+
+static_assert(Plant<Pendulum>);
+
+// The pendulum's right-hand side, for the tests and benchmarks that drive it directly.
+using PendulumRhs = PlantRhs<Pendulum>;
 
 }  // namespace sgfpt

@@ -1,9 +1,8 @@
-// A stepper that integrates the pendulum (PendulumRhs, through its OdeSystem interface) over one
+// A stepper that integrates any plant (its PlantRhs, through the OdeSystem interface) over one
 // control period with the SUNDIALS integrators: stop at t_{k+1}, re-initialise at t_k because
 // the input jumps there (zero-order hold the cvDisc_dns way).
 #pragma once
 
-#include <memory>
 #include <string>
 #include <variant>
 
@@ -11,7 +10,6 @@
 #include "integrators/cvode.hpp"
 #include "integrators/ode_system.hpp"
 #include "sgfpt/config.hpp"
-#include "sgfpt/plant/pendulum.hpp"
 
 namespace sgfpt {
 
@@ -21,17 +19,17 @@ std::variant<CvodeIntegrator, ArkodeIntegrator> make_sundials_integrator(const I
 
 class SundialsStepper {
  public:
-  SundialsStepper(const IntegratorConfig& c, const PlantParams& p);
+  // Keeps a reference to ode (which holds the input and records singularity): it must outlive
+  // the stepper.
+  SundialsStepper(const IntegratorConfig& c, OdeSystem& ode);
 
-  // Integrates x from t0 to t1 under the held Q. Returns false with a message on failure
-  // (the ODE's `singular` flag tells whether the plant was singular).
-  bool advance(const Vec2& Q, double t0, double t1, Vec4& x, std::string& message);
-  bool singular() const { return ode_->singular; }
+  // Integrates x[0..dimension) from t0 to t1 under the input the ODE holds. Returns false with a
+  // message on failure.
+  bool advance(double t0, double t1, double* x, std::string& message);
   long steps() const;
   long rhs_evaluations() const;
 
  private:
-  std::unique_ptr<PendulumRhs> ode_;  // stable address: the integrator keeps a reference
   std::variant<CvodeIntegrator, ArkodeIntegrator> integrator_;
 };
 

@@ -1,4 +1,4 @@
-#include "sgfpt/plant/pendulum_ode.hpp"
+#include "sgfpt/sundials_stepper.hpp"
 
 namespace sgfpt {
 
@@ -22,14 +22,13 @@ std::variant<CvodeIntegrator, ArkodeIntegrator> make_sundials_integrator(const I
   return ArkodeIntegrator(ode, s);
 }
 
-SundialsStepper::SundialsStepper(const IntegratorConfig& c, const PlantParams& p)
-    : ode_(std::make_unique<PendulumRhs>(p)), integrator_(make_sundials_integrator(c, *ode_)) {}
+SundialsStepper::SundialsStepper(const IntegratorConfig& c, OdeSystem& ode)
+    : integrator_(make_sundials_integrator(c, ode)) {}
 
-bool SundialsStepper::advance(const Vec2& Q, double t0, double t1, Vec4& x, std::string& message) {
-  ode_->Q = Q;
+bool SundialsStepper::advance(double t0, double t1, double* x, std::string& message) {
   return std::visit([&](auto& integrator) {
-    integrator.reset(t0, x.data());
-    const IntegrationStatus s = integrator.advance_to(t1, x.data());
+    integrator.reset(t0, x);
+    const IntegrationStatus s = integrator.advance_to(t1, x);
     if (!s.ok()) message = s.message;
     return s.ok();
   }, integrator_);

@@ -1,0 +1,113 @@
+// The schema of a kind's parameters (docs/extending.md): a parameter struct declares its keys,
+// ranges and — by its member initialisers — its defaults in one `fields(FieldVisitor&)`
+// function; the descriptor reader and the resolved-descriptor writer are visitors of it, so the
+// library's defaults and the descriptor's are the same values by construction.
+#pragma once
+
+#include <cstddef>
+#include <limits>
+#include <memory>
+#include <span>
+#include <string>
+#include <string_view>
+#include <typeinfo>
+#include <utility>
+
+namespace sgfpt {
+
+// The admissible values of a number: an interval, each end open or closed, maybe infinite.
+// Non-finite numbers are always rejected.
+struct Range {
+  double lo = -std::numeric_limits<double>::infinity();
+  double hi = std::numeric_limits<double>::infinity();
+  bool lo_open = false;
+  bool hi_open = false;
+  bool contains(double x) const {
+    const bool above = lo_open ? x > lo : x >= lo;
+    const bool below = hi_open ? x < hi : x <= hi;
+    return above && below;
+  }
+  std::string text() const;  // "> 0", ">= 1", "in [0, 1]", "" for any finite number
+};
+inline constexpr Range any_finite{};
+inline constexpr Range positive{0.0, std::numeric_limits<double>::infinity(), true, false};
+inline constexpr Range non_negative{0.0, std::numeric_limits<double>::infinity(), false, false};
+constexpr Range at_least(double lo) { return {lo, std::numeric_limits<double>::infinity()}; }
+
+// Visits the fields of a parameter struct. A reader overwrites a field with a valid given value
+// (reporting problems at the field's key); a writer records the current value.
+class FieldVisitor {
+ public:
+  virtual ~FieldVisitor() = default;
+  virtual void number(std::string_view key, double& value, const Range& range = any_finite) = 0;
+  virtual void integer(std::string_view key, long& value, const Range& range = any_finite) = 0;
+  // One of `names`, stored as its index.
+  virtual void choice(std::string_view key, std::size_t& index,
+                      std::span<const std::string_view> names) = 0;
+  virtual void text(std::string_view key, std::string& value) = 0;
+  // A check across fields failed (after they were visited): the reader reports `message` at
+  // `key`, a writer ignores it.
+  virtual void invalid(std::string_view key, std::string message) = 0;
+};
+
+// Type-erased parameters of one kind (a plant's, a law's, …): copyable, comparable.
+class ParamsBase {
+ public:
+  virtual ~ParamsBase() = default;
+  virtual void fields(FieldVisitor& v) = 0;
+  virtual std::unique_ptr<ParamsBase> clone() const = 0;
+  virtual bool equals(const ParamsBase& other) const = 0;
+  virtual const std::type_info& type() const = 0;
+};
+
+template <class P>
+class ParamsOf final : public ParamsBase {
+ public:
+  explicit ParamsOf(P value) : value_(std::move(value)) {}
+  void fields(FieldVisitor& v) override { value_.fields(v); }
+  std::unique_ptr<ParamsBase> clone() const override { return std::make_unique<ParamsOf>(value_); }
+  bool equals(const ParamsBase& other) const override {
+    return other.type() == typeid(P) && static_cast<const ParamsOf&>(other).value_ == value_;
+  }
+  const std::type_info& type() const override { return typeid(P); }
+  P& value() { return value_; }
+  const P& value() const { return value_; }
+
+ private:
+  P value_;
+};
+
+class AnyParams {
+ public:
+  AnyParams() = default;
+  template <class P>
+  static AnyParams of(P value) {
+    AnyParams a;
+    a.p_ = std::make_unique<ParamsOf<P>>(std::move(value));
+    return a;
+  }
+  AnyParams(const AnyParams& o) : p_(o.p_ ? o.p_->clone() : nullptr) {}
+  AnyParams(AnyParams&&) noexcept = default;
+  AnyParams& operator=(const AnyParams& o) { return *this = AnyParams(o); }
+  AnyParams& operator=(AnyParams&&) noexcept = default;
+
+  bool empty() const { return !p_; }
+  // The parameters as P; nullptr when they are not a P.
+  template <class P>
+  const P* get() const {
+    return p_ && p_->type() == typeid(P) ? &static_cast<const ParamsOf<P>*>(p_.get())->value() : nullptr;
+  }
+  template <class P>
+  P* get() {
+    return p_ && p_->type() == typeid(P) ? &static_cast<ParamsOf<P>*>(p_.get())->value() : nullptr;
+  }
+  void fields(FieldVisitor& v) { if (p_) p_->fields(v); }
+  friend bool operator==(const AnyParams& a, const AnyParams& b) {
+    return a.p_ == b.p_ || (a.p_ && b.p_ && a.p_->equals(*b.p_));
+  }
+
+ private:
+  std::unique_ptr<ParamsBase> p_;
+};
+
+}  // namespace sgfpt

@@ -1,0 +1,86 @@
+// What a plant is (docs/extending.md): H(q) ddq + h(q, dq) = Q for n joints, n a compile-time
+// constant. A plant is a struct P with
+//
+//   static constexpr int dofs;                    // n
+//   static constexpr std::string_view name;       // its `plant.kind`
+//   struct Params { …; void fields(FieldVisitor&); bool operator==(const Params&) const; };
+//   template <class T> static Vec<n, T> acceleration(const Params&, q, dq, Q, Mask<T>& singular);
+//   template <class T> static Vec<n, T> torque(const Params&, q, dq, ddq);  // H(q) ddq + h(q, dq)
+//   template <class T> static Mat<n, T> H(const Params&, q);
+//   template <class T> static Vec<n, T> h(const Params&, q, dq);
+//   static std::vector<double> theta(const Params&);  // the parameter vector θ
+//
+// and optionally `singular_condition` (the text of its singular set, for messages; a plant
+// without one is never singular), `model_defaults()` (the parameters of an `analytic` model
+// that gives none; by default Params{}) and `Model` (its own family of approximate models; by
+// default AnalyticModel<P>: `exact` and `analytic`). It becomes available by one line,
+// SGFPT_REGISTER_PLANT(P) (sgfpt/registry.hpp), or a line in builtins.cpp.
+#pragma once
+
+#include <concepts>
+#include <string_view>
+#include <vector>
+
+#include "integrators/ode_system.hpp"
+#include "sgfpt/params.hpp"
+#include "sgfpt/scalar.hpp"
+#include "sgfpt/types.hpp"
+
+namespace sgfpt {
+
+template <class P>
+concept Plant = requires(const typename P::Params& p, const Vec<P::dofs>& v, bool& s) {
+  { P::dofs } -> std::convertible_to<int>;
+  { P::name } -> std::convertible_to<std::string_view>;
+  { P::acceleration(p, v, v, v, s) } -> std::convertible_to<Vec<P::dofs>>;
+  { P::torque(p, v, v, v) } -> std::convertible_to<Vec<P::dofs>>;
+  { P::theta(p) } -> std::convertible_to<std::vector<double>>;
+} && (P::dofs >= 1 && P::dofs <= kMaxJoints);
+
+template <class P>
+constexpr std::string_view singular_condition() {
+  if constexpr (requires { P::singular_condition; }) return P::singular_condition;
+  else return {};
+}
+
+template <class P>
+typename P::Params model_defaults() {
+  if constexpr (requires { P::model_defaults(); }) return P::model_defaults();
+  else return typename P::Params{};
+}
+
+// The plant under a held input Q as a first-order system x' = f(x), x = (q, dq), for every
+// integrator: the fixed-step ones (templates) call operator() directly, inlined, never through
+// the vtable; SUNDIALS calls rhs() through the OdeSystem interface, which evaluates the same
+// operator(). Records (sticky) whether any evaluation met the singular set.
+template <class P>
+struct PlantRhs final : OdeSystem {
+  static constexpr int n = P::dofs;
+  using State = Vec<2 * n>;
+
+  PlantRhs() = default;
+  explicit PlantRhs(const typename P::Params& p) : params(p) {}
+
+  typename P::Params params;
+  Vec<n> Q = Vec<n>::Zero();
+  bool singular = false;
+  long evaluations = 0;
+
+  State operator()(const State& x) {
+    ++evaluations;
+    const Vec<n> a = P::acceleration(params, Vec<n>(x.template head<n>()),
+                                     Vec<n>(x.template tail<n>()), Q, singular);
+    State dx;
+    dx << x.template tail<n>(), a;
+    return dx;
+  }
+
+  int dimension() const override { return 2 * n; }
+  bool rhs(double, const double* y, double* ydot) override {
+    Eigen::Map<State> out(ydot);
+    out = (*this)(State(Eigen::Map<const State>(y)));
+    return !singular;  // a singular plant stops the integrator; the run reports it
+  }
+};
+
+}  // namespace sgfpt

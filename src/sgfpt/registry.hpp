@@ -1,0 +1,101 @@
+// The registries of the extension points (docs/extending.md): plants and control laws, by name.
+// A plant or law becomes available by one line: SGFPT_REGISTER_PLANT(P) /
+// SGFPT_REGISTER_LAW(L) in its own file (an executable's or a shared library's source), or a
+// line in builtins.cpp for the ones sgfpt ships.
+#pragma once
+
+#include <functional>
+#include <memory>
+#include <string>
+#include <string_view>
+#include <tuple>
+#include <utility>
+#include <vector>
+
+#include "sgfpt/config.hpp"
+#include "sgfpt/law/law.hpp"
+#include "sgfpt/model/model.hpp"
+#include "sgfpt/params.hpp"
+
+namespace sgfpt {
+
+class SimulationBase;
+
+struct PlantEntry {
+  std::string name;
+  int dofs = 0;
+  std::function<AnyParams()> default_params;  // the plant's Params{}
+  std::function<AnyParams()> model_defaults;  // an `analytic` model's parameters by default
+  std::function<bool(ModelKind)> accepts_model;
+  bool analytic_models_only = true;  // its models are AnalyticModel's exact | analytic
+  std::function<std::unique_ptr<SimulationBase>(const ExperimentConfig&)> simulate;
+};
+
+template <int N>
+using LawFactory =
+    std::function<std::unique_ptr<Law<N>>(const ExperimentConfig&, std::unique_ptr<Model<N>>)>;
+
+template <class Is>
+struct LawFactoriesOf;
+template <int... I>
+struct LawFactoriesOf<std::integer_sequence<int, I...>> {
+  using type = std::tuple<LawFactory<I + 1>...>;
+};
+// One factory per joint count 1 … kMaxJoints.
+using LawFactories = LawFactoriesOf<std::make_integer_sequence<int, kMaxJoints>>::type;
+
+struct LawEntry {
+  std::string name;
+  // Its parameters (keys of `controller` beside law, period and model); empty for fpt, whose
+  // settings are the kinematics, response and adaptation of the descriptor.
+  std::function<AnyParams()> default_params;
+  LawFactories make;
+
+  template <int N>
+  const LawFactory<N>& factory() const { return std::get<N - 1>(make); }
+};
+
+// Registration returns true (for the static initialiser of the macros); a second entry of the
+// same name throws std::logic_error.
+bool register_plant(PlantEntry e);
+bool register_law(LawEntry e);
+const PlantEntry* find_plant(std::string_view name);
+const LawEntry* find_law(std::string_view name);
+std::vector<std::string> plant_names();
+std::vector<std::string> law_names();
+
+// A law class template L<N> : Law<N> with `static constexpr std::string_view name`, a
+// `Params` type (void fields(FieldVisitor&), operator==; the same for every N) and a
+// constructor L(const ExperimentConfig&, std::unique_ptr<Model<N>>).
+template <template <int> class L>
+bool register_law() {
+  LawEntry e;
+  e.name = std::string(L<1>::name);
+  e.default_params = [] { return AnyParams::of(typename L<1>::Params{}); };
+  [&]<int... I>(std::integer_sequence<int, I...>) {
+    ((std::get<I>(e.make) = [](const ExperimentConfig& c, std::unique_ptr<Model<I + 1>> m)
+          -> std::unique_ptr<Law<I + 1>> { return std::make_unique<L<I + 1>>(c, std::move(m)); }),
+     ...);
+  }(std::make_integer_sequence<int, kMaxJoints>{});
+  return register_law(std::move(e));
+}
+
+// Registers every built-in plant and law (builtins.cpp); called by the registry before its
+// first lookup.
+void register_builtins();
+
+}  // namespace sgfpt
+
+#define SGFPT_REGISTRY_CONCAT2(a, b) a##b
+#define SGFPT_REGISTRY_CONCAT(a, b) SGFPT_REGISTRY_CONCAT2(a, b)
+// One line that makes plant P (see sgfpt/plant/plant.hpp) available as `plant.kind`. Include
+// sgfpt/simulation_impl.hpp.
+#define SGFPT_REGISTER_PLANT(P)                                                       \
+  [[maybe_unused]] static const bool SGFPT_REGISTRY_CONCAT(sgfpt_plant_registered_, \
+                                                           __LINE__) =               \
+      ::sgfpt::register_plant<P>()
+// One line that makes law template L (see register_law above) available as `controller.law`.
+#define SGFPT_REGISTER_LAW(L)                                                       \
+  [[maybe_unused]] static const bool SGFPT_REGISTRY_CONCAT(sgfpt_law_registered_, \
+                                                           __LINE__) =             \
+      ::sgfpt::register_law<L>()

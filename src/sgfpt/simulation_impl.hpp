@@ -1,0 +1,292 @@
+// The compiled control loop of one plant P (docs/mathematics.md §6–8), and its registration.
+// Include this (and the plant) in the file that registers a plant.
+#pragma once
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <type_traits>
+#include <variant>
+#include <vector>
+
+#include "integrators/euler.hpp"
+#include "integrators/rk4.hpp"
+#include "integrators/semi_implicit_euler.hpp"
+#include "sgfpt/config.hpp"
+#include "sgfpt/controller.hpp"
+#include "sgfpt/law/law.hpp"
+#include "sgfpt/metrics.hpp"
+#include "sgfpt/model/model.hpp"
+#include "sgfpt/plant/plant.hpp"
+#include "sgfpt/registry.hpp"
+#include "sgfpt/simulation.hpp"
+#include "sgfpt/sundials_stepper.hpp"
+#include "sgfpt/trajectory.hpp"
+
+namespace sgfpt {
+
+namespace simulation_detail {
+
+inline constexpr double kMaxRate = 1e6;  // |dq| above this is divergence
+
+inline std::string at_time(long k, double t) {
+  return " in control cycle " + std::to_string(k) + " (t = " + std::to_string(t) + " s)";
+}
+
+// The series columns of n joints around a law's own groups.
+std::vector<std::string> series_header(int n, const LawColumns& law);
+
+}  // namespace simulation_detail
+
+template <Plant P>
+class SimulationOf final : public SimulationBase {
+ public:
+  static constexpr int N = P::dofs;
+  using V = Vec<N>;
+  using X = Vec<2 * N>;
+  using Model = ModelOf<P>;
+
+  explicit SimulationOf(const ExperimentConfig& config)
+      : c_(config),
+        params_(config.plant.as<typename P::Params>()),
+        nominal_(config.trajectory),
+        law_(make_law(config, params_)),
+        metrics_(config.metrics_from),
+        rhs_(params_),
+        N_(control_cycle_count(config.duration, config.controller.period)),
+        substeps_(substeps_per_period(config.controller.period, config.integrator.step)),
+        T_(config.controller.period),
+        dt_(config.integrator.step) {
+    for (int j = 0; j < N; ++j) {
+      x_[j] = config.initial_q[static_cast<std::size_t>(j)];
+      x_[N + j] = config.initial_qdot[static_cast<std::size_t>(j)];
+    }
+    const LawColumns columns = law_->columns();
+    header_ = simulation_detail::series_header(N, columns);
+    before_ = columns.before.size();
+    after_ = columns.after.size();
+    values_.assign(header_.size() - 1, 0.0);
+    switch (config.integrator.kind) {
+      case IntegratorKind::euler: integrator_ = Euler{}; break;
+      case IntegratorKind::semi_implicit_euler: integrator_ = SemiImplicitEuler{}; break;
+      case IntegratorKind::rk4: integrator_ = Rk4{}; break;
+      case IntegratorKind::cvode:
+      case IntegratorKind::arkode:
+        integrator_ = std::make_unique<SundialsStepper>(config.integrator, rhs_);
+        break;
+    }
+    done_ = N_ <= 0;
+  }
+  SimulationOf(const SimulationOf&) = delete;  // the SUNDIALS stepper refers to rhs_
+  SimulationOf& operator=(const SimulationOf&) = delete;
+
+  bool step(RowSink* sink) override {
+    using simulation_detail::at_time;
+    if (done_) return false;
+    const long k = k_;
+    const double t = static_cast<double>(k) * T_;
+    const V q = x_.template head<N>(), dq = x_.template tail<N>();
+    const NominalSample<N> nominal = nominal_.at(t);
+    double* before = values_.data() + 3 * N;
+    double* after = before + before_ + 2 * N;
+
+    V Q;
+    if (open_loop_) {  // the recorded input; the law's columns show zeros
+      for (int j = 0; j < N; ++j) Q[j] = inputs_[static_cast<std::size_t>(k * N + j)];
+      std::fill(before, before + before_, 0.0);
+      std::fill(after, after + after_, 0.0);
+    } else {
+      const LawStatus s = law_->step(k, nominal, q, dq, f_prev_, Q, before, after);
+      if (s == LawStatus::domain_error)
+        return fail(RunStatus::domain_error,
+                    "the sigmoid's argument left its domain" + at_time(k, t));
+      if (s == LawStatus::not_finite)
+        return fail(RunStatus::diverged, "a control signal is not finite" + at_time(k, t));
+    }
+    if (!Q.allFinite())
+      return fail(RunStatus::diverged, "a control signal is not finite" + at_time(k, t));
+
+    // Zero-order hold: Q_k is constant while the plant is integrated over [t_k, t_{k+1}].
+    rhs_.Q = Q;
+    X x = x_;
+    if (!integrate(x, k, t)) return false;
+
+    // The response observed for r_k (docs/mathematics.md §7).
+    V f = V::Zero();
+    bool singular = false;
+    switch (c_.controller.response) {
+      case Response::end_of_cycle:
+        f = P::acceleration(params_, V(x.template head<N>()), V(x.template tail<N>()), Q, singular);
+        break;
+      case Response::start_of_cycle:
+        f = P::acceleration(params_, q, dq, Q, singular);
+        break;
+      case Response::mean:
+        f = (x.template tail<N>() - x_.template tail<N>()) / T_;
+        break;
+    }
+    if (singular)
+      return fail(RunStatus::singular, "the observed response met " +
+                                           std::string(singular_condition<P>()) + at_time(k, t));
+    if (!f.allFinite())
+      return fail(RunStatus::diverged, "the observed response is not finite" + at_time(k, t));
+
+    metrics_.add(t, nominal.q - q);
+    if (sink && k % c_.output_every == 0) {
+      double* v = values_.data();
+      for (int j = 0; j < N; ++j) {
+        v[j] = x_[j];
+        v[N + j] = x_[N + j];
+        v[2 * N + j] = nominal.q[j];
+        after[j - 2 * N] = f[j];  // ddq*_real, then Q*, just before the law's after groups
+        after[j - N] = Q[j];
+      }
+      Row row;
+      row.k = k;
+      row.t = t;
+      row.n = N;
+      row.values = values_;
+      row.response_at = static_cast<std::size_t>(3 * N) + before_;
+      row.Q_at = row.response_at + N;
+      sink->row(row);
+    }
+    x_ = x;
+    f_prev_ = f;
+    k_ = k + 1;
+    if (k_ >= N_) done_ = true;
+    return !done_;
+  }
+
+  void run_loop(RowSink* sink, const std::atomic<bool>* stop) override {
+    if (stop == nullptr) {
+      while (step(sink)) {}
+    } else {
+      while (!stop->load(std::memory_order_relaxed) && step(sink)) {}
+    }
+  }
+
+  void drive_open_loop(std::span<const double> inputs) override {
+    open_loop_ = true;
+    inputs_ = inputs;
+    N_ = std::min(N_, static_cast<long>(inputs.size() / N));
+    if (k_ >= N_) done_ = true;
+  }
+
+  bool finished() const override { return done_; }
+  long cycle() const override { return k_; }
+  long cycles_total() const override { return N_; }
+  int joints() const override { return N; }
+  std::span<const double> state() const override { return {x_.data(), 2 * N}; }
+  const std::vector<std::string>& header() const override { return header_; }
+
+  RunSummary summary() const override {
+    RunSummary s;
+    s.status = status_;
+    s.message = status_ == RunStatus::ok
+                    ? (done_ ? "completed " : "running: ") + std::to_string(k_) + " control cycles"
+                    : message_;
+    s.t_end = static_cast<double>(k_) * T_;
+    s.control_steps = k_;
+    if (const auto* sun = std::get_if<std::unique_ptr<SundialsStepper>>(&integrator_)) {
+      s.integrator_steps = (*sun)->steps();
+      s.rhs_evaluations = (*sun)->rhs_evaluations();
+    } else {
+      s.integrator_steps = integrator_steps_;
+      s.rhs_evaluations = rhs_.evaluations;
+    }
+    const V max_abs = metrics_.max_abs(), rms = metrics_.rms();
+    s.max_abs_error.assign(max_abs.data(), max_abs.data() + N);
+    s.rms_error.assign(rms.data(), rms.data() + N);
+    s.metric_samples = metrics_.count();
+    s.final_state.assign(x_.data(), x_.data() + 2 * N);
+    return s;
+  }
+
+ private:
+  static std::unique_ptr<Law<N>> make_law(const ExperimentConfig& c,
+                                          const typename P::Params& params) {
+    if (!Model::accepts(c.controller.model.kind))
+      throw std::invalid_argument("the model kind does not apply to plant '" +
+                                  std::string(P::name) + "'");
+    // fpt is compiled with the plant's own model family (its torque() inlined); every other
+    // law sees the model through the Model<N> interface.
+    if (c.controller.law == "fpt")
+      return std::make_unique<FptLaw<N, Model>>(c, Model(c.controller.model, params));
+    const LawEntry* law = find_law(c.controller.law);
+    if (!law) throw std::invalid_argument("unknown control law '" + c.controller.law + "'");
+    return law->template factory<N>()(c, std::make_unique<Model>(c.controller.model, params));
+  }
+
+  bool fail(RunStatus s, std::string message) {
+    status_ = s;
+    message_ = std::move(message);
+    done_ = true;
+    return false;
+  }
+
+  // Integrates x over [t, t + T] under rhs_.Q; false with a run status set on failure.
+  bool integrate(X& x, long k, double t) {
+    using simulation_detail::at_time;
+    const auto singular = [] { return "the plant met " + std::string(singular_condition<P>()); };
+    const bool ok = std::visit([&](auto& integrator) {
+      using I = std::decay_t<decltype(integrator)>;
+      if constexpr (std::is_same_v<I, std::unique_ptr<SundialsStepper>>) {
+        std::string why;
+        if (integrator->advance(t, static_cast<double>(k + 1) * T_, x.data(), why)) return true;
+        if (rhs_.singular) return fail(RunStatus::singular, singular() + at_time(k, t));
+        return fail(RunStatus::diverged, "the integrator failed" + at_time(k, t) + ": " + why);
+      } else {
+        for (long i = 0; i < substeps_; ++i) integrator.step(rhs_, x, dt_);
+        integrator_steps_ += substeps_;
+        if (rhs_.singular) return fail(RunStatus::singular, singular() + at_time(k, t));
+        return true;
+      }
+    }, integrator_);
+    if (!ok) return false;
+    if (!x.allFinite() || (x.template tail<N>().cwiseAbs().array() > simulation_detail::kMaxRate).any())
+      return fail(RunStatus::diverged,
+                  "the state is not finite or |dq| > 1e6 after integration" + at_time(k, t));
+    return true;
+  }
+
+  ExperimentConfig c_;
+  typename P::Params params_;
+  NominalTrajectory<N> nominal_;
+  std::unique_ptr<Law<N>> law_;
+  TrackingMetrics<N> metrics_;
+  PlantRhs<P> rhs_;
+  // Chosen once from the Config; visited once per control cycle, never per substep.
+  std::variant<Euler, SemiImplicitEuler, Rk4, std::unique_ptr<SundialsStepper>> integrator_;
+  long N_, substeps_, k_ = 0, integrator_steps_ = 0;
+  double T_, dt_;
+  X x_;
+  V f_prev_ = V::Zero();
+  bool done_ = false;
+  bool open_loop_ = false;
+  std::span<const double> inputs_;
+  RunStatus status_ = RunStatus::ok;
+  std::string message_;
+  std::vector<std::string> header_;
+  std::vector<double> values_;  // the row's columns after t
+  std::size_t before_ = 0, after_ = 0;
+};
+
+template <Plant P>
+bool register_plant() {
+  PlantEntry e;
+  e.name = std::string(P::name);
+  e.dofs = P::dofs;
+  e.default_params = [] { return AnyParams::of(typename P::Params{}); };
+  e.model_defaults = [] { return AnyParams::of(model_defaults<P>()); };
+  e.accepts_model = [](ModelKind k) { return ModelOf<P>::accepts(k); };
+  e.analytic_models_only = std::is_same_v<ModelOf<P>, AnalyticModel<P>>;
+  e.simulate = [](const ExperimentConfig& c) -> std::unique_ptr<SimulationBase> {
+    return std::make_unique<SimulationOf<P>>(c);
+  };
+  return register_plant(std::move(e));
+}
+
+}  // namespace sgfpt
