@@ -35,8 +35,9 @@ Vec<2, T> pendulum_h(double m, double L, double g, T s, T c, T dq1, T dq2) {
 }
 
 // ddq = H(q)⁻¹ (Q − h(q, dq)). Sets singular when |sin q1| < 1e-9 (then H is not invertible).
+// Inlined always: it is the innermost call of every integrator substep.
 template <class T>
-Vec<2, T> pendulum_acceleration(const PlantParams& p, std::type_identity_t<T> q1,
+[[gnu::always_inline]] inline Vec<2, T> pendulum_acceleration(const PlantParams& p, std::type_identity_t<T> q1,
                                 std::type_identity_t<T> dq1, std::type_identity_t<T> dq2,
                                 const Vec<2, T>& Q, scalar::Mask<T>& singular) {
   using std::cos, std::sin, scalar::abs;
@@ -64,9 +65,9 @@ struct Pendulum {
   static Params model_defaults() { return {1.0, 1.0, 10.0}; }  // paper Table I (approximate)
 
   template <class T>
-  static Vec<2, T> acceleration(const Params& p, const Vec<2, T>& q, const Vec<2, T>& dq,
+  [[gnu::always_inline]] static Vec<2, T> acceleration(const Params& p, const Vec<2, T>& q, const Vec<2, T>& dq,
                                 const Vec<2, T>& Q, scalar::Mask<T>& singular) {
-    return pendulum_acceleration(p, q[0], dq[0], dq[1], Q, singular);
+    return pendulum_acceleration<T>(p, q[0], dq[0], dq[1], Q, singular);
   }
   // Ĥ r + ĥ with the diagonal H multiplied out (the paper's arithmetic, bit for bit).
   template <class T>

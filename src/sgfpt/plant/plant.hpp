@@ -66,12 +66,14 @@ struct PlantRhs final : OdeSystem {
   bool singular = false;
   long evaluations = 0;
 
-  State operator()(const State& x) {
+  // Inlined always into the fixed-step integrators' loops, as the hand-written pendulum was.
+  [[gnu::always_inline]] State operator()(const State& x) {
     ++evaluations;
     const Vec<n> a = P::acceleration(params, Vec<n>(x.template head<n>()),
                                      Vec<n>(x.template tail<n>()), Q, singular);
     State dx;
-    dx << x.template tail<n>(), a;
+    dx.template head<n>() = x.template tail<n>();
+    dx.template tail<n>() = a;
     return dx;
   }
 

@@ -1,0 +1,200 @@
+// The extension points end to end: a plant (ext_oscillator.cpp) and a law (ext_pd_law.cpp),
+// each one file and one registration line, run from JSON descriptors by `sgfpt run`'s code
+// (the CLI sources linked with them), validation errors included.
+#include <cmath>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "cli_test_util.hpp"
+
+namespace {
+
+using nlohmann::json;
+namespace fs = std::filesystem;
+
+// The oscillator m ddq + c dq + k q = Q (defaults m = 2, c = 0.5, k = 3) holding q = 0 from
+// q(0) = 0.4, dq(0) = 0.
+json oscillator(const std::string& law) {
+  json d = {{"name", "ext"},
+            {"duration", 2.0},
+            {"plant", {{"kind", "test_oscillator"}}},
+            {"trajectory", {{"q1", {{"offset", 0.0}}}}},
+            {"initial_state", {{"q", {0.4}}, {"qdot", {0.0}}}},
+            {"controller", {{"law", law}, {"model", {{"kind", "exact"}}}}},
+            {"integrator", {{"kind", "rk4"}, {"step", 1e-4}}}};
+  return d;
+}
+
+struct Series {
+  std::vector<std::string> header;
+  std::vector<std::vector<double>> rows;
+  std::size_t column(const std::string& name) const {
+    for (std::size_t i = 0; i < header.size(); ++i)
+      if (header[i] == name) return i;
+    ADD_FAILURE() << "no column " << name;
+    return 0;
+  }
+};
+
+Series read_series(const fs::path& file) {
+  std::ifstream in(file);
+  Series s;
+  std::string line, cell;
+  std::getline(in, line);
+  std::stringstream h(line);
+  while (std::getline(h, cell, ',')) s.header.push_back(cell);
+  while (std::getline(in, line)) {
+    std::stringstream r(line);
+    std::vector<double> row;
+    while (std::getline(r, cell, ',')) row.push_back(std::stod(cell));
+    s.rows.push_back(row);
+  }
+  return s;
+}
+
+class Extension : public cli_test::ScratchTest {
+ protected:
+  cli_test::Result run(const json& d, const std::string& name = "d.json") {
+    const fs::path file = write(name, d.dump());
+    return sgfpt("run " + cli_test::quoted(file) + " --out " + cli_test::quoted(dir_ / "out"));
+  }
+};
+
+TEST_F(Extension, PdLawOnTheTestPlantFollowsTheCriticallyDampedSolution) {
+  // Exact model, so ddq = kp e + kd ė held per cycle; kp = 25, kd = 10: e'' + 10 e' + 25 e = 0,
+  // e(t) = e0 (1 + 5t) exp(−5t) (a double root at −5), up to the zero-order hold's O(T).
+  const cli_test::Result r = run(oscillator("test_pd"));
+  ASSERT_EQ(r.status, 0) << r.err;
+  const Series s = read_series(dir_ / "out" / "series.csv");
+  EXPECT_EQ(s.header, (std::vector<std::string>{"t", "q1", "dq1", "q1_nom", "ddq1_cmd",
+                                                "ddq1_real", "Q1"}));
+  ASSERT_EQ(s.rows.size(), 2000u);
+  for (std::size_t k : {100u, 500u, 1000u, 1999u}) {
+    const double t = s.rows[k][0], e = -s.rows[k][1];
+    const double analytic = -0.4 * (1 + 5 * t) * std::exp(-5 * t);
+    EXPECT_NEAR(e, analytic, 1e-2 * 0.4) << "t = " << t;
+  }
+  const json summary = json::parse(cli_test::slurp(dir_ / "out" / "summary.json"));
+  EXPECT_EQ(summary["status"], "ok");
+  EXPECT_EQ(summary["final_state"].size(), 2u);
+  EXPECT_EQ(summary["metrics"]["max_abs_error"].size(), 1u);
+  EXPECT_DOUBLE_EQ(summary["metrics"]["max_abs_error"][0].get<double>(), 0.4);  // e(0)
+  const json resolved = json::parse(cli_test::slurp(dir_ / "out" / "experiment.json"));
+  EXPECT_EQ(resolved["controller"]["kp"], 25.0);
+  EXPECT_EQ(resolved["plant"]["k"], 3.0);
+  EXPECT_FALSE(resolved.contains("kinematics"));
+}
+
+TEST_F(Extension, TheResolvedDescriptorRunsTheSame) {
+  json d = oscillator("test_pd");
+  d["plant"]["c"] = 0.9;
+  d["controller"]["kd"] = 7.0;
+  ASSERT_EQ(run(d).status, 0);
+  const std::string first = cli_test::slurp(dir_ / "out" / "series.csv");
+  const cli_test::Result again =
+      sgfpt("run " + cli_test::quoted(dir_ / "out" / "experiment.json") + " --out " +
+            cli_test::quoted(dir_ / "again"));
+  ASSERT_EQ(again.status, 0) << again.err;
+  EXPECT_EQ(cli_test::slurp(dir_ / "again" / "series.csv"), first);
+}
+
+TEST_F(Extension, FptOnTheTestPlantRealisesTheDeformedAcceleration) {
+  // The exact model at the start of the cycle: the observed response is r_k itself.
+  json d = oscillator("fpt");
+  d["controller"]["response"] = "start_of_cycle";
+  d["controller"]["adaptation"] = {{"kind", "sgfpt"}};
+  const cli_test::Result r = run(d);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const Series s = read_series(dir_ / "out" / "series.csv");
+  EXPECT_EQ(s.header, (std::vector<std::string>{"t", "q1", "dq1", "q1_nom", "ddq1_des",
+                                                "ddq1_def", "ddq1_real", "Q1", "alpha1",
+                                                "buffer1"}));
+  const std::size_t def = s.column("ddq1_def"), real = s.column("ddq1_real");
+  for (const auto& row : s.rows) EXPECT_NEAR(row[real], row[def], 1e-9 * (1 + std::fabs(row[def])));
+  EXPECT_LT(std::fabs(s.rows.back()[1]), 1e-2);  // it tracks q = 0
+}
+
+TEST_F(Extension, AnalyticModelDefaultsToThePlantsParameters) {
+  // Absent model keys take the plant's values, so `analytic` is exact unless told otherwise.
+  json exact = oscillator("test_pd");
+  exact["plant"]["m"] = 5.0;
+  json analytic = exact;
+  analytic["controller"]["model"] = {{"kind", "analytic"}};
+  const fs::path e = write("exact.json", exact.dump()), a = write("analytic.json", analytic.dump());
+  ASSERT_EQ(sgfpt("run " + cli_test::quoted(e) + " --out " + cli_test::quoted(dir_ / "e")).status, 0);
+  ASSERT_EQ(sgfpt("run " + cli_test::quoted(a) + " --out " + cli_test::quoted(dir_ / "a")).status, 0);
+  EXPECT_EQ(cli_test::slurp(dir_ / "a" / "series.csv"), cli_test::slurp(dir_ / "e" / "series.csv"));
+  const json resolved = json::parse(cli_test::slurp(dir_ / "a" / "experiment.json"));
+  EXPECT_EQ(resolved["controller"]["model"]["m"], 5.0);
+  EXPECT_EQ(resolved["controller"]["model"]["k"], 3.0);
+  // … and a model key given makes it differ.
+  analytic["controller"]["model"]["m"] = 4.0;
+  const fs::path a2 = write("analytic2.json", analytic.dump());
+  ASSERT_EQ(sgfpt("run " + cli_test::quoted(a2) + " --out " + cli_test::quoted(dir_ / "a2")).status, 0);
+  EXPECT_NE(cli_test::slurp(dir_ / "a2" / "series.csv"), cli_test::slurp(dir_ / "e" / "series.csv"));
+}
+
+struct BadCase {
+  const char* name;
+  const char* pointer;  // the JSON pointer the message must name
+  const char* words;    // and something it must say
+  json (*make)();
+};
+
+const BadCase kBad[] = {
+    {"UnknownPlantKey", "/plant/L", "unknown key 'L'",
+     [] { json d = oscillator("test_pd"); d["plant"]["L"] = 1.0; return d; }},
+    {"OutOfRangePlantParameter", "/plant/m", "> 0",
+     [] { json d = oscillator("test_pd"); d["plant"]["m"] = -1.0; return d; }},
+    {"TrajectoryOfAnotherJointCount", "/trajectory/q2", "unknown key 'q2'",
+     [] { json d = oscillator("test_pd"); d["trajectory"]["q2"] = {{"offset", 0}}; return d; }},
+    {"InitialStateOfTwoJoints", "/initial_state/q", "expected an array of 1 number",
+     [] { json d = oscillator("test_pd"); d["initial_state"]["q"] = {0.1, 0.2}; return d; }},
+    {"PendulumModelOnTheTestPlant", "/controller/model/kind", "does not apply to plant",
+     [] { json d = oscillator("test_pd"); d["controller"]["model"]["kind"] = "affine"; return d; }},
+    {"PendulumModelKeyOnTheTestPlant", "/controller/model/h_const", "does not apply to plant",
+     [] { json d = oscillator("test_pd"); d["controller"]["model"]["h_const"] = {1.0}; return d; }},
+    {"LawParameterOutOfRange", "/controller/kp", "> 0",
+     [] { json d = oscillator("test_pd"); d["controller"]["kp"] = 0.0; return d; }},
+    {"AdaptationWithAnotherLaw", "/controller/adaptation", "does not apply to control law 'test_pd'",
+     [] { json d = oscillator("test_pd"); d["controller"]["adaptation"] = {{"kind", "sgfpt"}}; return d; }},
+    {"KinematicsWithAnotherLaw", "/kinematics", "does not apply to control law 'test_pd'",
+     [] { json d = oscillator("test_pd"); d["kinematics"] = {{"lambda", 3.0}}; return d; }},
+    {"UnknownLaw", "/controller/law", "unknown control law 'test_pdd'; expected one of",
+     [] { json d = oscillator("test_pdd"); return d; }},
+    {"ScalingOfTwoJoints", "/controller/adaptation/scaling", "expected an array of 1 number",
+     [] { json d = oscillator("fpt"); d["controller"]["adaptation"] = {{"kind", "sgfpt"}, {"scaling", {1.0, 1.0}}}; return d; }},
+};
+
+class BadExtension : public Extension, public ::testing::WithParamInterface<BadCase> {};
+
+TEST_P(BadExtension, IsRejectedWithItsPointerAndExitTwo) {
+  const cli_test::Result r = run(GetParam().make());
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find(GetParam().pointer), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find(GetParam().words), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir_ / "out"));
+}
+
+INSTANTIATE_TEST_SUITE_P(Cases, BadExtension, ::testing::ValuesIn(kBad),
+                         [](const auto& c) { return std::string(c.param.name); });
+
+TEST_F(Extension, PlainSgfptDoesNotKnowTheTestKinds) {
+  const fs::path file = write("d.json", oscillator("test_pd").dump());
+  const std::string cmd = "timeout 60 " + cli_test::quoted(SGFPT_PLAIN_EXE) + " run " +
+                          cli_test::quoted(file) + " --out " + cli_test::quoted(dir_ / "out") +
+                          " 2> " + cli_test::quoted(dir_ / "err.txt");
+  const int raw = std::system(cmd.c_str());
+  ASSERT_TRUE(WIFEXITED(raw));
+  EXPECT_EQ(WEXITSTATUS(raw), 2);
+  const std::string err = cli_test::slurp(dir_ / "err.txt");
+  EXPECT_NE(err.find("/plant/kind"), std::string::npos) << err;
+  EXPECT_NE(err.find("unknown plant kind 'test_oscillator'"), std::string::npos) << err;
+}
+
+}  // namespace
