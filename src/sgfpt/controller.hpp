@@ -61,7 +61,8 @@ class FptLaw : public Law<N> {
         model_(std::move(model)) {}
 
   // Cycle k at t_k with the measured state and the response f_{k−1} observed for r_{k−1}.
-  ControlOutput<N> compute(long k, const NominalSample<N>& nominal, const V& q, const V& dq,
+  [[gnu::always_inline]] ControlOutput<N> compute(long k, const NominalSample<N>& nominal,
+                                                 const V& q, const V& dq,
                            const V& f_prev) {
     ControlOutput<N> out;
     out.desired = kinematics_.desired_acceleration(nominal.q, nominal.dq, nominal.ddq, q, dq);
@@ -95,11 +96,13 @@ class FptLaw : public Law<N> {
                  const V& f_prev, V& Q, double* before, double* after) override {
     const ControlOutput<N> u = compute(k, nominal, q, dq, f_prev);
     Q = u.Q;
-    for (int j = 0; j < N; ++j) {
-      before[j] = u.desired[j];
-      before[N + j] = u.deformed[j];
-      after[j] = u.alpha[j];
-      after[N + j] = u.buffer[j];
+    if (before != nullptr) {
+      for (int j = 0; j < N; ++j) {
+        before[j] = u.desired[j];
+        before[N + j] = u.deformed[j];
+        after[j] = u.alpha[j];
+        after[N + j] = u.buffer[j];
+      }
     }
     if (!u.in_domain) return LawStatus::domain_error;
     if (!u.desired.allFinite() || !u.deformed.allFinite()) return LawStatus::not_finite;
@@ -144,8 +147,8 @@ class FptAnyModel final : public FptLaw<N, VirtualModel<N>> {
 class Controller : public FptLaw<2, PendulumModel> {
  public:
   explicit Controller(const ExperimentConfig& c);
-  ControlOutput<2> step(long k, const NominalSample<2>& nominal, const Vec2& q, const Vec2& dq,
-                        const Vec2& f_prev) {
+  [[gnu::always_inline]] ControlOutput<2> step(long k, const NominalSample<2>& nominal,
+                                               const Vec2& q, const Vec2& dq, const Vec2& f_prev) {
     return compute(k, nominal, q, dq, f_prev);
   }
 };

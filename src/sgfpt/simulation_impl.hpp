@@ -99,7 +99,9 @@ class SimulationOf final : public SimulationBase {
       std::fill(before, before + before_, 0.0);
       std::fill(after, after + after_, 0.0);
     } else {
-      const LawStatus s = law_->step(k, nominal, q, dq, f_prev_, Q, before, after);
+      const bool row = sink != nullptr && k % c_.output_every == 0;
+      const LawStatus s = law_->step(k, nominal, q, dq, f_prev_, Q, row ? before : nullptr,
+                                     row ? after : nullptr);
       if (s == LawStatus::domain_error)
         return fail(RunStatus::domain_error,
                     "the sigmoid's argument left its domain" + at_time(k, t));

@@ -34,7 +34,8 @@ class PdLaw final : public sgfpt::Law<N> {
                         double* before, double*) override {
     const sgfpt::Vec<N> cmd = n.ddq + p_.kp * (n.q - q) + p_.kd * (n.dq - dq);
     Q = model_->torque(q, dq, cmd);
-    for (int j = 0; j < N; ++j) before[j] = cmd[j];
+    if (before != nullptr)  // null when this cycle's row is not written
+      for (int j = 0; j < N; ++j) before[j] = cmd[j];
     return cmd.allFinite() ? sgfpt::LawStatus::ok : sgfpt::LawStatus::not_finite;
   }
 

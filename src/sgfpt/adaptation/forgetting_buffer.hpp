@@ -31,9 +31,10 @@ class ForgettingBufferTuner {
     if (k >= 2) {
       for (int j = 0; j < N; ++j) {
         buffer_[j] = c_.beta * buffer_[j] + d[j] * d_prev_[j];
-        alpha_[j] = scalar::select(buffer_[j] < 0.0,
-                                   scalar::max(T(c_.alpha_min), T(c_.decrease * alpha_[j])),
-                                   scalar::min(T(alpha_max_[j]), T(c_.increase * alpha_[j])));
+        const auto fluctuating = buffer_[j] < 0.0;
+        const T scaled = scalar::select(fluctuating, T(c_.decrease), T(c_.increase)) * alpha_[j];
+        alpha_[j] = scalar::select(fluctuating, scalar::max(T(c_.alpha_min), scaled),
+                                   scalar::min(alpha_max_[j], scaled));
       }
     }
     d_prev_ = d;

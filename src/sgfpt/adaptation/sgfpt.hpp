@@ -21,8 +21,10 @@ class SgfptDeformation {
 
   // r_k from r_{k−1}, the observed response f_{k−1}, ddqDes_k and the scaling diag(α).
   // in_domain = false when F is undefined at its argument.
-  V deformed_acceleration(const V& r_prev, const V& f_prev, const V& desired, const V& alpha,
-                          scalar::Mask<T>& in_domain) const {
+  // Inlined always: it is one step of the control cycle (as the hand-written one was).
+  [[gnu::always_inline]] V deformed_acceleration(const V& r_prev, const V& f_prev,
+                                                 const V& desired, const V& alpha,
+                                                 scalar::Mask<T>& in_domain) const {
     const V h = f_prev - desired;  // response error, eq. 5
     in_domain = true;
     if (mode_ == DeformationMode::siso) {  // eq. 3 per component
@@ -38,11 +40,10 @@ class SgfptDeformation {
     const T norm = v.norm();            // over all N components
     const auto active = norm > eps_;
     if (scalar::none(active)) return r_prev;
-    scalar::Mask<T> ok = true;
-    const T step = F_(T(A_ * norm + x_star_), ok) - x_star_;  // eq. 6
-    in_domain = ok || !active;
+    const T step = F_(T(A_ * norm + x_star_), in_domain) - x_star_;  // eq. 6
     const V r = r_prev + step * v / norm;
-    if (scalar::all(active)) return r;
+    if (scalar::all(active)) return r;  // a double is always here
+    in_domain = in_domain || !active;   // lanes below the threshold keep r_{k−1}
     V out;
     for (int j = 0; j < N; ++j) out[j] = scalar::select(active, r[j], r_prev[j]);
     return out;

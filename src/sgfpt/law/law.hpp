@@ -40,7 +40,7 @@ class Law {
 
   // Cycle k at t_k with the measured state and the response f_{k−1} observed in the previous
   // cycle. Writes Q_k and this cycle's columns (before: columns().before.size() values, after:
-  // columns().after.size()).
+  // columns().after.size()); both are null when this cycle's row is not written.
   virtual LawStatus step(long k, const NominalSample<N>& nominal, const Vec<N>& q,
                          const Vec<N>& dq, const Vec<N>& f_prev, Vec<N>& Q, double* before,
                          double* after) = 0;
