@@ -5,6 +5,7 @@
 #include <vector>
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include "cli/command.hpp"
 #include "experiment/descriptor.hpp"
@@ -36,9 +37,8 @@ int run(const RunOptions& o) {
     fmt::print("{}: {} (t_end = {} s, {} control cycles)\n", c.name, to_string(s.status), s.t_end,
                s.control_steps);
     if (s.metric_samples)
-      fmt::print("  max |e| = ({:.3e}, {:.3e}) rad, rms = ({:.3e}, {:.3e}) rad for t >= {} s\n",
-                 s.max_abs_error[0], s.max_abs_error[1], s.rms_error[0], s.rms_error[1],
-                 c.metrics_from);
+      fmt::print("  max |e| = ({:.3e}) rad, rms = ({:.3e}) rad for t >= {} s\n",
+                 fmt::join(s.max_abs_error, ", "), fmt::join(s.rms_error, ", "), c.metrics_from);
     fmt::print("  wall time {:.3f} ms -> {}\n", s.wall_time_s * 1e3, o.out);
   }
   if (s.status != RunStatus::ok) {

@@ -177,7 +177,7 @@ void read_model(const Object& o, ModelConfig& m, const std::filesystem::path& ba
   if (plant == nullptr) return;  // the plant's kind is already an error
   if (plant->analytic_models_only) {
     // exact | analytic, with the plant's own keys defaulting to the plant's values.
-    m.params = plant_config.params;
+    m.params = plant->model_defaults ? plant->model_defaults() : plant_config.params;
     constexpr std::string_view kind[] = {"kind"};
     const std::vector<std::string> keys = detail::param_keys(m.params);
     std::vector<std::string_view> allowed(kind, kind + 1);
@@ -467,8 +467,10 @@ ExperimentConfig parse_descriptor(const json& j, const std::filesystem::path& ba
   const bool duration_ok = root.required_number("duration", c.duration, positive);
   const PlantEntry* plant = read_plant(root.object("plant"), c.plant);
   const std::size_t n = plant ? static_cast<std::size_t>(plant->dofs) : 2;
-  read_trajectory(root, c.trajectory, n);
-  read_initial_state(root.object("initial_state"), c, n);
+  if (plant != nullptr) {  // both depend on n; a bad plant kind is the one error to report
+    read_trajectory(root, c.trajectory, n);
+    read_initial_state(root.object("initial_state"), c, n);
+  }
   const Object kinematics = root.object("kinematics");
   kinematics.check_keys(kLambdaKeys);
   kinematics.number("lambda", c.lambda, positive);  // paper Table II

@@ -1,5 +1,9 @@
 #include "experiment/plot_run.hpp"
 
+#include <fstream>
+
+#include "experiment/run_writer.hpp"
+
 #include <fmt/format.h>
 
 #include "experiment/plot_data.hpp"
@@ -143,6 +147,18 @@ std::vector<Figure> run_figures(const fs::path& dir) {
     }
     throw NothingToDraw(fmt::format("{}: no data rows{}; nothing to draw",
                                     (dir / "series.csv").string(), why));
+  }
+  // The figures draw the pendulum's fpt columns; another plant or law has other columns (its
+  // figures are not drawn yet), so nothing is written for it.
+  std::ifstream in(dir / "series.csv");
+  std::string header;
+  std::getline(in, header);
+  if (header != kSeriesHeader) {
+    if (header.size() > 200) header = header.substr(0, 200) + "…";
+    throw NothingToDraw(fmt::format(
+        "{}: the run figures draw the pendulum under the law fpt (columns {}); this run has "
+        "the columns {}; nothing to draw",
+        (dir / "series.csv").string(), kSeriesHeader, header));
   }
   return {tracking_figure(r), tracking_error_figure(r), accelerations_figure(r), tuning_figure(r)};
 }

@@ -1,6 +1,8 @@
 // Expansion of a validated suite into its runs (see suite.hpp).
 #include "experiment/suite.hpp"
 
+#include "sgfpt/registry.hpp"
+
 #include <algorithm>
 #include <set>
 
@@ -139,10 +141,22 @@ void Suite::finish() {
   if (total_ == 0) issues.push_back({"", "the suite has no runs (give experiments, grid or monte_carlo)"});
   if (!issues.empty()) throw DescriptorError(std::move(issues));
 
+  // The widest plant among the runs sets summary.csv's per-joint columns.
+  const auto note_joints = [this](const nlohmann::json& d) {
+    const nlohmann::json* kind = d.is_object() && d.contains("plant") && d["plant"].is_object() &&
+                                         d["plant"].contains("kind")
+                                     ? &d["plant"]["kind"] : nullptr;
+    const PlantEntry* p = find_plant(kind && kind->is_string() ? kind->get<std::string>() : "pendulum");
+    if (p) joints_ = std::max(joints_, p->dofs);
+  };
+  joints_ = 0;
+  for (long i = 0; i < static_cast<long>(experiments_.size()); ++i) note_joints(run(i).descriptor);
+
   // Every generated descriptor is parsed before any run starts.
   std::size_t bad_runs = 0;
   for (long i = static_cast<long>(experiments_.size()); i < total_; ++i) {
     const SuiteRun r = run(i);
+    note_joints(r.descriptor);
     try {
       (void)parse_descriptor(r.descriptor);
     } catch (const DescriptorError& e) {

@@ -96,6 +96,8 @@ class Suite {
   long size() const { return total_; }
   // The varied pointers, in order of first appearance: summary.csv's value columns.
   const std::vector<std::string>& columns() const { return columns_; }
+  // The most joints of any run's plant: the per-joint metric columns of summary.csv.
+  int joints() const { return joints_ > 0 ? joints_ : 2; }
   SuiteRun run(long index) const;
   ExperimentConfig config(long index) const;  // parse_descriptor(run(index).descriptor)
   std::string run_id(long index) const;
@@ -108,6 +110,7 @@ class Suite {
 
  private:
   void finish();  // columns, counts, run id checks, validation of every run
+  int joints_ = 0;
 
   std::string name_, description_;
   std::vector<nlohmann::json> experiments_;  // resolved descriptors

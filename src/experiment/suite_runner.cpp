@@ -1,5 +1,6 @@
 #include "experiment/suite_runner.hpp"
 
+
 #include <omp.h>
 #include <unistd.h>
 
@@ -45,24 +46,29 @@ std::string csv_value(const json& v) {
 
 std::string suite_text(const Suite& suite) { return suite.resolved().dump(2) + "\n"; }
 
+
 }  // namespace
 
 std::string summary_header(const Suite& suite) {
   std::string h = "run,status";
   for (const std::string& c : suite.columns()) h.append(",").append(csv_field(c));
-  return h + ",max_abs_error_1,max_abs_error_2,rms_error_1,rms_error_2,integrator_steps,"
-             "rhs_evaluations,wall_time_s\n";
+  // One column per joint of the widest plant among the runs (a run with fewer leaves the rest
+  // empty); the pendulum's suites keep their _1, _2 columns.
+  const auto n = static_cast<std::size_t>(suite.joints());
+  for (const char* key : {"max_abs_error", "rms_error"})
+    for (std::size_t j = 1; j <= n; ++j) h += fmt::format(",{}_{}", key, j);
+  return h + ",integrator_steps,rhs_evaluations,wall_time_s\n";
 }
 
 std::string summary_row(const Suite& suite, const SuiteRun& run, const json& s) {
-  (void)suite;
+  const auto n = static_cast<std::size_t>(suite.joints());
   std::string row = csv_field(run.id);
   const auto add = [&row](const json& v) { row.append(",").append(csv_value(v)); };
   add(s.value("status", json()));
   for (const json& v : run.values) add(v);
   const json& m = s.at("metrics");
   for (const char* key : {"max_abs_error", "rms_error"})
-    for (std::size_t j = 0; j < 2; ++j) add(m.at(key).at(j));
+    for (std::size_t j = 0; j < n; ++j) add(j < m.at(key).size() ? m.at(key).at(j) : json());
   add(s.at("integrator").at("steps"));
   add(s.at("integrator").at("rhs_evaluations"));
   add(s.at("wall_time_s"));

@@ -131,14 +131,16 @@ class FptLaw : public Law<N> {
 
 // fpt with a model seen through the Model<N> interface: the registry's entry for `fpt` (the
 // simulation itself compiles fpt with each plant's own model family instead).
+struct FptParams {  // fpt's settings are the descriptor's kinematics, response and adaptation
+  void fields(FieldVisitor&) {}
+  bool operator==(const FptParams&) const = default;
+};
+
 template <int N>
 class FptAnyModel final : public FptLaw<N, VirtualModel<N>> {
  public:
   static constexpr std::string_view name = "fpt";
-  struct Params {  // fpt's settings are the descriptor's kinematics, response and adaptation
-    void fields(FieldVisitor&) {}
-    bool operator==(const Params&) const = default;
-  };
+  using Params = FptParams;
   FptAnyModel(const ExperimentConfig& c, std::unique_ptr<Model<N>> m)
       : FptLaw<N, VirtualModel<N>>(c, VirtualModel<N>(std::move(m))) {}
 };

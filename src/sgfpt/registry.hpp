@@ -9,6 +9,7 @@
 #include <string>
 #include <string_view>
 #include <tuple>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -25,7 +26,9 @@ struct PlantEntry {
   std::string name;
   int dofs = 0;
   std::function<AnyParams()> default_params;  // the plant's Params{}
-  std::function<AnyParams()> model_defaults;  // an `analytic` model's parameters by default
+  // An `analytic` model's parameters when the descriptor gives none: the plant's
+  // model_defaults() when it declares one (empty function: the descriptor's plant values).
+  std::function<AnyParams()> model_defaults;
   std::function<bool(ModelKind)> accepts_model;
   bool analytic_models_only = true;  // its models are AnalyticModel's exact | analytic
   std::function<std::unique_ptr<SimulationBase>(const ExperimentConfig&)> simulate;
@@ -73,6 +76,9 @@ bool register_law() {
   e.name = std::string(L<1>::name);
   e.default_params = [] { return AnyParams::of(typename L<1>::Params{}); };
   [&]<int... I>(std::integer_sequence<int, I...>) {
+    static_assert((std::is_same_v<typename L<1>::Params, typename L<I + 1>::Params> && ...),
+                  "a law's Params must be one type for every joint count: declare it outside "
+                  "the class template and alias it (using Params = …)");
     ((std::get<I>(e.make) = [](const ExperimentConfig& c, std::unique_ptr<Model<I + 1>> m)
           -> std::unique_ptr<Law<I + 1>> { return std::make_unique<L<I + 1>>(c, std::move(m)); }),
      ...);

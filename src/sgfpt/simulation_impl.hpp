@@ -282,7 +282,8 @@ bool register_plant() {
   e.name = std::string(P::name);
   e.dofs = P::dofs;
   e.default_params = [] { return AnyParams::of(typename P::Params{}); };
-  e.model_defaults = [] { return AnyParams::of(model_defaults<P>()); };
+  if constexpr (requires { P::model_defaults(); })
+    e.model_defaults = [] { return AnyParams::of(P::model_defaults()); };
   e.accepts_model = [](ModelKind k) { return ModelOf<P>::accepts(k); };
   e.analytic_models_only = std::is_same_v<ModelOf<P>, AnalyticModel<P>>;
   e.simulate = [](const ExperimentConfig& c) -> std::unique_ptr<SimulationBase> {

@@ -8,19 +8,21 @@
 
 namespace {
 
+struct PdParams {  // one type for every joint count
+  double kp = 25.0;
+  double kd = 10.0;
+  void fields(sgfpt::FieldVisitor& v) {
+    v.number("kp", kp, sgfpt::positive);
+    v.number("kd", kd, sgfpt::positive);
+  }
+  bool operator==(const PdParams&) const = default;
+};
+
 template <int N>
 class PdLaw final : public sgfpt::Law<N> {
  public:
   static constexpr std::string_view name = "test_pd";
-  struct Params {
-    double kp = 25.0;
-    double kd = 10.0;
-    void fields(sgfpt::FieldVisitor& v) {
-      v.number("kp", kp, sgfpt::positive);
-      v.number("kd", kd, sgfpt::positive);
-    }
-    bool operator==(const Params&) const = default;
-  };
+  using Params = PdParams;
 
   PdLaw(const sgfpt::ExperimentConfig& c, std::unique_ptr<sgfpt::Model<N>> model)
       : p_(*c.controller.law_params.get<Params>()), model_(std::move(model)) {}

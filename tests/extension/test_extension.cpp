@@ -139,6 +139,54 @@ TEST_F(Extension, AnalyticModelDefaultsToThePlantsParameters) {
   EXPECT_NE(cli_test::slurp(dir_ / "a2" / "series.csv"), cli_test::slurp(dir_ / "e" / "series.csv"));
 }
 
+TEST_F(Extension, TheTestLawRunsOnThePendulumToo) {
+  // A law is compiled for every joint count: the PD law on the paper's pendulum (n = 2).
+  const json d = {{"name", "pd_pendulum"},
+                  {"duration", 0.5},
+                  {"trajectory", {{"q1", {{"offset", 0.9}}}, {"q2", {{"offset", 0.1}}}}},
+                  {"initial_state", {{"q", {0.8, 0.0}}}},
+                  {"controller", {{"law", "test_pd"}, {"model", {{"kind", "exact"}}}}},
+                  {"integrator", {{"kind", "euler"}}}};
+  const cli_test::Result r = run(d);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const Series s = read_series(dir_ / "out" / "series.csv");
+  EXPECT_EQ(s.header, (std::vector<std::string>{"t", "q1", "q2", "dq1", "dq2", "q1_nom", "q2_nom",
+                                                "ddq1_cmd", "ddq2_cmd", "ddq1_real", "ddq2_real",
+                                                "Q1", "Q2"}));
+  // e'' + 10 e' + 25 e = 0 per joint from e(0) = (0.1, 0.1): e(0.5) = 0.1 (1 + 2.5) e^−2.5.
+  const double expected = 0.1 * 3.5 * std::exp(-2.5);
+  EXPECT_NEAR(0.9 - s.rows.back()[1], expected, 2e-2 * 0.1);
+  EXPECT_NEAR(0.1 - s.rows.back()[2], expected, 2e-2 * 0.1);
+}
+
+TEST_F(Extension, ASuiteOfTheOneJointPlantHasOneColumnPerJoint) {
+  json d = oscillator("test_pd");
+  d["duration"] = 0.2;
+  json grid = {{"name", "g"}, {"base", d}};
+  grid["parameters"]["/controller/kp"] = {16.0, 36.0};
+  const fs::path suite = write("s.suite.json", json{{"name", "s"}, {"grid", grid}}.dump());
+  const cli_test::Result r =
+      sgfpt("suite " + cli_test::quoted(suite) + " --out " + cli_test::quoted(dir_ / "so"));
+  ASSERT_EQ(r.status, 0) << r.err;
+  std::ifstream in(dir_ / "so" / "summary.csv");
+  std::string header;
+  std::getline(in, header);
+  EXPECT_NE(header.find(",max_abs_error_1,rms_error_1,"), std::string::npos) << header;
+  EXPECT_EQ(header.find("_2"), std::string::npos) << header;
+}
+
+TEST_F(Extension, RunFiguresRefuseAnotherPlantAndWriteNothing) {
+  ASSERT_EQ(run(oscillator("fpt")).status, 0);
+  std::vector<fs::path> before;
+  for (const auto& e : fs::directory_iterator(dir_ / "out")) before.push_back(e.path());
+  const cli_test::Result r = sgfpt("plot " + cli_test::quoted(dir_ / "out"));
+  EXPECT_EQ(r.status, 3) << r.err;
+  EXPECT_NE(r.err.find("nothing to draw"), std::string::npos) << r.err;
+  std::vector<fs::path> after;
+  for (const auto& e : fs::directory_iterator(dir_ / "out")) after.push_back(e.path());
+  EXPECT_EQ(after.size(), before.size());
+}
+
 struct BadCase {
   const char* name;
   const char* pointer;  // the JSON pointer the message must name
