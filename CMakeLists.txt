@@ -15,6 +15,7 @@ option(SGFPT_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(SGFPT_NATIVE "Compile for this machine's CPU (-march=native)" OFF)
 option(SGFPT_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(SGFPT_FUZZ "Build only the libFuzzer targets of fuzz/ (clang; preset fuzz)" OFF)
+option(SGFPT_MPI "Spread suites over MPI ranks (OpenMPI)" OFF)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3.11 REQUIRED)
@@ -27,42 +28,29 @@ if(SGFPT_NATIVE)
   target_compile_options(sgfpt_warnings INTERFACE -march=native)
 endif()
 
+# The libraries, one per folder, each depending only on the ones below it:
+#   sgfpt_core (src/sgfpt/) <- sgfpt_fuzzy_io <- sgfpt_io <- sgfpt_suite (+ sgfpt_suite_mpi),
+#   sgfpt_accuracy <- sgfpt_plot <- the sgfpt executable (src/cli/).
+# Every public header is included as <sgfpt/...>: src/ is the include directory of the core,
+# and integrators/ (the project's top-level folder) is reached as <sgfpt/integrators/...>
+# through a link in ${PROJECT_BINARY_DIR}/include (integrators/CMakeLists.txt).
 add_subdirectory(integrators)  # SUNDIALS CVODE/ARKODE wrappers (target sgfpt_sundials)
-
-# The core: mathematics only (no JSON, files, threads).
-add_library(sgfpt_core
-  src/sgfpt/params.cpp
-  src/sgfpt/registry.cpp
-  src/sgfpt/builtins.cpp
-  src/sgfpt/sigmoid/fixed_point.cpp
-  src/sgfpt/law/law.cpp
-  src/sgfpt/law/fpt.cpp
-  src/sgfpt/sundials_stepper.cpp
-  src/sgfpt/simulation.cpp
-)
-target_include_directories(sgfpt_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(sgfpt_core PUBLIC Eigen3::Eigen sgfpt_sundials PRIVATE sgfpt_warnings)
-
-# Descriptors, result writers: the only code that knows JSON and files.
-# Every .cpp of src/experiment belongs to it.
-file(GLOB SGFPT_EXPERIMENT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/experiment/*.cpp)
-add_library(sgfpt_experiment ${SGFPT_EXPERIMENT_SOURCES})
-target_link_libraries(sgfpt_experiment PUBLIC sgfpt_core nlohmann_json::nlohmann_json fmt::fmt PRIVATE sgfpt_warnings)
-# The version goes into output markers and --version.
-set_source_files_properties(src/experiment/output_dir.cpp PROPERTIES COMPILE_DEFINITIONS SGFPT_VERSION="${PROJECT_VERSION}")
-find_package(PkgConfig REQUIRED)  # fuzzylite: FLL/FIS files (issue 7); an imported target, so its headers are SYSTEM includes
-pkg_check_modules(FUZZYLITE REQUIRED IMPORTED_TARGET fuzzylite)
-target_link_libraries(sgfpt_experiment PUBLIC PkgConfig::FUZZYLITE)
+add_subdirectory(src/sgfpt)    # sgfpt_core and the layers above it
 
 if(SGFPT_FUZZ)  # the libraries and fuzz/ only: no CLI, tests or benchmarks (issue 8)
   add_subdirectory(fuzz)
   return()
 endif()
 
-# Each subcommand is a src/cli/cmd_*.cpp that registers itself.
+# Each subcommand is a src/cli/cmd_*.cpp that registers itself (namespace sgfpt::cli).
 file(GLOB SGFPT_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/cli/*.cpp)
 add_executable(sgfpt ${SGFPT_CLI_SOURCES})
-target_link_libraries(sgfpt PRIVATE sgfpt_experiment CLI11::CLI11 sgfpt_warnings)
+target_link_libraries(sgfpt PRIVATE sgfpt_plot sgfpt_accuracy sgfpt_suite sgfpt_io sgfpt_fuzzy_io
+                                    CLI11::CLI11 fmt::fmt sgfpt_warnings)
+if(SGFPT_MPI)
+  target_link_libraries(sgfpt PRIVATE sgfpt_suite_mpi)
+  target_compile_definitions(sgfpt PRIVATE SGFPT_WITH_MPI)
+endif()
 
 if(SGFPT_BUILD_BENCHMARKS AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/benchmarks/CMakeLists.txt)
   add_subdirectory(benchmarks)
@@ -72,6 +60,3 @@ if(SGFPT_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
-
-# Experiment suites: OpenMP, optional MPI (issue 4).
-include(cmake/suite.cmake)

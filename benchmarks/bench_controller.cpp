@@ -3,7 +3,7 @@
 #include <benchmark/benchmark.h>
 
 #include "bench_inputs.hpp"
-#include "sgfpt/controller.hpp"
+#include <sgfpt/controller.hpp>
 
 namespace {
 

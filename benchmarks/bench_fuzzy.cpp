@@ -9,7 +9,7 @@
 #include <benchmark/benchmark.h>
 #include <fl/Headers.h>
 
-#include "sgfpt/fuzzy/fuzzy_approximator.hpp"
+#include <sgfpt/fuzzy/fuzzy_approximator.hpp>
 
 namespace {
 

@@ -1,11 +1,11 @@
 #include "bench_inputs.hpp"
 
-#include "experiment/descriptor.hpp"
+#include <sgfpt/io/descriptor.hpp>
 
 namespace sgfpt::bench {
 
 ExperimentConfig paper_config(const std::string& name) {
-  return experiment::load_descriptor(std::string(SGFPT_SOURCE_DIR) + "/experiments/paper/" + name + ".json");
+  return io::load_descriptor(std::string(SGFPT_SOURCE_DIR) + "/experiments/paper/" + name + ".json");
 }
 
 namespace {

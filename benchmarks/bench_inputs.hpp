@@ -5,9 +5,9 @@
 #include <string>
 #include <vector>
 
-#include "sgfpt/config.hpp"
-#include "sgfpt/law/fpt_row.hpp"
-#include "sgfpt/simulation.hpp"
+#include <sgfpt/config.hpp>
+#include <sgfpt/law/fpt_row.hpp>
+#include <sgfpt/simulation.hpp>
 
 namespace sgfpt::bench {
 

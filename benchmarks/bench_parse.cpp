@@ -5,8 +5,8 @@
 
 #include <benchmark/benchmark.h>
 
-#include "experiment/descriptor.hpp"
-#include "experiment/descriptor_reader.hpp"
+#include <sgfpt/io/descriptor.hpp>
+#include <sgfpt/io/descriptor_reader.hpp>
 
 namespace {
 
@@ -26,11 +26,11 @@ std::string descriptor_with_terms(long n, const std::string& extra) {
 void parse_and_validate(benchmark::State& state, const std::string& text, bool valid) {
   for (auto _ : state) {
     try {
-      const nlohmann::json j = experiment::detail::parse_strict(text);
-      const ExperimentConfig c = experiment::parse_descriptor(j);
+      const nlohmann::json j = io::detail::parse_strict(text);
+      const ExperimentConfig c = io::parse_descriptor(j);
       benchmark::DoNotOptimize(c.trajectory[0].terms.data());
       if (!valid) state.SkipWithError("an invalid descriptor was accepted");
-    } catch (const experiment::DescriptorError& e) {
+    } catch (const io::DescriptorError& e) {
       benchmark::DoNotOptimize(e.issues().data());
       if (valid) state.SkipWithError(e.what());
     }

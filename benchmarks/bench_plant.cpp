@@ -2,10 +2,10 @@
 #include <benchmark/benchmark.h>
 
 #include "bench_inputs.hpp"
-#include "integrators/euler.hpp"
-#include "integrators/rk4.hpp"
-#include "integrators/semi_implicit_euler.hpp"
-#include "sgfpt/plant/pendulum.hpp"
+#include <sgfpt/integrators/euler.hpp>
+#include <sgfpt/integrators/rk4.hpp>
+#include <sgfpt/integrators/semi_implicit_euler.hpp>
+#include <sgfpt/plant/pendulum.hpp>
 
 namespace {
 

@@ -5,7 +5,7 @@
 #include <benchmark/benchmark.h>
 
 #include "bench_inputs.hpp"
-#include "experiment/run_writer.hpp"
+#include <sgfpt/io/run_writer.hpp>
 
 namespace {
 
@@ -43,7 +43,7 @@ void BM_PaperRunWithSeries(benchmark::State& state, const char* name) {
   const auto file = std::filesystem::temp_directory_path() / "sgfpt_bench_series.csv";
   for (auto _ : state) {
     Simulation sim(c);
-    experiment::CsvSeriesWriter series(file, sim.header());
+    io::CsvSeriesWriter series(file, sim.header());
     RunSummary s = sim.run(&series);
     series.close();
     benchmark::DoNotOptimize(s.final_state);

@@ -1,7 +1,7 @@
 // The robust fixed-point computation of each sigmoid generator (done once per run).
 #include <benchmark/benchmark.h>
 
-#include "sgfpt/sigmoid/fixed_point.hpp"
+#include <sgfpt/sigmoid/fixed_point.hpp>
 
 namespace {
 

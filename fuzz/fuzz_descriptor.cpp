@@ -2,7 +2,7 @@
 #include <cstddef>
 #include <cstdint>
 
-#include "fuzz/fuzz_entry.hpp"
+#include "fuzz_entry.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   (void)sgfpt::fuzz::check_descriptor({reinterpret_cast<const char*>(data), size});

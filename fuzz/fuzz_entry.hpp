@@ -22,12 +22,12 @@
 
 #include <nlohmann/json.hpp>
 
-#include "experiment/descriptor.hpp"
-#include "experiment/descriptor_error.hpp"
-#include "experiment/descriptor_reader.hpp"
-#include "experiment/resolved.hpp"
-#include "experiment/suite.hpp"
-#include "sgfpt/simulation.hpp"
+#include <sgfpt/io/descriptor.hpp>
+#include <sgfpt/io/descriptor_error.hpp>
+#include <sgfpt/io/descriptor_reader.hpp>
+#include <sgfpt/io/resolved.hpp>
+#include <sgfpt/simulation.hpp>
+#include <sgfpt/suite/suite.hpp>
 
 namespace sgfpt::fuzz {
 
@@ -105,10 +105,10 @@ inline long suite_size_estimate(const nlohmann::ordered_json& j, long cap) {
 // duplicate keys are the caller's rejections.
 inline std::optional<nlohmann::json> parse_text(std::string_view data) {
   try {
-    return experiment::detail::parse_strict(std::string(data));
+    return io::detail::parse_strict(std::string(data));
   } catch (const nlohmann::json::exception&) {
     return std::nullopt;
-  } catch (const experiment::DescriptorError&) {
+  } catch (const io::DescriptorError&) {
     return std::nullopt;
   }
 }
@@ -124,14 +124,14 @@ inline Outcome check_descriptor(std::string_view data) {
   if (names_a_path(*j)) return Outcome::skipped;
   std::optional<ExperimentConfig> c;
   try {
-    c = experiment::parse_descriptor(*j, no_directory());
-  } catch (const experiment::DescriptorError& e) {
+    c = io::parse_descriptor(*j, no_directory());
+  } catch (const io::DescriptorError& e) {
     if (e.issues().empty()) broken("a DescriptorError without issues");
     return Outcome::rejected;
   }
   // Accepted: experiment.json (the resolved form) must repeat the run (resolved.hpp).
-  const nlohmann::json resolved = experiment::to_json(*c);
-  const nlohmann::json again = experiment::to_json(experiment::parse_descriptor(resolved, no_directory()));
+  const nlohmann::json resolved = io::to_json(*c);
+  const nlohmann::json again = io::to_json(io::parse_descriptor(resolved, no_directory()));
   if (again != resolved) broken("to_json(parse_descriptor(to_json(c))) != to_json(c)");
   const Simulation sim(*c);
   if (sim.cycles_total() < 1) broken("an accepted descriptor without control cycles");
@@ -151,10 +151,10 @@ inline Outcome check_suite(std::string_view data) {
   }
   if (names_a_path(j) || suite_size_estimate(j, kSuiteBudget + 1) > kSuiteBudget)
     return Outcome::skipped;
-  std::optional<experiment::Suite> s;
+  std::optional<suite::Suite> s;
   try {
-    s = experiment::Suite::from_json(j, no_directory());
-  } catch (const experiment::DescriptorError& e) {
+    s = suite::Suite::from_json(j, no_directory());
+  } catch (const io::DescriptorError& e) {
     if (e.issues().empty()) broken("a DescriptorError without issues");
     return Outcome::rejected;
   }
@@ -165,7 +165,7 @@ inline Outcome check_suite(std::string_view data) {
     ids.push_back(s->run_id(i));
   }
   // DIR/suite.json must load to the same runs.
-  const experiment::Suite again = experiment::Suite::from_json(s->resolved(), no_directory());
+  const suite::Suite again = suite::Suite::from_json(s->resolved(), no_directory());
   if (again.size() != s->size()) broken("the resolved suite has another number of runs");
   for (long i = 0; i < again.size(); ++i)
     if (again.run_id(i) != ids[static_cast<std::size_t>(i)]) broken("the resolved suite has other run ids");

@@ -1,5 +1,7 @@
 # SUNDIALS integrators (CVODE, ARKODE ERKStep) over a generic ODE-system interface (SPEC 8).
 # The fixed-step integrators (euler, semi-implicit euler, rk4) are header-only and need no target.
+# The SUNDIALS plumbing (sundials_support.hpp, erk_tables_internal.hpp) is in namespace
+# sgfpt::integrators::detail, apart from SUNDIALS' own `sundials::`.
 find_package(SUNDIALS 6 REQUIRED)
 
 add_library(sgfpt_sundials STATIC
@@ -8,10 +10,14 @@ add_library(sgfpt_sundials STATIC
   arkode.cpp
   erk_tables.cpp
 )
-# Project root, so that #include "integrators/cvode.hpp" works.
-target_include_directories(sgfpt_sundials PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
+# This folder stays the project's top-level integrators/ and is included as
+# <sgfpt/integrators/cvode.hpp>: ${PROJECT_BINARY_DIR}/include/sgfpt/integrators is a symbolic
+# link to it, and ${PROJECT_BINARY_DIR}/include the include directory.
+file(MAKE_DIRECTORY ${PROJECT_BINARY_DIR}/include/sgfpt)
+file(CREATE_LINK ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/include/sgfpt/integrators SYMBOLIC)
+target_include_directories(sgfpt_sundials PUBLIC ${PROJECT_BINARY_DIR}/include)
 target_compile_features(sgfpt_sundials PUBLIC cxx_std_20)
-# PUBLIC: integrators/sundials_support.hpp includes SUNDIALS headers (cvode.hpp/arkode.hpp don't).
+# PUBLIC: sundials_support.hpp includes SUNDIALS headers (cvode.hpp/arkode.hpp don't).
 target_link_libraries(sgfpt_sundials
   PUBLIC
     SUNDIALS::cvode_shared

@@ -1,4 +1,4 @@
-#include "integrators/arkode.hpp"
+#include <sgfpt/integrators/arkode.hpp>
 
 #include <cmath>
 #include <limits>
@@ -6,8 +6,8 @@
 #include <stdexcept>
 #include <utility>
 
-#include "integrators/erk_tables_internal.hpp"
-#include "integrators/sundials_support.hpp"
+#include <sgfpt/integrators/erk_tables_internal.hpp>
+#include <sgfpt/integrators/sundials_support.hpp>
 
 namespace sgfpt {
 namespace {
@@ -34,7 +34,7 @@ void validate(const ArkodeIntegrator::Settings& s, const ErkTableInfo& table, in
 struct Stepper {
   bool ark = false;
   void* mem = nullptr;
-  ARKRhsFn f = &sundials::SystemBridge::rhs;
+  ARKRhsFn f = &integrators::detail::SystemBridge::rhs;
 
   int reinit(double t0, N_Vector y) const {
     return ark ? ARKStepReInit(mem, f, nullptr, t0, y) : ERKStepReInit(mem, f, t0, y);
@@ -47,8 +47,8 @@ struct Stepper {
   }
   long steps() const {
     long n = 0;
-    sundials::check_arkode(ark ? ARKStepGetNumSteps(mem, &n) : ERKStepGetNumSteps(mem, &n),
-                           "ARKStep/ERKStepGetNumSteps");
+    integrators::detail::check_arkode(ark ? ARKStepGetNumSteps(mem, &n) : ERKStepGetNumSteps(mem, &n),
+                                      "ARKStep/ERKStepGetNumSteps");
     return n;
   }
 };
@@ -58,12 +58,12 @@ struct Stepper {
 // Members are destroyed in reverse order: the ARKODE memory first, the context last.
 struct ArkodeIntegrator::Impl {
   Settings settings;
-  sundials::SystemBridge bridge;
-  sundials::Context context;
-  sundials::ButcherTable butcher;
+  integrators::detail::SystemBridge bridge;
+  integrators::detail::Context context;
+  integrators::detail::ButcherTable butcher;
   ErkTableInfo table;
-  sundials::Vector y;  // the last returned state
-  sundials::ArkodeMemory mem;
+  integrators::detail::Vector y;  // the last returned state
+  integrators::detail::ArkodeMemory mem;
   Stepper stepper;
 
   long steps_before_reinit = 0;
@@ -74,40 +74,40 @@ struct ArkodeIntegrator::Impl {
   Impl(OdeSystem& system, Settings s)
       : settings(std::move(s)),
         bridge(system),
-        context(sundials::make_context()),
-        butcher(sundials::load_erk_table(settings.table)),
-        table(sundials::table_info(settings.table, butcher.get())) {
+        context(integrators::detail::make_context()),
+        butcher(integrators::detail::load_erk_table(settings.table)),
+        table(integrators::detail::table_info(settings.table, butcher.get())) {
     const int n = bridge.dimension();
     validate(settings, table, n);
     SUNContext ctx = context.get();
-    y = sundials::make_serial_vector(n, ctx);
+    y = integrators::detail::make_serial_vector(n, ctx);
     stepper.ark = table.mishandled_by_erkstep;
     if (stepper.ark) {
-      mem = sundials::ArkodeMemory(
-          sundials::check_created(ARKStepCreate(stepper.f, nullptr, 0.0, y.get(), ctx),
-                                  "ARKStepCreate"),
-          sundials::ArkodeMemoryDeleter{true});
+      mem = integrators::detail::ArkodeMemory(
+          integrators::detail::check_created(ARKStepCreate(stepper.f, nullptr, 0.0, y.get(), ctx),
+                                             "ARKStepCreate"),
+          integrators::detail::ArkodeMemoryDeleter{true});
     } else {
-      mem = sundials::ArkodeMemory(
-          sundials::check_created(ERKStepCreate(stepper.f, 0.0, y.get(), ctx), "ERKStepCreate"),
-          sundials::ArkodeMemoryDeleter{false});
+      mem = integrators::detail::ArkodeMemory(
+          integrators::detail::check_created(ERKStepCreate(stepper.f, 0.0, y.get(), ctx), "ERKStepCreate"),
+          integrators::detail::ArkodeMemoryDeleter{false});
     }
     stepper.mem = mem.get();
     stepper.ark ? configure_arkstep(n) : configure_erkstep(n);
   }
 
   void configure_erkstep(int n) {
-    using sundials::check_arkode;
+    using integrators::detail::check_arkode;
     void* m = mem.get();
-    check_arkode(ERKStepSetErrHandlerFn(m, &sundials::SystemBridge::error_handler, &bridge),
+    check_arkode(ERKStepSetErrHandlerFn(m, &integrators::detail::SystemBridge::error_handler, &bridge),
                  "ERKStepSetErrHandlerFn");
     check_arkode(ERKStepSetUserData(m, &bridge), "ERKStepSetUserData");
     check_arkode(ERKStepSetTable(m, butcher.get()), "ERKStepSetTable");
     if (settings.atol.size() == 1) {
       check_arkode(ERKStepSStolerances(m, settings.rtol, settings.atol[0]), "ERKStepSStolerances");
     } else {
-      sundials::Vector abstol = sundials::make_serial_vector(n, context.get());
-      sundials::copy_from(abstol.get(), settings.atol.data());
+      integrators::detail::Vector abstol = integrators::detail::make_serial_vector(n, context.get());
+      integrators::detail::copy_from(abstol.get(), settings.atol.data());
       check_arkode(ERKStepSVtolerances(m, settings.rtol, abstol.get()), "ERKStepSVtolerances");
     }
     check_arkode(ERKStepSetMaxNumSteps(m, settings.max_steps), "ERKStepSetMaxNumSteps");
@@ -116,9 +116,9 @@ struct ArkodeIntegrator::Impl {
   }
 
   void configure_arkstep(int n) {
-    using sundials::check_arkode;
+    using integrators::detail::check_arkode;
     void* m = mem.get();
-    check_arkode(ARKStepSetErrHandlerFn(m, &sundials::SystemBridge::error_handler, &bridge),
+    check_arkode(ARKStepSetErrHandlerFn(m, &integrators::detail::SystemBridge::error_handler, &bridge),
                  "ARKStepSetErrHandlerFn");
     check_arkode(ARKStepSetUserData(m, &bridge), "ARKStepSetUserData");
     check_arkode(ARKStepSetTables(m, table.order, table.embedding_order, nullptr, butcher.get()),
@@ -126,8 +126,8 @@ struct ArkodeIntegrator::Impl {
     if (settings.atol.size() == 1) {
       check_arkode(ARKStepSStolerances(m, settings.rtol, settings.atol[0]), "ARKStepSStolerances");
     } else {
-      sundials::Vector abstol = sundials::make_serial_vector(n, context.get());
-      sundials::copy_from(abstol.get(), settings.atol.data());
+      integrators::detail::Vector abstol = integrators::detail::make_serial_vector(n, context.get());
+      integrators::detail::copy_from(abstol.get(), settings.atol.data());
       check_arkode(ARKStepSVtolerances(m, settings.rtol, abstol.get()), "ARKStepSVtolerances");
     }
     check_arkode(ARKStepSetMaxNumSteps(m, settings.max_steps), "ARKStepSetMaxNumSteps");
@@ -152,21 +152,21 @@ struct ArkodeIntegrator::Impl {
     double t_reached = t;
     const int flag = stepper.evolve(tout, y.get(), &t_reached, task);
     bridge.rethrow_pending();
-    sundials::copy_to(y.get(), y_out);
+    integrators::detail::copy_to(y.get(), y_out);
     t = t_reached;
     if (flag < 0)
-      return sundials::failure_status(sundials::Module::arkode, flag,
-                                      stepper.ark ? "ARKStepEvolve" : "ERKStepEvolve", t, bridge);
+      return integrators::detail::failure_status(integrators::detail::Module::arkode, flag,
+                                                 stepper.ark ? "ARKStepEvolve" : "ERKStepEvolve", t, bridge);
     return IntegrationStatus{IntegrationStatus::Code::ok, t, {}};
   }
 
   IntegrationStatus stay(double* y_out) const {
-    sundials::copy_to(y.get(), y_out);
+    integrators::detail::copy_to(y.get(), y_out);
     return IntegrationStatus{IntegrationStatus::Code::ok, t, {}};
   }
 
   void set_stop_time(double t_stop) {
-    sundials::check_arkode(stepper.set_stop_time(t_stop), "ARKStep/ERKStepSetStopTime");
+    integrators::detail::check_arkode(stepper.set_stop_time(t_stop), "ARKStep/ERKStepSetStopTime");
     stop_time_pending = true;
   }
 };
@@ -181,8 +181,8 @@ void ArkodeIntegrator::reset(double t0, const double* y0) {
   Impl& m = *impl_;
   if (!std::isfinite(t0)) throw std::invalid_argument("ArkodeIntegrator::reset: t0 not finite");
   if (m.initialized) m.steps_before_reinit += m.stepper.steps();
-  sundials::copy_from(m.y.get(), y0);
-  sundials::check_arkode(m.stepper.reinit(t0, m.y.get()), "ARKStep/ERKStepReInit");
+  integrators::detail::copy_from(m.y.get(), y0);
+  integrators::detail::check_arkode(m.stepper.reinit(t0, m.y.get()), "ARKStep/ERKStepReInit");
   m.t = t0;
   m.initialized = true;
 }

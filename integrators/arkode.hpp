@@ -13,9 +13,9 @@
 #include <string>
 #include <vector>
 
-#include "integrators/erk_tables.hpp"
-#include "integrators/integration_status.hpp"
-#include "integrators/ode_system.hpp"
+#include <sgfpt/integrators/erk_tables.hpp>
+#include <sgfpt/integrators/integration_status.hpp>
+#include <sgfpt/integrators/ode_system.hpp>
 
 namespace sgfpt {
 

@@ -1,4 +1,4 @@
-#include "integrators/cvode.hpp"
+#include <sgfpt/integrators/cvode.hpp>
 
 #include <cmath>
 #include <limits>
@@ -7,7 +7,7 @@
 #include <string>
 #include <utility>
 
-#include "integrators/sundials_support.hpp"
+#include <sgfpt/integrators/sundials_support.hpp>
 
 namespace sgfpt {
 namespace {
@@ -41,13 +41,13 @@ bool uses_newton(const Settings& s) {
 // Members are destroyed in reverse order: the CVODE memory first, the context last.
 struct CvodeIntegrator::Impl {
   Settings settings;
-  sundials::SystemBridge bridge;
-  sundials::Context context;
-  sundials::Vector y;  // the last returned state
-  sundials::Matrix matrix;
-  sundials::LinearSolver linear_solver;
-  sundials::NonlinearSolver nonlinear_solver;
-  sundials::CvodeMemory mem;
+  integrators::detail::SystemBridge bridge;
+  integrators::detail::Context context;
+  integrators::detail::Vector y;  // the last returned state
+  integrators::detail::Matrix matrix;
+  integrators::detail::LinearSolver linear_solver;
+  integrators::detail::NonlinearSolver nonlinear_solver;
+  integrators::detail::CvodeMemory mem;
 
   long steps_before_reinit = 0;
   double t = 0.0;
@@ -55,36 +55,36 @@ struct CvodeIntegrator::Impl {
   bool stop_time_pending = false;  // a stop time is set and was not reached (it persists)
 
   Impl(OdeSystem& system, Settings s)
-      : settings(std::move(s)), bridge(system), context(sundials::make_context()) {
+      : settings(std::move(s)), bridge(system), context(integrators::detail::make_context()) {
     const int n = bridge.dimension();
     validate(settings, n);
     SUNContext ctx = context.get();
-    y = sundials::make_serial_vector(n, ctx);
+    y = integrators::detail::make_serial_vector(n, ctx);
     const int lmm = settings.method == Settings::Method::adams ? CV_ADAMS : CV_BDF;
-    mem.reset(sundials::check_created(CVodeCreate(lmm, ctx), "CVodeCreate"));
+    mem.reset(integrators::detail::check_created(CVodeCreate(lmm, ctx), "CVodeCreate"));
     void* m = mem.get();
-    using sundials::check_cvode;
-    check_cvode(CVodeSetErrHandlerFn(m, &sundials::SystemBridge::error_handler, &bridge),
+    using integrators::detail::check_cvode;
+    check_cvode(CVodeSetErrHandlerFn(m, &integrators::detail::SystemBridge::error_handler, &bridge),
                 "CVodeSetErrHandlerFn");
-    check_cvode(CVodeInit(m, &sundials::SystemBridge::rhs, 0.0, y.get()), "CVodeInit");
+    check_cvode(CVodeInit(m, &integrators::detail::SystemBridge::rhs, 0.0, y.get()), "CVodeInit");
     check_cvode(CVodeSetUserData(m, &bridge), "CVodeSetUserData");
     if (settings.atol.size() == 1) {
       check_cvode(CVodeSStolerances(m, settings.rtol, settings.atol[0]), "CVodeSStolerances");
     } else {
-      sundials::Vector abstol = sundials::make_serial_vector(n, ctx);
-      sundials::copy_from(abstol.get(), settings.atol.data());
+      integrators::detail::Vector abstol = integrators::detail::make_serial_vector(n, ctx);
+      integrators::detail::copy_from(abstol.get(), settings.atol.data());
       check_cvode(CVodeSVtolerances(m, settings.rtol, abstol.get()), "CVodeSVtolerances");
     }
     check_cvode(CVodeSetMaxNumSteps(m, settings.max_steps), "CVodeSetMaxNumSteps");
     if (uses_newton(settings)) {
-      matrix = sundials::make_dense_matrix(n, ctx);
-      linear_solver = sundials::make_dense_linear_solver(y.get(), matrix.get(), ctx);
+      matrix = integrators::detail::make_dense_matrix(n, ctx);
+      linear_solver = integrators::detail::make_dense_linear_solver(y.get(), matrix.get(), ctx);
       check_cvode(CVodeSetLinearSolver(m, linear_solver.get(), matrix.get()),
                   "CVodeSetLinearSolver");
       if (bridge.system().has_jacobian())
-        check_cvode(CVodeSetJacFn(m, &sundials::SystemBridge::jacobian), "CVodeSetJacFn");
+        check_cvode(CVodeSetJacFn(m, &integrators::detail::SystemBridge::jacobian), "CVodeSetJacFn");
     } else {
-      nonlinear_solver = sundials::make_fixed_point_solver(y.get(), ctx);
+      nonlinear_solver = integrators::detail::make_fixed_point_solver(y.get(), ctx);
       check_cvode(CVodeSetNonlinearSolver(m, nonlinear_solver.get()),
                   "CVodeSetNonlinearSolver");
     }
@@ -92,7 +92,7 @@ struct CvodeIntegrator::Impl {
 
   long sundials_steps() const {
     long n = 0;
-    sundials::check_cvode(CVodeGetNumSteps(mem.get(), &n), "CVodeGetNumSteps");
+    integrators::detail::check_cvode(CVodeGetNumSteps(mem.get(), &n), "CVodeGetNumSteps");
     return n;
   }
 
@@ -117,19 +117,19 @@ struct CvodeIntegrator::Impl {
     double t_reached = t;
     const int flag = CVode(mem.get(), tout, y.get(), &t_reached, task);
     bridge.rethrow_pending();
-    sundials::copy_to(y.get(), y_out);
+    integrators::detail::copy_to(y.get(), y_out);
     t = t_reached;
-    if (flag < 0) return sundials::failure_status(sundials::Module::cvode, flag, "CVode", t, bridge);
+    if (flag < 0) return integrators::detail::failure_status(integrators::detail::Module::cvode, flag, "CVode", t, bridge);
     return IntegrationStatus{IntegrationStatus::Code::ok, t, {}};
   }
 
   IntegrationStatus stay(double* y_out) const {
-    sundials::copy_to(y.get(), y_out);
+    integrators::detail::copy_to(y.get(), y_out);
     return IntegrationStatus{IntegrationStatus::Code::ok, t, {}};
   }
 
   void set_stop_time(double t_stop) {
-    sundials::check_cvode(CVodeSetStopTime(mem.get(), t_stop), "CVodeSetStopTime");
+    integrators::detail::check_cvode(CVodeSetStopTime(mem.get(), t_stop), "CVodeSetStopTime");
     stop_time_pending = true;
   }
 };
@@ -144,8 +144,8 @@ void CvodeIntegrator::reset(double t0, const double* y0) {
   Impl& m = *impl_;
   if (!std::isfinite(t0)) throw std::invalid_argument("CvodeIntegrator::reset: t0 not finite");
   if (m.initialized) m.steps_before_reinit += m.sundials_steps();
-  sundials::copy_from(m.y.get(), y0);
-  sundials::check_cvode(CVodeReInit(m.mem.get(), t0, m.y.get()), "CVodeReInit");
+  integrators::detail::copy_from(m.y.get(), y0);
+  integrators::detail::check_cvode(CVodeReInit(m.mem.get(), t0, m.y.get()), "CVodeReInit");
   m.t = t0;
   m.initialized = true;
 }
@@ -168,8 +168,8 @@ IntegrationStatus CvodeIntegrator::interpolate_to(double t_out, double* y_out) {
   m.require_forward(t_out, "interpolate_to");
   if (t_out == m.t) return m.stay(y_out);
   if (m.stop_time_pending) {  // SUNDIALS 6.4 has no CVodeClearStopTime: move it to infinity
-    sundials::check_cvode(CVodeSetStopTime(m.mem.get(), std::numeric_limits<double>::infinity()),
-                          "CVodeSetStopTime");
+    integrators::detail::check_cvode(CVodeSetStopTime(m.mem.get(), std::numeric_limits<double>::infinity()),
+                                     "CVodeSetStopTime");
     m.stop_time_pending = false;
   }
   return m.solve(t_out, y_out, CV_NORMAL);

@@ -11,8 +11,8 @@
 #include <memory>
 #include <vector>
 
-#include "integrators/integration_status.hpp"
-#include "integrators/ode_system.hpp"
+#include <sgfpt/integrators/integration_status.hpp>
+#include <sgfpt/integrators/ode_system.hpp>
 
 namespace sgfpt {
 
@@ -34,7 +34,7 @@ class CvodeIntegrator final {
   };
 
   // Keeps a reference to system: it must outlive the integrator. Throws
-  // std::invalid_argument for bad settings, sundials::SundialsError if SUNDIALS refuses.
+  // std::invalid_argument for bad settings, integrators::detail::SundialsError if SUNDIALS refuses.
   CvodeIntegrator(OdeSystem& system, Settings settings);
   ~CvodeIntegrator();
   CvodeIntegrator(CvodeIntegrator&&) noexcept;

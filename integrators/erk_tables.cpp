@@ -1,10 +1,10 @@
-#include "integrators/erk_tables.hpp"
+#include <sgfpt/integrators/erk_tables.hpp>
 
 #include <algorithm>
 #include <sstream>
 #include <stdexcept>
 
-#include "integrators/erk_tables_internal.hpp"
+#include <sgfpt/integrators/erk_tables_internal.hpp>
 
 namespace sgfpt {
 namespace {
@@ -33,10 +33,10 @@ bool is_erk_table_name(const std::string& name) {
 }
 
 ErkTableInfo erk_table_info(const std::string& name) {
-  return sundials::table_info(name, sundials::load_erk_table(name).get());
+  return integrators::detail::table_info(name, integrators::detail::load_erk_table(name).get());
 }
 
-namespace sundials {
+namespace integrators::detail {
 
 ButcherTable load_erk_table(const std::string& name) {
   if (!is_erk_table_name(name)) {
@@ -57,5 +57,5 @@ ErkTableInfo table_info(const std::string& name, ARKodeButcherTable b) {
   return ErkTableInfo{name, s, b->q, b->d != nullptr ? b->p : 0, mishandled};
 }
 
-}  // namespace sundials
+}  // namespace integrators::detail
 }  // namespace sgfpt

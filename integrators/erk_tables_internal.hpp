@@ -3,13 +3,13 @@
 
 #include <string>
 
-#include "integrators/erk_tables.hpp"
-#include "integrators/sundials_support.hpp"
+#include <sgfpt/integrators/erk_tables.hpp>
+#include <sgfpt/integrators/sundials_support.hpp>
 
-namespace sgfpt::sundials {
+namespace sgfpt::integrators::detail {
 
 // Throws std::invalid_argument for an unknown name.
 ButcherTable load_erk_table(const std::string& name);
 ErkTableInfo table_info(const std::string& name, ARKodeButcherTable table);
 
-}  // namespace sgfpt::sundials
+}  // namespace sgfpt::integrators::detail

@@ -1,4 +1,4 @@
-#include "integrators/sundials_support.hpp"
+#include <sgfpt/integrators/sundials_support.hpp>
 
 #include <nvector/nvector_serial.h>
 #include <sunlinsol/sunlinsol_dense.h>
@@ -10,7 +10,7 @@
 #include <sstream>
 #include <utility>
 
-namespace sgfpt::sundials {
+namespace sgfpt::integrators::detail {
 namespace {
 
 // CVodeGetReturnFlagName / ERKStepGetReturnFlagName return a malloc'ed string we must free.
@@ -195,4 +195,4 @@ IntegrationStatus failure_status(Module module, int flag, const char* function, 
   return IntegrationStatus{code, t, out.str()};
 }
 
-}  // namespace sgfpt::sundials
+}  // namespace sgfpt::integrators::detail

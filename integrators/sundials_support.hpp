@@ -23,10 +23,10 @@
 #include <string>
 #include <type_traits>
 
-#include "integrators/integration_status.hpp"
-#include "integrators/ode_system.hpp"
+#include <sgfpt/integrators/integration_status.hpp>
+#include <sgfpt/integrators/ode_system.hpp>
 
-namespace sgfpt::sundials {
+namespace sgfpt::integrators::detail {
 
 static_assert(std::is_same_v<realtype, double>, "SUNDIALS must be built in double precision");
 
@@ -157,4 +157,4 @@ class SystemBridge {
 IntegrationStatus failure_status(Module module, int flag, const char* function, double t,
                                  const SystemBridge& bridge);
 
-}  // namespace sgfpt::sundials
+}  // namespace sgfpt::integrators::detail

@@ -13,20 +13,19 @@
 
 #include <gtest/gtest.h>
 
-#include "experiment/accuracy.hpp"
-#include "experiment/descriptor.hpp"
-#include "integrators/arkode.hpp"
-#include "integrators/convergence_order.hpp"
-#include "integrators/cvode.hpp"
-#include "integrators/euler.hpp"
-#include "integrators/rk4.hpp"
-#include "integrators/semi_implicit_euler.hpp"
-#include "sgfpt/sundials_stepper.hpp"
+#include <sgfpt/accuracy/accuracy.hpp>
+#include <sgfpt/integrators/arkode.hpp>
+#include <sgfpt/integrators/convergence_order.hpp>
+#include <sgfpt/integrators/cvode.hpp>
+#include <sgfpt/integrators/euler.hpp>
+#include <sgfpt/integrators/rk4.hpp>
+#include <sgfpt/integrators/semi_implicit_euler.hpp>
+#include <sgfpt/io/descriptor.hpp>
+#include <sgfpt/sundials_stepper.hpp>
 
 namespace {
 
 using namespace sgfpt;
-namespace ex = sgfpt::experiment;
 
 // ---- the integrator kinds ----
 
@@ -138,7 +137,7 @@ double oscillator_run(double setting) {
 constexpr double kPeriod = 0.2;
 
 ExperimentConfig pendulum_experiment() {
-  return ex::parse_descriptor(nlohmann::json::parse(R"({
+  return io::parse_descriptor(nlohmann::json::parse(R"({
     "name": "constant_Q", "duration": 2.0,
     "trajectory": {"q1": {"offset": 0.9, "terms": []}, "q2": {"offset": 0.0, "terms": []}},
     "initial_state": {"q": [0.95, -0.05], "qdot": [0.8, 1.0]},
@@ -151,20 +150,20 @@ const std::vector<Eigen::VectorXd>& constant_inputs() {
   return Q;
 }
 
-const ex::Trajectory& pendulum_reference() {
-  static const ex::Trajectory ref = [] {
+const accuracy::Trajectory& pendulum_reference() {
+  static const accuracy::Trajectory ref = [] {
     IntegratorConfig c = CvodeKind<CvodeMethod::adams>::config(1e-13);
     c.atol = 1e-15;
-    return ex::simulate(pendulum_experiment(), c, &constant_inputs());
+    return accuracy::simulate(pendulum_experiment(), c, &constant_inputs());
   }();
   return ref;
 }
 
 template <class Kind>
 double pendulum_run(double setting) {
-  const ex::Trajectory t = ex::simulate(pendulum_experiment(), Kind::config(setting), &constant_inputs());
+  const accuracy::Trajectory t = accuracy::simulate(pendulum_experiment(), Kind::config(setting), &constant_inputs());
   EXPECT_TRUE(t.ok()) << t.summary.message;
-  const auto e = ex::compare(t, pendulum_reference());
+  const auto e = accuracy::compare(t, pendulum_reference());
   return e ? e->max : NAN;
 }
 

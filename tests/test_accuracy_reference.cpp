@@ -16,35 +16,36 @@
 
 #include <gtest/gtest.h>
 
-#include "experiment/accuracy.hpp"
-#include "experiment/descriptor.hpp"
+#include <sgfpt/accuracy/accuracy.hpp>
+#include <sgfpt/io/descriptor.hpp>
 
 namespace {
 
-namespace ex = sgfpt::experiment;
+namespace io = sgfpt::io;
+namespace accuracy = sgfpt::accuracy;
 using sgfpt::ExperimentConfig;
 using sgfpt::IntegratorConfig;
 
 const std::string kRoot = SGFPT_SOURCE_DIR;
 
 ExperimentConfig paper(const std::string& name) {
-  return ex::load_descriptor(kRoot + "/experiments/paper/" + name + ".json");
+  return io::load_descriptor(kRoot + "/experiments/paper/" + name + ".json");
 }
 
 IntegratorConfig studies_reference() {
-  return ex::load_study(kRoot + "/experiments/studies/fully_soft_adaptive.accuracy.json").reference;
+  return accuracy::load_study(kRoot + "/experiments/studies/fully_soft_adaptive.accuracy.json").reference;
 }
 
 // max_k ||q_tight,k − q_ref,k||∞, closed loop or open loop under the reference's Q_k.
 double self_convergence(const ExperimentConfig& c, bool open_loop) {
   const IntegratorConfig ref = studies_reference();
   IntegratorConfig tight = ref;
-  tight.rtol /= ex::kSelfConvergenceFactor;
-  const ex::Trajectory r = ex::simulate(c, ref, nullptr);
+  tight.rtol /= accuracy::kSelfConvergenceFactor;
+  const accuracy::Trajectory r = accuracy::simulate(c, ref, nullptr);
   EXPECT_TRUE(r.ok()) << r.summary.message;
-  const ex::Trajectory t = ex::simulate(c, tight, open_loop ? &r.Q : nullptr);
+  const accuracy::Trajectory t = accuracy::simulate(c, tight, open_loop ? &r.Q : nullptr);
   EXPECT_TRUE(t.ok()) << t.summary.message;
-  const auto e = ex::compare(t, r);
+  const auto e = accuracy::compare(t, r);
   EXPECT_TRUE(e.has_value());
   return e ? e->max : 1.0;
 }
@@ -79,8 +80,8 @@ TEST(ReferenceSelfConvergence, ClosedLoopWithTheTunerAgreesUpToThePredictability
   const ExperimentConfig c = paper("fully_soft_adaptive");
   const IntegratorConfig ref = studies_reference();
   IntegratorConfig tight = ref;
-  tight.rtol /= ex::kSelfConvergenceFactor;
-  const ex::Trajectory r = ex::simulate(c, ref, nullptr), t = ex::simulate(c, tight, nullptr);
+  tight.rtol /= accuracy::kSelfConvergenceFactor;
+  const accuracy::Trajectory r = accuracy::simulate(c, ref, nullptr), t = accuracy::simulate(c, tight, nullptr);
   ASSERT_TRUE(r.ok()) << r.summary.message;
   ASSERT_TRUE(t.ok()) << t.summary.message;
   ASSERT_EQ(r.q.size(), t.q.size());

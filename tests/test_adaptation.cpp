@@ -3,10 +3,10 @@
 
 #include <gtest/gtest.h>
 
-#include "sgfpt/adaptation/forgetting_buffer.hpp"
-#include "sgfpt/adaptation/rfpt.hpp"
-#include "sgfpt/adaptation/sgfpt.hpp"
-#include "sgfpt/sigmoid/fixed_point.hpp"
+#include <sgfpt/adaptation/forgetting_buffer.hpp>
+#include <sgfpt/adaptation/rfpt.hpp>
+#include <sgfpt/adaptation/sgfpt.hpp>
+#include <sgfpt/sigmoid/fixed_point.hpp>
 
 using namespace sgfpt;
 

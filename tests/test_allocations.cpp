@@ -6,9 +6,9 @@
 
 #include <gtest/gtest.h>
 
-#include "experiment/descriptor.hpp"
-#include "experiment/run_writer.hpp"
-#include "sgfpt/simulation.hpp"
+#include <sgfpt/io/descriptor.hpp>
+#include <sgfpt/io/run_writer.hpp>
+#include <sgfpt/simulation.hpp>
 
 namespace {
 std::atomic<long> g_allocations{0};
@@ -34,7 +34,7 @@ struct CountingSink final : sgfpt::RowSink {
 };
 
 sgfpt::ExperimentConfig paper(const char* name) {
-  return sgfpt::experiment::load_descriptor(std::string(SGFPT_SOURCE_DIR) + "/experiments/paper/" + name);
+  return sgfpt::io::load_descriptor(std::string(SGFPT_SOURCE_DIR) + "/experiments/paper/" + name);
 }
 
 }  // namespace
@@ -59,7 +59,7 @@ TEST_P(ZeroAllocation, SteadyControlCyclesDoNotAllocate) {
 TEST_P(ZeroAllocation, StreamingSeriesToAFileDoesNotAllocatePerRow) {
   sgfpt::ExperimentConfig c = paper(GetParam());
   sgfpt::Simulation sim(c);
-  sgfpt::experiment::CsvSeriesWriter sink("/dev/null", sim.header());
+  sgfpt::io::CsvSeriesWriter sink("/dev/null", sim.header());
   for (int i = 0; i < 10; ++i) sim.step(&sink);
   const long before = g_allocations.load();
   for (int i = 0; i < 2000; ++i) ASSERT_TRUE(sim.step(&sink));

@@ -14,8 +14,8 @@
 #include "cli_test_util.hpp"
 
 #include "descriptor_cases.hpp"
-#include "experiment/descriptor.hpp"
-#include "experiment/resolved.hpp"
+#include <sgfpt/io/descriptor.hpp>
+#include <sgfpt/io/resolved.hpp>
 
 namespace {
 
@@ -53,7 +53,7 @@ TEST_F(Cli, ValidatePrintsTheResolvedDescriptor) {
   const Result r = sgfpt("validate " + quoted(write("good.json", base.dump())));
   ASSERT_EQ(r.status, 0) << r.err;
   const json printed = json::parse(r.out);
-  EXPECT_EQ(printed, sgfpt::experiment::to_json(sgfpt::experiment::parse_descriptor(base)));
+  EXPECT_EQ(printed, sgfpt::io::to_json(sgfpt::io::parse_descriptor(base)));
   EXPECT_EQ(printed["controller"]["period"], 1e-3);  // defaults filled in
 }
 

@@ -18,7 +18,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "experiment/output_dir.hpp"
+#include <sgfpt/io/output_dir.hpp>
 #include "suite_test_util.hpp"
 
 extern char** environ;
@@ -26,7 +26,7 @@ extern char** environ;
 namespace {
 
 namespace fs = std::filesystem;
-namespace ex = sgfpt::experiment;
+namespace io = sgfpt::io;
 using suite_test::read_text;
 using suite_test::write_text;
 
@@ -90,7 +90,7 @@ std::vector<std::string> entries(const fs::path& d) {
 
 bool has_temporary(const fs::path& d) {
   for (const std::string& e : entries(d))
-    if (ex::is_temporary_name(e)) return true;
+    if (io::is_temporary_name(e)) return true;
   return false;
 }
 
@@ -220,7 +220,7 @@ TEST_F(DataSafety, HomeCurrentDirectoryAncestorsAndInputDirectoriesAreRefusedEve
 
 TEST_F(DataSafety, ForcedRunReplacesItsOwnDirectoryWholeAndLeavesNothingBeside) {
   ASSERT_EQ(sh(run_args(dir() / "out"), dir()).code, 0);
-  EXPECT_EQ(ex::marker_kind(dir() / "out"), std::optional<std::string>("run"));
+  EXPECT_EQ(io::marker_kind(dir() / "out"), std::optional<std::string>("run"));
   write_text(dir() / "e.json", descriptor(0.08, 10));
   ASSERT_EQ(sh(run_args(dir() / "out") + " --force", dir()).code, 0);
   const auto summary = nlohmann::json::parse(read_text(dir() / "out" / "summary.json"));
@@ -233,7 +233,7 @@ TEST_F(DataSafety, TemporariesOfDeadProcessesAreCleanedOnlyWhenTheyAreOurs) {
   const fs::path ours = dir() / (".out.tmp-" + std::to_string(gone) + "-deadbeef");
   const fs::path foreign = dir() / (".out.tmp-" + std::to_string(gone) + "-cafebabe");
   fs::create_directories(ours);
-  ex::write_marker(ours, ex::OutputKind::run);
+  io::write_marker(ours, io::OutputKind::run);
   write_text(ours / "series.csv", "partial");
   fs::create_directories(foreign);
   write_text(foreign / "mine", "m");
@@ -293,7 +293,7 @@ TEST_F(DataSafety, ForcedSuiteKilledMidwayKeepsTheOldSuiteWhole) {
     // The new suite is built beside the old one: wait for its first complete run there.
     ASSERT_TRUE(eventually([&] {
       for (const std::string& e : entries(dir()))
-        if (ex::is_temporary_name(e) && has_complete_run(dir() / e)) return true;
+        if (io::is_temporary_name(e) && has_complete_run(dir() / e)) return true;
       return false;
     }));
     ::kill(c.pid, SIGKILL);
@@ -423,7 +423,7 @@ TEST_F(DataSafety, PlotAndFuzzyExportWriteOnlyIntoDirectoriesTheyMade) {
     r = sh("fuzzy export '" + paper.string() + "' --format fll --out fll", dir());
     EXPECT_EQ(r.code, 0) << r.err;
   }
-  EXPECT_EQ(ex::marker_kind(dir() / "fll"), std::optional<std::string>("fuzzy_export"));
+  EXPECT_EQ(io::marker_kind(dir() / "fll"), std::optional<std::string>("fuzzy_export"));
   // A bad sigmoid creates nothing.
   write_text(dir() / "bad.json", R"({"kind": "atanh_tanh", "D": "x"})");
   r = sh("plot --fixed-point bad.json --out fresh -q", dir());
@@ -521,7 +521,7 @@ TEST_F(DataSafety, ReplacingNeverEntersAMountPoint) {
   EXPECT_EQ(read_text(dir() / "precious" / "data.txt"), "x");
   // The old tree stays where the mount keeps it, under the temporary name; unmount it.
   for (const std::string& e : entries(dir()))
-    if (ex::is_temporary_name(e) && fs::exists(dir() / e / "mnt")) ::umount2((dir() / e / "mnt").c_str(), MNT_DETACH);
+    if (io::is_temporary_name(e) && fs::exists(dir() / e / "mnt")) ::umount2((dir() / e / "mnt").c_str(), MNT_DETACH);
   ::umount2((dir() / "r6" / "mnt").c_str(), MNT_DETACH);
   EXPECT_EQ(read_text(dir() / "precious" / "data.txt"), "x");
 }
@@ -557,11 +557,11 @@ TEST_F(DataSafety, StaleCleanupLeavesForeignFilesThatLookLikeTemporaries) {
 }
 
 TEST(TemporaryNames, OnlySgfptsOwnPatternIsRecognised) {
-  EXPECT_TRUE(ex::is_temporary_name(".out.tmp-123-0a1b2c3d"));
-  EXPECT_TRUE(ex::is_temporary_name(".summary.csv.tmp-9-ff"));
-  EXPECT_TRUE(ex::is_temporary_name(".run.old-77-00000000"));
-  EXPECT_EQ(ex::temporary_name_pid(".out.tmp-123-0a1b2c3d"), 123);
+  EXPECT_TRUE(io::is_temporary_name(".out.tmp-123-0a1b2c3d"));
+  EXPECT_TRUE(io::is_temporary_name(".summary.csv.tmp-9-ff"));
+  EXPECT_TRUE(io::is_temporary_name(".run.old-77-00000000"));
+  EXPECT_EQ(io::temporary_name_pid(".out.tmp-123-0a1b2c3d"), 123);
   for (const char* name : {"out.tmp-123-0a", ".out.tmp-", ".out.tmp-12", ".out.tmp-x-0a", ".out.tmp-1-XYZ",
                            ".git", ".bashrc.tmp-old", ".tmp-1-a"})
-    EXPECT_FALSE(ex::is_temporary_name(name)) << name;
+    EXPECT_FALSE(io::is_temporary_name(name)) << name;
 }

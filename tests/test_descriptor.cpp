@@ -8,15 +8,15 @@
 #include <gtest/gtest.h>
 
 #include "descriptor_cases.hpp"
-#include "experiment/descriptor.hpp"
-#include "experiment/resolved.hpp"
+#include <sgfpt/io/descriptor.hpp>
+#include <sgfpt/io/resolved.hpp>
 
 namespace {
 
 using namespace sgfpt;
-using experiment::DescriptorError;
-using experiment::parse_descriptor;
-using experiment::to_json;
+using io::DescriptorError;
+using io::parse_descriptor;
+using io::to_json;
 using nlohmann::json;
 namespace cases = sgfpt::descriptor_cases;
 using cases::base_descriptor;
@@ -26,7 +26,7 @@ using cases::set_at;
 
 constexpr double kPi = 3.141592653589793;
 
-std::vector<experiment::Issue> issues_of(const json& j) {
+std::vector<io::Issue> issues_of(const json& j) {
   try {
     parse_descriptor(j);
   } catch (const DescriptorError& e) {
@@ -326,7 +326,7 @@ TEST(Descriptor, ResolvedDescriptorIsExplicitAndHasOnlyTheChosenKindsKeys) {
 }
 
 TEST(Descriptor, DidYouMean) {
-  using experiment::did_you_mean;
+  using io::did_you_mean;
   const std::vector<std::string> keys{"lambda", "period", "step", "A", "threshold"};
   EXPECT_EQ(did_you_mean("lamda", keys), "lambda");
   EXPECT_EQ(did_you_mean("LAMBDA", keys), "lambda");  // case-insensitive match
@@ -375,7 +375,7 @@ TEST_P(BadDescriptor, IsRejectedAtItsPointer) {
   std::string all;
   bool found = false;
   for (const auto& issue : issues) {
-    all += experiment::to_string(issue) + "\n";
+    all += io::to_string(issue) + "\n";
     found = found || (issue.pointer == bad.pointer &&
                       issue.message.find(bad.message) != std::string::npos);
   }

@@ -9,12 +9,12 @@
 #include <gtest/gtest.h>
 
 #include "descriptor_cases.hpp"
-#include "experiment/descriptor.hpp"
+#include <sgfpt/io/descriptor.hpp>
 
 namespace {
 
-namespace experiment = sgfpt::experiment;
-using experiment::DescriptorError;
+namespace io = sgfpt::io;
+using io::DescriptorError;
 using sgfpt::descriptor_cases::base_descriptor;
 
 // load_descriptor: file-level problems.
@@ -33,7 +33,7 @@ class LoadDescriptor : public ::testing::Test {
   }
   static std::string error_of(const std::filesystem::path& file) {
     try {
-      experiment::load_descriptor(file);
+      io::load_descriptor(file);
     } catch (const DescriptorError& e) {
       return e.what();
     }
@@ -44,7 +44,7 @@ class LoadDescriptor : public ::testing::Test {
 
 TEST_F(LoadDescriptor, ReadsAValidFile) {
   const auto file = write("good.json", base_descriptor().dump(2));
-  EXPECT_EQ(experiment::load_descriptor(file).name, "fully_soft_adaptive");
+  EXPECT_EQ(io::load_descriptor(file).name, "fully_soft_adaptive");
 }
 
 TEST_F(LoadDescriptor, MissingFileNamesTheFile) {
@@ -71,7 +71,7 @@ TEST_F(LoadDescriptor, DuplicateKeysAreErrors) {
   const auto file = write("dup.json", R"({"name": "a", "kinematics": {"lambda": 4, "lambda": 5},
       "trajectory": {"q1": {"terms": [{"amplitude": 1, "omega": 1, "omega": 2}]}, "q2": {}}})");
   try {
-    experiment::load_descriptor(file);
+    io::load_descriptor(file);
     ADD_FAILURE() << "no error";
   } catch (const DescriptorError& e) {
     ASSERT_EQ(e.issues().size(), 2u) << e.what();

@@ -17,22 +17,23 @@
 #include "cli_test_util.hpp"
 
 #include "descriptor_cases_more.hpp"
-#include "experiment/descriptor.hpp"
-#include "experiment/suite.hpp"
+#include <sgfpt/io/descriptor.hpp>
+#include <sgfpt/suite/suite.hpp>
 
 namespace {
 
 namespace fs = std::filesystem;
 namespace cases = sgfpt::descriptor_cases;
-namespace ex = sgfpt::experiment;
+namespace io = sgfpt::io;
+namespace suite = sgfpt::suite;
 using nlohmann::json;
 
 // "pointer: message" lines of the issues, and whether one matches.
-bool has_issue(const std::vector<ex::Issue>& issues, const std::string& pointer,
+bool has_issue(const std::vector<io::Issue>& issues, const std::string& pointer,
                const std::string& message, std::string& all) {
   bool found = false;
-  for (const ex::Issue& i : issues) {
-    all += ex::to_string(i) + "\n";
+  for (const io::Issue& i : issues) {
+    all += io::to_string(i) + "\n";
     found = found || (i.pointer == pointer && i.message.find(message) != std::string::npos);
   }
   return found;
@@ -56,9 +57,9 @@ TEST_P(MoreBadDescriptor, IsRejectedAtItsPointer) {
   bad.mutate(j);
   std::string all;
   try {
-    (void)ex::parse_descriptor(j, dir_);
+    (void)io::parse_descriptor(j, dir_);
     FAIL() << "accepted: " << j.dump();
-  } catch (const ex::DescriptorError& e) {
+  } catch (const io::DescriptorError& e) {
     EXPECT_TRUE(has_issue(e.issues(), bad.pointer, bad.message, all))
         << "expected an issue at " << bad.pointer << " containing \"" << bad.message << "\"; got:\n" << all;
   }
@@ -93,9 +94,9 @@ TEST_P(BadSuite, IsRejectedAtItsPointer) {
   const std::string text = cases::suite_text(bad);
   std::string all;
   try {
-    (void)ex::Suite::from_json(nlohmann::ordered_json::parse(text), dir_);
+    (void)suite::Suite::from_json(nlohmann::ordered_json::parse(text), dir_);
     FAIL() << "accepted: " << text;
-  } catch (const ex::DescriptorError& e) {
+  } catch (const io::DescriptorError& e) {
     EXPECT_TRUE(has_issue(e.issues(), bad.pointer, bad.message, all))
         << "expected an issue at " << bad.pointer << " containing \"" << bad.message << "\"; got:\n" << all;
   }
@@ -119,7 +120,7 @@ TEST(BadSuiteText, InvalidJsonAndDuplicateKeysAreDescriptorErrors) {
   fs::create_directories(dir);
   for (const std::string text : {R"({"name": "s", )", R"({"name": "s", "name": "t"})"}) {
     std::ofstream(dir / "s.suite.json", std::ios::binary) << text;
-    EXPECT_THROW((void)ex::Suite::load(dir / "s.suite.json"), ex::DescriptorError) << text;
+    EXPECT_THROW((void)suite::Suite::load(dir / "s.suite.json"), io::DescriptorError) << text;
   }
   fs::remove_all(dir);
 }

@@ -3,7 +3,7 @@
 
 #include <gtest/gtest.h>
 
-#include "sgfpt/sigmoid/fixed_point.hpp"
+#include <sgfpt/sigmoid/fixed_point.hpp>
 
 using namespace sgfpt;
 

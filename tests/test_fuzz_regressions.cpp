@@ -10,7 +10,7 @@
 
 #include <gtest/gtest.h>
 
-#include "fuzz/fuzz_entry.hpp"
+#include "fuzz_entry.hpp"
 
 namespace {
 

@@ -4,7 +4,7 @@
 
 #include <gtest/gtest.h>
 
-#include "sgfpt/fuzzy/fuzzy_approximator.hpp"
+#include <sgfpt/fuzzy/fuzzy_approximator.hpp>
 
 using namespace sgfpt;
 

@@ -12,9 +12,10 @@
 
 #include <gtest/gtest.h>
 
-#include "experiment/descriptor.hpp"
-#include "experiment/fuzzy_file.hpp"
-#include "sgfpt/fuzzy/fuzzy_approximator.hpp"
+#include <sgfpt/fuzzy/fuzzy_approximator.hpp>
+#include <sgfpt/fuzzy_io/fuzzy_file.hpp>
+#include <sgfpt/io/descriptor.hpp>
+#include <sgfpt/io/model_files.hpp>
 
 namespace {
 
@@ -72,7 +73,7 @@ TEST_F(FuzzyCli, ExportThenImportGivesTheSameEvaluator) {
   std::ofstream(model) << R"({"kind": "fully_soft", "fuzzy": {
       "sin": {"membership": "triangle", "rules": 13, "range": [-2, 2.5]},
       "cos": {"membership": "gaussian", "rules": 7, "sigma": 0.6}}})";
-  const ModelConfig m = experiment::parse_descriptor(
+  const ModelConfig m = io::parse_descriptor(
       {{"name", "m"}, {"duration", 1}, {"trajectory", {{"q1", {{"offset", 0}}}, {"q2", {{"offset", 0}}}}},
        {"controller", {{"model", nlohmann::json::parse(slurp(model))}}},
        {"integrator", {{"kind", "euler"}}}}).controller.model;
@@ -83,7 +84,7 @@ TEST_F(FuzzyCli, ExportThenImportGivesTheSameEvaluator) {
               0)
         << err();
     FuzzyPartition p;
-    p.system = experiment::load_fuzzy_system(out);
+    p.system = io::load_fuzzy_system(out);
     ASSERT_TRUE(p.system->compiled);
     const bool is_sin = function == "sin";
     auto f = [is_sin](double x) { return is_sin ? std::sin(x) : std::cos(x); };
@@ -130,7 +131,7 @@ TEST_F(FuzzyCli, PaperRunFromFilesEqualsTheBuiltinRun) {
         << err();
     EXPECT_TRUE(slurp(run / "series.csv") == builtin) << format;
     // The resolved descriptor names the files absolutely, so it runs again from anywhere.
-    const auto again = experiment::load_descriptor(run / "experiment.json");
+    const auto again = io::load_descriptor(run / "experiment.json");
     ASSERT_TRUE(again.controller.model.fuzzy_sin.system);
     EXPECT_EQ(fs::path(again.controller.model.fuzzy_sin.system->origin),
               (kSource / "experiments/fuzzy" / ("mu_s." + format)).lexically_normal());

@@ -14,14 +14,15 @@
 #include <fl/Headers.h>
 #include <gtest/gtest.h>
 
-#include "experiment/fuzzy_export.hpp"
-#include "experiment/fuzzy_file.hpp"
-#include "sgfpt/fuzzy/fuzzy_approximator.hpp"
+#include <sgfpt/fuzzy/fuzzy_approximator.hpp>
+#include <sgfpt/fuzzy_io/fuzzy_export.hpp>
+#include <sgfpt/fuzzy_io/fuzzy_file.hpp>
+#include <sgfpt/io/model_files.hpp>
 
 namespace {
 
 using namespace sgfpt;
-using experiment::FuzzyFormat;
+using fuzzy_io::FuzzyFormat;
 
 // 10^4 inputs from lo − span/2 to hi + span/2, plus every term parameter exactly and within,
 // at and just beyond fuzzylite's tolerance (1e-6) of it.
@@ -145,10 +146,10 @@ class CompiledFile : public ::testing::TestWithParam<FileCase> {};
 TEST_P(CompiledFile, EqualsFuzzyliteEngineOnTheSameFile) {
   const FileCase& c = GetParam();
   FuzzyPartition p;
-  p.system = experiment::fuzzy_system_from_text(c.text, c.format, c.name);
+  p.system = fuzzy_io::fuzzy_system_from_text(c.text, c.format, c.name);
   ASSERT_TRUE(p.system->compiled) << p.system->not_compiled_because;
   const FuzzyApproximator ours(p, [](double) { return 0.0; });
-  auto engine = experiment::import_fuzzy_engine(c.text, c.format, c.name);
+  auto engine = fuzzy_io::import_fuzzy_engine(c.text, c.format, c.name);
   const double diff = max_difference(ours, *engine, inputs(-2, 3, parameters_of(*engine)));
   EXPECT_LE(diff, 1e-12) << c.name;
   std::printf("[ measured ] %s: max |ours - fuzzylite| = %.3g\n", c.name.c_str(), diff);
@@ -175,13 +176,13 @@ TEST(ExportedBuiltin, CompiledEqualsFuzzyliteAndTheBuiltin) {
     for (FuzzyFormat f : {FuzzyFormat::fll, FuzzyFormat::fis}) {
       for (auto fn : {sine, cosine}) {
         const FuzzyPartition b = builtin(m, 9);
-        const std::string text = experiment::export_fuzzy(b, fn, f, "mu", "test");
+        const std::string text = fuzzy_io::export_fuzzy(b, fn, f, "mu", "test");
         FuzzyPartition p;
-        p.system = experiment::fuzzy_system_from_text(text, f, "exported");
+        p.system = fuzzy_io::fuzzy_system_from_text(text, f, "exported");
         ASSERT_TRUE(p.system->compiled) << p.system->not_compiled_because;
         EXPECT_EQ(p.system->compiled->uses_interpolation(), m == Membership::triangle);
         const FuzzyApproximator imported(p, fn), original(b, fn);
-        auto engine = experiment::import_fuzzy_engine(text, f, "exported");
+        auto engine = fuzzy_io::import_fuzzy_engine(text, f, "exported");
         const std::vector<double> x = inputs(-pi, pi, original.nodes());
         EXPECT_LE(max_difference(imported, *engine, x), 1e-12);
         double worst = 0.0;
@@ -203,8 +204,8 @@ TEST(ExportedBuiltin, CompiledEqualsFuzzyliteAndTheBuiltin) {
 TEST(ExportedBuiltin, TrianglesAreBitIdenticalAwayFromTheNodes) {
   const FuzzyPartition b = builtin(Membership::triangle, 9);
   FuzzyPartition p;
-  p.system = experiment::fuzzy_system_from_text(
-      experiment::export_fuzzy(b, sine, FuzzyFormat::fll, "mu_s", "t"), FuzzyFormat::fll, "x");
+  p.system = fuzzy_io::fuzzy_system_from_text(
+      fuzzy_io::export_fuzzy(b, sine, FuzzyFormat::fll, "mu_s", "t"), FuzzyFormat::fll, "x");
   const FuzzyApproximator imported(p, sine), original(b, sine);
   for (int i = 0; i <= 100000; ++i) {
     const double x = -5 + 10 * i / 100000.0;
@@ -221,8 +222,8 @@ TEST(ExportedBuiltin, TrianglesAreBitIdenticalAwayFromTheNodes) {
 // clone per approximator, so copies evaluate on several threads at once.
 TEST(EngineFallback, MamdaniGoesThroughFuzzyliteOneClonePerCopy) {
   FuzzyPartition p;
-  p.system = experiment::load_fuzzy_system(std::string(SGFPT_SOURCE_DIR) +
-                                           "/tests/data/fuzzy/mamdani.fll");
+  p.system = io::load_fuzzy_system(std::string(SGFPT_SOURCE_DIR) +
+                                   "/tests/data/fuzzy/mamdani.fll");
   ASSERT_FALSE(p.system->compiled);
   EXPECT_NE(p.system->not_compiled_because.find("Centroid"), std::string::npos)
       << p.system->not_compiled_because;
@@ -255,10 +256,10 @@ TEST(EngineFallback, HedgesAndOtherActivationsAreNotCompiledButWork) {
   highest.replace(highest.find("activation: General"), 19, "activation: Highest 1");
   for (const std::string& text : {hedged, highest}) {
     FuzzyPartition p;
-    p.system = experiment::fuzzy_system_from_text(text, FuzzyFormat::fll, "t");
+    p.system = fuzzy_io::fuzzy_system_from_text(text, FuzzyFormat::fll, "t");
     EXPECT_FALSE(p.system->compiled);
     const FuzzyApproximator mu(p, sine);
-    auto engine = experiment::import_fuzzy_engine(text, FuzzyFormat::fll, "t");
+    auto engine = fuzzy_io::import_fuzzy_engine(text, FuzzyFormat::fll, "t");
     EXPECT_EQ(max_difference(mu, *engine, inputs(-2, 3, {})), 0.0) << text;
   }
 }

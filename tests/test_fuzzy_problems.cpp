@@ -15,12 +15,14 @@
 
 #include "cli_test_util.hpp"
 #include "descriptor_cases.hpp"
-#include "experiment/fuzzy_file.hpp"
+#include <sgfpt/fuzzy_io/fuzzy_file.hpp>
+#include <sgfpt/io/model_files.hpp>
 
 namespace {
 
 namespace fs = std::filesystem;
-namespace ex = sgfpt::experiment;
+namespace fuzzy_io = sgfpt::fuzzy_io;
+namespace io = sgfpt::io;
 using nlohmann::json;
 using sgfpt::descriptor_cases::base_descriptor;
 using sgfpt::descriptor_cases::fuzzy_data;
@@ -57,9 +59,9 @@ TEST_F(FuzzyProblems, ValidateExitsTwoWithNothingOnStdout) {
 
 TEST_F(FuzzyProblems, TheRuleIsNamedWithItsLineAndFuzzylitesReason) {
   try {
-    (void)ex::load_fuzzy_system(fuzzy_data("missing_term_rule.fll"));
+    (void)io::load_fuzzy_system(fuzzy_data("missing_term_rule.fll"));
     FAIL() << "accepted";
-  } catch (const ex::FuzzyFileError& e) {
+  } catch (const fuzzy_io::FuzzyFileError& e) {
     const std::string m = e.what();
     EXPECT_EQ(m.rfind(fuzzy_data("missing_term_rule.fll") + ":12: rule 'if x is b then y is c' "
                       "is invalid: fuzzylite: ", 0), 0u) << m;

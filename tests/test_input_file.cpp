@@ -18,14 +18,14 @@
 
 #include "cli_test_util.hpp"
 #include "descriptor_cases.hpp"
-#include "experiment/descriptor.hpp"
-#include "experiment/descriptor_reader.hpp"
-#include "experiment/input_file.hpp"
+#include <sgfpt/io/descriptor.hpp>
+#include <sgfpt/io/descriptor_reader.hpp>
+#include <sgfpt/io/input_file.hpp>
 
 namespace {
 
 namespace fs = std::filesystem;
-namespace ex = sgfpt::experiment;
+namespace io = sgfpt::io;
 using nlohmann::json;
 
 using cli_test::quoted;
@@ -34,10 +34,10 @@ using cli_test::slurp;
 
 // The one issue of a DescriptorError thrown by f, or a failure.
 template <class F>
-ex::Issue only_issue(F&& f) {
+io::Issue only_issue(F&& f) {
   try {
     f();
-  } catch (const ex::DescriptorError& e) {
+  } catch (const io::DescriptorError& e) {
     EXPECT_EQ(e.issues().size(), 1u) << e.what();
     return e.issues().front();
   }
@@ -60,12 +60,12 @@ class InputFile : public cli_test::ScratchTest {
 
 TEST_F(InputFile, ReadsARegularFileWhole) {
   const std::string text = "{\"a\": [1, 2, 3]}\n";
-  EXPECT_EQ(ex::read_input_file(write("a.json", text), "descriptor"), text);
-  EXPECT_EQ(ex::read_json_file(dir_ / "a.json", "descriptor"), json::parse(text));
+  EXPECT_EQ(io::read_input_file(write("a.json", text), "descriptor"), text);
+  EXPECT_EQ(io::read_json_file(dir_ / "a.json", "descriptor"), json::parse(text));
 }
 
 TEST_F(InputFile, MissingFileNamesPathAndReason) {
-  const ex::Issue i = only_issue([&] { ex::read_input_file(dir_ / "none.json", "descriptor"); });
+  const io::Issue i = only_issue([&] { io::read_input_file(dir_ / "none.json", "descriptor"); });
   EXPECT_NE(i.message.find((dir_ / "none.json").string()), std::string::npos) << i.message;
   EXPECT_NE(i.message.find("No such file"), std::string::npos) << i.message;
 }
@@ -73,14 +73,14 @@ TEST_F(InputFile, MissingFileNamesPathAndReason) {
 TEST_F(InputFile, FifoIsRefusedWithoutBlocking) {
   const fs::path p = fifo("pipe.json");
   auto result = std::async(std::launch::async, [&] {
-    return only_issue([&] { ex::read_input_file(p, "descriptor"); });
+    return only_issue([&] { io::read_input_file(p, "descriptor"); });
   });
   if (result.wait_for(std::chrono::seconds(20)) != std::future_status::ready) {
     const int fd = ::open(p.c_str(), O_WRONLY | O_NONBLOCK);  // unblock the reader, then fail
     if (fd >= 0) ::close(fd);
     FAIL() << "read_input_file blocked on a FIFO";
   }
-  const ex::Issue i = result.get();
+  const io::Issue i = result.get();
   EXPECT_EQ(i.pointer, "");
   EXPECT_NE(i.message.find(p.string()), std::string::npos) << i.message;
   EXPECT_NE(i.message.find("FIFO"), std::string::npos) << i.message;
@@ -89,7 +89,7 @@ TEST_F(InputFile, FifoIsRefusedWithoutBlocking) {
 
 TEST_F(InputFile, DirectoryAndDevicesAreRefused) {
   for (const fs::path& p : {dir_, fs::path("/dev/zero"), fs::path("/dev/null")}) {
-    const ex::Issue i = only_issue([&] { ex::read_input_file(p, "suite"); });
+    const io::Issue i = only_issue([&] { io::read_input_file(p, "suite"); });
     EXPECT_NE(i.message.find("cannot read suite '" + p.string() + "'"), std::string::npos)
         << i.message;
     EXPECT_NE(i.message.find(p == dir_ ? "a directory" : "a character device"), std::string::npos)
@@ -99,11 +99,11 @@ TEST_F(InputFile, DirectoryAndDevicesAreRefused) {
 
 TEST_F(InputFile, SixtyFourMiBIsTheLimit) {
   const fs::path p = write("big.json", "");
-  fs::resize_file(p, ex::kMaxInputBytes);  // sparse: cheap to make
-  EXPECT_EQ(ex::read_input_file(p, "descriptor").size(), ex::kMaxInputBytes);
-  fs::resize_file(p, ex::kMaxInputBytes + 1);
-  const ex::Issue i = only_issue([&] { ex::read_input_file(p, "descriptor"); });
-  EXPECT_NE(i.message.find("it is " + std::to_string(ex::kMaxInputBytes + 1) + " bytes"),
+  fs::resize_file(p, io::kMaxInputBytes);  // sparse: cheap to make
+  EXPECT_EQ(io::read_input_file(p, "descriptor").size(), io::kMaxInputBytes);
+  fs::resize_file(p, io::kMaxInputBytes + 1);
+  const io::Issue i = only_issue([&] { io::read_input_file(p, "descriptor"); });
+  EXPECT_NE(i.message.find("it is " + std::to_string(io::kMaxInputBytes + 1) + " bytes"),
             std::string::npos) << i.message;
   EXPECT_NE(i.message.find(p.string()), std::string::npos) << i.message;
 }
@@ -119,17 +119,17 @@ std::string nested_objects(std::size_t depth) {
 }
 
 TEST(JsonDepth, SixtyFourLevelsAreAccepted) {
-  EXPECT_NO_THROW(ex::detail::parse_strict(nested_arrays(ex::detail::kMaxJsonDepth)));
-  EXPECT_NO_THROW(ex::detail::parse_strict(nested_objects(ex::detail::kMaxJsonDepth)));
+  EXPECT_NO_THROW(io::detail::parse_strict(nested_arrays(io::detail::kMaxJsonDepth)));
+  EXPECT_NO_THROW(io::detail::parse_strict(nested_objects(io::detail::kMaxJsonDepth)));
 }
 
 TEST(JsonDepth, TheSixtyFifthLevelIsRefusedAtItsPointer) {
-  const ex::Issue a = only_issue([] { ex::detail::parse_strict(nested_arrays(65)); });
+  const io::Issue a = only_issue([] { io::detail::parse_strict(nested_arrays(65)); });
   std::string expected;
   for (int i = 0; i < 64; ++i) expected += "/0";
   EXPECT_EQ(a.pointer, expected);
   EXPECT_NE(a.message.find("deeper than 64 levels"), std::string::npos) << a.message;
-  const ex::Issue o = only_issue([] { ex::detail::parse_strict(nested_objects(65)); });
+  const io::Issue o = only_issue([] { io::detail::parse_strict(nested_objects(65)); });
   expected.clear();
   for (int i = 0; i < 64; ++i) expected += "/k~1" + std::to_string(i);  // RFC 6901 escaped
   EXPECT_EQ(o.pointer, expected);
@@ -139,14 +139,14 @@ TEST(JsonDepth, AHundredThousandLevelsAreRefusedAtLevelSixtyFive) {
   // Used to take quadratic time and memory (one pointer string per level) and end in bad_alloc.
   std::string text;
   for (int i = 0; i < 100000; ++i) text += "{\"a\": [";
-  const ex::Issue i = only_issue([&] { ex::detail::parse_strict(text); });
+  const io::Issue i = only_issue([&] { io::detail::parse_strict(text); });
   EXPECT_EQ(tokens(i.pointer), 64u) << i.pointer.substr(0, 80);
   EXPECT_EQ(i.pointer.substr(0, 8), "/a/0/a/0");
 }
 
 TEST(JsonDepth, DuplicateKeysStillNameTheirPointerThroughArrays) {
-  const ex::Issue i = only_issue(
-      [] { ex::detail::parse_strict(R"({"a": [1, [2], {"b": 1, "b": 2}], "c": 0})"); });
+  const io::Issue i = only_issue(
+      [] { io::detail::parse_strict(R"({"a": [1, [2], {"b": 1, "b": 2}], "c": 0})"); });
   EXPECT_EQ(i.pointer, "/a/2/b");
   EXPECT_NE(i.message.find("duplicate key 'b'"), std::string::npos);
 }

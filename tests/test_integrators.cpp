@@ -5,10 +5,10 @@
 #include <Eigen/Core>
 #include <gtest/gtest.h>
 
-#include "integrators/convergence_order.hpp"
-#include "integrators/euler.hpp"
-#include "integrators/rk4.hpp"
-#include "integrators/semi_implicit_euler.hpp"
+#include <sgfpt/integrators/convergence_order.hpp>
+#include <sgfpt/integrators/euler.hpp>
+#include <sgfpt/integrators/rk4.hpp>
+#include <sgfpt/integrators/semi_implicit_euler.hpp>
 
 using namespace sgfpt;
 

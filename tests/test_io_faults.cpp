@@ -22,7 +22,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "experiment/output_dir.hpp"
+#include <sgfpt/io/output_dir.hpp>
 #include "suite_test_util.hpp"
 
 namespace {
@@ -89,7 +89,7 @@ class IoFault : public ::testing::Test {
     ASSERT_TRUE(fs::exists(d / "suite.json"));
     EXPECT_FALSE(fs::exists(d / "summary.csv"));
     for (const std::string& name : entries(d)) {
-      if (name == sgfpt::experiment::kMarkerName || name == "inputs") continue;
+      if (name == sgfpt::io::kMarkerName || name == "inputs") continue;
       EXPECT_FALSE(name.starts_with(".")) << "leftover " << name;
       if (fs::is_directory(d / name)) {
         EXPECT_TRUE(fs::exists(d / name / "summary.json")) << name;
@@ -143,7 +143,7 @@ TEST_F(IoFault, RunWithForceOnAFullDiskKeepsTheOldDirectory) {
   Tmpfs disk(dir() / "disk", "64k");
   MOUNT_OR_SKIP(disk);
   fs::create_directories(disk.dir / "out");
-  sgfpt::experiment::write_marker(disk.dir / "out", sgfpt::experiment::OutputKind::run);
+  sgfpt::io::write_marker(disk.dir / "out", sgfpt::io::OutputKind::run);
   write_text(disk.dir / "out" / "summary.json", "old");
   const auto r = sgfpt(run(disk.dir / "out") + " --force");
   EXPECT_EQ(r.code, 1);

@@ -4,8 +4,8 @@
 
 #include <gtest/gtest.h>
 
-#include "integrators/rk4.hpp"
-#include "sgfpt/plant/pendulum.hpp"
+#include <sgfpt/integrators/rk4.hpp>
+#include <sgfpt/plant/pendulum.hpp>
 
 using namespace sgfpt;
 

@@ -8,7 +8,7 @@
 #include <unistd.h>
 #include <gtest/gtest.h>
 
-#include "experiment/output_dir.hpp"
+#include <sgfpt/io/output_dir.hpp>
 
 #include <algorithm>
 #include <cstdint>
@@ -257,7 +257,7 @@ TEST_F(PlotTest, SuiteGridListMonteCarloAndAccuracy) {
     std::ofstream(dir_ / name / "summary.csv") << csv;
     std::ofstream(dir_ / name / "suite.json")
         << (name == "mc" ? R"({"name": "mc", "monte_carlo": {"samples": 60}})" : R"({"name": "g"})");
-    sgfpt::experiment::write_marker(dir_ / name, sgfpt::experiment::OutputKind::suite);  // plot writes only into sgfpt's
+    sgfpt::io::write_marker(dir_ / name, sgfpt::io::OutputKind::suite);  // plot writes only into sgfpt's
     ASSERT_EQ(sh(exe() + " plot '" + (dir_ / name).string() + "'"), 0) << name;
   }
   expect_figure(dir_ / "grid", "heatmap");
@@ -271,7 +271,7 @@ TEST_F(PlotTest, SuiteGridListMonteCarloAndAccuracy) {
                          1000 * k, 1000 * k, 0.001 * k);
   fs::create_directories(dir_ / "acc");
   std::ofstream(dir_ / "acc" / "accuracy.csv") << acc;
-  sgfpt::experiment::write_marker(dir_ / "acc", sgfpt::experiment::OutputKind::accuracy);
+  sgfpt::io::write_marker(dir_ / "acc", sgfpt::io::OutputKind::accuracy);
   ASSERT_EQ(sh(exe() + " plot '" + (dir_ / "acc").string() + "'"), 0);
   expect_figure(dir_ / "acc", "work_precision", 400);  // 2 short lines of 4 points
 }

@@ -11,10 +11,10 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "experiment/descriptor.hpp"
-#include "sgfpt/law/fpt_row.hpp"
-#include "experiment/resolved.hpp"
-#include "experiment/run_writer.hpp"
+#include <sgfpt/io/descriptor.hpp>
+#include <sgfpt/io/resolved.hpp>
+#include <sgfpt/io/run_writer.hpp>
+#include <sgfpt/law/fpt_row.hpp>
 
 namespace fs = std::filesystem;
 using namespace sgfpt;
@@ -27,8 +27,8 @@ struct Capture final : RowSink {
 };
 
 ExperimentConfig short_run() {
-  ExperimentConfig c = experiment::load_descriptor(std::string(SGFPT_SOURCE_DIR) +
-                                                   "/experiments/paper/fully_soft_adaptive.json");
+  ExperimentConfig c = io::load_descriptor(std::string(SGFPT_SOURCE_DIR) +
+                                           "/experiments/paper/fully_soft_adaptive.json");
   c.duration = 0.3;
   return c;
 }
@@ -52,7 +52,7 @@ std::vector<std::string> split(const std::string& line) {
 TEST(RunOutput, SeriesParsesBackToTheSameDoubles) {
   const ExperimentConfig c = short_run();
   const fs::path dir = scratch("series") / "run";
-  const RunSummary s = experiment::run_experiment(c, dir, false);
+  const RunSummary s = io::run_experiment(c, dir, false);
   ASSERT_EQ(s.status, RunStatus::ok);
 
   Simulation sim(c);
@@ -61,7 +61,7 @@ TEST(RunOutput, SeriesParsesBackToTheSameDoubles) {
   std::ifstream in(dir / "series.csv");
   std::string line;
   std::getline(in, line);
-  EXPECT_EQ(line, experiment::kSeriesHeader);
+  EXPECT_EQ(line, io::kSeriesHeader);
   size_t k = 0;
   while (std::getline(in, line)) {
     ASSERT_LT(k, cap.rows.size());
@@ -82,9 +82,9 @@ TEST(RunOutput, SeriesParsesBackToTheSameDoubles) {
 TEST(RunOutput, ExperimentJsonRepeatsTheRun) {
   const ExperimentConfig c = short_run();
   const fs::path dir = scratch("resolved") / "run";
-  experiment::run_experiment(c, dir, false);
-  const ExperimentConfig again = experiment::load_descriptor(dir / "experiment.json");
-  EXPECT_EQ(experiment::to_json(again), experiment::to_json(c));
+  io::run_experiment(c, dir, false);
+  const ExperimentConfig again = io::load_descriptor(dir / "experiment.json");
+  EXPECT_EQ(io::to_json(again), io::to_json(c));
   const auto summary = nlohmann::json::parse(std::ifstream(dir / "summary.json"));
   for (const char* key : {"name", "status", "message", "t_end", "control_steps", "integrator",
                           "metrics", "final_state", "wall_time_s"})
@@ -100,18 +100,18 @@ TEST(RunOutput, ExistingDirectoryIsRefusedUnlessForced) {
   const fs::path dir = root / "run";
   fs::create_directories(dir);
   std::ofstream(dir / "keep.txt") << "mine";
-  EXPECT_THROW(experiment::run_experiment(short_run(), dir, false), experiment::OutputRefused);
+  EXPECT_THROW(io::run_experiment(short_run(), dir, false), io::OutputRefused);
   EXPECT_TRUE(fs::exists(dir / "keep.txt"));
   // Not written by sgfpt: even a forced run leaves it alone.
-  EXPECT_THROW(experiment::run_experiment(short_run(), dir, true), experiment::OutputRefused);
+  EXPECT_THROW(io::run_experiment(short_run(), dir, true), io::OutputRefused);
   std::string kept;
   std::getline(std::ifstream(dir / "keep.txt"), kept);
   EXPECT_EQ(kept, "mine");
   fs::remove_all(dir);
   // A run directory of sgfpt's own is replaced by a forced run.
-  experiment::run_experiment(short_run(), dir, false);
+  io::run_experiment(short_run(), dir, false);
   std::ofstream(dir / "keep.txt") << "added later";
-  experiment::run_experiment(short_run(), dir, true);
+  io::run_experiment(short_run(), dir, true);
   EXPECT_FALSE(fs::exists(dir / "keep.txt"));
   EXPECT_TRUE(fs::exists(dir / "series.csv"));
   // nothing but the final directory is left beside it
@@ -139,7 +139,7 @@ TEST(RunOutput, NumericalFailureKeepsWhatItWrote) {
   c.duration = 10.0;
   c.controller.adaptation.A = 4.0;  // diverges
   const fs::path dir = scratch("fail") / "run";
-  const RunSummary s = experiment::run_experiment(c, dir, false);
+  const RunSummary s = io::run_experiment(c, dir, false);
   EXPECT_EQ(s.status, RunStatus::diverged);
   const auto summary = nlohmann::json::parse(std::ifstream(dir / "summary.json"));
   EXPECT_EQ(summary["status"], "diverged");

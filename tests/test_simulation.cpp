@@ -7,10 +7,10 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "experiment/descriptor.hpp"
-#include "sgfpt/sigmoid/fixed_point.hpp"
-#include "sgfpt/law/fpt_row.hpp"
-#include "sgfpt/simulation.hpp"
+#include <sgfpt/io/descriptor.hpp>
+#include <sgfpt/law/fpt_row.hpp>
+#include <sgfpt/sigmoid/fixed_point.hpp>
+#include <sgfpt/simulation.hpp>
 
 using namespace sgfpt;
 using nlohmann::json;
@@ -33,7 +33,7 @@ struct Outcome {
 };
 
 Outcome run(const json& j) {
-  Simulation sim(experiment::parse_descriptor(j));
+  Simulation sim(io::parse_descriptor(j));
   Capture c;
   Outcome o{sim.run(&c), {}};
   o.rows = std::move(c.rows);
@@ -99,12 +99,12 @@ TEST(Simulation, OutputEveryKeepsEveryNthCycle) {
 // x* is computed once, by the descriptor parser, and is the very double the Controller would
 // compute itself (the paper's series depend on it).
 TEST(FixedPoint, TheParsedConfigCarriesTheSigmoidsContractiveFixedPoint) {
-  const ExperimentConfig c = experiment::parse_descriptor(paper("fully_soft_adaptive.json"));
+  const ExperimentConfig c = io::parse_descriptor(paper("fully_soft_adaptive.json"));
   const AdaptationConfig& a = c.controller.adaptation;
   ASSERT_TRUE(a.fixed_point.has_value());
   EXPECT_EQ(a.fixed_point->sigmoid, a.sigmoid);
   EXPECT_EQ(a.fixed_point->x, contractive_fixed_point(Sigmoid(a.sigmoid))->x);
-  EXPECT_FALSE(experiment::parse_descriptor(paper("fully_soft_nonadaptive.json"))
+  EXPECT_FALSE(io::parse_descriptor(paper("fully_soft_nonadaptive.json"))
                    .controller.adaptation.fixed_point.has_value());
 }
 
@@ -113,13 +113,13 @@ TEST(FixedPoint, TheParsedConfigCarriesTheSigmoidsContractiveFixedPoint) {
 TEST(FixedPoint, TheControllerComputesItWhenAbsentOrStale) {
   json j = paper("affine_adaptive.json");
   j["duration"] = 0.5;
-  const ExperimentConfig parsed = experiment::parse_descriptor(j);
+  const ExperimentConfig parsed = io::parse_descriptor(j);
   ExperimentConfig absent = parsed;
   absent.controller.adaptation.fixed_point.reset();
   EXPECT_EQ(Simulation(absent).run(nullptr).final_state, Simulation(parsed).run(nullptr).final_state);
 
   j["controller"]["adaptation"]["sigmoid"] = {{"kind", "atanh_tanh"}, {"D", 0.5}};
-  const ExperimentConfig other = experiment::parse_descriptor(j);
+  const ExperimentConfig other = io::parse_descriptor(j);
   ASSERT_NE(other.controller.adaptation.fixed_point->x, parsed.controller.adaptation.fixed_point->x);
   ExperimentConfig stale = parsed;
   stale.controller.adaptation.sigmoid = other.controller.adaptation.sigmoid;  // x* of D = 0.3

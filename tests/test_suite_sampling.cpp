@@ -4,12 +4,13 @@
 
 #include <cmath>
 
-#include "experiment/descriptor_error.hpp"
-#include "experiment/suite.hpp"
-#include "experiment/suite_sampling.hpp"
+#include <sgfpt/io/descriptor_error.hpp>
+#include <sgfpt/suite/suite.hpp>
+#include <sgfpt/suite/suite_sampling.hpp>
 #include "suite_test_util.hpp"
 
-namespace ex = sgfpt::experiment;
+namespace io = sgfpt::io;
+namespace suite = sgfpt::suite;
 using nlohmann::ordered_json;
 
 namespace {
@@ -23,18 +24,18 @@ ordered_json mc_suite(long samples, std::uint64_t seed) {
 }  // namespace
 
 TEST(SuiteSampling, CounterBasedValuesDependOnlyOnSeedIndexAndParameter) {
-  EXPECT_EQ(ex::counter_bits(7, 3, 1, 0), ex::counter_bits(7, 3, 1, 0));
-  EXPECT_NE(ex::counter_bits(7, 3, 1, 0), ex::counter_bits(7, 3, 0, 0));
-  EXPECT_NE(ex::counter_bits(7, 3, 1, 0), ex::counter_bits(7, 4, 1, 0));
-  EXPECT_NE(ex::counter_bits(7, 3, 1, 0), ex::counter_bits(8, 3, 1, 0));
+  EXPECT_EQ(suite::counter_bits(7, 3, 1, 0), suite::counter_bits(7, 3, 1, 0));
+  EXPECT_NE(suite::counter_bits(7, 3, 1, 0), suite::counter_bits(7, 3, 0, 0));
+  EXPECT_NE(suite::counter_bits(7, 3, 1, 0), suite::counter_bits(7, 4, 1, 0));
+  EXPECT_NE(suite::counter_bits(7, 3, 1, 0), suite::counter_bits(8, 3, 1, 0));
   // Sample i alone, in a small suite and in a large one: the same values.
-  const ex::Suite small = ex::Suite::from_json(mc_suite(10, 7), ".");
-  const ex::Suite large = ex::Suite::from_json(mc_suite(1000, 7), ".");
-  const std::vector<ex::SampledParameter> params = {
-      {"/plant/m", ex::Distribution::uniform, 0.4, 0.6}, {"/plant/L", ex::Distribution::normal, 1.5, 0.05}};
+  const suite::Suite small = suite::Suite::from_json(mc_suite(10, 7), ".");
+  const suite::Suite large = suite::Suite::from_json(mc_suite(1000, 7), ".");
+  const std::vector<suite::SampledParameter> params = {
+      {"/plant/m", suite::Distribution::uniform, 0.4, 0.6}, {"/plant/L", suite::Distribution::normal, 1.5, 0.05}};
   for (long i : {0L, 3L, 9L}) {
-    const std::vector<double> alone = ex::monte_carlo_values(7, i, params);
-    const ex::SuiteRun a = small.run(i), b = large.run(i);
+    const std::vector<double> alone = suite::monte_carlo_values(7, i, params);
+    const suite::SuiteRun a = small.run(i), b = large.run(i);
     ASSERT_EQ(a.values.size(), 2u);
     EXPECT_EQ(a.values[0].get<double>(), alone[0]);
     EXPECT_EQ(a.values[1].get<double>(), alone[1]);
@@ -49,8 +50,8 @@ TEST(SuiteSampling, DistributionsHaveTheirMoments) {
   const int n = 1000;
   double su = 0, sn = 0, sn2 = 0, lo = 1, hi = 0;
   for (int i = 0; i < n; ++i) {
-    const double u = ex::sample_uniform(7, static_cast<std::uint64_t>(i), 0, 0.4, 0.6);
-    const double z = ex::sample_normal(7, static_cast<std::uint64_t>(i), 1, 1.5, 0.05);
+    const double u = suite::sample_uniform(7, static_cast<std::uint64_t>(i), 0, 0.4, 0.6);
+    const double z = suite::sample_normal(7, static_cast<std::uint64_t>(i), 1, 1.5, 0.05);
     su += u, sn += z, sn2 += z * z, lo = std::min(lo, u), hi = std::max(hi, u);
   }
   const double mu = su / n, mn = sn / n, sd = std::sqrt(sn2 / n - mn * mn);
@@ -65,12 +66,12 @@ TEST(SuiteSampling, DistributionsHaveTheirMoments) {
 }
 
 TEST(SuiteExpansion, GridIsTheCartesianProductLastParameterFastest) {
-  const ex::Suite s = ex::Suite::from_json(ordered_json::parse(R"({"name": "g", "grid": {"base": )" +
+  const suite::Suite s = suite::Suite::from_json(ordered_json::parse(R"({"name": "g", "grid": {"base": )" +
       suite_test::quick_base(1.0, 10) + R"(, "parameters": {"/controller/adaptation/A": [-2, -4],
       "/kinematics/lambda": [2, 3, 5]}}})"), ".");
   ASSERT_EQ(s.size(), 6);
   EXPECT_EQ(s.columns(), (std::vector<std::string>{"/controller/adaptation/A", "/kinematics/lambda"}));
-  const ex::SuiteRun r = s.run(4);  // A index 1, lambda index 1
+  const suite::SuiteRun r = s.run(4);  // A index 1, lambda index 1
   EXPECT_EQ(r.id, "grid-0004");
   EXPECT_EQ(r.values[0], -4);
   EXPECT_EQ(r.values[1], 3);
@@ -80,7 +81,7 @@ TEST(SuiteExpansion, GridIsTheCartesianProductLastParameterFastest) {
   EXPECT_EQ(c.name, "quick-grid-0004");
   EXPECT_EQ(c.controller.adaptation.tuner.kind, sgfpt::TunerKind::forgetting_buffer);
   // The resolved suite gives the same runs.
-  const ex::Suite again = ex::Suite::from_json(s.resolved(), ".");
+  const suite::Suite again = suite::Suite::from_json(s.resolved(), ".");
   EXPECT_EQ(again.resolved(), s.resolved());
   EXPECT_EQ(again.run(4).descriptor, r.descriptor);
 }
@@ -88,8 +89,8 @@ TEST(SuiteExpansion, GridIsTheCartesianProductLastParameterFastest) {
 TEST(SuiteExpansion, ProblemsNameTheirPointers) {
   auto issues = [](const std::string& text) {
     try {
-      (void)ex::Suite::from_json(ordered_json::parse(text), ".");
-    } catch (const ex::DescriptorError& e) {
+      (void)suite::Suite::from_json(ordered_json::parse(text), ".");
+    } catch (const io::DescriptorError& e) {
       return std::string(e.what());
     }
     return std::string("no error");

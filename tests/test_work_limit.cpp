@@ -16,25 +16,27 @@
 #include "cli_test_util.hpp"
 
 #include "descriptor_cases.hpp"
-#include "experiment/accuracy.hpp"
-#include "experiment/descriptor.hpp"
-#include "experiment/run_writer.hpp"
-#include "experiment/suite.hpp"
-#include "experiment/work_limit.hpp"
-#include "sgfpt/simulation.hpp"
+#include <sgfpt/accuracy/accuracy.hpp>
+#include <sgfpt/io/descriptor.hpp>
+#include <sgfpt/io/run_writer.hpp>
+#include <sgfpt/io/work_limit.hpp>
+#include <sgfpt/simulation.hpp>
+#include <sgfpt/suite/suite.hpp>
 
 namespace {
 
 namespace fs = std::filesystem;
-namespace ex = sgfpt::experiment;
+namespace io = sgfpt::io;
+namespace suite = sgfpt::suite;
+namespace accuracy = sgfpt::accuracy;
 using nlohmann::json;
 using sgfpt::descriptor_cases::minimal_descriptor;
 
 // The issues of parse_descriptor(j), or none.
-std::vector<ex::Issue> issues_of(const json& j) {
+std::vector<io::Issue> issues_of(const json& j) {
   try {
-    (void)ex::parse_descriptor(j);
-  } catch (const ex::DescriptorError& e) {
+    (void)io::parse_descriptor(j);
+  } catch (const io::DescriptorError& e) {
     return e.issues();
   }
   return {};
@@ -42,7 +44,7 @@ std::vector<ex::Issue> issues_of(const json& j) {
 
 // The message at `pointer` ("" when there is none).
 std::string message_at(const json& j, const std::string& pointer) {
-  for (const ex::Issue& i : issues_of(j))
+  for (const io::Issue& i : issues_of(j))
     if (i.pointer == pointer) return i.message;
   return "";
 }
@@ -54,8 +56,8 @@ json with(json j, const std::string& pointer, json value) {
 
 // Restores the process-wide default after a test that lifts the limit.
 struct NoWorkLimit {
-  NoWorkLimit() { ex::set_work_limit(false); }
-  ~NoWorkLimit() { ex::set_work_limit(true); }
+  NoWorkLimit() { io::set_work_limit(false); }
+  ~NoWorkLimit() { io::set_work_limit(true); }
 };
 
 TEST(WorkLimit, TinyStepsAreRefusedAtTheStep) {
@@ -79,7 +81,7 @@ TEST(WorkLimit, OneMillionSubstepsAndTenBillionStepsAreTheLimits) {
   // 10 s / 1e-3 s = 1e4 cycles, x 1e6 substeps = 1e10 integrator steps: exactly at both limits.
   json j = with(minimal_descriptor(), "/integrator/step", 1e-9);
   EXPECT_TRUE(issues_of(j).empty()) << message_at(j, "/integrator/step");
-  const ex::WorkEstimate w = ex::estimate_work(ex::parse_descriptor(j));
+  const io::WorkEstimate w = io::estimate_work(io::parse_descriptor(j));
   EXPECT_EQ(*w.substeps, 1e6);
   EXPECT_EQ(*w.integrator_steps, 1e10);
   j["duration"] = 10.001;  // one cycle more
@@ -110,7 +112,7 @@ TEST(WorkLimit, AdaptiveStepRunsHaveACycleLimit) {
   json j = with(minimal_descriptor(), "/integrator", {{"kind", "cvode"}});
   j["duration"] = 1e6;  // 1e9 cycles: the limit
   EXPECT_TRUE(issues_of(j).empty());
-  EXPECT_FALSE(ex::estimate_work(ex::parse_descriptor(j)).integrator_steps.has_value());
+  EXPECT_FALSE(io::estimate_work(io::parse_descriptor(j)).integrator_steps.has_value());
   j["duration"] = 1.000001e6;
   const std::string m = message_at(j, "/duration");
   EXPECT_NE(m.find("1000001000 control cycles of period 0.001, more than the work limit of 1e9 "
@@ -124,13 +126,13 @@ TEST(WorkLimit, EstimateMatchesTheSimulationAndTheSeriesFile) {
   j["duration"] = 0.05;
   j["output"]["every"] = 3;
   j["integrator"] = {{"kind", "rk4"}, {"step", 2.5e-4}};
-  const sgfpt::ExperimentConfig c = ex::parse_descriptor(j);
-  const ex::WorkEstimate w = ex::estimate_work(c);
+  const sgfpt::ExperimentConfig c = io::parse_descriptor(j);
+  const io::WorkEstimate w = io::estimate_work(c);
   sgfpt::Simulation sim(c);
   EXPECT_EQ(w.cycles, sim.cycles_total());
   const fs::path out = fs::temp_directory_path() / ("sgfpt_work_" + std::to_string(::getpid()));
   fs::remove_all(out);
-  const sgfpt::RunSummary s = ex::run_experiment(c, out, false);
+  const sgfpt::RunSummary s = io::run_experiment(c, out, false);
   EXPECT_EQ(*w.integrator_steps, static_cast<double>(s.integrator_steps));
   EXPECT_EQ(*w.rhs_evaluations, static_cast<double>(s.rhs_evaluations));
   std::ifstream series(out / "series.csv");
@@ -148,11 +150,11 @@ TEST(WorkLimit, EveryCommittedInputStillLoads) {
     if (e.path().extension() != ".json") continue;
     SCOPED_TRACE(e.path().string());
     try {
-      if (name.ends_with(".suite.json")) (void)ex::Suite::load(e.path());
-      else if (name.ends_with(".accuracy.json")) (void)ex::load_study(e.path());
-      else (void)ex::load_descriptor(e.path());
+      if (name.ends_with(".suite.json")) (void)suite::Suite::load(e.path());
+      else if (name.ends_with(".accuracy.json")) (void)accuracy::load_study(e.path());
+      else (void)io::load_descriptor(e.path());
       ++loaded;
-    } catch (const ex::DescriptorError& error) {
+    } catch (const io::DescriptorError& error) {
       ADD_FAILURE() << error.what();
     }
   }

@@ -9,16 +9,15 @@
 
 #include <fmt/format.h>
 
-#include "cli/command.hpp"
-#include "experiment/accuracy.hpp"
-#include "experiment/output_dir.hpp"
-#include "experiment/resolved.hpp"
-#include "experiment/work_limit.hpp"
+#include "command.hpp"
+#include <sgfpt/accuracy/accuracy.hpp>
+#include <sgfpt/io/output_dir.hpp>
+#include <sgfpt/io/resolved.hpp>
+#include <sgfpt/io/work_limit.hpp>
+#include <sgfpt/plot/plot_studies.hpp>
 
 namespace sgfpt::cli {
 namespace {
-
-namespace ex = sgfpt::experiment;
 
 struct AccuracyOptions {
   std::string file, out, gnuplot;
@@ -26,28 +25,31 @@ struct AccuracyOptions {
 };
 
 int run(const AccuracyOptions& o) {
-  ex::set_work_limit(!o.no_work_limit);
-  const ex::AccuracyStudy study = ex::load_study(o.file);  // validates before touching disk
-  std::vector<std::filesystem::path> inputs = ex::input_files(study.experiment);
+  io::set_work_limit(!o.no_work_limit);
+  const accuracy::AccuracyStudy study = accuracy::load_study(o.file);  // validates before touching disk
+  std::vector<std::filesystem::path> inputs = io::input_files(study.experiment);
   inputs.emplace_back(o.file);
-  const ex::OutputTarget out = ex::check_output(o.out, ex::OutputKind::accuracy, o.force, inputs);  // before the work
-  ex::AccuracyProgress progress;
+  const io::OutputTarget out = io::check_output(o.out, io::OutputKind::accuracy, o.force, inputs);  // before the work
+  accuracy::AccuracyProgress progress;
   if (!o.quiet) progress = [](const std::string& line) { fmt::print(stderr, "{}\n", line); };
-  ex::AccuracyResult result;
+  accuracy::AccuracyResult result;
   try {
-    result = ex::run_study(study, progress);
-  } catch (const ex::ReferenceFailed& e) {
+    result = accuracy::run_study(study, progress);
+  } catch (const accuracy::ReferenceFailed& e) {
     fmt::print(stderr, "{}: {}\n", study.name, e.what());
     return kExitRunFailed;
   }
   const double wall_time_s = result.wall_time_s;  // still said on the terminal
-  if (o.no_timings) ex::drop_timings(result);
-  const std::string figure = ex::write_study(study, result, out.resolved, o.force, o.gnuplot);
-  for (const std::string& w : ex::reference_warnings(result)) fmt::print(stderr, "warning: {}\n", w);
+  if (o.no_timings) accuracy::drop_timings(result);
+  const std::string figure = accuracy::write_study(
+      study, result, out.resolved, o.force, [&](const std::filesystem::path& staged) {
+        return plot::draw_accuracy_figures(staged, out.resolved, o.gnuplot);
+      });
+  for (const std::string& w : accuracy::reference_warnings(result)) fmt::print(stderr, "warning: {}\n", w);
   if (!figure.empty()) fmt::print(stderr, "warning: {}\n", figure);
   if (!o.quiet) {
     long failed = 0;
-    for (const ex::AccuracyRow& r : result.rows) failed += r.error ? 0 : 1;
+    for (const accuracy::AccuracyRow& r : result.rows) failed += r.error ? 0 : 1;
     fmt::print("{}: {} candidate runs ({} failed) in {:.1f} s -> {}\n", study.name,
                result.rows.size(), failed, wall_time_s, o.out);
   }

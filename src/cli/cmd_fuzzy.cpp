@@ -10,15 +10,15 @@
 
 #include <fmt/format.h>
 
-#include "cli/command.hpp"
-#include "experiment/fuzzy_export.hpp"
-#include "experiment/output_dir.hpp"
-#include "experiment/run_writer.hpp"
+#include "command.hpp"
+#include <sgfpt/fuzzy_io/fuzzy_export.hpp>
+#include <sgfpt/io/model_files.hpp>
+#include <sgfpt/io/output_dir.hpp>
+#include <sgfpt/io/run_writer.hpp>
 
 namespace sgfpt::cli {
 namespace {
 
-namespace ex = sgfpt::experiment;
 namespace fs = std::filesystem;
 
 struct ExportOptions {
@@ -29,8 +29,8 @@ double sine(double x) { return std::sin(x); }
 double cosine(double x) { return std::cos(x); }
 
 int export_fuzzy(const ExportOptions& o) {
-  const ModelConfig m = ex::load_model_file(o.model);
-  const ex::FuzzyFormat format = o.format == "fll" ? ex::FuzzyFormat::fll : ex::FuzzyFormat::fis;
+  const ModelConfig m = io::load_model_file(o.model);
+  const fuzzy_io::FuzzyFormat format = o.format == "fll" ? fuzzy_io::FuzzyFormat::fll : fuzzy_io::FuzzyFormat::fis;
   const std::string ext = o.format;
   struct Slot {
     std::string key, name;
@@ -52,16 +52,16 @@ int export_fuzzy(const ExportOptions& o) {
   }
   fs::path out;
   if (!o.function.empty() && !o.out.empty()) {
-    out = ex::real_output_path(o.out);
+    out = io::real_output_path(o.out);
     std::error_code ec;
     if (fs::exists(fs::symlink_status(out, ec)))  // never overwrites a file it did not make
-      throw ex::OutputRefused(fmt::format("{} exists; give a new file name", o.out));
+      throw io::OutputRefused(fmt::format("{} exists; give a new file name", o.out));
   } else if (!o.out.empty()) {
-    out = ex::prepare_file_directory(o.out, ex::OutputKind::fuzzy_export);
+    out = io::prepare_file_directory(o.out, io::OutputKind::fuzzy_export);
   }
   for (const Slot& s : slots) {
     if (!o.function.empty() && o.function != s.key) continue;
-    const std::string text = ex::export_fuzzy(
+    const std::string text = fuzzy_io::export_fuzzy(
         *s.p, s.f, format, s.name,
         fmt::format("{} of {}: the built-in approximator of {}(x) (sgfpt, SPEC 5.1)", s.name,
                     fs::path(o.model).filename().string(), s.key));
@@ -69,11 +69,11 @@ int export_fuzzy(const ExportOptions& o) {
       if (o.out.empty()) {
         std::cout << text;
       } else {
-        ex::write_file_atomically(out, text);
+        io::write_file_atomically(out, text);
       }
       return kExitOk;
     }
-    ex::write_file_atomically(out / (s.name + "." + ext), text);
+    io::write_file_atomically(out / (s.name + "." + ext), text);
   }
   return kExitOk;
 }

@@ -9,15 +9,14 @@
 
 #include <fmt/format.h>
 
-#include "cli/command.hpp"
-#include "experiment/output_dir.hpp"
-#include "experiment/plot.hpp"
-#include "experiment/plot_paper.hpp"
+#include "command.hpp"
+#include <sgfpt/io/output_dir.hpp>
+#include <sgfpt/plot/plot.hpp>
+#include <sgfpt/plot/plot_paper.hpp>
 
 namespace sgfpt::cli {
 namespace {
 
-namespace plot = sgfpt::experiment::plot;
 namespace fs = std::filesystem;
 
 struct PlotOptions {
@@ -39,13 +38,12 @@ int run(const PlotOptions& o) {
   std::vector<plot::Figure> figures;
   std::string table;
   try {
-    namespace ex = sgfpt::experiment;
     if (!o.dir.empty()) {
       // Figures go only into a directory sgfpt wrote (a run, a suite, a study).
-      dir = ex::real_output_path(o.dir);
-      const std::optional<std::string> kind = ex::marker_kind(dir);
+      dir = io::real_output_path(o.dir);
+      const std::optional<std::string> kind = io::marker_kind(dir);
       if (fs::is_directory(dir) && (!kind || (*kind != "run" && *kind != "suite" && *kind != "accuracy")))
-        throw ex::OutputRefused(fmt::format(
+        throw io::OutputRefused(fmt::format(
             "{} is not a run, suite or accuracy-study directory written by sgfpt ({}); plot writes "
             "its figures only into those", o.dir, kind ? "it is a " + *kind + " directory"
                                                       : std::string("no valid sgfpt marker")));
@@ -53,34 +51,34 @@ int run(const PlotOptions& o) {
     } else if (!o.paper.empty()) {
       // The paper's figure set: into a directory marked for it, or one that holds none of the
       // files it writes yet (it is then marked).
-      dir = ex::real_output_path(o.paper);
-      const std::optional<std::string> kind = ex::marker_kind(dir);
+      dir = io::real_output_path(o.paper);
+      const std::optional<std::string> kind = io::marker_kind(dir);
       bool mark = false;
       if (fs::is_directory(dir) && kind != std::optional<std::string>("paper")) {
         std::error_code ec;
         for (const auto& e : fs::directory_iterator(dir, ec)) {
           const std::string name = e.path().filename().string();
           if (name.starts_with("fig") || name == "data" || name == "summary.md")
-            throw ex::OutputRefused(fmt::format(
+            throw io::OutputRefused(fmt::format(
                 "{} holds {} but no sgfpt paper marker; plot --paper writes only into a directory "
                 "it made (or one without its files)", o.paper, name));
         }
         mark = !kind;
         if (kind)
-          throw ex::OutputRefused(fmt::format("{} is an sgfpt {} directory, not a paper figure set", o.paper, *kind));
+          throw io::OutputRefused(fmt::format("{} is an sgfpt {} directory, not a paper figure set", o.paper, *kind));
       }
       plot::PaperSet set = plot::prepare_paper(dir);
-      if (mark) ex::write_marker(dir, ex::OutputKind::paper);
+      if (mark) io::write_marker(dir, io::OutputKind::paper);
       figures = std::move(set.figures);
       table = std::move(set.table);
     } else {
       // A new directory (created and marked once the input is valid) or a plot directory of
       // sgfpt's own: nothing else is written into.
       bool fresh = false;
-      dir = ex::check_file_directory(o.out, ex::OutputKind::plot, fresh);
+      dir = io::check_file_directory(o.out, io::OutputKind::plot, fresh);
       figures = o.fuzzy.empty() ? plot::prepare_fixed_point(o.fixed_point, dir)
                                 : plot::prepare_fuzzy(o.fuzzy, dir);
-      if (fresh) ex::write_marker(dir, ex::OutputKind::plot);
+      if (fresh) io::write_marker(dir, io::OutputKind::plot);
     }
     if (!table.empty() && !o.quiet) fmt::print("{}\n", table);
     plot::draw(dir, figures, o.gnuplot);

@@ -7,18 +7,16 @@
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
-#include "cli/command.hpp"
-#include "experiment/descriptor.hpp"
-#include "experiment/resolved.hpp"
-#include "experiment/interrupt.hpp"
-#include "experiment/output_dir.hpp"
-#include "experiment/run_writer.hpp"
-#include "experiment/work_limit.hpp"
+#include "command.hpp"
+#include <sgfpt/io/descriptor.hpp>
+#include <sgfpt/io/interrupt.hpp>
+#include <sgfpt/io/output_dir.hpp>
+#include <sgfpt/io/resolved.hpp>
+#include <sgfpt/io/run_writer.hpp>
+#include <sgfpt/io/work_limit.hpp>
 
 namespace sgfpt::cli {
 namespace {
-
-namespace ex = sgfpt::experiment;
 
 struct RunOptions {
   std::string file, out;
@@ -26,13 +24,13 @@ struct RunOptions {
 };
 
 int run(const RunOptions& o) {
-  ex::set_work_limit(!o.no_work_limit);
-  const ExperimentConfig c = ex::load_descriptor(o.file);  // validates before touching disk
-  std::vector<std::filesystem::path> inputs = ex::input_files(c);
+  io::set_work_limit(!o.no_work_limit);
+  const ExperimentConfig c = io::load_descriptor(o.file);  // validates before touching disk
+  std::vector<std::filesystem::path> inputs = io::input_files(c);
   inputs.emplace_back(o.file);
-  const ex::OutputTarget out = ex::check_output(o.out, ex::OutputKind::run, o.force, inputs);
-  ex::throw_if_interrupted("before the run started");
-  const RunSummary s = ex::run_experiment(c, out.resolved, o.force);
+  const io::OutputTarget out = io::check_output(o.out, io::OutputKind::run, o.force, inputs);
+  io::throw_if_interrupted("before the run started");
+  const RunSummary s = io::run_experiment(c, out.resolved, o.force);
   if (!o.quiet) {
     fmt::print("{}: {} (t_end = {} s, {} control cycles)\n", c.name, to_string(s.status), s.t_end,
                s.control_steps);
@@ -67,10 +65,10 @@ const Registrar validate_command{{[](CLI::App& app) -> std::function<int()> {
   sub->add_option("experiment", o->file, "experiment descriptor (JSON)")->required();
   sub->add_flag("--no-work-limit", o->no_work_limit, kNoWorkLimitHelp);
   return [o] {
-    ex::set_work_limit(!o->no_work_limit);
-    const ExperimentConfig c = ex::load_descriptor(o->file);
-    std::cout << ex::to_json(c).dump(2) << "\n" << std::flush;
-    fmt::print(stderr, "{}", ex::describe_work(c, ex::estimate_work(c)));  // stdout stays JSON
+    io::set_work_limit(!o->no_work_limit);
+    const ExperimentConfig c = io::load_descriptor(o->file);
+    std::cout << io::to_json(c).dump(2) << "\n" << std::flush;
+    fmt::print(stderr, "{}", io::describe_work(c, io::estimate_work(c)));  // stdout stays JSON
     return kExitOk;
   };
 }, 20}};

@@ -6,39 +6,37 @@
 
 #include <fmt/format.h>
 
-#include "cli/command.hpp"
-#include "experiment/suite.hpp"
-#include "experiment/suite_runner.hpp"
-#include "experiment/work_limit.hpp"
+#include "command.hpp"
+#include <sgfpt/io/work_limit.hpp>
+#include <sgfpt/suite/suite.hpp>
+#include <sgfpt/suite/suite_runner.hpp>
 #ifdef SGFPT_WITH_MPI
-#include "experiment/mpi/suite_mpi.hpp"
+#include <sgfpt/suite/mpi/suite_mpi.hpp>
 #endif
 
 namespace sgfpt::cli {
 namespace {
 
-namespace ex = sgfpt::experiment;
-
 struct SuiteCliOptions {
   std::string file, out;
-  long max_runs = ex::kDefaultMaxRuns;
-  ex::SuiteOptions run;
+  long max_runs = suite::kDefaultMaxRuns;
+  suite::SuiteOptions run;
   bool no_work_limit = false;
 };
 
 int suite(SuiteCliOptions& o) {
-  ex::set_work_limit(!o.no_work_limit);
+  io::set_work_limit(!o.no_work_limit);
   o.run.out = o.out;
   try {
     // The cheap check first: a refused DIR is said before a large suite is expanded.
     const std::filesystem::path suite_file[] = {o.file};
-    ex::check_suite_output(o.run, suite_file);
+    suite::check_suite_output(o.run, suite_file);
 #ifdef SGFPT_WITH_MPI
-    if (ex::mpi_launched()) return ex::run_suite_mpi(o.file, o.run, o.max_runs);
+    if (suite::mpi_launched()) return suite::run_suite_mpi(o.file, o.run, o.max_runs);
 #endif
-    const ex::Suite s = ex::Suite::load(o.file, o.max_runs);  // validates every run before touching disk
-    return ex::run_suite(s, o.run);
-  } catch (const ex::SuiteUsageError& e) {
+    const suite::Suite s = suite::Suite::load(o.file, o.max_runs);  // validates every run before touching disk
+    return suite::run_suite(s, o.run);
+  } catch (const suite::SuiteUsageError& e) {
     fmt::print(stderr, "error: {}\n", e.what());
     return kExitBadInput;
   }
@@ -53,7 +51,7 @@ const Registrar suite_command{{[](CLI::App& app) -> std::function<int()> {
   auto* resume = sub->add_flag("--resume", o->run.resume, "complete an interrupted suite in DIR");
   sub->add_flag("--force", o->run.force, "replace an existing suite directory written by sgfpt (built beside it, swapped in when complete)")->excludes(resume);
   sub->add_option("--max-runs", o->max_runs, "refuse suites of more runs than this (default 1e6)")
-      ->check(CLI::Range(1L, ex::kMaxRunsCeiling));
+      ->check(CLI::Range(1L, suite::kMaxRunsCeiling));
   sub->add_flag("--quiet,-q", o->run.quiet, "no progress on stderr");
   sub->add_flag("--no-work-limit", o->no_work_limit, kNoWorkLimitHelp);
   return [o] { return suite(*o); };

@@ -23,7 +23,7 @@ struct Command {
 
 std::vector<Command>& commands();
 
-// --no-work-limit (run, validate, suite, accuracy): lifts the work limit of experiment/work_limit.hpp.
+// --no-work-limit (run, validate, suite, accuracy): lifts the work limit of sgfpt/io/work_limit.hpp.
 // The action applies it before it parses anything (and before any thread starts).
 inline constexpr const char* kNoWorkLimitHelp =
     "accept runs above the work limit (1e10 integrator steps, or 1e9 control cycles of an "

@@ -4,11 +4,11 @@
 
 #include <fmt/format.h>
 
-#include "cli/command.hpp"
-#include "experiment/descriptor_error.hpp"
-#include "experiment/interrupt.hpp"
-#include "experiment/output_dir.hpp"
-#include "experiment/run_writer.hpp"
+#include "command.hpp"
+#include <sgfpt/io/descriptor_error.hpp>
+#include <sgfpt/io/interrupt.hpp>
+#include <sgfpt/io/output_dir.hpp>
+#include <sgfpt/io/run_writer.hpp>
 
 namespace sgfpt::cli {
 std::vector<Command>& commands() {
@@ -19,9 +19,9 @@ std::vector<Command>& commands() {
 
 int main(int argc, char** argv) {
   namespace cli = sgfpt::cli;
-  namespace ex = sgfpt::experiment;
+  namespace io = sgfpt::io;
   CLI::App app{"sgfpt — adaptive control by sigmoid generated fixed point transformations"};
-  app.set_version_flag("--version", std::string("sgfpt ") + ex::version());
+  app.set_version_flag("--version", std::string("sgfpt ") + io::version());
   app.require_subcommand(1);
 
   auto& cmds = cli::commands();
@@ -39,21 +39,21 @@ int main(int argc, char** argv) {
     const int rc = app.exit(e);
     return rc == 0 ? cli::kExitOk : cli::kExitBadInput;
   }
-  ex::install_interrupt_handlers();
+  io::install_interrupt_handlers();
   try {
     for (auto& [sub, action] : actions)
       if (sub->parsed()) return action();
-  } catch (const ex::DescriptorError& e) {
-    for (const ex::Issue& i : e.issues())
+  } catch (const io::DescriptorError& e) {
+    for (const io::Issue& i : e.issues())
       fmt::print(stderr, "error: {}: {}\n", i.pointer.empty() ? "/" : i.pointer, i.message);
     return cli::kExitBadInput;
-  } catch (const ex::OutputRefused& e) {
+  } catch (const io::OutputRefused& e) {
     fmt::print(stderr, "error: {}\n", e.what());
     return cli::kExitBadInput;
-  } catch (const ex::Interrupted& e) {
+  } catch (const io::Interrupted& e) {
     fmt::print(stderr, "{}\n", e.what());
     return 128 + e.signal();
-  } catch (const ex::IoError& e) {
+  } catch (const io::IoError& e) {
     fmt::print(stderr, "error: {}\n", e.what());
     return cli::kExitIo;
   } catch (const std::exception& e) {

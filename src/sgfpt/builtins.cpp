@@ -1,9 +1,9 @@
 // The plants and laws sgfpt ships: one line each (docs/extending.md).
-#include "sgfpt/controller.hpp"
-#include "sgfpt/model/approximate_model.hpp"
-#include "sgfpt/plant/pendulum.hpp"
-#include "sgfpt/registry.hpp"
-#include "sgfpt/simulation_impl.hpp"
+#include <sgfpt/controller.hpp>
+#include <sgfpt/model/approximate_model.hpp>
+#include <sgfpt/plant/pendulum.hpp>
+#include <sgfpt/registry.hpp>
+#include <sgfpt/simulation_impl.hpp>
 
 namespace sgfpt {
 

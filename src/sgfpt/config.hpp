@@ -1,4 +1,4 @@
-// Typed, validated configuration of one experiment (SPEC 9). Made by src/experiment from JSON;
+// Typed, validated configuration of one experiment (SPEC 9). Made by src/sgfpt/io from JSON;
 // the core only ever sees this. Every field here is already resolved (defaults filled in).
 #pragma once
 
@@ -9,8 +9,8 @@
 #include <stdexcept>
 #include <vector>
 
-#include "sgfpt/params.hpp"
-#include "sgfpt/plant/pendulum.hpp"
+#include <sgfpt/params.hpp>
+#include <sgfpt/plant/pendulum.hpp>
 
 namespace sgfpt {
 

@@ -7,15 +7,15 @@
 #include <utility>
 #include <variant>
 
-#include "sgfpt/adaptation/forgetting_buffer.hpp"
-#include "sgfpt/adaptation/rfpt.hpp"
-#include "sgfpt/adaptation/sgfpt.hpp"
-#include "sgfpt/config.hpp"
-#include "sgfpt/kinematics.hpp"
-#include "sgfpt/law/law.hpp"
-#include "sgfpt/model/approximate_model.hpp"
-#include "sgfpt/model/model.hpp"
-#include "sgfpt/trajectory.hpp"
+#include <sgfpt/adaptation/forgetting_buffer.hpp>
+#include <sgfpt/adaptation/rfpt.hpp>
+#include <sgfpt/adaptation/sgfpt.hpp>
+#include <sgfpt/config.hpp>
+#include <sgfpt/kinematics.hpp>
+#include <sgfpt/law/law.hpp>
+#include <sgfpt/model/approximate_model.hpp>
+#include <sgfpt/model/model.hpp>
+#include <sgfpt/trajectory.hpp>
 
 namespace sgfpt {
 

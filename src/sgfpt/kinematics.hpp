@@ -1,7 +1,7 @@
 // The kinematic block: PID-type desired acceleration (paper eq. 10, docs/mathematics.md §3).
 #pragma once
 
-#include "sgfpt/types.hpp"
+#include <sgfpt/types.hpp>
 
 namespace sgfpt {
 

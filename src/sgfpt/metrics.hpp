@@ -3,7 +3,7 @@
 
 #include <cmath>
 
-#include "sgfpt/types.hpp"
+#include <sgfpt/types.hpp>
 
 namespace sgfpt {
 

@@ -1,4 +1,4 @@
-#include "sgfpt/params.hpp"
+#include <sgfpt/params.hpp>
 
 #include <array>
 #include <charconv>

@@ -1,4 +1,4 @@
-#include "sgfpt/registry.hpp"
+#include <sgfpt/registry.hpp>
 
 #include <algorithm>
 #include <map>

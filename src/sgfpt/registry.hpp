@@ -13,10 +13,10 @@
 #include <utility>
 #include <vector>
 
-#include "sgfpt/config.hpp"
-#include "sgfpt/law/law.hpp"
-#include "sgfpt/model/model.hpp"
-#include "sgfpt/params.hpp"
+#include <sgfpt/config.hpp>
+#include <sgfpt/law/law.hpp>
+#include <sgfpt/model/model.hpp>
+#include <sgfpt/params.hpp>
 
 namespace sgfpt {
 

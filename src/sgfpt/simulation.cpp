@@ -1,11 +1,11 @@
-#include "sgfpt/simulation.hpp"
+#include <sgfpt/simulation.hpp>
 
 #include <chrono>
 #include <cmath>
 #include <stdexcept>
 
-#include "sgfpt/registry.hpp"
-#include "sgfpt/simulation_impl.hpp"
+#include <sgfpt/registry.hpp>
+#include <sgfpt/simulation_impl.hpp>
 
 namespace sgfpt {
 

@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "sgfpt/config.hpp"
+#include <sgfpt/config.hpp>
 
 namespace sgfpt {
 

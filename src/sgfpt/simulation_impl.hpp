@@ -12,19 +12,19 @@
 #include <variant>
 #include <vector>
 
-#include "integrators/euler.hpp"
-#include "integrators/rk4.hpp"
-#include "integrators/semi_implicit_euler.hpp"
-#include "sgfpt/config.hpp"
-#include "sgfpt/controller.hpp"
-#include "sgfpt/law/law.hpp"
-#include "sgfpt/metrics.hpp"
-#include "sgfpt/model/model.hpp"
-#include "sgfpt/plant/plant.hpp"
-#include "sgfpt/registry.hpp"
-#include "sgfpt/simulation.hpp"
-#include "sgfpt/sundials_stepper.hpp"
-#include "sgfpt/trajectory.hpp"
+#include <sgfpt/config.hpp>
+#include <sgfpt/controller.hpp>
+#include <sgfpt/integrators/euler.hpp>
+#include <sgfpt/integrators/rk4.hpp>
+#include <sgfpt/integrators/semi_implicit_euler.hpp>
+#include <sgfpt/law/law.hpp>
+#include <sgfpt/metrics.hpp>
+#include <sgfpt/model/model.hpp>
+#include <sgfpt/plant/plant.hpp>
+#include <sgfpt/registry.hpp>
+#include <sgfpt/simulation.hpp>
+#include <sgfpt/sundials_stepper.hpp>
+#include <sgfpt/trajectory.hpp>
 
 namespace sgfpt {
 

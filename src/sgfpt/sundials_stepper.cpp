@@ -1,4 +1,4 @@
-#include "sgfpt/sundials_stepper.hpp"
+#include <sgfpt/sundials_stepper.hpp>
 
 namespace sgfpt {
 

@@ -6,10 +6,10 @@
 #include <string>
 #include <variant>
 
-#include "integrators/arkode.hpp"
-#include "integrators/cvode.hpp"
-#include "integrators/ode_system.hpp"
-#include "sgfpt/config.hpp"
+#include <sgfpt/config.hpp>
+#include <sgfpt/integrators/arkode.hpp>
+#include <sgfpt/integrators/cvode.hpp>
+#include <sgfpt/integrators/ode_system.hpp>
 
 namespace sgfpt {
 

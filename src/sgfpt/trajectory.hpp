@@ -5,8 +5,8 @@
 #include <cmath>
 #include <vector>
 
-#include "sgfpt/config.hpp"
-#include "sgfpt/types.hpp"
+#include <sgfpt/config.hpp>
+#include <sgfpt/types.hpp>
 
 namespace sgfpt {
 

@@ -3,7 +3,7 @@
 #include <string_view>
 #include <vector>
 
-#include "sgfpt/simulation_impl.hpp"
+#include <sgfpt/simulation_impl.hpp>
 
 namespace {
 

@@ -4,7 +4,7 @@
 #include <string_view>
 #include <utility>
 
-#include "sgfpt/registry.hpp"
+#include <sgfpt/registry.hpp>
 
 namespace {
 

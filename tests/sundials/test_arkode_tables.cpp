@@ -10,9 +10,9 @@
 #include <string>
 #include <vector>
 
-#include "integrators/arkode.hpp"
-#include "integrators/convergence_order.hpp"
-#include "integrators/sundials_support.hpp"
+#include <sgfpt/integrators/arkode.hpp>
+#include <sgfpt/integrators/convergence_order.hpp>
+#include <sgfpt/integrators/sundials_support.hpp>
 #include "test_problems.hpp"
 
 namespace {
@@ -43,7 +43,7 @@ TEST(ErkTables, NamesAreTheInstalledTablesWithTheirOrders) {
     SCOPED_TRACE(name);
     EXPECT_TRUE(sgfpt::is_erk_table_name(name));
     // The name loads the same table as the enum value at its position.
-    sgfpt::sundials::ButcherTable by_id(
+    sgfpt::integrators::detail::ButcherTable by_id(
         ARKodeButcherTable_LoadERK(static_cast<ARKODE_ERKTableID>(id)));
     ASSERT_NE(by_id, nullptr);
     const auto info = sgfpt::erk_table_info(name);
@@ -132,7 +132,7 @@ std::array<double, KnownSolution::n> textbook_rk(ARKodeButcherTable b, double h,
 // including those SUNDIALS 6.4's ERKStep gets wrong (see ErkTableInfo::mishandled_by_erkstep).
 TEST_P(ErkOrder, FixedStepMatchesTextbookRungeKuttaOfTheTable) {
   const std::string table = GetParam();
-  sgfpt::sundials::ButcherTable b(ARKodeButcherTable_LoadERKByName(table.c_str()));
+  sgfpt::integrators::detail::ButcherTable b(ARKodeButcherTable_LoadERKByName(table.c_str()));
   ASSERT_NE(b, nullptr);
   constexpr int steps = 20;
   const double h = 0.1;

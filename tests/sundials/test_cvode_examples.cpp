@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "example_output.hpp"
-#include "integrators/cvode.hpp"
+#include <sgfpt/integrators/cvode.hpp>
 
 namespace {
 

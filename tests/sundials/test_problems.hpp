@@ -5,7 +5,7 @@
 #include <array>
 #include <cmath>
 
-#include "integrators/ode_system.hpp"
+#include <sgfpt/integrators/ode_system.hpp>
 
 namespace sgfpt::test {
 

@@ -6,8 +6,8 @@
 #include <cstdio>
 #include <string>
 
-#include "integrators/arkode.hpp"
-#include "integrators/cvode.hpp"
+#include <sgfpt/integrators/arkode.hpp>
+#include <sgfpt/integrators/cvode.hpp>
 #include "test_problems.hpp"
 
 namespace {

@@ -7,9 +7,9 @@
 #include <string>
 #include <type_traits>
 
-#include "integrators/arkode.hpp"
-#include "integrators/cvode.hpp"
-#include "integrators/sundials_support.hpp"
+#include <sgfpt/integrators/arkode.hpp>
+#include <sgfpt/integrators/cvode.hpp>
+#include <sgfpt/integrators/sundials_support.hpp>
 #include "test_problems.hpp"
 
 namespace {
@@ -178,20 +178,20 @@ TEST(SundialsFailures, MisuseIsALogicError) {
 
 TEST(SundialsFailures, CheckNamesFunctionFlagAndFlagName) {
   try {
-    sgfpt::sundials::check_cvode(CV_ILL_INPUT, "CVodeInit");
+    sgfpt::integrators::detail::check_cvode(CV_ILL_INPUT, "CVodeInit");
     ADD_FAILURE() << "no exception";
-  } catch (const sgfpt::sundials::SundialsError& e) {
+  } catch (const sgfpt::integrators::detail::SundialsError& e) {
     EXPECT_EQ(e.function(), "CVodeInit");
     EXPECT_EQ(e.flag(), CV_ILL_INPUT);
     EXPECT_STREQ(e.what(), "CVodeInit failed with flag -22 (CV_ILL_INPUT)");
   }
   try {
-    sgfpt::sundials::check_arkode(ARK_MEM_NULL, "ERKStepSetTable");
+    sgfpt::integrators::detail::check_arkode(ARK_MEM_NULL, "ERKStepSetTable");
     ADD_FAILURE() << "no exception";
-  } catch (const sgfpt::sundials::SundialsError& e) {
+  } catch (const sgfpt::integrators::detail::SundialsError& e) {
     EXPECT_NE(std::string(e.what()).find("ARK_MEM_NULL"), std::string::npos) << e.what();
   }
-  EXPECT_NO_THROW(sgfpt::sundials::check_cvode(CV_TSTOP_RETURN, "CVode"));
+  EXPECT_NO_THROW(sgfpt::integrators::detail::check_cvode(CV_TSTOP_RETURN, "CVode"));
 }
 
 }  // namespace

@@ -5,9 +5,9 @@
 
 #include <vector>
 
-#include "sgfpt/config.hpp"
-#include "sgfpt/scalar.hpp"
-#include "sgfpt/types.hpp"
+#include <sgfpt/config.hpp>
+#include <sgfpt/scalar.hpp>
+#include <sgfpt/types.hpp>
 
 namespace sgfpt {
 

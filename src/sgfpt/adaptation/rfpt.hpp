@@ -3,9 +3,9 @@
 
 #include <cmath>
 
-#include "sgfpt/config.hpp"
-#include "sgfpt/scalar.hpp"
-#include "sgfpt/types.hpp"
+#include <sgfpt/config.hpp>
+#include <sgfpt/scalar.hpp>
+#include <sgfpt/types.hpp>
 
 namespace sgfpt {
 

@@ -4,10 +4,10 @@
 
 #include <cmath>
 
-#include "sgfpt/config.hpp"
-#include "sgfpt/scalar.hpp"
-#include "sgfpt/sigmoid/sigmoid.hpp"
-#include "sgfpt/types.hpp"
+#include <sgfpt/config.hpp>
+#include <sgfpt/scalar.hpp>
+#include <sgfpt/sigmoid/sigmoid.hpp>
+#include <sgfpt/types.hpp>
 
 namespace sgfpt {
 

@@ -11,9 +11,9 @@
 #include <utility>
 #include <vector>
 
-#include "sgfpt/config.hpp"
-#include "sgfpt/fuzzy/fuzzy_system.hpp"
-#include "sgfpt/fuzzy/uniform_partition.hpp"
+#include <sgfpt/config.hpp>
+#include <sgfpt/fuzzy/fuzzy_system.hpp>
+#include <sgfpt/fuzzy/uniform_partition.hpp>
 
 namespace sgfpt {
 

@@ -10,7 +10,7 @@
 #include <optional>
 #include <string>
 
-#include "sgfpt/fuzzy/takagi_sugeno.hpp"
+#include <sgfpt/fuzzy/takagi_sugeno.hpp>
 
 namespace sgfpt {
 

@@ -18,7 +18,7 @@
 #include <limits>
 #include <vector>
 
-#include "sgfpt/fuzzy/uniform_partition.hpp"
+#include <sgfpt/fuzzy/uniform_partition.hpp>
 
 namespace sgfpt {
 

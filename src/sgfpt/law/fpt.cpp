@@ -1,7 +1,7 @@
 #include <stdexcept>
 
-#include "sgfpt/controller.hpp"
-#include "sgfpt/sigmoid/fixed_point.hpp"
+#include <sgfpt/controller.hpp>
+#include <sgfpt/sigmoid/fixed_point.hpp>
 
 namespace sgfpt {
 

@@ -4,8 +4,8 @@
 
 #include <cassert>
 
-#include "sgfpt/controller.hpp"
-#include "sgfpt/simulation.hpp"
+#include <sgfpt/controller.hpp>
+#include <sgfpt/simulation.hpp>
 
 namespace sgfpt {
 

@@ -1,4 +1,4 @@
-#include "sgfpt/law/law.hpp"
+#include <sgfpt/law/law.hpp>
 
 namespace sgfpt {
 

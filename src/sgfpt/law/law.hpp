@@ -11,10 +11,10 @@
 #include <string>
 #include <vector>
 
-#include "sgfpt/config.hpp"
-#include "sgfpt/model/model.hpp"
-#include "sgfpt/trajectory.hpp"
-#include "sgfpt/types.hpp"
+#include <sgfpt/config.hpp>
+#include <sgfpt/model/model.hpp>
+#include <sgfpt/trajectory.hpp>
+#include <sgfpt/types.hpp>
 
 namespace sgfpt {
 

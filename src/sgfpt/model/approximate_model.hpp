@@ -4,10 +4,10 @@
 
 #include <cmath>
 
-#include "sgfpt/config.hpp"
-#include "sgfpt/fuzzy/fuzzy_approximator.hpp"
-#include "sgfpt/model/model.hpp"
-#include "sgfpt/plant/pendulum.hpp"
+#include <sgfpt/config.hpp>
+#include <sgfpt/fuzzy/fuzzy_approximator.hpp>
+#include <sgfpt/model/model.hpp>
+#include <sgfpt/plant/pendulum.hpp>
 
 namespace sgfpt {
 

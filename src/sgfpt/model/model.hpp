@@ -4,9 +4,9 @@
 // parameters) and `analytic` (the plant's formulas with the model's parameters).
 #pragma once
 
-#include "sgfpt/config.hpp"
-#include "sgfpt/plant/plant.hpp"
-#include "sgfpt/types.hpp"
+#include <sgfpt/config.hpp>
+#include <sgfpt/plant/plant.hpp>
+#include <sgfpt/types.hpp>
 
 namespace sgfpt {
 

@@ -7,8 +7,8 @@
 #include <type_traits>
 #include <vector>
 
-#include "sgfpt/params.hpp"
-#include "sgfpt/plant/plant.hpp"
+#include <sgfpt/params.hpp>
+#include <sgfpt/plant/plant.hpp>
 
 namespace sgfpt {
 

@@ -21,10 +21,10 @@
 #include <string_view>
 #include <vector>
 
-#include "integrators/ode_system.hpp"
-#include "sgfpt/params.hpp"
-#include "sgfpt/scalar.hpp"
-#include "sgfpt/types.hpp"
+#include <sgfpt/integrators/ode_system.hpp>
+#include <sgfpt/params.hpp>
+#include <sgfpt/scalar.hpp>
+#include <sgfpt/types.hpp>
 
 namespace sgfpt {
 

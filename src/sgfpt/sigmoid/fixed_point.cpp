@@ -1,4 +1,4 @@
-#include "sgfpt/sigmoid/fixed_point.hpp"
+#include <sgfpt/sigmoid/fixed_point.hpp>
 
 #include <algorithm>
 #include <cmath>

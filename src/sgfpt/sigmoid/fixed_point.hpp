@@ -4,7 +4,7 @@
 #include <optional>
 #include <vector>
 
-#include "sgfpt/sigmoid/sigmoid.hpp"
+#include <sgfpt/sigmoid/sigmoid.hpp>
 
 namespace sgfpt {
 

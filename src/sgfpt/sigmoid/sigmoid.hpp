@@ -5,8 +5,8 @@
 #include <cmath>
 #include <limits>
 
-#include "sgfpt/config.hpp"
-#include "sgfpt/scalar.hpp"
+#include <sgfpt/config.hpp>
+#include <sgfpt/scalar.hpp>
 
 namespace sgfpt {
 

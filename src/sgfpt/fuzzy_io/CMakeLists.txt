@@ -1,0 +1,9 @@
+# Fuzzy files (namespace sgfpt::fuzzy_io): fuzzylite FLL and MATLAB FIS text read into fuzzy
+# systems (issue 7) and the built-in partitions written as such text. It reads and writes no
+# file itself: the bounded reading of a fuzzy file is sgfpt_io's (io/model_files.hpp).
+find_package(PkgConfig REQUIRED)  # fuzzylite: an imported target, so its headers are SYSTEM includes
+pkg_check_modules(FUZZYLITE REQUIRED IMPORTED_TARGET fuzzylite)
+
+file(GLOB SGFPT_FUZZY_IO_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_library(sgfpt_fuzzy_io ${SGFPT_FUZZY_IO_SOURCES})
+target_link_libraries(sgfpt_fuzzy_io PUBLIC sgfpt_core PkgConfig::FUZZYLITE PRIVATE fmt::fmt sgfpt_warnings)

@@ -1,0 +1,533 @@
+// Parsing and validation of the experiment descriptor (SPEC 9; defaults from SPEC 1-8).
+#include <sgfpt/io/descriptor.hpp>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <sgfpt/integrators/erk_tables.hpp>
+#include <sgfpt/io/descriptor_fuzzy.hpp>
+#include <sgfpt/io/descriptor_reader.hpp>
+#include <sgfpt/io/input_file.hpp>
+#include <sgfpt/io/params_json.hpp>
+#include <sgfpt/io/work_limit.hpp>
+#include <sgfpt/registry.hpp>
+#include <sgfpt/sigmoid/fixed_point.hpp>
+
+namespace sgfpt::io {
+
+namespace {
+
+using detail::any_finite;
+using detail::Issues;
+using detail::non_negative;
+using detail::number_text;
+using detail::Object;
+using detail::positive;
+using detail::Range;
+using nlohmann::json;
+using Keys = std::span<const std::string_view>;
+
+constexpr std::string_view kTopKeys[] = {"name",       "description",   "duration",   "plant",
+                                         "trajectory", "initial_state", "kinematics", "controller",
+                                         "integrator", "metrics",       "output"};
+constexpr std::string_view kCoordinateKeys[] = {"offset", "terms"};
+constexpr std::string_view kTermKeys[] = {"amplitude", "omega", "phase"};
+constexpr std::string_view kInitialKeys[] = {"q", "qdot"};
+constexpr std::string_view kLambdaKeys[] = {"lambda"};
+constexpr std::string_view kControllerKeys[] = {"law", "period", "response", "model", "adaptation"};
+// A law other than fpt: these keys of `controller` beside its own parameters; the rest are fpt's.
+constexpr std::string_view kLawKeys[] = {"law", "period", "model"};
+constexpr std::string_view kFptOnlyKeys[] = {"response", "adaptation"};
+constexpr std::string_view kModelKeys[] = {"kind", "m", "L", "g", "h_const", "fuzzy"};
+constexpr std::string_view kFuzzyKeys[] = {"sin", "cos"};
+constexpr std::string_view kTunerKeys[] = {"kind",      "beta",     "decrease",
+                                           "increase", "alpha_min", "alpha_max"};
+// Integrator keys per kind (index = IntegratorKind); kIntegratorAll is their union.
+constexpr std::string_view kFixedStepKeys[] = {"kind", "step"};
+constexpr std::string_view kCvodeKeys[] = {"kind", "method", "rtol", "atol", "max_steps"};
+constexpr std::string_view kArkodeKeys[] = {"kind", "table", "step", "rtol", "atol", "max_steps"};
+constexpr std::span<const std::string_view> kIntegratorKeys[] = {
+    kFixedStepKeys, kFixedStepKeys, kFixedStepKeys, kCvodeKeys, kArkodeKeys};
+constexpr std::string_view kIntegratorAll[] = {"kind", "step",      "method", "rtol",
+                                               "atol", "max_steps", "table"};
+constexpr std::string_view kMetricsKeys[] = {"from"};
+constexpr std::string_view kOutputKeys[] = {"every"};
+
+// Adaptation keys per kind (index = AdaptationKind); kAdaptationAll is their union.
+constexpr std::string_view kAdaptationNone[] = {"kind", "scaling", "tuner"};
+constexpr std::string_view kAdaptationSgfpt[] = {"kind",    "mode",    "A",    "threshold",
+                                                 "sigmoid", "scaling", "tuner"};
+constexpr std::string_view kAdaptationRfpt[] = {"kind",      "K",       "B",    "A",
+                                                "threshold", "scaling", "tuner"};
+constexpr std::string_view kAdaptationAll[] = {"kind",    "mode",    "A",     "threshold", "sigmoid",
+                                               "scaling", "tuner",   "K",     "B"};
+constexpr Keys kAdaptationKeys[] = {kAdaptationNone, kAdaptationSgfpt, kAdaptationRfpt};
+
+// Sigmoid keys per kind (index = SigmoidKind).
+constexpr std::string_view kSigmoidAtanhTanh[] = {"kind", "D"};
+constexpr std::string_view kSigmoidTanhGenerated[] = {"kind", "K", "D"};
+constexpr std::string_view kSigmoidStretched[] = {"kind", "B", "a", "b", "K"};
+constexpr std::string_view kSigmoidGenerated[] = {"kind", "g", "K", "D"};
+constexpr std::string_view kSigmoidAll[] = {"kind", "D", "K", "B", "a", "b", "g"};
+constexpr Keys kSigmoidKeys[] = {kSigmoidAtanhTanh, kSigmoidTanhGenerated, kSigmoidStretched,
+                                 kSigmoidGenerated};
+
+// Keys of `all` that are not in `allowed`.
+std::vector<std::string_view> foreign_keys(Keys all, Keys allowed) {
+  std::vector<std::string_view> out;
+  for (std::string_view k : all) {
+    if (std::find(allowed.begin(), allowed.end(), k) == allowed.end()) out.push_back(k);
+  }
+  return out;
+}
+
+std::vector<std::string_view> views(const std::vector<std::string>& names) {
+  return {names.begin(), names.end()};
+}
+
+// The registered plant named by /plant/kind (default pendulum) and its parameters; nullptr
+// when the kind is not a registered plant.
+const PlantEntry* read_plant(const Object& o, PlantConfig& p) {
+  const std::vector<std::string> names = plant_names();
+  const std::vector<std::string_view> known = views(names);
+  std::size_t index = static_cast<std::size_t>(
+      std::find(names.begin(), names.end(), p.kind) - names.begin());
+  if (!o.choice("kind", known, "plant kind", index, false)) return nullptr;
+  p.kind = names[index];
+  const PlantEntry* plant = find_plant(p.kind);
+  p.params = plant->default_params();
+  constexpr std::string_view kind[] = {"kind"};
+  detail::read_params(o, p.params, kind, "plant '" + p.kind + "'");
+  return plant;
+}
+
+void read_coordinate(const Object& o, NominalCoordinate& c) {
+  o.check_keys(kCoordinateKeys);
+  o.number("offset", c.offset);
+  const json* terms = o.get("terms");
+  if (terms == nullptr) return;
+  if (!terms->is_array()) {
+    o.issues().add(o.at("terms"), "expected an array of terms {amplitude, omega, phase}, got " +
+                                      detail::type_name(*terms));
+    return;
+  }
+  for (std::size_t i = 0; i < terms->size(); ++i) {
+    const Object t(&(*terms)[i], o.at("terms") + "/" + std::to_string(i), o.issues());
+    if (!t.is_object()) continue;
+    t.check_keys(kTermKeys);
+    HarmonicTerm term;
+    t.required_number("amplitude", term.amplitude);
+    t.required_number("omega", term.omega, non_negative);
+    t.number("phase", term.phase);
+    c.terms.push_back(term);
+  }
+}
+
+// One coordinate q1 … qn per joint.
+void read_trajectory(const Object& root, std::vector<NominalCoordinate>& trajectory,
+                     std::size_t n) {
+  trajectory.assign(n, NominalCoordinate{});
+  std::vector<std::string> keys;
+  for (std::size_t j = 1; j <= n; ++j) keys.push_back("q" + std::to_string(j));
+  if (!root.has("trajectory")) {
+    root.missing("trajectory", "an object with " +
+                                   (n == 1 ? std::string("q1")
+                                           : detail::join(views(std::vector<std::string>(
+                                                 keys.begin(), keys.end() - 1))) +
+                                                 " and " + keys.back()));
+    return;
+  }
+  const Object o = root.object("trajectory");
+  if (!o.is_object()) return;
+  o.check_keys(views(keys));
+  for (std::size_t j = 0; j < n; ++j) {
+    const std::string& key = keys[j];
+    if (!o.has(key)) {
+      o.missing(key, "an object {offset, terms}");
+      continue;
+    }
+    read_coordinate(o.object(key), trajectory[j]);
+  }
+}
+
+// The nominal trajectory at t = 0 (SPEC 2): q = offset + sum a sin(phase), dq = sum a w cos(phase).
+void read_initial_state(const Object& o, ExperimentConfig& c, std::size_t n) {
+  o.check_keys(kInitialKeys);
+  c.initial_q.assign(n, 0.0);
+  c.initial_qdot.assign(n, 0.0);
+  for (std::size_t j = 0; j < n; ++j) {
+    c.initial_q[j] = c.trajectory[j].offset;
+    c.initial_qdot[j] = 0.0;
+    for (const HarmonicTerm& t : c.trajectory[j].terms) {
+      c.initial_q[j] += t.amplitude * std::sin(t.phase);
+      c.initial_qdot[j] += t.amplitude * t.omega * std::cos(t.phase);
+    }
+  }
+  o.numbers("q", c.initial_q, n);
+  o.numbers("qdot", c.initial_qdot, n);
+}
+
+void read_model(const Object& o, ModelConfig& m, const std::filesystem::path& base,
+                const PlantEntry* plant, const PlantConfig& plant_config) {
+  if (plant == nullptr) return;  // the plant's kind is already an error
+  if (plant->analytic_models_only) {
+    // exact | analytic, with the plant's own keys defaulting to the plant's values.
+    m.params = plant->model_defaults ? plant->model_defaults() : plant_config.params;
+    constexpr std::string_view kind[] = {"kind"};
+    const std::vector<std::string> keys = detail::param_keys(m.params);
+    std::vector<std::string_view> allowed(kind, kind + 1);
+    for (const std::string& k : keys) allowed.push_back(k);
+    std::vector<std::string_view> foreign;
+    for (std::string_view k : kModelKeys)
+      if (std::find(allowed.begin(), allowed.end(), k) == allowed.end()) foreign.push_back(k);
+    o.check_keys(allowed, foreign, "plant '" + plant->name + "'");
+    if (o.enumeration("kind", m.kind, /*required=*/true) && !plant->accepts_model(m.kind)) {
+      o.issues().add(o.at("kind"), "model kind '" + std::string(name_of(m.kind)) +
+                                       "' does not apply to plant '" + plant->name +
+                                       "'; expected exact or analytic");
+    }
+    detail::read_fields(o, m.params);
+    return;
+  }
+  o.check_keys(kModelKeys);
+  if (o.enumeration("kind", m.kind, /*required=*/true) && !plant->accepts_model(m.kind)) {
+    o.issues().add(o.at("kind"), "model kind '" + std::string(name_of(m.kind)) +
+                                     "' does not apply to plant '" + plant->name + "'");
+  }
+  o.number("m", m.m, positive);
+  o.number("L", m.L, positive);
+  o.number("g", m.g);
+  o.pair("h_const", m.h_const);
+  const Object fuzzy = o.object("fuzzy");
+  fuzzy.check_keys(kFuzzyKeys);
+  detail::read_fuzzy_slot(fuzzy.object("sin"), m.fuzzy_sin, base);
+  detail::read_fuzzy_slot(fuzzy.object("cos"), m.fuzzy_cos, base);
+}
+
+// Returns the sigmoid's contractive fixed point x* when the sigmoid is valid.
+std::optional<double> read_sigmoid(const Object& o, SigmoidConfig& s) {
+  if (!o.enumeration("kind", s.kind)) {
+    o.check_keys(kSigmoidAll);
+    return std::nullopt;
+  }
+  const Keys allowed = kSigmoidKeys[static_cast<std::size_t>(s.kind)];
+  const std::string owner = "sigmoid kind '" + std::string(name_of(s.kind)) + "'";
+  o.check_keys(allowed, foreign_keys(kSigmoidAll, allowed), owner);
+  const std::size_t before = o.issues().size();
+  switch (s.kind) {
+    case SigmoidKind::atanh_tanh:  // paper eq. 8, Table II
+      s.D = 0.3;
+      o.number("D", s.D);
+      break;
+    case SigmoidKind::generated:
+      o.enumeration("g", s.g);
+      [[fallthrough]];
+    case SigmoidKind::tanh_generated:  // paper Fig. 1
+      s.K = 0.5;
+      s.D = 0.6;
+      o.number("K", s.K);
+      o.number("D", s.D);
+      break;
+    case SigmoidKind::stretched:  // paper eq. 7
+      o.required_number("B", s.B);
+      o.required_number("a", s.a, positive);
+      o.required_number("b", s.b, positive);
+      o.required_number("K", s.K);
+      break;
+  }
+  if (o.issues().size() != before) return std::nullopt;
+  std::optional<double> x_star;
+  std::string detail;  // the non-contractive fixed points, or why none could be computed
+  try {
+    const Sigmoid F(s);
+    if (const auto p = contractive_fixed_point(F)) x_star = p->x;
+    if (!x_star) {
+      double lo = 0.0, hi = 0.0;
+      fixed_point_scan_range(s, lo, hi);
+      const std::vector<FixedPoint> points = fixed_points(F, lo, hi);
+      for (std::size_t i = 0; i < points.size() && i < 4; ++i) {
+        detail += (i == 0 ? "; fixed points: x = " : ", x = ") + number_text(points[i].x) +
+                  " (F' = " + number_text(points[i].slope) + ")";
+      }
+      if (points.empty()) detail = "; F(x) = x has no solution";
+    }
+  } catch (const std::exception& e) {
+    detail = std::string("; ") + e.what();
+  }
+  if (!x_star) {
+    o.issues().add(o.pointer(), "this sigmoid has no contractive fixed point (|F'(x*)| < 1), "
+                                "which the fixed point transformation needs" + detail);
+  }
+  return x_star;
+}
+
+void read_tuner(const Object& o, TunerConfig& t, const std::vector<double>& scaling,
+                bool scaling_ok) {
+  o.check_keys(kTunerKeys);  // every field is accepted (and carried) whatever the kind
+  o.enumeration("kind", t.kind);
+  o.number("beta", t.beta, Range{0.0, 1.0});
+  o.number("decrease", t.decrease, Range{0.0, 1.0, true, false});
+  o.number("increase", t.increase, detail::at_least(1.0));
+  const bool min_ok = o.number("alpha_min", t.alpha_min, positive);
+  t.alpha_max = scaling;
+  bool max_ok = scaling_ok;
+  const json* alpha_max = o.get("alpha_max");
+  if (alpha_max != nullptr && alpha_max->is_number()) {
+    double both = 0.0;
+    max_ok = detail::check_number(*alpha_max, o.at("alpha_max"), positive, o.issues(), both);
+    t.alpha_max.assign(scaling.size(), both);
+  } else if (alpha_max != nullptr) {
+    max_ok = o.numbers("alpha_max", t.alpha_max, scaling.size(), positive);
+  }
+  const bool below = std::any_of(t.alpha_max.begin(), t.alpha_max.end(),
+                                 [&](double a) { return a < t.alpha_min; });
+  if (t.kind == TunerKind::forgetting_buffer && min_ok && max_ok && below) {
+    std::string list;
+    for (double a : t.alpha_max) list += (list.empty() ? "" : ", ") + number_text(a);
+    o.issues().add(o.at("alpha_max"),
+                   "alpha_max [" + list + "]" +
+                       (alpha_max == nullptr ? " (by default the scaling)" : "") +
+                       " must be >= alpha_min " + number_text(t.alpha_min));
+  }
+}
+
+void read_adaptation(const Object& o, AdaptationConfig& a, std::size_t n) {
+  a.scaling.assign(n, 1.0);
+  const bool kind_ok = o.enumeration("kind", a.kind);
+  if (kind_ok) {
+    const Keys allowed = kAdaptationKeys[static_cast<std::size_t>(a.kind)];
+    o.check_keys(allowed, foreign_keys(kAdaptationAll, allowed),
+                 "adaptation kind '" + std::string(name_of(a.kind)) + "'");
+  } else {
+    o.check_keys(kAdaptationAll);
+  }
+  const bool scaling_ok = o.numbers("scaling", a.scaling, n, positive);
+  if (kind_ok && a.kind == AdaptationKind::sgfpt) {  // SPEC 4.1
+    o.enumeration("mode", a.mode);
+    o.number("A", a.A);  // any finite A; A > 0 diverges at run time (a status, not an error)
+    o.number("threshold", a.threshold, non_negative);
+    if (const auto x_star = read_sigmoid(o.object("sigmoid"), a.sigmoid))
+      a.fixed_point = SigmoidFixedPoint{a.sigmoid, *x_star};  // the Controller's x*, once
+  } else if (kind_ok && a.kind == AdaptationKind::rfpt) {  // SPEC 4.3
+    a.A = 1e-5;
+    o.number("K", a.rfpt_K);
+    o.number("B", a.rfpt_B);
+    o.number("A", a.A);
+    o.number("threshold", a.threshold, non_negative);
+  }
+  read_tuner(o.object("tuner"), a.tuner, a.scaling, scaling_ok);
+}
+
+// The law named by /controller/law (default fpt) and its own keys.
+bool read_controller(const Object& o, ControllerConfig& c, const std::filesystem::path& base,
+                     const PlantEntry* plant, const PlantConfig& plant_config,
+                     const Object& root) {
+  const std::vector<std::string> names = law_names();
+  const std::vector<std::string_view> known = views(names);
+  std::size_t index = static_cast<std::size_t>(
+      std::find(names.begin(), names.end(), c.law) - names.begin());
+  const bool law_ok = o.choice("law", known, "control law", index, false);
+  if (law_ok) c.law = names[index];
+  const std::size_t n = plant ? static_cast<std::size_t>(plant->dofs) : 2;
+  if (law_ok && c.law != "fpt") {
+    const LawEntry* law = find_law(c.law);
+    c.law_params = law->default_params();
+    const std::string owner = "control law '" + c.law + "'";
+    std::vector<std::string_view> allowed(std::begin(kLawKeys), std::end(kLawKeys));
+    const std::vector<std::string> keys = detail::param_keys(c.law_params);
+    for (const std::string& k : keys) allowed.push_back(k);
+    o.check_keys(allowed, kFptOnlyKeys, owner);
+    if (root.has("kinematics"))
+      root.issues().add("/kinematics", "'kinematics' does not apply to " + owner +
+                                           " (its parameters are keys of /controller)");
+    detail::read_fields(o, c.law_params);
+    const bool period_ok = o.number("period", c.period, positive);
+    read_model(o.object("model"), c.model, base, plant, plant_config);
+    c.adaptation.scaling.assign(n, 1.0);
+    c.adaptation.tuner.alpha_max.assign(n, 1.0);
+    return period_ok;
+  }
+  o.check_keys(kControllerKeys);
+  const bool period_ok = o.number("period", c.period, positive);
+  o.enumeration("response", c.response);
+  read_model(o.object("model"), c.model, base, plant, plant_config);
+  read_adaptation(o.object("adaptation"), c.adaptation, n);
+  return period_ok;
+}
+
+// SUNDIALS settings (SPEC 8): tolerances > 0, max_steps >= 1, a known explicit table.
+void read_sundials(const Object& o, IntegratorConfig& i) {
+  o.number("rtol", i.rtol, positive);
+  o.number("atol", i.atol, positive);
+  o.integer("max_steps", i.max_steps, detail::at_least(1.0));  // SUNDIALS' mxstep is a long
+  if (i.kind == IntegratorKind::cvode) {
+    o.enumeration("method", i.method);
+    return;
+  }
+  i.fixed_step = o.has("step");
+  if (!o.string("table", i.table)) return;
+  if (!is_erk_table_name(i.table)) {
+    std::vector<std::string> known(erk_table_names().begin(), erk_table_names().end());
+    const std::string close = did_you_mean(i.table, known);
+    std::string list;
+    for (const std::string& n : known) list += (list.empty() ? "" : ", ") + n;
+    o.issues().add(o.at("table"), "unknown explicit Butcher table '" + i.table + "'" +
+                                      (close.empty() ? "" : "; did you mean '" + close + "'?") +
+                                      " expected one of " + list);
+  } else if (!i.fixed_step && erk_table_info(i.table).embedding_order == 0) {
+    o.issues().add(o.at("table"), "table '" + i.table + "' has no embedded method, so it "
+                                  "cannot adapt its step; give a fixed \"step\"");
+  }
+}
+
+// Returns whether the kind, and a fixed step, are valid.
+bool read_integrator(const Object& o, IntegratorConfig& i, const double* period) {
+  const std::size_t before = o.issues().size();
+  if (o.enumeration("kind", i.kind, /*required=*/true)) {
+    const Keys allowed = kIntegratorKeys[static_cast<std::size_t>(i.kind)];
+    o.check_keys(allowed, foreign_keys(kIntegratorAll, allowed),
+                 "integrator '" + std::string(name_of(i.kind)) + "'");
+  } else {
+    o.check_keys(kIntegratorAll);
+  }
+  if (i.kind == IntegratorKind::cvode || i.kind == IntegratorKind::arkode) read_sundials(o, i);
+  if (!is_fixed_step(i)) return o.issues().size() == before;
+  if (!o.number("step", i.step, positive) || period == nullptr) return false;
+  // SPEC 6: T must be an integer multiple of the step, within 1e-9 relative.
+  const double T = *period;
+  const std::string both = "step " + number_text(i.step) + " and controller period " +
+                           number_text(T);
+  if (i.step > T * (1.0 + 1e-9)) {
+    o.issues().add(o.at("step"), both + ": the step must not exceed the period");
+    return false;
+  }
+  const double n = std::round(T / i.step);
+  if (!(n <= kMaxSubstepsPerPeriod)) {  // also keeps the substep count (a long) from overflowing
+    o.issues().add(o.at("step"), both + ": " + number_text(n) +
+                                     " substeps per period, more than the limit of 1e6; "
+                                     "expected a step >= period / 1e6 = " +
+                                     number_text(T / kMaxSubstepsPerPeriod));
+    return false;
+  }
+  if (std::abs(n * i.step - T) > 1e-9 * T) {
+    o.issues().add(o.at("step"), both + ": the period must be an integer multiple of the step "
+                                        "(within 1e-9 relative); ratio is " +
+                                        number_text(T / i.step));
+    return false;
+  }
+  return o.issues().size() == before;
+}
+
+// The work limit (work_limit.hpp) of a descriptor whose duration, period and integrator are
+// valid: a fixed step's integrator steps are blamed on the step unless the cycles alone exceed
+// the limit.
+void check_work(const ExperimentConfig& c, Issues& issues) {
+  if (!work_limit_enabled()) return;
+  const WorkEstimate w = estimate_work(c);
+  const double cycles = static_cast<double>(w.cycles);
+  const std::string cycles_text = count(cycles) + " control cycles of period " +
+                                  number_text(c.controller.period);
+  const std::string escape = " (or pass --no-work-limit to run it anyway)";
+  if (!w.integrator_steps) {
+    if (cycles <= kMaxAdaptiveCycles) return;
+    issues.add("/duration", "duration " + number_text(c.duration) + " is " + cycles_text +
+                                ", more than the work limit of 1e9 control cycles per run of an "
+                                "adaptive-step integrator; expected a shorter duration" + escape);
+    return;
+  }
+  if (*w.integrator_steps <= kMaxIntegratorSteps) return;
+  const std::string estimate = cycles_text + " x " + count(*w.substeps) +
+                               " substeps = " + count(*w.integrator_steps) +
+                               " integrator steps, more than the work limit of 1e10 integrator "
+                               "steps per run";
+  if (cycles > kMaxIntegratorSteps) {
+    issues.add("/duration", "duration " + number_text(c.duration) + " is " + estimate +
+                                "; expected a shorter duration" + escape);
+  } else {
+    issues.add("/integrator/step", "step " + number_text(c.integrator.step) + ": " + estimate +
+                                       "; expected a larger step or a shorter duration" + escape);
+  }
+}
+
+}  // namespace
+
+ExperimentConfig parse_descriptor(const json& j, const std::filesystem::path& base) {
+  Issues issues;
+  ExperimentConfig c;
+  const Object root(&j, "", issues);
+  if (!root.is_object()) throw DescriptorError(issues.take());
+  root.check_keys(kTopKeys);
+  root.required_string("name", c.name);
+  root.string("description", c.description);
+  const bool duration_ok = root.required_number("duration", c.duration, positive);
+  const PlantEntry* plant = read_plant(root.object("plant"), c.plant);
+  const std::size_t n = plant ? static_cast<std::size_t>(plant->dofs) : 2;
+  if (plant != nullptr) {  // both depend on n; a bad plant kind is the one error to report
+    read_trajectory(root, c.trajectory, n);
+    read_initial_state(root.object("initial_state"), c, n);
+  }
+  const Object kinematics = root.object("kinematics");
+  kinematics.check_keys(kLambdaKeys);
+  kinematics.number("lambda", c.lambda, positive);  // paper Table II
+  const bool period_ok =
+      read_controller(root.object("controller"), c.controller, base, plant, c.plant, root);
+  const bool integrator_ok = read_integrator(root.object("integrator"), c.integrator,
+                                             period_ok ? &c.controller.period : nullptr);
+  bool cycles_ok = false;
+  if (duration_ok && period_ok && c.duration < c.controller.period * (1.0 - 1e-9)) {
+    issues.add("/duration", "duration " + number_text(c.duration) +
+                                " is shorter than one controller period " +
+                                number_text(c.controller.period));
+  } else if (duration_ok && period_ok && !(c.duration / c.controller.period <= 1e12)) {
+    // The cycle counter is a long; 1e12 cycles is far beyond any run that could finish.
+    issues.add("/duration", "duration " + number_text(c.duration) + " is more than 1e12 controller periods " +
+                                number_text(c.controller.period));
+  } else {
+    cycles_ok = duration_ok && period_ok;
+  }
+  const Object metrics = root.object("metrics");
+  metrics.check_keys(kMetricsKeys);
+  // A `from` past the end is allowed: the metrics then have no samples (null in summary.json).
+  metrics.number("from", c.metrics_from, non_negative);
+  const Object output = root.object("output");
+  output.check_keys(kOutputKeys);
+  output.integer("every", c.output_every, detail::at_least(1));
+  if (cycles_ok && integrator_ok) check_work(c, issues);
+  if (!issues.empty()) throw DescriptorError(issues.take());
+  return c;
+}
+
+ExperimentConfig load_descriptor(const std::filesystem::path& file) {
+  return parse_descriptor(read_json_file(file, "descriptor"), file.parent_path());
+}
+
+ExperimentConfig load_descriptor_fragment(const std::filesystem::path& file,
+                                          std::string_view pointer, std::string_view what) {
+  const json fragment = read_json_file(file, what);
+  const std::filesystem::path base = file.parent_path();
+  if (fragment.is_object() && fragment.contains("controller")) return parse_descriptor(fragment, base);
+  json d = {{"name", "fragment"},
+            {"duration", 1.0},
+            {"trajectory", {{"q1", {{"offset", 0.9}}}, {"q2", {{"offset", 0.0}}}}},
+            {"controller", {{"model", {{"kind", "affine"}}}, {"adaptation", {{"kind", "sgfpt"}}}}},
+            {"integrator", {{"kind", "euler"}}}};
+  const std::string prefix(pointer);
+  d[json::json_pointer(prefix)] = fragment;
+  try {
+    return parse_descriptor(d, base);
+  } catch (const DescriptorError& e) {
+    std::vector<Issue> issues = e.issues();
+    for (Issue& i : issues) {
+      if (i.pointer.rfind(prefix, 0) == 0) i.pointer = i.pointer.substr(prefix.size());
+      i.message = file.string() + ": " + i.message;
+    }
+    throw DescriptorError(std::move(issues));
+  }
+}
+
+}  // namespace sgfpt::io

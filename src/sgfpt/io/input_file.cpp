@@ -1,0 +1,93 @@
+#include <sgfpt/io/input_file.hpp>
+
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+
+#include <fmt/format.h>
+
+#include <sgfpt/io/descriptor_error.hpp>
+#include <sgfpt/io/descriptor_reader.hpp>
+
+namespace sgfpt::io {
+
+namespace {
+
+const char* kind_of(mode_t mode) {
+  if (S_ISDIR(mode)) return "a directory";
+  if (S_ISFIFO(mode)) return "a FIFO (named pipe)";
+  if (S_ISCHR(mode)) return "a character device";
+  if (S_ISBLK(mode)) return "a block device";
+  if (S_ISSOCK(mode)) return "a socket";
+  return "not a regular file";
+}
+
+[[noreturn]] void refuse(const std::filesystem::path& file, std::string_view what,
+                         const std::string& reason, bool say_expected) {
+  throw DescriptorError(
+      {{"", fmt::format("cannot read {} '{}': {}{}", what, file.string(), reason,
+                        say_expected ? "; expected a regular file of at most 64 MiB" : "")}});
+}
+
+// Refuses anything but a regular file within the limit, from its stat.
+void check(const std::filesystem::path& file, std::string_view what, const struct stat& st) {
+  if (!S_ISREG(st.st_mode)) refuse(file, what, std::string("it is ") + kind_of(st.st_mode), true);
+  if (static_cast<unsigned long long>(st.st_size) > kMaxInputBytes)
+    refuse(file, what, fmt::format("it is {} bytes", static_cast<long long>(st.st_size)), true);
+}
+
+struct Fd {
+  int fd;
+  ~Fd() { ::close(fd); }
+};
+
+}  // namespace
+
+std::string read_input_file(const std::filesystem::path& file, std::string_view what) {
+  struct stat st{};
+  if (::stat(file.c_str(), &st) != 0) refuse(file, what, std::strerror(errno), false);
+  check(file, what, st);  // before open: opening a FIFO could block, reading /dev/zero never ends
+  // O_NONBLOCK: should the path have become a FIFO since stat, open must not wait for a writer.
+  const int fd = ::open(file.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
+  if (fd < 0) refuse(file, what, std::strerror(errno), false);
+  const Fd guard{fd};
+  if (::fstat(fd, &st) != 0) refuse(file, what, std::strerror(errno), false);
+  check(file, what, st);  // what was opened, not what the path named a moment ago
+  std::string text;
+  text.reserve(static_cast<std::size_t>(st.st_size));
+  char buffer[1 << 16];
+  while (text.size() <= kMaxInputBytes) {  // at most the limit + 1 bytes
+    const std::size_t want = std::min(sizeof buffer, kMaxInputBytes + 1 - text.size());
+    const ssize_t n = ::read(fd, buffer, want);
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0) refuse(file, what, std::strerror(errno), false);
+    if (n == 0) break;
+    text.append(buffer, static_cast<std::size_t>(n));
+  }
+  if (text.size() > kMaxInputBytes) refuse(file, what, "it grew beyond 64 MiB while being read", true);
+  return text;
+}
+
+nlohmann::json read_json_file(const std::filesystem::path& file, std::string_view what) {
+  return parse_json_text(read_input_file(file, what), file);
+}
+
+nlohmann::json parse_json_text(const std::string& text, const std::filesystem::path& file) {
+  try {
+    return detail::parse_strict(text);
+  } catch (const nlohmann::json::parse_error& e) {
+    throw DescriptorError({{"", fmt::format("{}: invalid JSON (byte {}): {}", file.string(),
+                                            e.byte, e.what())}});
+  } catch (const nlohmann::json::exception& e) {
+    throw DescriptorError({{"", fmt::format("{}: invalid JSON: {}", file.string(), e.what())}});
+  } catch (const DescriptorError& e) {  // duplicate keys, nesting depth: at their pointers
+    std::vector<Issue> issues = e.issues();
+    for (Issue& issue : issues) issue.message = file.string() + ": " + issue.message;
+    throw DescriptorError(std::move(issues));
+  }
+}
+
+}  // namespace sgfpt::io

@@ -1,0 +1,157 @@
+#include <sgfpt/io/resolved.hpp>
+
+#include <string>
+
+#include <sgfpt/fuzzy/fuzzy_system.hpp>
+#include <sgfpt/io/enum_names.hpp>
+#include <sgfpt/io/params_json.hpp>
+#include <sgfpt/registry.hpp>
+
+namespace sgfpt::io {
+
+namespace {
+
+using nlohmann::json;
+
+json pair(const std::array<double, 2>& v) { return json::array({v[0], v[1]}); }
+json array(const std::vector<double>& v) { return json(v); }
+
+json params(const AnyParams& p, json j = json::object()) {
+  detail::write_params(p, j);
+  return j;
+}
+
+json name(auto value) { return std::string(name_of(value)); }
+
+json coordinate(const NominalCoordinate& c) {
+  json terms = json::array();
+  for (const HarmonicTerm& t : c.terms) {
+    terms.push_back({{"amplitude", t.amplitude}, {"omega", t.omega}, {"phase", t.phase}});
+  }
+  return {{"offset", c.offset}, {"terms", std::move(terms)}};
+}
+
+json partition(const FuzzyPartition& p) {
+  if (p.system) return {{"file", p.system->origin}};  // absolute: see descriptor_fuzzy.cpp
+  json j = {{"membership", name(p.membership)}, {"rules", p.rules}, {"range", pair(p.range)}};
+  if (p.membership == Membership::gaussian) j["sigma"] = p.sigma;
+  return j;
+}
+
+json model(const ModelConfig& m, const PlantEntry* plant) {
+  if (plant && plant->analytic_models_only) return params(m.params, {{"kind", name(m.kind)}});
+  return {{"kind", name(m.kind)},
+          {"m", m.m},
+          {"L", m.L},
+          {"g", m.g},
+          {"h_const", pair(m.h_const)},
+          {"fuzzy", {{"sin", partition(m.fuzzy_sin)}, {"cos", partition(m.fuzzy_cos)}}}};
+}
+
+json sigmoid(const SigmoidConfig& s) {
+  json j = {{"kind", name(s.kind)}};
+  switch (s.kind) {
+    case SigmoidKind::atanh_tanh:
+      j["D"] = s.D;
+      break;
+    case SigmoidKind::generated:
+      j["g"] = name(s.g);
+      [[fallthrough]];
+    case SigmoidKind::tanh_generated:
+      j["K"] = s.K;
+      j["D"] = s.D;
+      break;
+    case SigmoidKind::stretched:
+      j["B"] = s.B;
+      j["a"] = s.a;
+      j["b"] = s.b;
+      j["K"] = s.K;
+      break;
+  }
+  return j;
+}
+
+json tuner(const TunerConfig& t) {
+  return {{"kind", name(t.kind)},           {"beta", t.beta},
+          {"decrease", t.decrease},         {"increase", t.increase},
+          {"alpha_min", t.alpha_min},       {"alpha_max", array(t.alpha_max)}};
+}
+
+json adaptation(const AdaptationConfig& a) {
+  json j = {{"kind", name(a.kind)}, {"scaling", array(a.scaling)}, {"tuner", tuner(a.tuner)}};
+  switch (a.kind) {
+    case AdaptationKind::none:
+      break;
+    case AdaptationKind::sgfpt:
+      j["mode"] = name(a.mode);
+      j["A"] = a.A;
+      j["threshold"] = a.threshold;
+      j["sigmoid"] = sigmoid(a.sigmoid);
+      break;
+    case AdaptationKind::rfpt:
+      j["K"] = a.rfpt_K;
+      j["B"] = a.rfpt_B;
+      j["A"] = a.A;
+      j["threshold"] = a.threshold;
+      break;
+  }
+  return j;
+}
+
+}  // namespace
+
+namespace {
+
+json integrator(const IntegratorConfig& i) {
+  json j{{"kind", name(i.kind)}};
+  if (is_fixed_step(i)) j["step"] = i.step;
+  if (i.kind == IntegratorKind::cvode || i.kind == IntegratorKind::arkode) {
+    j["rtol"] = i.rtol;
+    j["atol"] = i.atol;
+    j["max_steps"] = i.max_steps;
+  }
+  if (i.kind == IntegratorKind::cvode) j["method"] = name(i.method);
+  if (i.kind == IntegratorKind::arkode) j["table"] = i.table;
+  return j;
+}
+
+}  // namespace
+
+json to_json(const ExperimentConfig& c) {
+  const PlantEntry* plant = find_plant(c.plant.kind);
+  json trajectory = json::object();
+  for (std::size_t j = 0; j < c.trajectory.size(); ++j)
+    trajectory["q" + std::to_string(j + 1)] = coordinate(c.trajectory[j]);
+  json controller = {{"law", c.controller.law},
+                     {"period", c.controller.period},
+                     {"model", model(c.controller.model, plant)}};
+  if (c.controller.law == "fpt") {
+    controller["response"] = name(c.controller.response);
+    controller["adaptation"] = adaptation(c.controller.adaptation);
+  } else {
+    detail::write_params(c.controller.law_params, controller);
+  }
+  json j = {
+      {"name", c.name},
+      {"description", c.description},
+      {"duration", c.duration},
+      {"plant", params(c.plant.params, {{"kind", c.plant.kind}})},
+      {"trajectory", std::move(trajectory)},
+      {"initial_state", {{"q", array(c.initial_q)}, {"qdot", array(c.initial_qdot)}}},
+      {"controller", std::move(controller)},
+      {"integrator", integrator(c.integrator)},
+      {"metrics", {{"from", c.metrics_from}}},
+      {"output", {{"every", c.output_every}}},
+  };
+  if (c.controller.law == "fpt") j["kinematics"] = {{"lambda", c.lambda}};
+  return j;
+}
+
+std::vector<std::filesystem::path> input_files(const ExperimentConfig& c) {
+  std::vector<std::filesystem::path> files;
+  for (const FuzzyPartition* p : {&c.controller.model.fuzzy_sin, &c.controller.model.fuzzy_cos})
+    if (p->system && !p->system->origin.empty()) files.emplace_back(p->system->origin);
+  return files;
+}
+
+}  // namespace sgfpt::io

@@ -1,0 +1,91 @@
+#include <sgfpt/io/run_writer.hpp>
+
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+
+#include <fmt/format.h>
+
+#include <sgfpt/io/enum_names.hpp>
+#include <sgfpt/io/interrupt.hpp>
+#include <sgfpt/io/resolved.hpp>
+
+namespace sgfpt::io {
+namespace fs = std::filesystem;
+
+CsvSeriesWriter::CsvSeriesWriter(const fs::path& file, const std::vector<std::string>& header)
+    : path_(file), buffer_(32 * (header.size() + 1)) {  // a shortest double is at most 24 chars
+  f_ = std::fopen(file.c_str(), "wb");
+  if (!f_) throw IoError(fmt::format("cannot create {}: {}", file.string(), std::strerror(errno)));
+  std::setvbuf(f_, nullptr, _IOFBF, 1 << 20);
+  std::string line;
+  for (const std::string& h : header) line += (line.empty() ? "" : ",") + h;
+  if (std::fprintf(f_, "%s\n", line.c_str()) < 0) failed_ = true;
+}
+
+CsvSeriesWriter::~CsvSeriesWriter() {
+  if (f_) std::fclose(f_);
+}
+
+void CsvSeriesWriter::row(const Row& r) {
+  char* const buf = buffer_.data();
+  char* p = buf;
+  auto put = [&p](double v) { p = fmt::format_to(p, "{},", v); };
+  put(r.t);
+  for (double v : r.values) put(v);
+  p[-1] = '\n';
+  if (std::fwrite(buf, 1, static_cast<size_t>(p - buf), f_) != static_cast<size_t>(p - buf))
+    failed_ = true;
+}
+
+void CsvSeriesWriter::close() {
+  if (!f_) return;
+  const bool flush_failed = std::fflush(f_) != 0 || std::ferror(f_);
+  const int err = errno;
+  const bool close_failed = std::fclose(f_) != 0;
+  f_ = nullptr;
+  if (failed_ || flush_failed || close_failed)
+    throw IoError(fmt::format("cannot write {}: {}", path_.string(), std::strerror(err)));
+}
+
+nlohmann::json summary_json(const ExperimentConfig& c, const RunSummary& s) {
+  using nlohmann::json;
+  auto pair = [&](const std::vector<double>& v) {  // one per joint; null without samples
+    json a = json::array();
+    for (double x : v) a.push_back(s.metric_samples ? json(x) : json(nullptr));
+    return a;
+  };
+  return json{
+      {"name", c.name},
+      {"status", to_string(s.status)},
+      {"message", s.message},
+      {"t_end", s.t_end},
+      {"control_steps", s.control_steps},
+      {"integrator", {{"kind", std::string(name_of(c.integrator.kind))},
+                      {"steps", s.integrator_steps},
+                      {"rhs_evaluations", s.rhs_evaluations}}},
+      {"metrics", {{"from", c.metrics_from},
+                   {"samples", s.metric_samples},
+                   {"max_abs_error", pair(s.max_abs_error)},
+                   {"rms_error", pair(s.rms_error)}}},
+      {"final_state", json(s.final_state)},
+      {"wall_time_s", s.wall_time_s},
+  };
+}
+
+RunSummary run_experiment(const ExperimentConfig& c, const fs::path& out, bool replace,
+                          bool clean_stale) {
+  StagedDirectory dir(out, OutputKind::run, replace, clean_stale);
+  write_file_atomically(dir.path() / "experiment.json", to_json(c).dump(2) + "\n");
+  Simulation sim(c);
+  CsvSeriesWriter series(dir.path() / "series.csv", sim.header());
+  RunSummary s = sim.run(&series, interrupt_flag());
+  if (!sim.finished()) throw_if_interrupted(fmt::format("run {} stopped at t = {} s", c.name, s.t_end));
+  series.close();
+  write_file_atomically(dir.path() / "summary.json", summary_json(c, s).dump(2) + "\n");
+  dir.commit();
+  return s;
+}
+
+}  // namespace sgfpt::io

@@ -1,0 +1,7 @@
+# Figures (namespace sgfpt::plot, issue 5): gnuplot scripts and the data they read, for runs,
+# suites, accuracy studies, sigmoids, fuzzy models and the paper's figure set. It reads the files
+# the layers below write (so it needs only sgfpt_io).
+file(GLOB SGFPT_PLOT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_library(sgfpt_plot ${SGFPT_PLOT_SOURCES})
+target_link_libraries(sgfpt_plot PUBLIC sgfpt_io nlohmann_json::nlohmann_json
+                                 PRIVATE fmt::fmt sgfpt_warnings)

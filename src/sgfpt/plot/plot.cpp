@@ -1,0 +1,35 @@
+#include <sgfpt/plot/plot.hpp>
+
+#include <fmt/format.h>
+
+#include <sgfpt/plot/plot_run.hpp>
+#include <sgfpt/plot/plot_studies.hpp>
+
+namespace sgfpt::plot {
+namespace fs = std::filesystem;
+
+std::vector<Figure> prepare_directory(const fs::path& dir) {
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec)) throw PlotInputError(fmt::format("{}: no such directory", dir.string()));
+  std::vector<Figure> figures;
+  auto add = [&figures](std::vector<Figure> more) {
+    for (Figure& f : more) figures.push_back(std::move(f));
+  };
+  if (is_run_dir(dir)) add(run_figures(dir));
+  if (is_suite_dir(dir)) add(suite_figures(dir));
+  if (is_accuracy_dir(dir)) add(accuracy_figures(dir));
+  if (figures.empty()) {
+    throw PlotInputError(fmt::format(
+        "{} holds nothing to draw: expected a run (series.csv, summary.json, experiment.json), a "
+        "suite (summary.csv, suite.json) or an accuracy study (accuracy.csv)", dir.string()));
+  }
+  return figures;
+}
+
+void draw(const fs::path& dir, const std::vector<Figure>& figures, const std::string& gnuplot) {
+  write_scripts(dir, figures);
+  const std::string program = find_gnuplot(gnuplot);
+  for (const Figure& f : figures) render(program, dir, f.name);
+}
+
+}  // namespace sgfpt::plot

@@ -1,0 +1,134 @@
+#include <sgfpt/plot/plot_gnuplot.hpp>
+
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstdlib>
+#include <cstring>
+
+#include <fmt/format.h>
+
+#include <sgfpt/io/run_writer.hpp>
+
+extern char** environ;
+
+namespace sgfpt::plot {
+using namespace sgfpt::io;  // the layer below
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr const char* kInstallHint =
+    "gnuplot draws the figures; install it with `apt-get install gnuplot-nox` (Debian/Ubuntu, "
+    "as root), or pass --gnuplot PATH. The data files and the .gp scripts were written; draw "
+    "them later with `gnuplot NAME.gp` in their directory";
+
+bool executable_file(const fs::path& p) {
+  std::error_code ec;
+  return fs::is_regular_file(p, ec) && ::access(p.c_str(), X_OK) == 0;
+}
+
+}  // namespace
+
+std::string quote(std::string_view text) {
+  std::string q = "'";
+  for (char c : text) {
+    if (c == '\'') q += "''";  // gnuplot's single-quoted strings double the quote
+    else if (c == '\n') q += ' ';
+    else q += c;
+  }
+  return q + "'";
+}
+
+std::string number(double x) { return fmt::format("{}", x); }
+
+std::string title_line(std::string_view title) {
+  return "set title " + quote(title) + " noenhanced\n";
+}
+
+std::string script_text(const Figure& f) {
+  return fmt::format(
+      "# {0}.png, drawn by `sgfpt plot`. Restyle freely and redraw with `gnuplot {0}.gp`\n"
+      "# in this directory (the data are read by relative path).\n"
+      "if (!exists(\"out\")) out = {1}\n"
+      "set terminal pngcairo size 1200,800 enhanced font 'Sans,16' linewidth 2\n"
+      "set output out\n"
+      "set encoding utf8\n"
+      "set datafile separator ','\n"
+      "set grid\n"
+      "set key box opaque spacing 1.3\n"
+      "{2}"
+      "unset output\n",
+      f.name, quote(f.name + ".png"), f.body);
+}
+
+void write_scripts(const fs::path& dir, const std::vector<Figure>& figures) {
+  for (const Figure& f : figures) write_file_atomically(dir / (f.name + ".gp"), script_text(f));
+}
+
+std::string find_gnuplot(const std::string& requested) {
+  if (!requested.empty() && requested.find('/') != std::string::npos) {
+    if (executable_file(requested)) return requested;
+    throw GnuplotMissing(fmt::format("--gnuplot {}: no such executable file. {}", requested,
+                                     kInstallHint));
+  }
+  const std::string name = requested.empty() ? "gnuplot" : requested;
+  const char* path = std::getenv("PATH");
+  std::string_view rest = path ? path : "/usr/local/bin:/usr/bin:/bin";
+  while (true) {
+    const size_t colon = rest.find(':');
+    const std::string_view entry = rest.substr(0, colon);
+    const fs::path candidate = fs::path(entry.empty() ? "." : std::string(entry)) / name;
+    if (executable_file(candidate)) return candidate.string();
+    if (colon == std::string_view::npos) break;
+    rest.remove_prefix(colon + 1);
+  }
+  throw GnuplotMissing(fmt::format("{} not found on PATH. {}", name, kInstallHint));
+}
+
+void render(const std::string& gnuplot, const fs::path& dir, const std::string& name) {
+  const std::string png = name + ".png";
+  const std::string tmp = fmt::format(".{}.tmp-{}", png, ::getpid());
+  const std::string script = name + ".gp";
+  const std::string assign = "out=" + quote(tmp);
+  std::vector<std::string> args{gnuplot, "-e", assign, script};
+  std::vector<char*> argv;
+  for (std::string& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addchdir_np(&actions, dir.c_str());
+  pid_t pid = 0;
+  const int rc = ::posix_spawn(&pid, gnuplot.c_str(), &actions, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&actions);
+  if (rc != 0) {
+    throw GnuplotMissing(fmt::format("cannot start {}: {}. {}", gnuplot, std::strerror(rc),
+                                     kInstallHint));
+  }
+  int status = 0;
+  while (::waitpid(pid, &status, 0) < 0) {
+    if (errno != EINTR) throw IoError(fmt::format("waiting for {}: {}", gnuplot, std::strerror(errno)));
+  }
+  const fs::path tmp_path = dir / tmp;
+  std::error_code ec;
+  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
+    fs::remove(tmp_path, ec);
+    const std::string how = WIFEXITED(status) ? fmt::format("exit status {}", WEXITSTATUS(status))
+                                              : fmt::format("signal {}", WTERMSIG(status));
+    throw IoError(fmt::format("gnuplot failed on {} ({})", (dir / script).string(), how));
+  }
+  if (!fs::is_regular_file(tmp_path, ec) || fs::file_size(tmp_path, ec) == 0) {
+    fs::remove(tmp_path, ec);
+    throw IoError(fmt::format("gnuplot wrote no image for {}", (dir / script).string()));
+  }
+  fs::rename(tmp_path, dir / png, ec);
+  if (ec) {
+    fs::remove(tmp_path, ec);
+    throw IoError(fmt::format("cannot rename {} to {}", tmp_path.string(), (dir / png).string()));
+  }
+}
+
+}  // namespace sgfpt::plot

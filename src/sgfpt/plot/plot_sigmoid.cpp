@@ -1,0 +1,149 @@
+// `sgfpt plot --fixed-point SIGMOID.json` (paper Fig. 1) and `--fuzzy MODEL.json` (Fig. 6).
+// The JSON objects are validated by the descriptor's own rules (load_descriptor_fragment).
+#include <algorithm>
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include <sgfpt/fuzzy/fuzzy_approximator.hpp>
+#include <sgfpt/io/descriptor.hpp>
+#include <sgfpt/io/enum_names.hpp>
+#include <sgfpt/io/run_writer.hpp>
+#include <sgfpt/plot/plot.hpp>
+#include <sgfpt/sigmoid/fixed_point.hpp>
+
+namespace sgfpt::plot {
+using namespace sgfpt::io;  // the layer below
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string csv_number(double x) { return std::isfinite(x) ? number(x) : "NaN"; }
+
+std::string formula(const SigmoidConfig& s) {
+  switch (s.kind) {
+    case SigmoidKind::atanh_tanh:
+      return fmt::format("F(x) = atanh(tanh(x + D)/2), D = {}", number(s.D));
+    case SigmoidKind::tanh_generated:
+      return fmt::format("F(x) = atanh(tanh(x) - K) + D, K = {}, D = {}", number(s.K), number(s.D));
+    case SigmoidKind::stretched:
+      return fmt::format("F(x) = B tanh(a (x + b)) + K, B = {}, a = {}, b = {}, K = {}",
+                         number(s.B), number(s.a), number(s.b), number(s.K));
+    case SigmoidKind::generated:
+      return fmt::format("F(x) = g⁻¹(g(x) - K) + D, g = {}, K = {}, D = {}", name_of(s.g),
+                         number(s.K), number(s.D));
+  }
+  return "F(x)";
+}
+
+}  // namespace
+
+std::vector<Figure> prepare_fixed_point(const fs::path& sigmoid_json, const fs::path& out,
+                                        const std::string& name) {
+  const SigmoidConfig s =
+      load_descriptor_fragment(sigmoid_json, "/controller/adaptation/sigmoid", "sigmoid")
+          .controller.adaptation.sigmoid;
+  const Sigmoid F(s);
+  double lo = 0.0, hi = 0.0;
+  fixed_point_scan_range(s, lo, hi);
+  const std::vector<FixedPoint> points = fixed_points(F, lo, hi);
+  double a = 0.0, b = 0.0;  // the drawn x range: the fixed points with a margin around them
+  if (!points.empty()) a = points.front().x, b = points.back().x;
+  const double margin = std::max(1.0, 0.5 * (b - a));
+  a = std::max(lo, a - margin);
+  b = std::min(hi, b + margin);
+
+  std::error_code ec;
+  fs::create_directories(out, ec);
+  if (ec) throw IoError(fmt::format("cannot create {}: {}", out.string(), ec.message()));
+  std::string data = "# x,F(x) (NaN where F is undefined)\n";
+  constexpr int kSamples = 2000;
+  for (int i = 0; i <= kSamples; ++i) {
+    const double x = a + (b - a) * i / kSamples;
+    bool in_domain = true;
+    const double y = F(x, in_domain);
+    data += number(x) + "," + csv_number(in_domain ? y : std::nan("")) + "\n";
+  }
+  write_file_atomically(out / (name + ".dat"), data);
+  std::string fp = "# x*,F'(x*),contractive\n";
+  for (const FixedPoint& p : points)
+    fp += fmt::format("{},{},{}\n", number(p.x), number(p.slope), p.contractive() ? 1 : 0);
+  write_file_atomically(out / (name + "_points.dat"), fp);
+
+  // A page title (the plot is square and narrower than the title).
+  std::string body = "set label 10 " + quote("Fixed points of " + formula(s) + " (" +
+                                             std::string(name_of(s.kind)) + ")") +
+                     " at screen 0.5, screen 0.955 center noenhanced font ',17'\n";
+  body += "set xlabel 'x (dimensionless)'\nset ylabel 'F(x) (dimensionless)'\n"
+          "set lmargin at screen 0.10\nset rmargin at screen 0.56\nset tmargin at screen 0.90\nset bmargin at screen 0.12\n"
+          "set key at screen 0.58, screen 0.90 top left Left reverse\n";
+  body += fmt::format("set xrange [{0}:{1}]\nset yrange [{0}:{1}]\n", number(a), number(b));
+  body += fmt::format("plot {0} using 1:2 with lines lw 2.5 lc rgb '{1}' title 'F(x)', \\\n"
+                      "  {0} using 1:1 with lines dt 2 lc rgb '#777777' title 'identity y = x'",
+                      quote(name + ".dat"), kColors[0]);
+  for (size_t i = 0; i < points.size(); ++i) {
+    const FixedPoint& p = points[i];
+    const bool c = p.contractive();
+    body += fmt::format(
+        ", \\\n  {} every ::{}::{} using 1:1 with points pt {} ps 3 lc rgb '{}' title {}",
+        quote(name + "_points.dat"), i, i, c ? 7 : 6, c ? kColors[1] : kColors[6],
+        quote(fmt::format("{}: x* = {:.4f}, F' = {:.3f}", c ? "contractive" : "repelling",
+                          p.x, p.slope)));
+  }
+  body += "\n";
+  return {{name, body}};
+}
+
+std::vector<Figure> prepare_fuzzy(const fs::path& model_json, const fs::path& out,
+                                  const std::string& name) {
+  const ModelConfig m =
+      load_descriptor_fragment(model_json, "/controller/model", "model").controller.model;
+  const FuzzyApproximator mus(m.fuzzy_sin, [](double x) { return std::sin(x); });
+  const FuzzyApproximator muc(m.fuzzy_cos, [](double x) { return std::cos(x); });
+  const double a = std::min(m.fuzzy_sin.range[0], m.fuzzy_cos.range[0]);
+  const double b = std::max(m.fuzzy_sin.range[1], m.fuzzy_cos.range[1]);
+
+  std::error_code ec;
+  fs::create_directories(out, ec);
+  if (ec) throw IoError(fmt::format("cannot create {}: {}", out.string(), ec.message()));
+  std::string data = "# x,sin,mu_s,cos,mu_c\n";
+  constexpr int kSamples = 1200;
+  for (int i = 0; i <= kSamples; ++i) {
+    const double x = a + (b - a) * i / kSamples;
+    data += fmt::format("{},{},{},{},{}\n", number(x), number(std::sin(x)), number(mus(x)),
+                        number(std::cos(x)), number(muc(x)));
+  }
+  write_file_atomically(out / (name + ".dat"), data);
+  std::string nodes = "# rule nodes c_i,y_i: mu_s block, two blank lines, mu_c block\n";
+  for (const FuzzyApproximator* f : {&mus, &muc}) {
+    for (size_t i = 0; i < f->nodes().size(); ++i)
+      nodes += number(f->nodes()[i]) + "," + number(f->consequents()[i]) + "\n";
+    nodes += "\n\n";
+  }
+  write_file_atomically(out / (name + "_nodes.dat"), nodes);
+
+  auto describe = [](const FuzzyPartition& p) {
+    return fmt::format("{} {} rules on [{:.3g}, {:.3g}]", p.rules, name_of(p.membership),
+                       p.range[0], p.range[1]);
+  };
+  const std::string rules = describe(m.fuzzy_sin) == describe(m.fuzzy_cos)
+                                ? describe(m.fuzzy_sin)
+                                : "μs " + describe(m.fuzzy_sin) + ", μc " + describe(m.fuzzy_cos);
+  std::string body = "set label 10 " + quote("sin(x), μs(x), cos(x), μc(x): " + rules) +
+                     " at screen 0.5, screen 0.955 center noenhanced font ',17'\n";
+  body += "set xlabel 'x (rad)'\nset ylabel 'function value (dimensionless)'\n"
+          "set key outside right top\nset rmargin at screen 0.74\nset tmargin at screen 0.90\n";
+  body += fmt::format("set xrange [{}:{}]\nset yrange [-1.15:1.15]\n", number(a), number(b));
+  const std::string d = quote(name + ".dat"), n = quote(name + "_nodes.dat");
+  body += fmt::format(
+      "plot {0} using 1:2 with lines lw 3 lc rgb 'black' title 'sin(x)', \\\n"
+      "  {0} using 1:3 with lines lw 1.5 lc rgb 'blue' title 'μ_s(x)', \\\n"
+      "  {1} index 0 using 1:2 with points pt 7 ps 1.2 lc rgb 'blue' title 'μ_s rule nodes', \\\n"
+      "  {0} using 1:4 with lines lw 3 lc rgb '#00a000' title 'cos(x)', \\\n"
+      "  {0} using 1:5 with lines lw 1.5 lc rgb 'red' title 'μ_c(x)', \\\n"
+      "  {1} index 1 using 1:2 with points pt 5 ps 1.2 lc rgb 'red' title 'μ_c rule nodes'\n",
+      d, n);
+  return {{name, body}};
+}
+
+}  // namespace sgfpt::plot

@@ -1,0 +1,196 @@
+#include <sgfpt/suite/mpi/suite_mpi.hpp>
+
+#include <mpi.h>
+
+#include <chrono>
+#include <cstdlib>
+#include <optional>
+#include <thread>
+
+#include <fmt/format.h>
+
+#include <sgfpt/io/interrupt.hpp>
+#include <sgfpt/io/run_writer.hpp>
+
+namespace sgfpt::suite {
+using namespace sgfpt::io;  // the layer below
+namespace {
+
+namespace fs = std::filesystem;
+
+// Messages: a request from a worker thread {finished run index or -1, outcome}, answered by
+// an assignment {run index, or -1: stop}; one "done" from each worker rank when its threads
+// have stopped.
+enum Tag : int { kRequest = 1, kAssign = 2, kDone = 3 };
+enum Outcome : long { kNone = -1, kRan = 0, kIoFailed = 2, kInterrupted = 3 };
+
+struct MpiSession {
+  int provided = 0;
+  MpiSession() { MPI_Init_thread(nullptr, nullptr, MPI_THREAD_SERIALIZED, &provided); }
+  ~MpiSession() { MPI_Finalize(); }
+  MpiSession(const MpiSession&) = delete;
+  MpiSession& operator=(const MpiSession&) = delete;
+};
+
+// Rank 0: answers requests until every worker rank reports done; returns the runs complete.
+long dispatch(const Suite& suite, const SuiteOptions& o, const fs::path& dir, int workers,
+              bool& io_failed, bool& interrupted) {
+  SuiteProgress progress(suite.size(), o.quiet);
+  long next = 0, complete = 0;
+  while (workers > 0) {
+    int flag = 0;
+    MPI_Status st;
+    MPI_Iprobe(MPI_ANY_SOURCE, MPI_ANY_TAG, MPI_COMM_WORLD, &flag, &st);
+    if (!flag) {  // do not spin: the workers need the cores
+      std::this_thread::sleep_for(std::chrono::microseconds(200));
+      continue;
+    }
+    if (st.MPI_TAG == kDone) {
+      long unused = 0;
+      MPI_Recv(&unused, 1, MPI_LONG, st.MPI_SOURCE, kDone, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+      --workers;
+      continue;
+    }
+    long msg[2] = {-1, kNone};
+    MPI_Recv(msg, 2, MPI_LONG, st.MPI_SOURCE, kRequest, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+    if (msg[1] == kIoFailed) io_failed = true;
+    if (msg[1] == kInterrupted || interrupt_flag()->load()) interrupted = true;
+    if (msg[0] >= 0 && msg[1] == kRan) {
+      ++complete;
+      const std::string id = suite.run_id(msg[0]);
+      const nlohmann::json s = read_run_summary(dir / id);
+      progress.finished(id, s.is_null() ? "?" : s.value("status", "?"), s.is_null() ? 0.0 : s.value("wall_time_s", 0.0));
+    }
+    long assign = -1;
+    while (!io_failed && !interrupted && next < suite.size()) {
+      const long i = next++;
+      const nlohmann::json s = read_run_summary(dir / suite.run_id(i));
+      if (s.is_null()) {
+        assign = i;
+        break;
+      }
+      progress.skipped(s.value("status", "") == "ok");  // complete already (--resume)
+      ++complete;
+    }
+    MPI_Send(&assign, 1, MPI_LONG, st.MPI_SOURCE, kAssign, MPI_COMM_WORLD);
+  }
+  progress.close();
+  return complete;
+}
+
+// Ranks 1..R-1: each thread asks for a run, runs it, reports it with its next request.
+void work(const Suite& suite, const fs::path& dir, int threads) {
+#pragma omp parallel num_threads(threads)
+  {
+    long msg[2] = {-1, kNone};
+    for (;;) {
+      long assign = -1;
+#pragma omp critical(sgfpt_mpi_exchange)
+      {
+        MPI_Send(msg, 2, MPI_LONG, 0, kRequest, MPI_COMM_WORLD);
+        MPI_Recv(&assign, 1, MPI_LONG, 0, kAssign, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+      }
+      if (assign < 0) break;
+      msg[0] = assign;
+      try {
+        (void)execute_run(suite, assign, dir);
+        msg[1] = kRan;
+      } catch (const Interrupted&) {
+        msg[1] = kInterrupted;  // rank 0 then hands out no more runs
+      } catch (const std::exception& e) {
+        fmt::print(stderr, "error: {}\n", e.what());
+        msg[1] = kIoFailed;
+      }
+    }
+  }
+  long done = 0;
+  MPI_Send(&done, 1, MPI_LONG, 0, kDone, MPI_COMM_WORLD);
+}
+
+// Rank 0's string to every rank.
+std::string broadcast(std::string text, int rank) {
+  long n = static_cast<long>(text.size());
+  MPI_Bcast(&n, 1, MPI_LONG, 0, MPI_COMM_WORLD);
+  if (rank != 0) text.assign(static_cast<std::size_t>(n), '\0');
+  MPI_Bcast(text.data(), static_cast<int>(n), MPI_CHAR, 0, MPI_COMM_WORLD);
+  return text;
+}
+
+}  // namespace
+
+bool mpi_launched() {
+  for (const char* v : {"OMPI_COMM_WORLD_SIZE", "PMI_SIZE", "PMIX_RANK"})
+    if (std::getenv(v)) return true;
+  return false;
+}
+
+int run_suite_mpi(const std::filesystem::path& suite_file, const SuiteOptions& o, long max_runs) {
+  MpiSession mpi;
+  int rank = 0, size = 1;
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+  MPI_Comm_size(MPI_COMM_WORLD, &size);
+  std::optional<Suite> suite;
+  try {
+    suite.emplace(Suite::load(suite_file, max_runs));
+  } catch (const DescriptorError&) {
+    if (rank == 0) throw;  // the same error on every rank: reported once
+    return 2;
+  }
+  if (size == 1) return run_suite(*suite, o);
+
+  // Rank 0 prepares DIR; the others wait for its verdict (0: go on, else the exit code), then
+  // for the directory the runs go into.
+  int code = 0;
+  SuiteOutput out;
+  if (rank == 0) {
+    try {
+      out = prepare_output(*suite, o);
+    } catch (const SuiteUsageError&) {
+      code = 2;
+      MPI_Bcast(&code, 1, MPI_INT, 0, MPI_COMM_WORLD);
+      throw;
+    } catch (const OutputRefused&) {
+      code = 2;
+      MPI_Bcast(&code, 1, MPI_INT, 0, MPI_COMM_WORLD);
+      throw;
+    } catch (...) {
+      code = 1;
+      MPI_Bcast(&code, 1, MPI_INT, 0, MPI_COMM_WORLD);
+      throw;
+    }
+  }
+  MPI_Bcast(&code, 1, MPI_INT, 0, MPI_COMM_WORLD);
+  if (code != 0) return code;
+  const fs::path dir = broadcast(rank == 0 ? out.work_dir().string() : std::string(), rank);
+
+  if (rank == 0) {
+    bool io_failed = false, interrupted = false;
+    const long complete = dispatch(*suite, o, dir, size - 1, io_failed, interrupted);
+    try {
+      if (io_failed) {
+        code = 1;
+      } else if (interrupted) {
+        code = 128 + (interrupt_signal() != 0 ? interrupt_signal() : 2);
+        fmt::print(stderr, "interrupted: {}\n", interrupted_message(*suite, out, complete));
+      } else {
+        const long failures = assemble_summary(*suite, dir);
+        out.commit();
+        code = failures == 0 ? 0 : 3;
+        if (!o.quiet)
+          fmt::print(stderr, "{}: {} runs on {} ranks, {} not ok -> {}\n", suite->name(), suite->size(),
+                     size, failures, (out.final_dir() / "summary.csv").string());
+      }
+    } catch (const std::exception& e) {
+      fmt::print(stderr, "error: {}\n", e.what());
+      code = 1;
+    }
+  } else {
+    int threads = resolve_jobs(o.jobs);
+    if (threads > 1 && mpi.provided < MPI_THREAD_SERIALIZED) threads = 1;
+    work(*suite, dir, threads);
+  }
+  MPI_Bcast(&code, 1, MPI_INT, 0, MPI_COMM_WORLD);
+  return code;
+}
+
+}  // namespace sgfpt::suite

@@ -1,0 +1,263 @@
+// Expansion of a validated suite into its runs (see suite.hpp).
+#include <sgfpt/suite/suite.hpp>
+
+#include <sgfpt/registry.hpp>
+
+#include <algorithm>
+#include <set>
+
+#include <fmt/format.h>
+
+#include <sgfpt/io/descriptor.hpp>
+#include <sgfpt/io/descriptor_reader.hpp>
+#include <sgfpt/suite/suite_sampling.hpp>
+
+namespace sgfpt::suite {
+using namespace sgfpt::io;  // the layer below
+namespace {
+
+using nlohmann::json;
+using nlohmann::ordered_json;
+
+constexpr std::size_t kMaxReportedRuns = 10;
+
+// Sets `value` at `p` in `d`; the first missing part of the path is copied from `resolved`.
+void apply(json& d, const json& resolved, const json::json_pointer& p, const json& value) {
+  std::vector<std::string> tokens;
+  for (json::json_pointer q = p; !q.empty(); q = q.parent_pointer()) tokens.push_back(q.back());
+  json::json_pointer cur;
+  for (auto it = tokens.rbegin(); it != tokens.rend(); ++it) {
+    cur /= *it;
+    if (!d.contains(cur)) {
+      d[cur] = resolved.at(cur);
+      break;
+    }
+  }
+  d[p] = value;
+}
+
+int digits(long n) {
+  int d = 1;
+  while (n >= 10) n /= 10, ++d;
+  return d;
+}
+
+}  // namespace
+
+std::string block_run_id(const std::string& block, long index, int width) {
+  return fmt::format("{}-{:0{}}", block, index, width);
+}
+
+std::string safe_id(const std::string& name) {
+  std::string id = name;
+  for (char& ch : id) {
+    const bool ok = (ch >= 'a' && ch <= 'z') || (ch >= 'A' && ch <= 'Z') || (ch >= '0' && ch <= '9') ||
+                    ch == '_' || ch == '-' || ch == '.';
+    if (!ok) ch = '_';
+  }
+  if (!id.empty() && id[0] == '.') id[0] = '_';
+  if (id.size() > 128) id.resize(128);  // a file name, far below NAME_MAX with a block suffix
+  return id;
+}
+
+bool is_reserved_run_id(const std::string& id) {
+  if (id == "summary.csv" || id == "suite.json" || id == "inputs") return true;
+  for (const char* ext : {".png", ".gp", ".dat"})  // sgfpt plot's files in a suite directory
+    if (id.ends_with(ext)) return true;
+  return false;
+}
+
+bool is_valid_suite_name(const std::string& name) {
+  if (name.empty() || name.size() > 64 || name[0] == '.') return false;
+  return std::all_of(name.begin(), name.end(), [](char ch) {
+    return (ch >= 'a' && ch <= 'z') || (ch >= 'A' && ch <= 'Z') || (ch >= '0' && ch <= '9') ||
+           ch == '_' || ch == '-' || ch == '.';
+  });
+}
+
+std::vector<double> monte_carlo_values(std::uint64_t seed, long sample,
+                                       const std::vector<SampledParameter>& params) {
+  std::vector<double> v;
+  v.reserve(params.size());
+  const auto n = static_cast<std::uint64_t>(sample);
+  for (std::size_t i = 0; i < params.size(); ++i) {
+    const SampledParameter& p = params[i];
+    v.push_back(p.distribution == Distribution::uniform ? sample_uniform(seed, n, i, p.p1, p.p2)
+                                                        : sample_normal(seed, n, i, p.p1, p.p2));
+  }
+  return v;
+}
+
+void Suite::finish() {
+  std::vector<Issue> issues;
+  total_ = static_cast<long>(experiments_.size());
+  std::set<std::string> ids(experiment_ids_.begin(), experiment_ids_.end());
+  if (ids.size() != experiment_ids_.size()) {
+    for (std::size_t i = 0; i < experiment_ids_.size(); ++i)
+      for (std::size_t k = 0; k < i; ++k)
+        if (experiment_ids_[i] == experiment_ids_[k])
+          issues.push_back({"/experiments/" + std::to_string(i),
+                            "run id '" + experiment_ids_[i] + "' (from the name) is also that of /experiments/" +
+                                std::to_string(k) + "; names must be distinct"});
+  }
+  for (std::size_t i = 0; i < experiment_ids_.size(); ++i)
+    if (is_reserved_run_id(experiment_ids_[i]))
+      issues.push_back({"/experiments/" + std::to_string(i),
+                        "run id '" + experiment_ids_[i] + "' (from the name) is the name of a file of the "
+                        "suite directory (summary.csv, suite.json, inputs, figures); rename the experiment"});
+  std::set<std::string> block_names;
+  for (SuiteBlock& b : blocks_) {
+    if (!block_names.insert(b.name).second)
+      issues.push_back({b.pointer + "/name", "block name '" + b.name + "' is used twice; give the blocks distinct \"name\"s"});
+    long n = 1;
+    if (b.kind == SuiteBlock::Kind::grid) {
+      for (const GridParameter& p : b.grid) {
+        n = p.values.size() > static_cast<std::size_t>(max_runs_ / n) ? max_runs_ + 1 : n * static_cast<long>(p.values.size());
+        if (n > max_runs_) break;
+      }
+    } else {
+      n = b.samples;
+    }
+    b.run_count = n;
+    b.id_width = std::max(4, digits(n - 1));
+    for (const GridParameter& p : b.grid)
+      if (std::find(columns_.begin(), columns_.end(), p.pointer) == columns_.end()) columns_.push_back(p.pointer);
+    for (const SampledParameter& p : b.sampled)
+      if (std::find(columns_.begin(), columns_.end(), p.pointer) == columns_.end()) columns_.push_back(p.pointer);
+    total_ += n;
+    if (total_ > max_runs_) {
+      issues.push_back({b.pointer, fmt::format("the suite has more than {} runs (the limit; `sgfpt suite "
+                                               "--max-runs N` allows up to N)", max_runs_)});
+      throw DescriptorError(std::move(issues));
+    }
+  }
+  for (std::size_t i = 0; i < experiment_ids_.size(); ++i)
+    for (const SuiteBlock& b : blocks_) {
+      const std::string& id = experiment_ids_[i];
+      const std::string prefix = b.name + "-";
+      if (id.size() == prefix.size() + static_cast<std::size_t>(b.id_width) && id.starts_with(prefix) &&
+          std::all_of(id.begin() + static_cast<long>(prefix.size()), id.end(), [](char ch) { return ch >= '0' && ch <= '9'; }))
+        issues.push_back({"/experiments/" + std::to_string(i), "run id '" + id + "' clashes with the runs of " + b.pointer});
+    }
+  if (total_ == 0) issues.push_back({"", "the suite has no runs (give experiments, grid or monte_carlo)"});
+  if (!issues.empty()) throw DescriptorError(std::move(issues));
+
+  // The widest plant among the runs sets summary.csv's per-joint columns.
+  const auto note_joints = [this](const nlohmann::json& d) {
+    const nlohmann::json* kind = d.is_object() && d.contains("plant") && d["plant"].is_object() &&
+                                         d["plant"].contains("kind")
+                                     ? &d["plant"]["kind"] : nullptr;
+    const PlantEntry* p = find_plant(kind && kind->is_string() ? kind->get<std::string>() : "pendulum");
+    if (p) joints_ = std::max(joints_, p->dofs);
+  };
+  joints_ = 0;
+  for (long i = 0; i < static_cast<long>(experiments_.size()); ++i) note_joints(run(i).descriptor);
+
+  // Every generated descriptor is parsed before any run starts.
+  std::size_t bad_runs = 0;
+  for (long i = static_cast<long>(experiments_.size()); i < total_; ++i) {
+    const SuiteRun r = run(i);
+    note_joints(r.descriptor);
+    try {
+      (void)parse_descriptor(r.descriptor);
+    } catch (const DescriptorError& e) {
+      if (++bad_runs > kMaxReportedRuns) continue;
+      long local = i - static_cast<long>(experiments_.size());
+      const SuiteBlock* b = &blocks_.front();
+      for (const SuiteBlock& blk : blocks_) {
+        if (local < blk.run_count) { b = &blk; break; }
+        local -= blk.run_count;
+      }
+      for (const Issue& inner : e.issues()) {
+        std::string outer = b->pointer + "/base";
+        long stride = 1;
+        for (std::size_t k = b->grid.size(); k-- > 0;) {  // which value of which parameter
+          const auto count = static_cast<long>(b->grid[k].values.size());
+          if (inner.pointer == b->grid[k].pointer)
+            outer = fmt::format("{}/parameters/{}/{}", b->pointer, io::detail::pointer_token(inner.pointer), (local / stride) % count);
+          stride *= count;
+        }
+        for (const SampledParameter& p : b->sampled)
+          if (inner.pointer == p.pointer) outer = b->pointer + "/parameters/" + io::detail::pointer_token(p.pointer);
+        issues.push_back({outer, "run '" + r.id + "': " + to_string(inner)});
+      }
+    }
+  }
+  if (bad_runs > kMaxReportedRuns)
+    issues.push_back({"", fmt::format("... and {} more invalid runs", bad_runs - kMaxReportedRuns)});
+  if (!issues.empty()) throw DescriptorError(std::move(issues));
+
+  resolved_ = ordered_json::object();
+  resolved_["name"] = name_;
+  if (!description_.empty()) resolved_["description"] = description_;
+  resolved_["experiments"] = ordered_json::array();
+  for (const json& e : experiments_) resolved_["experiments"].push_back(ordered_json(e));
+  resolved_["grid"] = ordered_json::array();
+  resolved_["monte_carlo"] = ordered_json::array();
+  for (const SuiteBlock& b : blocks_) {
+    ordered_json o;
+    o["name"] = b.name;
+    o["base"] = ordered_json(b.base);
+    if (b.kind == SuiteBlock::Kind::monte_carlo) {
+      o["samples"] = b.samples;
+      o["seed"] = b.seed;
+    }
+    ordered_json& params = o["parameters"] = ordered_json::object();
+    for (const GridParameter& p : b.grid) params[p.pointer] = p.values;
+    for (const SampledParameter& p : b.sampled)
+      params[p.pointer] = {{p.distribution == Distribution::uniform ? "uniform" : "normal", {p.p1, p.p2}}};
+    resolved_[b.kind == SuiteBlock::Kind::grid ? "grid" : "monte_carlo"].push_back(std::move(o));
+  }
+}
+
+std::string Suite::run_id(long index) const {
+  if (index < static_cast<long>(experiments_.size())) return experiment_ids_[static_cast<std::size_t>(index)];
+  long local = index - static_cast<long>(experiments_.size());
+  for (const SuiteBlock& b : blocks_) {
+    if (local < b.run_count) return block_run_id(b.name, local, b.id_width);
+    local -= b.run_count;
+  }
+  throw std::out_of_range(fmt::format("run index {} of a suite of {} runs", index, total_));
+}
+
+SuiteRun Suite::run(long index) const {
+  SuiteRun r;
+  r.index = index;
+  r.id = run_id(index);
+  r.values.assign(columns_.size(), json());
+  if (index < static_cast<long>(experiments_.size())) {
+    r.descriptor = experiments_[static_cast<std::size_t>(index)];
+    return r;
+  }
+  long local = index - static_cast<long>(experiments_.size());
+  const SuiteBlock* b = nullptr;
+  for (const SuiteBlock& blk : blocks_) {
+    if (local < blk.run_count) { b = &blk; break; }
+    local -= blk.run_count;
+  }
+  r.descriptor = b->base;
+  auto set = [&](const std::string& pointer, const json& value) {
+    apply(r.descriptor, b->resolved_base, json::json_pointer(pointer), value);
+    const auto col = std::find(columns_.begin(), columns_.end(), pointer) - columns_.begin();
+    r.values[static_cast<std::size_t>(col)] = value;
+  };
+  if (b->kind == SuiteBlock::Kind::grid) {
+    long rest = local;  // mixed radix, the last parameter fastest
+    std::vector<std::size_t> pick(b->grid.size());
+    for (std::size_t k = b->grid.size(); k-- > 0;) {
+      const auto count = static_cast<long>(b->grid[k].values.size());
+      pick[k] = static_cast<std::size_t>(rest % count);
+      rest /= count;
+    }
+    for (std::size_t k = 0; k < b->grid.size(); ++k) set(b->grid[k].pointer, json(b->grid[k].values[pick[k]]));
+  } else {
+    const std::vector<double> v = monte_carlo_values(b->seed, local, b->sampled);
+    for (std::size_t k = 0; k < v.size(); ++k) set(b->sampled[k].pointer, json(v[k]));
+  }
+  r.descriptor["name"] = b->base.at("name").get<std::string>() + "-" + r.id;
+  return r;
+}
+
+ExperimentConfig Suite::config(long index) const { return parse_descriptor(run(index).descriptor); }
+
+}  // namespace sgfpt::suite

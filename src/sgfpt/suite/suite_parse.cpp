@@ -1,0 +1,326 @@
+// Reading and validating suite files (see suite.hpp). Every problem is an Issue at its JSON
+// pointer into the suite file; all are collected before throwing.
+#include <string_view>
+
+#include <sgfpt/io/descriptor.hpp>
+#include <sgfpt/io/descriptor_reader.hpp>
+#include <sgfpt/io/input_file.hpp>
+#include <sgfpt/io/resolved.hpp>
+#include <sgfpt/suite/suite.hpp>
+
+namespace sgfpt::suite {
+using namespace sgfpt::io;  // the layer below
+namespace {
+
+using io::detail::pointer_token;
+using io::detail::type_name;
+using nlohmann::json;
+using nlohmann::ordered_json;
+namespace fs = std::filesystem;
+
+struct Reader {
+  fs::path dir;
+  long max_runs = kDefaultMaxRuns;
+  std::vector<Issue> issues;
+  std::vector<fs::path> files;  // every file read or referenced, in order of appearance
+
+  // Resolved the way the kernel opens it (symbolic links, then `..`), so that the copy in
+  // inputs/ and the places --force protects are those of the file really read.
+  void note_file(const fs::path& f) {
+    std::error_code ec;
+    fs::path abs = fs::weakly_canonical(fs::absolute(f, ec), ec);
+    if (ec) abs = fs::absolute(f, ec).lexically_normal();
+    if (std::find(files.begin(), files.end(), abs) == files.end()) files.push_back(abs);
+  }
+
+  void add(std::string pointer, std::string message) {
+    issues.push_back({std::move(pointer), std::move(message)});
+  }
+
+  void check_keys(const ordered_json& o, const std::string& ptr,
+                  const std::vector<std::string>& allowed) {
+    for (const auto& [key, value] : o.items()) {
+      if (std::find(allowed.begin(), allowed.end(), key) != allowed.end()) continue;
+      const std::string hint = did_you_mean(key, allowed);
+      add(ptr + "/" + pointer_token(key),
+          "unknown key '" + key + "'" + (hint.empty() ? "" : "; did you mean '" + hint + "'?"));
+    }
+  }
+
+  static void absolutize_fuzzy_files(json& d, const fs::path& base) {
+    const json::json_pointer fuzzy("/controller/model/fuzzy");
+    if (!d.contains(fuzzy) || !d[fuzzy].is_object()) return;
+    for (const char* f : {"sin", "cos"}) {
+      if (!d[fuzzy].contains(f)) continue;  // operator[] would insert a null
+      json& slot = d[fuzzy][f];
+      if (!slot.is_object() || !slot.contains("file") || !slot["file"].is_string()) continue;
+      const fs::path path = slot["file"].get<std::string>();
+      // Absolute, so that the resolved suite (suite.json) does not depend on the current
+      // directory and --resume from elsewhere finds the same suite.
+      std::error_code ec;
+      const fs::path abs = fs::absolute(base / path, ec);
+      if (path.is_relative()) slot["file"] = (ec ? base / path : abs).lexically_normal().string();
+    }
+  }
+
+  // A descriptor given inline or as a path (relative to the suite file). Returns false after
+  // adding issues when it cannot be read or is invalid.
+  bool descriptor(const ordered_json& v, const std::string& ptr, json& out, ExperimentConfig& c) {
+    std::string file;
+    if (v.is_string()) {
+      file = v.get<std::string>();
+      const fs::path p = fs::path(file).is_absolute() ? fs::path(file) : dir / file;
+      note_file(p);
+      try {
+        out = read_json_file(p, "descriptor");
+      } catch (const DescriptorError& e) {
+        for (const Issue& i : e.issues()) add(ptr, i.pointer.empty() ? i.message : to_string(i));
+        return false;
+      }
+    } else if (v.is_object()) {
+      out = json(v);
+    } else {
+      add(ptr, "expected a descriptor path (string) or an inline descriptor (object), got " +
+                   type_name(json(v)));
+      return false;
+    }
+    // Fuzzy files are relative to their descriptor: make them absolute, so that the runs
+    // generated from `out` (parsed later without a base directory) find them.
+    absolutize_fuzzy_files(out, file.empty() ? dir : (fs::path(file).is_absolute() ? fs::path(file) : dir / file).parent_path());
+    try {
+      c = parse_descriptor(out);
+    } catch (const DescriptorError& e) {
+      for (const Issue& i : e.issues()) {
+        if (file.empty()) add(ptr + i.pointer, i.message);
+        else add(ptr, file + ": " + to_string(i));
+      }
+      return false;
+    }
+    for (const fs::path& f : input_files(c)) note_file(f);
+    return true;
+  }
+
+  // A grid value that sets or holds a fuzzy slot's "file": relative to the suite file, like
+  // every path written in it, and kept absolute (the runs are parsed without a directory).
+  void absolutize_grid_value(const std::string& key, ordered_json& value) {
+    json probe;
+    try {
+      probe[json::json_pointer(key)] = json(value);
+    } catch (const json::exception&) {
+      return;  // not a path into objects: it cannot reach a fuzzy slot
+    }
+    absolutize_fuzzy_files(probe, dir);
+    const json::json_pointer fuzzy("/controller/model/fuzzy");
+    if (!probe.contains(fuzzy) || !probe[fuzzy].is_object()) return;
+    for (const char* f : {"sin", "cos"}) {
+      const json* slot = probe[fuzzy].contains(f) ? &probe[fuzzy][f] : nullptr;
+      if (slot && slot->is_object() && slot->contains("file") && (*slot)["file"].is_string())
+        note_file((*slot)["file"].get<std::string>());
+    }
+    value = ordered_json(probe.at(json::json_pointer(key)));
+  }
+
+  // A parameter key: a JSON pointer that exists in the resolved base.
+  bool pointer(const std::string& key, const std::string& ptr, const json& resolved_base) {
+    json::json_pointer p;
+    try {
+      p = json::json_pointer(key);
+    } catch (const json::exception& e) {
+      add(ptr, "'" + key + "' is not a JSON pointer (RFC 6901, e.g. \"/plant/m\"): " + e.what());
+      return false;
+    }
+    if (p.empty() || key == "/name") {
+      add(ptr, "'" + key + "' cannot be varied (it would replace the descriptor or its name)");
+      return false;
+    }
+    if (!resolved_base.contains(p)) {
+      std::string hint;
+      const json::json_pointer parent = p.parent_pointer();
+      if (resolved_base.contains(parent) && resolved_base.at(parent).is_object()) {
+        std::vector<std::string> keys;
+        for (const auto& [k, unused] : resolved_base.at(parent).items()) keys.push_back(k);
+        const std::string near = did_you_mean(p.back(), keys);
+        if (!near.empty()) hint = "; did you mean '" + (parent / near).to_string() + "'?";
+      }
+      add(ptr, "'" + key + "' does not exist in the base descriptor (with its defaults)" + hint);
+      return false;
+    }
+    return true;
+  }
+
+  std::string block_name(const ordered_json& b, const std::string& ptr, const char* fallback) {
+    if (!b.contains("name")) return fallback;
+    const ordered_json& n = b["name"];
+    if (!n.is_string() || !is_valid_suite_name(n.get<std::string>())) {
+      add(ptr + "/name", "expected a block name of 1 to 64 letters, digits, '.', '_' or '-', not "
+                         "starting with '.' (it becomes part of file names), got " + json(n).dump());
+      return fallback;
+    }
+    return n.get<std::string>();
+  }
+
+  long integer(const ordered_json& b, const std::string& key, const std::string& ptr, long lo,
+               long hi, long fallback, bool required) {
+    if (!b.contains(key)) {
+      if (required) add(ptr, "missing '" + key + "' (an integer in [" + std::to_string(lo) + ", " +
+                                 std::to_string(hi) + "])");
+      return fallback;
+    }
+    const ordered_json& v = b[key];
+    if (!v.is_number_integer() || v.get<long>() < lo || v.get<long>() > hi ||
+        (v.is_number_unsigned() && v.get<unsigned long>() > static_cast<unsigned long>(hi))) {
+      add(ptr + "/" + key, "expected an integer in [" + std::to_string(lo) + ", " +
+                               std::to_string(hi) + "], got " + json(v).dump());
+      return fallback;
+    }
+    return v.get<long>();
+  }
+
+  void distribution(const std::string& key, const ordered_json& v, const std::string& ptr,
+                    const json& resolved_base, SuiteBlock& block) {
+    static const std::vector<std::string> names = {"uniform", "normal"};
+    if (!v.is_object() || v.size() != 1) {
+      add(ptr, "expected {\"uniform\": [a, b]} or {\"normal\": [mean, sd]}, got " + json(v).dump());
+      return;
+    }
+    const std::string& dist = v.begin().key();
+    const std::string dptr = ptr + "/" + pointer_token(dist);
+    const auto it = std::find(names.begin(), names.end(), dist);
+    if (it == names.end()) {
+      const std::string hint = did_you_mean(dist, names);
+      add(dptr, "unknown distribution '" + dist + "'" +
+                    (hint.empty() ? "; expected uniform or normal" : "; did you mean '" + hint + "'?"));
+      return;
+    }
+    const ordered_json& a = v.begin().value();
+    if (!a.is_array() || a.size() != 2 || !a[0].is_number() || !a[1].is_number() ||
+        !std::isfinite(a[0].get<double>()) || !std::isfinite(a[1].get<double>())) {
+      add(dptr, "expected an array of 2 finite numbers, got " + json(a).dump());
+      return;
+    }
+    SampledParameter s{key, static_cast<Distribution>(it - names.begin()), a[0].get<double>(),
+                       a[1].get<double>()};
+    if (s.distribution == Distribution::uniform && !(s.p1 < s.p2))
+      add(dptr, "expected [a, b] with a < b, got " + json(a).dump());
+    else if (s.distribution == Distribution::normal && !(s.p2 > 0))
+      add(dptr + "/1", "expected a standard deviation > 0, got " + json(a[1]).dump());
+    else if (!resolved_base.at(json::json_pointer(key)).is_number())
+      add(ptr, "'" + key + "' is not a number in the base descriptor; only numbers can be sampled");
+    else
+      block.sampled.push_back(s);
+  }
+
+  void block(const ordered_json& b, const std::string& ptr, SuiteBlock::Kind kind,
+             std::vector<SuiteBlock>& out) {
+    const bool grid = kind == SuiteBlock::Kind::grid;
+    if (!b.is_object()) {
+      add(ptr, "expected an object, got " + type_name(json(b)));
+      return;
+    }
+    check_keys(b, ptr, grid ? std::vector<std::string>{"name", "base", "parameters"}
+                            : std::vector<std::string>{"name", "base", "samples", "seed", "parameters"});
+    SuiteBlock block;
+    block.kind = kind;
+    block.pointer = ptr;
+    block.name = block_name(b, ptr, grid ? "grid" : "mc");
+    if (!grid) {
+      block.samples = integer(b, "samples", ptr, 1, max_runs, 0, true);
+      block.seed = static_cast<std::uint64_t>(integer(b, "seed", ptr, 0, std::numeric_limits<long>::max(), 0, false));
+    }
+    const std::size_t before = issues.size();
+    ExperimentConfig c;
+    if (!b.contains("base")) add(ptr, "missing 'base' (a descriptor path or an inline descriptor)");
+    else if (descriptor(b["base"], ptr + "/base", block.base, c)) block.resolved_base = to_json(c);
+    const std::string pptr = ptr + "/parameters";
+    if (!b.contains("parameters") || !b["parameters"].is_object()) {
+      add(pptr, "expected an object {\"/json/pointer\": " +
+                    std::string(grid ? "[values...]" : "{\"uniform\": [a, b]}") + ", ...}");
+      return;
+    }
+    if (b["parameters"].empty()) add(pptr, "no parameters: an empty grid has no runs");
+    if (issues.size() != before) return;
+    for (const auto& [key, v] : b["parameters"].items()) {
+      const std::string kptr = pptr + "/" + pointer_token(key);
+      if (!pointer(key, kptr, block.resolved_base)) continue;
+      if (!grid) {
+        distribution(key, v, kptr, block.resolved_base, block);
+      } else if (!v.is_array() || v.empty()) {
+        add(kptr, v.is_array() ? "empty list of values: an empty grid has no runs"
+                               : "expected a non-empty array of values, got " + type_name(json(v)));
+      } else {
+        ordered_json values = v;
+        for (ordered_json& value : values) absolutize_grid_value(key, value);
+        block.grid.push_back({key, std::move(values)});
+      }
+    }
+    if (issues.size() == before) out.push_back(std::move(block));
+  }
+
+  void blocks(const ordered_json& j, const char* key, SuiteBlock::Kind kind,
+              std::vector<SuiteBlock>& out) {
+    if (!j.contains(key)) return;
+    const ordered_json& v = j[key];
+    const std::string ptr = std::string("/") + key;
+    if (v.is_array())
+      for (std::size_t i = 0; i < v.size(); ++i) block(v[i], ptr + "/" + std::to_string(i), kind, out);
+    else
+      block(v, ptr, kind, out);
+  }
+};
+
+}  // namespace
+
+Suite Suite::load(const fs::path& file, long max_runs) {
+  const std::string text = read_input_file(file, "suite");
+  (void)parse_json_text(text, file);  // syntax, duplicate keys, nesting depth, with pointers
+  ordered_json j;
+  try {
+    j = ordered_json::parse(text);  // document order matters for grids and samples
+  } catch (const json::exception& e) {
+    throw DescriptorError({{"", file.string() + ": invalid JSON: " + e.what()}});
+  }
+  Suite s = from_json(j, file.parent_path(), max_runs);
+  std::error_code ec;
+  fs::path abs = fs::weakly_canonical(fs::absolute(file, ec), ec);
+  if (ec) abs = fs::absolute(file, ec).lexically_normal();
+  s.input_files_.erase(std::remove(s.input_files_.begin(), s.input_files_.end(), abs), s.input_files_.end());
+  s.input_files_.insert(s.input_files_.begin(), abs);
+  return s;
+}
+
+Suite Suite::from_json(const ordered_json& j, const fs::path& base_dir, long max_runs) {
+  Suite s;
+  s.max_runs_ = std::clamp(max_runs, 1L, kMaxRunsCeiling);
+  Reader r{base_dir, s.max_runs_, {}, {}};
+  if (!j.is_object()) throw DescriptorError({{"", "expected a suite (an object), got " + type_name(json(j))}});
+  r.check_keys(j, "", {"name", "description", "experiments", "grid", "monte_carlo"});
+  if (!j.contains("name") || !j["name"].is_string() || !is_valid_suite_name(j["name"].get<std::string>()))
+    r.add("/name", "expected the suite's name, a non-empty string of at most 64 letters, digits, "
+                   "'.', '_' or '-', not starting with '.' (it names files), got " +
+                       (j.contains("name") ? json(j["name"]).dump() : std::string("nothing")));
+  else
+    s.name_ = j["name"].get<std::string>();
+  if (j.contains("description")) {
+    if (j["description"].is_string()) s.description_ = j["description"].get<std::string>();
+    else r.add("/description", "expected a string");
+  }
+  if (j.contains("experiments")) {
+    const ordered_json& e = j["experiments"];
+    if (!e.is_array()) r.add("/experiments", "expected an array of descriptor paths or descriptors");
+    for (std::size_t i = 0; e.is_array() && i < e.size(); ++i) {
+      json d;
+      ExperimentConfig c;
+      if (!r.descriptor(e[i], "/experiments/" + std::to_string(i), d, c)) continue;
+      s.experiments_.push_back(to_json(c));
+      s.experiment_ids_.push_back(safe_id(c.name));
+    }
+  }
+  r.blocks(j, "grid", SuiteBlock::Kind::grid, s.blocks_);
+  r.blocks(j, "monte_carlo", SuiteBlock::Kind::monte_carlo, s.blocks_);
+  if (!r.issues.empty()) throw DescriptorError(std::move(r.issues));
+  s.input_files_ = std::move(r.files);
+  s.finish();
+  return s;
+}
+
+}  // namespace sgfpt::suite

@@ -1,0 +1,329 @@
+#include <sgfpt/suite/suite_runner.hpp>
+
+
+#include <omp.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <exception>
+#include <fstream>
+#include <map>
+#include <random>
+#include <sstream>
+
+#include <fmt/format.h>
+
+#include <sgfpt/io/interrupt.hpp>
+#include <sgfpt/io/run_writer.hpp>
+
+namespace sgfpt::suite {
+using namespace sgfpt::io;  // the layer below
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+namespace {
+
+std::string csv_field(const std::string& s) {
+  if (s.find_first_of(",\"\r\n") == std::string::npos) return s;
+  std::string q(1, '"');
+  for (char c : s) {
+    q.push_back(c);
+    if (c == '"') q.push_back('"');
+  }
+  q.push_back('"');
+  return q;
+}
+
+std::string csv_value(const json& v) {
+  switch (v.type()) {
+    case json::value_t::null: return "";
+    case json::value_t::number_float: return fmt::format("{}", v.get<double>());
+    case json::value_t::number_integer: return fmt::format("{}", v.get<long long>());
+    case json::value_t::number_unsigned: return fmt::format("{}", v.get<unsigned long long>());
+    case json::value_t::string: return csv_field(v.get<std::string>());
+    default: return csv_field(v.dump());
+  }
+}
+
+std::string suite_text(const Suite& suite) { return suite.resolved().dump(2) + "\n"; }
+
+
+}  // namespace
+
+std::string summary_header(const Suite& suite) {
+  std::string h = "run,status";
+  for (const std::string& c : suite.columns()) h.append(",").append(csv_field(c));
+  // One column per joint of the widest plant among the runs (a run with fewer leaves the rest
+  // empty); the pendulum's suites keep their _1, _2 columns.
+  const auto n = static_cast<std::size_t>(suite.joints());
+  for (const char* key : {"max_abs_error", "rms_error"})
+    for (std::size_t j = 1; j <= n; ++j) h += fmt::format(",{}_{}", key, j);
+  return h + ",integrator_steps,rhs_evaluations,wall_time_s\n";
+}
+
+std::string summary_row(const Suite& suite, const SuiteRun& run, const json& s) {
+  const auto n = static_cast<std::size_t>(suite.joints());
+  std::string row = csv_field(run.id);
+  const auto add = [&row](const json& v) { row.append(",").append(csv_value(v)); };
+  add(s.value("status", json()));
+  for (const json& v : run.values) add(v);
+  const json& m = s.at("metrics");
+  for (const char* key : {"max_abs_error", "rms_error"})
+    for (std::size_t j = 0; j < n; ++j) add(j < m.at(key).size() ? m.at(key).at(j) : json());
+  add(s.at("integrator").at("steps"));
+  add(s.at("integrator").at("rhs_evaluations"));
+  add(s.at("wall_time_s"));
+  row.append("\n");
+  return row;
+}
+
+namespace {
+
+std::string read_bytes(const fs::path& file, bool& ok) {
+  std::ifstream in(file, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  ok = static_cast<bool>(in) || in.eof();
+  return text.str();
+}
+
+// The deepest directory holding every file.
+fs::path common_root(const std::vector<fs::path>& files) {
+  fs::path root;
+  for (const fs::path& f : files) {
+    const fs::path dir = f.parent_path();
+    if (root.empty()) {
+      root = dir;
+      continue;
+    }
+    fs::path common;
+    for (auto a = root.begin(), b = dir.begin(); a != root.end() && b != dir.end() && *a == *b; ++a, ++b)
+      common /= *a;
+    root = common;
+  }
+  return root;
+}
+
+// DIR/inputs/: a copy of every input file at its path below the files' common directory (so
+// the copied suite file finds the copied descriptors and fuzzy files), and manifest.json.
+void write_inputs(const fs::path& dir, const Suite& suite) {
+  const std::vector<fs::path>& files = suite.input_files();
+  const fs::path root = common_root(files);
+  const fs::path inputs = dir / "inputs";
+  std::error_code ec;
+  fs::create_directory(inputs, ec);
+  if (ec) throw IoError(fmt::format("cannot create {}: {}", inputs.string(), ec.message()));
+  json list = json::array();
+  for (const fs::path& f : files) {
+    const fs::path rel = f.lexically_relative(root);
+    bool ok = false;
+    const std::string bytes = read_bytes(f, ok);
+    if (!ok) throw IoError(fmt::format("cannot read {} to keep its copy in {}", f.string(), inputs.string()));
+    fs::create_directories((inputs / rel).parent_path(), ec);
+    if (ec) throw IoError(fmt::format("cannot create {}: {}", (inputs / rel).parent_path().string(), ec.message()));
+    write_file_atomically(inputs / rel, bytes);
+    list.push_back({{"path", f.string()}, {"copy", rel.string()}});
+  }
+  const json manifest = {{"root", root.string()}, {"files", list}};
+  write_file_atomically(inputs / "manifest.json", manifest.dump(2) + "\n");
+}
+
+// --resume: every file the suite reads now must be byte-identical to the copy kept when the
+// suite began.
+void check_inputs_unchanged(const fs::path& dir, const Suite& suite) {
+  const fs::path inputs = dir / "inputs";
+  bool ok = false;
+  const std::string text = read_bytes(inputs / "manifest.json", ok);
+  const json manifest = ok ? json::parse(text, nullptr, false) : json();
+  if (!manifest.is_object() || !manifest.contains("files") || !manifest["files"].is_array())
+    throw SuiteUsageError(fmt::format("{} has no readable inputs/manifest.json (a suite of an older "
+                                      "sgfpt?); --force starts it over", dir.string()));
+  std::map<std::string, std::string> copies;
+  for (const json& e : manifest["files"])
+    if (e.is_object() && e.contains("path") && e.contains("copy") && e["path"].is_string() && e["copy"].is_string())
+      copies[e["path"].get<std::string>()] = e["copy"].get<std::string>();
+  for (const fs::path& f : suite.input_files()) {
+    const auto it = copies.find(f.string());
+    if (it == copies.end())
+      throw SuiteUsageError(fmt::format("{} is read by the suite now but was not when it began; "
+                                        "--resume needs the same inputs, --force starts over", f.string()));
+    bool now_ok = false, copy_ok = false;
+    const std::string now = read_bytes(f, now_ok), copy = read_bytes(inputs / it->second, copy_ok);
+    if (!now_ok || !copy_ok || now != copy)
+      throw SuiteUsageError(fmt::format("{} changed since the suite began (its copy: {}); --resume "
+                                        "needs the same inputs, --force starts over", f.string(),
+                                        (inputs / it->second).string()));
+    copies.erase(it);
+  }
+  if (!copies.empty())
+    throw SuiteUsageError(fmt::format("{} was read when the suite began but is not now; --resume "
+                                      "needs the same inputs, --force starts over", copies.begin()->first));
+}
+
+}  // namespace
+
+fs::path check_suite_output(const SuiteOptions& o, std::span<const fs::path> inputs) {
+  const fs::path dir = real_output_path(o.out);
+  std::error_code ec;
+  const fs::file_status st = fs::symlink_status(dir, ec);
+  if (!o.resume) {
+    if (!o.force && st.type() == fs::file_type::directory)
+      throw OutputRefused(fmt::format("{} exists; pass --resume to complete it or --force to replace "
+                                      "it (only an sgfpt suite directory is replaced)", o.out.string()));
+    return check_output(o.out, OutputKind::suite, o.force, inputs).resolved;
+  }
+  // --resume never removes DIR, only its temporary leftovers: DIR must be absent (a fresh
+  // start) or an sgfpt suite directory.
+  if (st.type() == fs::file_type::not_found || st.type() == fs::file_type::none) return dir;
+  if (st.type() == fs::file_type::symlink)
+    throw OutputRefused(fmt::format("{} is a symbolic link; give the directory it points to", dir.string()));
+  const std::optional<std::string> marker = marker_kind(dir);
+  if (st.type() != fs::file_type::directory || !marker || *marker != "suite")
+    throw OutputRefused(fmt::format("{} is not an sgfpt suite directory ({}); --resume completes only a suite "
+                                    "that sgfpt began there", dir.string(),
+                                    marker ? "it is a " + *marker + " directory" : std::string("no valid ") + kMarkerName));
+  return dir;
+}
+
+SuiteOutput prepare_output(const Suite& suite, const SuiteOptions& o) {
+  SuiteOutput out;
+  out.final_ = check_suite_output(o, suite.input_files());
+  std::error_code ec;
+  const fs::file_status st = fs::symlink_status(out.final_, ec);
+  const bool exists = st.type() != fs::file_type::not_found && st.type() != fs::file_type::none;
+  if (exists && o.resume) {
+    out.lock_ = DirectoryLock(out.final_);  // before anything is looked at or removed
+    bool ok = false;
+    const std::string text = read_bytes(out.final_ / "suite.json", ok);
+    if (!ok || text != suite_text(suite))
+      throw SuiteUsageError(fmt::format("{} holds another suite (its suite.json differs); --resume needs the same suite, --force replaces it", o.out.string()));
+    check_inputs_unchanged(out.final_, suite);
+    // Leftovers of a killed process: we hold the lock, so nobody else is writing them.
+    for (fs::directory_iterator it(out.final_, ec), end; !ec && it != end; it.increment(ec))
+      if (is_temporary_name(it->path().filename().string())) remove_temporary(it->path());
+    out.work_ = out.final_;
+    return out;
+  }
+  if (exists) out.old_lock_ = DirectoryLock(out.final_);  // --force: nobody is running the old one
+  auto staged = std::make_unique<StagedDirectory>(out.final_, OutputKind::suite, exists);
+  out.lock_ = DirectoryLock(staged->path());  // moves with the directory
+  write_file_atomically(staged->path() / "suite.json", suite_text(suite));
+  write_inputs(staged->path(), suite);
+  if (!exists) {
+    staged->commit();  // DIR appears marked, locked, with suite.json and inputs/
+    out.work_ = out.final_;
+  } else {
+    out.work_ = staged->path();
+    out.staged_ = std::move(staged);
+  }
+  return out;
+}
+
+void SuiteOutput::commit() {
+  if (!staged_) return;
+  staged_->commit();
+  staged_.reset();
+  work_ = final_;
+}
+
+json read_run_summary(const fs::path& run_dir) {
+  std::ifstream in(run_dir / "summary.json", std::ios::binary);
+  if (!in) return json();
+  try {
+    return json::parse(in);
+  } catch (const json::exception&) {
+    return json();  // cannot happen for a renamed directory; treated as incomplete
+  }
+}
+
+RunResult execute_run(const Suite& suite, long index, const fs::path& out) {
+  RunResult r;
+  r.id = suite.run_id(index);
+  const fs::path dir = out / r.id;
+  json s = read_run_summary(dir);
+  if (s.is_null()) {
+    const RunSummary summary = run_experiment(suite.config(index), dir, /*replace=*/true, /*clean_stale=*/false);
+    r.status = to_string(summary.status);
+    r.wall_time_s = summary.wall_time_s;
+  } else {
+    r.skipped = true;
+    r.status = s.value("status", "");
+    r.wall_time_s = s.value("wall_time_s", 0.0);
+  }
+  return r;
+}
+
+long assemble_summary(const Suite& suite, const fs::path& out) {
+  const fs::path file = out / "summary.csv";
+  std::random_device rd;
+  const fs::path tmp = out / fmt::format(".summary.csv.tmp-{}-{:08x}", ::getpid(), rd());
+  long failures = 0;
+  {
+    std::ofstream o(tmp, std::ios::binary);
+    o << summary_header(suite);
+    for (long i = 0; i < suite.size(); ++i) {
+      const SuiteRun run = suite.run(i);
+      const json s = read_run_summary(out / run.id);
+      if (s.is_null()) throw IoError(fmt::format("{} is missing its summary.json", (out / run.id).string()));
+      if (s.value("status", "") != "ok") ++failures;
+      o << summary_row(suite, run, s);
+    }
+    o.flush();
+    if (!o) throw IoError(fmt::format("cannot write {}", tmp.string()));
+  }
+  std::error_code ec;
+  fs::rename(tmp, file, ec);
+  if (ec) throw IoError(fmt::format("cannot rename {} to {}: {}", tmp.string(), file.string(), ec.message()));
+  return failures;
+}
+
+int resolve_jobs(int jobs) { return jobs > 0 ? jobs : std::max(1, omp_get_num_procs()); }
+
+std::string interrupted_message(const Suite& suite, const SuiteOutput& out, long complete) {
+  if (out.staged())
+    return fmt::format("suite {} stopped; the new suite was discarded and {} keeps the old one",
+                       suite.name(), out.final_dir().string());
+  return fmt::format("suite {} stopped with {} of {} runs complete in {}; `sgfpt suite ... --resume` "
+                     "completes it", suite.name(), complete, suite.size(), out.final_dir().string());
+}
+
+int run_suite(const Suite& suite, const SuiteOptions& o) {
+  throw_if_interrupted("before the suite started");
+  SuiteOutput out = prepare_output(suite, o);
+  const long n = suite.size();
+  const int jobs = static_cast<int>(std::min<long>(resolve_jobs(o.jobs), n));
+  SuiteProgress progress(n, o.quiet);
+  std::atomic<bool> stop{false};
+  std::atomic<long> complete{0};
+  std::exception_ptr error;
+  bool interrupted = false;
+#pragma omp parallel for schedule(dynamic, 1) num_threads(jobs)
+  for (long i = 0; i < n; ++i) {
+    if (stop.load() || interrupt_flag()->load()) continue;
+    try {
+      const RunResult r = execute_run(suite, i, out.work_dir());
+      ++complete;
+      if (r.skipped) progress.skipped(r.status == "ok");
+      else progress.finished(r.id, r.status, r.wall_time_s);
+    } catch (const Interrupted&) {
+#pragma omp critical(sgfpt_suite_error)
+      interrupted = true;
+      stop = true;
+    } catch (...) {
+#pragma omp critical(sgfpt_suite_error)
+      if (!error) error = std::current_exception();
+      stop = true;
+    }
+  }
+  progress.close();
+  if (error) std::rethrow_exception(error);
+  if (interrupted || interrupt_signal() != 0) throw_if_interrupted(interrupted_message(suite, out, complete.load()));
+  const long failures = assemble_summary(suite, out.work_dir());
+  out.commit();
+  if (!o.quiet)
+    fmt::print(stderr, "{}: {} runs on {} threads, {} not ok -> {}\n", suite.name(), n, jobs,
+               failures, (out.final_dir() / "summary.csv").string());
+  return failures == 0 ? 0 : 3;
+}
+
+}  // namespace sgfpt::suite
