@@ -90,19 +90,25 @@ std::vector<std::string_view> views(const std::vector<std::string>& names) {
   return {names.begin(), names.end()};
 }
 
+// One of the registered `names` at `key` into `name` (kept when absent); false when invalid.
+bool read_registered(const Object& o, std::string_view key, const std::vector<std::string>& names,
+                     std::string_view what, std::string& name) {
+  std::size_t index = static_cast<std::size_t>(
+      std::find(names.begin(), names.end(), name) - names.begin());
+  if (!o.choice(key, views(names), what, index, false)) return false;
+  name = names[index];
+  return true;
+}
+
 // The registered plant named by /plant/kind (default pendulum) and its parameters; nullptr
 // when the kind is not a registered plant.
 const PlantEntry* read_plant(const Object& o, PlantConfig& p) {
-  const std::vector<std::string> names = plant_names();
-  const std::vector<std::string_view> known = views(names);
-  std::size_t index = static_cast<std::size_t>(
-      std::find(names.begin(), names.end(), p.kind) - names.begin());
-  if (!o.choice("kind", known, "plant kind", index, false)) return nullptr;
-  p.kind = names[index];
+  if (!read_registered(o, "kind", plant_names(), "plant kind", p.kind)) return nullptr;
   const PlantEntry* plant = find_plant(p.kind);
   p.params = plant->default_params();
   constexpr std::string_view kind[] = {"kind"};
-  detail::read_params(o, p.params, kind, "plant '" + p.kind + "'");
+  detail::check_param_keys(o, p.params, {}, kind, {}, "plant '" + p.kind + "'");
+  detail::read_fields(o, p.params);
   return plant;
 }
 
@@ -180,12 +186,10 @@ void read_model(const Object& o, ModelConfig& m, const std::filesystem::path& ba
     m.params = plant->model_defaults ? plant->model_defaults() : plant_config.params;
     constexpr std::string_view kind[] = {"kind"};
     const std::vector<std::string> keys = detail::param_keys(m.params);
-    std::vector<std::string_view> allowed(kind, kind + 1);
-    for (const std::string& k : keys) allowed.push_back(k);
-    std::vector<std::string_view> foreign;
+    std::vector<std::string_view> foreign;  // the pendulum's model keys this plant lacks
     for (std::string_view k : kModelKeys)
-      if (std::find(allowed.begin(), allowed.end(), k) == allowed.end()) foreign.push_back(k);
-    o.check_keys(allowed, foreign, "plant '" + plant->name + "'");
+      if (k != "kind" && std::find(keys.begin(), keys.end(), k) == keys.end()) foreign.push_back(k);
+    detail::check_param_keys(o, m.params, kind, {}, foreign, "plant '" + plant->name + "'");
     if (o.enumeration("kind", m.kind, /*required=*/true) && !plant->accepts_model(m.kind)) {
       o.issues().add(o.at("kind"), "model kind '" + std::string(name_of(m.kind)) +
                                        "' does not apply to plant '" + plant->name +
@@ -327,21 +331,13 @@ void read_adaptation(const Object& o, AdaptationConfig& a, std::size_t n) {
 bool read_controller(const Object& o, ControllerConfig& c, const std::filesystem::path& base,
                      const PlantEntry* plant, const PlantConfig& plant_config,
                      const Object& root) {
-  const std::vector<std::string> names = law_names();
-  const std::vector<std::string_view> known = views(names);
-  std::size_t index = static_cast<std::size_t>(
-      std::find(names.begin(), names.end(), c.law) - names.begin());
-  const bool law_ok = o.choice("law", known, "control law", index, false);
-  if (law_ok) c.law = names[index];
+  const bool law_ok = read_registered(o, "law", law_names(), "control law", c.law);
   const std::size_t n = plant ? static_cast<std::size_t>(plant->dofs) : 2;
   if (law_ok && c.law != "fpt") {
     const LawEntry* law = find_law(c.law);
     c.law_params = law->default_params();
     const std::string owner = "control law '" + c.law + "'";
-    std::vector<std::string_view> allowed(std::begin(kLawKeys), std::end(kLawKeys));
-    const std::vector<std::string> keys = detail::param_keys(c.law_params);
-    for (const std::string& k : keys) allowed.push_back(k);
-    o.check_keys(allowed, kFptOnlyKeys, owner);
+    detail::check_param_keys(o, c.law_params, kLawKeys, {}, kFptOnlyKeys, owner);
     if (root.has("kinematics"))
       root.issues().add("/kinematics", "'kinematics' does not apply to " + owner +
                                            " (its parameters are keys of /controller)");

@@ -64,13 +64,14 @@ void read_fields(const Object& o, AnyParams& p) {
   p.fields(r);
 }
 
-void read_params(const Object& o, AnyParams& p, std::span<const std::string_view> extra,
-                 std::string_view owner) {
-  const std::vector<std::string> keys = param_keys(p);
-  std::vector<std::string_view> allowed(keys.begin(), keys.end());
-  allowed.insert(allowed.end(), extra.begin(), extra.end());
-  o.check_keys(allowed, {}, owner);
-  read_fields(o, p);
+void check_param_keys(const Object& o, AnyParams p, std::span<const std::string_view> before,
+                      std::span<const std::string_view> after,
+                      std::span<const std::string_view> foreign, std::string_view owner) {
+  const std::vector<std::string> keys = param_keys(std::move(p));
+  std::vector<std::string_view> allowed(before.begin(), before.end());
+  allowed.insert(allowed.end(), keys.begin(), keys.end());
+  allowed.insert(allowed.end(), after.begin(), after.end());
+  o.check_keys(allowed, foreign, owner);
 }
 
 void write_params(AnyParams p, nlohmann::json& out) {

@@ -17,12 +17,13 @@ namespace sgfpt::io::detail {
 // The keys the parameters declare, in declaration order.
 std::vector<std::string> param_keys(AnyParams p);
 
-// Checks the keys of `o` (the parameters' keys plus `extra`; `owner` names the kind in
-// messages) and overwrites each parameter given there with its valid value.
-void read_params(const Object& o, AnyParams& p, std::span<const std::string_view> extra,
-                 std::string_view owner);
+// Checks the keys of `o`: those of `before`, the parameters' keys and those of `after` are
+// allowed (in that order in messages); `foreign` ones "do not apply to" `owner`.
+void check_param_keys(const Object& o, AnyParams p, std::span<const std::string_view> before,
+                      std::span<const std::string_view> after,
+                      std::span<const std::string_view> foreign, std::string_view owner);
 
-// Reads the fields of `p` from `o` without checking keys (the caller does).
+// Overwrites each parameter given in `o` with its valid value (keys are checked separately).
 void read_fields(const Object& o, AnyParams& p);
 
 // Writes every parameter into `out` (an object).
