@@ -17,7 +17,7 @@ void BM_ControllerStep(benchmark::State& state, ModelKind model, Adapt adapt) {
   AdaptationConfig& a = c.controller.adaptation;
   a.kind = adapt == Adapt::none ? AdaptationKind::none
            : adapt == Adapt::rfpt ? AdaptationKind::rfpt : AdaptationKind::sgfpt;
-  if (adapt == Adapt::rfpt) a.A = 1e-5;
+  if (adapt == Adapt::rfpt) a.rfpt_A = 1e-5;
   if (adapt != Adapt::sgfpt_tuner) a.tuner.kind = TunerKind::none;
   Controller controller(c);
   const NominalTrajectory<2> nominal(c.trajectory);

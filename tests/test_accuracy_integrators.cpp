@@ -22,6 +22,7 @@
 #include <sgfpt/integrators/semi_implicit_euler.hpp>
 #include <sgfpt/io/descriptor.hpp>
 #include <sgfpt/sundials_stepper.hpp>
+#include <sgfpt/types.hpp>
 
 namespace {
 

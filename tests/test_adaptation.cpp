@@ -78,7 +78,7 @@ TEST(Sgfpt, IteratesToTheSolutionOfAStaticResponse) {
 TEST(Rfpt, TarsTransformation) {
   AdaptationConfig a;
   a.kind = AdaptationKind::rfpt;
-  a.rfpt_K = 1e5; a.rfpt_B = -1; a.A = 1e-5;
+  a.rfpt_K = 1e5; a.rfpt_B = -1; a.rfpt_A = 1e-5;
   const RfptDeformation<2> d(a);
   const Vec2 r = d.deformed_acceleration(Vec2(1.0, 2.0), Vec2(3.0, 4.0), Vec2::Zero());
   const double Bf = -std::tanh(5e-5);

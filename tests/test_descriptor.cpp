@@ -107,7 +107,7 @@ TEST(Descriptor, RfptDefaults) {
   EXPECT_EQ(a.kind, AdaptationKind::rfpt);
   EXPECT_EQ(a.rfpt_K, 1e5);  // SPEC 9
   EXPECT_EQ(a.rfpt_B, -1.0);
-  EXPECT_EQ(a.A, 1e-5);
+  EXPECT_EQ(a.rfpt_A, 1e-5);
   EXPECT_EQ(a.threshold, 1e-12);
 }
 
@@ -235,6 +235,7 @@ void expect_same(const ExperimentConfig& a, const ExperimentConfig& b) {
   EXPECT_EQ(u.scaling, v.scaling);
   EXPECT_EQ(u.rfpt_K, v.rfpt_K);
   EXPECT_EQ(u.rfpt_B, v.rfpt_B);
+  EXPECT_EQ(u.rfpt_A, v.rfpt_A);
   EXPECT_EQ(u.tuner.kind, v.tuner.kind);
   EXPECT_EQ(u.tuner.beta, v.tuner.beta);
   EXPECT_EQ(u.tuner.decrease, v.tuner.decrease);

@@ -10,7 +10,7 @@
 #include <vector>
 
 #include <sgfpt/params.hpp>
-#include <sgfpt/plant/pendulum.hpp>
+#include <sgfpt/plant/pendulum_params.hpp>
 
 namespace sgfpt {
 
@@ -32,11 +32,13 @@ struct HarmonicTerm {  // a sin(omega t + phase)
   double amplitude = 0.0;
   double omega = 0.0;
   double phase = 0.0;
+  bool operator==(const HarmonicTerm&) const = default;
 };
 
 struct NominalCoordinate {  // SPEC 2: offset + sum of harmonic terms
   double offset = 0.0;
   std::vector<HarmonicTerm> terms;
+  bool operator==(const NominalCoordinate&) const = default;
 };
 
 enum class Membership { triangle, gaussian };
@@ -51,6 +53,7 @@ struct FuzzyPartition {  // SPEC 5.1
   // A fuzzy system read from a file instead of the built-in partition (the experiment layer
   // sets it; `rules` and `range` then tell its rule count and input range, for display).
   std::shared_ptr<const FuzzySystem> system;
+  bool operator==(const FuzzyPartition&) const = default;
 };
 
 enum class ModelKind { exact, analytic, affine, soft, fully_soft };
@@ -66,6 +69,7 @@ struct ModelConfig {  // SPEC 5, paper Table I (approximate values)
   // Plants other than the pendulum: the `analytic` model's parameters (the plant's Params; empty:
   // the plant's model defaults). The pendulum's are m, L, g above.
   AnyParams params;
+  bool operator==(const ModelConfig&) const = default;
 };
 
 enum class SigmoidKind { atanh_tanh, tanh_generated, stretched, generated };
@@ -87,6 +91,7 @@ struct SigmoidConfig {  // SPEC 4.2
 struct SigmoidFixedPoint {
   SigmoidConfig sigmoid;
   double x = 0.0;
+  bool operator==(const SigmoidFixedPoint&) const = default;
 };
 
 enum class AdaptationKind { none, sgfpt, rfpt };
@@ -100,22 +105,25 @@ struct TunerConfig {  // SPEC 4.4
   double increase = 1.001;
   double alpha_min = 0.01;
   std::vector<double> alpha_max{1.0, 1.0};  // one per joint; resolved: the initial scaling unless given
+  bool operator==(const TunerConfig&) const = default;
 };
 
 struct AdaptationConfig {  // SPEC 4.1, 4.3
   AdaptationKind kind = AdaptationKind::none;
   DeformationMode mode = DeformationMode::mimo;
-  double A = -4.0;           // sgfpt default -4; rfpt default 1e-5
+  double A = -4.0;           // sgfpt
   double threshold = 1e-12;  // epsilon
   SigmoidConfig sigmoid;
   std::vector<double> scaling{1.0, 1.0};  // initial diag(alpha), one per joint
   double rfpt_K = 1e5;
   double rfpt_B = -1.0;
+  double rfpt_A = 1e-5;
   TunerConfig tuner;
   // x* of `sigmoid` when already known: the descriptor parser computes it once, while it
   // validates the sigmoid. The Controller takes it only if it belongs to the current `sigmoid`
   // (a Config built, or a sigmoid changed, by hand gets x* computed there instead).
   std::optional<SigmoidFixedPoint> fixed_point;
+  bool operator==(const AdaptationConfig&) const = default;
 };
 
 enum class Response { end_of_cycle, start_of_cycle, mean };
@@ -127,6 +135,7 @@ struct ControllerConfig {
   Response response = Response::end_of_cycle;
   ModelConfig model;
   AdaptationConfig adaptation;
+  bool operator==(const ControllerConfig&) const = default;
 };
 
 enum class IntegratorKind { euler, semi_implicit_euler, rk4, cvode, arkode };
@@ -142,6 +151,7 @@ struct IntegratorConfig {  // SPEC 8
   long max_steps = 10000;
   std::string table = "ARKODE_DORMAND_PRINCE_7_4_5";  // arkode: an explicit Butcher table
   bool fixed_step = false;                             // arkode: fixed step instead of adaptive
+  bool operator==(const IntegratorConfig&) const = default;
 };
 
 // Whether the kind takes fixed steps that must divide the control period.
@@ -164,6 +174,7 @@ struct ExperimentConfig {
   IntegratorConfig integrator;
   double metrics_from = 0.0;
   int output_every = 1;
+  bool operator==(const ExperimentConfig&) const = default;
 };
 
 // Number of control cycles N = duration / T (SPEC 3); duration is rounded to a whole number of

@@ -25,6 +25,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include <Eigen/Core>
+
 #include <sgfpt/config.hpp>
 #include <sgfpt/io/descriptor_error.hpp>
 #include <sgfpt/simulation.hpp>

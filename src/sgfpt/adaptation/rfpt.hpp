@@ -14,7 +14,7 @@ class RfptDeformation {
  public:
   using V = Vec<N, T>;
   explicit RfptDeformation(const AdaptationConfig& c)
-      : K_(c.rfpt_K), B_(c.rfpt_B), A_(c.A), eps_(c.threshold) {}
+      : K_(c.rfpt_K), B_(c.rfpt_B), A_(c.rfpt_A), eps_(c.threshold) {}
 
   V deformed_acceleration(const V& r_prev, const V& f_prev, const V& desired) const {
     using std::tanh;

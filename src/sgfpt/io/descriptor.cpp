@@ -318,10 +318,9 @@ void read_adaptation(const Object& o, AdaptationConfig& a, std::size_t n) {
     if (const auto x_star = read_sigmoid(o.object("sigmoid"), a.sigmoid))
       a.fixed_point = SigmoidFixedPoint{a.sigmoid, *x_star};  // the Controller's x*, once
   } else if (kind_ok && a.kind == AdaptationKind::rfpt) {  // SPEC 4.3
-    a.A = 1e-5;
     o.number("K", a.rfpt_K);
     o.number("B", a.rfpt_B);
-    o.number("A", a.A);
+    o.number("A", a.rfpt_A);
     o.number("threshold", a.threshold, non_negative);
   }
   read_tuner(o.object("tuner"), a.tuner, a.scaling, scaling_ok);

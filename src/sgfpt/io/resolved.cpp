@@ -91,7 +91,7 @@ json adaptation(const AdaptationConfig& a) {
     case AdaptationKind::rfpt:
       j["K"] = a.rfpt_K;
       j["B"] = a.rfpt_B;
-      j["A"] = a.A;
+      j["A"] = a.rfpt_A;
       j["threshold"] = a.threshold;
       break;
   }

@@ -8,22 +8,10 @@
 #include <vector>
 
 #include <sgfpt/params.hpp>
+#include <sgfpt/plant/pendulum_params.hpp>
 #include <sgfpt/plant/plant.hpp>
 
 namespace sgfpt {
-
-struct PlantParams {  // paper Table I (exact values)
-  double m = 0.5;
-  double L = 1.5;
-  double g = 9.81;
-
-  void fields(FieldVisitor& v) {
-    v.number("m", m, positive);
-    v.number("L", L, positive);
-    v.number("g", g);
-  }
-  bool operator==(const PlantParams&) const = default;
-};
 
 inline constexpr double kSingularSine = 1e-9;  // |sin q1| below this is singular
 
