@@ -44,13 +44,17 @@ endif()
 
 # Each subcommand is a src/cli/cmd_*.cpp that registers itself (namespace sgfpt::cli).
 file(GLOB SGFPT_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/cli/*.cpp)
-add_executable(sgfpt ${SGFPT_CLI_SOURCES})
-target_link_libraries(sgfpt PRIVATE sgfpt_plot sgfpt_accuracy sgfpt_suite sgfpt_io sgfpt_fuzzy_io
-                                    CLI11::CLI11 fmt::fmt sgfpt_warnings)
+# Compiled once: `sgfpt` and the test build with extension kinds (tests/extension) link the
+# same objects.
+add_library(sgfpt_cli OBJECT ${SGFPT_CLI_SOURCES})
+target_link_libraries(sgfpt_cli PUBLIC sgfpt_plot sgfpt_accuracy sgfpt_suite sgfpt_io sgfpt_fuzzy_io
+                                       CLI11::CLI11 fmt::fmt PRIVATE sgfpt_warnings)
 if(SGFPT_MPI)
-  target_link_libraries(sgfpt PRIVATE sgfpt_suite_mpi)
-  target_compile_definitions(sgfpt PRIVATE SGFPT_WITH_MPI)
+  target_link_libraries(sgfpt_cli PUBLIC sgfpt_suite_mpi)
+  target_compile_definitions(sgfpt_cli PRIVATE SGFPT_WITH_MPI)
 endif()
+add_executable(sgfpt)
+target_link_libraries(sgfpt PRIVATE sgfpt_cli)
 
 if(SGFPT_BUILD_BENCHMARKS AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/benchmarks/CMakeLists.txt)
   add_subdirectory(benchmarks)

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
-# Builds sgfpt with AddressSanitizer + UndefinedBehaviorSanitizer (preset asan: -O1 -g, no
-# benchmarks, in build/asan) and runs the whole test suite under it (issue 8). Any sanitizer
-# report (-fno-sanitize-recover=all, halt_on_error) or leak fails a test.
+# Builds sgfpt with AddressSanitizer + UndefinedBehaviorSanitizer (preset asan: -O1 -g1, i.e.
+# line tables for the reports without the cost of full debug info; no benchmarks; build/asan)
+# and runs the whole test suite under it (issue 8). Any sanitizer report
+# (-fno-sanitize-recover=all, halt_on_error) or leak fails a test.
 #   scripts/test-asan.sh        SGFPT_JOBS=N to build and test on N cores
 set -euo pipefail
 cd "$(dirname "$0")/.."

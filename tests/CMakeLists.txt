@@ -59,11 +59,18 @@ function(sgfpt_test_libraries file out)
   set(${out} ${libs} PARENT_SCOPE)
 endfunction()
 
+# The tests' own code at -O1 in Release: the libraries under test keep -O3, and the test files
+# (GoogleTest and nlohmann-json initialiser lists) compile a third faster. The arithmetic is the
+# same at every level (no -ffast-math, no FMA contraction under -std=c++20).
+add_library(sgfpt_test_options INTERFACE)
+target_compile_options(sgfpt_test_options INTERFACE $<$<CONFIG:Release>:-O1>)
+
 # One executable per unit; each is registered test by test with ctest.
 function(sgfpt_test name)
   add_executable(${name} ${ARGN})
   sgfpt_test_libraries(${ARGV1} libs)
-  target_link_libraries(${name} PRIVATE ${libs} GTest::gtest GTest::gtest_main sgfpt_warnings)
+  target_link_libraries(${name} PRIVATE ${libs} GTest::gtest GTest::gtest_main sgfpt_warnings
+                                        sgfpt_test_options)
   target_compile_definitions(${name} PRIVATE
     SGFPT_EXE="$<TARGET_FILE:sgfpt>"
     SGFPT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

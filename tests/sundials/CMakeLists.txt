@@ -11,7 +11,7 @@ foreach(name test_cvode_examples test_cvode_disc test_sundials_accuracy test_sun
   set(target sundials_${name})
   add_executable(${target} ${name}.cpp)
   target_link_libraries(${target} PRIVATE sgfpt_sundials GTest::gtest GTest::gtest_main
-                                          sgfpt_warnings)
+                                          sgfpt_warnings sgfpt_test_options)
   target_compile_definitions(${target} PRIVATE
     SGFPT_SUNDIALS_EXAMPLES_DIR="${SGFPT_SUNDIALS_EXAMPLES_DIR}")
   gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
