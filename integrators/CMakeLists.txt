@@ -6,6 +6,7 @@ find_package(SUNDIALS 6 REQUIRED)
 
 add_library(sgfpt_sundials STATIC
   sundials_support.cpp
+  sundials_integrator.cpp
   cvode.cpp
   arkode.cpp
   erk_tables.cpp

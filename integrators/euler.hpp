@@ -6,6 +6,7 @@ namespace sgfpt {
 struct Euler {
   static constexpr const char* name = "euler";
   static constexpr int order = 1;
+  static constexpr int stages = 1;  // right-hand sides per step
 
   // f: any callable State -> State (the system x' = f(x)); inlined, no virtual call.
   template <class System, class State>

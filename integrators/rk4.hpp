@@ -6,6 +6,7 @@ namespace sgfpt {
 struct Rk4 {
   static constexpr const char* name = "rk4";
   static constexpr int order = 4;
+  static constexpr int stages = 4;  // right-hand sides per step
 
   template <class System, class State>
   static void step(System& f, State& x, double dt) {

@@ -7,15 +7,25 @@ namespace sgfpt {
 struct SemiImplicitEuler {
   static constexpr const char* name = "semi_implicit_euler";
   static constexpr int order = 1;
+  static constexpr int stages = 1;  // right-hand sides per step
 
   // The state's first half are positions, its second half their velocities; f(x) returns
-  // (dq, ddq), of which only the accelerations are used.
+  // (dq, ddq), of which only the accelerations are used. A fixed-size state keeps its
+  // compile-time halves (the simulation's fast path); a dynamic one (FixedStepIntegrator)
+  // splits at run time.
   template <class System, class State>
   static void step(System& f, State& x, double dt) {
-    constexpr int n = State::RowsAtCompileTime / 2;
-    const State dx = f(x);
-    x.template tail<n>() += dt * dx.template tail<n>();
-    x.template head<n>() += dt * x.template tail<n>();
+    if constexpr (State::RowsAtCompileTime > 0) {
+      constexpr int n = State::RowsAtCompileTime / 2;
+      const State dx = f(x);
+      x.template tail<n>() += dt * dx.template tail<n>();
+      x.template head<n>() += dt * x.template tail<n>();
+    } else {
+      const auto n = x.size() / 2;
+      const State dx = f(x);
+      x.tail(n) += dt * dx.tail(n);
+      x.head(n) += dt * x.tail(n);
+    }
   }
 };
 

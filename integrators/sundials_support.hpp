@@ -157,4 +157,42 @@ class SystemBridge {
 IntegrationStatus failure_status(Module module, int flag, const char* function, double t,
                                  const SystemBridge& bridge);
 
+// --- The state SundialsIntegrator keeps, and the calls a package supplies -------------------
+// A package's core derives from this and creates its solver memory after the base (so that the
+// memory is freed first, the context last). `who` names the class in messages.
+struct SundialsCore {
+  enum class Task { normal, one_step };
+
+  SundialsCore(OdeSystem& system, const char* who);
+  virtual ~SundialsCore() = default;
+  SundialsCore(const SundialsCore&) = delete;
+  SundialsCore& operator=(const SundialsCore&) = delete;
+
+  // The package's calls; each throws SundialsError when SUNDIALS refuses (except evolve, whose
+  // flag is translated into a status).
+  virtual void reinit(double t0) = 0;  // from the state in y
+  virtual void set_stop_time(double t_stop) = 0;
+  virtual int evolve(double tout, double* t_reached, Task task) = 0;  // into y
+  virtual long sundials_steps() const = 0;  // since the last (re-)init
+  virtual Module module() const noexcept = 0;
+  virtual const char* evolve_name() const noexcept = 0;
+
+  const char* who;
+  SystemBridge bridge;
+  Context context;
+  Vector y;  // the last returned state
+  long steps_before_reinit = 0;
+  double t = 0.0;
+  bool initialized = false;
+  bool stop_time_pending = false;  // a stop time is set and was not reached (it persists)
+
+  void require_forward(double t_target, const char* what) const;
+  IntegrationStatus solve(double tout, double* y_out, Task task);
+  IntegrationStatus stay(double* y_out) const;
+  void stop_at(double t_stop) {
+    set_stop_time(t_stop);
+    stop_time_pending = true;
+  }
+};
+
 }  // namespace sgfpt::integrators::detail
