@@ -14,7 +14,7 @@ using namespace sgfpt;
 // Integrator substeps of one run: control cycles x fixed steps per cycle.
 double substeps_per_run(const ExperimentConfig& c) {
   return static_cast<double>(control_cycle_count(c.duration, c.controller.period)) *
-         static_cast<double>(substeps_per_period(c.controller.period, c.integrator.step));
+         static_cast<double>(substeps_per_period(c.controller.period, *fixed_step(c.integrator)));
 }
 
 void BM_PaperRun(benchmark::State& state, const char* name) {

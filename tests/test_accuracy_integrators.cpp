@@ -21,7 +21,8 @@
 #include <sgfpt/integrators/rk4.hpp>
 #include <sgfpt/integrators/semi_implicit_euler.hpp>
 #include <sgfpt/io/descriptor.hpp>
-#include <sgfpt/sundials_stepper.hpp>
+#include <sgfpt/integrator_params.hpp>
+#include <sgfpt/integrator_registry.hpp>
 #include <sgfpt/types.hpp>
 
 namespace {
@@ -30,32 +31,28 @@ using namespace sgfpt;
 
 // ---- the integrator kinds ----
 
-template <IntegratorKind K>
+template <class Method>
 struct FixedKind {
   static constexpr bool fixed = true;
   static IntegratorConfig config(double h) {
-    IntegratorConfig c;
-    c.kind = K;
-    c.step = h;
-    return c;
+    return IntegratorConfig::of(Method::name, FixedStepParams{h});
   }
-  static int order() { return K == IntegratorKind::rk4 ? 4 : 1; }
+  static int order() { return Method::order; }
 };
-using EulerKind = FixedKind<IntegratorKind::euler>;
-using SemiImplicitEulerKind = FixedKind<IntegratorKind::semi_implicit_euler>;
-using Rk4Kind = FixedKind<IntegratorKind::rk4>;
+using EulerKind = FixedKind<Euler>;
+using SemiImplicitEulerKind = FixedKind<SemiImplicitEuler>;
+using Rk4Kind = FixedKind<Rk4>;
 
-template <CvodeMethod M>
+template <CvodeParams::Method M>
 struct CvodeKind {
   static constexpr bool fixed = false;
   static IntegratorConfig config(double rtol) {
-    IntegratorConfig c;
-    c.kind = IntegratorKind::cvode;
-    c.method = M;
-    c.rtol = rtol;
-    c.atol = rtol * 1e-2;
-    c.max_steps = 100000;
-    return c;
+    CvodeParams p;
+    p.method = M;
+    p.rtol = rtol;
+    p.atol = rtol * 1e-2;
+    p.max_steps = 100000;
+    return IntegratorConfig::of("cvode", p);
   }
 };
 
@@ -74,15 +71,14 @@ template <class Table, bool Fixed>
 struct ArkodeKind {
   static constexpr bool fixed = Fixed;
   static IntegratorConfig config(double setting) {
-    IntegratorConfig c;
-    c.kind = IntegratorKind::arkode;
-    c.table = Table::name;
-    c.fixed_step = Fixed;
-    c.step = setting;
-    c.rtol = setting;
-    c.atol = setting * 1e-2;
-    c.max_steps = 100000;
-    return c;
+    ArkodeParams p;
+    p.table = Table::name;
+    p.fixed_step = Fixed;
+    p.step = setting;
+    p.rtol = setting;
+    p.atol = setting * 1e-2;
+    p.max_steps = 100000;
+    return IntegratorConfig::of("arkode", p);
   }
   static int order() { return erk_table_info(Table::name).order; }
 };
@@ -116,19 +112,13 @@ double fixed_template_error(double h) {
 template <class Kind>
 double oscillator_run(double setting) {
   const IntegratorConfig c = Kind::config(setting);
-  switch (c.kind) {
-    case IntegratorKind::euler: return fixed_template_error<Euler>(setting);
-    case IntegratorKind::semi_implicit_euler: return fixed_template_error<SemiImplicitEuler>(setting);
-    case IntegratorKind::rk4: return fixed_template_error<Rk4>(setting);
-    default: break;
-  }
+  if (c.kind == Euler::name) return fixed_template_error<Euler>(setting);
+  if (c.kind == SemiImplicitEuler::name) return fixed_template_error<SemiImplicitEuler>(setting);
+  if (c.kind == Rk4::name) return fixed_template_error<Rk4>(setting);
   OscillatorOde ode;
   double y[2] = {1.0, 0.0};
-  auto integrator = make_sundials_integrator(c, ode);
-  const IntegrationStatus status = std::visit([&](auto& i) {
-    i.reset(0.0, y);
-    return i.advance_to(kOscillatorEnd, y);
-  }, integrator);
+  const auto integrator = find_integrator(c.kind)->make(c.params, ode);
+  const IntegrationStatus status = integrator->advance(0.0, kOscillatorEnd, y);
   EXPECT_TRUE(status.ok()) << status.message;
   return oscillator_error(y);
 }
@@ -153,7 +143,7 @@ const std::vector<Eigen::VectorXd>& constant_inputs() {
 
 const accuracy::Trajectory& pendulum_reference() {
   static const accuracy::Trajectory ref = [] {
-    IntegratorConfig c = CvodeKind<CvodeMethod::adams>::config(1e-13);
+    IntegratorConfig c = CvodeKind<CvodeParams::Method::adams>::config(1e-13);
     c.atol = 1e-15;
     return accuracy::simulate(pendulum_experiment(), c, &constant_inputs());
   }();
@@ -208,8 +198,8 @@ template <class Kind>
 class EveryIntegrator : public ::testing::Test {};
 
 using Kinds = ::testing::Types<
-    EulerKind, SemiImplicitEulerKind, Rk4Kind, CvodeKind<CvodeMethod::adams>,
-    CvodeKind<CvodeMethod::bdf>, ArkodeKind<HeunEuler, true>, ArkodeKind<BogackiShampine, true>,
+    EulerKind, SemiImplicitEulerKind, Rk4Kind, CvodeKind<CvodeParams::Method::adams>,
+    CvodeKind<CvodeParams::Method::bdf>, ArkodeKind<HeunEuler, true>, ArkodeKind<BogackiShampine, true>,
     ArkodeKind<KnothWolke, true>, ArkodeKind<Zonneveld, true>, ArkodeKind<SayfyAburub, true>,
     ArkodeKind<DormandPrince, true>, ArkodeKind<Verner, true>, ArkodeKind<DormandPrince, false>,
     ArkodeKind<BogackiShampine, false>>;

@@ -40,7 +40,7 @@ IntegratorConfig studies_reference() {
 double self_convergence(const ExperimentConfig& c, bool open_loop) {
   const IntegratorConfig ref = studies_reference();
   IntegratorConfig tight = ref;
-  tight.rtol /= accuracy::kSelfConvergenceFactor;
+  tight.as<sgfpt::CvodeParams>().rtol /= accuracy::kSelfConvergenceFactor;
   const accuracy::Trajectory r = accuracy::simulate(c, ref, nullptr);
   EXPECT_TRUE(r.ok()) << r.summary.message;
   const accuracy::Trajectory t = accuracy::simulate(c, tight, open_loop ? &r.Q : nullptr);
@@ -52,8 +52,8 @@ double self_convergence(const ExperimentConfig& c, bool open_loop) {
 
 TEST(ReferenceSelfConvergence, TheStudiesUseCvodeAdams) {
   const IntegratorConfig ref = studies_reference();
-  EXPECT_EQ(ref.kind, sgfpt::IntegratorKind::cvode);
-  EXPECT_EQ(ref.method, sgfpt::CvodeMethod::adams);
+  EXPECT_EQ(ref.kind, "cvode");
+  EXPECT_EQ(ref.as<sgfpt::CvodeParams>().method, sgfpt::CvodeParams::Method::adams);
 }
 
 TEST(ReferenceSelfConvergence, ClosedLoopNonAdaptivePaperRun) {
@@ -80,7 +80,7 @@ TEST(ReferenceSelfConvergence, ClosedLoopWithTheTunerAgreesUpToThePredictability
   const ExperimentConfig c = paper("fully_soft_adaptive");
   const IntegratorConfig ref = studies_reference();
   IntegratorConfig tight = ref;
-  tight.rtol /= accuracy::kSelfConvergenceFactor;
+  tight.as<sgfpt::CvodeParams>().rtol /= accuracy::kSelfConvergenceFactor;
   const accuracy::Trajectory r = accuracy::simulate(c, ref, nullptr), t = accuracy::simulate(c, tight, nullptr);
   ASSERT_TRUE(r.ok()) << r.summary.message;
   ASSERT_TRUE(t.ok()) << t.summary.message;

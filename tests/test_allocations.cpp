@@ -42,8 +42,7 @@ sgfpt::ExperimentConfig paper(const char* name) {
 class ZeroAllocation : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(ZeroAllocation, SteadyControlCyclesDoNotAllocate) {
-  for (auto kind : {sgfpt::IntegratorKind::euler, sgfpt::IntegratorKind::semi_implicit_euler,
-                    sgfpt::IntegratorKind::rk4}) {
+  for (const char* kind : {"euler", "semi_implicit_euler", "rk4"}) {
     sgfpt::ExperimentConfig c = paper(GetParam());
     c.integrator.kind = kind;
     sgfpt::Simulation sim(c);

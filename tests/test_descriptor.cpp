@@ -64,8 +64,8 @@ TEST(Descriptor, MinimalResolvesToSpecDefaults) {
   EXPECT_EQ(k.adaptation.scaling, (std::vector<double>{1.0, 1.0}));
   EXPECT_EQ(k.adaptation.tuner.kind, TunerKind::none);
   // SPEC 8, 6: paper step
-  EXPECT_EQ(c.integrator.kind, IntegratorKind::euler);
-  EXPECT_EQ(c.integrator.step, 1e-4);
+  EXPECT_EQ(c.integrator.kind, "euler");
+  EXPECT_EQ(c.integrator.as<FixedStepParams>().step, 1e-4);
   EXPECT_EQ(c.metrics_from, 0.0);
   EXPECT_EQ(c.output_every, 1);
 }
@@ -149,13 +149,13 @@ TEST(Descriptor, MaxStepsIsALong) {
   for (const long n : {3'000'000'000L, 9'007'199'254'740'993L, std::numeric_limits<long>::max()}) {
     json j = base_descriptor();
     set_at(j, "/integrator", {{"kind", "cvode"}, {"max_steps", n}});
-    EXPECT_EQ(parse_descriptor(j).integrator.max_steps, n);
+    EXPECT_EQ(parse_descriptor(j).integrator.as<CvodeParams>().max_steps, n);
     set_at(j, "/integrator", {{"kind", "arkode"}, {"max_steps", n}});
-    EXPECT_EQ(parse_descriptor(j).integrator.max_steps, n);
+    EXPECT_EQ(parse_descriptor(j).integrator.as<ArkodeParams>().max_steps, n);
   }
   json j = base_descriptor();
   set_at(j, "/integrator", {{"kind", "cvode"}, {"max_steps", 1e12}});  // an integral float
-  EXPECT_EQ(parse_descriptor(j).integrator.max_steps, 1'000'000'000'000L);
+  EXPECT_EQ(parse_descriptor(j).integrator.as<CvodeParams>().max_steps, 1'000'000'000'000L);
 }
 
 TEST(Descriptor, PositiveAIsAccepted) {  // diverges at run time: a status, not a descriptor error
@@ -247,15 +247,8 @@ void expect_same(const ExperimentConfig& a, const ExperimentConfig& b) {
     EXPECT_EQ(u.fixed_point->sigmoid, v.fixed_point->sigmoid);
     EXPECT_EQ(u.fixed_point->x, v.fixed_point->x);
   }
-  const IntegratorConfig &i = a.integrator, &k = b.integrator;
-  EXPECT_EQ(i.kind, k.kind);
-  EXPECT_EQ(i.step, k.step);
-  EXPECT_EQ(i.method, k.method);
-  EXPECT_EQ(i.rtol, k.rtol);
-  EXPECT_EQ(i.atol, k.atol);
-  EXPECT_EQ(i.max_steps, k.max_steps);
-  EXPECT_EQ(i.table, k.table);
-  EXPECT_EQ(i.fixed_step, k.fixed_step);
+  EXPECT_EQ(a.integrator.kind, b.integrator.kind);
+  EXPECT_EQ(a.integrator.params, b.integrator.params);  // every field (operator==)
   EXPECT_EQ(a.metrics_from, b.metrics_from);
   EXPECT_EQ(a.output_every, b.output_every);
 }
@@ -300,7 +293,7 @@ TEST(Descriptor, RoundTripThroughTheResolvedDescriptor) {
   for (const json& j : round_trip_descriptors()) {
     SCOPED_TRACE(j.dump());
     const ExperimentConfig c = parse_descriptor(j);
-    if (c.integrator.kind == IntegratorKind::cvode || c.integrator.kind == IntegratorKind::arkode) {
+    if (c.integrator.kind == "cvode" || c.integrator.kind == "arkode") {
       EXPECT_EQ(to_json(c)["integrator"]["max_steps"], j["integrator"].value("max_steps", 10000L));
     }
     const json resolved = to_json(c);

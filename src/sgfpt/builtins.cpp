@@ -1,5 +1,7 @@
-// The plants and laws sgfpt ships: one line each (docs/extending.md).
+// The plants, laws and integrators sgfpt ships: one line each (docs/extending.md).
 #include <sgfpt/controller.hpp>
+#include <sgfpt/integrator_kinds.hpp>
+#include <sgfpt/integrator_registry.hpp>
 #include <sgfpt/model/approximate_model.hpp>
 #include <sgfpt/plant/pendulum.hpp>
 #include <sgfpt/registry.hpp>
@@ -10,6 +12,15 @@ namespace sgfpt {
 void register_builtins() {
   register_plant<Pendulum>();
   register_law<FptAnyModel>();
+}
+
+// In the order of the descriptor's messages (integrator_names()).
+void register_integrator_builtins() {
+  register_integrator<FixedStepKind<Euler>>();
+  register_integrator<FixedStepKind<SemiImplicitEuler>>();
+  register_integrator<FixedStepKind<Rk4>>();
+  register_integrator<CvodeKind>();
+  register_integrator<ArkodeKind>();
 }
 
 }  // namespace sgfpt

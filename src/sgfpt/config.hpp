@@ -9,6 +9,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include <sgfpt/integrator_params.hpp>
 #include <sgfpt/params.hpp>
 #include <sgfpt/plant/pendulum_params.hpp>
 
@@ -138,27 +139,35 @@ struct ControllerConfig {
   bool operator==(const ControllerConfig&) const = default;
 };
 
-enum class IntegratorKind { euler, semi_implicit_euler, rk4, cvode, arkode };
-enum class CvodeMethod { adams, bdf };
+// The integrator (SPEC 8): its kind (a registered integrator, sgfpt/integrator_registry.hpp) and
+// that integrator's Params (sgfpt/integrator_params.hpp for the built-in ones).
+struct IntegratorConfig {
+  std::string kind = "euler";
+  AnyParams params = AnyParams::of(FixedStepParams{});
 
-struct IntegratorConfig {  // SPEC 8
-  IntegratorKind kind = IntegratorKind::euler;
-  double step = 1e-4;  // fixed-step kinds; arkode: its fixed step when `fixed_step`
-  // cvode / arkode [R]: tolerances of the adaptive step, max internal steps per control period.
-  CvodeMethod method = CvodeMethod::adams;
-  double rtol = 1e-8;
-  double atol = 1e-10;
-  long max_steps = 10000;
-  std::string table = "ARKODE_DORMAND_PRINCE_7_4_5";  // arkode: an explicit Butcher table
-  bool fixed_step = false;                             // arkode: fixed step instead of adaptive
+  // The parameters as P; throws std::logic_error when they are not.
+  template <class P>
+  const P& as() const {
+    if (const P* p = params.get<P>()) return *p;
+    throw std::logic_error("the integrator's parameters are not of the requested type");
+  }
+  template <class P>
+  P& as() {
+    if (P* p = params.get<P>()) return *p;
+    throw std::logic_error("the integrator's parameters are not of the requested type");
+  }
+  // An integrator of `kind` with parameters p.
+  template <class P>
+  static IntegratorConfig of(std::string kind, P p) {
+    return IntegratorConfig{std::move(kind), AnyParams::of(std::move(p))};
+  }
   bool operator==(const IntegratorConfig&) const = default;
 };
 
-// Whether the kind takes fixed steps that must divide the control period.
-constexpr bool is_fixed_step(const IntegratorConfig& i) {
-  return i.kind == IntegratorKind::euler || i.kind == IntegratorKind::semi_implicit_euler ||
-         i.kind == IntegratorKind::rk4 || (i.kind == IntegratorKind::arkode && i.fixed_step);
-}
+// The fixed step of the integrator, which must divide the control period; nullopt for an
+// adaptive one (or an unknown kind).
+std::optional<double> fixed_step(const IntegratorConfig& i);
+inline bool is_fixed_step(const IntegratorConfig& i) { return fixed_step(i).has_value(); }
 
 struct ExperimentConfig {
   std::string name;

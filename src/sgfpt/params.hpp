@@ -48,6 +48,19 @@ class FieldVisitor {
   // A check across fields failed (after they were visited): the reader reports `message` at
   // `key`, a writer ignores it.
   virtual void invalid(std::string_view key, std::string message) = 0;
+
+  // Integrators (sgfpt/integrator_params.hpp) need two more; the defaults keep other visitors
+  // unchanged. A number that may be absent: a reader sets `given` when the key is present, a
+  // writer omits the value when not given.
+  virtual void optional_number(std::string_view key, double& value, bool& given,
+                               const Range& range = any_finite) {
+    if (given) number(key, value, range);
+  }
+  // choice() naming the field `what` in messages ("unknown CVODE method 'x'").
+  virtual void named_choice(std::string_view key, std::size_t& index,
+                            std::span<const std::string_view> names, std::string_view /*what*/) {
+    choice(key, index, names);
+  }
 };
 
 // Type-erased parameters of one kind (a plant's, a law's, …): copyable, comparable.

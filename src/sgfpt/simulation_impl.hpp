@@ -14,7 +14,9 @@
 
 #include <sgfpt/config.hpp>
 #include <sgfpt/controller.hpp>
+#include <sgfpt/integrator_registry.hpp>
 #include <sgfpt/integrators/euler.hpp>
+#include <sgfpt/integrators/fixed_step.hpp>
 #include <sgfpt/integrators/rk4.hpp>
 #include <sgfpt/integrators/semi_implicit_euler.hpp>
 #include <sgfpt/law/law.hpp>
@@ -23,7 +25,6 @@
 #include <sgfpt/plant/plant.hpp>
 #include <sgfpt/registry.hpp>
 #include <sgfpt/simulation.hpp>
-#include <sgfpt/sundials_stepper.hpp>
 #include <sgfpt/trajectory.hpp>
 
 namespace sgfpt {
@@ -57,9 +58,7 @@ class SimulationOf final : public SimulationBase {
         metrics_(config.metrics_from),
         rhs_(params_),
         N_(control_cycle_count(config.duration, config.controller.period)),
-        substeps_(substeps_per_period(config.controller.period, config.integrator.step)),
-        T_(config.controller.period),
-        dt_(config.integrator.step) {
+        T_(config.controller.period) {
     for (int j = 0; j < N; ++j) {
       x_[j] = config.initial_q[static_cast<std::size_t>(j)];
       x_[N + j] = config.initial_qdot[static_cast<std::size_t>(j)];
@@ -69,18 +68,23 @@ class SimulationOf final : public SimulationBase {
     before_ = columns.before.size();
     after_ = columns.after.size();
     values_.assign(header_.size() - 1, 0.0);
-    switch (config.integrator.kind) {
-      case IntegratorKind::euler: integrator_ = Euler{}; break;
-      case IntegratorKind::semi_implicit_euler: integrator_ = SemiImplicitEuler{}; break;
-      case IntegratorKind::rk4: integrator_ = Rk4{}; break;
-      case IntegratorKind::cvode:
-      case IntegratorKind::arkode:
-        integrator_ = std::make_unique<SundialsStepper>(config.integrator, rhs_);
-        break;
+    // The built-in fixed-step methods are compiled into this loop; every other registered
+    // integrator runs through the Integrator interface, once per control period.
+    const IntegratorConfig& ic = config.integrator;
+    if (ic.kind == Euler::name) {
+      integrator_ = FixedStep<Euler>{ic.as<FixedStepParams>().step};
+    } else if (ic.kind == SemiImplicitEuler::name) {
+      integrator_ = FixedStep<SemiImplicitEuler>{ic.as<FixedStepParams>().step};
+    } else if (ic.kind == Rk4::name) {
+      integrator_ = FixedStep<Rk4>{ic.as<FixedStepParams>().step};
+    } else {
+      const IntegratorEntry* entry = find_integrator(ic.kind);
+      if (!entry) throw std::invalid_argument("unknown integrator '" + ic.kind + "'");
+      integrator_ = entry->make(ic.params, rhs_);
     }
     done_ = N_ <= 0;
   }
-  SimulationOf(const SimulationOf&) = delete;  // the SUNDIALS stepper refers to rhs_
+  SimulationOf(const SimulationOf&) = delete;  // an Integrator refers to rhs_
   SimulationOf& operator=(const SimulationOf&) = delete;
 
   bool step(RowSink* sink) override {
@@ -192,9 +196,9 @@ class SimulationOf final : public SimulationBase {
                     : message_;
     s.t_end = static_cast<double>(k_) * T_;
     s.control_steps = k_;
-    if (const auto* sun = std::get_if<std::unique_ptr<SundialsStepper>>(&integrator_)) {
-      s.integrator_steps = (*sun)->steps();
-      s.rhs_evaluations = (*sun)->rhs_evaluations();
+    if (const auto* i = std::get_if<std::unique_ptr<Integrator>>(&integrator_)) {
+      s.integrator_steps = (*i)->steps();
+      s.rhs_evaluations = (*i)->rhs_evaluations();
     } else {
       s.integrator_steps = integrator_steps_;
       s.rhs_evaluations = rhs_.evaluations;
@@ -235,14 +239,15 @@ class SimulationOf final : public SimulationBase {
     const auto singular = [] { return "the plant met " + std::string(singular_condition<P>()); };
     const bool ok = std::visit([&](auto& integrator) {
       using I = std::decay_t<decltype(integrator)>;
-      if constexpr (std::is_same_v<I, std::unique_ptr<SundialsStepper>>) {
-        std::string why;
-        if (integrator->advance(t, static_cast<double>(k + 1) * T_, x.data(), why)) return true;
+      const double t1 = static_cast<double>(k + 1) * T_;
+      if constexpr (std::is_same_v<I, std::unique_ptr<Integrator>>) {
+        const IntegrationStatus status = integrator->advance(t, t1, x.data());
+        if (status.ok()) return true;
         if (rhs_.singular) return fail(RunStatus::singular, singular() + at_time(k, t));
-        return fail(RunStatus::diverged, "the integrator failed" + at_time(k, t) + ": " + why);
+        return fail(RunStatus::diverged,
+                    "the integrator failed" + at_time(k, t) + ": " + status.message);
       } else {
-        for (long i = 0; i < substeps_; ++i) integrator.step(rhs_, x, dt_);
-        integrator_steps_ += substeps_;
+        integrator_steps_ += integrator.advance(rhs_, t, t1, x);
         if (rhs_.singular) return fail(RunStatus::singular, singular() + at_time(k, t));
         return true;
       }
@@ -261,9 +266,11 @@ class SimulationOf final : public SimulationBase {
   TrackingMetrics<N> metrics_;
   PlantRhs<P> rhs_;
   // Chosen once from the Config; visited once per control cycle, never per substep.
-  std::variant<Euler, SemiImplicitEuler, Rk4, std::unique_ptr<SundialsStepper>> integrator_;
-  long N_, substeps_, k_ = 0, integrator_steps_ = 0;
-  double T_, dt_;
+  std::variant<FixedStep<Euler>, FixedStep<SemiImplicitEuler>, FixedStep<Rk4>,
+               std::unique_ptr<Integrator>>
+      integrator_;
+  long N_, k_ = 0, integrator_steps_ = 0;
+  double T_;
   X x_;
   V f_prev_ = V::Zero();
   bool done_ = false;

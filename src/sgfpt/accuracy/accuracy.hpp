@@ -55,6 +55,11 @@ struct AccuracyStudy {
 // The reference when the study names none (issue 3); absent rtol/atol/method of a given
 // reference take these values too.
 inline constexpr double kReferenceRtol = 1e-12, kReferenceAtol = 1e-14;
+// The tolerances of an adaptive SUNDIALS integrator (cvode, arkode): the reference's; throws
+// std::logic_error for another kind.
+double& rtol_of(IntegratorConfig& i);
+double atol_of(const IntegratorConfig& i);
+
 // The reference's self-convergence run tightens rtol by this factor (SPEC 12).
 inline constexpr double kSelfConvergenceFactor = 100.0;
 // Errors below this multiple of the reference's self-convergence are not resolved: the order

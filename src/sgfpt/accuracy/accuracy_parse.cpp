@@ -11,6 +11,7 @@
 #include <string_view>
 
 #include <sgfpt/accuracy/accuracy.hpp>
+#include <sgfpt/integrator_registry.hpp>
 #include <sgfpt/io/descriptor.hpp>
 #include <sgfpt/io/descriptor_reader.hpp>
 #include <sgfpt/io/enum_names.hpp>
@@ -31,22 +32,21 @@ const std::vector<std::string> kStudyKeys = {"name",      "description", "experi
                                              "reference", "candidates",  "modes"};
 const std::vector<std::string> kModeNames = {"closed_loop", "open_loop"};
 
+// A kind that always takes a fixed step (arkode takes one only when given a "step").
 bool is_fixed_kind(const std::string& kind) {
-  return kind == "euler" || kind == "semi_implicit_euler" || kind == "rk4";
+  const IntegratorEntry* e = find_integrator(kind);
+  return e != nullptr && e->fixed_step(e->default_params()).has_value();
 }
 
 std::string default_label(const IntegratorConfig& i) {
-  switch (i.kind) {
-    case IntegratorKind::cvode:
-      return i.method == CvodeMethod::adams ? "cvode_adams" : "cvode_bdf";
-    case IntegratorKind::arkode: {
-      std::string t = i.table.rfind("ARKODE_", 0) == 0 ? i.table.substr(7) : i.table;
-      for (char& ch : t) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
-      return "arkode_" + t + (i.fixed_step ? "_fixed" : "");
-    }
-    default:
-      return std::string(EnumNames<IntegratorKind>::names[static_cast<std::size_t>(i.kind)]);
+  if (const CvodeParams* p = i.params.get<CvodeParams>())
+    return p->method == CvodeParams::Method::adams ? "cvode_adams" : "cvode_bdf";
+  if (const ArkodeParams* p = i.params.get<ArkodeParams>()) {
+    std::string t = p->table.rfind("ARKODE_", 0) == 0 ? p->table.substr(7) : p->table;
+    for (char& ch : t) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+    return "arkode_" + t + (p->fixed_step ? "_fixed" : "");
   }
+  return i.kind;
 }
 
 struct Reader {
@@ -185,7 +185,7 @@ struct Reader {
       if (c.contains(single))
         add(ptr + "/" + single, std::string("give a ladder \"") + single + "s\": [...] instead");
     AccuracyCandidate out;
-    const auto& kinds = EnumNames<IntegratorKind>::names;
+    const std::vector<std::string> kinds = integrator_names();
     if (!kind.is_string() || std::find(kinds.begin(), kinds.end(), kind.get<std::string>()) ==
                                  kinds.end()) {
       json integ = c;  // let the descriptor rules say what is wrong with the kind

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <stdexcept>
 
 #include <fmt/format.h>
 
@@ -31,6 +32,18 @@ std::string setting_text(const AccuracyCandidate& c, double setting) {
 }
 
 }  // namespace
+
+double& rtol_of(IntegratorConfig& i) {
+  if (CvodeParams* p = i.params.get<CvodeParams>()) return p->rtol;
+  if (ArkodeParams* p = i.params.get<ArkodeParams>()) return p->rtol;
+  throw std::logic_error("the accuracy reference '" + i.kind + "' has no rtol");
+}
+
+double atol_of(const IntegratorConfig& i) {
+  if (const CvodeParams* p = i.params.get<CvodeParams>()) return p->atol;
+  if (const ArkodeParams* p = i.params.get<ArkodeParams>()) return p->atol;
+  throw std::logic_error("the accuracy reference '" + i.kind + "' has no atol");
+}
 
 Trajectory simulate(const ExperimentConfig& experiment, const IntegratorConfig& integrator,
                     const std::vector<Eigen::VectorXd>* inputs) {
@@ -102,7 +115,8 @@ AccuracyResult run_study(const AccuracyStudy& s, const AccuracyProgress& progres
   AccuracyResult r;
   const Trajectory reference = simulate(s.experiment, s.reference, nullptr);
   r.reference = reference.summary;
-  report(fmt::format("reference rtol {:g} closed_loop", s.reference.rtol), r.reference,
+  IntegratorConfig tight = s.reference;
+  report(fmt::format("reference rtol {:g} closed_loop", rtol_of(tight)), r.reference,
          reference.ok() ? fmt::format("ok, {} rhs evaluations", r.reference.rhs_evaluations)
                         : outcome(r.reference, std::nullopt));
   if (!reference.ok())
@@ -111,8 +125,7 @@ AccuracyResult run_study(const AccuracyStudy& s, const AccuracyProgress& progres
 
   // Self-convergence (SPEC 12): the reference with rtol tightened 100x, per mode. (atol stays:
   // tightening it too asks CVODE for more than double precision near zero, CV_TOO_MUCH_ACC.)
-  IntegratorConfig tight = s.reference;
-  tight.rtol /= kSelfConvergenceFactor;
+  rtol_of(tight) /= kSelfConvergenceFactor;
   for (AccuracyMode mode : s.modes) {
     const bool open = mode == AccuracyMode::open_loop;
     const Trajectory t = simulate(s.experiment, tight, open ? &reference.Q : nullptr);
@@ -121,7 +134,7 @@ AccuracyResult run_study(const AccuracyStudy& s, const AccuracyProgress& progres
     sc.tight = t.summary;
     if (const auto e = compare(t, reference)) sc.max_difference = e->max;
     r.self_convergence.push_back(sc);
-    report(fmt::format("reference rtol {:g} {}", tight.rtol, to_string(mode)), t.summary,
+    report(fmt::format("reference rtol {:g} {}", rtol_of(tight), to_string(mode)), t.summary,
            t.ok() ? fmt::format("self-convergence {:.3e} rad", sc.max_difference.value_or(NAN))
                   : outcome(t.summary, std::nullopt));
   }

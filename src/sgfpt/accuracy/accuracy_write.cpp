@@ -107,8 +107,8 @@ json reference_json(const AccuracyStudy& s, const AccuracyResult& r) {
     all_ok = all_ok && ok;
     checks.push_back({
         {"mode", to_string(sc.mode)},
-        {"tightened", {{"rtol", s.reference.rtol / kSelfConvergenceFactor},
-                       {"atol", s.reference.atol}}},
+        {"tightened", {{"rtol", rtol_of(e.integrator) / kSelfConvergenceFactor},
+                       {"atol", atol_of(e.integrator)}}},
         {"max_difference", optional_number(sc.max_difference)},
         {"resolution_floor",
          optional_number(sc.max_difference

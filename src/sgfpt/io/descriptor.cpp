@@ -9,12 +9,12 @@
 #include <string_view>
 #include <vector>
 
-#include <sgfpt/integrators/erk_tables.hpp>
 #include <sgfpt/io/descriptor_fuzzy.hpp>
 #include <sgfpt/io/descriptor_reader.hpp>
 #include <sgfpt/io/input_file.hpp>
 #include <sgfpt/io/params_json.hpp>
 #include <sgfpt/io/work_limit.hpp>
+#include <sgfpt/integrator_registry.hpp>
 #include <sgfpt/registry.hpp>
 #include <sgfpt/sigmoid/fixed_point.hpp>
 
@@ -47,14 +47,6 @@ constexpr std::string_view kModelKeys[] = {"kind", "m", "L", "g", "h_const", "fu
 constexpr std::string_view kFuzzyKeys[] = {"sin", "cos"};
 constexpr std::string_view kTunerKeys[] = {"kind",      "beta",     "decrease",
                                            "increase", "alpha_min", "alpha_max"};
-// Integrator keys per kind (index = IntegratorKind); kIntegratorAll is their union.
-constexpr std::string_view kFixedStepKeys[] = {"kind", "step"};
-constexpr std::string_view kCvodeKeys[] = {"kind", "method", "rtol", "atol", "max_steps"};
-constexpr std::string_view kArkodeKeys[] = {"kind", "table", "step", "rtol", "atol", "max_steps"};
-constexpr std::span<const std::string_view> kIntegratorKeys[] = {
-    kFixedStepKeys, kFixedStepKeys, kFixedStepKeys, kCvodeKeys, kArkodeKeys};
-constexpr std::string_view kIntegratorAll[] = {"kind", "step",      "method", "rtol",
-                                               "atol", "max_steps", "table"};
 constexpr std::string_view kMetricsKeys[] = {"from"};
 constexpr std::string_view kOutputKeys[] = {"every"};
 
@@ -355,53 +347,57 @@ bool read_controller(const Object& o, ControllerConfig& c, const std::filesystem
   return period_ok;
 }
 
-// SUNDIALS settings (SPEC 8): tolerances > 0, max_steps >= 1, a known explicit table.
-void read_sundials(const Object& o, IntegratorConfig& i) {
-  o.number("rtol", i.rtol, positive);
-  o.number("atol", i.atol, positive);
-  o.integer("max_steps", i.max_steps, detail::at_least(1.0));  // SUNDIALS' mxstep is a long
-  if (i.kind == IntegratorKind::cvode) {
-    o.enumeration("method", i.method);
-    return;
+// Every registered integrator's keys, the built-ins' first: those of another kind "do not
+// apply" to this one.
+std::vector<std::string> integrator_keys() {
+  std::vector<std::string> all{"kind"};
+  for (const std::string& name : integrator_names()) {
+    for (std::string& k : detail::param_keys(find_integrator(name)->default_params()))
+      if (std::find(all.begin(), all.end(), k) == all.end()) all.push_back(std::move(k));
   }
-  i.fixed_step = o.has("step");
-  if (!o.string("table", i.table)) return;
-  if (!is_erk_table_name(i.table)) {
-    std::vector<std::string> known(erk_table_names().begin(), erk_table_names().end());
-    const std::string close = did_you_mean(i.table, known);
-    std::string list;
-    for (const std::string& n : known) list += (list.empty() ? "" : ", ") + n;
-    o.issues().add(o.at("table"), "unknown explicit Butcher table '" + i.table + "'" +
-                                      (close.empty() ? "" : "; did you mean '" + close + "'?") +
-                                      " expected one of " + list);
-  } else if (!i.fixed_step && erk_table_info(i.table).embedding_order == 0) {
-    o.issues().add(o.at("table"), "table '" + i.table + "' has no embedded method, so it "
-                                  "cannot adapt its step; give a fixed \"step\"");
-  }
+  return all;
 }
 
-// Returns whether the kind, and a fixed step, are valid.
+// The registered integrator named by /integrator/kind and its parameters (its schema: keys,
+// ranges and cross-field checks); a fixed step must divide the controller period. Returns
+// whether the kind and a fixed step are valid.
 bool read_integrator(const Object& o, IntegratorConfig& i, const double* period) {
   const std::size_t before = o.issues().size();
-  if (o.enumeration("kind", i.kind, /*required=*/true)) {
-    const Keys allowed = kIntegratorKeys[static_cast<std::size_t>(i.kind)];
-    o.check_keys(allowed, foreign_keys(kIntegratorAll, allowed),
-                 "integrator '" + std::string(name_of(i.kind)) + "'");
+  const std::vector<std::string> all = integrator_keys();
+  const std::vector<std::string> names = integrator_names();
+  std::size_t index = static_cast<std::size_t>(
+      std::find(names.begin(), names.end(), i.kind) - names.begin());
+  const bool kind_ok = o.choice("kind", views(names), "integrator", index, /*required=*/true);
+  if (kind_ok) i.kind = names[index];  // else the default kind's fields are read, unchecked
+  const IntegratorEntry* entry = find_integrator(i.kind);
+  i.params = entry->default_params();
+  if (kind_ok) {
+    const std::vector<std::string> own = detail::param_keys(i.params);
+    std::vector<std::string_view> foreign;
+    for (const std::string& k : all)
+      if (k != "kind" && std::find(own.begin(), own.end(), k) == own.end()) foreign.push_back(k);
+    constexpr std::string_view kind[] = {"kind"};
+    detail::check_param_keys(o, i.params, kind, {}, foreign, "integrator '" + i.kind + "'");
   } else {
-    o.check_keys(kIntegratorAll);
+    o.check_keys(views(all));
   }
-  if (i.kind == IntegratorKind::cvode || i.kind == IntegratorKind::arkode) read_sundials(o, i);
-  if (!is_fixed_step(i)) return o.issues().size() == before;
-  if (!o.number("step", i.step, positive) || period == nullptr) return false;
+  detail::read_fields(o, i.params);
+  const std::optional<double> step = entry->fixed_step(i.params);
+  if (!step) return o.issues().size() == before;
+  Issues scratch;  // the step's own problem is already reported
+  double given = *step;
+  if (const json* v = o.get("step"); v && !detail::check_number(*v, "", positive, scratch, given))
+    return false;
+  if (period == nullptr) return false;
   // SPEC 6: T must be an integer multiple of the step, within 1e-9 relative.
-  const double T = *period;
-  const std::string both = "step " + number_text(i.step) + " and controller period " +
+  const double T = *period, h = *step;
+  const std::string both = "step " + number_text(h) + " and controller period " +
                            number_text(T);
-  if (i.step > T * (1.0 + 1e-9)) {
+  if (h > T * (1.0 + 1e-9)) {
     o.issues().add(o.at("step"), both + ": the step must not exceed the period");
     return false;
   }
-  const double n = std::round(T / i.step);
+  const double n = std::round(T / h);
   if (!(n <= kMaxSubstepsPerPeriod)) {  // also keeps the substep count (a long) from overflowing
     o.issues().add(o.at("step"), both + ": " + number_text(n) +
                                      " substeps per period, more than the limit of 1e6; "
@@ -409,10 +405,10 @@ bool read_integrator(const Object& o, IntegratorConfig& i, const double* period)
                                      number_text(T / kMaxSubstepsPerPeriod));
     return false;
   }
-  if (std::abs(n * i.step - T) > 1e-9 * T) {
+  if (std::abs(n * h - T) > 1e-9 * T) {
     o.issues().add(o.at("step"), both + ": the period must be an integer multiple of the step "
                                         "(within 1e-9 relative); ratio is " +
-                                        number_text(T / i.step));
+                                        number_text(T / h));
     return false;
   }
   return o.issues().size() == before;
@@ -444,7 +440,7 @@ void check_work(const ExperimentConfig& c, Issues& issues) {
     issues.add("/duration", "duration " + number_text(c.duration) + " is " + estimate +
                                 "; expected a shorter duration" + escape);
   } else {
-    issues.add("/integrator/step", "step " + number_text(c.integrator.step) + ": " + estimate +
+    issues.add("/integrator/step", "step " + number_text(*fixed_step(c.integrator)) + ": " + estimate +
                                        "; expected a larger step or a shorter duration" + escape);
   }
 }

@@ -43,17 +43,6 @@ struct EnumNames<Response> {
   static constexpr std::string_view what = "response";
 };
 template <>
-struct EnumNames<IntegratorKind> {
-  static constexpr std::array<std::string_view, 5> names{"euler", "semi_implicit_euler", "rk4",
-                                                         "cvode", "arkode"};
-  static constexpr std::string_view what = "integrator";
-};
-template <>
-struct EnumNames<CvodeMethod> {
-  static constexpr std::array<std::string_view, 2> names{"adams", "bdf"};
-  static constexpr std::string_view what = "CVODE method";
-};
-template <>
 struct EnumNames<SigmoidKind> {
   static constexpr std::array<std::string_view, 4> names{"atanh_tanh", "tanh_generated",
                                                          "stretched", "generated"};

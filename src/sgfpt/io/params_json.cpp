@@ -15,6 +15,13 @@ class KeyCollector final : public FieldVisitor {
   }
   void text(std::string_view k, std::string&) override { keys.emplace_back(k); }
   void invalid(std::string_view, std::string) override {}
+  void optional_number(std::string_view k, double&, bool&, const Range&) override {
+    keys.emplace_back(k);
+  }
+  void named_choice(std::string_view k, std::size_t&, std::span<const std::string_view>,
+                    std::string_view) override {
+    keys.emplace_back(k);
+  }
 };
 
 class Reader final : public FieldVisitor {
@@ -29,6 +36,14 @@ class Reader final : public FieldVisitor {
   void text(std::string_view k, std::string& v) override { o_.string(k, v); }
   void invalid(std::string_view k, std::string message) override {
     o_.issues().add(o_.at(k), std::move(message));
+  }
+  void optional_number(std::string_view k, double& v, bool& given, const Range& r) override {
+    given = o_.has(k);
+    o_.number(k, v, r);
+  }
+  void named_choice(std::string_view k, std::size_t& index,
+                    std::span<const std::string_view> names, std::string_view what) override {
+    o_.choice(k, names, what, index, false);
   }
 
  private:

@@ -100,23 +100,6 @@ json adaptation(const AdaptationConfig& a) {
 
 }  // namespace
 
-namespace {
-
-json integrator(const IntegratorConfig& i) {
-  json j{{"kind", name(i.kind)}};
-  if (is_fixed_step(i)) j["step"] = i.step;
-  if (i.kind == IntegratorKind::cvode || i.kind == IntegratorKind::arkode) {
-    j["rtol"] = i.rtol;
-    j["atol"] = i.atol;
-    j["max_steps"] = i.max_steps;
-  }
-  if (i.kind == IntegratorKind::cvode) j["method"] = name(i.method);
-  if (i.kind == IntegratorKind::arkode) j["table"] = i.table;
-  return j;
-}
-
-}  // namespace
-
 json to_json(const ExperimentConfig& c) {
   const PlantEntry* plant = find_plant(c.plant.kind);
   json trajectory = json::object();
@@ -139,7 +122,7 @@ json to_json(const ExperimentConfig& c) {
       {"trajectory", std::move(trajectory)},
       {"initial_state", {{"q", array(c.initial_q)}, {"qdot", array(c.initial_qdot)}}},
       {"controller", std::move(controller)},
-      {"integrator", integrator(c.integrator)},
+      {"integrator", params(c.integrator.params, {{"kind", c.integrator.kind}})},
       {"metrics", {{"from", c.metrics_from}}},
       {"output", {{"every", c.output_every}}},
   };

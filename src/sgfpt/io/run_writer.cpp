@@ -62,7 +62,7 @@ nlohmann::json summary_json(const ExperimentConfig& c, const RunSummary& s) {
       {"message", s.message},
       {"t_end", s.t_end},
       {"control_steps", s.control_steps},
-      {"integrator", {{"kind", std::string(name_of(c.integrator.kind))},
+      {"integrator", {{"kind", c.integrator.kind},
                       {"steps", s.integrator_steps},
                       {"rhs_evaluations", s.rhs_evaluations}}},
       {"metrics", {{"from", c.metrics_from},

@@ -4,25 +4,40 @@
 
 #include <fmt/format.h>
 
-#include <sgfpt/integrators/erk_tables.hpp>
+#include <optional>
+#include <span>
+#include <string_view>
+
+#include <sgfpt/integrator_registry.hpp>
 #include <sgfpt/io/enum_names.hpp>
+#include <sgfpt/params.hpp>
 
 namespace sgfpt::io {
 
 namespace {
 bool g_work_limit = true;  // written only before threads start (see set_work_limit)
 
-// rhs evaluations per step of a fixed-step kind (ARKODE: the table's stages, an upper bound for
-// a first-same-as-last table).
-double evaluations_per_step(const IntegratorConfig& i) {
-  switch (i.kind) {
-    case IntegratorKind::euler:
-    case IntegratorKind::semi_implicit_euler: return 1;
-    case IntegratorKind::rk4: return 4;
-    case IntegratorKind::arkode: return erk_table_info(i.table).stages;
-    case IntegratorKind::cvode: break;
+// A registered integer parameter of the integrator (e.g. max_steps), if it has one.
+class IntegerField final : public FieldVisitor {
+ public:
+  explicit IntegerField(std::string_view key) : key_(key) {}
+  std::optional<long> value;
+  void number(std::string_view, double&, const Range&) override {}
+  void integer(std::string_view k, long& v, const Range&) override {
+    if (k == key_) value = v;
   }
-  return 0;
+  void choice(std::string_view, std::size_t&, std::span<const std::string_view>) override {}
+  void text(std::string_view, std::string&) override {}
+  void invalid(std::string_view, std::string) override {}
+
+ private:
+  std::string_view key_;
+};
+
+std::optional<long> integer_field(AnyParams p, std::string_view key) {
+  IntegerField f(key);
+  p.fields(f);
+  return f.value;
 }
 
 std::string bytes(double b) {
@@ -44,10 +59,11 @@ bool work_limit_enabled() { return g_work_limit; }
 WorkEstimate estimate_work(const ExperimentConfig& c) {
   WorkEstimate w;
   w.cycles = control_cycle_count(c.duration, c.controller.period);
-  if (is_fixed_step(c.integrator)) {
-    w.substeps = std::round(c.controller.period / c.integrator.step);
+  const IntegratorEntry* entry = find_integrator(c.integrator.kind);
+  if (const std::optional<double> step = fixed_step(c.integrator); step && entry) {
+    w.substeps = std::round(c.controller.period / *step);
     w.integrator_steps = static_cast<double>(w.cycles) * *w.substeps;
-    w.rhs_evaluations = *w.integrator_steps * evaluations_per_step(c.integrator);
+    w.rhs_evaluations = *w.integrator_steps * entry->rhs_per_step(c.integrator.params);
   }
   const long every = c.output_every > 0 ? c.output_every : 1;
   w.series_rows = static_cast<double>((w.cycles + every - 1) / every) + 1;
@@ -56,7 +72,7 @@ WorkEstimate estimate_work(const ExperimentConfig& c) {
 }
 
 std::string describe_work(const ExperimentConfig& c, const WorkEstimate& w) {
-  const std::string kind(name_of(c.integrator.kind));
+  const std::string& kind = c.integrator.kind;
   std::string out = fmt::format("estimated work: {} control cycles", count(double(w.cycles)));
   if (w.integrator_steps) {
     out += fmt::format(" x {} substeps = {} integrator steps, {} rhs evaluations ({})",
@@ -64,8 +80,11 @@ std::string describe_work(const ExperimentConfig& c, const WorkEstimate& w) {
                        kind);
   } else {
     out += fmt::format(" ({}: adaptive step; integrator steps and rhs evaluations depend on the "
-                       "solution, at most max_steps = {} steps per cycle)",
-                       kind, c.integrator.max_steps);
+                       "solution",
+                       kind);
+    if (const auto max_steps = integer_field(c.integrator.params, "max_steps"))
+      out += fmt::format(", at most max_steps = {} steps per cycle", *max_steps);
+    out += ")";
   }
   out += fmt::format("\nestimated series.csv: {} rows (one per {}, plus the header), about {} at "
                      "an estimated {:.0f} bytes per row\n",
