@@ -144,7 +144,7 @@ const std::vector<Eigen::VectorXd>& constant_inputs() {
 const accuracy::Trajectory& pendulum_reference() {
   static const accuracy::Trajectory ref = [] {
     IntegratorConfig c = CvodeKind<CvodeParams::Method::adams>::config(1e-13);
-    c.atol = 1e-15;
+    c.as<CvodeParams>().atol = 1e-15;
     return accuracy::simulate(pendulum_experiment(), c, &constant_inputs());
   }();
   return ref;

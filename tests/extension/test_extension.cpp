@@ -1,5 +1,5 @@
-// The extension points end to end: a plant (ext_oscillator.cpp) and a law (ext_pd_law.cpp),
-// each one file and one registration line, run from JSON descriptors by `sgfpt run`'s code
+// The extension points end to end: a plant (ext_oscillator.cpp), a law (ext_pd_law.cpp) and an
+// integrator (ext_heun.cpp), each one file and one registration line, run from JSON descriptors by `sgfpt run`'s code
 // (the CLI sources linked with them), validation errors included.
 #include <cmath>
 #include <fstream>
@@ -58,6 +58,11 @@ Series read_series(const fs::path& file) {
 }
 
 class Extension : public cli_test::ScratchTest {
+ public:
+  cli_test::Result sgfpt_run(const fs::path& file, const fs::path& out) {
+    return sgfpt("run " + cli_test::quoted(file) + " --out " + cli_test::quoted(out));
+  }
+
  protected:
   cli_test::Result run(const json& d, const std::string& name = "d.json") {
     const fs::path file = write(name, d.dump());
@@ -187,6 +192,76 @@ TEST_F(Extension, RunFiguresRefuseAnotherPlantAndWriteNothing) {
   EXPECT_EQ(after.size(), before.size());
 }
 
+
+// ---- the test integrator (ext_heun.cpp) ----
+
+json pendulum(const json& integrator) {
+  return {{"name", "heun_pendulum"},
+          {"duration", 0.5},
+          {"trajectory", {{"q1", {{"offset", 0.9}, {"terms", {{{"amplitude", 0.3}, {"omega", 2.0}}}}}},
+                          {"q2", {{"offset", 0.1}}}}},
+          {"controller", {{"model", {{"kind", "affine"}}}, {"adaptation", {{"kind", "sgfpt"}}}}},
+          {"integrator", integrator}};
+}
+
+std::vector<double> final_state(const fs::path& out) {
+  return json::parse(cli_test::slurp(out / "summary.json"))["final_state"].get<std::vector<double>>();
+}
+
+double max_difference(const std::vector<double>& a, const std::vector<double>& b) {
+  double d = 0;
+  for (std::size_t i = 0; i < a.size() && i < b.size(); ++i) d = std::max(d, std::fabs(a[i] - b[i]));
+  return d;
+}
+
+TEST_F(Extension, TestHeunRunsThePendulum) {
+  const cli_test::Result r = run(pendulum({{"kind", "test_heun"}, {"step", 2.5e-4}}));
+  ASSERT_EQ(r.status, 0) << r.err;
+  const json summary = json::parse(cli_test::slurp(dir_ / "out" / "summary.json"));
+  EXPECT_EQ(summary["status"], "ok");
+  EXPECT_EQ(summary["integrator"]["kind"], "test_heun");
+  // 500 cycles of T = 1e-3, 4 steps each, two right-hand sides per step.
+  EXPECT_EQ(summary["integrator"]["steps"], 2000);
+  EXPECT_EQ(summary["integrator"]["rhs_evaluations"], 4000);
+  const json resolved = json::parse(cli_test::slurp(dir_ / "out" / "experiment.json"));
+  EXPECT_EQ(resolved["integrator"], (json{{"kind", "test_heun"}, {"step", 2.5e-4}}));
+  // Second order at h = 2.5e-4: within ~1e-6 of RK4 at a tenth of the step.
+  ASSERT_EQ(sgfpt("run " + cli_test::quoted(write("rk4.json", pendulum({{"kind", "rk4"}, {"step", 2.5e-5}}).dump())) +
+                  " --out " + cli_test::quoted(dir_ / "rk4")).status, 0);
+  EXPECT_LT(max_difference(final_state(dir_ / "out"), final_state(dir_ / "rk4")), 1e-5);
+  // The resolved descriptor runs the same.
+  const cli_test::Result again =
+      sgfpt("run " + cli_test::quoted(dir_ / "out" / "experiment.json") + " --out " +
+            cli_test::quoted(dir_ / "again"));
+  ASSERT_EQ(again.status, 0) << again.err;
+  EXPECT_EQ(cli_test::slurp(dir_ / "again" / "series.csv"), cli_test::slurp(dir_ / "out" / "series.csv"));
+}
+
+// The observed order of a fixed-step integrator on the test plant: the final state's changes
+// as the step halves shrink by 2^p (self-convergence: independent of any reference solution).
+double observed_order(Extension& t, const std::string& kind, const fs::path& dir) {
+  std::vector<std::vector<double>> x;
+  for (double h : {1e-3, 5e-4, 2.5e-4}) {
+    json d = oscillator("test_pd");
+    d["duration"] = 0.5;
+    d["integrator"] = {{"kind", kind}, {"step", h}};
+    const fs::path out = dir / (kind + std::to_string(x.size()));
+    const fs::path file = out.string() + ".json";
+    std::ofstream(file) << d.dump();
+    const cli_test::Result r = t.sgfpt_run(file, out);
+    EXPECT_EQ(r.status, 0) << r.err;
+    x.push_back(final_state(out));
+  }
+  return std::log2(max_difference(x[0], x[1]) / max_difference(x[1], x[2]));
+}
+
+TEST_F(Extension, TestHeunIsSecondOrderOnTheTestPlant) {
+  EXPECT_NEAR(observed_order(*this, "test_heun", dir_), 2.0, 0.15);
+  // The same measurement tells the built-ins apart: Euler 1, RK4 4.
+  EXPECT_NEAR(observed_order(*this, "euler", dir_), 1.0, 0.15);
+  EXPECT_NEAR(observed_order(*this, "rk4", dir_), 4.0, 0.4);
+}
+
 struct BadCase {
   const char* name;
   const char* pointer;  // the JSON pointer the message must name
@@ -217,6 +292,22 @@ const BadCase kBad[] = {
      [] { json d = oscillator("test_pdd"); return d; }},
     {"ScalingOfTwoJoints", "/controller/adaptation/scaling", "expected an array of 1 number",
      [] { json d = oscillator("fpt"); d["controller"]["adaptation"] = {{"kind", "sgfpt"}, {"scaling", {1.0, 1.0}}}; return d; }},
+    {"HeunStepNegative", "/integrator/step", "> 0",
+     [] { return pendulum({{"kind", "test_heun"}, {"step", -1e-4}}); }},
+    {"HeunStepNotDividingThePeriod", "/integrator/step", "integer multiple",
+     [] { return pendulum({{"kind", "test_heun"}, {"step", 3e-4}}); }},
+    {"HeunStepAboveThePeriod", "/integrator/step", "must not exceed the period",
+     [] { return pendulum({{"kind", "test_heun"}, {"step", 2e-3}}); }},
+    {"HeunStepString", "/integrator/step", "expected a number",
+     [] { return pendulum({{"kind", "test_heun"}, {"step", "1e-4"}}); }},
+    {"HeunUnknownKey", "/integrator/stepp", "unknown key 'stepp'; did you mean 'step'?",
+     [] { return pendulum({{"kind", "test_heun"}, {"stepp", 1e-4}}); }},
+    {"HeunTakesNoRtol", "/integrator/rtol", "does not apply to integrator 'test_heun'",
+     [] { return pendulum({{"kind", "test_heun"}, {"rtol", 1e-6}}); }},
+    {"HeunKindMisspelt", "/integrator/kind", "unknown integrator 'test_heum'",
+     [] { return pendulum({{"kind", "test_heum"}}); }},
+    {"HeunWorkLimit", "/integrator/step", "more than the work limit of 1e10 integrator steps",
+     [] { json d = pendulum({{"kind", "test_heun"}, {"step", 1e-9}}); d["duration"] = 2e4; return d; }},
 };
 
 class BadExtension : public Extension, public ::testing::WithParamInterface<BadCase> {};
@@ -243,6 +334,20 @@ TEST_F(Extension, PlainSgfptDoesNotKnowTheTestKinds) {
   const std::string err = cli_test::slurp(dir_ / "err.txt");
   EXPECT_NE(err.find("/plant/kind"), std::string::npos) << err;
   EXPECT_NE(err.find("unknown plant kind 'test_oscillator'"), std::string::npos) << err;
+}
+
+TEST_F(Extension, PlainSgfptDoesNotKnowTheTestIntegrator) {
+  const fs::path file = write("d.json", pendulum({{"kind", "test_heun"}}).dump());
+  const std::string cmd = "timeout 60 " + cli_test::quoted(SGFPT_PLAIN_EXE) + " run " +
+                          cli_test::quoted(file) + " --out " + cli_test::quoted(dir_ / "out") +
+                          " 2> " + cli_test::quoted(dir_ / "err.txt");
+  const int raw = std::system(cmd.c_str());
+  ASSERT_TRUE(WIFEXITED(raw));
+  EXPECT_EQ(WEXITSTATUS(raw), 2);
+  const std::string err = cli_test::slurp(dir_ / "err.txt");
+  EXPECT_NE(err.find("/integrator/kind"), std::string::npos) << err;
+  EXPECT_NE(err.find("unknown integrator 'test_heun'"), std::string::npos) << err;
+  EXPECT_EQ(err.find("test_heun'?"), std::string::npos) << err;  // not offered as a suggestion
 }
 
 }  // namespace
