@@ -27,11 +27,14 @@ inline long fixed_step_count(double t0, double t1, double h) {
 template <class Method>
 struct FixedStep {
   double h = 1e-4;
+  // The steps per advance when every interval is one control period (the simulation's case,
+  // known once: no division per period); 0: round((t1 - t0) / h) each time.
+  long steps_per_interval = 0;
 
   // Returns the number of steps taken.
   template <class System, class State>
   long advance(System& f, double t0, double t1, State& x) const {
-    const long n = fixed_step_count(t0, t1, h);
+    const long n = steps_per_interval > 0 ? steps_per_interval : fixed_step_count(t0, t1, h);
     for (long i = 0; i < n; ++i) Method::step(f, x, h);
     return n;
   }

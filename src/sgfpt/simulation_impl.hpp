@@ -71,12 +71,16 @@ class SimulationOf final : public SimulationBase {
     // The built-in fixed-step methods are compiled into this loop; every other registered
     // integrator runs through the Integrator interface, once per control period.
     const IntegratorConfig& ic = config.integrator;
+    const auto fixed = [&]<class M>(M) {
+      const double h = ic.as<FixedStepParams>().step;
+      integrator_ = FixedStep<M>{h, substeps_per_period(T_, h)};
+    };
     if (ic.kind == Euler::name) {
-      integrator_ = FixedStep<Euler>{ic.as<FixedStepParams>().step};
+      fixed(Euler{});
     } else if (ic.kind == SemiImplicitEuler::name) {
-      integrator_ = FixedStep<SemiImplicitEuler>{ic.as<FixedStepParams>().step};
+      fixed(SemiImplicitEuler{});
     } else if (ic.kind == Rk4::name) {
-      integrator_ = FixedStep<Rk4>{ic.as<FixedStepParams>().step};
+      fixed(Rk4{});
     } else {
       const IntegratorEntry* entry = find_integrator(ic.kind);
       if (!entry) throw std::invalid_argument("unknown integrator '" + ic.kind + "'");
