@@ -53,14 +53,15 @@ class FixedStepIntegrator final : public Integrator {
 
   IntegrationStatus advance(double t0, double t1, double* x) override {
     Eigen::Map<Eigen::VectorXd> state(x, f_.system->dimension());
-    Eigen::VectorXd y = state;
+    Eigen::VectorXd y = state, before = state;
     const long n = fixed_step_count(t0, t1, h_);
     for (long i = 0; i < n && !f_.failed; ++i) {
       f_.t = t0 + static_cast<double>(i) * h_;
+      before = y;
       Method::step(f_, y, h_);
-      ++steps_;
+      if (!f_.failed) ++steps_;
     }
-    state = y;
+    state = f_.failed ? before : y;  // on failure, the last state reached
     if (f_.failed) {
       f_.failed = false;
       return {IntegrationStatus::Code::rhs_failure, f_.t,
