@@ -1,4 +1,4 @@
-// SUNDIALS CVODE (Adams or BDF) over a generic OdeSystem (SPEC 8, `cvode`). The zero-order-hold
+// SUNDIALS CVODE (Adams or BDF) over a generic OdeSystem (docs/mathematics.md §8, `cvode`). The zero-order-hold
 // protocol, counters and threading rule are SundialsIntegrator's.
 #pragma once
 

@@ -139,7 +139,7 @@ struct ControllerConfig {
   bool operator==(const ControllerConfig&) const = default;
 };
 
-// The integrator (SPEC 8): its kind (a registered integrator, sgfpt/integrator_registry.hpp) and
+// The integrator (docs/mathematics.md §8): its kind (a registered integrator, sgfpt/integrator_registry.hpp) and
 // that integrator's Params (sgfpt/integrator_params.hpp for the built-in ones).
 struct IntegratorConfig {
   std::string kind = "euler";
