@@ -237,9 +237,14 @@ TEST_F(Extension, TestHeunRunsThePendulum) {
   EXPECT_EQ(cli_test::slurp(dir_ / "again" / "series.csv"), cli_test::slurp(dir_ / "out" / "series.csv"));
 }
 
-// The observed order of a fixed-step integrator on the test plant: the final state's changes
-// as the step halves shrink by 2^p (self-convergence: independent of any reference solution).
-double observed_order(Extension& t, const std::string& kind, const fs::path& dir) {
+// A fixed-step integrator on the test plant at steps h, h/2, h/4: how much the final state
+// changes as the step halves (self-convergence: independent of any reference solution).
+struct Convergence {
+  double order;       // log2 of the ratio of successive changes: p of an order-p method
+  double difference;  // the change from h to h/2
+};
+
+Convergence self_convergence(Extension& t, const std::string& kind, const fs::path& dir) {
   std::vector<std::vector<double>> x;
   for (double h : {1e-3, 5e-4, 2.5e-4}) {
     json d = oscillator("test_pd");
@@ -252,14 +257,20 @@ double observed_order(Extension& t, const std::string& kind, const fs::path& dir
     EXPECT_EQ(r.status, 0) << r.err;
     x.push_back(final_state(out));
   }
-  return std::log2(max_difference(x[0], x[1]) / max_difference(x[1], x[2]));
+  const double d01 = max_difference(x[0], x[1]), d12 = max_difference(x[1], x[2]);
+  return {std::log2(d01 / d12), d01};
 }
 
 TEST_F(Extension, TestHeunIsSecondOrderOnTheTestPlant) {
-  EXPECT_NEAR(observed_order(*this, "test_heun", dir_), 2.0, 0.15);
-  // The same measurement tells the built-ins apart: Euler 1, RK4 4.
-  EXPECT_NEAR(observed_order(*this, "euler", dir_), 1.0, 0.15);
-  EXPECT_NEAR(observed_order(*this, "rk4", dir_), 4.0, 0.4);
+  const Convergence heun = self_convergence(*this, "test_heun", dir_);
+  EXPECT_NEAR(heun.order, 2.0, 0.15);
+  // The same measurement gives Euler its order 1, and Heun's changes sit far between Euler's
+  // and RK4's (RK4's are near rounding here, too small for a reliable order).
+  const Convergence euler = self_convergence(*this, "euler", dir_);
+  const Convergence rk4 = self_convergence(*this, "rk4", dir_);
+  EXPECT_NEAR(euler.order, 1.0, 0.15);
+  EXPECT_LT(heun.difference, euler.difference / 100);
+  EXPECT_GT(heun.difference, rk4.difference * 100);
 }
 
 struct BadCase {
