@@ -40,10 +40,18 @@ class FieldVisitor {
  public:
   virtual ~FieldVisitor() = default;
   virtual void number(std::string_view key, double& value, const Range& range = any_finite) = 0;
+  // A number the descriptor must give (no default); the member initialiser is the library's.
+  virtual void required_number(std::string_view key, double& value,
+                               const Range& range = any_finite) {
+    number(key, value, range);
+  }
   virtual void integer(std::string_view key, long& value, const Range& range = any_finite) = 0;
-  // One of `names`, stored as its index.
+  // One of `names`, stored as its index; `what` names the field in messages (default: key).
   virtual void choice(std::string_view key, std::size_t& index,
-                      std::span<const std::string_view> names) = 0;
+                      std::span<const std::string_view> names, std::string_view what) = 0;
+  void choice(std::string_view key, std::size_t& index, std::span<const std::string_view> names) {
+    choice(key, index, names, key);
+  }
   virtual void text(std::string_view key, std::string& value) = 0;
   // A check across fields failed (after they were visited): the reader reports `message` at
   // `key`, a writer ignores it.

@@ -10,7 +10,8 @@ class KeyCollector final : public FieldVisitor {
   std::vector<std::string> keys;
   void number(std::string_view k, double&, const Range&) override { keys.emplace_back(k); }
   void integer(std::string_view k, long&, const Range&) override { keys.emplace_back(k); }
-  void choice(std::string_view k, std::size_t&, std::span<const std::string_view>) override {
+  void choice(std::string_view k, std::size_t&, std::span<const std::string_view>,
+              std::string_view) override {
     keys.emplace_back(k);
   }
   void text(std::string_view k, std::string&) override { keys.emplace_back(k); }
@@ -21,10 +22,13 @@ class Reader final : public FieldVisitor {
  public:
   explicit Reader(const Object& o) : o_(o) {}
   void number(std::string_view k, double& v, const Range& r) override { o_.number(k, v, r); }
+  void required_number(std::string_view k, double& v, const Range& r) override {
+    o_.required_number(k, v, r);
+  }
   void integer(std::string_view k, long& v, const Range& r) override { o_.integer(k, v, r); }
-  void choice(std::string_view k, std::size_t& index,
-              std::span<const std::string_view> names) override {
-    o_.choice(k, names, k, index, false);
+  void choice(std::string_view k, std::size_t& index, std::span<const std::string_view> names,
+              std::string_view what) override {
+    o_.choice(k, names, what, index, false);
   }
   void text(std::string_view k, std::string& v) override { o_.string(k, v); }
   void invalid(std::string_view k, std::string message) override {
@@ -40,8 +44,8 @@ class Writer final : public FieldVisitor {
   explicit Writer(nlohmann::json& out) : out_(out) {}
   void number(std::string_view k, double& v, const Range&) override { out_[std::string(k)] = v; }
   void integer(std::string_view k, long& v, const Range&) override { out_[std::string(k)] = v; }
-  void choice(std::string_view k, std::size_t& index,
-              std::span<const std::string_view> names) override {
+  void choice(std::string_view k, std::size_t& index, std::span<const std::string_view> names,
+              std::string_view) override {
     out_[std::string(k)] = std::string(names[index]);
   }
   void text(std::string_view k, std::string& v) override { out_[std::string(k)] = v; }
