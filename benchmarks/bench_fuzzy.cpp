@@ -15,9 +15,16 @@ namespace {
 
 using namespace sgfpt;
 
+// The built-in memberships, by enumerator.
+enum class Membership { triangle, gaussian };
+MembershipConfig config_of(Membership m) {
+  return m == Membership::triangle ? MembershipConfig(MembershipConfig::of<TriangleMembership>())
+                                   : MembershipConfig(MembershipConfig::of<GaussianMembership>());
+}
+
 FuzzyPartition partition(Membership m) {
   FuzzyPartition p;
-  p.membership = m;
+  p.membership = config_of(m);
   p.rules = 9;
   p.range = {-std::numbers::pi, std::numbers::pi};
   return p;

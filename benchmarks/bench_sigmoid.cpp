@@ -16,15 +16,18 @@ void BM_FixedPoint(benchmark::State& state, SigmoidConfig c) {
   state.SetItemsProcessed(state.iterations());
 }
 
+enum class SigmoidKind { atanh_tanh, tanh_generated, stretched, generated };
+
 SigmoidConfig make(SigmoidKind k, Generator g = Generator::tanh) {
-  SigmoidConfig c;
-  c.kind = k;
-  c.g = g;
-  if (k == SigmoidKind::atanh_tanh) c.D = 0.3;
-  if (k == SigmoidKind::stretched) { c.B = 1.0; c.a = 0.5; c.b = 0.5; c.K = 0.0; }
-  if (k == SigmoidKind::tanh_generated || k == SigmoidKind::generated) { c.K = 0.5; c.D = 0.6; }
-  if (g == Generator::logistic) { c.K = 0.2; c.D = 0.6; }
-  return c;
+  switch (k) {
+    case SigmoidKind::atanh_tanh: return SigmoidConfig::of<AtanhTanh>({.D = 0.3});
+    case SigmoidKind::tanh_generated: return SigmoidConfig::of<TanhGenerated>({.K = 0.5, .D = 0.6});
+    case SigmoidKind::stretched:
+      return SigmoidConfig::of<Stretched>({.B = 1.0, .a = 0.5, .b = 0.5, .K = 0.0});
+    case SigmoidKind::generated:
+      return SigmoidConfig::of<Generated>({.g = g, .K = g == Generator::logistic ? 0.2 : 0.5, .D = 0.6});
+  }
+  return {};
 }
 
 BENCHMARK_CAPTURE(BM_FixedPoint, atanh_tanh, make(SigmoidKind::atanh_tanh))->Unit(benchmark::kMicrosecond);

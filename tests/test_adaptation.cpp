@@ -16,8 +16,7 @@ AdaptationConfig sgfpt_config(DeformationMode mode) {
   a.kind = AdaptationKind::sgfpt;
   a.mode = mode;
   a.A = -4.0;
-  a.sigmoid.kind = SigmoidKind::atanh_tanh;
-  a.sigmoid.D = 0.3;
+  a.sigmoid = SigmoidConfig::of<AtanhTanh>({.D = 0.3});
   return a;
 }
 double x_star() { return contractive_fixed_point(Sigmoid(SigmoidConfig{}))->x; }

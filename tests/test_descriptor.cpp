@@ -10,6 +10,7 @@
 #include "descriptor_cases.hpp"
 #include <sgfpt/io/descriptor.hpp>
 #include <sgfpt/io/resolved.hpp>
+#include <sgfpt/sigmoid/sigmoid.hpp>
 
 namespace {
 
@@ -55,7 +56,7 @@ TEST(Descriptor, MinimalResolvesToSpecDefaults) {
   EXPECT_EQ(k.model.g, 10.0);
   EXPECT_EQ(k.model.h_const, (std::array<double, 2>{1.0, 1.0}));
   for (const FuzzyPartition* p : {&k.model.fuzzy_sin, &k.model.fuzzy_cos}) {
-    EXPECT_EQ(p->membership, Membership::triangle);
+    EXPECT_EQ(p->membership.kind, "triangle");
     EXPECT_EQ(p->rules, 9);
     EXPECT_EQ(p->range, (std::array<double, 2>{-kPi, kPi}));
   }
@@ -78,8 +79,8 @@ TEST(Descriptor, SgfptAndTunerDefaults) {
   EXPECT_EQ(a.mode, DeformationMode::mimo);
   EXPECT_EQ(a.A, -4.0);  // SPEC 4.1
   EXPECT_EQ(a.threshold, 1e-12);
-  EXPECT_EQ(a.sigmoid.kind, SigmoidKind::atanh_tanh);  // paper eq. 8
-  EXPECT_EQ(a.sigmoid.D, 0.3);                         // paper Table II
+  EXPECT_EQ(a.sigmoid.kind, "atanh_tanh");             // paper eq. 8
+  EXPECT_EQ(a.sigmoid.as<AtanhTanhParams>().D, 0.3);   // paper Table II
   EXPECT_EQ(a.scaling, (std::vector<double>{1.0, 1.0}));
   EXPECT_EQ(a.tuner.kind, TunerKind::forgetting_buffer);  // SPEC 4.4
   EXPECT_EQ(a.tuner.beta, 0.9);
@@ -115,13 +116,29 @@ TEST(Descriptor, SigmoidKindDefaults) {
   json j = minimal_descriptor();
   set_at(j, "/controller/adaptation", {{"kind", "sgfpt"}, {"sigmoid", {{"kind", "tanh_generated"}}}});
   SigmoidConfig s = parse_descriptor(j).controller.adaptation.sigmoid;
-  EXPECT_EQ(s.K, 0.5);  // paper Fig. 1
-  EXPECT_EQ(s.D, 0.6);
+  EXPECT_EQ(s.kind, "tanh_generated");
+  EXPECT_EQ(s.as<TanhGeneratedParams>().K, 0.5);  // paper Fig. 1
+  EXPECT_EQ(s.as<TanhGeneratedParams>().D, 0.6);
   set_at(j, "/controller/adaptation/sigmoid", {{"kind", "generated"}});
   s = parse_descriptor(j).controller.adaptation.sigmoid;
-  EXPECT_EQ(s.g, Generator::tanh);
-  EXPECT_EQ(s.K, 0.5);
-  EXPECT_EQ(s.D, 0.6);
+  EXPECT_EQ(s.as<GeneratedParams>().g, Generator::tanh);
+  EXPECT_EQ(s.as<GeneratedParams>().K, 0.5);
+  EXPECT_EQ(s.as<GeneratedParams>().D, 0.6);
+}
+
+// The library's defaults are the descriptor's, by construction (one schema per kind).
+TEST(Descriptor, SigmoidAndMembershipDefaultsAreTheLibrarys) {
+  json j = minimal_descriptor();
+  const SigmoidConfig library[] = {SigmoidConfig::of<AtanhTanh>(), SigmoidConfig::of<TanhGenerated>(),
+                                   SigmoidConfig::of<Generated>()};
+  for (const SigmoidConfig& expected : library) {
+    set_at(j, "/controller/adaptation", {{"kind", "sgfpt"}, {"sigmoid", {{"kind", expected.kind}}}});
+    EXPECT_EQ(parse_descriptor(j).controller.adaptation.sigmoid, expected) << expected.kind;
+  }
+  set_at(j, "/controller/adaptation", {{"kind", "sgfpt"}});
+  EXPECT_EQ(parse_descriptor(j).controller.adaptation.sigmoid, SigmoidConfig{});
+  EXPECT_EQ(SigmoidConfig{}.as<AtanhTanhParams>().D, 0.3);  // paper Table II
+  EXPECT_EQ(parse_descriptor(j).controller.model.fuzzy_sin.membership, MembershipConfig{});
 }
 
 TEST(Descriptor, GaussianSigmaDefaultsToHalfTheNodeSpacing) {
@@ -130,8 +147,8 @@ TEST(Descriptor, GaussianSigmaDefaultsToHalfTheNodeSpacing) {
                                         {"cos", {{"membership", "gaussian"}, {"rules", 5},
                                                  {"range", {0.0, 2.0}}}}});
   const ModelConfig m = parse_descriptor(j).controller.model;
-  EXPECT_DOUBLE_EQ(m.fuzzy_sin.sigma, 2 * kPi / 8 / 2);
-  EXPECT_DOUBLE_EQ(m.fuzzy_cos.sigma, 0.25);
+  EXPECT_DOUBLE_EQ(m.fuzzy_sin.membership.as<GaussianParams>().sigma, 2 * kPi / 8 / 2);
+  EXPECT_DOUBLE_EQ(m.fuzzy_cos.membership.as<GaussianParams>().sigma, 0.25);
   EXPECT_EQ(m.fuzzy_cos.rules, 5);
 }
 
@@ -218,20 +235,13 @@ void expect_same(const ExperimentConfig& a, const ExperimentConfig& b) {
     EXPECT_EQ(p->membership, q->membership);
     EXPECT_EQ(p->rules, q->rules);
     EXPECT_EQ(p->range, q->range);
-    EXPECT_EQ(p->sigma, q->sigma);
   }
   const AdaptationConfig &u = x.adaptation, &v = y.adaptation;
   EXPECT_EQ(u.kind, v.kind);
   EXPECT_EQ(u.mode, v.mode);
   EXPECT_EQ(u.A, v.A);
   EXPECT_EQ(u.threshold, v.threshold);
-  EXPECT_EQ(u.sigmoid.kind, v.sigmoid.kind);
-  EXPECT_EQ(u.sigmoid.D, v.sigmoid.D);
-  EXPECT_EQ(u.sigmoid.K, v.sigmoid.K);
-  EXPECT_EQ(u.sigmoid.B, v.sigmoid.B);
-  EXPECT_EQ(u.sigmoid.a, v.sigmoid.a);
-  EXPECT_EQ(u.sigmoid.b, v.sigmoid.b);
-  EXPECT_EQ(u.sigmoid.g, v.sigmoid.g);
+  EXPECT_EQ(u.sigmoid, v.sigmoid);
   EXPECT_EQ(u.scaling, v.scaling);
   EXPECT_EQ(u.rfpt_K, v.rfpt_K);
   EXPECT_EQ(u.rfpt_B, v.rfpt_B);

@@ -8,18 +8,9 @@
 using namespace sgfpt;
 
 namespace {
-SigmoidConfig atanh_tanh(double D) {
-  SigmoidConfig c;
-  c.kind = SigmoidKind::atanh_tanh;
-  c.D = D;
-  return c;
-}
+SigmoidConfig atanh_tanh(double D) { return SigmoidConfig::of<AtanhTanh>({.D = D}); }
 SigmoidConfig tanh_generated(double K, double D) {
-  SigmoidConfig c;
-  c.kind = SigmoidKind::tanh_generated;
-  c.K = K;
-  c.D = D;
-  return c;
+  return SigmoidConfig::of<TanhGenerated>({.K = K, .D = D});
 }
 }  // namespace
 
@@ -36,7 +27,7 @@ TEST(FixedPoint, AtanhTanhMatchesSpecValues) {  // SPEC 4.2: x* ≈ 0.259456, F'
 TEST(FixedPoint, TanhGeneratedHasTwoFixedPointsAsInFig1) {  // paper Fig. 1, K = 0.5, D = 0.6
   const Sigmoid F(tanh_generated(0.5, 0.6));
   double lo = 0, hi = 0;
-  fixed_point_scan_range(F.config(), lo, hi);
+  fixed_point_scan_range(tanh_generated(0.5, 0.6), lo, hi);
   const auto all = fixed_points(F, lo, hi);
   ASSERT_EQ(all.size(), 2u);
   EXPECT_GT(std::fabs(all[0].slope), 1.0);  // the repelling one
@@ -66,9 +57,7 @@ TEST(FixedPoint, DerivativeMatchesCentralDifference) {
 
 TEST(FixedPoint, StretchedFixedPointOfALinearisedCase) {
   // F(x) = B tanh(a (x + b)) + K with tiny B: x* ≈ K + B tanh(a (K + b)).
-  SigmoidConfig c;
-  c.kind = SigmoidKind::stretched;
-  c.B = 1e-3; c.a = 1.0; c.b = 0.5; c.K = 0.2;
+  const SigmoidConfig c = SigmoidConfig::of<Stretched>({.B = 1e-3, .a = 1.0, .b = 0.5, .K = 0.2});
   const auto p = contractive_fixed_point(Sigmoid(c));
   ASSERT_TRUE(p.has_value());
   EXPECT_NEAR(p->x, 0.2 + 1e-3 * std::tanh(0.7), 1e-6);
@@ -77,9 +66,7 @@ TEST(FixedPoint, StretchedFixedPointOfALinearisedCase) {
 TEST(FixedPoint, NoContractiveFixedPointWhenSlopeEverywhereAboveOne) {
   // F(x) = −3 tanh(2 (x + 0.1)) decreases, so F(x) = x has one root, near x ≈ −0.086, where
   // F' = −6 sech²(0.03) ≈ −6: not contractive.
-  SigmoidConfig c;
-  c.kind = SigmoidKind::stretched;
-  c.B = -3.0; c.a = 2.0; c.b = 0.1; c.K = 0.0;
+  const SigmoidConfig c = SigmoidConfig::of<Stretched>({.B = -3.0, .a = 2.0, .b = 0.1, .K = 0.0});
   EXPECT_FALSE(contractive_fixed_point(Sigmoid(c)).has_value());
 }
 

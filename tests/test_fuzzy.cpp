@@ -9,9 +9,16 @@
 using namespace sgfpt;
 
 namespace {
+// The built-in memberships, by enumerator.
+enum class Membership { triangle, gaussian };
+MembershipConfig config_of(Membership m) {
+  return m == Membership::triangle ? MembershipConfig(MembershipConfig::of<TriangleMembership>())
+                                   : MembershipConfig(MembershipConfig::of<GaussianMembership>());
+}
+
 FuzzyPartition partition(Membership m, int rules) {
   FuzzyPartition p;
-  p.membership = m;
+  p.membership = config_of(m);
   p.rules = rules;
   p.range = {-std::numbers::pi, std::numbers::pi};
   return p;
@@ -69,7 +76,7 @@ TEST(FuzzyTriangle, InputsOutsideTheRangeAreClamped) {
 
 TEST(FuzzyGaussian, WeightedAverageOfTheConsequents) {
   FuzzyPartition p = partition(Membership::gaussian, 5);
-  p.sigma = 0.7;
+  p.membership = MembershipConfig::of<GaussianMembership>({.sigma = 0.7});
   const FuzzyApproximator mu(p, sine);
   const double x = 0.4;
   double num = 0, den = 0;

@@ -158,9 +158,16 @@ TEST_P(CompiledFile, EqualsFuzzyliteEngineOnTheSameFile) {
 INSTANTIATE_TEST_SUITE_P(Files, CompiledFile, ::testing::ValuesIn(file_cases()),
                          [](const auto& i) { return i.param.name; });
 
+// The built-in memberships, by enumerator.
+enum class Membership { triangle, gaussian };
+MembershipConfig config_of(Membership m) {
+  return m == Membership::triangle ? MembershipConfig(MembershipConfig::of<TriangleMembership>())
+                                   : MembershipConfig(MembershipConfig::of<GaussianMembership>());
+}
+
 FuzzyPartition builtin(Membership m, int rules) {
   FuzzyPartition p;
-  p.membership = m;
+  p.membership = config_of(m);
   p.rules = rules;
   return p;
 }

@@ -49,6 +49,12 @@ int export_fuzzy(const ExportOptions& o) {
                          "partitions are exported\n", s.key);
       return kExitBadInput;
     }
+    if (!fuzzy_io::exportable(*s.p)) {
+      fmt::print(stderr, "error: /controller/model/fuzzy/{} uses membership '{}', which FLL and "
+                         "FIS cannot express; only triangle and gaussian partitions are "
+                         "exported\n", s.key, s.p->membership.kind);
+      return kExitBadInput;
+    }
   }
   fs::path out;
   if (!o.function.empty() && !o.out.empty()) {

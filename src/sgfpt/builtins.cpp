@@ -13,3 +13,24 @@ void register_builtins() {
 }
 
 }  // namespace sgfpt
+
+// The sigmoid kinds and membership functions sgfpt ships (sigmoid/sigmoid_registry.hpp,
+// fuzzy/membership.hpp): one line each, in the order their names are listed in messages.
+#include <sgfpt/fuzzy/membership.hpp>
+#include <sgfpt/sigmoid/sigmoid.hpp>
+
+namespace sgfpt {
+
+void register_builtin_sigmoids() {
+  register_sigmoid<AtanhTanh>();
+  register_sigmoid<TanhGenerated>();
+  register_sigmoid<Stretched>();
+  register_sigmoid<Generated>();
+}
+
+void register_builtin_memberships() {
+  register_membership<TriangleMembership>();
+  register_membership<GaussianMembership>();
+}
+
+}  // namespace sgfpt

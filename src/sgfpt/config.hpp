@@ -7,10 +7,13 @@
 #include <optional>
 #include <string>
 #include <stdexcept>
+#include <utility>
 #include <vector>
 
+#include <sgfpt/fuzzy/membership_params.hpp>
 #include <sgfpt/params.hpp>
 #include <sgfpt/plant/pendulum_params.hpp>
+#include <sgfpt/sigmoid/sigmoid_params.hpp>
 
 namespace sgfpt {
 
@@ -41,15 +44,43 @@ struct NominalCoordinate {  // SPEC 2: offset + sum of harmonic terms
   bool operator==(const NominalCoordinate&) const = default;
 };
 
-enum class Membership { triangle, gaussian };
+// A kind (a registered sigmoid, a registered membership) and that kind's Params.
+template <class Tag>
+struct KindConfig {
+  std::string kind;
+  AnyParams params;
+
+  // Kind K (a struct with `name` and `Params`) with parameters p.
+  template <class K>
+  static KindConfig of(typename K::Params p = {}) {
+    return {std::string(K::name), AnyParams::of(std::move(p))};
+  }
+  // The parameters as P; throws std::logic_error when they are not.
+  template <class P>
+  const P& as() const {
+    if (const P* p = params.get<P>()) return *p;
+    throw std::logic_error("the parameters of kind '" + kind + "' are not of the requested type");
+  }
+  template <class P>
+  P& as() {
+    if (P* p = params.get<P>()) return *p;
+    throw std::logic_error("the parameters of kind '" + kind + "' are not of the requested type");
+  }
+  bool operator==(const KindConfig&) const = default;
+};
+
+// The membership function of every node of a built-in partition (sgfpt/fuzzy/membership.hpp).
+struct MembershipConfig : KindConfig<MembershipConfig> {
+  MembershipConfig() : KindConfig{"triangle", AnyParams::of(TriangleParams{})} {}
+  MembershipConfig(KindConfig k) : KindConfig(std::move(k)) {}  // NOLINT: from of<K>()
+};
 
 struct FuzzySystem;  // sgfpt/fuzzy/fuzzy_system.hpp
 
 struct FuzzyPartition {  // SPEC 5.1
-  Membership membership = Membership::triangle;
+  MembershipConfig membership;  // gaussian: sigma resolved to half the node spacing when not given
   int rules = 9;
   std::array<double, 2> range{-3.141592653589793, 3.141592653589793};
-  double sigma = 0.0;  // gaussian only; resolved to half the node spacing when not given
   // A fuzzy system read from a file instead of the built-in partition (the experiment layer
   // sets it; `rules` and `range` then tell its rule count and input range, for display).
   std::shared_ptr<const FuzzySystem> system;
@@ -72,19 +103,11 @@ struct ModelConfig {  // SPEC 5, paper Table I (approximate values)
   bool operator==(const ModelConfig&) const = default;
 };
 
-enum class SigmoidKind { atanh_tanh, tanh_generated, stretched, generated };
-enum class Generator { tanh, logistic, algebraic, atan };
-
-struct SigmoidConfig {  // SPEC 4.2
-  SigmoidKind kind = SigmoidKind::atanh_tanh;
-  double D = 0.3;            // atanh_tanh, tanh_generated, generated
-  double K = 0.5;            // tanh_generated, generated, stretched
-  double B = 1.0;            // stretched
-  double a = 1.0;            // stretched
-  double b = 1.0;            // stretched
-  Generator g = Generator::tanh;  // generated
-
-  bool operator==(const SigmoidConfig&) const = default;
+// The sigmoid F (sgfpt/sigmoid/sigmoid.hpp; docs/mathematics.md §4.2): a registered kind and
+// its Params, by default the paper's atanh_tanh with D = 0.3.
+struct SigmoidConfig : KindConfig<SigmoidConfig> {
+  SigmoidConfig() : KindConfig{"atanh_tanh", AnyParams::of(AtanhTanhParams{})} {}
+  SigmoidConfig(KindConfig k) : KindConfig(std::move(k)) {}  // NOLINT: from of<K>()
 };
 
 // The contractive fixed point x* of a sigmoid (SPEC 4.2), with the sigmoid it belongs to.

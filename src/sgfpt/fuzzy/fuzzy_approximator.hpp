@@ -1,5 +1,6 @@
 // Zero-order Takagi–Sugeno approximator of a scalar function (SPEC 5.1): rules
-// "if x is M_i then y = y_i" on uniform nodes c_i, weighted-average defuzzification — or, when
+// "if x is M_i then y = y_i" on uniform nodes c_i, weighted-average defuzzification, M_i a
+// registered membership (membership.hpp; the built-ins evaluated inline) — or, when
 // the partition carries a fuzzy system read from a file, that system (compiled, or one instance
 // of its external engine per approximator: copies make their own).
 #pragma once
@@ -8,11 +9,13 @@
 #include <cmath>
 #include <limits>
 #include <memory>
+#include <stdexcept>
 #include <utility>
 #include <vector>
 
 #include <sgfpt/config.hpp>
 #include <sgfpt/fuzzy/fuzzy_system.hpp>
+#include <sgfpt/fuzzy/membership.hpp>
 #include <sgfpt/fuzzy/uniform_partition.hpp>
 
 namespace sgfpt {
@@ -26,20 +29,35 @@ class FuzzyApproximator {
       init_system();
       return;
     }
-    kind_ = p.membership == Membership::triangle ? Kind::triangle : Kind::gaussian;
     lo_ = p.range[0];
     hi_ = p.range[1];
     h_ = (p.range[1] - p.range[0]) / (p.rules - 1);
-    sigma_ = p.sigma > 0.0 ? p.sigma : h_ / 2.0;  // default: half the node spacing
+    MembershipConfig m = p.membership;
+    resolve_membership(m, h_);  // gaussian: sigma = h / 2 unless given
+    if (m.params.get<TriangleParams>()) {
+      kind_ = Kind::triangle;
+    } else if (const GaussianParams* g = m.params.get<GaussianParams>()) {
+      kind_ = Kind::gaussian;
+      sigma_ = g->sigma;
+      two_sigma2_ = 2.0 * sigma_ * sigma_;
+    } else {
+      kind_ = Kind::registered;
+      entry_ = find_membership(m.kind);
+      membership_ = std::make_shared<const MembershipConfig>(std::move(m));
+      params_ = entry_->params_of(membership_->params);
+      if (params_ == nullptr)
+        throw std::logic_error("the parameters of membership '" + membership_->kind +
+                               "' are not its Params");
+    }
     nodes_ = uniform_nodes(lo_, hi_, static_cast<size_t>(p.rules));
     y_.resize(nodes_.size());
     for (size_t i = 0; i < nodes_.size(); ++i) y_[i] = f(nodes_[i]);
-    two_sigma2_ = 2.0 * sigma_ * sigma_;
   }
 
   FuzzyApproximator(const FuzzyApproximator& o)
       : kind_(o.kind_), lo_(o.lo_), hi_(o.hi_), h_(o.h_), sigma_(o.sigma_),
-        two_sigma2_(o.two_sigma2_), nodes_(o.nodes_), y_(o.y_), system_(o.system_),
+        two_sigma2_(o.two_sigma2_), nodes_(o.nodes_), y_(o.y_), entry_(o.entry_),
+        membership_(o.membership_), params_(o.params_), system_(o.system_),
         compiled_(o.compiled_), engine_(o.kind_ == Kind::engine ? o.system_->make_evaluator()
                                                                  : nullptr) {}
   FuzzyApproximator(FuzzyApproximator&&) noexcept = default;
@@ -57,6 +75,8 @@ class FuzzyApproximator {
         return uniform_interpolation(std::clamp(x, lo_, hi_), lo_, h_, nodes_, y_);
       case Kind::gaussian:
         return gaussian(std::clamp(x, lo_, hi_));
+      case Kind::registered:
+        return weighted_average(std::clamp(x, lo_, hi_));
       case Kind::compiled:
         return (*compiled_)(x);
       case Kind::engine:
@@ -74,7 +94,7 @@ class FuzzyApproximator {
   const FuzzySystem* system() const { return system_.get(); }
 
  private:
-  enum class Kind { triangle, gaussian, compiled, engine };
+  enum class Kind { triangle, gaussian, registered, compiled, engine };
 
   void init_system() {
     lo_ = system_->input_range[0];
@@ -103,6 +123,16 @@ class FuzzyApproximator {
     return num / den;
   }
 
+  double weighted_average(double x) const {  // a registered membership: every rule
+    double num = 0.0, den = 0.0;
+    for (size_t i = 0; i < nodes_.size(); ++i) {
+      const double mu = entry_->mu(params_, x, nodes_[i], h_);
+      num += mu * y_[i];
+      den += mu;
+    }
+    return num / den;
+  }
+
   void swap(FuzzyApproximator& o) noexcept {
     std::swap(kind_, o.kind_);
     std::swap(lo_, o.lo_);
@@ -112,6 +142,9 @@ class FuzzyApproximator {
     std::swap(two_sigma2_, o.two_sigma2_);
     nodes_.swap(o.nodes_);
     y_.swap(o.y_);
+    std::swap(entry_, o.entry_);
+    membership_.swap(o.membership_);
+    std::swap(params_, o.params_);
     system_.swap(o.system_);
     std::swap(compiled_, o.compiled_);
     engine_.swap(o.engine_);
@@ -120,6 +153,9 @@ class FuzzyApproximator {
   Kind kind_ = Kind::triangle;
   double lo_ = 0.0, hi_ = 0.0, h_ = 0.0, sigma_ = 0.0, two_sigma2_ = 0.0;
   std::vector<double> nodes_, y_;
+  const MembershipEntry* entry_ = nullptr;                // a registered membership: its entry,
+  std::shared_ptr<const MembershipConfig> membership_;    // its resolved parameters (shared),
+  const void* params_ = nullptr;                          // as its Params, in *membership_
   std::shared_ptr<const FuzzySystem> system_;
   const TakagiSugenoSystem* compiled_ = nullptr;  // in *system_
   std::unique_ptr<ScalarEvaluator> engine_;       // this approximator's own instance
@@ -128,13 +164,12 @@ class FuzzyApproximator {
 inline double FuzzyApproximator::membership(size_t i, double x) const {
   switch (kind_) {
     case Kind::triangle:
-      x = std::clamp(x, lo_, hi_);
-      return std::max(0.0, 1.0 - std::fabs(x - nodes_[i]) / h_);
-    case Kind::gaussian: {
-      x = std::clamp(x, lo_, hi_);
-      const double d = x - nodes_[i];
-      return std::exp(-(d * d) / two_sigma2_);
-    }
+      return TriangleMembership::mu(TriangleParams{}, std::clamp(x, lo_, hi_), nodes_[i], h_);
+    case Kind::gaussian:
+      return GaussianMembership::mu(GaussianParams{sigma_}, std::clamp(x, lo_, hi_), nodes_[i],
+                                    h_);
+    case Kind::registered:
+      return entry_->mu(params_, std::clamp(x, lo_, hi_), nodes_[i], h_);
     case Kind::compiled:
       return compiled_->rules[i].antecedent.membership(x, compiled_->tolerance);
     case Kind::engine:

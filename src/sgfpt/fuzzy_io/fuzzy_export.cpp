@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cstddef>
+#include <stdexcept>
 #include <vector>
 
 #include <fmt/format.h>
@@ -25,12 +26,27 @@ struct Rules {  // the partition's terms: triangle (a, b, c) or gaussian (mean, 
 };
 
 Rules rules_of(const FuzzyPartition& p, double (*f)(double)) {
+  if (!exportable(p))
+    throw std::invalid_argument("membership '" + p.membership.kind +
+                                "' has no FLL / FIS term; only triangle and gaussian "
+                                "partitions are exported");
   const FuzzyApproximator mu(p, f);
-  Rules r{mu.nodes(), mu.consequents(), (p.range[1] - p.range[0]) / (p.rules - 1), 0.0,
-          p.membership == Membership::triangle};
-  r.sigma = p.sigma > 0.0 ? p.sigma : r.h / 2.0;
+  const double h = (p.range[1] - p.range[0]) / (p.rules - 1);
+  MembershipConfig m = p.membership;
+  resolve_membership(m, h);  // gaussian: sigma = h / 2 unless given
+  Rules r{mu.nodes(), mu.consequents(), h, 0.0, m.params.get<TriangleParams>() != nullptr};
+  if (const GaussianParams* g = m.params.get<GaussianParams>()) r.sigma = g->sigma;
   return r;
 }
+
+}  // namespace
+
+bool exportable(const FuzzyPartition& p) {
+  return !p.system && (p.membership.params.get<TriangleParams>() != nullptr ||
+                       p.membership.params.get<GaussianParams>() != nullptr);
+}
+
+namespace {
 
 std::string fll(const Rules& r, const std::string& name, const std::string& description) {
   const auto [ylo, yhi] = std::minmax_element(r.y.begin(), r.y.end());

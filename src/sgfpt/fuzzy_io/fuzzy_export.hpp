@@ -16,6 +16,11 @@
 
 namespace sgfpt::fuzzy_io {
 
+// Whether `p` is a built-in partition of a membership that FLL and FIS can express (triangle,
+// gaussian). A registered membership has no fuzzylite term: export_fuzzy refuses it
+// (std::invalid_argument) rather than approximate it by another shape.
+bool exportable(const FuzzyPartition& p);
+
 // `p` a built-in partition, `f` the approximated function (consequents f(c_i)), `name` the
 // engine's name (e.g. "mu_s"), `description` a line of text (FLL only).
 std::string export_fuzzy(const FuzzyPartition& p, double (*f)(double), FuzzyFormat format,

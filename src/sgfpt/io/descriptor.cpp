@@ -68,15 +68,6 @@ constexpr std::string_view kAdaptationAll[] = {"kind",    "mode",    "A",     "t
                                                "scaling", "tuner",   "K",     "B"};
 constexpr Keys kAdaptationKeys[] = {kAdaptationNone, kAdaptationSgfpt, kAdaptationRfpt};
 
-// Sigmoid keys per kind (index = SigmoidKind).
-constexpr std::string_view kSigmoidAtanhTanh[] = {"kind", "D"};
-constexpr std::string_view kSigmoidTanhGenerated[] = {"kind", "K", "D"};
-constexpr std::string_view kSigmoidStretched[] = {"kind", "B", "a", "b", "K"};
-constexpr std::string_view kSigmoidGenerated[] = {"kind", "g", "K", "D"};
-constexpr std::string_view kSigmoidAll[] = {"kind", "D", "K", "B", "a", "b", "g"};
-constexpr Keys kSigmoidKeys[] = {kSigmoidAtanhTanh, kSigmoidTanhGenerated, kSigmoidStretched,
-                                 kSigmoidGenerated};
-
 // Keys of `all` that are not in `allowed`.
 std::vector<std::string_view> foreign_keys(Keys all, Keys allowed) {
   std::vector<std::string_view> out;
@@ -213,37 +204,30 @@ void read_model(const Object& o, ModelConfig& m, const std::filesystem::path& ba
   detail::read_fuzzy_slot(fuzzy.object("cos"), m.fuzzy_cos, base);
 }
 
+// "kind" and every registered sigmoid kind's keys, in registration order (the built-ins first).
+std::vector<std::string> all_sigmoid_keys() {
+  std::vector<std::string> all{"kind"};
+  for (const std::string& kind : sigmoid_names())
+    for (const std::string& k : detail::param_keys(find_sigmoid(kind)->default_params()))
+      if (std::find(all.begin(), all.end(), k) == all.end()) all.push_back(k);
+  return all;
+}
+
 // Returns the sigmoid's contractive fixed point x* when the sigmoid is valid.
 std::optional<double> read_sigmoid(const Object& o, SigmoidConfig& s) {
-  if (!o.enumeration("kind", s.kind)) {
-    o.check_keys(kSigmoidAll);
+  const std::vector<std::string> all = all_sigmoid_keys();
+  if (!read_registered(o, "kind", sigmoid_names(), "sigmoid kind", s.kind)) {
+    o.check_keys(views(all));
     return std::nullopt;
   }
-  const Keys allowed = kSigmoidKeys[static_cast<std::size_t>(s.kind)];
-  const std::string owner = "sigmoid kind '" + std::string(name_of(s.kind)) + "'";
-  o.check_keys(allowed, foreign_keys(kSigmoidAll, allowed), owner);
+  s.params = find_sigmoid(s.kind)->default_params();
+  std::vector<std::string> own = detail::param_keys(s.params);
+  own.insert(own.begin(), "kind");
+  const std::vector<std::string_view> allowed = views(own);
+  const std::string owner = "sigmoid kind '" + s.kind + "'";
+  o.check_keys(allowed, foreign_keys(views(all), allowed), owner);
   const std::size_t before = o.issues().size();
-  switch (s.kind) {
-    case SigmoidKind::atanh_tanh:  // paper eq. 8, Table II
-      s.D = 0.3;
-      o.number("D", s.D);
-      break;
-    case SigmoidKind::generated:
-      o.enumeration("g", s.g);
-      [[fallthrough]];
-    case SigmoidKind::tanh_generated:  // paper Fig. 1
-      s.K = 0.5;
-      s.D = 0.6;
-      o.number("K", s.K);
-      o.number("D", s.D);
-      break;
-    case SigmoidKind::stretched:  // paper eq. 7
-      o.required_number("B", s.B);
-      o.required_number("a", s.a, positive);
-      o.required_number("b", s.b, positive);
-      o.required_number("K", s.K);
-      break;
-  }
+  detail::read_fields(o, s.params);
   if (o.issues().size() != before) return std::nullopt;
   std::optional<double> x_star;
   std::string detail;  // the non-contractive fixed points, or why none could be computed

@@ -53,23 +53,6 @@ struct EnumNames<CvodeMethod> {
   static constexpr std::array<std::string_view, 2> names{"adams", "bdf"};
   static constexpr std::string_view what = "CVODE method";
 };
-template <>
-struct EnumNames<SigmoidKind> {
-  static constexpr std::array<std::string_view, 4> names{"atanh_tanh", "tanh_generated",
-                                                         "stretched", "generated"};
-  static constexpr std::string_view what = "sigmoid kind";
-};
-template <>
-struct EnumNames<Generator> {
-  static constexpr std::array<std::string_view, 4> names{"tanh", "logistic", "algebraic", "atan"};
-  static constexpr std::string_view what = "generator g";
-};
-template <>
-struct EnumNames<Membership> {
-  static constexpr std::array<std::string_view, 2> names{"triangle", "gaussian"};
-  static constexpr std::string_view what = "membership";
-};
-
 template <class E>
 constexpr std::string_view name_of(E value) {
   return EnumNames<E>::names[static_cast<std::size_t>(value)];

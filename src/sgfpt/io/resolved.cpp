@@ -33,9 +33,8 @@ json coordinate(const NominalCoordinate& c) {
 
 json partition(const FuzzyPartition& p) {
   if (p.system) return {{"file", p.system->origin}};  // absolute: see descriptor_fuzzy.cpp
-  json j = {{"membership", name(p.membership)}, {"rules", p.rules}, {"range", pair(p.range)}};
-  if (p.membership == Membership::gaussian) j["sigma"] = p.sigma;
-  return j;
+  return params(p.membership.params,
+                {{"membership", p.membership.kind}, {"rules", p.rules}, {"range", pair(p.range)}});
 }
 
 json model(const ModelConfig& m, const PlantEntry* plant) {
@@ -48,28 +47,7 @@ json model(const ModelConfig& m, const PlantEntry* plant) {
           {"fuzzy", {{"sin", partition(m.fuzzy_sin)}, {"cos", partition(m.fuzzy_cos)}}}};
 }
 
-json sigmoid(const SigmoidConfig& s) {
-  json j = {{"kind", name(s.kind)}};
-  switch (s.kind) {
-    case SigmoidKind::atanh_tanh:
-      j["D"] = s.D;
-      break;
-    case SigmoidKind::generated:
-      j["g"] = name(s.g);
-      [[fallthrough]];
-    case SigmoidKind::tanh_generated:
-      j["K"] = s.K;
-      j["D"] = s.D;
-      break;
-    case SigmoidKind::stretched:
-      j["B"] = s.B;
-      j["a"] = s.a;
-      j["b"] = s.b;
-      j["K"] = s.K;
-      break;
-  }
-  return j;
-}
+json sigmoid(const SigmoidConfig& s) { return params(s.params, {{"kind", s.kind}}); }
 
 json tuner(const TunerConfig& t) {
   return {{"kind", name(t.kind)},           {"beta", t.beta},

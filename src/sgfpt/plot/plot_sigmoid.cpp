@@ -8,6 +8,7 @@
 #include <sgfpt/fuzzy/fuzzy_approximator.hpp>
 #include <sgfpt/io/descriptor.hpp>
 #include <sgfpt/io/enum_names.hpp>
+#include <sgfpt/io/params_json.hpp>
 #include <sgfpt/io/run_writer.hpp>
 #include <sgfpt/plot/plot.hpp>
 #include <sgfpt/sigmoid/fixed_point.hpp>
@@ -21,19 +22,23 @@ namespace {
 std::string csv_number(double x) { return std::isfinite(x) ? number(x) : "NaN"; }
 
 std::string formula(const SigmoidConfig& s) {
-  switch (s.kind) {
-    case SigmoidKind::atanh_tanh:
-      return fmt::format("F(x) = atanh(tanh(x + D)/2), D = {}", number(s.D));
-    case SigmoidKind::tanh_generated:
-      return fmt::format("F(x) = atanh(tanh(x) - K) + D, K = {}, D = {}", number(s.K), number(s.D));
-    case SigmoidKind::stretched:
-      return fmt::format("F(x) = B tanh(a (x + b)) + K, B = {}, a = {}, b = {}, K = {}",
-                         number(s.B), number(s.a), number(s.b), number(s.K));
-    case SigmoidKind::generated:
-      return fmt::format("F(x) = g⁻¹(g(x) - K) + D, g = {}, K = {}, D = {}", name_of(s.g),
-                         number(s.K), number(s.D));
-  }
-  return "F(x)";
+  if (const auto* p = s.params.get<AtanhTanhParams>())
+    return fmt::format("F(x) = atanh(tanh(x + D)/2), D = {}", number(p->D));
+  if (const auto* p = s.params.get<TanhGeneratedParams>())
+    return fmt::format("F(x) = atanh(tanh(x) - K) + D, K = {}, D = {}", number(p->K), number(p->D));
+  if (const auto* p = s.params.get<StretchedParams>())
+    return fmt::format("F(x) = B tanh(a (x + b)) + K, B = {}, a = {}, b = {}, K = {}",
+                       number(p->B), number(p->a), number(p->b), number(p->K));
+  if (const auto* p = s.params.get<GeneratedParams>())
+    return fmt::format("F(x) = g⁻¹(g(x) - K) + D, g = {}, K = {}, D = {}",
+                       kGeneratorNames[static_cast<std::size_t>(p->g)], number(p->K),
+                       number(p->D));
+  // A registered kind: its name and parameters as the resolved descriptor writes them.
+  nlohmann::json j = nlohmann::json::object();
+  io::detail::write_params(s.params, j);
+  std::string text = "F(x) of sigmoid kind '" + s.kind + "'";
+  for (const auto& [key, value] : j.items()) text += ", " + key + " = " + value.dump();
+  return text;
 }
 
 }  // namespace
@@ -72,7 +77,7 @@ std::vector<Figure> prepare_fixed_point(const fs::path& sigmoid_json, const fs::
 
   // A page title (the plot is square and narrower than the title).
   std::string body = "set label 10 " + quote("Fixed points of " + formula(s) + " (" +
-                                             std::string(name_of(s.kind)) + ")") +
+                                             s.kind + ")") +
                      " at screen 0.5, screen 0.955 center noenhanced font ',17'\n";
   body += "set xlabel 'x (dimensionless)'\nset ylabel 'F(x) (dimensionless)'\n"
           "set lmargin at screen 0.10\nset rmargin at screen 0.56\nset tmargin at screen 0.90\nset bmargin at screen 0.12\n"
@@ -123,7 +128,7 @@ std::vector<Figure> prepare_fuzzy(const fs::path& model_json, const fs::path& ou
   write_file_atomically(out / (name + "_nodes.dat"), nodes);
 
   auto describe = [](const FuzzyPartition& p) {
-    return fmt::format("{} {} rules on [{:.3g}, {:.3g}]", p.rules, name_of(p.membership),
+    return fmt::format("{} {} rules on [{:.3g}, {:.3g}]", p.rules, p.membership.kind,
                        p.range[0], p.range[1]);
   };
   const std::string rules = describe(m.fuzzy_sin) == describe(m.fuzzy_cos)

@@ -1,6 +1,7 @@
 #include <sgfpt/sigmoid/fixed_point.hpp>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 namespace sgfpt {
@@ -35,19 +36,9 @@ double bisect(const Sigmoid& F, double a, double b, double ra) {
 }  // namespace
 
 void fixed_point_scan_range(const SigmoidConfig& c, double& lo, double& hi) {
-  switch (c.kind) {
-    case SigmoidKind::atanh_tanh:  // |F| <= atanh(1/2) < 0.55
-      lo = -1.0; hi = 1.0; return;
-    case SigmoidKind::stretched: {  // F ∈ [K − |B|, K + |B|]
-      const double r = std::fabs(c.B) + 1.0;
-      lo = c.K - r; hi = c.K + r; return;
-    }
-    case SigmoidKind::tanh_generated:
-    case SigmoidKind::generated: {
-      const double r = 60.0 + std::fabs(c.D) + std::fabs(c.K);
-      lo = -r; hi = r; return;
-    }
-  }
+  const std::array<double, 2> r = Sigmoid(c).scan_range();
+  lo = r[0];
+  hi = r[1];
 }
 
 std::vector<FixedPoint> fixed_points(const Sigmoid& F, double lo, double hi) {
@@ -73,10 +64,9 @@ std::vector<FixedPoint> fixed_points(const Sigmoid& F, double lo, double hi) {
 }
 
 std::optional<FixedPoint> contractive_fixed_point(const Sigmoid& F) {
-  double lo = 0, hi = 0;
-  fixed_point_scan_range(F.config(), lo, hi);
+  const std::array<double, 2> range = F.scan_range();
   std::optional<FixedPoint> best;
-  for (const FixedPoint& p : fixed_points(F, lo, hi))
+  for (const FixedPoint& p : fixed_points(F, range[0], range[1]))
     if (p.contractive() && (!best || std::fabs(p.x) < std::fabs(best->x))) best = p;
   return best;
 }

@@ -1,4 +1,5 @@
-// Fixed points x* = F(x*) of a sigmoid generator (SPEC 4.2, paper Fig. 1).
+// Fixed points x* = F(x*) of a sigmoid generator (docs/mathematics.md §4.2, paper Fig. 1), for
+// any registered sigmoid kind.
 #pragma once
 
 #include <optional>
@@ -17,7 +18,7 @@ struct FixedPoint {
 // Every sign change of F(x) − x found by a scan of [lo, hi], refined by bisection; sorted by x.
 std::vector<FixedPoint> fixed_points(const Sigmoid& F, double lo, double hi);
 
-// The scan interval that contains every fixed point of this generator.
+// The scan interval that contains every fixed point of this generator (its kind's scan_range).
 void fixed_point_scan_range(const SigmoidConfig& config, double& lo, double& hi);
 
 // The contractive fixed point nearest 0, or nothing when F has none.

@@ -1,12 +1,21 @@
 // Sigmoid generators F of the fixed point transformation (docs/mathematics.md §4.2), templated
-// on the scalar T.
+// on the scalar T. Each built-in kind is one struct (name, Params, F, F', scan range) as any
+// registered kind is (sigmoid_registry.hpp); Sigmoid evaluates the built-ins inline through a
+// switch (the controller's hot path) and a registered kind through its entry.
 #pragma once
 
+#include <array>
 #include <cmath>
 #include <limits>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <type_traits>
 
 #include <sgfpt/config.hpp>
 #include <sgfpt/scalar.hpp>
+#include <sgfpt/sigmoid/sigmoid_params.hpp>
+#include <sgfpt/sigmoid/sigmoid_registry.hpp>
 
 namespace sgfpt {
 
@@ -61,30 +70,130 @@ T g_inverse(Generator g, T y, scalar::Mask<T>& in_domain) {
   return nan;
 }
 
+// d/dx g⁻¹(g(x) − K) = g'(x) / g'(g⁻¹(g(x) − K)).
+template <class T>
+T generated_slope(Generator g, double K, T x) {
+  scalar::Mask<T> ok = true;
+  const T inner = g_inverse(g, T(g_of(g, x) - K), ok);
+  return scalar::select(ok, T(g_prime(g, x) / g_prime(g, inner)),
+                        T(std::numeric_limits<double>::quiet_NaN()));
+}
+
 }  // namespace sigmoid_detail
 
-// F(x) for one configured generator. Pure value type, cheap to copy.
+// F(x) = atanh(tanh(x + D) / 2): paper eq. 8, always defined (|tanh/2| <= 1/2).
+struct AtanhTanh {
+  static constexpr std::string_view name = "atanh_tanh";
+  using Params = AtanhTanhParams;
+  template <class T>
+  static T F(const Params& p, T x, scalar::Mask<T>& in_domain) {
+    using std::atanh, std::tanh;
+    in_domain = true;
+    return atanh(tanh(x + p.D) / 2.0);
+  }
+  template <class T>
+  static T dF(const Params& p, T x) {
+    using std::tanh;
+    const T t = tanh(x + p.D);
+    const T u = t / 2.0;
+    return (1.0 - t * t) / 2.0 / (1.0 - u * u);
+  }
+  static std::array<double, 2> scan_range(const Params&) { return {-1.0, 1.0}; }  // |F| < 0.55
+};
+
+// F(x) = atanh(tanh(x) − K) + D: paper Fig. 1; undefined where |tanh(x) − K| >= 1.
+struct TanhGenerated {
+  static constexpr std::string_view name = "tanh_generated";
+  using Params = TanhGeneratedParams;
+  template <class T>
+  static T F(const Params& p, T x, scalar::Mask<T>& in_domain) {
+    using std::tanh;
+    return sigmoid_detail::g_inverse(Generator::tanh, T(tanh(x) - p.K), in_domain) + p.D;
+  }
+  template <class T>
+  static T dF(const Params& p, T x) {
+    return sigmoid_detail::generated_slope(Generator::tanh, p.K, x);
+  }
+  static std::array<double, 2> scan_range(const Params& p) {
+    const double r = 60.0 + std::fabs(p.D) + std::fabs(p.K);
+    return {-r, r};
+  }
+};
+
+// F(x) = B tanh(a (x + b)) + K: paper eq. 7, F ∈ [K − |B|, K + |B|].
+struct Stretched {
+  static constexpr std::string_view name = "stretched";
+  using Params = StretchedParams;
+  template <class T>
+  static T F(const Params& p, T x, scalar::Mask<T>& in_domain) {
+    using std::tanh;
+    in_domain = true;
+    return p.B * tanh(p.a * (x + p.b)) + p.K;
+  }
+  template <class T>
+  static T dF(const Params& p, T x) {
+    using std::tanh;
+    const T t = tanh(p.a * (x + p.b));
+    return p.B * p.a * (1.0 - t * t);
+  }
+  static std::array<double, 2> scan_range(const Params& p) {
+    const double r = std::fabs(p.B) + 1.0;
+    return {p.K - r, p.K + r};
+  }
+};
+
+// F(x) = g⁻¹(g(x) − K) + D for a generator g; undefined where g(x) − K leaves g's range.
+struct Generated {
+  static constexpr std::string_view name = "generated";
+  using Params = GeneratedParams;
+  template <class T>
+  static T F(const Params& p, T x, scalar::Mask<T>& in_domain) {
+    using namespace sigmoid_detail;
+    return g_inverse(p.g, T(g_of(p.g, x) - p.K), in_domain) + p.D;
+  }
+  template <class T>
+  static T dF(const Params& p, T x) {
+    return sigmoid_detail::generated_slope(p.g, p.K, x);
+  }
+  static std::array<double, 2> scan_range(const Params& p) {
+    const double r = 60.0 + std::fabs(p.D) + std::fabs(p.K);
+    return {-r, r};
+  }
+};
+
+// F(x) for one configured sigmoid: cheap to copy (a registered kind's parameters are shared).
 class Sigmoid {
  public:
-  explicit Sigmoid(const SigmoidConfig& config) : c_(config) {}
+  // Throws std::invalid_argument for an unregistered kind, std::logic_error when the
+  // parameters are not the kind's Params.
+  explicit Sigmoid(const SigmoidConfig& config) {
+    if (bind<AtanhTanh>(config, atanh_tanh_, Tag::atanh_tanh) ||
+        bind<TanhGenerated>(config, tanh_generated_, Tag::tanh_generated) ||
+        bind<Stretched>(config, stretched_, Tag::stretched) ||
+        bind<Generated>(config, generated_, Tag::generated))
+      return;
+    entry_ = find_sigmoid(config.kind);
+    if (entry_ == nullptr)
+      throw std::invalid_argument("unknown sigmoid kind '" + config.kind + "'");
+    config_ = std::make_shared<const SigmoidConfig>(config);
+    params_ = entry_->params_of(config_->params);
+    if (params_ == nullptr) throw std::logic_error(mismatch(config.kind));
+    tag_ = Tag::registered;
+  }
 
-  // F(x). Sets in_domain = false (and returns NaN) where F is undefined, i.e. where
-  // g(x) − K leaves the range of g (tanh_generated, generated).
+  // F(x). Sets in_domain = false (and returns NaN) where F is undefined.
   template <class T>
   T operator()(T x, scalar::Mask<T>& in_domain) const {
-    using std::atanh, std::tanh;
-    using namespace sigmoid_detail;
-    switch (c_.kind) {
-      case SigmoidKind::atanh_tanh:  // paper eq. 8: always defined, |tanh/2| <= 1/2
-        in_domain = true;
-        return atanh(tanh(x + c_.D) / 2.0);
-      case SigmoidKind::tanh_generated:  // paper Fig. 1: g⁻¹(g(x) − K) + D, g = tanh
-        return g_inverse(Generator::tanh, T(tanh(x) - c_.K), in_domain) + c_.D;
-      case SigmoidKind::stretched:  // paper eq. 7
-        in_domain = true;
-        return c_.B * tanh(c_.a * (x + c_.b)) + c_.K;
-      case SigmoidKind::generated:
-        return g_inverse(c_.g, T(g_of(c_.g, x) - c_.K), in_domain) + c_.D;
+    switch (tag_) {
+      case Tag::atanh_tanh: return AtanhTanh::F(atanh_tanh_, x, in_domain);
+      case Tag::tanh_generated: return TanhGenerated::F(tanh_generated_, x, in_domain);
+      case Tag::stretched: return Stretched::F(stretched_, x, in_domain);
+      case Tag::generated: return Generated::F(generated_, x, in_domain);
+      case Tag::registered:
+        // Through its entry, on doubles only (a SIMD batch would need the entry to carry
+        // F<batch> as well).
+        if constexpr (std::is_same_v<T, double>) return entry_->value(params_, x, in_domain);
+        else throw std::logic_error(kDoublesOnly);
     }
     in_domain = false;
     return T(std::numeric_limits<double>::quiet_NaN());
@@ -93,35 +202,56 @@ class Sigmoid {
   // dF/dx at x (only meaningful where F is defined).
   template <class T>
   T derivative(T x) const {
-    using std::tanh;
-    using namespace sigmoid_detail;
-    switch (c_.kind) {
-      case SigmoidKind::atanh_tanh: {
-        const T t = tanh(x + c_.D);
-        const T u = t / 2.0;
-        return (1.0 - t * t) / 2.0 / (1.0 - u * u);
-      }
-      case SigmoidKind::tanh_generated:
-      case SigmoidKind::generated: {
-        // d/dx g⁻¹(g(x) − K) = g'(x) / g'(g⁻¹(g(x) − K))
-        const Generator g = c_.kind == SigmoidKind::generated ? c_.g : Generator::tanh;
-        scalar::Mask<T> ok = true;
-        const T inner = g_inverse(g, T(g_of(g, x) - c_.K), ok);
-        return scalar::select(ok, T(g_prime(g, x) / g_prime(g, inner)),
-                              T(std::numeric_limits<double>::quiet_NaN()));
-      }
-      case SigmoidKind::stretched: {
-        const T t = tanh(c_.a * (x + c_.b));
-        return c_.B * c_.a * (1.0 - t * t);
-      }
+    switch (tag_) {
+      case Tag::atanh_tanh: return AtanhTanh::dF(atanh_tanh_, x);
+      case Tag::tanh_generated: return TanhGenerated::dF(tanh_generated_, x);
+      case Tag::stretched: return Stretched::dF(stretched_, x);
+      case Tag::generated: return Generated::dF(generated_, x);
+      case Tag::registered:
+        if constexpr (std::is_same_v<T, double>) return entry_->slope(params_, x);
+        else throw std::logic_error(kDoublesOnly);
     }
     return T(std::numeric_limits<double>::quiet_NaN());
   }
 
-  const SigmoidConfig& config() const { return c_; }
+  // The interval that contains every fixed point of F.
+  std::array<double, 2> scan_range() const {
+    switch (tag_) {
+      case Tag::atanh_tanh: return AtanhTanh::scan_range(atanh_tanh_);
+      case Tag::tanh_generated: return TanhGenerated::scan_range(tanh_generated_);
+      case Tag::stretched: return Stretched::scan_range(stretched_);
+      case Tag::generated: return Generated::scan_range(generated_);
+      case Tag::registered: return entry_->scan_range(params_);
+    }
+    return kDefaultSigmoidScanRange;
+  }
 
  private:
-  SigmoidConfig c_;
+  enum class Tag { atanh_tanh, tanh_generated, stretched, generated, registered };
+  static constexpr const char* kDoublesOnly = "registered sigmoid kinds are evaluated on doubles";
+
+  static std::string mismatch(const std::string& kind) {
+    return "the parameters of sigmoid kind '" + kind + "' are not its Params";
+  }
+
+  template <class S>
+  bool bind(const SigmoidConfig& c, typename S::Params& out, Tag tag) {
+    if (c.kind != S::name) return false;
+    const typename S::Params* p = c.params.get<typename S::Params>();
+    if (p == nullptr) throw std::logic_error(mismatch(c.kind));
+    out = *p;
+    tag_ = tag;
+    return true;
+  }
+
+  Tag tag_ = Tag::atanh_tanh;
+  AtanhTanhParams atanh_tanh_;
+  TanhGeneratedParams tanh_generated_;
+  StretchedParams stretched_;
+  GeneratedParams generated_;
+  const SigmoidEntry* entry_ = nullptr;           // a registered kind: its entry,
+  std::shared_ptr<const SigmoidConfig> config_;  // its parameters (shared by copies)
+  const void* params_ = nullptr;                 // as its Params, in *config_
 };
 
 }  // namespace sgfpt

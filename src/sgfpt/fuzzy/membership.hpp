@@ -1,0 +1,107 @@
+// Membership functions μ of the nodes of a uniform partition (SPEC 5.1), templated on the
+// scalar T. Each built-in is one struct as any registered membership is:
+//   static constexpr std::string_view name;
+//   using Params = …;  // member initialisers = defaults, void fields(FieldVisitor&), operator==
+//   template <class T> static T mu(const Params&, T x, double center, double spacing);
+//   static std::string resolve(Params&, double spacing);  // optional: fills defaults that
+//       // depend on the partition; returns why they are unusable ("" when fine)
+// made available as `membership` by SGFPT_REGISTER_MEMBERSHIP(M) in its own file (built-ins: a
+// line in builtins.cpp).
+#pragma once
+
+#include <array>
+#include <charconv>
+#include <cmath>
+#include <functional>
+#include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+#include <sgfpt/config.hpp>
+#include <sgfpt/fuzzy/membership_params.hpp>
+#include <sgfpt/scalar.hpp>
+
+namespace sgfpt {
+
+// The triangle with feet at the neighbouring nodes: the partition of unity whose weighted
+// average is linear interpolation (the approximator takes that shortcut).
+struct TriangleMembership {
+  static constexpr std::string_view name = "triangle";
+  using Params = TriangleParams;
+  template <class T>
+  static T mu(const Params&, T x, double center, double spacing) {
+    using scalar::abs, scalar::max;
+    return max(T(0.0), T(1.0 - abs(x - center) / spacing));
+  }
+};
+
+struct GaussianMembership {
+  static constexpr std::string_view name = "gaussian";
+  using Params = GaussianParams;
+  template <class T>
+  static T mu(const Params& p, T x, double center, double) {
+    using std::exp;
+    const T d = x - center;
+    return exp(-(d * d) / (2.0 * p.sigma * p.sigma));
+  }
+  static std::string resolve(Params& p, double spacing) {
+    if (!(p.sigma > 0.0)) p.sigma = spacing / 2.0;
+    if (std::isfinite(p.sigma) && p.sigma > 0.0) return "";
+    std::array<char, 32> text{};
+    const auto end = std::to_chars(text.data(), text.data() + text.size(), p.sigma).ptr;
+    return "the default sigma (half the node spacing) of this range is " +
+           std::string(text.data(), end) + "; give a wider range or a sigma";
+  }
+};
+
+struct MembershipEntry {
+  std::string name;
+  std::function<AnyParams()> default_params;  // the membership's Params{}
+  // Type-erased μ on the membership's Params `p` (from params_of, nullptr when the parameters
+  // are of another type).
+  const void* (*params_of)(const AnyParams&) = nullptr;
+  double (*mu)(const void* p, double x, double center, double spacing) = nullptr;
+  // Resolves the parameters for a partition of node spacing `spacing`; "" or why unusable.
+  std::string (*resolve)(AnyParams& params, double spacing) = nullptr;
+};
+
+bool register_membership(MembershipEntry e);  // a second one of the same name: logic_error
+const MembershipEntry* find_membership(std::string_view name);
+std::vector<std::string> membership_names();  // the built-ins first, in a fixed order
+
+template <class M>
+bool register_membership() {
+  using P = typename M::Params;
+  MembershipEntry e;
+  e.name = std::string(M::name);
+  e.default_params = [] { return AnyParams::of(P{}); };
+  e.params_of = [](const AnyParams& a) -> const void* { return a.get<P>(); };
+  e.mu = [](const void* p, double x, double center, double spacing) {
+    return M::template mu<double>(*static_cast<const P*>(p), x, center, spacing);
+  };
+  e.resolve = [](AnyParams& a, double spacing) -> std::string {
+    P* p = a.get<P>();
+    if (p == nullptr) return "the parameters of membership '" + std::string(M::name) + "' are not its Params";
+    if constexpr (requires(P& q) { M::resolve(q, spacing); }) return M::resolve(*p, spacing);
+    else return "";
+  };
+  return register_membership(std::move(e));
+}
+
+// `m` with its partition-dependent defaults filled in for node spacing `spacing`; "" or why
+// they are unusable. Throws std::invalid_argument for an unregistered membership.
+std::string resolve_membership(MembershipConfig& m, double spacing);
+
+// Registers the built-in memberships (builtins.cpp); called before the registry's first use.
+void register_builtin_memberships();
+
+}  // namespace sgfpt
+
+#define SGFPT_MEMBERSHIP_CONCAT2(a, b) a##b
+#define SGFPT_MEMBERSHIP_CONCAT(a, b) SGFPT_MEMBERSHIP_CONCAT2(a, b)
+// One line that makes membership M (see above) available as `membership` of a partition.
+#define SGFPT_REGISTER_MEMBERSHIP(M)                                                          \
+  [[maybe_unused]] static const bool SGFPT_MEMBERSHIP_CONCAT(sgfpt_membership_registered_, \
+                                                             __LINE__) =                   \
+      ::sgfpt::register_membership<M>()
