@@ -1,7 +1,9 @@
-// The extension points end to end: a plant (ext_oscillator.cpp) and a law (ext_pd_law.cpp),
-// each one file and one registration line, run from JSON descriptors by `sgfpt run`'s code
+// The extension points end to end: a plant (ext_oscillator.cpp), a law (ext_pd_law.cpp), a
+// sigmoid (ext_scaled_tanh.cpp) and a membership (ext_cosine_membership.cpp), each one file and
+// one registration line, run from JSON descriptors by `sgfpt run`'s code
 // (the CLI sources linked with them), validation errors included.
 #include <cmath>
+#include <numbers>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -187,6 +189,162 @@ TEST_F(Extension, RunFiguresRefuseAnotherPlantAndWriteNothing) {
   EXPECT_EQ(after.size(), before.size());
 }
 
+// The paper's pendulum (soft model, SGFPT) for half a second, from experiments/paper.
+json pendulum() {
+  std::ifstream in(std::string(SGFPT_SOURCE_DIR) + "/experiments/paper/soft_adaptive.json");
+  json d = json::parse(in);
+  d["duration"] = 0.5;
+  return d;
+}
+
+// The test sigmoid F(x) = c tanh(x + D) with D = atanh(x*/c) − x*: its fixed point is x*
+// (analytically), where F'(x*) = c (1 − (x*/c)²).
+constexpr double kC = 0.5, kXStar = 0.25;
+const double kD = std::atanh(kXStar / kC) - kXStar;
+json scaled_tanh() { return {{"kind", "test_scaled_tanh"}, {"c", kC}, {"D", kD}}; }
+
+TEST_F(Extension, TheTestSigmoidsFixedPointIsTheAnalyticOne) {
+  // `plot --fixed-point` reads the sigmoid by the descriptor's rules and writes F and x*.
+  const fs::path file = write("s.json", scaled_tanh().dump());
+  const cli_test::Result r = sgfpt("plot --fixed-point " + cli_test::quoted(file) + " --out " +
+                                   cli_test::quoted(dir_ / "fp"));
+  ASSERT_TRUE(r.status == 0 || r.status == 4) << r.err;  // 4: no gnuplot, data written
+  std::ifstream points(dir_ / "fp" / "fixed_point_points.dat");
+  std::string line;
+  std::getline(points, line);  // header
+  std::vector<std::vector<double>> rows;
+  while (std::getline(points, line)) {
+    std::stringstream cells(line);
+    std::vector<double> row;
+    for (std::string cell; std::getline(cells, cell, ',');) row.push_back(std::stod(cell));
+    rows.push_back(row);
+  }
+  ASSERT_EQ(rows.size(), 1u);  // c < 1: exactly one fixed point
+  EXPECT_NEAR(rows[0][0], kXStar, 1e-14);
+  EXPECT_NEAR(rows[0][1], kC * (1 - (kXStar / kC) * (kXStar / kC)), 1e-12);
+  EXPECT_EQ(rows[0][2], 1.0);  // contractive
+  // … and the drawn F is c tanh(x + D).
+  std::ifstream data(dir_ / "fp" / "fixed_point.dat");
+  std::getline(data, line);
+  int checked = 0;
+  while (std::getline(data, line)) {
+    const std::size_t comma = line.find(',');
+    const double x = std::stod(line.substr(0, comma)), y = std::stod(line.substr(comma + 1));
+    EXPECT_NEAR(y, kC * std::tanh(x + kD), 1e-15) << x;
+    ++checked;
+  }
+  EXPECT_GT(checked, 100);
+}
+
+TEST_F(Extension, SgfptWithTheTestSigmoidDeformsByIt) {
+  // One joint, exact model seen at the start of the cycle, α = 1 (no tuner), mode mimo:
+  // r_k = r_{k−1} + sign(h) (F(A |h| + x*) − x*) with h = f_{k−1} − ddqDes_k (mathematics §4.1).
+  json d = oscillator("fpt");
+  d["controller"]["response"] = "start_of_cycle";
+  d["controller"]["adaptation"] = {{"kind", "sgfpt"}, {"A", -4.0}, {"sigmoid", scaled_tanh()}};
+  const cli_test::Result r = run(d);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const Series s = read_series(dir_ / "out" / "series.csv");
+  const std::size_t des = s.column("ddq1_des"), def = s.column("ddq1_def"),
+                    real = s.column("ddq1_real"), alpha = s.column("alpha1");
+  int checked = 0;
+  for (std::size_t k = 1; k < s.rows.size(); ++k) {
+    const double h = s.rows[k - 1][real] - s.rows[k][des];
+    if (std::fabs(h) <= 1e-12) continue;  // below the threshold: r is kept
+    ASSERT_EQ(s.rows[k][alpha], 1.0);
+    const double step = kC * std::tanh(-4.0 * std::fabs(h) + kXStar + kD) - kXStar;
+    const double expected = s.rows[k - 1][def] + (h > 0 ? step : -step);
+    EXPECT_NEAR(s.rows[k][def], expected, 1e-9 * (1 + std::fabs(expected))) << "row " << k;
+    ++checked;
+  }
+  EXPECT_GT(checked, 1000);
+  EXPECT_LT(std::fabs(s.rows.back()[1]), 1e-2);  // it tracks q = 0
+  // The resolved descriptor names the kind and its parameters, and runs the same.
+  const json resolved = json::parse(cli_test::slurp(dir_ / "out" / "experiment.json"));
+  EXPECT_EQ(resolved["controller"]["adaptation"]["sigmoid"], scaled_tanh());
+  const cli_test::Result again =
+      sgfpt("run " + cli_test::quoted(dir_ / "out" / "experiment.json") + " --out " +
+            cli_test::quoted(dir_ / "again"));
+  ASSERT_EQ(again.status, 0) << again.err;
+  EXPECT_EQ(cli_test::slurp(dir_ / "again" / "series.csv"),
+            cli_test::slurp(dir_ / "out" / "series.csv"));
+}
+
+TEST_F(Extension, TheTestSigmoidsDefaultsAreItsParams) {
+  json d = oscillator("fpt");
+  d["duration"] = 0.1;
+  d["controller"]["adaptation"] = {{"kind", "sgfpt"}, {"sigmoid", {{"kind", "test_scaled_tanh"}}}};
+  ASSERT_EQ(run(d).status, 0);
+  const json resolved = json::parse(cli_test::slurp(dir_ / "out" / "experiment.json"));
+  EXPECT_EQ(resolved["controller"]["adaptation"]["sigmoid"],
+            (json{{"kind", "test_scaled_tanh"}, {"c", 0.5}, {"D", 0.3}}));
+}
+
+// The raised cosine of width h on nodes c_i = lo + h i: on [c_i, c_{i+1}] only μ_i and μ_{i+1}
+// are non-zero, μ_i(x) = (1 + cos(π t)) / 2 with t = (x − c_i) / h, and μ_{i+1} = 1 − μ_i.
+double raised_cosine_sine(double x, double lo, double h) {
+  const int i = static_cast<int>(std::floor((x - lo) / h));
+  const double t = (x - (lo + h * i)) / h, mu = (1 + std::cos(std::numbers::pi * t)) / 2;
+  return mu * std::sin(lo + h * i) + (1 - mu) * std::sin(lo + h * (i + 1));
+}
+
+TEST_F(Extension, TheTestMembershipApproximatesAsComputedByHand) {
+  const json model = {{"kind", "soft"},
+                      {"fuzzy", {{"sin", {{"membership", "test_cosine"}, {"rules", 5},
+                                          {"range", {-2.0, 2.0}}}},
+                                 {"cos", {{"membership", "test_cosine"}, {"rules", 9}}}}}};
+  const fs::path file = write("m.json", model.dump());
+  const cli_test::Result r =
+      sgfpt("plot --fuzzy " + cli_test::quoted(file) + " --out " + cli_test::quoted(dir_ / "fz"));
+  ASSERT_TRUE(r.status == 0 || r.status == 4) << r.err;
+  std::ifstream data(dir_ / "fz" / "fuzzy.dat");
+  std::string line;
+  std::getline(data, line);  // # x,sin,mu_s,cos,mu_c
+  int checked = 0;
+  while (std::getline(data, line)) {
+    std::stringstream cells(line);
+    std::vector<double> row;
+    for (std::string cell; std::getline(cells, cell, ',');) row.push_back(std::stod(cell));
+    const double x = row[0];
+    if (x <= -2.0 || x >= 2.0) continue;  // μs clamps outside its range
+    EXPECT_NEAR(row[2], raised_cosine_sine(x, -2.0, 1.0), 1e-14) << x;
+    ++checked;
+  }
+  EXPECT_GT(checked, 100);
+}
+
+TEST_F(Extension, ASoftModelWithTheTestMembershipRuns) {
+  json d = pendulum();
+  for (const char* f : {"sin", "cos"})
+    d["controller"]["model"]["fuzzy"][f] = {{"membership", "test_cosine"}, {"rules", 9}};
+  const cli_test::Result r = run(d);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const json summary = json::parse(cli_test::slurp(dir_ / "out" / "summary.json"));
+  EXPECT_EQ(summary["status"], "ok");
+  const json resolved = json::parse(cli_test::slurp(dir_ / "out" / "experiment.json"));
+  const json& sin = resolved["controller"]["model"]["fuzzy"]["sin"];
+  EXPECT_EQ(sin["membership"], "test_cosine");
+  EXPECT_DOUBLE_EQ(sin["width"].get<double>(), 2 * std::numbers::pi / 8);  // the node spacing
+  // Not the triangle partition's run: the membership is what the model evaluates.
+  const cli_test::Result t = sgfpt("run " + cli_test::quoted(write("t.json", pendulum().dump())) +
+                                   " --out " + cli_test::quoted(dir_ / "triangle"));
+  ASSERT_EQ(t.status, 0) << t.err;
+  EXPECT_NE(cli_test::slurp(dir_ / "triangle" / "series.csv"),
+            cli_test::slurp(dir_ / "out" / "series.csv"));
+}
+
+TEST_F(Extension, FuzzyExportRefusesTheTestMembership) {
+  const json model = {{"kind", "soft"}, {"fuzzy", {{"sin", {{"membership", "test_cosine"}}}}}};
+  const fs::path file = write("m.json", model.dump());
+  const cli_test::Result r =
+      sgfpt("fuzzy export " + cli_test::quoted(file) + " --format fll --function sin");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("/controller/model/fuzzy/sin uses membership 'test_cosine'"),
+            std::string::npos) << r.err;
+  EXPECT_EQ(sgfpt("fuzzy export " + cli_test::quoted(file) + " --format fll --function cos").status,
+            0);
+}
+
 struct BadCase {
   const char* name;
   const char* pointer;  // the JSON pointer the message must name
@@ -217,6 +375,24 @@ const BadCase kBad[] = {
      [] { json d = oscillator("test_pdd"); return d; }},
     {"ScalingOfTwoJoints", "/controller/adaptation/scaling", "expected an array of 1 number",
      [] { json d = oscillator("fpt"); d["controller"]["adaptation"] = {{"kind", "sgfpt"}, {"scaling", {1.0, 1.0}}}; return d; }},
+    {"UnknownTestSigmoidKey", "/controller/adaptation/sigmoid/K", "does not apply to sigmoid kind 'test_scaled_tanh'",
+     [] { json d = oscillator("fpt"); d["controller"]["adaptation"] = {{"kind", "sgfpt"}, {"sigmoid", {{"kind", "test_scaled_tanh"}, {"K", 0.5}}}}; return d; }},
+    {"MisspeltTestSigmoidKey", "/controller/adaptation/sigmoid/cc", "unknown key 'cc'; expected one of kind, c, D",
+     [] { json d = oscillator("fpt"); d["controller"]["adaptation"] = {{"kind", "sgfpt"}, {"sigmoid", {{"kind", "test_scaled_tanh"}, {"cc", 0.5}}}}; return d; }},
+    {"TestSigmoidParameterOutOfRange", "/controller/adaptation/sigmoid/c", "in (0, 1)",
+     [] { json d = oscillator("fpt"); d["controller"]["adaptation"] = {{"kind", "sgfpt"}, {"sigmoid", {{"kind", "test_scaled_tanh"}, {"c", 1.5}}}}; return d; }},
+    {"TestSigmoidKeyOnABuiltin", "/controller/adaptation/sigmoid/c", "does not apply to sigmoid kind 'atanh_tanh'",
+     [] { json d = oscillator("fpt"); d["controller"]["adaptation"] = {{"kind", "sgfpt"}, {"sigmoid", {{"kind", "atanh_tanh"}, {"c", 0.5}}}}; return d; }},
+    {"UnknownSigmoidKind", "/controller/adaptation/sigmoid/kind", "expected one of atanh_tanh, tanh_generated, stretched, generated, test_scaled_tanh",
+     [] { json d = oscillator("fpt"); d["controller"]["adaptation"] = {{"kind", "sgfpt"}, {"sigmoid", {{"kind", "scaled"}}}}; return d; }},
+    {"TestMembershipWidthOutOfRange", "/controller/model/fuzzy/sin/width", "> 0",
+     [] { json d = pendulum(); d["controller"]["model"]["fuzzy"]["sin"] = {{"membership", "test_cosine"}, {"width", -1.0}}; return d; }},
+    {"TestMembershipKeyOnTriangle", "/controller/model/fuzzy/sin/width", "'width' applies only to membership 'test_cosine', not 'triangle'",
+     [] { json d = pendulum(); d["controller"]["model"]["fuzzy"]["sin"] = {{"membership", "triangle"}, {"width", 1.0}}; return d; }},
+    {"SigmaOnTheTestMembership", "/controller/model/fuzzy/cos/sigma", "'sigma' applies only to membership 'gaussian', not 'test_cosine'",
+     [] { json d = pendulum(); d["controller"]["model"]["fuzzy"]["cos"] = {{"membership", "test_cosine"}, {"sigma", 1.0}}; return d; }},
+    {"UnknownTestMembershipKey", "/controller/model/fuzzy/sin/widht", "did you mean 'width'?",
+     [] { json d = pendulum(); d["controller"]["model"]["fuzzy"]["sin"] = {{"membership", "test_cosine"}, {"widht", 1.0}}; return d; }},
 };
 
 class BadExtension : public Extension, public ::testing::WithParamInterface<BadCase> {};
@@ -243,6 +419,26 @@ TEST_F(Extension, PlainSgfptDoesNotKnowTheTestKinds) {
   const std::string err = cli_test::slurp(dir_ / "err.txt");
   EXPECT_NE(err.find("/plant/kind"), std::string::npos) << err;
   EXPECT_NE(err.find("unknown plant kind 'test_oscillator'"), std::string::npos) << err;
+}
+
+TEST_F(Extension, PlainSgfptDoesNotKnowTheTestSigmoidOrMembership) {
+  json d = pendulum();
+  d["controller"]["adaptation"]["sigmoid"] = scaled_tanh();
+  d["controller"]["model"]["fuzzy"]["sin"] = {{"membership", "test_cosine"}};
+  const fs::path file = write("d.json", d.dump());
+  const std::string cmd = "timeout 60 " + cli_test::quoted(SGFPT_PLAIN_EXE) + " run " +
+                          cli_test::quoted(file) + " --out " + cli_test::quoted(dir_ / "out") +
+                          " 2> " + cli_test::quoted(dir_ / "err.txt");
+  const int raw = std::system(cmd.c_str());
+  ASSERT_TRUE(WIFEXITED(raw));
+  EXPECT_EQ(WEXITSTATUS(raw), 2);
+  const std::string err = cli_test::slurp(dir_ / "err.txt");
+  EXPECT_NE(err.find("/controller/adaptation/sigmoid/kind"), std::string::npos) << err;
+  EXPECT_NE(err.find("unknown sigmoid kind 'test_scaled_tanh'; expected one of atanh_tanh, "
+                     "tanh_generated, stretched, generated"), std::string::npos) << err;
+  EXPECT_NE(err.find("/controller/model/fuzzy/sin/membership"), std::string::npos) << err;
+  EXPECT_NE(err.find("unknown membership 'test_cosine'; expected one of triangle, gaussian"),
+            std::string::npos) << err;
 }
 
 }  // namespace
