@@ -1,5 +1,8 @@
 // Fixed points of the sigmoid generators: the paper's Fig. 1 facts and SPEC 4.2's values.
 #include <cmath>
+#include <stdexcept>
+#include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -77,4 +80,27 @@ TEST(Sigmoid, TanhGeneratedReportsDomainError) {
   EXPECT_FALSE(ok);
   F(0.0, ok);
   EXPECT_TRUE(ok);
+}
+
+TEST(SigmoidRegistry, TheBuiltinsInTheirFixedOrder) {
+  EXPECT_EQ(sigmoid_names(), (std::vector<std::string>{"atanh_tanh", "tanh_generated",
+                                                       "stretched", "generated"}));
+  EXPECT_THROW(register_sigmoid<AtanhTanh>(), std::logic_error);  // a second atanh_tanh
+}
+
+TEST(SigmoidRegistry, AKindWithAnotherKindsParamsOrUnknownIsRefused) {
+  SigmoidConfig c;
+  c.params = AnyParams::of(TanhGeneratedParams{});  // kind stays atanh_tanh
+  EXPECT_THROW(Sigmoid{c}, std::logic_error);
+  c.kind = "no_such_kind";
+  EXPECT_THROW(Sigmoid{c}, std::invalid_argument);
+}
+
+TEST(SigmoidRegistry, GeneratedWithTanhIsTanhGeneratedByDefault) {
+  // The two kinds' defaults (K = 0.5, D = 0.6, paper Fig. 1) describe the same F.
+  const auto a = contractive_fixed_point(Sigmoid(SigmoidConfig::of<TanhGenerated>()));
+  const auto b = contractive_fixed_point(Sigmoid(SigmoidConfig::of<Generated>()));
+  ASSERT_TRUE(a && b);
+  EXPECT_EQ(a->x, b->x);
+  EXPECT_EQ(a->slope, b->slope);
 }

@@ -1,6 +1,8 @@
 // The fuzzy approximators μs, μc (SPEC 5.1).
 #include <cmath>
 #include <numbers>
+#include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -94,4 +96,17 @@ TEST(FuzzyGaussian, DefaultSigmaIsHalfTheNodeSpacing) {
   const FuzzyApproximator mu(p, sine);
   const double h = 2 * std::numbers::pi / 8;
   EXPECT_NEAR(mu.membership(4, h / 2), std::exp(-0.5), 1e-15);  // one sigma from the node
+}
+
+TEST(MembershipRegistry, TheBuiltinsAndTheGaussianDefault) {
+  EXPECT_EQ(membership_names(), (std::vector<std::string>{"triangle", "gaussian"}));
+  MembershipConfig m = MembershipConfig::of<GaussianMembership>();
+  EXPECT_EQ(resolve_membership(m, 0.8), "");
+  EXPECT_EQ(m.as<GaussianParams>().sigma, 0.4);  // half the node spacing
+  MembershipConfig given = MembershipConfig::of<GaussianMembership>({.sigma = 0.3});
+  resolve_membership(given, 0.8);
+  EXPECT_EQ(given.as<GaussianParams>().sigma, 0.3);  // a given sigma is kept
+  MembershipConfig zero = MembershipConfig::of<GaussianMembership>();
+  EXPECT_NE(resolve_membership(zero, 0.0).find("the default sigma (half the node spacing)"),
+            std::string::npos);
 }

@@ -86,7 +86,9 @@ bool read_registered(const Object& o, std::string_view key, const std::vector<st
                      std::string_view what, std::string& name) {
   std::size_t index = static_cast<std::size_t>(
       std::find(names.begin(), names.end(), name) - names.begin());
-  if (!o.choice(key, views(names), what, index, false)) return false;
+  // Absent and the default not registered (a hand-made base config): required after all.
+  const bool known = index < names.size();
+  if (!o.choice(key, views(names), what, index, !known)) return false;
   name = names[index];
   return true;
 }

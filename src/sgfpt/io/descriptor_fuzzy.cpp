@@ -43,8 +43,10 @@ void read_partition(const Object& o, FuzzyPartition& p) {
   const std::vector<std::string_view> name_views(names.begin(), names.end());
   auto index = static_cast<std::size_t>(
       std::find(names.begin(), names.end(), p.membership.kind) - names.begin());
-  const bool membership_ok = o.choice("membership", name_views, "membership", index, false);
-  if (membership_ok && index < names.size()) p.membership.kind = names[index];
+  // Absent and the default not registered (a hand-made base config): required after all.
+  const bool membership_ok =
+      o.choice("membership", name_views, "membership", index, index >= names.size());
+  if (membership_ok) p.membership.kind = names[index];
   // At most 1e5 rules: a partition is built per simulation, so the bound keeps that cheap.
   const bool rules_ok = o.integer("rules", p.rules, Range{2.0, 100000.0});
   bool range_ok = o.pair("range", p.range);
