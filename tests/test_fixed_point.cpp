@@ -1,5 +1,8 @@
 // Fixed points of the sigmoid generators: the paper's Fig. 1 facts and SPEC 4.2's values.
 #include <cmath>
+#include <stdexcept>
+#include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -8,18 +11,9 @@
 using namespace sgfpt;
 
 namespace {
-SigmoidConfig atanh_tanh(double D) {
-  SigmoidConfig c;
-  c.kind = SigmoidKind::atanh_tanh;
-  c.D = D;
-  return c;
-}
+SigmoidConfig atanh_tanh(double D) { return SigmoidConfig::of<AtanhTanh>({.D = D}); }
 SigmoidConfig tanh_generated(double K, double D) {
-  SigmoidConfig c;
-  c.kind = SigmoidKind::tanh_generated;
-  c.K = K;
-  c.D = D;
-  return c;
+  return SigmoidConfig::of<TanhGenerated>({.K = K, .D = D});
 }
 }  // namespace
 
@@ -36,7 +30,7 @@ TEST(FixedPoint, AtanhTanhMatchesSpecValues) {  // SPEC 4.2: x* ≈ 0.259456, F'
 TEST(FixedPoint, TanhGeneratedHasTwoFixedPointsAsInFig1) {  // paper Fig. 1, K = 0.5, D = 0.6
   const Sigmoid F(tanh_generated(0.5, 0.6));
   double lo = 0, hi = 0;
-  fixed_point_scan_range(F.config(), lo, hi);
+  fixed_point_scan_range(tanh_generated(0.5, 0.6), lo, hi);
   const auto all = fixed_points(F, lo, hi);
   ASSERT_EQ(all.size(), 2u);
   EXPECT_GT(std::fabs(all[0].slope), 1.0);  // the repelling one
@@ -66,9 +60,7 @@ TEST(FixedPoint, DerivativeMatchesCentralDifference) {
 
 TEST(FixedPoint, StretchedFixedPointOfALinearisedCase) {
   // F(x) = B tanh(a (x + b)) + K with tiny B: x* ≈ K + B tanh(a (K + b)).
-  SigmoidConfig c;
-  c.kind = SigmoidKind::stretched;
-  c.B = 1e-3; c.a = 1.0; c.b = 0.5; c.K = 0.2;
+  const SigmoidConfig c = SigmoidConfig::of<Stretched>({.B = 1e-3, .a = 1.0, .b = 0.5, .K = 0.2});
   const auto p = contractive_fixed_point(Sigmoid(c));
   ASSERT_TRUE(p.has_value());
   EXPECT_NEAR(p->x, 0.2 + 1e-3 * std::tanh(0.7), 1e-6);
@@ -77,9 +69,7 @@ TEST(FixedPoint, StretchedFixedPointOfALinearisedCase) {
 TEST(FixedPoint, NoContractiveFixedPointWhenSlopeEverywhereAboveOne) {
   // F(x) = −3 tanh(2 (x + 0.1)) decreases, so F(x) = x has one root, near x ≈ −0.086, where
   // F' = −6 sech²(0.03) ≈ −6: not contractive.
-  SigmoidConfig c;
-  c.kind = SigmoidKind::stretched;
-  c.B = -3.0; c.a = 2.0; c.b = 0.1; c.K = 0.0;
+  const SigmoidConfig c = SigmoidConfig::of<Stretched>({.B = -3.0, .a = 2.0, .b = 0.1, .K = 0.0});
   EXPECT_FALSE(contractive_fixed_point(Sigmoid(c)).has_value());
 }
 
@@ -90,4 +80,27 @@ TEST(Sigmoid, TanhGeneratedReportsDomainError) {
   EXPECT_FALSE(ok);
   F(0.0, ok);
   EXPECT_TRUE(ok);
+}
+
+TEST(SigmoidRegistry, TheBuiltinsInTheirFixedOrder) {
+  EXPECT_EQ(sigmoid_names(), (std::vector<std::string>{"atanh_tanh", "tanh_generated",
+                                                       "stretched", "generated"}));
+  EXPECT_THROW(register_sigmoid<AtanhTanh>(), std::logic_error);  // a second atanh_tanh
+}
+
+TEST(SigmoidRegistry, AKindWithAnotherKindsParamsOrUnknownIsRefused) {
+  SigmoidConfig c;
+  c.params = AnyParams::of(TanhGeneratedParams{});  // kind stays atanh_tanh
+  EXPECT_THROW(Sigmoid{c}, std::logic_error);
+  c.kind = "no_such_kind";
+  EXPECT_THROW(Sigmoid{c}, std::invalid_argument);
+}
+
+TEST(SigmoidRegistry, GeneratedWithTanhIsTanhGeneratedByDefault) {
+  // The two kinds' defaults (K = 0.5, D = 0.6, paper Fig. 1) describe the same F.
+  const auto a = contractive_fixed_point(Sigmoid(SigmoidConfig::of<TanhGenerated>()));
+  const auto b = contractive_fixed_point(Sigmoid(SigmoidConfig::of<Generated>()));
+  ASSERT_TRUE(a && b);
+  EXPECT_EQ(a->x, b->x);
+  EXPECT_EQ(a->slope, b->slope);
 }

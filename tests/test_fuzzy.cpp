@@ -1,6 +1,8 @@
 // The fuzzy approximators μs, μc (SPEC 5.1).
 #include <cmath>
 #include <numbers>
+#include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -9,9 +11,16 @@
 using namespace sgfpt;
 
 namespace {
+// The built-in memberships, by enumerator.
+enum class Membership { triangle, gaussian };
+MembershipConfig config_of(Membership m) {
+  return m == Membership::triangle ? MembershipConfig(MembershipConfig::of<TriangleMembership>())
+                                   : MembershipConfig(MembershipConfig::of<GaussianMembership>());
+}
+
 FuzzyPartition partition(Membership m, int rules) {
   FuzzyPartition p;
-  p.membership = m;
+  p.membership = config_of(m);
   p.rules = rules;
   p.range = {-std::numbers::pi, std::numbers::pi};
   return p;
@@ -69,7 +78,7 @@ TEST(FuzzyTriangle, InputsOutsideTheRangeAreClamped) {
 
 TEST(FuzzyGaussian, WeightedAverageOfTheConsequents) {
   FuzzyPartition p = partition(Membership::gaussian, 5);
-  p.sigma = 0.7;
+  p.membership = MembershipConfig::of<GaussianMembership>({.sigma = 0.7});
   const FuzzyApproximator mu(p, sine);
   const double x = 0.4;
   double num = 0, den = 0;
@@ -87,4 +96,17 @@ TEST(FuzzyGaussian, DefaultSigmaIsHalfTheNodeSpacing) {
   const FuzzyApproximator mu(p, sine);
   const double h = 2 * std::numbers::pi / 8;
   EXPECT_NEAR(mu.membership(4, h / 2), std::exp(-0.5), 1e-15);  // one sigma from the node
+}
+
+TEST(MembershipRegistry, TheBuiltinsAndTheGaussianDefault) {
+  EXPECT_EQ(membership_names(), (std::vector<std::string>{"triangle", "gaussian"}));
+  MembershipConfig m = MembershipConfig::of<GaussianMembership>();
+  EXPECT_EQ(resolve_membership(m, 0.8), "");
+  EXPECT_EQ(m.as<GaussianParams>().sigma, 0.4);  // half the node spacing
+  MembershipConfig given = MembershipConfig::of<GaussianMembership>({.sigma = 0.3});
+  resolve_membership(given, 0.8);
+  EXPECT_EQ(given.as<GaussianParams>().sigma, 0.3);  // a given sigma is kept
+  MembershipConfig zero = MembershipConfig::of<GaussianMembership>();
+  EXPECT_NE(resolve_membership(zero, 0.0).find("the default sigma (half the node spacing)"),
+            std::string::npos);
 }

@@ -124,7 +124,7 @@ TEST(IntegratorRegistry, ListsTheBuiltInsInTheirOrder) {
 }
 
 TEST(IntegratorRegistry, EveryBuiltInAdvancesTheOscillatorWithItsDefaults) {
-  for (const std::string& name : {"euler", "semi_implicit_euler", "rk4", "cvode", "arkode"}) {
+  for (const char* name : {"euler", "semi_implicit_euler", "rk4", "cvode", "arkode"}) {
     SCOPED_TRACE(name);
     const IntegratorEntry* e = find_integrator(name);
     ASSERT_NE(e, nullptr);

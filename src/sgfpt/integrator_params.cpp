@@ -9,7 +9,7 @@ namespace sgfpt {
 
 void CvodeParams::fields(FieldVisitor& v) {
   std::size_t m = static_cast<std::size_t>(method);
-  v.named_choice("method", m, kCvodeMethodNames, "CVODE method");
+  v.choice("method", m, kCvodeMethodNames, "CVODE method");
   method = static_cast<Method>(m);
   v.number("rtol", rtol, positive);
   v.number("atol", atol, positive);

@@ -40,26 +40,28 @@ class FieldVisitor {
  public:
   virtual ~FieldVisitor() = default;
   virtual void number(std::string_view key, double& value, const Range& range = any_finite) = 0;
+  // A number the descriptor must give (no default); the member initialiser is the library's.
+  virtual void required_number(std::string_view key, double& value,
+                               const Range& range = any_finite) {
+    number(key, value, range);
+  }
   virtual void integer(std::string_view key, long& value, const Range& range = any_finite) = 0;
-  // One of `names`, stored as its index.
+  // One of `names`, stored as its index; `what` names the field in messages (default: key).
   virtual void choice(std::string_view key, std::size_t& index,
-                      std::span<const std::string_view> names) = 0;
+                      std::span<const std::string_view> names, std::string_view what) = 0;
+  void choice(std::string_view key, std::size_t& index, std::span<const std::string_view> names) {
+    choice(key, index, names, key);
+  }
   virtual void text(std::string_view key, std::string& value) = 0;
   // A check across fields failed (after they were visited): the reader reports `message` at
   // `key`, a writer ignores it.
   virtual void invalid(std::string_view key, std::string message) = 0;
 
-  // Integrators (sgfpt/integrator_params.hpp) need two more; the defaults keep other visitors
-  // unchanged. A number that may be absent: a reader sets `given` when the key is present, a
+  // A number that may be absent: a reader sets `given` when the key is present, a
   // writer omits the value when not given.
   virtual void optional_number(std::string_view key, double& value, bool& given,
                                const Range& range = any_finite) {
     if (given) number(key, value, range);
-  }
-  // choice() naming the field `what` in messages ("unknown CVODE method 'x'").
-  virtual void named_choice(std::string_view key, std::size_t& index,
-                            std::span<const std::string_view> names, std::string_view /*what*/) {
-    choice(key, index, names);
   }
 };
 

@@ -1,6 +1,6 @@
-# Extension points (docs/extending.md): each ext_*.cpp adds one kind (a plant, a law) in one
-# file with one registration line. `sgfpt_extended` is the sgfpt command with them linked in:
-# the CLI's own objects plus those files, nothing else edited. test_extension runs it end to end.
+# Extension points (docs/extending.md): each ext_*.cpp adds one kind (a plant, a law, a sigmoid,
+# a membership, an integrator) in one file with one registration line. `sgfpt_extended` is the
+# sgfpt command with them linked in: the CLI's own objects plus those files, nothing else edited. test_extension runs it end to end.
 file(GLOB SGFPT_EXTENSION_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/ext_*.cpp)
 add_executable(sgfpt_extended ${SGFPT_EXTENSION_SOURCES})
 target_link_libraries(sgfpt_extended PRIVATE sgfpt_cli sgfpt_warnings)

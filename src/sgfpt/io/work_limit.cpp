@@ -26,7 +26,8 @@ class IntegerField final : public FieldVisitor {
   void integer(std::string_view k, long& v, const Range&) override {
     if (k == key_) value = v;
   }
-  void choice(std::string_view, std::size_t&, std::span<const std::string_view>) override {}
+  void choice(std::string_view, std::size_t&, std::span<const std::string_view>,
+              std::string_view) override {}
   void text(std::string_view, std::string&) override {}
   void invalid(std::string_view, std::string) override {}
 
