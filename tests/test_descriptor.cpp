@@ -201,66 +201,18 @@ TEST(Descriptor, InitialStateResolvesToTheNominalAtZero) {
   EXPECT_EQ(c.initial_qdot, (std::vector<double>{0.0, 0.0}));
 }
 
-// Field-by-field equality of two configs.
+// Equality of two configs by their operator== (every field), section by section so that a
+// failure names the section.
 void expect_same(const ExperimentConfig& a, const ExperimentConfig& b) {
-  EXPECT_EQ(a.name, b.name);
-  EXPECT_EQ(a.description, b.description);
-  EXPECT_EQ(a.duration, b.duration);
-  EXPECT_EQ(a.plant.as<PlantParams>().m, b.plant.as<PlantParams>().m);
-  EXPECT_EQ(a.plant.as<PlantParams>().L, b.plant.as<PlantParams>().L);
-  EXPECT_EQ(a.plant.as<PlantParams>().g, b.plant.as<PlantParams>().g);
-  for (std::size_t j = 0; j < 2; ++j) {
-    EXPECT_EQ(a.trajectory[j].offset, b.trajectory[j].offset);
-    ASSERT_EQ(a.trajectory[j].terms.size(), b.trajectory[j].terms.size());
-    for (std::size_t i = 0; i < a.trajectory[j].terms.size(); ++i) {
-      EXPECT_EQ(a.trajectory[j].terms[i].amplitude, b.trajectory[j].terms[i].amplitude);
-      EXPECT_EQ(a.trajectory[j].terms[i].omega, b.trajectory[j].terms[i].omega);
-      EXPECT_EQ(a.trajectory[j].terms[i].phase, b.trajectory[j].terms[i].phase);
-    }
-  }
-  EXPECT_EQ(a.initial_q, b.initial_q);
-  EXPECT_EQ(a.initial_qdot, b.initial_qdot);
-  EXPECT_EQ(a.lambda, b.lambda);
-  const ControllerConfig &x = a.controller, &y = b.controller;
-  EXPECT_EQ(x.period, y.period);
-  EXPECT_EQ(x.response, y.response);
-  EXPECT_EQ(x.model.kind, y.model.kind);
-  EXPECT_EQ(x.model.m, y.model.m);
-  EXPECT_EQ(x.model.L, y.model.L);
-  EXPECT_EQ(x.model.g, y.model.g);
-  EXPECT_EQ(x.model.h_const, y.model.h_const);
-  const std::pair<const FuzzyPartition*, const FuzzyPartition*> partitions[] = {
-      {&x.model.fuzzy_sin, &y.model.fuzzy_sin}, {&x.model.fuzzy_cos, &y.model.fuzzy_cos}};
-  for (const auto& [p, q] : partitions) {
-    EXPECT_EQ(p->membership, q->membership);
-    EXPECT_EQ(p->rules, q->rules);
-    EXPECT_EQ(p->range, q->range);
-  }
-  const AdaptationConfig &u = x.adaptation, &v = y.adaptation;
-  EXPECT_EQ(u.kind, v.kind);
-  EXPECT_EQ(u.mode, v.mode);
-  EXPECT_EQ(u.A, v.A);
-  EXPECT_EQ(u.threshold, v.threshold);
-  EXPECT_EQ(u.sigmoid, v.sigmoid);
-  EXPECT_EQ(u.scaling, v.scaling);
-  EXPECT_EQ(u.rfpt_K, v.rfpt_K);
-  EXPECT_EQ(u.rfpt_B, v.rfpt_B);
-  EXPECT_EQ(u.rfpt_A, v.rfpt_A);
-  EXPECT_EQ(u.tuner.kind, v.tuner.kind);
-  EXPECT_EQ(u.tuner.beta, v.tuner.beta);
-  EXPECT_EQ(u.tuner.decrease, v.tuner.decrease);
-  EXPECT_EQ(u.tuner.increase, v.tuner.increase);
-  EXPECT_EQ(u.tuner.alpha_min, v.tuner.alpha_min);
-  EXPECT_EQ(u.tuner.alpha_max, v.tuner.alpha_max);
-  ASSERT_EQ(u.fixed_point.has_value(), v.fixed_point.has_value());
-  if (u.fixed_point) {
-    EXPECT_EQ(u.fixed_point->sigmoid, v.fixed_point->sigmoid);
-    EXPECT_EQ(u.fixed_point->x, v.fixed_point->x);
-  }
-  EXPECT_EQ(a.integrator.kind, b.integrator.kind);
-  EXPECT_EQ(a.integrator.params, b.integrator.params);  // every field (operator==)
-  EXPECT_EQ(a.metrics_from, b.metrics_from);
-  EXPECT_EQ(a.output_every, b.output_every);
+  EXPECT_TRUE(a.plant == b.plant);
+  EXPECT_TRUE(a.trajectory == b.trajectory);
+  EXPECT_TRUE(a.controller.model == b.controller.model);
+  EXPECT_TRUE(a.controller.adaptation.sigmoid == b.controller.adaptation.sigmoid);
+  EXPECT_TRUE(a.controller.adaptation.tuner == b.controller.adaptation.tuner);
+  EXPECT_TRUE(a.controller.adaptation == b.controller.adaptation);
+  EXPECT_TRUE(a.controller == b.controller);
+  EXPECT_TRUE(a.integrator == b.integrator);
+  EXPECT_TRUE(a == b);
 }
 
 std::vector<json> round_trip_descriptors() {
@@ -297,6 +249,25 @@ std::vector<json> round_trip_descriptors() {
                             {"step", 1e-3 / 3}});  // fixed step, a table without an embedding
   out.push_back(j);
   return out;
+}
+
+// The comparison above sees a change in any kind's parameters (not only in the kind's name).
+TEST(Descriptor, ConfigEqualitySeesAChangeInEveryKindsParameters) {
+  const ExperimentConfig c = parse_descriptor(base_descriptor());
+  const std::pair<const char*, json> changes[] = {
+      {"/plant/m", 0.51},
+      {"/controller/adaptation/sigmoid", {{"kind", "atanh_tanh"}, {"D", 0.31}}},
+      {"/controller/model/fuzzy/cos", {{"membership", "gaussian"}, {"sigma", 0.3}}},
+      {"/integrator", {{"kind", "euler"}, {"step", 5e-5}}},
+      {"/controller/adaptation/tuner/beta", 0.8}};
+  for (const auto& [pointer, value] : changes) {
+    SCOPED_TRACE(pointer);
+    json changed = base_descriptor();
+    set_at(changed, pointer, value);
+    const ExperimentConfig d = parse_descriptor(changed);
+    EXPECT_FALSE(d == c);
+    EXPECT_TRUE(d == parse_descriptor(changed));
+  }
 }
 
 TEST(Descriptor, RoundTripThroughTheResolvedDescriptor) {
