@@ -91,6 +91,24 @@ TEST(FuzzyGaussian, WeightedAverageOfTheConsequents) {
   EXPECT_NEAR(mu(x), num / den, 1e-15);
 }
 
+// A built-in membership is recognised by its name, not by its Params type (a registered one
+// may reuse GaussianParams); a name with another kind's parameters is refused, not evaluated.
+TEST(FuzzyMembership, ANameWithAnotherKindsParametersIsRefused) {
+  FuzzyPartition p = partition(Membership::gaussian, 5);
+  p.membership.params = AnyParams::of(TriangleParams{});  // "gaussian" with a triangle's
+  EXPECT_THROW(FuzzyApproximator(p, sine), std::logic_error);
+  p.membership = MembershipConfig::of<TriangleMembership>();
+  p.membership.params = AnyParams::of(GaussianParams{.sigma = 0.7});  // "triangle", gaussian's
+  EXPECT_THROW(FuzzyApproximator(p, sine), std::logic_error);
+}
+
+// A hand-made partition whose default sigma cannot be resolved is refused (it was NaN).
+TEST(FuzzyMembership, AnUnresolvableSigmaIsRefused) {
+  FuzzyPartition p = partition(Membership::gaussian, 5);
+  p.range = {0.0, 0.0};  // node spacing 0: sigma = 0
+  EXPECT_THROW(FuzzyApproximator(p, sine), std::invalid_argument);
+}
+
 TEST(FuzzyGaussian, DefaultSigmaIsHalfTheNodeSpacing) {
   FuzzyPartition p = partition(Membership::gaussian, 9);
   const FuzzyApproximator mu(p, sine);

@@ -18,8 +18,10 @@ struct Registered {
 struct Table {
   std::deque<Registered> entries;  // a deque: find()'s pointers stay valid as it grows
   std::mutex mutex;
-  bool registering_builtins = false;
 };
+
+// Set while this thread registers the built-ins (reset by a guard, also when one throws).
+thread_local bool t_registering_builtins = false;
 
 Table& table() {
   static Table t;
@@ -27,14 +29,16 @@ Table& table() {
 }
 
 // The built-ins are registered on first use, not by static initialisers, so that a static
-// library's registrations are never dropped by the linker; an extension's registration (a
-// static initialiser) may come first, so entries remember which they are.
+// library's registrations are never dropped by the linker. An extension's registration (a
+// static initialiser) loads them first, so a built-in's name is never taken by an extension.
 void ensure_builtins() {
   static std::once_flag once;
   std::call_once(once, [] {
-    { std::lock_guard lock(table().mutex); table().registering_builtins = true; }
+    struct Guard {
+      Guard() { t_registering_builtins = true; }
+      ~Guard() { t_registering_builtins = false; }
+    } guard;
     register_integrator_builtins();
-    { std::lock_guard lock(table().mutex); table().registering_builtins = false; }
   });
 }
 
@@ -45,12 +49,13 @@ void integrator_detail::wrong_params(std::string_view kind) {
 }
 
 bool register_integrator(IntegratorEntry e) {
+  if (!t_registering_builtins) ensure_builtins();
   Table& t = table();
   std::lock_guard lock(t.mutex);
   for (const Registered& r : t.entries)
     if (r.entry.name == e.name)
       throw std::logic_error("an integrator named '" + e.name + "' is already registered");
-  t.entries.push_back({std::move(e), t.registering_builtins});
+  t.entries.push_back({std::move(e), t_registering_builtins});
   return true;
 }
 

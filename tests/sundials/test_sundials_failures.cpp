@@ -54,6 +54,7 @@ void expect_too_much_work(Integrator& integrator, const std::string& flag) {
 TEST(SundialsFailures, CvodeMaxStepsIsTooMuchWork) {
   KnownSolution system;
   CvodeIntegrator::Settings s;
+  s.method = CvodeIntegrator::Settings::Method::bdf;  // BDF/Newton here, Adams elsewhere
   s.max_steps = 5;
   CvodeIntegrator cvode(system, s);
   expect_too_much_work(cvode, "CV_TOO_MUCH_WORK");
@@ -70,6 +71,7 @@ TEST(SundialsFailures, ArkodeMaxStepsIsTooMuchWork) {
 TEST(SundialsFailures, ImpossibleToleranceIsTooMuchAccuracy) {
   KnownSolution system;
   CvodeIntegrator::Settings s;
+  s.method = CvodeIntegrator::Settings::Method::bdf;
   s.rtol = 1e-20;
   s.atol = {1e-30};
   CvodeIntegrator cvode(system, s);
@@ -109,7 +111,9 @@ void expect_rhs_failure(const typename Integrator::Settings& s, const std::strin
 }
 
 TEST(SundialsFailures, RefusedRhsIsRhsFailure) {
-  expect_rhs_failure<CvodeIntegrator>({}, "CV_");
+  CvodeIntegrator::Settings bdf;  // Newton with difference-quotient Jacobians
+  bdf.method = CvodeIntegrator::Settings::Method::bdf;
+  expect_rhs_failure<CvodeIntegrator>(bdf, "CV_");
   CvodeIntegrator::Settings adams;
   adams.method = CvodeIntegrator::Settings::Method::adams;
   expect_rhs_failure<CvodeIntegrator>(adams, "CV_");
@@ -120,10 +124,16 @@ TEST(SundialsFailures, ExceptionFromRhsPassesThroughUnchanged) {
   Fragile system;
   system.throw_after = 0.5;
   CvodeIntegrator cvode(system, {});
+  CvodeIntegrator::Settings bdf;
+  bdf.method = CvodeIntegrator::Settings::Method::bdf;
+  CvodeIntegrator cvode_bdf(system, bdf);
   ArkodeIntegrator arkode(system, {});
   double y = 1.0;
   cvode.reset(0.0, &y);
   EXPECT_THROW(cvode.advance_to(1.0, &y), std::domain_error);
+  y = 1.0;
+  cvode_bdf.reset(0.0, &y);
+  EXPECT_THROW(cvode_bdf.advance_to(1.0, &y), std::domain_error);
   y = 1.0;
   arkode.reset(0.0, &y);
   EXPECT_THROW(arkode.advance_to(1.0, &y), std::domain_error);

@@ -130,7 +130,9 @@ struct Reader {
       }
       r = *v;
       const json kind = r.value("kind", json());
-      if (kind.is_string() && (is_fixed_kind(kind.get<std::string>()) || r.contains("step"))) {
+      const bool sundials = kind == "cvode" || kind == "arkode";
+      if (kind.is_string() && (is_fixed_kind(kind.get<std::string>()) || r.contains("step") ||
+                               (!sundials && find_integrator(kind.get<std::string>())))) {
         add(r.contains("step") ? "/reference/step" : "/reference/kind",
             "the reference must be an adaptive SUNDIALS integrator (cvode, or arkode without a "
             "fixed step): it is checked by tightening its rtol 100x");
@@ -198,7 +200,11 @@ struct Reader {
     {
       const std::string k = kind.get<std::string>();
       const bool fixed = is_fixed_kind(k), adaptive = k == "cvode";
-      if ((fixed && !has_steps) || (adaptive && !has_rtols) ||
+      if (!fixed && k != "cvode" && k != "arkode") {
+        // A registered adaptive kind: the study's rtol ladder is SUNDIALS' rtol.
+        add(ptr + "/kind", "integrator '" + k + "' is adaptive; an accuracy study's candidates "
+                           "are fixed-step kinds, cvode and arkode");
+      } else if ((fixed && !has_steps) || (adaptive && !has_rtols) ||
           (k == "arkode" && has_steps == has_rtols)) {
         add(ptr, "integrator '" + k + "' needs " +
                      (fixed ? std::string("a ladder \"steps\"")

@@ -33,10 +33,13 @@ class FuzzyApproximator {
     hi_ = p.range[1];
     h_ = (p.range[1] - p.range[0]) / (p.rules - 1);
     MembershipConfig m = p.membership;
-    resolve_membership(m, h_);  // gaussian: sigma = h / 2 unless given
-    if (m.params.get<TriangleParams>()) {
+    // gaussian: sigma = h / 2 unless given. The descriptor has checked it; a hand-made
+    // partition that cannot be resolved is refused here instead of evaluating to NaN.
+    if (const std::string why = resolve_membership(m, h_); !why.empty())
+      throw std::invalid_argument(why);
+    if (params_if<TriangleMembership>(m)) {
       kind_ = Kind::triangle;
-    } else if (const GaussianParams* g = m.params.get<GaussianParams>()) {
+    } else if (const GaussianParams* g = params_if<GaussianMembership>(m)) {
       kind_ = Kind::gaussian;
       sigma_ = g->sigma;
       two_sigma2_ = 2.0 * sigma_ * sigma_;

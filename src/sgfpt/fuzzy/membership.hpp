@@ -13,6 +13,7 @@
 #include <charconv>
 #include <cmath>
 #include <functional>
+#include <stdexcept>
 #include <string>
 #include <string_view>
 #include <utility>
@@ -82,7 +83,9 @@ bool register_membership() {
   };
   e.resolve = [](AnyParams& a, double spacing) -> std::string {
     P* p = a.get<P>();
-    if (p == nullptr) return "the parameters of membership '" + std::string(M::name) + "' are not its Params";
+    if (p == nullptr)
+      throw std::logic_error("the parameters of membership '" + std::string(M::name) +
+                             "' are not its Params");
     if constexpr (requires(P& q) { M::resolve(q, spacing); }) return M::resolve(*p, spacing);
     else return "";
   };
@@ -90,8 +93,19 @@ bool register_membership() {
 }
 
 // `m` with its partition-dependent defaults filled in for node spacing `spacing`; "" or why
-// they are unusable. Throws std::invalid_argument for an unregistered membership.
+// they are unusable. Throws std::invalid_argument for an unregistered membership and
+// std::logic_error when the parameters are not the membership's Params.
 std::string resolve_membership(MembershipConfig& m, double spacing);
+
+// The parameters of `m` when it is the membership M, recognised by its name (a registered
+// membership may reuse a built-in's Params type); nullptr when it is another one. Throws
+// std::logic_error when the name is M's but the parameters are not M's Params.
+template <class M>
+const typename M::Params* params_if(const MembershipConfig& m) {
+  if (m.kind != M::name) return nullptr;
+  if (const auto* p = m.params.template get<typename M::Params>()) return p;
+  throw std::logic_error("the parameters of membership '" + m.kind + "' are not its Params");
+}
 
 // Registers the built-in memberships (builtins.cpp); called before the registry's first use.
 void register_builtin_memberships();

@@ -34,16 +34,16 @@ Rules rules_of(const FuzzyPartition& p, double (*f)(double)) {
   const double h = (p.range[1] - p.range[0]) / (p.rules - 1);
   MembershipConfig m = p.membership;
   resolve_membership(m, h);  // gaussian: sigma = h / 2 unless given
-  Rules r{mu.nodes(), mu.consequents(), h, 0.0, m.params.get<TriangleParams>() != nullptr};
-  if (const GaussianParams* g = m.params.get<GaussianParams>()) r.sigma = g->sigma;
+  Rules r{mu.nodes(), mu.consequents(), h, 0.0, params_if<TriangleMembership>(m) != nullptr};
+  if (const GaussianParams* g = params_if<GaussianMembership>(m)) r.sigma = g->sigma;
   return r;
 }
 
 }  // namespace
 
 bool exportable(const FuzzyPartition& p) {
-  return !p.system && (p.membership.params.get<TriangleParams>() != nullptr ||
-                       p.membership.params.get<GaussianParams>() != nullptr);
+  return !p.system && (params_if<TriangleMembership>(p.membership) != nullptr ||
+                       params_if<GaussianMembership>(p.membership) != nullptr);
 }
 
 namespace {

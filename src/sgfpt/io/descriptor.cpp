@@ -356,6 +356,8 @@ bool read_integrator(const Object& o, IntegratorConfig& i, const double* period)
   const bool kind_ok = o.choice("kind", views(names), "integrator", index, /*required=*/true);
   if (kind_ok) i.kind = names[index];  // else the default kind's fields are read, unchecked
   const IntegratorEntry* entry = find_integrator(i.kind);
+  if (entry == nullptr) return false;  // a bad kind over a hand-made base config's unknown one
+                                       // (the kind's error is reported)
   i.params = entry->default_params();
   if (kind_ok) {
     const std::vector<std::string> own = detail::param_keys(i.params);

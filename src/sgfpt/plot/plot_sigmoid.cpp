@@ -22,14 +22,14 @@ namespace {
 std::string csv_number(double x) { return std::isfinite(x) ? number(x) : "NaN"; }
 
 std::string formula(const SigmoidConfig& s) {
-  if (const auto* p = s.params.get<AtanhTanhParams>())
+  if (const auto* p = s.kind == AtanhTanh::name ? s.params.get<AtanhTanhParams>() : nullptr)
     return fmt::format("F(x) = atanh(tanh(x + D)/2), D = {}", number(p->D));
-  if (const auto* p = s.params.get<TanhGeneratedParams>())
+  if (const auto* p = s.kind == TanhGenerated::name ? s.params.get<TanhGeneratedParams>() : nullptr)
     return fmt::format("F(x) = atanh(tanh(x) - K) + D, K = {}, D = {}", number(p->K), number(p->D));
-  if (const auto* p = s.params.get<StretchedParams>())
+  if (const auto* p = s.kind == Stretched::name ? s.params.get<StretchedParams>() : nullptr)
     return fmt::format("F(x) = B tanh(a (x + b)) + K, B = {}, a = {}, b = {}, K = {}",
                        number(p->B), number(p->a), number(p->b), number(p->K));
-  if (const auto* p = s.params.get<GeneratedParams>())
+  if (const auto* p = s.kind == Generated::name ? s.params.get<GeneratedParams>() : nullptr)
     return fmt::format("F(x) = g⁻¹(g(x) - K) + D, g = {}, K = {}, D = {}",
                        kGeneratorNames[static_cast<std::size_t>(p->g)], number(p->K),
                        number(p->D));
