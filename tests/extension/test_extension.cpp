@@ -1,6 +1,6 @@
 // The extension points end to end: a plant (ext_oscillator.cpp), a law (ext_pd_law.cpp), a
-// sigmoid (ext_scaled_tanh.cpp), a membership (ext_cosine_membership.cpp) and an integrator
-// (ext_heun.cpp), each one file and one registration line, run from JSON descriptors by
+// sigmoid (ext_scaled_tanh.cpp), a membership (ext_cosine_membership.cpp) and integrators
+// (ext_heun.cpp with a step, ext_midpoint.cpp without), each one file and one registration line, run from JSON descriptors by
 // `sgfpt run`'s code (the CLI linked with them), validation errors included.
 #include <cmath>
 #include <numbers>
@@ -263,6 +263,37 @@ Convergence self_convergence(Extension& t, const std::string& kind, const fs::pa
   return {std::log2(d01 / d12), d01};
 }
 
+// A registered integrator without a `step` (ext_midpoint.cpp): no divisibility check, its own
+// substeps per period, and an accuracy study refuses it as a candidate and as the reference
+// (its ladders are SUNDIALS' rtol) instead of dropping it.
+TEST_F(Extension, AStepLessTestIntegratorRunsAndIsNoAccuracyCandidate) {
+  const cli_test::Result r = run(pendulum({{"kind", "test_midpoint"}, {"substeps", 4}}));
+  ASSERT_EQ(r.status, 0) << r.err;
+  const json summary = json::parse(cli_test::slurp(dir_ / "out" / "summary.json"));
+  EXPECT_EQ(summary["integrator"]["steps"], 2000);  // 500 cycles x 4 substeps
+  EXPECT_EQ(summary["integrator"]["rhs_evaluations"], 4000);
+  // The midpoint rule at h = 2.5e-4 is second order, as Heun's: within 1e-5 of RK4.
+  ASSERT_EQ(sgfpt("run " + cli_test::quoted(write("rk4.json", pendulum({{"kind", "rk4"}, {"step", 2.5e-5}}).dump())) +
+                  " --out " + cli_test::quoted(dir_ / "rk4")).status, 0);
+  EXPECT_LT(max_difference(final_state(dir_ / "out"), final_state(dir_ / "rk4")), 1e-5);
+  EXPECT_GT(max_difference(final_state(dir_ / "out"), final_state(dir_ / "rk4")), 0.0);
+
+  json study = {{"name", "s"}, {"experiment", pendulum({{"kind", "euler"}})},
+                {"candidates", {{{"kind", "test_midpoint"}, {"rtols", {1e-6}}}}}};
+  cli_test::Result a = sgfpt("accuracy " + cli_test::quoted(write("study.json", study.dump())) +
+                             " --out " + cli_test::quoted(dir_ / "study"));
+  EXPECT_EQ(a.status, 2);
+  EXPECT_NE(a.err.find("/candidates/0/kind"), std::string::npos) << a.err;
+  EXPECT_NE(a.err.find("is adaptive"), std::string::npos) << a.err;
+  study["candidates"] = {{{"kind", "euler"}, {"steps", {1e-4, 5e-5}}}};
+  study["reference"] = {{"kind", "test_midpoint"}};
+  a = sgfpt("accuracy " + cli_test::quoted(write("study2.json", study.dump())) + " --out " +
+            cli_test::quoted(dir_ / "study"));
+  EXPECT_EQ(a.status, 2);
+  EXPECT_NE(a.err.find("/reference/kind"), std::string::npos) << a.err;
+  EXPECT_FALSE(fs::exists(dir_ / "study"));
+}
+
 TEST_F(Extension, TestHeunIsSecondOrderOnTheTestPlant) {
   const Convergence heun = self_convergence(*this, "test_heun", dir_);
   EXPECT_NEAR(heun.order, 2.0, 0.15);
@@ -495,6 +526,10 @@ const BadCase kBad[] = {
      [] { return pendulum({{"kind", "test_heum"}}); }},
     {"HeunWorkLimit", "/integrator/step", "more than the work limit of 1e10 integrator steps",
      [] { json d = pendulum({{"kind", "test_heun"}, {"step", 1e-9}}); d["duration"] = 2e4; return d; }},
+    {"MidpointSubstepsZero", "/integrator/substeps", ">= 1",
+     [] { return pendulum({{"kind", "test_midpoint"}, {"substeps", 0}}); }},
+    {"MidpointTakesNoStep", "/integrator/step", "does not apply to integrator 'test_midpoint'",
+     [] { return pendulum({{"kind", "test_midpoint"}, {"step", 1e-4}}); }},
 };
 
 class BadExtension : public Extension, public ::testing::WithParamInterface<BadCase> {};
