@@ -1,6 +1,6 @@
 // A table of registered kinds by name, in registration order (the built-ins first, so that
 // messages listing the kinds read the same whatever an executable links in). Used by the
-// sigmoid and membership registries; the built-ins are registered by `builtins` on first use,
+// sigmoid, membership and integrator registries; the built-ins are registered by `builtins` on first use,
 // not by static initialisers, so that a static library's registrations are never dropped.
 #pragma once
 
@@ -25,7 +25,8 @@ class KindTable {
     std::lock_guard lock(mutex_);
     for (const Entry& x : entries_)
       if (x.name == e.name)
-        throw std::logic_error(std::string("a ") + what_ + " named '" + e.name +
+        throw std::logic_error(std::string(what_[0] == 'i' ? "an " : "a ") + what_ +
+                               " named '" + e.name +
                                "' is already registered");
     entries_.push_back(std::move(e));  // deque: references stay valid
     return true;
