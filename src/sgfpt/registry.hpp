@@ -33,6 +33,9 @@ struct PlantEntry {
   std::function<AnyParams()> model_defaults;
   std::function<bool(ModelKind)> accepts_model;  ///< whether a model kind applies to the plant
   bool analytic_models_only = true;  ///< its models are AnalyticModel's exact | analytic
+  int theta_size = 0;  ///< p = len θ of its regressor (slotine_li); 0 when it declares none
+  /// θ of the approximate model the controller's `model` describes (a model kind it accepts).
+  std::function<std::vector<double>(const ModelConfig&, const PlantConfig&)> model_theta;
   std::function<std::unique_ptr<SimulationBase>(const ExperimentConfig&)> simulate;  ///< the compiled loop of the plant for a configuration
 };
 

@@ -301,6 +301,10 @@ bool register_plant() {
     e.model_defaults = [] { return AnyParams::of(P::model_defaults()); };
   e.accepts_model = [](ModelKind k) { return ModelOf<P>::accepts(k); };
   e.analytic_models_only = std::is_same_v<ModelOf<P>, AnalyticModel<P>>;
+  e.theta_size = theta_size_of<P>();
+  e.model_theta = [](const ModelConfig& m, const PlantConfig& plant) {
+    return ModelOf<P>(m, plant.as<typename P::Params>()).theta();
+  };
   e.simulate = [](const ExperimentConfig& c) -> std::unique_ptr<SimulationBase> {
     return std::make_unique<SimulationOf<P>>(c);
   };

@@ -63,6 +63,14 @@ class PendulumModel final : public Model<2> {
   Vec2 h(const Vec2& q, const Vec2& dq) const override {
     return torque(q, dq, Vec2::Zero());  // ĥ = Ĥ·0 + ĥ
   }
+  int theta_size() const override { return Pendulum::theta_size; }  ///< 2: θ = (m L², m g L)
+  /// θ of the model's m, L, g (every kind: only the parameters matter, docs/model.md §15.1).
+  std::vector<double> theta() const override { return Pendulum::theta({m_, L_, g_}); }
+  /// The pendulum's Y with the true sin, cos (the plant's structure).
+  void regressor(const Vec2& q, const Vec2& dq, const Vec2& dq_r, const Vec2& ddq_r,
+                 Regressor& Y) const override {
+    plant_regressor<Pendulum>(q, dq, dq_r, ddq_r, Y);
+  }
 
  private:
   static Vec2 inertia(double mL2, double s, const Vec2& r) {  // Ĥ r, Ĥ = diag(mL², mL² s²)

@@ -92,9 +92,23 @@ struct Pendulum {
   static std::vector<double> theta(const Params& p) {
     return {p.m * (p.L * p.L), p.m * p.g * p.L};
   }
+  static constexpr int theta_size = 2;  ///< len θ
+  /// Y with Y θ = H ddq_r + C dq_r + G, C from the Christoffel symbols of H (docs/model.md §15.1).
+  template <class T>
+  static Eigen::Matrix<T, 2, 2> regressor(const Vec<2, T>& q, const Vec<2, T>& dq,
+                                          const Vec<2, T>& dq_r, const Vec<2, T>& ddq_r) {
+    using std::cos, std::sin;
+    const T s1 = sin(q[0]), c1 = cos(q[0]);
+    Eigen::Matrix<T, 2, 2> Y;
+    Y(0, 0) = ddq_r[0] - s1 * c1 * dq[1] * dq_r[1];
+    Y(0, 1) = s1;
+    Y(1, 0) = s1 * s1 * ddq_r[1] + s1 * c1 * (dq[1] * dq_r[0] + dq[0] * dq_r[1]);
+    Y(1, 1) = T(0);
+    return Y;
+  }
 };
 
-static_assert(Plant<Pendulum>);
+static_assert(Plant<Pendulum> && HasRegressor<Pendulum>);
 
 /// The pendulum's right-hand side, for the tests and benchmarks that drive it directly.
 using PendulumRhs = PlantRhs<Pendulum>;

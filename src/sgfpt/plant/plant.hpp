@@ -16,7 +16,10 @@
 /// and optionally `singular_condition` (the text of its singular set, for messages; a plant
 /// without one is never singular), `model_defaults()` (the parameters of an `analytic` model
 /// that gives none; by default Params{}) and `Model` (its own family of approximate models; by
-/// default `AnalyticModel<P>`: `exact` and `analytic`). It becomes available by one line,
+/// default `AnalyticModel<P>`: `exact` and `analytic`) and a regressor for the law `slotine_li`
+/// (docs/model.md §15.1): `static constexpr int theta_size` (p = len θ) and
+/// `template <class T> static Eigen::Matrix<T, n, p> regressor(q, dq, dq_r, ddq_r)` with
+/// Y θ = H(q) ddq_r + C(q, dq) dq_r + G(q). It becomes available by one line,
 /// SGFPT_REGISTER_PLANT(P) (sgfpt/registry.hpp), or a line in builtins.cpp.
 #pragma once
 
@@ -40,6 +43,17 @@ concept Plant = requires(const typename P::Params& p, const Vec<P::dofs>& v, boo
   { P::torque(p, v, v, v) } -> std::convertible_to<Vec<P::dofs>>;
   { P::theta(p) } -> std::convertible_to<std::vector<double>>;
 } && (P::dofs >= 1 && P::dofs <= kMaxJoints);
+
+/// The most entries θ may have (a plant's theta_size), so that regressors need no heap.
+inline constexpr int kMaxTheta = 12;
+
+/// Plant P declares a regressor Y(q, dq, dq_r, ddq_r) of theta_size columns (see the file's description).
+template <class P>
+concept HasRegressor = requires(const Vec<P::dofs>& v) {
+  { P::theta_size } -> std::convertible_to<int>;
+  { P::template regressor<double>(v, v, v, v) }
+      -> std::convertible_to<Eigen::Matrix<double, P::dofs, P::theta_size>>;
+} && (P::theta_size >= 1 && P::theta_size <= kMaxTheta);
 
 /// P::singular_condition, or "" for a plant that is never singular.
 template <class P>
