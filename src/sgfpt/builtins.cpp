@@ -2,6 +2,8 @@
 #include <sgfpt/controller.hpp>
 #include <sgfpt/integrator_kinds.hpp>
 #include <sgfpt/integrator_registry.hpp>
+#include <sgfpt/law/sliding_mode.hpp>
+#include <sgfpt/law/slotine_li.hpp>
 #include <sgfpt/model/approximate_model.hpp>
 #include <sgfpt/plant/pendulum.hpp>
 #include <sgfpt/registry.hpp>
@@ -12,6 +14,8 @@ namespace sgfpt {
 void register_builtins() {
   register_plant<Pendulum>();
   register_law<FptAnyModel>();
+  register_law<SlotineLiLaw>();
+  register_law<SlidingModeLaw>();
 }
 
 // In the order of the descriptor's messages (integrator_names()).

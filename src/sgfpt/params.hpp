@@ -13,6 +13,7 @@
 #include <string_view>
 #include <typeinfo>
 #include <utility>
+#include <vector>
 
 namespace sgfpt {
 
@@ -63,6 +64,18 @@ class FieldVisitor {
   /// A check across fields failed (after they were visited): the reader reports `message` at
   /// `key`, a writer ignores it.
   virtual void invalid(std::string_view key, std::string message) = 0;
+
+  /// An array of exactly values.size() numbers, each in `range`: its length is the one the
+  /// kind's defaults chose for the plant (n gains, p parameters), its defaults the values.
+  virtual void numbers(std::string_view key, std::vector<double>& values,
+                       const Range& range = any_finite) {
+    (void)key, (void)values, (void)range;
+  }
+  /// The same, but the descriptor must give it.
+  virtual void required_numbers(std::string_view key, std::vector<double>& values,
+                                const Range& range = any_finite) {
+    numbers(key, values, range);
+  }
 
   /// A number that may be absent: a reader sets `given` when the key is present, a
   /// writer omits the value when not given.

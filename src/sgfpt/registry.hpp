@@ -57,9 +57,12 @@ using LawFactories = LawFactoriesOf<std::make_integer_sequence<int, kMaxJoints>>
 /// A registered law, type-erased (find_law); register_law<L>() fills it from L.
 struct LawEntry {
   std::string name;  ///< the descriptor's `controller.law`
-  /// Its parameters (keys of `controller` beside law, period and model); empty for fpt, whose
-  /// settings are the kinematics, response and adaptation of the descriptor.
-  std::function<AnyParams()> default_params;
+  /// Its parameters (keys of `controller` beside law, period and model) with their defaults for
+  /// a plant and model (per-joint gains, θ̂(0)); empty for fpt, whose settings are the
+  /// kinematics, response and adaptation of the descriptor.
+  std::function<AnyParams(const LawContext&)> params_for;
+  /// params_for the documentation's context, LawContext{} (the paper's pendulum and model).
+  AnyParams default_params() const { return params_for(LawContext{}); }
   LawFactories make;  ///< its factories, one per joint count
 
   /// The factory for N joints.
@@ -85,13 +88,18 @@ std::vector<std::string> law_names();
 /// @}
 
 /// A law class template L<N> : Law<N> with `static constexpr std::string_view name`, a
-/// `Params` type (void fields(FieldVisitor&), operator==; the same for every N) and a
+/// `Params` type (void fields(FieldVisitor&), operator==; the same for every N; optionally
+/// `static Params defaults(const LawContext&)` for defaults that depend on the plant) and a
 /// constructor L(const ExperimentConfig&, std::unique_ptr<Model<N>>).
 template <template <int> class L>
 bool register_law() {
+  using Params = typename L<1>::Params;
   LawEntry e;
   e.name = std::string(L<1>::name);
-  e.default_params = [] { return AnyParams::of(typename L<1>::Params{}); };
+  e.params_for = [](const LawContext& c) {
+    if constexpr (requires { Params::defaults(c); }) return AnyParams::of(Params::defaults(c));
+    else return AnyParams::of(Params{});
+  };
   [&]<int... I>(std::integer_sequence<int, I...>) {
     static_assert((std::is_same_v<typename L<1>::Params, typename L<I + 1>::Params> && ...),
                   "a law's Params must be one type for every joint count: declare it outside "

@@ -304,6 +304,22 @@ void read_adaptation(const Object& o, AdaptationConfig& a, std::size_t n) {
   read_tuner(o.object("tuner"), a.tuner, a.scaling, scaling_ok);
 }
 
+// What a law's defaults depend on: n and θ of the model (zeros of the plant's θ size when the
+// model is invalid, so that the law's keys are still checked).
+LawContext law_context(const ModelConfig& m, const PlantEntry* plant, const PlantConfig& p,
+                       bool model_ok, const Object& o) {
+  LawContext ctx;
+  ctx.joints = plant ? plant->dofs : 2;
+  ctx.theta.assign(plant ? static_cast<std::size_t>(plant->theta_size) : 0, 0.0);
+  if (plant == nullptr || plant->theta_size == 0 || !model_ok) return ctx;
+  try {
+    ctx.theta = plant->model_theta(m, p);
+  } catch (const std::exception& e) {
+    o.issues().add(o.at("model"), std::string("the model cannot be built: ") + e.what());
+  }
+  return ctx;
+}
+
 // The law named by /controller/law (default fpt) and its own keys.
 bool read_controller(const Object& o, ControllerConfig& c, const std::filesystem::path& base,
                      const PlantEntry* plant, const PlantConfig& plant_config,
@@ -312,7 +328,10 @@ bool read_controller(const Object& o, ControllerConfig& c, const std::filesystem
   const std::size_t n = plant ? static_cast<std::size_t>(plant->dofs) : 2;
   if (law_ok && c.law != "fpt") {
     const LawEntry* law = find_law(c.law);
-    c.law_params = law->default_params();
+    const std::size_t before = o.issues().size();
+    read_model(o.object("model"), c.model, base, plant, plant_config);
+    c.law_params = law->params_for(law_context(c.model, plant, plant_config,
+                                               o.issues().size() == before, o));
     const std::string owner = "control law '" + c.law + "'";
     detail::check_param_keys(o, c.law_params, kLawKeys, {}, kFptOnlyKeys, owner);
     if (root.has("kinematics"))
@@ -320,7 +339,6 @@ bool read_controller(const Object& o, ControllerConfig& c, const std::filesystem
                                            " (its parameters are keys of /controller)");
     detail::read_fields(o, c.law_params);
     const bool period_ok = o.number("period", c.period, positive);
-    read_model(o.object("model"), c.model, base, plant, plant_config);
     c.adaptation.scaling.assign(n, 1.0);
     c.adaptation.tuner.alpha_max.assign(n, 1.0);
     return period_ok;

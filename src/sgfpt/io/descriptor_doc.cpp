@@ -131,6 +131,13 @@ const std::map<std::string, ParamDoc>& param_docs() {
       {"plant/pendulum/m", {"mass m [kg] (paper Table I)"}},
       {"plant/pendulum/L", {"length L [m]"}},
       {"plant/pendulum/g", {"gravity g [m/s²]"}},
+      {"law/slotine_li/lambda", {"Λ of the reference motion dq_r = dqᴺ + Λ e (§15, eq. 15.1) [1/s]"}},
+      {"law/slotine_li/KD", {"damping gains KD of Q = Y θ̂ − KD ∘ s (15.2), one per joint", "100 per joint"}},
+      {"law/slotine_li/gamma", {"adaptation gains Γ of θ̂ ← θ̂ − T Γ ∘ (Yᵀ s) (15.3), one per entry of the plant's θ"}},
+      {"law/slotine_li/theta0", {"θ̂(0), one per entry of the plant's θ", "θ of the approximate model's parameters"}},
+      {"law/sliding_mode/lambda", {"Λ of the sliding variable s = dq − dq_r (§15, eq. 15.1) [1/s]"}},
+      {"law/sliding_mode/K", {"switching gains K of ddq_cmd = ddq_r − K ∘ sat(s/φ) (15.4), one per joint", "10 per joint"}},
+      {"law/sliding_mode/phi", {"boundary layer width φ (15.4)"}},
       {"sigmoid/atanh_tanh/D", {"shift D of F(x) = atanh(tanh(x + D)/2) (§4.2, paper Table II)"}},
       {"sigmoid/tanh_generated/K", {"shift K of the generator's value: F(x) = atanh(tanh(x) − K) + D; F is defined where |tanh x − K| < 1 (§4.2)"}},
       {"sigmoid/tanh_generated/D", {"shift D of the result"}},
@@ -203,6 +210,12 @@ class SchemaCollector final : public FieldVisitor {
   void invalid(std::string_view, std::string) override {}
   void optional_number(std::string_view k, double&, bool&, const Range& r) override {
     rows.push_back({std::string(k), "number", "absent", r.text(), {}});
+  }
+  void numbers(std::string_view k, std::vector<double>& v, const Range& r) override {
+    rows.push_back({std::string(k), "array of numbers", value_text(json(v)), r.text(), {}});
+  }
+  void required_numbers(std::string_view k, std::vector<double>&, const Range& r) override {
+    rows.push_back({std::string(k), "array of numbers", "required", r.text(), {}});
   }
 };
 

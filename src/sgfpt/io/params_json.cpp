@@ -19,6 +19,9 @@ class KeyCollector final : public FieldVisitor {
   void optional_number(std::string_view k, double&, bool&, const Range&) override {
     keys.emplace_back(k);
   }
+  void numbers(std::string_view k, std::vector<double>&, const Range&) override {
+    keys.emplace_back(k);
+  }
 };
 
 class Reader final : public FieldVisitor {
@@ -41,6 +44,16 @@ class Reader final : public FieldVisitor {
     given = o_.has(k);
     o_.number(k, v, r);
   }
+  void numbers(std::string_view k, std::vector<double>& v, const Range& r) override {
+    o_.numbers(k, v, v.size(), r);
+  }
+  void required_numbers(std::string_view k, std::vector<double>& v, const Range& r) override {
+    if (!o_.has(k)) {
+      o_.missing(k, "an array of " + std::to_string(v.size()) + " numbers");
+      return;
+    }
+    o_.numbers(k, v, v.size(), r);
+  }
 
  private:
   const Object& o_;
@@ -57,6 +70,9 @@ class Writer final : public FieldVisitor {
   }
   void text(std::string_view k, std::string& v) override { out_[std::string(k)] = v; }
   void invalid(std::string_view, std::string) override {}
+  void numbers(std::string_view k, std::vector<double>& v, const Range&) override {
+    out_[std::string(k)] = v;
+  }
 
  private:
   nlohmann::json& out_;

@@ -34,6 +34,14 @@ struct LawColumns {
   /// @}
 };
 
+/// What a law's defaults may depend on: the plant's joint count and the θ of the approximate
+/// model (its regressor's parameters). The default is the paper's pendulum with its model
+/// (m̂, L̂, ĝ = 1, 1, 10), used for the documentation.
+struct LawContext {
+  int joints = 2;  ///< n
+  std::vector<double> theta{1.0, 10.0};  ///< θ of the model; empty: the plant has no regressor
+};
+
 /// A control law over N joints (docs/extending.md): Q_k from the nominal sample, the measured state and the previous response.
 template <int N>
 class Law {

@@ -24,7 +24,7 @@ class Model {
   virtual Vec<N> h(const Vec<N>& q, const Vec<N>& dq) const = 0;  ///< ĥ(q, dq), the model's other forces
 
   /// The regressor Y of the plant's structure (docs/model.md §15.1), N × p with p ≤ kMaxTheta.
-  using Regressor = Eigen::Matrix<double, N, Eigen::Dynamic, 0, N, kMaxTheta>;
+  using Regressor = Eigen::Matrix<double, N, Eigen::Dynamic, (N == 1 ? Eigen::RowMajor : Eigen::ColMajor), N, kMaxTheta>;
   /// p = len θ of the plant's regressor; 0 when the plant declares none.
   virtual int theta_size() const { return 0; }
   /// θ of the model's parameters (the plant's parameter vector evaluated on them).
