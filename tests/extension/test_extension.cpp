@@ -182,13 +182,30 @@ TEST_F(Extension, ASuiteOfTheOneJointPlantHasOneColumnPerJoint) {
   EXPECT_EQ(header.find("_2"), std::string::npos) << header;
 }
 
-TEST_F(Extension, RunFiguresRefuseAnotherPlantAndWriteNothing) {
+// The run figures of a real one-joint run (the law fpt on the test plant): one curve per figure
+// where the pendulum has two. A law whose columns plot does not know (test_pd) is refused
+// (exit 2) and nothing is written.
+TEST_F(Extension, RunFiguresOfTheOneJointPlant) {
+  if (std::system("command -v gnuplot >/dev/null 2>&1") != 0) GTEST_SKIP() << "gnuplot not installed";
   ASSERT_EQ(run(oscillator("fpt")).status, 0);
+  cli_test::Result r = sgfpt("plot " + cli_test::quoted(dir_ / "out"));
+  ASSERT_EQ(r.status, 0) << r.err;
+  for (const char* f : {"tracking", "tracking_error", "accelerations", "tuning"}) {
+    EXPECT_TRUE(fs::exists(dir_ / "out" / (std::string(f) + ".png"))) << f;
+    const std::string gp = cli_test::slurp(dir_ / "out" / (std::string(f) + ".gp"));
+    EXPECT_EQ(gp.find("q2"), std::string::npos) << f;
+    EXPECT_EQ(gp.find("alpha2"), std::string::npos) << f;
+  }
+  EXPECT_NE(cli_test::slurp(dir_ / "out" / "tuning.gp").find("'alpha1'"), std::string::npos);
+  EXPECT_NE(cli_test::slurp(dir_ / "out" / "accelerations.gp").find("layout 1,1"), std::string::npos);
+
+  fs::rename(dir_ / "out", dir_ / "fpt_out");
+  ASSERT_EQ(run(oscillator("test_pd")).status, 0);
   std::vector<fs::path> before;
   for (const auto& e : fs::directory_iterator(dir_ / "out")) before.push_back(e.path());
-  const cli_test::Result r = sgfpt("plot " + cli_test::quoted(dir_ / "out"));
-  EXPECT_EQ(r.status, 3) << r.err;
-  EXPECT_NE(r.err.find("nothing to draw"), std::string::npos) << r.err;
+  r = sgfpt("plot " + cli_test::quoted(dir_ / "out"));
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_NE(r.err.find("the law 'test_pd'"), std::string::npos) << r.err;
   std::vector<fs::path> after;
   for (const auto& e : fs::directory_iterator(dir_ / "out")) after.push_back(e.path());
   EXPECT_EQ(after.size(), before.size());

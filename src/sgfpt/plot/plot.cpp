@@ -19,6 +19,20 @@ std::vector<Figure> prepare_directory(const fs::path& dir) {
   if (is_suite_dir(dir)) add(suite_figures(dir));
   if (is_accuracy_dir(dir)) add(accuracy_figures(dir));
   if (figures.empty()) {
+    // Part of a run: name what is missing.
+    std::vector<std::string> missing;
+    bool some = false;
+    for (const char* f : {"series.csv", "summary.json", "experiment.json"}) {
+      if (fs::is_regular_file(dir / f, ec)) some = true;
+      else missing.push_back(f);
+    }
+    if (some) {
+      std::string list;
+      for (const std::string& m : missing) list += (list.empty() ? "" : ", ") + m;
+      throw PlotInputError(fmt::format(
+          "{} is an incomplete run directory: {} missing (a run holds series.csv, summary.json "
+          "and experiment.json)", dir.string(), list));
+    }
     throw PlotInputError(fmt::format(
         "{} holds nothing to draw: expected a run (series.csv, summary.json, experiment.json), a "
         "suite (summary.csv, suite.json) or an accuracy study (accuracy.csv)", dir.string()));

@@ -1,0 +1,27 @@
+/// @file
+/// The pieces the run figures (plot_run.cpp, plot_run_laws.cpp) and the overlay figures
+/// (plot_overlay.cpp) share: stacked panels, curves, the metrics marker, a joint's colour.
+#pragma once
+
+#include <string>
+
+#include <sgfpt/plot/plot_run.hpp>
+
+namespace sgfpt::plot::parts {
+
+/// `rows` stacked panels sharing the time axis, titled "LABEL: what", the legends in the right
+/// margin.
+std::string panels(const RunPlot& r, const std::string& what, int rows = 2);
+/// "DATA using SPEC with lines STYLE lc rgb 'COLOR' title 'TITLE'".
+std::string curve(const std::string& data, const std::string& using_spec, const char* color,
+                  const std::string& title, const std::string& style = "");
+/// The dotted vertical line at r.metrics_from with its label (empty when it is 0).
+std::string metrics_marker(const RunPlot& r);
+/// The colour of joint j (1-based) and of the k-th curve in turn: kColors[(j - 1) % 7] (the
+/// yellow, hard to read on white, is left out).
+const char* colour(int j);
+/// The gnuplot lines that start panel `row` (0-based) of `rows`: no x tic labels but on the
+/// bottom panel, which gets them and the time axis label.
+std::string x_axis(int row, int rows);
+
+}  // namespace sgfpt::plot::parts
