@@ -15,9 +15,27 @@ namespace fs = std::filesystem;
 
 namespace {
 
-constexpr const char* kMetrics[] = {"max_abs_error_1", "max_abs_error_2", "rms_error_1",
-                                    "rms_error_2"};
-constexpr const char* kMetricTitles[] = {"max |e_1|", "max |e_2|", "rms e_1", "rms e_2"};
+// The drawn metrics, per joint: max_abs_error_1..n, then rms_error_1..n (n from the columns;
+// any other metric columns, such as iae_j or effort_j, are left out of the figures).
+struct Metric {
+  std::string column, title;
+};
+
+int joints_of(const Table& t) {
+  int n = 0;
+  while (t.column(fmt::format("max_abs_error_{}", n + 1))) ++n;
+  if (n == 0) t.require("max_abs_error_1");  // throws, naming the file
+  return n;
+}
+
+std::vector<Metric> metrics_of(const Table& t) {
+  const int n = joints_of(t);
+  std::vector<Metric> m;
+  for (int j = 1; j <= n; ++j) m.push_back({fmt::format("max_abs_error_{}", j), fmt::format("max |e_{}|", j)});
+  for (int j = 1; j <= n; ++j) m.push_back({fmt::format("rms_error_{}", j), fmt::format("rms e_{}", j)});
+  for (const Metric& x : m) t.require(x.column);
+  return m;
+}
 
 std::string csv_value(std::optional<double> x) { return x ? number(*x) : "NaN"; }
 
@@ -53,10 +71,12 @@ bool ok(const Table& t, const std::vector<std::string>& row) {
 
 Figure bars(const fs::path& dir, const Table& t, const std::string& name) {
   const size_t run = t.require("run");
+  const std::vector<Metric> metrics = metrics_of(t);
   std::vector<size_t> m;
-  for (const char* c : kMetrics) m.push_back(t.require(c));
+  std::string data = "# index,label";
+  for (const Metric& x : metrics) m.push_back(t.require(x.column)), data += "," + x.column;
+  data += ",wall_time_s\n";
   const auto wall = t.column("wall_time_s");
-  std::string data = "# index,label,max_abs_error_1,max_abs_error_2,rms_error_1,rms_error_2,wall_time_s\n";
   for (size_t i = 0; i < t.rows.size(); ++i) {
     const auto& r = t.rows[i];
     std::string label = r[run];
@@ -80,34 +100,52 @@ Figure bars(const fs::path& dir, const Table& t, const std::string& name) {
       many ? "rotate by 45 right font ',11'" : "font ',12'");
   b += "set logscale y\nset format y '10^{%L}'\nset ylabel 'tracking error (rad)'\n";
   b += "plot ";
-  for (int k = 0; k < 4; ++k)
-    b += fmt::format("{}'metrics.dat' using ($1{:+.2f}):{}:(0.18) with boxes lc rgb '{}' title {}",
-                     k ? ", \\\n  " : "", -0.3 + 0.2 * k, 3 + k, kColors[k], quote(kMetricTitles[k]));
+  // 2n bars per run side by side in 0.8 of its slot; with more than 4 joints a joint's two bars
+  // share its colour, the rms one hatched.
+  const size_t nb = m.size(), n = nb / 2;
+  const double spacing = 0.8 / double(nb);
+  for (size_t k = 0; k < nb; ++k) {
+    const bool by_joint = n > 4;
+    b += fmt::format("{}'metrics.dat' using ($1{}):{}:({}) with boxes {}lc rgb '{}' title {}",
+                     k ? ", \\\n  " : "",
+                     nb <= 4 ? fmt::format("{:+.2f}", -0.4 + spacing * (double(k) + 0.5))
+                             : fmt::format("{:+.4f}", -0.4 + spacing * (double(k) + 0.5)),
+                     3 + k, nb <= 4 ? fmt::format("{:.2f}", 0.9 * spacing) : fmt::format("{:.4f}", 0.9 * spacing),
+                     by_joint && k >= n ? "fs pattern 4 " : "",
+                     by_joint ? kColors[k % n] : kColors[k], quote(metrics[k].title));
+  }
   b += "\nunset logscale y\nset format y '%.3g'\nset ylabel 'wall time (s)'\nset yrange [0:*]\n"
        "set format x '% g'\nset tmargin at screen 0.47\n"
-       "stats 'metrics.dat' using 7 name 'W' nooutput\n"
+       "stats 'metrics.dat' using " + std::to_string(3 + nb) + " name 'W' nooutput\n"
        "if (W_max > 0) { set ytics 10**floor(log10(W_max/2.5)) }\n";
   b += many ? "set bmargin at screen 0.24\n" : "set bmargin at screen 0.12\n";
   b += "set xlabel 'run'\n";
-  b += fmt::format("plot 'metrics.dat' using 1:7:(0.6):xtic(2) with boxes lc rgb '{}' title "
-                   "'wall time'\nunset multiplot\n", kColors[4]);
+  b += fmt::format("plot 'metrics.dat' using 1:{}:(0.6):xtic(2) with boxes lc rgb '{}' title "
+                   "'wall time'\nunset multiplot\n", 3 + nb, kColors[4]);
   return {"metrics", b};
 }
 
 Figure heatmap(const fs::path& dir, const Table& t, const std::string& name) {
   const std::vector<size_t> v = varied_columns(t);
   const std::vector<std::string> xs = distinct(t, v[0]), ys = distinct(t, v[1]);
-  const size_t m1 = t.require("max_abs_error_1"), m2 = t.require("max_abs_error_2");
+  std::vector<size_t> maxima;  // max_abs_error_1..n
+  for (int j = 1; j <= joints_of(t); ++j) maxima.push_back(t.require(fmt::format("max_abs_error_{}", j)));
   std::map<std::pair<size_t, size_t>, std::pair<std::string, std::string>> cells;
   for (const auto& r : t.rows) {
     const size_t ix = size_t(std::find(xs.begin(), xs.end(), r[v[0]]) - xs.begin());
     const size_t iy = size_t(std::find(ys.begin(), ys.end(), r[v[1]]) - ys.begin());
-    const auto e1 = to_number(r[m1]), e2 = to_number(r[m2]);
     std::optional<double> e;
-    if (ok(t, r) && e1 && e2) e = std::max(*e1, *e2);
+    if (ok(t, r)) {
+      for (size_t c : maxima) {
+        const auto x = to_number(r[c]);
+        if (!x) { e.reset(); break; }
+        e = std::max(e.value_or(*x), *x);
+      }
+    }
     cells[{ix, iy}] = {csv_value(e), e ? fmt::format("{:.1e}", *e) : r[t.require("status")]};
   }
-  std::string data = "# ix,iy,max(max_abs_error_1,max_abs_error_2),label\n";
+  std::string data = maxima.size() == 2 ? "# ix,iy,max(max_abs_error_1,max_abs_error_2),label\n"
+                                        : fmt::format("# ix,iy,max(max_abs_error_1..{}),label\n", maxima.size());
   for (size_t ix = 0; ix < xs.size(); ++ix) {
     for (size_t iy = 0; iy < ys.size(); ++iy) {
       auto it = cells.find({ix, iy});
@@ -122,7 +160,9 @@ Figure heatmap(const fs::path& dir, const Table& t, const std::string& name) {
     for (size_t i = 0; i < vals.size(); ++i) s += fmt::format("{}{} {}", i ? ", " : "", quote(vals[i]), i);
     return s + ")";
   };
-  std::string b = title_line(name + ": max tracking error, max over t and both joints, per grid point");
+  std::string b = title_line(name + ": max tracking error, max over t and " +
+                             (maxima.size() == 1 ? std::string("the joint") : maxima.size() == 2 ? std::string("both joints") : "all joints") +
+                             ", per grid point");
   b += "set xlabel " + quote(t.header[v[0]]) + " noenhanced\nset ylabel " + quote(t.header[v[1]]) +
        " noenhanced\n";
   b += "set xtics " + tics(xs) + "\nset ytics " + tics(ys) +
@@ -141,12 +181,13 @@ Figure heatmap(const fs::path& dir, const Table& t, const std::string& name) {
 }
 
 Figure histograms(const fs::path& dir, const Table& t, const std::string& name) {
-  std::string data = "# per metric (index 0..3): log10 bin centre,count,bin width\n";
+  const std::vector<Metric> metrics = metrics_of(t);
+  std::string data = fmt::format("# per metric (index 0..{}): log10 bin centre,count,bin width\n", metrics.size() - 1);
   size_t n_ok = 0;
   for (const auto& r : t.rows) n_ok += ok(t, r) ? 1 : 0;
   std::vector<double> tic_steps;
-  for (const char* metric : kMetrics) {
-    const size_t c = t.require(metric);
+  for (const Metric& metric : metrics) {
+    const size_t c = t.require(metric.column);
     std::vector<double> logs;
     for (const auto& r : t.rows)
       if (auto x = to_number(r[c]); x && *x > 0.0 && ok(t, r)) logs.push_back(std::log10(*x));
@@ -166,14 +207,15 @@ Figure histograms(const fs::path& dir, const Table& t, const std::string& name) 
   }
   write_file_atomically(dir / "histograms.dat", data);
   std::string b = fmt::format(
-      "set multiplot layout 2,2 title {} noenhanced font ',18'\n"
+      "set multiplot layout 2,{} title {} noenhanced font ',18'\n"
       "set style fill solid 0.85 border -1\nset ylabel 'runs'\nset key top right\n",
+      metrics.size() / 2,
       quote(fmt::format("{}: distribution of the tracking errors ({} of {} runs ok)", name, n_ok,
                         t.rows.size())));
-  for (int k = 0; k < 4; ++k)
+  for (size_t k = 0; k < metrics.size(); ++k)
     b += fmt::format("set xtics {}\nset xlabel 'log_{{10}} {} (rad)'\nplot 'histograms.dat' index {} "
-                     "using 1:2:3 with boxes lc rgb '{}' title {}\n", number(tic_steps[size_t(k)]),
-                     kMetricTitles[k], k, kColors[k], quote(kMetricTitles[k]));
+                     "using 1:2:3 with boxes lc rgb '{}' title {}\n", number(tic_steps[k]),
+                     metrics[k].title, k, kColors[k % 8], quote(metrics[k].title));
   b += "unset multiplot\n";
   return {"histograms", b};
 }
@@ -181,10 +223,9 @@ Figure histograms(const fs::path& dir, const Table& t, const std::string& name) 
 }  // namespace
 
 bool is_metric_column(const std::string& n) {
-  static const char* known[] = {"run", "block", "sample", "status", "max_abs_error_1", "max_abs_error_2",
-                                "rms_error_1", "rms_error_2", "integrator_steps",
-                                "rhs_evaluations", "wall_time_s", "message", "t_end"};
-  return std::any_of(std::begin(known), std::end(known), [&](const char* k) { return n == k; });
+  // The varied columns are JSON pointers ("/controller/..."); every other column (run, status,
+  // the per-joint metrics of any n, metrics added later, counts, times) is not varied.
+  return !n.starts_with('/');
 }
 
 SuiteShape suite_shape(const Table& t, const nlohmann::json& suite) {
@@ -210,8 +251,8 @@ std::vector<Figure> suite_figures(const fs::path& dir) {
   // Runs without metrics (failed ones) are drawn as gaps and labelled; when no run has any, there
   // is nothing to draw and gnuplot would fail on empty data.
   bool any = false;
-  for (const char* c : kMetrics)
-    for (const auto& r : t.rows) any = any || to_number(r[t.require(c)]).has_value();
+  for (const Metric& c : metrics_of(t))
+    for (const auto& r : t.rows) any = any || to_number(r[t.require(c.column)]).has_value();
   if (!any) {
     std::map<std::string, size_t> statuses;
     const auto s = t.column("status");
