@@ -1,17 +1,19 @@
-// `sgfpt plot DIR | --fixed-point SIGMOID.json --out DIR | --fuzzy MODEL.json --out DIR |
-//  --paper DIR [--gnuplot PATH]`: PNG figures drawn by gnuplot, each beside its .gp script.
+// `sgfpt plot DIR | RUN1 RUN2 ... --overlay --out DIR | --fixed-point SIGMOID.json --out DIR |
+//  --fuzzy MODEL.json --out DIR | --paper DIR [--gnuplot PATH]`: PNG figures drawn by gnuplot, each beside its .gp script.
 // Exit codes: those of command.hpp, 3 when there is nothing to draw (a run without data rows, a
 // suite without metrics), plus 4 when gnuplot is missing (the data and the .gp scripts are
 // written all the same, so `gnuplot NAME.gp` can draw them later).
 #include <filesystem>
 #include <memory>
 #include <optional>
+#include <vector>
 
 #include <fmt/format.h>
 
 #include "command.hpp"
 #include <sgfpt/io/output_dir.hpp>
 #include <sgfpt/plot/plot.hpp>
+#include <sgfpt/plot/plot_overlay.hpp>
 #include <sgfpt/plot/plot_paper.hpp>
 
 namespace sgfpt::cli {
@@ -20,32 +22,51 @@ namespace {
 namespace fs = std::filesystem;
 
 struct PlotOptions {
-  std::string dir, fixed_point, fuzzy, out, paper, gnuplot;
-  bool quiet = false;
+  std::vector<std::string> dirs;
+  std::string fixed_point, fuzzy, out, paper, gnuplot;
+  bool overlay = false, quiet = false;
 };
 
 int run(const PlotOptions& o) {
-  const int modes = !o.dir.empty() + !o.fixed_point.empty() + !o.fuzzy.empty() + !o.paper.empty();
+  const int modes = !o.dirs.empty() + !o.fixed_point.empty() + !o.fuzzy.empty() + !o.paper.empty();
   if (modes != 1) {
-    fmt::print(stderr, "error: give exactly one of DIR, --fixed-point, --fuzzy, --paper\n");
+    fmt::print(stderr, "error: give exactly one of DIR (RUN... with --overlay), --fixed-point, --fuzzy, --paper\n");
     return kExitBadInput;
   }
-  if ((!o.fixed_point.empty() || !o.fuzzy.empty()) == o.out.empty()) {
-    fmt::print(stderr, "error: --out DIR goes with --fixed-point or --fuzzy (and only with them)\n");
+  if (o.overlay && o.dirs.size() < 2) {
+    fmt::print(stderr, "error: --overlay draws two or more run directories (RUN1 RUN2 ... --overlay --out DIR)\n");
+    return kExitBadInput;
+  }
+  if (!o.overlay && o.dirs.size() > 1) {
+    fmt::print(stderr, "error: {} directories given; one DIR is drawn at a time, several runs only "
+                       "with --overlay --out DIR\n", o.dirs.size());
+    return kExitBadInput;
+  }
+  if ((o.overlay || !o.fixed_point.empty() || !o.fuzzy.empty()) == o.out.empty()) {
+    fmt::print(stderr, "error: --out DIR goes with --overlay, --fixed-point or --fuzzy (and only with them)\n");
     return kExitBadInput;
   }
   fs::path dir;
   std::vector<plot::Figure> figures;
   std::string table;
   try {
-    if (!o.dir.empty()) {
+    if (o.overlay) {
+      // As --fixed-point: a new directory (created and marked once the runs are valid) or a plot
+      // directory of sgfpt's own.
+      bool fresh = false;
+      dir = io::check_file_directory(o.out, io::OutputKind::plot, fresh);
+      std::vector<fs::path> runs(o.dirs.begin(), o.dirs.end());
+      figures = plot::prepare_overlay(runs, dir);
+      if (fresh) io::write_marker(dir, io::OutputKind::plot);
+    } else if (!o.dirs.empty()) {
       // Figures go only into a directory sgfpt wrote (a run, a suite, a study).
-      dir = io::real_output_path(o.dir);
+      const std::string& in = o.dirs.front();
+      dir = io::real_output_path(in);
       const std::optional<std::string> kind = io::marker_kind(dir);
       if (fs::is_directory(dir) && (!kind || (*kind != "run" && *kind != "suite" && *kind != "accuracy")))
         throw io::OutputRefused(fmt::format(
             "{} is not a run, suite or accuracy-study directory written by sgfpt ({}); plot writes "
-            "its figures only into those", o.dir, kind ? "it is a " + *kind + " directory"
+            "its figures only into those", in, kind ? "it is a " + *kind + " directory"
                                                       : std::string("no valid sgfpt marker")));
       figures = plot::prepare_directory(dir);
     } else if (!o.paper.empty()) {
@@ -104,14 +125,19 @@ const Registrar plot_command{{[](CLI::App& app) -> std::function<int()> {
   CLI::App* sub = app.add_subcommand(
       "plot", "draw PNG figures with gnuplot (a run, suite or accuracy directory; a sigmoid's "
               "fixed points; a fuzzy model; the paper's figure set); exit 4 if gnuplot is missing");
-  sub->add_option("dir", o->dir, "a run, suite or accuracy-study directory");
+  sub->add_option("dir", o->dirs,
+                  "a run, suite or accuracy-study directory; with --overlay, two or more run "
+                  "directories");
+  sub->add_flag("--overlay", o->overlay,
+                "draw the runs DIR... (plants of the same joint count) in one figure of the "
+                "tracking errors and one of the torques, into --out");
   sub->add_option("--fixed-point", o->fixed_point,
                   "sigmoid object as at /controller/adaptation/sigmoid (or a descriptor): draw "
                   "F(x), the identity and the fixed points into --out");
   sub->add_option("--fuzzy", o->fuzzy,
                   "model object as at /controller/model (or a descriptor): draw sin, mu_s, cos, "
                   "mu_c into --out");
-  sub->add_option("--out,-o", o->out, "output directory for --fixed-point / --fuzzy");
+  sub->add_option("--out,-o", o->out, "output directory for --overlay / --fixed-point / --fuzzy");
   sub->add_option("--paper", o->paper,
                   "paper results directory (the six paper runs in DIR/runs/ or DIR/): draw "
                   "fig01..fig14 and write summary.md");

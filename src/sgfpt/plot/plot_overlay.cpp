@@ -1,0 +1,155 @@
+// Overlay figures of several runs: tracking errors and torques (docs/cli.md `plot --overlay`).
+#include <sgfpt/plot/plot_overlay.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+#include <fmt/format.h>
+
+#include <sgfpt/io/run_writer.hpp>
+#include <sgfpt/plot/plot_data.hpp>
+#include <sgfpt/plot/plot_run_parts.hpp>
+
+namespace sgfpt::plot {
+using namespace sgfpt::io;  // the layer below
+namespace fs = std::filesystem;
+
+std::string law_label(const RunPlot& r) {
+  if (r.law == "fpt" && !r.adaptation.empty()) return "fpt/" + r.adaptation;
+  return r.law;
+}
+
+std::vector<std::string> overlay_labels(const std::vector<RunPlot>& runs,
+                                        const std::vector<fs::path>& dirs) {
+  std::vector<std::string> laws, labels;
+  for (const RunPlot& r : runs) laws.push_back(law_label(r));
+  for (size_t k = 0; k < runs.size(); ++k) {
+    if (std::count(laws.begin(), laws.end(), laws[k]) == 1) {
+      labels.push_back(laws[k]);
+      continue;
+    }
+    std::string name = runs[k].label;
+    if (name.empty() && k < dirs.size()) name = fs::absolute(dirs[k]).lexically_normal().filename().string();
+    labels.push_back(fmt::format("{} ({})", name, laws[k]));
+  }
+  std::map<std::string, int> seen;
+  for (std::string& l : labels)
+    if (std::count(labels.begin(), labels.end(), l) > 1) l += fmt::format(" #{}", ++seen[l]);
+  return labels;
+}
+
+namespace {
+
+// t, e1..en, Q1..Qn of one run as CSV (NaN where a value is missing).
+std::string overlay_data(const fs::path& series, int n) {
+  const Table t = read_table(series);
+  std::vector<size_t> q, nom, torque;
+  for (int j = 1; j <= n; ++j) {
+    q.push_back(t.require(fmt::format("q{}", j)));
+    nom.push_back(t.require(fmt::format("q{}_nom", j)));
+    torque.push_back(t.require(fmt::format("Q{}", j)));
+  }
+  const size_t time = t.require("t");
+  std::string s = "t";
+  for (int j = 1; j <= n; ++j) s += fmt::format(",e{}", j);
+  for (int j = 1; j <= n; ++j) s += fmt::format(",Q{}", j);
+  s += "\n";
+  const auto value = [](std::optional<double> x) { return x ? number(*x) : std::string("NaN"); };
+  for (const auto& row : t.rows) {
+    s += value(to_number(row[time]));
+    for (size_t j = 0; j < q.size(); ++j) {
+      const auto a = to_number(row[nom[j]]), b = to_number(row[q[j]]);
+      s.append(",").append(value(a && b ? std::optional<double>(*a - *b) : std::nullopt));
+    }
+    for (size_t c : torque) s.append(",").append(value(to_number(row[c])));  // (GCC 12: no "," + s)
+    s += "\n";
+  }
+  return s;
+}
+
+std::string data_file(size_t k) { return fmt::format("overlay_{}.csv", k + 1); }
+
+Figure error_figure(const std::vector<std::string>& labels, int n) {
+  std::string b = fmt::format(
+      "set multiplot layout {},2 title {} noenhanced font ',17'\n",
+      n, quote(fmt::format("tracking error e_j = q_j^N - q_j of {} runs", labels.size())));
+  for (int j = 1; j <= n; ++j) {
+    const bool last = j == n;
+    b += last ? "set format x '% g'\nset xlabel 't (s)'\n" : "set format x ''\nunset xlabel\n";
+    for (const bool log : {false, true}) {
+      if (log) b += "set logscale y\nset format y '10^{%L}'\n";
+      else b += "unset logscale y\nset format y '% g'\n";
+      b += fmt::format("set ylabel '{}'\n", log ? fmt::format("|e_{}| (rad)", j) : fmt::format("e_{} (rad)", j));
+      // The legend once, in the log panel of joint 1 (its top right is where the errors have
+      // decayed); the other panels have none.
+      const bool legend = j == 1 && log;
+      b += legend ? "set key top right opaque box font ',12' noenhanced\n" : "unset key\n";
+      b += "plot ";
+      for (size_t k = 0; k < labels.size(); ++k) {
+        const std::string spec = log ? fmt::format("'t':(abs(column('e{}')))", j) : fmt::format("'t':'e{}'", j);
+        const std::string title = legend ? "title " + quote(labels[k]) : std::string("notitle");
+        b += fmt::format("{}{} using {} with lines lw 1.5 lc rgb '{}' {}", k ? ", \\\n  " : "",
+                         quote(data_file(k)), spec, parts::colour(int(k) + 1), title);
+      }
+      b += "\n";
+    }
+  }
+  b += "unset multiplot\n";
+  return {"overlay_error", b};
+}
+
+Figure torque_figure(const std::vector<std::string>& labels, int n) {
+  std::string b = fmt::format(
+      "set multiplot layout {},1 title {} noenhanced font ',17'\n"
+      "set lmargin at screen 0.12\nset rmargin at screen 0.76\n"
+      "set key outside right top Left reverse noenhanced\n",
+      n, quote(fmt::format("torque Q_j of {} runs", labels.size())));
+  for (int j = 1; j <= n; ++j) {
+    b += parts::x_axis(j - 1, n);
+    if (j == 2) b += "unset key\n";  // the legend once, beside joint 1's panel
+    b += fmt::format("set ylabel 'Q_{} (N·m)'\n", j);
+    b += "plot ";
+    for (size_t k = 0; k < labels.size(); ++k)
+      b += fmt::format("{}{} using 't':'Q{}' with lines lw 1.5 lc rgb '{}' {}", k ? ", \\\n  " : "",
+                       quote(data_file(k)), j, parts::colour(int(k) + 1),
+                       j == 1 ? "title " + quote(labels[k]) : std::string("notitle"));
+    b += "\n";
+  }
+  b += "unset multiplot\n";
+  return {"overlay_torque", b};
+}
+
+}  // namespace
+
+std::vector<Figure> prepare_overlay(const std::vector<fs::path>& dirs, const fs::path& out) {
+  if (dirs.size() < 2)
+    throw PlotInputError(fmt::format("--overlay draws two or more runs; {} given", dirs.size()));
+  if (dirs.size() > 7)
+    throw PlotInputError(fmt::format(
+        "--overlay draws at most 7 runs (one colour each of a colour-blind-safe palette); {} given",
+        dirs.size()));
+  std::vector<RunPlot> runs;
+  for (const fs::path& d : dirs) {
+    runs.push_back(run_plot_of(d));
+    if (!has_data_row(d / "series.csv"))
+      throw NothingToDraw(fmt::format("{}: no data rows; nothing to draw", (d / "series.csv").string()));
+  }
+  for (size_t k = 1; k < runs.size(); ++k)
+    if (runs[k].joints != runs[0].joints)
+      throw PlotInputError(fmt::format(
+          "--overlay draws runs of plants with the same joint count: {} has {} joint{}, {} has {}",
+          dirs[0].string(), runs[0].joints, runs[0].joints == 1 ? "" : "s", dirs[k].string(),
+          runs[k].joints));
+  const int n = runs[0].joints;
+  std::vector<std::string> data;
+  for (const fs::path& d : dirs) data.push_back(overlay_data(d / "series.csv", n));
+  std::error_code ec;
+  fs::create_directories(out, ec);
+  if (ec) throw IoError(fmt::format("cannot create {}: {}", out.string(), ec.message()));
+  for (size_t k = 0; k < data.size(); ++k) write_file_atomically(out / data_file(k), data[k]);
+  const std::vector<std::string> labels = overlay_labels(runs, dirs);
+  return {error_figure(labels, n), torque_figure(labels, n)};
+}
+
+}  // namespace sgfpt::plot
