@@ -99,10 +99,11 @@ Figure bars(const fs::path& dir, const Table& t, const std::string& name) {
       quote(name + ": tracking error and cost per run"), number(double(t.rows.size()) - 0.4),
       many ? "rotate by 45 right font ',11'" : "font ',12'");
   b += "set logscale y\nset format y '10^{%L}'\nset ylabel 'tracking error (rad)'\n";
+  const size_t nb = m.size(), n = nb / 2;
+  if (n > 2) b += "set key font ',11' spacing 1 maxcols 1\n";  // 2n entries in one column
   b += "plot ";
   // 2n bars per run side by side in 0.8 of its slot; with more than 4 joints a joint's two bars
   // share its colour, the rms one hatched.
-  const size_t nb = m.size(), n = nb / 2;
   const double spacing = 0.8 / double(nb);
   for (size_t k = 0; k < nb; ++k) {
     const bool by_joint = n > 4;
