@@ -68,18 +68,24 @@ std::string overlay_data(const fs::path& series, int n) {
   return s;
 }
 
+// Smaller tic labels when the panels are short.
+std::string small(int n) { return n > 3 ? "set tics font ',10'\nset ylabel font ',12'\n" : ""; }
+
 std::string data_file(size_t k) { return fmt::format("overlay_{}.csv", k + 1); }
 
 Figure error_figure(const std::vector<std::string>& labels, int n) {
   std::string b = fmt::format(
-      "set multiplot layout {},2 title {} noenhanced font ',17'\n",
-      n, quote(fmt::format("tracking error e_j = q_j^N - q_j of {} runs", labels.size())));
+      "set multiplot layout {},2 margins 0.115,0.965,0.09,0.92 spacing 0.1,{} title {} noenhanced "
+      "font ',17'\n{}",
+      n, n > 3 ? "0.025" : "0.05", quote(fmt::format("tracking error e_j = q_j^N - q_j of {} runs", labels.size())),
+      small(n));
   for (int j = 1; j <= n; ++j) {
     const bool last = j == n;
     b += last ? "set format x '% g'\nset xlabel 't (s)'\n" : "set format x ''\nunset xlabel\n";
     for (const bool log : {false, true}) {
-      if (log) b += "set logscale y\nset format y '10^{%L}'\n";
-      else b += "unset logscale y\nset format y '% g'\n";
+      // With many rows the log panels show every other decade, so that the labels do not touch.
+      if (log) b += fmt::format("set logscale y\nset format y '10^{{%L}}'\nset ytics {}\n", n > 3 ? "100" : "autofreq");
+      else b += "unset logscale y\nset format y '% g'\nset ytics autofreq\n";
       b += fmt::format("set ylabel '{}'\n", log ? fmt::format("|e_{}| (rad)", j) : fmt::format("e_{} (rad)", j));
       // The legend once, in the log panel of joint 1 (its top right is where the errors have
       // decayed); the other panels have none.
@@ -101,10 +107,10 @@ Figure error_figure(const std::vector<std::string>& labels, int n) {
 
 Figure torque_figure(const std::vector<std::string>& labels, int n) {
   std::string b = fmt::format(
-      "set multiplot layout {},1 title {} noenhanced font ',17'\n"
-      "set lmargin at screen 0.12\nset rmargin at screen 0.76\n"
+      "set multiplot layout {},1 margins 0.12,0.76,0.09,0.92 spacing 0,{} title {} noenhanced "
+      "font ',17'\n{}"
       "set key outside right top Left reverse noenhanced\n",
-      n, quote(fmt::format("torque Q_j of {} runs", labels.size())));
+      n, n > 3 ? "0.025" : "0.05", quote(fmt::format("torque Q_j of {} runs", labels.size())), small(n));
   for (int j = 1; j <= n; ++j) {
     b += parts::x_axis(j - 1, n);
     if (j == 2) b += "unset key\n";  // the legend once, beside joint 1's panel
