@@ -3,7 +3,10 @@
 #include <sgfpt/integrator_kinds.hpp>
 #include <sgfpt/integrator_registry.hpp>
 #include <sgfpt/model/approximate_model.hpp>
+#include <sgfpt/plant/duffing.hpp>
 #include <sgfpt/plant/pendulum.hpp>
+#include <sgfpt/plant/two_link_arm.hpp>
+#include <sgfpt/plant/van_der_pol.hpp>
 #include <sgfpt/registry.hpp>
 #include <sgfpt/simulation_impl.hpp>
 
@@ -11,6 +14,9 @@ namespace sgfpt {
 
 void register_builtins() {
   register_plant<Pendulum>();
+  register_plant<TwoLinkArm>();
+  register_plant<Duffing>();
+  register_plant<VanDerPol>();
   register_law<FptAnyModel>();
 }
 
