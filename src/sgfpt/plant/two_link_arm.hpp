@@ -66,8 +66,30 @@ struct TwoLinkArm {
   template <class T>
   static Mat<2, T> H(const Params& p, const Vec<2, T>& q) {
     using std::cos, std::sin;
+    return H_of<T>(TwoLinkArmLumped::of(p), cos(q[1]), sin(q[1]));
+  }
+  /// h(q, dq) = C(q, dq) dq of (14.5).
+  template <class T>
+  static Vec<2, T> h(const Params& p, const Vec<2, T>& q, const Vec<2, T>& dq) {
+    using std::cos, std::sin;
+    return h_of<T>(TwoLinkArmLumped::of(p), cos(q[1]), sin(q[1]), dq);
+  }
+  /// ddq solving H ddq = b = Q − h by Cramer's rule (docs/model.md §14); never singular. The
+  /// lumped parameters and cos q2, sin q2 are computed once for H and h.
+  template <class T>
+  static Vec<2, T> acceleration(const Params& p, const Vec<2, T>& q, const Vec<2, T>& dq,
+                                const Vec<2, T>& Q, scalar::Mask<T>&) {
+    using std::cos, std::sin;
     const TwoLinkArmLumped a = TwoLinkArmLumped::of(p);
     const T c2 = cos(q[1]), s2 = sin(q[1]);
+    const Mat<2, T> m = H_of<T>(a, c2, s2);
+    const Vec<2, T> b = Q - h_of<T>(a, c2, s2, dq);
+    const T det = m(0, 0) * m(1, 1) - m(0, 1) * m(1, 0);
+    return Vec<2, T>((b[0] * m(1, 1) - m(0, 1) * b[1]) / det, (m(0, 0) * b[1] - m(1, 0) * b[0]) / det);
+  }
+  /// H of (14.4) for the lumped parameters a and c2 = cos q2, s2 = sin q2.
+  template <class T>
+  static Mat<2, T> H_of(const TwoLinkArmLumped& a, T c2, T s2) {
     Mat<2, T> m;
     m(0, 0) = a.a1 + 2.0 * a.a3 * c2 + 2.0 * a.a4 * s2;  // (14.4)
     m(0, 1) = a.a2 + a.a3 * c2 + a.a4 * s2;
@@ -75,23 +97,12 @@ struct TwoLinkArm {
     m(1, 1) = T(a.a2);
     return m;
   }
-  /// h(q, dq) = C(q, dq) dq of (14.5), η = a3 s2 − a4 c2.
+  /// h = C dq of (14.5) for the lumped parameters a and c2, s2, with η = a3 s2 − a4 c2.
   template <class T>
-  static Vec<2, T> h(const Params& p, const Vec<2, T>& q, const Vec<2, T>& dq) {
-    using std::cos, std::sin;
-    const TwoLinkArmLumped a = TwoLinkArmLumped::of(p);
-    const T eta = a.a3 * sin(q[1]) - a.a4 * cos(q[1]);
+  static Vec<2, T> h_of(const TwoLinkArmLumped& a, T c2, T s2, const Vec<2, T>& dq) {
+    const T eta = a.a3 * s2 - a.a4 * c2;
     // (14.5): C = [−η dq2, −η (dq1 + dq2); η dq1, 0]
     return Vec<2, T>(-eta * dq[1] * dq[0] - eta * (dq[0] + dq[1]) * dq[1], eta * dq[0] * dq[0]);
-  }
-  /// ddq solving H ddq = Q − h by Cramer's rule (docs/model.md §14); never singular.
-  template <class T>
-  static Vec<2, T> acceleration(const Params& p, const Vec<2, T>& q, const Vec<2, T>& dq,
-                                const Vec<2, T>& Q, scalar::Mask<T>&) {
-    const Mat<2, T> m = H<T>(p, q);
-    const Vec<2, T> b = Q - h<T>(p, q, dq);
-    const T det = m(0, 0) * m(1, 1) - m(0, 1) * m(1, 0);
-    return Vec<2, T>((b[0] * m(1, 1) - m(0, 1) * b[1]) / det, (m(0, 0) * b[1] - m(1, 0) * b[0]) / det);
   }
   /// H(q) ddq + h(q, dq), (1.5).
   template <class T>
