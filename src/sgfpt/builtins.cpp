@@ -5,7 +5,10 @@
 #include <sgfpt/law/sliding_mode.hpp>
 #include <sgfpt/law/slotine_li.hpp>
 #include <sgfpt/model/approximate_model.hpp>
+#include <sgfpt/plant/duffing.hpp>
 #include <sgfpt/plant/pendulum.hpp>
+#include <sgfpt/plant/two_link_arm.hpp>
+#include <sgfpt/plant/van_der_pol.hpp>
 #include <sgfpt/registry.hpp>
 #include <sgfpt/simulation_impl.hpp>
 
@@ -13,6 +16,9 @@ namespace sgfpt {
 
 void register_builtins() {
   register_plant<Pendulum>();
+  register_plant<TwoLinkArm>();
+  register_plant<Duffing>();
+  register_plant<VanDerPol>();
   register_law<FptAnyModel>();
   register_law<SlotineLiLaw>();
   register_law<SlidingModeLaw>();
