@@ -153,7 +153,7 @@ TEST_P(Fault, IsAStatusWithFiniteRowsUpToTheTimeItStopped) {
   const long steps = s.at("control_steps").get<long>();
   EXPECT_DOUBLE_EQ(t_end, static_cast<double>(steps) * T);  // t_end = t_k, k the failing cycle
   for (const json& v : s.at("final_state")) EXPECT_TRUE(v.is_number() && std::isfinite(v.get<double>())) << s;
-  for (const char* m : {"max_abs_error", "rms_error"})
+  for (const char* m : {"max_abs_error", "rms_error", "iae", "ise", "effort", "max_abs_torque", "torque_variation"})
     for (const json& v : s.at("metrics").at(m)) EXPECT_TRUE(v.is_null() || std::isfinite(v.get<double>())) << s;
 
   std::string header;

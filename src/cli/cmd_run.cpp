@@ -34,9 +34,15 @@ int run(const RunOptions& o) {
   if (!o.quiet) {
     fmt::print("{}: {} (t_end = {} s, {} control cycles)\n", c.name, to_string(s.status), s.t_end,
                s.control_steps);
-    if (s.metric_samples)
+    if (s.metric_samples) {  // docs/model.md §10, §16
       fmt::print("  max |e| = ({:.3e}) rad, rms = ({:.3e}) rad for t >= {} s\n",
                  fmt::join(s.max_abs_error, ", "), fmt::join(s.rms_error, ", "), c.metrics_from);
+      fmt::print("  iae = ({:.3e}) rad s, ise = ({:.3e}) rad^2 s\n", fmt::join(s.iae, ", "),
+                 fmt::join(s.ise, ", "));
+      fmt::print("  effort = ({:.3e}) (N m)^2 s, max |Q| = ({:.3e}) N m, torque variation = ({:.3e}) N m\n",
+                 fmt::join(s.effort, ", "), fmt::join(s.max_abs_torque, ", "),
+                 fmt::join(s.torque_variation, ", "));
+    }
     fmt::print("  wall time {:.3f} ms -> {}\n", s.wall_time_s * 1e3, o.out);
   }
   if (s.status != RunStatus::ok) {

@@ -1,5 +1,6 @@
 /// @file
-/// Tracking-error metrics over the control instants t_k >= from (docs/model.md §10).
+/// Run metrics over the control cycles t_k >= from: the tracking error's (docs/model.md §10) and
+/// the applied torque's (docs/model.md §16).
 #pragma once
 
 #include <cmath>
@@ -8,32 +9,57 @@
 
 namespace sgfpt {
 
-/// The per-joint max |e| and RMS of the tracking error e = qN − q over the instants t_k >= from (docs/model.md §10), accumulated sample by sample.
+/// The per-joint metrics of a run over the control cycles t_k >= from, accumulated cycle by
+/// cycle without allocating: of the tracking error e = qN − q, max |e| and RMS (docs/model.md
+/// §10), iae = Σ T |e| and ise = Σ T e²; of the applied torque Q, effort = Σ T Q², max |Q| and
+/// the torque variation Σ |Q_k − Q_{k−1}| over consecutive cycles both in the window
+/// (docs/model.md §16). T is the control period.
 template <int N>
 class TrackingMetrics {
  public:
-  /// Samples before `from` (the transient) are ignored.
-  explicit TrackingMetrics(double from) : from_(from) {}
+  /// Cycles before `from` (the transient) are ignored; T is the control period.
+  TrackingMetrics(double from, double T) : from_(from), T_(T) {}
 
-  /// Adds the error at t_k (ignored if t < from or t is NaN).
-  void add(double t, const Vec<N>& error) {
+  /// Adds control cycle k at t = t_k with its tracking error and applied torque (ignored if
+  /// t < from or t is NaN). Called once per completed cycle, in cycle order: a cycle counted
+  /// after another counted one is its successor (the window t_k >= from is contiguous).
+  void add(double t, const Vec<N>& error, const Vec<N>& Q) {
     if (!(t >= from_)) return;
-    max_abs_ = max_abs_.cwiseMax(error.cwiseAbs());
-    sum_sq_ += error.cwiseProduct(error);
+    const Vec<N> abs_e = error.cwiseAbs(), sq_e = error.cwiseProduct(error);
+    max_abs_ = max_abs_.cwiseMax(abs_e);
+    sum_sq_ += sq_e;
+    iae_ += T_ * abs_e;
+    ise_ += T_ * sq_e;
+    effort_ += T_ * Q.cwiseProduct(Q);
+    max_abs_Q_ = max_abs_Q_.cwiseMax(Q.cwiseAbs());
+    if (count_ > 0) variation_ += (Q - Q_prev_).cwiseAbs();  // the first cycle adds no pair
+    Q_prev_ = Q;
     ++count_;
   }
-  /// The samples counted so far.
+  /// The cycles counted so far.
   long count() const { return count_; }
-  /// max |e_j| per joint; zero before any sample.
+  /// max |e_j| per joint; zero before any cycle.
   Vec<N> max_abs() const { return max_abs_; }
-  /// sqrt(mean e_j²) per joint; zero before any sample.
+  /// sqrt(mean e_j²) per joint; zero before any cycle.
   Vec<N> rms() const {
     return count_ ? Vec<N>((sum_sq_ / static_cast<double>(count_)).cwiseSqrt()) : Vec<N>::Zero();
   }
+  /// Σ T |e_j| per joint (integral of the absolute error), rad·s; zero before any cycle.
+  Vec<N> iae() const { return iae_; }
+  /// Σ T e_j² per joint (integral of the squared error), rad²·s; zero before any cycle.
+  Vec<N> ise() const { return ise_; }
+  /// Σ T Q_j² per joint (control effort), N²·m²·s; zero before any cycle.
+  Vec<N> effort() const { return effort_; }
+  /// max |Q_j| per joint, N·m; zero before any cycle.
+  Vec<N> max_abs_torque() const { return max_abs_Q_; }
+  /// Σ |Q_j,k − Q_j,k−1| per joint over consecutive counted cycles, N·m; zero before two cycles.
+  Vec<N> torque_variation() const { return variation_; }
 
  private:
-  double from_;
+  double from_, T_;
   Vec<N> max_abs_ = Vec<N>::Zero(), sum_sq_ = Vec<N>::Zero();
+  Vec<N> iae_ = Vec<N>::Zero(), ise_ = Vec<N>::Zero(), effort_ = Vec<N>::Zero();
+  Vec<N> max_abs_Q_ = Vec<N>::Zero(), variation_ = Vec<N>::Zero(), Q_prev_ = Vec<N>::Zero();
   long count_ = 0;
 };
 

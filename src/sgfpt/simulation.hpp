@@ -60,7 +60,12 @@ struct RunSummary {
   long rhs_evaluations = 0;  ///< right-hand side evaluations
   std::vector<double> max_abs_error;  ///< one per joint
   std::vector<double> rms_error;      ///< one per joint
-  long metric_samples = 0;  ///< cycles the metrics averaged over
+  std::vector<double> iae;  ///< Σ T |e_j| per joint (docs/model.md §16)
+  std::vector<double> ise;  ///< Σ T e_j² per joint
+  std::vector<double> effort;  ///< Σ T Q_j² per joint
+  std::vector<double> max_abs_torque;  ///< max |Q_j| per joint
+  std::vector<double> torque_variation;  ///< Σ |Q_j,k − Q_j,k−1| per joint, over pairs in the window
+  long metric_samples = 0;  ///< cycles the metrics are taken over (t_k >= metrics.from)
   std::vector<double> final_state;    ///< q1..qn, dq1..dqn
   double wall_time_s = 0.0;  ///< the run's wall time, s
 };

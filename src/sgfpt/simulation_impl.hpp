@@ -58,7 +58,7 @@ class SimulationOf final : public SimulationBase {
         params_(config.plant.as<typename P::Params>()),
         nominal_(config.trajectory),
         law_(make_law(config, params_)),
-        metrics_(config.metrics_from),
+        metrics_(config.metrics_from, config.controller.period),
         rhs_(params_),
         N_(control_cycle_count(config.duration, config.controller.period)),
         T_(config.controller.period) {
@@ -147,7 +147,7 @@ class SimulationOf final : public SimulationBase {
     if (!f.allFinite())
       return fail(RunStatus::diverged, "the observed response is not finite" + at_time(k, t));
 
-    metrics_.add(t, nominal.q - q);
+    metrics_.add(t, nominal.q - q, Q);
     if (sink && k % c_.output_every == 0) {
       double* v = values_.data();
       for (int j = 0; j < N; ++j) {
@@ -213,6 +213,12 @@ class SimulationOf final : public SimulationBase {
     const V max_abs = metrics_.max_abs(), rms = metrics_.rms();
     s.max_abs_error.assign(max_abs.data(), max_abs.data() + N);
     s.rms_error.assign(rms.data(), rms.data() + N);
+    const auto assign = [](std::vector<double>& to, const V& v) { to.assign(v.data(), v.data() + N); };
+    assign(s.iae, metrics_.iae());
+    assign(s.ise, metrics_.ise());
+    assign(s.effort, metrics_.effort());
+    assign(s.max_abs_torque, metrics_.max_abs_torque());
+    assign(s.torque_variation, metrics_.torque_variation());
     s.metric_samples = metrics_.count();
     s.final_state.assign(x_.data(), x_.data() + 2 * N);
     return s;

@@ -91,6 +91,10 @@ TEST_F(Extension, PdLawOnTheTestPlantFollowsTheCriticallyDampedSolution) {
   EXPECT_EQ(summary["final_state"].size(), 2u);
   EXPECT_EQ(summary["metrics"]["max_abs_error"].size(), 1u);
   EXPECT_DOUBLE_EQ(summary["metrics"]["max_abs_error"][0].get<double>(), 0.4);  // e(0)
+  // docs/model.md §16 from the same solution over [0, 2] s (the tail past 2 s is e^(−10) small):
+  // ∫|e| = 0.4 ∫(1 + 5t) e^(−5t) dt = 0.4 (1/5 + 5/25), ∫e² = 0.16 (1/10 + 10/100 + 25·2/1000).
+  EXPECT_NEAR(summary["metrics"]["iae"][0].get<double>(), 0.16, 0.02 * 0.16);
+  EXPECT_NEAR(summary["metrics"]["ise"][0].get<double>(), 0.04, 0.02 * 0.04);
   const json resolved = json::parse(cli_test::slurp(dir_ / "out" / "experiment.json"));
   EXPECT_EQ(resolved["controller"]["kp"], 25.0);
   EXPECT_EQ(resolved["plant"]["k"], 3.0);
@@ -178,7 +182,8 @@ TEST_F(Extension, ASuiteOfTheOneJointPlantHasOneColumnPerJoint) {
   std::ifstream in(dir_ / "so" / "summary.csv");
   std::string header;
   std::getline(in, header);
-  EXPECT_NE(header.find(",max_abs_error_1,rms_error_1,"), std::string::npos) << header;
+  EXPECT_NE(header.find(",max_abs_error_1,rms_error_1,iae_1,ise_1,effort_1,max_abs_torque_1,torque_variation_1,"
+                        "integrator_steps,"), std::string::npos) << header;
   EXPECT_EQ(header.find("_2"), std::string::npos) << header;
 }
 

@@ -68,7 +68,12 @@ nlohmann::json summary_json(const ExperimentConfig& c, const RunSummary& s) {
       {"metrics", {{"from", c.metrics_from},
                    {"samples", s.metric_samples},
                    {"max_abs_error", pair(s.max_abs_error)},
-                   {"rms_error", pair(s.rms_error)}}},
+                   {"rms_error", pair(s.rms_error)},
+                   {"iae", pair(s.iae)},
+                   {"ise", pair(s.ise)},
+                   {"effort", pair(s.effort)},
+                   {"max_abs_torque", pair(s.max_abs_torque)},
+                   {"torque_variation", pair(s.torque_variation)}}},
       {"final_state", json(s.final_state)},
       {"wall_time_s", s.wall_time_s},
   };
