@@ -90,7 +90,8 @@ TEST(SuiteStats, BlockAndSampleColumnsAndStatsFromSummary) {
   const std::vector<Row> st = read_csv(t / "j1/stats.csv");
   EXPECT_EQ(suite_test::read_text(t / "j1/stats.csv").substr(0, stats_text.find('\n')),
             "block,metric,joint,n_ok,n_failed,median,q25,q75,mean,std,min,max,ci95_low,ci95_high");
-  ASSERT_EQ(st.size(), 1u + 3 * 2 * 2);  // (experiments, g, mc) x (max_abs_error, rms_error) x 2 joints
+  ASSERT_EQ(st.size(), 1u + 3 * 7 * 2);  // (experiments, g, mc) x (max_abs_error, rms_error, iae, ise,
+                                          // effort, max_abs_torque, torque_variation) x 2 joints
   const std::size_t blk = col(sum, "block"), status = col(sum, "status");
   int checked = 0;
   for (std::size_t r = 1; r < st.size(); ++r) {
@@ -125,7 +126,7 @@ TEST(SuiteStats, BlockAndSampleColumnsAndStatsFromSummary) {
     EXPECT_GE(std::stod(s[13]), std::stod(s[5])) << what;
     ++checked;
   }
-  EXPECT_EQ(checked, 12);
+  EXPECT_EQ(checked, 42);
   EXPECT_NE(stats_text.find("\ng,max_abs_error,1,4,2,"), std::string::npos) << stats_text;
   EXPECT_NE(stats_text.find("\nexperiments,max_abs_error,1,1,0,"), std::string::npos) << stats_text;
 
@@ -178,7 +179,7 @@ TEST(SuiteCompare, PairedMonteCarloRatiosAndWilcoxon) {
   EXPECT_EQ(suite_test::read_text(dir / "compare.csv").substr(0, suite_test::read_text(dir / "compare.csv").find('\n')),
             "block,baseline,metric,joint,n_pairs,ratio_median,ratio_ci95_low,ratio_ci95_high,fraction_better,"
             "wilcoxon_statistic,wilcoxon_p_value,n_failed_block,n_failed_baseline");
-  ASSERT_EQ(cmp.size(), 1u + 4);  // sgfpt vs none: 2 metrics x 2 joints
+  ASSERT_EQ(cmp.size(), 1u + 14);  // sgfpt vs none: 7 metrics x 2 joints
   const std::size_t blk = col(sum, "block"), smp = col(sum, "sample");
   for (std::size_t k = 1; k < cmp.size(); ++k) {
     const Row& c = cmp[k];
@@ -274,7 +275,7 @@ TEST(SuiteCompare, OnlyTheSameSampledValuesPairAndFailuresAreCounted) {
   EXPECT_EQ(r.code, 4) << r.err;
   EXPECT_NE(r.err.find("note: left out, not paired: 'reseeded' sample 0 has /plant/m"), std::string::npos) << r.err;
   const std::vector<Row> cmp = read_csv(dir / "compare.csv");
-  ASSERT_EQ(cmp.size(), 1u + 8);  // sgfpt and stiff, 2 metrics x 2 joints each
+  ASSERT_EQ(cmp.size(), 1u + 28);  // sgfpt and stiff, 7 metrics x 2 joints each
   for (std::size_t k = 1; k < cmp.size(); ++k) {
     EXPECT_NE(cmp[k][0], "reseeded");
     if (cmp[k][0] != "stiff") continue;

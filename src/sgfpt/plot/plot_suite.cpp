@@ -3,11 +3,13 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <string_view>
 
 #include <fmt/format.h>
 
 #include <sgfpt/io/run_writer.hpp>
 #include <sgfpt/plot/plot_studies.hpp>
+#include <sgfpt/suite/suite_runner.hpp>
 
 namespace sgfpt::plot {
 using namespace sgfpt::io;  // the layer below
@@ -181,10 +183,17 @@ Figure histograms(const fs::path& dir, const Table& t, const std::string& name) 
 }  // namespace
 
 bool is_metric_column(const std::string& n) {
-  static const char* known[] = {"run", "block", "sample", "status", "max_abs_error_1", "max_abs_error_2",
-                                "rms_error_1", "rms_error_2", "integrator_steps",
+  static const char* known[] = {"run", "block", "sample", "status", "integrator_steps",
                                 "rhs_evaluations", "wall_time_s", "message", "t_end"};
-  return std::any_of(std::begin(known), std::end(known), [&](const char* k) { return n == k; });
+  if (std::any_of(std::begin(known), std::end(known), [&](const char* k) { return n == k; })) return true;
+  // A per-joint metric `<key>_<j>` of summary.csv, j = 1, 2, … (any joint count).
+  return std::any_of(std::begin(suite::kSummaryMetrics), std::end(suite::kSummaryMetrics), [&](const char* k) {
+    const std::string_view key(k);
+    if (n.size() < key.size() + 2 || !n.starts_with(key) || n[key.size()] != '_' || n[key.size() + 1] == '0')
+      return false;
+    return std::all_of(n.begin() + static_cast<long>(key.size()) + 1, n.end(),
+                       [](char c) { return c >= '0' && c <= '9'; });
+  });
 }
 
 SuiteShape suite_shape(const Table& t, const nlohmann::json& suite) {

@@ -40,6 +40,14 @@ std::string csv_value(const json& v) {
 
 std::string suite_text(const Suite& suite) { return suite.resolved().dump(2) + "\n"; }
 
+// summary.json's per-joint values of a metric; none (empty cells) when the run's summary has no
+// such key: a run written by an sgfpt before the metric existed, kept by --resume.
+const json& metric_values(const json& metrics, const char* key) {
+  static const json none = json::array();
+  const auto it = metrics.find(key);
+  return it != metrics.end() && it->is_array() ? *it : none;
+}
+
 
 }  // namespace
 
@@ -64,8 +72,10 @@ std::string summary_row(const Suite& suite, const SuiteRun& run, const json& s) 
   add(s.value("status", json()));
   for (const json& v : run.values) add(v);
   const json& m = s.at("metrics");
-  for (const char* key : kSummaryMetrics)
-    for (std::size_t j = 0; j < n; ++j) add(j < m.at(key).size() ? m.at(key).at(j) : json());
+  for (const char* key : kSummaryMetrics) {
+    const json& v = metric_values(m, key);
+    for (std::size_t j = 0; j < n; ++j) add(j < v.size() ? v.at(j) : json());
+  }
   add(s.at("integrator").at("steps"));
   add(s.at("integrator").at("rhs_evaluations"));
   add(s.at("wall_time_s"));
@@ -312,7 +322,8 @@ long assemble_summary(const Suite& suite, const fs::path& out) {
         const json& m = s.at("metrics");
         for (std::size_t k = 0; k < std::size(kSummaryMetrics); ++k)
           for (std::size_t j = 0; j < joints; ++j) {
-            const json* x = j < m.at(kSummaryMetrics[k]).size() ? &m.at(kSummaryMetrics[k]).at(j) : nullptr;
+            const json& v = metric_values(m, kSummaryMetrics[k]);
+            const json* x = j < v.size() ? &v.at(j) : nullptr;
             if (x && x->is_number() && std::isfinite(x->get<double>()))
               b.values[k * joints + j].push_back(x->get<double>());
           }

@@ -62,8 +62,10 @@ class SuiteOutput {
 };
 
 /// summary.csv's per-joint metrics (columns `<key>_<joint>`, from summary.json's "metrics"), in
-/// column order; stats.csv summarises each, so a key added here is summarised too.
-inline constexpr const char* kSummaryMetrics[] = {"max_abs_error", "rms_error"};
+/// column order; stats.csv summarises each, so a key added here is summarised too. The tracking
+/// error's (docs/model.md §10, §16), then the applied torque's (§16).
+inline constexpr const char* kSummaryMetrics[] = {"max_abs_error", "rms_error", "iae", "ise",
+                                                  "effort", "max_abs_torque", "torque_variation"};
 
 /// The first line of summary.csv.
 std::string summary_header(const Suite& suite);

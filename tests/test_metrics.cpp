@@ -1,0 +1,383 @@
+// The run metrics of docs/model.md §16 (iae, ise, effort, max_abs_torque, torque_variation)
+// beside §10's max_abs_error and rms_error. Golden values come from outside the code under
+// test: sums written out by hand for a given sequence, sums recomputed here from series.csv's
+// rows (the true state, the nominal and the applied torque of every cycle), and the closed-form
+// error of the computed-torque controller with an exact model. Then the window (t_k >= from, the
+// torque variation's first pair, an empty window), a run that fails, and the suite's summary.csv
+// columns and stats.csv rows.
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <numbers>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "cli_test_util.hpp"
+#include <sgfpt/io/descriptor.hpp>
+#include <sgfpt/io/run_writer.hpp>
+#include <sgfpt/metrics.hpp>
+#include <sgfpt/plot/plot_data.hpp>
+#include <sgfpt/plot/plot_studies.hpp>
+#include <sgfpt/simulation.hpp>
+
+namespace {
+
+using nlohmann::json;
+namespace fs = std::filesystem;
+
+// The summary.json keys of the per-joint metrics, in summary.csv's column order.
+const std::vector<std::string> kKeys = {"max_abs_error", "rms_error", "iae", "ise",
+                                        "effort", "max_abs_torque", "torque_variation"};
+
+json paper(const std::string& name) {
+  std::ifstream in(fs::path(SGFPT_SOURCE_DIR) / "experiments/paper" / name);
+  return json::parse(in);
+}
+
+struct Series {
+  std::vector<std::string> header;
+  std::vector<std::vector<double>> rows;
+  std::size_t column(const std::string& name) const {
+    for (std::size_t i = 0; i < header.size(); ++i)
+      if (header[i] == name) return i;
+    ADD_FAILURE() << "no column " << name;
+    return 0;
+  }
+};
+
+Series read_series(const fs::path& file) {
+  std::ifstream in(file);
+  Series s;
+  std::string line, cell;
+  std::getline(in, line);
+  std::stringstream h(line);
+  while (std::getline(h, cell, ',')) s.header.push_back(cell);
+  while (std::getline(in, line)) {
+    std::stringstream r(line);
+    std::vector<double> row;
+    while (std::getline(r, cell, ',')) row.push_back(std::strtod(cell.c_str(), nullptr));
+    s.rows.push_back(row);
+  }
+  return s;
+}
+
+// The seven metrics of joint j recomputed from series.csv's rows with t >= from, each sum
+// accumulated in row order with the terms as docs/model.md §10 and §16 write them.
+struct Recomputed {
+  long samples = 0;
+  double max_abs_error = 0, rms_error = 0, iae = 0, ise = 0, effort = 0, max_abs_torque = 0,
+         torque_variation = 0;
+  double get(const std::string& key) const {
+    if (key == "max_abs_error") return max_abs_error;
+    if (key == "rms_error") return rms_error;
+    if (key == "iae") return iae;
+    if (key == "ise") return ise;
+    if (key == "effort") return effort;
+    if (key == "max_abs_torque") return max_abs_torque;
+    return torque_variation;
+  }
+};
+
+Recomputed recompute(const Series& s, int joint, double from, double T) {
+  const std::string j = std::to_string(joint);
+  const std::size_t t = s.column("t"), q = s.column("q" + j), qn = s.column("q" + j + "_nom"),
+                    Q = s.column("Q" + j);
+  Recomputed r;
+  double sum_sq = 0, previous = 0;
+  for (const std::vector<double>& row : s.rows) {
+    if (row[t] < from) continue;
+    const double e = row[qn] - row[q], u = row[Q];
+    r.max_abs_error = std::max(r.max_abs_error, std::abs(e));
+    sum_sq += e * e;
+    r.iae += T * std::abs(e);
+    r.ise += T * (e * e);
+    r.effort += T * (u * u);
+    r.max_abs_torque = std::max(r.max_abs_torque, std::abs(u));
+    if (r.samples > 0) r.torque_variation += std::abs(u - previous);
+    previous = u;
+    ++r.samples;
+  }
+  r.rms_error = std::sqrt(sum_sq / static_cast<double>(r.samples));
+  return r;
+}
+
+fs::path scratch(const std::string& name) {
+  const fs::path p = fs::temp_directory_path() / ("sgfpt_metrics_" + name + "_" + std::to_string(::getpid()));
+  fs::remove_all(p);
+  fs::create_directories(p);
+  return p;
+}
+
+json summary_of(const fs::path& run) { return json::parse(std::ifstream(run / "summary.json")); }
+
+// Every metric of summary.json against the sums over series.csv's rows (output.every = 1).
+void expect_metrics_match_series(const fs::path& run, double from, double T, int joints) {
+  const json s = summary_of(run);
+  const Series series = read_series(run / "series.csv");
+  ASSERT_GT(series.rows.size(), 1u);
+  for (int j = 1; j <= joints; ++j) {
+    const Recomputed r = recompute(series, j, from, T);
+    EXPECT_EQ(s["metrics"]["samples"].get<long>(), r.samples);
+    for (const std::string& key : kKeys) {
+      ASSERT_EQ(s["metrics"][key].size(), static_cast<std::size_t>(joints)) << key;
+      ASSERT_TRUE(s["metrics"][key][j - 1].is_number()) << key;
+      EXPECT_DOUBLE_EQ(s["metrics"][key][j - 1].get<double>(), r.get(key)) << key << "_" << j;
+    }
+  }
+}
+
+}  // namespace
+
+// A sequence short enough to add up by hand. T = 0.5 and binary fractions keep every sum exact.
+TEST(TrackingMetrics, HandComputedSequence) {
+  sgfpt::TrackingMetrics<2> m(/*from=*/1.0, /*T=*/0.5);
+  const double t[] = {0.0, 0.5, 1.0, 1.5, 2.0};
+  const double e1[] = {9, 9, 1, -2, 0.5}, e2[] = {0, 0, -1, -1, -1};
+  const double Q1[] = {100, 100, 2, -1, 3}, Q2[] = {0, 0, 0.5, 0.5, -0.5};
+  for (int k = 0; k < 5; ++k) m.add(t[k], sgfpt::Vec2(e1[k], e2[k]), sgfpt::Vec2(Q1[k], Q2[k]));
+  m.add(std::numeric_limits<double>::quiet_NaN(), sgfpt::Vec2(50, 50), sgfpt::Vec2(50, 50));  // ignored
+  // The window is t = 1.0 (on its boundary: included), 1.5, 2.0.
+  EXPECT_EQ(m.count(), 3);
+  EXPECT_EQ(m.max_abs(), sgfpt::Vec2(2, 1));
+  EXPECT_EQ(m.rms(), sgfpt::Vec2(std::sqrt(5.25 / 3), 1));
+  EXPECT_EQ(m.iae(), sgfpt::Vec2(0.5 * (1 + 2 + 0.5), 0.5 * 3));          // 1.75, 1.5
+  EXPECT_EQ(m.ise(), sgfpt::Vec2(0.5 * (1 + 4 + 0.25), 0.5 * 3));         // 2.625, 1.5
+  EXPECT_EQ(m.effort(), sgfpt::Vec2(0.5 * (4 + 1 + 9), 0.5 * 0.75));      // 7, 0.375
+  EXPECT_EQ(m.max_abs_torque(), sgfpt::Vec2(3, 0.5));                     // not the 100 before `from`
+  // |-1 - 2| + |3 - (-1)| and |0.5 - 0.5| + |-0.5 - 0.5|: the step from 100 into the window is no pair.
+  EXPECT_EQ(m.torque_variation(), sgfpt::Vec2(7, 1));
+}
+
+TEST(TrackingMetrics, NothingBeforeTheWindowAndOneCycleHasNoVariation) {
+  sgfpt::TrackingMetrics<1> m(/*from=*/10.0, /*T=*/1e-3);
+  m.add(9.999, sgfpt::Vec<1>(1.0), sgfpt::Vec<1>(2.0));
+  EXPECT_EQ(m.count(), 0);
+  for (const auto& v : {m.iae(), m.ise(), m.effort(), m.max_abs_torque(), m.torque_variation()})
+    EXPECT_EQ(v[0], 0.0);
+  m.add(10.0, sgfpt::Vec<1>(-1.0), sgfpt::Vec<1>(-4.0));
+  EXPECT_EQ(m.count(), 1);
+  EXPECT_EQ(m.iae()[0], 1e-3);
+  EXPECT_EQ(m.effort()[0], 1e-3 * 16.0);
+  EXPECT_EQ(m.max_abs_torque()[0], 4.0);
+  EXPECT_EQ(m.torque_variation()[0], 0.0);
+}
+
+// The pendulum driven open loop (Simulation::drive_open_loop) by a known torque sequence: the
+// torque metrics follow from the sequence alone, whatever the plant does. Q1_k = (k mod 3) − 1,
+// Q2_k = ±0.5 alternating, 10 cycles of T = 1 ms, window k >= 4 (t_4 = 4 ms, exactly `from`, or
+// `from` between two cycles): Q1 = 0, 1, −1, 0, 1, −1 and Q2 = 0.5, −0.5, … in the window.
+TEST(OpenLoopMetrics, TorqueMetricsOfAKnownSequence) {
+  for (double from : {0.004, 0.0035}) {
+    json d = paper("fully_soft_nonadaptive.json");
+    d["metrics"]["from"] = from;
+    const sgfpt::ExperimentConfig c = sgfpt::io::parse_descriptor(d);
+    ASSERT_EQ(c.controller.period, 1e-3);
+    std::vector<double> inputs;
+    for (int k = 0; k < 10; ++k) {
+      inputs.push_back(static_cast<double>(k % 3) - 1.0);
+      inputs.push_back(k % 2 ? -0.5 : 0.5);
+    }
+    sgfpt::Simulation sim(c);
+    sim.drive_open_loop(inputs);
+    const sgfpt::RunSummary s = sim.run(nullptr);
+    ASSERT_EQ(s.status, sgfpt::RunStatus::ok) << s.message;
+    ASSERT_EQ(s.control_steps, 10);
+    EXPECT_EQ(s.metric_samples, 6) << from;
+    const double T = 1e-3;
+    EXPECT_NEAR(s.effort[0], 4 * T, 1e-15) << from;  // T (0 + 1 + 1 + 0 + 1 + 1)
+    EXPECT_NEAR(s.effort[1], 6 * 0.25 * T, 1e-15) << from;
+    EXPECT_EQ(s.max_abs_torque, (std::vector<double>{1.0, 0.5})) << from;
+    // 1 + 2 + 1 + 1 + 2, and five steps of 1; the pair (k = 3, 4) would add 1 to each.
+    EXPECT_EQ(s.torque_variation, (std::vector<double>{7.0, 5.0})) << from;
+    // summary.json writes them beside the error metrics, n numbers each.
+    const json j = sgfpt::io::summary_json(c, s);
+    for (const std::string& key : kKeys) {
+      ASSERT_EQ(j["metrics"][key].size(), 2u) << key;
+      EXPECT_TRUE(j["metrics"][key][0].is_number() && j["metrics"][key][1].is_number()) << key;
+    }
+    EXPECT_EQ(j["metrics"]["torque_variation"], json::array({7.0, 5.0}));
+  }
+}
+
+// A closed-loop run (the paper's fully soft adaptive controller): every metric of summary.json
+// equals the sums over series.csv's rows; metrics are taken on every cycle, rows or not.
+TEST(ClosedLoopMetrics, SummaryMatchesTheSeriesRows) {
+  const fs::path root = scratch("closed");
+  json d = paper("fully_soft_adaptive.json");
+  d["duration"] = 1.0;
+  d["metrics"]["from"] = 0.25;
+  d["output"]["every"] = 1;
+  sgfpt::io::run_experiment(sgfpt::io::parse_descriptor(d), root / "every1", false);
+  expect_metrics_match_series(root / "every1", 0.25, 1e-3, 2);
+  const json s1 = summary_of(root / "every1");
+  EXPECT_EQ(s1["metrics"]["samples"], 750);
+  // The error has a transient: iae is not T·samples·max |e|, nor ise T·samples·rms² exactly.
+  EXPECT_LT(s1["metrics"]["iae"][0].get<double>(),
+            1e-3 * 750 * s1["metrics"]["max_abs_error"][0].get<double>());
+  EXPECT_GT(s1["metrics"]["torque_variation"][0].get<double>(), 0.0);
+
+  d["output"]["every"] = 7;
+  sgfpt::io::run_experiment(sgfpt::io::parse_descriptor(d), root / "every7", false);
+  EXPECT_EQ(summary_of(root / "every7")["metrics"], s1["metrics"]);
+  fs::remove_all(root);
+}
+
+// The computed-torque controller with the exact model (adaptation none) starting on the nominal
+// velocity with a position error e0 per joint: (3.5) gives (Λ + d/dt)³ ∫e = 0 with ∫e(0) = 0,
+// e(0) = e0, ė(0) = 0, so ∫e = e0 (t + Λt²) e^(−Λt) and e(t) = e0 (1 + u − u²) e^(−u), u = Λt.
+// e changes sign at u = φ (the golden ratio) and ∫_0^∞ e dt = 0 (the integral action), so
+// iae = |e0|/Λ · 2 φ³ e^(−φ) (the primitive of (1 + u − u²) e^(−u) is (u + u²) e^(−u), and
+// φ + φ² = φ³) while Σ T e ≈ 0; ise = e0²/Λ ∫(1 + 2u − u² − 2u³ + u⁴) e^(−2u) du = 0.75 e0²/Λ.
+// Up to the zero-order hold and the rectangle rule: O(T Λ) relative, T Λ = 0.004.
+TEST(ClosedLoopMetrics, ExactModelErrorIntegralsInClosedForm) {
+  const fs::path root = scratch("analytic");
+  json d = paper("fully_soft_nonadaptive.json");
+  d["controller"]["model"] = {{"kind", "exact"}};
+  const double e0[] = {0.1, -0.05};
+  // qN(0) = (0.9, 0), dqN(0) = (0.3·1.2, 0.5·0.9); q = qN − e.
+  d["initial_state"] = {{"q", {0.9 - e0[0], 0.0 - e0[1]}}, {"qdot", {0.36, 0.45}}};
+  d["metrics"]["from"] = 0.0;
+  d["output"]["every"] = 1;
+  const sgfpt::ExperimentConfig c = sgfpt::io::parse_descriptor(d);
+  ASSERT_EQ(c.lambda, 4.0);
+  sgfpt::io::run_experiment(c, root / "run", false);
+  const json s = summary_of(root / "run");
+  ASSERT_EQ(s["status"], "ok");
+  const double L = 4.0, phi = std::numbers::phi;
+  const Series series = read_series(root / "run" / "series.csv");
+  for (int j = 0; j < 2; ++j) {
+    const double iae = std::abs(e0[j]) / L * 2 * phi * phi * phi * std::exp(-phi);
+    const double ise = 0.75 * e0[j] * e0[j] / L;
+    // Measured: within 0.1 % of iae, 0.05 % of ise.
+    EXPECT_NEAR(s["metrics"]["iae"][j].get<double>(), iae, 5e-3 * iae) << j;
+    EXPECT_NEAR(s["metrics"]["ise"][j].get<double>(), ise, 5e-3 * ise) << j;
+    EXPECT_NEAR(s["metrics"]["max_abs_error"][j].get<double>(), std::abs(e0[j]), 1e-15);  // e(0)
+    // The signed sum nearly cancels: a metric without the |.| would fail above.
+    double signed_sum = 0;
+    for (const auto& row : series.rows)
+      signed_sum += 1e-3 * (row[series.column("q" + std::to_string(j + 1) + "_nom")] -
+                            row[series.column("q" + std::to_string(j + 1))]);
+    EXPECT_LT(std::abs(signed_sum), 0.05 * iae) << j;
+  }
+  expect_metrics_match_series(root / "run", 0.0, 1e-3, 2);
+  fs::remove_all(root);
+}
+
+TEST(ClosedLoopMetrics, EmptyWindowWritesNulls) {
+  const fs::path root = scratch("empty");
+  json d = paper("fully_soft_adaptive.json");
+  d["duration"] = 0.05;
+  d["metrics"]["from"] = 0.05;  // t_49 = 0.049 is the last cycle
+  sgfpt::io::run_experiment(sgfpt::io::parse_descriptor(d), root / "run", false);
+  const json s = summary_of(root / "run");
+  EXPECT_EQ(s["metrics"]["samples"], 0);
+  for (const std::string& key : kKeys) EXPECT_EQ(s["metrics"][key], json::array({nullptr, nullptr})) << key;
+  fs::remove_all(root);
+}
+
+// A run that diverges: the metrics cover the completed cycles, the rows of series.csv.
+TEST(ClosedLoopMetrics, FailedRunCoversItsCompletedCycles) {
+  const fs::path root = scratch("failed");
+  json d = paper("affine_adaptive.json");
+  d["kinematics"]["lambda"] = 1e3;  // diverges within 0.05 s (test_faults.cpp, LargeLambda)
+  d["metrics"]["from"] = 0.0;
+  d["output"]["every"] = 1;
+  sgfpt::io::run_experiment(sgfpt::io::parse_descriptor(d), root / "run", false);
+  const json s = summary_of(root / "run");
+  ASSERT_EQ(s["status"], "diverged");
+  EXPECT_EQ(s["metrics"]["samples"], s["control_steps"]);
+  expect_metrics_match_series(root / "run", 0.0, 1e-3, 2);
+  fs::remove_all(root);
+}
+
+class MetricsCli : public cli_test::ScratchTest {};
+
+TEST_F(MetricsCli, RunPrintsTheNewMetrics) {
+  json d = paper("fully_soft_adaptive.json");
+  d["duration"] = 0.2;
+  d["metrics"]["from"] = 0.1;
+  const fs::path file = write("d.json", d.dump());
+  const cli_test::Result r = sgfpt("run " + cli_test::quoted(file) + " --out " + cli_test::quoted(dir_ / "out"));
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("  iae = ("), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("effort = ("), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("torque variation = ("), std::string::npos) << r.out;
+}
+
+// A suite: summary.csv has the seven metrics per joint in order, each cell the run's
+// summary.json value; stats.csv a row per block, metric and joint.
+TEST_F(MetricsCli, SuiteColumnsAndStatsRows) {
+  json base = paper("fully_soft_adaptive.json");
+  base["duration"] = 0.3;
+  base["metrics"]["from"] = 0.1;
+  base["output"]["every"] = 100;
+  const json suite = {{"name", "m"},
+                      {"grid", {{"name", "g"}, {"base", base},
+                                {"parameters", {{"/plant/m", {0.45, 0.55}}}}}}};
+  const fs::path file = write("m.suite.json", suite.dump());
+  const cli_test::Result r = sgfpt("suite " + cli_test::quoted(file) + " --out " + cli_test::quoted(dir_ / "s") + " -q");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const sgfpt::plot::Table t = sgfpt::plot::read_table(dir_ / "s" / "summary.csv");
+  std::vector<std::string> expected = {"run", "block", "sample", "status", "/plant/m"};
+  for (const std::string& key : kKeys)
+    for (int j = 1; j <= 2; ++j) expected.push_back(key + "_" + std::to_string(j));
+  for (const char* c : {"integrator_steps", "rhs_evaluations", "wall_time_s"}) expected.emplace_back(c);
+  EXPECT_EQ(t.header, expected);
+  ASSERT_EQ(t.rows.size(), 2u);
+  for (const auto& row : t.rows) {
+    const json s = summary_of(dir_ / "s" / row[0]);
+    for (const std::string& key : kKeys)
+      for (int j = 1; j <= 2; ++j) {
+        const std::size_t col = static_cast<std::size_t>(std::find(t.header.begin(), t.header.end(),
+                                                                   key + "_" + std::to_string(j)) - t.header.begin());
+        EXPECT_EQ(std::strtod(row[col].c_str(), nullptr), s["metrics"][key][j - 1].get<double>()) << key;
+      }
+  }
+  const std::string stats = cli_test::slurp(dir_ / "s" / "stats.csv");
+  std::string rows;
+  std::istringstream lines(stats);
+  std::string line;
+  std::getline(lines, line);
+  while (std::getline(lines, line)) {
+    std::size_t end = 0;
+    for (int field = 0; field < 4; ++field) end = line.find(',', end) + 1;
+    rows += line.substr(0, end - 1) + "\n";
+  }
+  std::string expected_rows;
+  for (const std::string& key : kKeys)
+    for (int j = 1; j <= 2; ++j) expected_rows += "g," + key + "," + std::to_string(j) + ",2\n";
+  EXPECT_EQ(rows, expected_rows);  // block, metric, joint, n_ok
+
+  // A run kept by --resume from an sgfpt without the new metrics: its cells are empty, not an error.
+  const fs::path old = dir_ / "s" / t.rows[0][0] / "summary.json";
+  json s = json::parse(cli_test::slurp(old));
+  for (const char* key : {"iae", "ise", "effort", "max_abs_torque", "torque_variation"}) s["metrics"].erase(key);
+  std::ofstream(old) << s.dump(2);
+  fs::remove(dir_ / "s" / "summary.csv");
+  const cli_test::Result resumed =
+      sgfpt("suite " + cli_test::quoted(file) + " --out " + cli_test::quoted(dir_ / "s") + " --resume -q");
+  ASSERT_EQ(resumed.status, 0) << resumed.err;
+  const sgfpt::plot::Table again = sgfpt::plot::read_table(dir_ / "s" / "summary.csv");
+  ASSERT_EQ(again.header, expected);
+  EXPECT_EQ(again.rows[0][5 + 2 * 2], "");  // iae_1 of the old run
+  EXPECT_NE(again.rows[0][5], "");          // its max_abs_error_1
+  EXPECT_NE(again.rows[1][5 + 2 * 2], "");
+  EXPECT_NE(cli_test::slurp(dir_ / "s" / "stats.csv").find("\ng,iae,1,1,0,"), std::string::npos);
+}
+
+// The figures tell metric columns from varied pointers: the new metrics, any joint count.
+TEST(MetricsPlot, NewColumnsAreMetricColumns) {
+  using sgfpt::plot::is_metric_column;
+  for (const std::string& key : kKeys)
+    for (const char* j : {"_1", "_2", "_6", "_12"}) EXPECT_TRUE(is_metric_column(key + j)) << key << j;
+  for (const char* c : {"run", "block", "sample", "status", "integrator_steps", "rhs_evaluations", "wall_time_s"})
+    EXPECT_TRUE(is_metric_column(c)) << c;
+  for (const char* c : {"/plant/m", "/controller/adaptation/A", "iae", "iae_", "iae_0", "iae_x", "ise_1b", "effort1"})
+    EXPECT_FALSE(is_metric_column(c)) << c;
+}
