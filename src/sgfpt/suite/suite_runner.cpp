@@ -48,7 +48,6 @@ const json& metric_values(const json& metrics, const char* key) {
   return it != metrics.end() && it->is_array() ? *it : none;
 }
 
-
 }  // namespace
 
 std::string summary_header(const Suite& suite) {
