@@ -3,11 +3,13 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <string_view>
 
 #include <fmt/format.h>
 
 #include <sgfpt/io/run_writer.hpp>
 #include <sgfpt/plot/plot_studies.hpp>
+#include <sgfpt/suite/suite_runner.hpp>
 
 namespace sgfpt::plot {
 using namespace sgfpt::io;  // the layer below
