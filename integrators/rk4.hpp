@@ -9,6 +9,7 @@ struct Rk4 {
   static constexpr const char* name = "rk4";  ///< its `integrator.kind`
   static constexpr int order = 4;  ///< its order of convergence
   static constexpr int stages = 4;  ///< right-hand sides per step
+  static constexpr double stage_offsets[] = {0.0, 0.5, 0.5, 1.0};  ///< each stage's time after the step's start, in steps
 
   /// One step of dt from x, in place; f: any callable State -> State (the system x' = f(x)), inlined.
   template <class System, class State>

@@ -10,6 +10,7 @@ struct SemiImplicitEuler {
   static constexpr const char* name = "semi_implicit_euler";  ///< its `integrator.kind`
   static constexpr int order = 1;  ///< its order of convergence
   static constexpr int stages = 1;  ///< right-hand sides per step
+  static constexpr double stage_offsets[] = {0.0};  ///< each stage's time after the step's start, in steps
 
   /// The state's first half are positions, its second half their velocities; f(x) returns
   /// (dq, ddq), of which only the accelerations are used. A fixed-size state keeps its

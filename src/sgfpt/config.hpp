@@ -13,6 +13,7 @@
 
 #include <sgfpt/fuzzy/membership_params.hpp>
 #include <sgfpt/integrator_params.hpp>
+#include <sgfpt/loop/loop_config.hpp>
 #include <sgfpt/params.hpp>
 #include <sgfpt/plant/pendulum_params.hpp>
 #include <sgfpt/sigmoid/sigmoid_params.hpp>
@@ -23,6 +24,7 @@ namespace sgfpt {
 struct PlantConfig {
   std::string kind = "pendulum";  ///< a registered plant's name
   AnyParams params = AnyParams::of(PlantParams{});  ///< that plant's Params
+  std::vector<JointDisturbance> disturbance;  ///< the disturbance torque per joint (empty: none)
 
   /// The parameters as the plant P's Params; throws std::logic_error when they are not.
   template <class P>
@@ -175,6 +177,8 @@ struct ControllerConfig {
   Response response = Response::end_of_cycle;  ///< which response sample the law sees
   ModelConfig model;  ///< the approximate model
   AdaptationConfig adaptation;  ///< fpt's adaptive deformation
+  SensorConfig sensor;  ///< what the law receives (noise, delay)
+  ActuatorConfig actuator;  ///< the limits of the applied torque
   bool operator==(const ControllerConfig&) const = default;  ///< memberwise
 };
 

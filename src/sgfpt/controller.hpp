@@ -63,7 +63,7 @@ class FptLaw : public Law<N> {
       : kinematics_(c.lambda, c.controller.period),
         deformation_(deformation_of(c.controller.adaptation)),
         tuner_(c.controller.adaptation.tuner, c.controller.adaptation.scaling),
-        model_(std::move(model)) {}
+        model_(std::move(model)), delay_(c.controller.sensor.delay) {}
 
   /// Cycle k at t_k with the measured state and the response f_{k−1} observed for r_{k−1}.
   [[gnu::always_inline]] ControlOutput<N> compute(long k, const NominalSample<N>& nominal,
@@ -72,7 +72,8 @@ class FptLaw : public Law<N> {
     ControlOutput<N> out;
     out.desired = kinematics_.desired_acceleration(nominal.q, nominal.dq, nominal.ddq, q, dq);
     out.alpha = tuner_.alpha();
-    if (k == 0 || std::holds_alternative<std::monostate>(deformation_)) {  // none, or cycle 0
+    // none, or no response has arrived yet: cycle 0, or k ≤ d with a delay (docs/model.md §17.2)
+    if (k <= delay_ || std::holds_alternative<std::monostate>(deformation_)) {
       out.deformed = out.desired;
     } else if (const auto* sgfpt = std::get_if<SgfptDeformation<N>>(&deformation_)) {
       out.deformed = sgfpt->deformed_acceleration(r_prev_, f_prev, out.desired, out.alpha,
@@ -133,6 +134,7 @@ class FptLaw : public Law<N> {
   Deformation deformation_;
   ForgettingBufferTuner<N> tuner_;
   M model_;
+  long delay_;
   V r_prev_ = V::Zero();
 };
 

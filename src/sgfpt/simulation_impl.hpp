@@ -7,6 +7,7 @@
 #include <chrono>
 #include <cmath>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <type_traits>
@@ -21,6 +22,9 @@
 #include <sgfpt/integrators/rk4.hpp>
 #include <sgfpt/integrators/semi_implicit_euler.hpp>
 #include <sgfpt/law/law.hpp>
+#include <sgfpt/loop/actuator.hpp>
+#include <sgfpt/loop/disturbance.hpp>
+#include <sgfpt/loop/sensor.hpp>
 #include <sgfpt/metrics.hpp>
 #include <sgfpt/model/model.hpp>
 #include <sgfpt/plant/plant.hpp>
@@ -66,6 +70,16 @@ class SimulationOf final : public SimulationBase {
       x_[j] = config.initial_q[static_cast<std::size_t>(j)];
       x_[N + j] = config.initial_qdot[static_cast<std::size_t>(j)];
     }
+    // The non-ideal loop (docs/model.md §17), each part only when it changes something.
+    if (!config.plant.disturbance.empty()) {
+      disturbance_ = std::make_unique<Disturbance<N>>(config.plant.disturbance, T_);
+      rhs_.disturbance = disturbance_.get();
+    }
+    if (!sensor_is_ideal(config.controller.sensor))
+      sensor_ = std::make_unique<Sensor<N>>(config.controller.sensor, x_.template head<N>(),
+                                            x_.template tail<N>());
+    const ActuatorConfig& a = config.controller.actuator;
+    if (!a.saturation.empty() || !a.rate_limit.empty()) actuator_.emplace(a, T_);
     const LawColumns columns = law_->columns();
     header_ = simulation_detail::series_header(N, columns);
     before_ = columns.before.size();
@@ -105,19 +119,27 @@ class SimulationOf final : public SimulationBase {
     double* after = before + before_ + 2 * N;
 
     V Q;
+    rhs_.kappa = k;
     if (open_loop_) {  // the recorded input; the law's columns show zeros
       for (int j = 0; j < N; ++j) Q[j] = inputs_[static_cast<std::size_t>(k * N + j)];
       std::fill(before, before + before_, 0.0);
       std::fill(after, after + after_, 0.0);
     } else {
       const bool row = sink != nullptr && k % c_.output_every == 0;
-      const LawStatus s = law_->step(k, nominal, q, dq, f_prev_, Q, row ? before : nullptr,
+      // What the law receives: the true values, or the sensors' (docs/model.md §17.2).
+      V q_in = q, dq_in = dq, f_in = f_prev_;
+      if (sensor_) {
+        sensor_->measure(k, q, dq, q_in, dq_in);
+        f_in = k > sensor_->delay() ? sensor_->response(k) : V::Zero();
+      }
+      const LawStatus s = law_->step(k, nominal, q_in, dq_in, f_in, Q, row ? before : nullptr,
                                      row ? after : nullptr);
       if (s == LawStatus::domain_error)
         return fail(RunStatus::domain_error,
                     "the sigmoid's argument left its domain" + at_time(k, t));
       if (s == LawStatus::not_finite)
         return fail(RunStatus::diverged, "a control signal is not finite" + at_time(k, t));
+      if (actuator_ && Q.allFinite()) Q = actuator_->apply(k, Q);  // the applied torque (17.4)
     }
     if (!Q.allFinite())
       return fail(RunStatus::diverged, "a control signal is not finite" + at_time(k, t));
@@ -130,12 +152,16 @@ class SimulationOf final : public SimulationBase {
     // The response observed for r_k (docs/model.md §7).
     V f = V::Zero();
     bool singular = false;
+    // With a disturbance the responses include it: at t_{k+1} with κ = k + 1, at t_k with κ = k.
+    const double t1 = static_cast<double>(k + 1) * T_;
     switch (c_.controller.response) {
       case Response::end_of_cycle:
-        f = P::acceleration(params_, V(x.template head<N>()), V(x.template tail<N>()), Q, singular);
+        f = P::acceleration(params_, V(x.template head<N>()), V(x.template tail<N>()),
+                            disturbance_ ? V(Q + disturbance_->at(t1, k + 1)) : Q, singular);
         break;
       case Response::start_of_cycle:
-        f = P::acceleration(params_, q, dq, Q, singular);
+        f = P::acceleration(params_, q, dq, disturbance_ ? V(Q + disturbance_->at(t, k)) : Q,
+                            singular);
         break;
       case Response::mean:
         f = (x.template tail<N>() - x_.template tail<N>()) / T_;
@@ -166,6 +192,7 @@ class SimulationOf final : public SimulationBase {
       row.Q_at = row.response_at + N;
       sink->row(row);
     }
+    if (sensor_) sensor_->observe(k, f);
     x_ = x;
     f_prev_ = f;
     k_ = k + 1;
@@ -278,6 +305,9 @@ class SimulationOf final : public SimulationBase {
   std::unique_ptr<Law<N>> law_;
   TrackingMetrics<N> metrics_;
   PlantRhs<P> rhs_;
+  std::unique_ptr<Disturbance<N>> disturbance_;  // null: none
+  std::unique_ptr<Sensor<N>> sensor_;            // null: the law receives the true values
+  std::optional<Actuator<N>> actuator_;          // empty: Q_cmd is applied
   // Chosen once from the Config; visited once per control cycle, never per substep.
   std::variant<FixedStep<Euler>, FixedStep<SemiImplicitEuler>, FixedStep<Rk4>,
                std::unique_ptr<Integrator>>

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include <sgfpt/io/descriptor_fuzzy.hpp>
+#include <sgfpt/io/descriptor_loop.hpp>
 #include <sgfpt/io/descriptor_reader.hpp>
 #include <sgfpt/io/input_file.hpp>
 #include <sgfpt/io/params_json.hpp>
@@ -39,9 +40,10 @@ constexpr std::string_view kCoordinateKeys[] = {"offset", "terms"};
 constexpr std::string_view kTermKeys[] = {"amplitude", "omega", "phase"};
 constexpr std::string_view kInitialKeys[] = {"q", "qdot"};
 constexpr std::string_view kLambdaKeys[] = {"lambda"};
-constexpr std::string_view kControllerKeys[] = {"law", "period", "response", "model", "adaptation"};
+constexpr std::string_view kControllerKeys[] = {"law",        "period", "response", "model",
+                                                 "adaptation", "sensor", "actuator"};
 // A law other than fpt: these keys of `controller` beside its own parameters; the rest are fpt's.
-constexpr std::string_view kLawKeys[] = {"law", "period", "model"};
+constexpr std::string_view kLawKeys[] = {"law", "period", "model", "sensor", "actuator"};
 constexpr std::string_view kFptOnlyKeys[] = {"response", "adaptation"};
 constexpr std::string_view kModelKeys[] = {"kind", "m", "L", "g", "h_const", "fuzzy"};
 constexpr std::string_view kFuzzyKeys[] = {"sin", "cos"};
@@ -91,7 +93,7 @@ const PlantEntry* read_plant(const Object& o, PlantConfig& p) {
   if (!read_registered(o, "kind", plant_names(), "plant kind", p.kind)) return nullptr;
   const PlantEntry* plant = find_plant(p.kind);
   p.params = plant->default_params();
-  constexpr std::string_view kind[] = {"kind"};
+  constexpr std::string_view kind[] = {"kind", "disturbance"};
   detail::check_param_keys(o, p.params, {}, kind, {}, "plant '" + p.kind + "'");
   detail::read_fields(o, p.params);
   return plant;
@@ -339,6 +341,8 @@ bool read_controller(const Object& o, ControllerConfig& c, const std::filesystem
                                            " (its parameters are keys of /controller)");
     detail::read_fields(o, c.law_params);
     const bool period_ok = o.number("period", c.period, positive);
+    detail::read_sensor(o.object("sensor"), c.sensor, n);
+    detail::read_actuator(o.object("actuator"), c.actuator, n);
     c.adaptation.scaling.assign(n, 1.0);
     c.adaptation.tuner.alpha_max.assign(n, 1.0);
     return period_ok;
@@ -348,6 +352,8 @@ bool read_controller(const Object& o, ControllerConfig& c, const std::filesystem
   o.enumeration("response", c.response);
   read_model(o.object("model"), c.model, base, plant, plant_config);
   read_adaptation(o.object("adaptation"), c.adaptation, n);
+  detail::read_sensor(o.object("sensor"), c.sensor, n);
+  detail::read_actuator(o.object("actuator"), c.actuator, n);
   return period_ok;
 }
 
@@ -457,7 +463,7 @@ namespace detail {
 
 std::vector<std::pair<std::string, std::vector<std::string>>> descriptor_key_lists() {
   auto list = [](Keys keys) { return std::vector<std::string>(keys.begin(), keys.end()); };
-  return {{"", list(kTopKeys)},
+  std::vector<std::pair<std::string, std::vector<std::string>>> lists = {{"", list(kTopKeys)},
           {"/trajectory/qj", list(kCoordinateKeys)},
           {"/trajectory/qj/terms/i", list(kTermKeys)},
           {"/initial_state", list(kInitialKeys)},
@@ -470,6 +476,8 @@ std::vector<std::pair<std::string, std::vector<std::string>>> descriptor_key_lis
           {"/controller/adaptation/tuner", list(kTunerKeys)},
           {"/metrics", list(kMetricsKeys)},
           {"/output", list(kOutputKeys)}};
+  for (auto& l : loop_key_lists()) lists.push_back(std::move(l));
+  return lists;
 }
 
 }  // namespace detail
@@ -496,6 +504,9 @@ ExperimentConfig parse_descriptor(const json& j, const std::filesystem::path& ba
       read_controller(root.object("controller"), c.controller, base, plant, c.plant, root);
   const bool integrator_ok = read_integrator(root.object("integrator"), c.integrator,
                                              period_ok ? &c.controller.period : nullptr);
+  if (plant != nullptr)
+    detail::read_disturbance(root.object("plant"), c.plant.disturbance, n,
+                             period_ok ? &c.controller.period : nullptr);
   bool cycles_ok = false;
   if (duration_ok && period_ok && c.duration < c.controller.period * (1.0 - 1e-9)) {
     issues.add("/duration", "duration " + number_text(c.duration) +

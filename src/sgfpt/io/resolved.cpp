@@ -1,3 +1,4 @@
+#include <sgfpt/io/descriptor_loop.hpp>
 #include <sgfpt/io/resolved.hpp>
 
 #include <string>
@@ -105,6 +106,10 @@ json to_json(const ExperimentConfig& c) {
       {"output", {{"every", c.output_every}}},
   };
   if (c.controller.law == "fpt") j["kinematics"] = {{"lambda", c.lambda}};
+  // The non-ideal loop's objects only when configured: older descriptors resolve as before.
+  if (!c.plant.disturbance.empty()) j["plant"]["disturbance"] = detail::disturbance_json(c.plant.disturbance);
+  if (c.controller.sensor.given) j["controller"]["sensor"] = detail::sensor_json(c.controller.sensor);
+  if (c.controller.actuator.given) j["controller"]["actuator"] = detail::actuator_json(c.controller.actuator);
   return j;
 }
 

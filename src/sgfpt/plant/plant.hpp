@@ -24,10 +24,12 @@
 #pragma once
 
 #include <concepts>
+#include <span>
 #include <string_view>
 #include <vector>
 
 #include <sgfpt/integrators/ode_system.hpp>
+#include <sgfpt/loop/disturbance.hpp>
 #include <sgfpt/params.hpp>
 #include <sgfpt/scalar.hpp>
 #include <sgfpt/types.hpp>
@@ -85,12 +87,32 @@ struct PlantRhs final : OdeSystem {
   Vec<n> Q = Vec<n>::Zero();  ///< the held input
   bool singular = false;  ///< sticky: some evaluation met the singular set
   long evaluations = 0;  ///< evaluations of the right-hand side
+  /// The disturbance torque added to Q (docs/model.md §17.1); null: none.
+  const Disturbance<n>* disturbance = nullptr;
+  long kappa = 0;  ///< κ of the disturbance's steps: the cycle being integrated
+
+  /// A fixed-step method starts a step at t of length h whose stages sit at t + offsets[s]·h.
+  void begin_step(double t, double h, std::span<const double> offsets) {
+    step_start_ = t;
+    step_ = h;
+    offsets_ = offsets;
+    stage_ = 0;
+  }
 
   /// Inlined always into the fixed-step integrators' loops, as the hand-written pendulum was.
   [[gnu::always_inline]] State operator()(const State& x) {
     ++evaluations;
+    Vec<n> input = Q;
+    if (disturbance != nullptr) {
+      // The stage's time t_k + i·h + offset (17.1); every stage at the step's start for a
+      // method that does not say where its stages are, or the solver's time (rhs()).
+      double t = step_start_;
+      if (!offsets_.empty()) t = step_start_ + offsets_[stage_ % offsets_.size()] * step_;
+      ++stage_;
+      input = Q + disturbance->at(t, kappa);
+    }
     const Vec<n> a = P::acceleration(params, Vec<n>(x.template head<n>()),
-                                     Vec<n>(x.template tail<n>()), Q, singular);
+                                     Vec<n>(x.template tail<n>()), input, singular);
     State dx;
     dx.template head<n>() = x.template tail<n>();
     dx.template tail<n>() = a;
@@ -98,11 +120,18 @@ struct PlantRhs final : OdeSystem {
   }
 
   int dimension() const override { return 2 * n; }
-  bool rhs(double, const double* y, double* ydot) override {
+  bool rhs(double t, const double* y, double* ydot) override {
+    step_start_ = t;  // the solver's time, for a disturbance
+    offsets_ = {};
     Eigen::Map<State> out(ydot);
     out = (*this)(State(Eigen::Map<const State>(y)));
     return !singular;  // a singular plant stops the integrator; the run reports it
   }
+
+ private:
+  double step_start_ = 0.0, step_ = 0.0;
+  std::span<const double> offsets_;
+  std::size_t stage_ = 0;
 };
 
 }  // namespace sgfpt
