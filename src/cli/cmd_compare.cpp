@@ -1,11 +1,14 @@
 // `sgfpt compare DIR --baseline BLOCK [--metric M] [--out FILE] [--gnuplot PATH] [--quiet]`:
 // paired comparison of a suite's blocks with a baseline block (docs/suites.md, "Statistics"):
-// compare.csv and the scatter figure compare.png. Exit codes: those of command.hpp (2 for a
+// compare.csv, the paired scatter compare.png and the per-block box plots distributions.png
+// (with --out FILE.csv: FILE.png and FILE_distributions.png). Exit codes: those of command.hpp (2 for a
 // directory that is not a suite's, an unknown block or metric, no shared samples, an existing
 // --out file), 3 when no pair can be drawn, 4 when gnuplot is missing (the data are written).
 #include <filesystem>
 #include <memory>
 #include <optional>
+#include <string>
+#include <vector>
 
 #include <fmt/format.h>
 
@@ -26,7 +29,7 @@ struct CompareOptions {
 
 int run(const CompareOptions& o) {
   fs::path csv, fig_dir;
-  std::string fig_name = "compare";
+  std::string fig_name = "compare", dist_name = "distributions";
   plot::Comparison c;
   try {
     const fs::path dir = io::real_output_path(o.dir);
@@ -45,28 +48,33 @@ int run(const CompareOptions& o) {
       csv = io::real_output_path(o.out);
       fig_dir = csv.parent_path();
       fig_name = csv.stem().string();
+      dist_name = fig_name + "_distributions";
       if (!fs::is_directory(fig_dir, ec))
         throw io::OutputRefused(fmt::format("{}: no such directory", fig_dir.string()));
-      for (const fs::path& f : {csv, fig_dir / (fig_name + ".dat"), fig_dir / (fig_name + ".gp"),
-                                fig_dir / (fig_name + ".png")})
+      std::vector<fs::path> files{csv};
+      for (const std::string& name : {fig_name, dist_name})
+        for (const char* ext : {".dat", ".gp", ".png"}) files.push_back(fig_dir / (name + ext));
+      for (const fs::path& f : files)
         if (fs::symlink_status(f, ec).type() != fs::file_type::not_found)
-          throw io::OutputRefused(fmt::format("{} exists; --out writes only new files ({}, and its figure's "
+          throw io::OutputRefused(fmt::format("{} exists; --out writes only new files ({}, and its figures' "
                                               ".dat, .gp, .png beside it)", f.string(), o.out));
       if (csv.extension() != ".csv")
         throw io::OutputRefused(fmt::format("{}: --out FILE names a .csv file", o.out));
     }
-    c = plot::compare_suite(dir, o.baseline, o.metric, fig_name);
+    c = plot::compare_suite(dir, o.baseline, o.metric, fig_name, dist_name);
     for (const std::string& why : c.unpaired) fmt::print(stderr, "note: left out, not paired: {}\n", why);
     io::write_file_atomically(csv, c.csv);
     if (o.out.empty())  // the previous comparison's figure files (sgfpt's own, in its suite directory)
-      for (const char* ext : {".png", ".dat", ".gp"}) fs::remove(fig_dir / (fig_name + ext), ec);
+      for (const std::string& name : {fig_name, dist_name})
+        for (const char* ext : {".png", ".dat", ".gp"}) fs::remove(fig_dir / (name + ext), ec);
     if (c.drawable == 0) {
       fmt::print(stderr, "error: {} written; no pair where both runs ended ok with values > 0: nothing to draw\n",
                  csv.string());
       return kExitRunFailed;
     }
     io::write_file_atomically(fig_dir / (fig_name + ".dat"), c.data);
-    plot::draw(fig_dir, {c.figure}, o.gnuplot);
+    io::write_file_atomically(fig_dir / (dist_name + ".dat"), c.distributions_data);
+    plot::draw(fig_dir, {c.figure, c.distributions}, o.gnuplot);
   } catch (const plot::PlotInputError& e) {
     fmt::print(stderr, "error: {}\n", e.what());
     return kExitBadInput;
@@ -75,7 +83,9 @@ int run(const CompareOptions& o) {
                (fig_dir / (fig_name + ".gp")).string());
     return plot::kExitNoGnuplot;
   }
-  if (!o.quiet) fmt::print("{}\n{}\n", csv.string(), (fig_dir / (fig_name + ".png")).string());
+  if (!o.quiet)
+    fmt::print("{}\n{}\n{}\n", csv.string(), (fig_dir / (fig_name + ".png")).string(),
+               (fig_dir / (dist_name + ".png")).string());
   return kExitOk;
 }
 
@@ -83,11 +93,12 @@ const Registrar compare_command{{[](CLI::App& app) -> std::function<int()> {
   auto o = std::make_shared<CompareOptions>();
   CLI::App* sub = app.add_subcommand(
       "compare", "paired comparison of a suite's blocks with a baseline block (same sample index): "
-                 "compare.csv and compare.png; exit 4 if gnuplot is missing");
+                 "compare.csv, compare.png and distributions.png; exit 4 if gnuplot is missing");
   sub->add_option("dir", o->dir, "a suite directory")->required();
   sub->add_option("--baseline", o->baseline, "the block the others are compared with")->required();
   sub->add_option("--metric", o->metric, "only this metric (e.g. max_abs_error; default: every metric)");
-  sub->add_option("--out,-o", o->out, "write a new FILE.csv (and FILE.png beside it) instead of DIR/compare.csv");
+  sub->add_option("--out,-o", o->out, "write a new FILE.csv (and FILE.png, FILE_distributions.png beside it) "
+                                      "instead of DIR/compare.csv");
   sub->add_option("--gnuplot", o->gnuplot, "the gnuplot program (default: gnuplot on PATH)");
   sub->add_flag("--quiet,-q", o->quiet, "print nothing on success");
   return [o] { return run(*o); };

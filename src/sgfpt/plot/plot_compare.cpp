@@ -10,6 +10,7 @@
 
 #include <fmt/format.h>
 
+#include <sgfpt/plot/plot_compare_figures.hpp>
 #include <sgfpt/plot/plot_data.hpp>
 #include <sgfpt/io/csv.hpp>
 #include <sgfpt/stats/counter_rng.hpp>
@@ -17,28 +18,9 @@
 
 namespace sgfpt::plot {
 namespace fs = std::filesystem;
+using compare_parts::MetricColumn;
 
 namespace {
-
-// A metric column "<metric>_<joint>" (a varied pointer starts with '/').
-struct MetricColumn {
-  std::size_t col;
-  std::string metric;
-  std::size_t joint;
-};
-
-std::vector<MetricColumn> metric_columns(const Table& t) {
-  std::vector<MetricColumn> out;
-  for (std::size_t i = 0; i < t.header.size(); ++i) {
-    const std::string& h = t.header[i];
-    const std::size_t us = h.rfind('_');
-    if (h.empty() || h[0] == '/' || us == std::string::npos || us == 0 || us + 1 == h.size()) continue;
-    if (!std::all_of(h.begin() + static_cast<long>(us) + 1, h.end(), [](char c) { return c >= '0' && c <= '9'; }))
-      continue;
-    out.push_back({i, h.substr(0, us), std::stoul(h.substr(us + 1))});
-  }
-  return out;
-}
 
 std::string cell(double x) { return std::isfinite(x) ? fmt::format("{}", x) : std::string(); }
 
@@ -51,7 +33,7 @@ std::uint64_t compare_seed(const std::string& block, const std::string& baseline
 }
 
 Comparison compare_suite(const fs::path& dir, const std::string& baseline, const std::string& metric,
-                         const std::string& figure) {
+                         const std::string& figure, const std::string& distributions) {
   const Table t = read_table(dir / "summary.csv");
   const auto block_col = t.column("block"), sample_col = t.column("sample"), status_col = t.column("status");
   if (!block_col || !sample_col || !status_col)
@@ -59,10 +41,12 @@ Comparison compare_suite(const fs::path& dir, const std::string& baseline, const
                                      "`sgfpt suite ... --resume` or --force writes them", t.file));
   // Blocks in order of appearance; per block, sample index -> row.
   std::vector<std::string> order;
+  std::vector<std::vector<std::size_t>> order_rows;  // every row of each block (the distributions)
   std::map<std::string, std::map<long, std::size_t>> samples;
   for (std::size_t r = 0; r < t.rows.size(); ++r) {
     const std::string& b = t.rows[r][*block_col];
-    if (!samples.count(b)) order.push_back(b);
+    if (!samples.count(b)) order.push_back(b), order_rows.emplace_back();
+    order_rows[std::size_t(std::find(order.begin(), order.end(), b) - order.begin())].push_back(r);
     auto& m = samples[b];
     if (const auto s = to_number(t.rows[r][*sample_col])) m[static_cast<long>(*s)] = r;
   }
@@ -104,7 +88,7 @@ Comparison compare_suite(const fs::path& dir, const std::string& baseline, const
                                      "parameter list){}", t.file, baseline,
                                      unpaired.empty() ? std::string() : "; " + unpaired.front()));
   std::vector<MetricColumn> metrics;
-  for (const MetricColumn& m : metric_columns(t))
+  for (const MetricColumn& m : compare_parts::metric_columns(t))
     if (metric.empty() || m.metric == metric) metrics.push_back(m);
   if (metrics.empty())
     throw PlotInputError(fmt::format("{}: no metric '{}' (columns {}_1, ...)", t.file, metric, metric));
@@ -114,11 +98,12 @@ Comparison compare_suite(const fs::path& dir, const std::string& baseline, const
   c.csv = "block,baseline,metric,joint,n_pairs,ratio_median,ratio_ci95_low,ratio_ci95_high,"
           "fraction_better,wilcoxon_statistic,wilcoxon_p_value,n_failed_block,n_failed_baseline\n";
   c.data = "# per series (index k): baseline value,block value\n";
-  std::string plots;
-  std::size_t series = 0;
+  const std::vector<std::string> metric_list = compare_parts::metric_names(metrics);
+  std::vector<compare_parts::ScatterSeries> series;
   const auto ok = [&](std::size_t r) { return t.rows[r][*status_col] == "ok"; };
-  for (const std::string& b : blocks)
+  for (std::size_t bi = 0; bi < blocks.size(); ++bi)
     for (const MetricColumn& m : metrics) {
+      const std::string& b = blocks[bi];
       std::vector<double> x, y, ratios;  // x: the block, y: the baseline
       std::size_t failed_block = 0, failed_base = 0;  // shared samples lost to a failed run: counted
       for (const auto& [sample, r] : samples.at(b)) {
@@ -154,22 +139,23 @@ Comparison compare_suite(const fs::path& dir, const std::string& baseline, const
       // The figure: points with both values > 0 (log axes).
       std::string points;
       std::size_t n = 0;
+      double lo = INFINITY, hi = 0;
       for (std::size_t i = 0; i < x.size(); ++i)
-        if (x[i] > 0.0 && y[i] > 0.0) points += fmt::format("{},{}\n", number(y[i]), number(x[i])), ++n;
+        if (x[i] > 0.0 && y[i] > 0.0) {
+          points += fmt::format("{},{}\n", number(y[i]), number(x[i])), ++n;
+          lo = std::min({lo, x[i], y[i]}), hi = std::max({hi, x[i], y[i]});
+        }
       if (n == 0) continue;
       c.data += points + "\n\n";
-      plots += fmt::format("{}'{}.dat' index {} using 1:2 with points pt 7 ps 0.8 lc rgb '{}' title {} noenhanced",
-                           series ? ", \\\n  " : "", figure, series, kColors[series % 6],
-                           quote(fmt::format("{} {}_{}", b, m.metric, m.joint)));
-      ++series;
+      const auto mi = std::size_t(std::find(metric_list.begin(), metric_list.end(), m.metric) - metric_list.begin());
+      series.push_back({bi, mi, m.joint, series.size(), lo, hi});
       c.drawable += n;
     }
-  std::string body = title_line(fmt::format("paired samples: each block against {} (below the diagonal: "
-                                            "the block is better)", baseline));
-  body += "set logscale xy\nset format x '10^{%L}'\nset format y '10^{%L}'\nset key top left\n";
-  body += "set xlabel " + quote(baseline + " (baseline)") + " noenhanced\nset ylabel 'block' noenhanced\n";
-  body += "plot " + plots + (plots.empty() ? "" : ", \\\n  ") + "x with lines dt 2 lc rgb '#000000' title 'equal'\n";
-  c.figure = {figure, body};
+  c.figure = compare_parts::scatter_figure(figure, baseline, blocks, metric_list, series);
+  compare_parts::Distributions d =
+      compare_parts::distributions(t, *status_col, order, order_rows, metrics, distributions);
+  c.distributions = std::move(d.figure);
+  c.distributions_data = std::move(d.data);
   return c;
 }
 
