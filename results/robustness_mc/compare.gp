@@ -7,26 +7,65 @@ set encoding utf8
 set datafile separator ','
 set grid
 set key box opaque spacing 1.3
-set title 'paired samples: each block against nonadaptive (below the diagonal: the block is better)' noenhanced
+set terminal pngcairo size 1500,1231 enhanced font 'Sans,12' linewidth 1.5
+set output out
+set multiplot layout 3,3 margins 0.07,0.98,0.08204711616571893,0.9309504467912266 spacing 0.07,0.1 title 'paired samples against nonadaptive (below the diagonal: the block is better)' noenhanced font ',15'
+set format xy '%g'
+set tics font ',10'
 set logscale xy
-set format x '10^{%L}'
-set format y '10^{%L}'
-set key top left
-set xlabel 'nonadaptive (baseline)' noenhanced
-set ylabel 'block' noenhanced
-plot 'compare.dat' index 0 using 1:2 with points pt 7 ps 0.8 lc rgb '#0072b2' title 'adaptive max_abs_error_1' noenhanced, \
-  'compare.dat' index 1 using 1:2 with points pt 7 ps 0.8 lc rgb '#d55e00' title 'adaptive max_abs_error_2' noenhanced, \
-  'compare.dat' index 2 using 1:2 with points pt 7 ps 0.8 lc rgb '#009e73' title 'adaptive rms_error_1' noenhanced, \
-  'compare.dat' index 3 using 1:2 with points pt 7 ps 0.8 lc rgb '#cc79a7' title 'adaptive rms_error_2' noenhanced, \
-  'compare.dat' index 4 using 1:2 with points pt 7 ps 0.8 lc rgb '#e69f00' title 'adaptive iae_1' noenhanced, \
-  'compare.dat' index 5 using 1:2 with points pt 7 ps 0.8 lc rgb '#56b4e9' title 'adaptive iae_2' noenhanced, \
-  'compare.dat' index 6 using 1:2 with points pt 7 ps 0.8 lc rgb '#0072b2' title 'adaptive ise_1' noenhanced, \
-  'compare.dat' index 7 using 1:2 with points pt 7 ps 0.8 lc rgb '#d55e00' title 'adaptive ise_2' noenhanced, \
-  'compare.dat' index 8 using 1:2 with points pt 7 ps 0.8 lc rgb '#009e73' title 'adaptive effort_1' noenhanced, \
-  'compare.dat' index 9 using 1:2 with points pt 7 ps 0.8 lc rgb '#cc79a7' title 'adaptive effort_2' noenhanced, \
-  'compare.dat' index 10 using 1:2 with points pt 7 ps 0.8 lc rgb '#e69f00' title 'adaptive max_abs_torque_1' noenhanced, \
-  'compare.dat' index 11 using 1:2 with points pt 7 ps 0.8 lc rgb '#56b4e9' title 'adaptive max_abs_torque_2' noenhanced, \
-  'compare.dat' index 12 using 1:2 with points pt 7 ps 0.8 lc rgb '#0072b2' title 'adaptive torque_variation_1' noenhanced, \
-  'compare.dat' index 13 using 1:2 with points pt 7 ps 0.8 lc rgb '#d55e00' title 'adaptive torque_variation_2' noenhanced, \
-  x with lines dt 2 lc rgb '#000000' title 'equal'
+set xlabel 'nonadaptive (baseline)' noenhanced font ',11'
+set ylabel 'adaptive' noenhanced font ',11'
+set title 'max_abs_error (rad)' noenhanced
+set xrange [5.3082334829745906e-06:0.017963736416090902]
+set yrange [5.3082334829745906e-06:0.017963736416090902]
+set key at screen 0.5,0.01 center bottom horizontal box opaque noenhanced font ',12' samplen 2 width 1
+plot x with lines dt 2 lc rgb '#000000' notitle, \
+  'compare.dat' index 0 using 1:2 with points pt 7 ps 0.7 lc rgb '#0072b2' notitle, \
+  'compare.dat' index 1 using 1:2 with points pt 5 ps 0.7 lc rgb '#d55e00' notitle, \
+  keyentry with points pt 7 ps 1.2 lc rgb '#0072b2' title 'joint 1' noenhanced, \
+  keyentry with points pt 5 ps 1.2 lc rgb '#d55e00' title 'joint 2' noenhanced, \
+  keyentry with lines dt 2 lc rgb '#000000' title 'y = x (equal)'
+set title 'rms_error (rad)' noenhanced
+set xrange [2.4731931902368515e-06:0.00985423037647991]
+set yrange [2.4731931902368515e-06:0.00985423037647991]
+unset key
+plot x with lines dt 2 lc rgb '#000000' notitle, \
+  'compare.dat' index 2 using 1:2 with points pt 7 ps 0.7 lc rgb '#0072b2' notitle, \
+  'compare.dat' index 3 using 1:2 with points pt 5 ps 0.7 lc rgb '#d55e00' notitle
+set title 'iae (rad·s)' noenhanced
+set xrange [9.963517001849874e-06:0.04052658482128683]
+set yrange [9.963517001849874e-06:0.04052658482128683]
+unset key
+plot x with lines dt 2 lc rgb '#000000' notitle, \
+  'compare.dat' index 4 using 1:2 with points pt 7 ps 0.7 lc rgb '#0072b2' notitle, \
+  'compare.dat' index 5 using 1:2 with points pt 5 ps 0.7 lc rgb '#d55e00' notitle
+set title 'ise (rad²·s)' noenhanced
+set xrange [3.05834227811696e-11:0.0004855292815636962]
+set yrange [3.05834227811696e-11:0.0004855292815636962]
+unset key
+plot x with lines dt 2 lc rgb '#000000' notitle, \
+  'compare.dat' index 6 using 1:2 with points pt 7 ps 0.7 lc rgb '#0072b2' notitle, \
+  'compare.dat' index 7 using 1:2 with points pt 5 ps 0.7 lc rgb '#d55e00' notitle
+set title 'effort ((N·m)²·s)' noenhanced
+set xrange [0.05362753753262591:488.7766090543063]
+set yrange [0.05362753753262591:488.7766090543063]
+unset key
+plot x with lines dt 2 lc rgb '#000000' notitle, \
+  'compare.dat' index 8 using 1:2 with points pt 7 ps 0.7 lc rgb '#0072b2' notitle, \
+  'compare.dat' index 9 using 1:2 with points pt 5 ps 0.7 lc rgb '#d55e00' notitle
+set title 'max_abs_torque (N·m)' noenhanced
+set xrange [0.16003091814362655:10.756922194974269]
+set yrange [0.16003091814362655:10.756922194974269]
+unset key
+plot x with lines dt 2 lc rgb '#000000' notitle, \
+  'compare.dat' index 10 using 1:2 with points pt 7 ps 0.7 lc rgb '#0072b2' notitle, \
+  'compare.dat' index 11 using 1:2 with points pt 5 ps 0.7 lc rgb '#d55e00' notitle
+set title 'torque_variation (N·m)' noenhanced
+set xrange [0.5047551109489872:4.57053847474927]
+set yrange [0.5047551109489872:4.57053847474927]
+unset key
+plot x with lines dt 2 lc rgb '#000000' notitle, \
+  'compare.dat' index 12 using 1:2 with points pt 7 ps 0.7 lc rgb '#0072b2' notitle, \
+  'compare.dat' index 13 using 1:2 with points pt 5 ps 0.7 lc rgb '#d55e00' notitle
+unset multiplot
 unset output
