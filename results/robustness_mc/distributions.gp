@@ -19,6 +19,7 @@ unset mxtics
 set grid noxtics ytics
 set title 'max_abs_error (rad)' noenhanced
 set key at screen 0.5,0.01 center bottom horizontal box opaque noenhanced font ',12' samplen 2 width 1
+set autoscale y
 plot 'distributions.dat' index 0 using 3:7:6:10:9:(0.315) with candlesticks whiskerbars 0.5 fs solid 0.3 border lc rgb '#0072b2' lc rgb '#0072b2' notitle, \
   'distributions.dat' index 0 using 3:8:8:8:8:(0.315) with candlesticks lw 2.5 lc rgb '#0072b2' notitle, \
   'distributions.dat' index 0 using 3:5 with points pt 6 ps 0.6 lc rgb '#0072b2' notitle, \
@@ -31,6 +32,7 @@ plot 'distributions.dat' index 0 using 3:7:6:10:9:(0.315) with candlesticks whis
   keyentry with boxes fs solid 0.3 lc rgb '#d55e00' title 'joint 2' noenhanced
 set title 'rms_error (rad)' noenhanced
 unset key
+set autoscale y
 plot 'distributions.dat' index 2 using 3:7:6:10:9:(0.315) with candlesticks whiskerbars 0.5 fs solid 0.3 border lc rgb '#0072b2' lc rgb '#0072b2' notitle, \
   'distributions.dat' index 2 using 3:8:8:8:8:(0.315) with candlesticks lw 2.5 lc rgb '#0072b2' notitle, \
   'distributions.dat' index 2 using 3:5 with points pt 6 ps 0.6 lc rgb '#0072b2' notitle, \
@@ -41,6 +43,7 @@ plot 'distributions.dat' index 2 using 3:7:6:10:9:(0.315) with candlesticks whis
   'distributions.dat' index 3 using 3:11 with points pt 6 ps 0.6 lc rgb '#d55e00' notitle
 set title 'iae (rad·s)' noenhanced
 unset key
+set autoscale y
 plot 'distributions.dat' index 4 using 3:7:6:10:9:(0.315) with candlesticks whiskerbars 0.5 fs solid 0.3 border lc rgb '#0072b2' lc rgb '#0072b2' notitle, \
   'distributions.dat' index 4 using 3:8:8:8:8:(0.315) with candlesticks lw 2.5 lc rgb '#0072b2' notitle, \
   'distributions.dat' index 4 using 3:5 with points pt 6 ps 0.6 lc rgb '#0072b2' notitle, \
@@ -51,6 +54,7 @@ plot 'distributions.dat' index 4 using 3:7:6:10:9:(0.315) with candlesticks whis
   'distributions.dat' index 5 using 3:11 with points pt 6 ps 0.6 lc rgb '#d55e00' notitle
 set title 'ise (rad²·s)' noenhanced
 unset key
+set autoscale y
 plot 'distributions.dat' index 6 using 3:7:6:10:9:(0.315) with candlesticks whiskerbars 0.5 fs solid 0.3 border lc rgb '#0072b2' lc rgb '#0072b2' notitle, \
   'distributions.dat' index 6 using 3:8:8:8:8:(0.315) with candlesticks lw 2.5 lc rgb '#0072b2' notitle, \
   'distributions.dat' index 6 using 3:5 with points pt 6 ps 0.6 lc rgb '#0072b2' notitle, \
@@ -61,6 +65,7 @@ plot 'distributions.dat' index 6 using 3:7:6:10:9:(0.315) with candlesticks whis
   'distributions.dat' index 7 using 3:11 with points pt 6 ps 0.6 lc rgb '#d55e00' notitle
 set title 'effort ((N·m)²·s)' noenhanced
 unset key
+set autoscale y
 plot 'distributions.dat' index 8 using 3:7:6:10:9:(0.315) with candlesticks whiskerbars 0.5 fs solid 0.3 border lc rgb '#0072b2' lc rgb '#0072b2' notitle, \
   'distributions.dat' index 8 using 3:8:8:8:8:(0.315) with candlesticks lw 2.5 lc rgb '#0072b2' notitle, \
   'distributions.dat' index 8 using 3:5 with points pt 6 ps 0.6 lc rgb '#0072b2' notitle, \
@@ -71,6 +76,7 @@ plot 'distributions.dat' index 8 using 3:7:6:10:9:(0.315) with candlesticks whis
   'distributions.dat' index 9 using 3:11 with points pt 6 ps 0.6 lc rgb '#d55e00' notitle
 set title 'max_abs_torque (N·m)' noenhanced
 unset key
+set autoscale y
 plot 'distributions.dat' index 10 using 3:7:6:10:9:(0.315) with candlesticks whiskerbars 0.5 fs solid 0.3 border lc rgb '#0072b2' lc rgb '#0072b2' notitle, \
   'distributions.dat' index 10 using 3:8:8:8:8:(0.315) with candlesticks lw 2.5 lc rgb '#0072b2' notitle, \
   'distributions.dat' index 10 using 3:5 with points pt 6 ps 0.6 lc rgb '#0072b2' notitle, \
@@ -81,6 +87,7 @@ plot 'distributions.dat' index 10 using 3:7:6:10:9:(0.315) with candlesticks whi
   'distributions.dat' index 11 using 3:11 with points pt 6 ps 0.6 lc rgb '#d55e00' notitle
 set title 'torque_variation (N·m)' noenhanced
 unset key
+set autoscale y
 plot 'distributions.dat' index 12 using 3:7:6:10:9:(0.315) with candlesticks whiskerbars 0.5 fs solid 0.3 border lc rgb '#0072b2' lc rgb '#0072b2' notitle, \
   'distributions.dat' index 12 using 3:8:8:8:8:(0.315) with candlesticks lw 2.5 lc rgb '#0072b2' notitle, \
   'distributions.dat' index 12 using 3:5 with points pt 6 ps 0.6 lc rgb '#0072b2' notitle, \

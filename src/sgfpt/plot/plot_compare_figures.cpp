@@ -179,7 +179,9 @@ Distributions distributions(const Table& t, std::size_t status_col, const std::v
           "notitle, \\\n  {1} index {2} using 3:11 with points pt 6 ps 0.6 lc rgb '{4}' notitle",
           plots.empty() ? "" : ", \\\n  ", file, index++, number(width * 0.9), c);
     }
-    if (plots.empty()) plots = "NaN notitle";  // no value of this metric in any block
+    // No value of this metric in any block: an empty panel (a fixed range, nothing to autoscale).
+    panels += plots.empty() ? "set yrange [0.1:10]\n" : "set autoscale y\n";
+    if (plots.empty()) plots = "NaN notitle";
     if (first)
       for (std::size_t j : drawn_joints)
         plots += fmt::format(", \\\n  keyentry with boxes fs solid 0.3 lc rgb '{}' title 'joint {}' noenhanced",

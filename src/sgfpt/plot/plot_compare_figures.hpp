@@ -37,7 +37,7 @@ struct ScatterSeries {
   std::size_t block;   ///< index into the paired blocks
   std::size_t metric;  ///< index into the metric names
   std::size_t joint;   ///< 1-based
-  std::size_t index;   ///< the data block of <name>.dat
+  std::size_t index;   ///< the data block of NAME.dat
   double low;          ///< the smallest value, baseline's or block's
   double high;         ///< the largest
 };
@@ -49,16 +49,18 @@ Figure scatter_figure(const std::string& name, const std::string& baseline,
                       const std::vector<std::string>& blocks, const std::vector<std::string>& metrics,
                       const std::vector<ScatterSeries>& series);
 
-/// The distributions figure NAME and its data (NAME.dat): for each metric of `metrics`, a panel
-/// with one box plot per block of `blocks` (x axis) and joint (side by side) over the block's
-/// runs with status ok and a value: box q25…q75 with the median, whiskers at the 5th and 95th
-/// percentiles, min and max as points (type-7 quantiles, stats::quantile_sorted). `rows` are
-/// each block's row indices in `t`.
+/// The distributions figure and the data its script reads.
 struct Distributions {
   Figure figure;     ///< NAME.gp's body
   std::string data;  ///< NAME.dat
 };
-/// See Distributions.
+/// The distributions figure NAME and its data (NAME.dat): for each metric of `metrics`, a panel
+/// (log y) with one box plot per block of `blocks` (x axis) and joint (side by side) over the
+/// block's runs with status ok and a value: box q25…q75 with the median, whiskers at the 5th and
+/// 95th percentiles, min and max as circles (type-7 quantiles, stats::quantile_sorted, as
+/// stats.csv's). `rows` are each block's row indices in `t`; a joint's colour is parts::colour.
+/// NAME.dat has a data block per (metric, joint) drawn, rows
+/// "block_index,joint,x,n,min,p05,q25,median,q75,p95,max" for blocks with n >= 1.
 Distributions distributions(const Table& t, std::size_t status_col, const std::vector<std::string>& blocks,
                             const std::vector<std::vector<std::size_t>>& rows,
                             const std::vector<MetricColumn>& metrics, const std::string& name);
