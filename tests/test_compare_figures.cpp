@@ -148,7 +148,7 @@ TEST_F(CompareFigures, MetricKeepsOnePanelAndOutNamesTheFiguresAfterFile) {
 }
 
 TEST_F(CompareFigures, OneBlockAgainstTheBaselineColoursTheJoints) {
-  // sgfpt_a2 against sgfpt alone is not possible (none is paired as well), so a suite of two blocks.
+  // The suite without sgfpt_a2: one block (sgfpt) against the baseline.
   TempDir t("compare_figures_one");
   std::string s = laws_suite();
   s.erase(s.find(R"(,
@@ -215,4 +215,38 @@ TEST_F(CompareFigures, GnuplotDrawsBothFigures) {
       EXPECT_GT(png_test::coloured_pixels(img), 300u);
     }
   }
+}
+
+// A one-joint plant (duffing) under two laws, paired by grid index: one box per block, centred on
+// its tic, one legend entry per figure for the joint.
+TEST(CompareFiguresOneJoint, OneBoxPerBlockAndOneJointInTheLegend) {
+  TempDir t("compare_figures_duffing");
+  auto grid = [](const std::string& name, const std::string& adaptation) {
+    return R"({"name": ")" + name + R"(", "base": {"name": "d", "duration": 2.0, "plant": {"kind": "duffing"},
+        "trajectory": {"q1": {"terms": [{"amplitude": 0.5, "omega": 1.0}]}},
+        "initial_state": {"q": [0.05], "qdot": [0.0]},
+        "controller": {"model": {"kind": "exact"}, "adaptation": )" + adaptation + R"(},
+        "integrator": {"kind": "euler", "step": 1e-3}, "metrics": {"from": 1.0}},
+      "parameters": {"/initial_state/q/0": [0.02, 0.05, 0.08]}})";
+  };
+  suite_test::write_text(t / "d.suite.json", R"({"name": "duff", "grid": [)" + grid("fpt_none", R"({"kind": "none"})") +
+                                                 ", " + grid("fpt_sgfpt", R"({"kind": "sgfpt", "A": -8.0})") + "]}");
+  ASSERT_EQ(suite_test::sgfpt("suite " + (t / "d.suite.json").string() + " --out " + (t / "o").string() + " -q", t.path).code, 0);
+  ASSERT_EQ(suite_test::sgfpt("compare " + (t / "o").string() + " --baseline fpt_none --gnuplot /no/such/gnuplot", t.path).code, 4);
+  const std::vector<std::vector<Row>> dist = read_blocks(t / "o" / "distributions.dat");
+  ASSERT_EQ(dist.size(), 7u);  // 7 metrics, joint 1 only
+  for (const std::vector<Row>& block : dist) {
+    ASSERT_EQ(block.size(), 2u);
+    for (std::size_t b = 0; b < 2; ++b) {
+      EXPECT_EQ(block[b][0], std::to_string(b));
+      EXPECT_EQ(block[b][1], "1");
+      EXPECT_EQ(std::stod(block[b][2]), double(b));  // centred on the block's tic
+      EXPECT_EQ(block[b][3], "3");
+    }
+  }
+  const std::string gp = suite_test::read_text(t / "o" / "compare.gp"), dgp = suite_test::read_text(t / "o" / "distributions.gp");
+  EXPECT_EQ(count(gp, "keyentry"), 2u);  // joint 1 and the diagonal
+  EXPECT_NE(gp.find("title 'joint 1'"), std::string::npos);
+  EXPECT_EQ(count(dgp, "keyentry"), 1u);
+  EXPECT_NE(dgp.find("set xtics ('fpt_none' 0, 'fpt_sgfpt' 1) noenhanced\n"), std::string::npos) << dgp;
 }
