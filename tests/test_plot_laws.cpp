@@ -216,12 +216,18 @@ TEST_F(PlotLaws, OverlayOfThreeLawsOnOneJoint) {
 TEST_F(PlotLaws, OverlayLabelsRepeatedLawsByName) {
   REQUIRE_GNUPLOT();
   const fs::path a = synthetic_run("smc_a", "sliding_mode", 2), b = synthetic_run("smc_b", "sliding_mode", 2),
-                 c = synthetic_run("none", "fpt", 2, 0, {{"adaptation", {{"kind", "none"}}}});
+                 c = synthetic_run("none", "fpt", 2, 0, {{"adaptation", {{"kind", "none"}}}}),
+                 d = synthetic_run("twin", "sliding_mode", 2), e = synthetic_run("twin2", "sliding_mode", 2);
+  json twin = json::parse(slurp(e / "experiment.json"));  // named as d: both get their number
+  twin["name"] = "twin";
+  std::ofstream(e / "experiment.json") << twin.dump(2);
   const fs::path out = dir_ / "o";
-  const cli_test::Result r = plot(quoted(a) + " " + quoted(b) + " " + quoted(c) + " --overlay -o " + quoted(out));
+  const cli_test::Result r = plot(quoted(a) + " " + quoted(b) + " " + quoted(c) + " " + quoted(d) + " " +
+                                  quoted(e) + " --overlay -o " + quoted(out));
   ASSERT_EQ(r.status, 0) << r.err;
   const std::string torque = slurp(out / "overlay_torque.gp");
-  for (const char* label : {"'smc_a (sliding_mode)'", "'smc_b (sliding_mode)'", "'fpt/none'"})
+  for (const char* label : {"'smc_a (sliding_mode)'", "'smc_b (sliding_mode)'", "'fpt/none'",
+                            "'twin (sliding_mode) #1'", "'twin (sliding_mode) #2'"})
     EXPECT_NE(torque.find(label), std::string::npos) << label << "\n" << torque;
   EXPECT_NE(torque.find("'Q2'"), std::string::npos);
   EXPECT_NE(torque.find("layout 2,1"), std::string::npos);

@@ -33,9 +33,11 @@ std::vector<std::string> overlay_labels(const std::vector<RunPlot>& runs,
     if (name.empty() && k < dirs.size()) name = fs::absolute(dirs[k]).lexically_normal().filename().string();
     labels.push_back(fmt::format("{} ({})", name, laws[k]));
   }
+  // Counted on the labels before any suffix: every member of a repeated group gets its " #k".
+  const std::vector<std::string> plain = labels;
   std::map<std::string, int> seen;
   for (std::string& l : labels)
-    if (std::count(labels.begin(), labels.end(), l) > 1) l += fmt::format(" #{}", ++seen[l]);
+    if (std::count(plain.begin(), plain.end(), l) > 1) l += fmt::format(" #{}", ++seen[l]);
   return labels;
 }
 
