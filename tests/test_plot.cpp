@@ -169,6 +169,9 @@ TEST_F(PlotTest, SuiteGridListMonteCarloAndAccuracy) {
   expect_figure(dir_ / "grid", "heatmap");
   expect_figure(dir_ / "grid", "metrics");
   expect_figure(dir_ / "mc", "histograms");
+  // The counts' axis starts at 0: gnuplot's autoscale would start it at the smallest count,
+  // hiding every bar of that height.
+  EXPECT_NE(slurp(dir_ / "mc" / "histograms.gp").find("set yrange [0:*]"), std::string::npos);
 
   std::string acc = "integrator,setting,mode,error_max,error_rms,error_final,rhs_evaluations,steps,wall_time_s\n";
   for (const char* integ : {"euler", "rk4"})

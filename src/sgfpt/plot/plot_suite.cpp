@@ -211,7 +211,7 @@ Figure histograms(const fs::path& dir, const Table& t, const std::string& name) 
   write_file_atomically(dir / "histograms.dat", data);
   std::string b = fmt::format(
       "set multiplot layout 2,{} title {} noenhanced font ',18'\n"
-      "set style fill solid 0.85 border -1\nset ylabel 'runs'\nset key top right\n",
+      "set style fill solid 0.85 border -1\nset ylabel 'runs'\nset yrange [0:*]\nset key top right\n",
       metrics.size() / 2,
       quote(fmt::format("{}: distribution of the tracking errors ({} of {} runs ok)", name, n_ok,
                         t.rows.size())));
