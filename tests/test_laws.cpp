@@ -1,98 +1,18 @@
 // The baseline laws slotine_li and sliding_mode (docs/model.md §15): their equations recomputed
-// here from the docs' formulas, their closed-loop properties, their columns and their validation.
+// here from the docs' formulas, their closed-loop properties and their columns (their
+// descriptors: test_laws_descriptor.cpp).
 #include <algorithm>
 #include <cstdio>
 #include <cmath>
-#include <map>
 #include <string>
 #include <vector>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include <sgfpt/io/descriptor.hpp>
-#include <sgfpt/io/descriptor_error.hpp>
-#include <sgfpt/io/resolved.hpp>
-#include <sgfpt/simulation.hpp>
+#include "law_test_util.hpp"
 
-using namespace sgfpt;
-using nlohmann::json;
-
-namespace {
-
-// The paper's pendulum and trajectory, started off it, with a baseline law.
-json pendulum_with(const json& law) {
-  json j = json::parse(R"({
-    "name": "baseline",
-    "duration": 4.0,
-    "plant": {"m": 0.5, "L": 1.5, "g": 9.81},
-    "trajectory": {"q1": {"offset": 0.9, "terms": [{"amplitude": 0.3, "omega": 1.2}]},
-                   "q2": {"terms": [{"amplitude": 0.5, "omega": 0.9}]}},
-    "initial_state": {"q": [0.95, -0.05], "qdot": [0.0, 0.0]},
-    "controller": {"period": 1e-3, "model": {"kind": "analytic"}},
-    "integrator": {"kind": "rk4", "step": 2.5e-4}
-  })");
-  for (const auto& [k, v] : law.items()) j["controller"][k] = v;
-  return j;
-}
-
-struct Table final : RowSink {
-  std::vector<std::string> header;
-  std::vector<std::vector<double>> rows;  // t first
-  void row(const Row& r) override {
-    std::vector<double> v{r.t};
-    v.insert(v.end(), r.values.begin(), r.values.end());
-    rows.push_back(std::move(v));
-  }
-  double at(std::size_t i, const std::string& column) const {
-    const auto it = std::find(header.begin(), header.end(), column);
-    EXPECT_NE(it, header.end()) << column;
-    return rows[i][static_cast<std::size_t>(it - header.begin())];
-  }
-};
-
-struct Outcome {
-  RunSummary summary;
-  Table table;
-};
-
-Outcome run(const json& j) {
-  Simulation sim(io::parse_descriptor(j));
-  Outcome o;
-  o.table.header = sim.header();
-  o.summary = sim.run(&o.table);
-  return o;
-}
-
-std::vector<io::Issue> issues_of(const json& j) {
-  try {
-    io::parse_descriptor(j);
-  } catch (const io::DescriptorError& e) {
-    return e.issues();
-  }
-  return {};
-}
-
-bool has_issue(const json& j, const std::string& pointer, const std::string& text) {
-  for (const io::Issue& i : issues_of(j))
-    if (i.pointer == pointer && i.message.find(text) != std::string::npos) return true;
-  return false;
-}
-
-// The nominal trajectory of pendulum_with, analytically.
-struct Nominal {
-  double q[2], dq[2], ddq[2];
-  explicit Nominal(double t) {
-    q[0] = 0.9 + 0.3 * std::sin(1.2 * t);
-    dq[0] = 0.3 * 1.2 * std::cos(1.2 * t);
-    ddq[0] = -0.3 * 1.44 * std::sin(1.2 * t);
-    q[1] = 0.5 * std::sin(0.9 * t);
-    dq[1] = 0.5 * 0.9 * std::cos(0.9 * t);
-    ddq[1] = -0.5 * 0.81 * std::sin(0.9 * t);
-  }
-};
-
-}  // namespace
+using namespace law_test;
 
 TEST(Laws, SlotineLiColumnsAreThoseOfTheDocs) {
   const Outcome o = run(pendulum_with({{"law", "slotine_li"}, {"gamma", {1.0, 1.0}}}));
@@ -265,70 +185,4 @@ TEST(Laws, SlotineLiWithoutDampingConservesVUpToADriftThatShrinksWithT) {
   EXPECT_LT(drift[0], 0.2);
   EXPECT_LT(drift[1], 0.5 * drift[0]);
   EXPECT_LT(drift[2], 0.5 * drift[1]);
-}
-
-TEST(Laws, SlidingModeAcceptsThePapersFullySoftModel) {
-  json j = pendulum_with({{"law", "sliding_mode"}});
-  j["controller"]["model"] = {{"kind", "fully_soft"}};
-  const Outcome o = run(j);
-  EXPECT_EQ(o.summary.status, RunStatus::ok) << o.summary.message;
-  EXPECT_LT(o.summary.max_abs_error[0], 0.1);
-}
-
-TEST(Laws, ResolvedDescriptorRepeatsTheRun) {
-  for (const json& law : {json{{"law", "slotine_li"}, {"gamma", {1.0, 2.0}}},
-                          json{{"law", "sliding_mode"}, {"K", {1.0, 2.0}}}}) {
-    const ExperimentConfig c = io::parse_descriptor(pendulum_with(law));
-    const json resolved = io::to_json(c);
-    EXPECT_EQ(io::parse_descriptor(resolved), c) << resolved.dump();
-    EXPECT_FALSE(resolved["controller"].contains("adaptation"));
-    EXPECT_FALSE(resolved.contains("kinematics"));
-    if (law["law"] == "slotine_li") {
-      EXPECT_EQ(resolved["controller"]["KD"], json({100.0, 100.0}));
-      EXPECT_EQ(resolved["controller"]["theta0"], json({1.0, 10.0}));
-      EXPECT_EQ(resolved["controller"]["lambda"], 20.0);
-    } else {
-      EXPECT_EQ(resolved["controller"]["phi"], 0.05);
-    }
-  }
-}
-
-TEST(Laws, ThetaZeroDefaultsToTheModelsTheta) {
-  json j = pendulum_with({{"law", "slotine_li"}, {"gamma", {1.0, 1.0}}});
-  j["controller"]["model"] = {{"kind", "exact"}};
-  const json r = io::to_json(io::parse_descriptor(j));
-  EXPECT_EQ(r["controller"]["theta0"], json({0.5 * 1.5 * 1.5, 0.5 * 9.81 * 1.5}));
-  j["controller"]["model"] = {{"kind", "fully_soft"}, {"m", 2.0}, {"L", 0.5}, {"g", 9.0}};
-  const json f = io::to_json(io::parse_descriptor(j));
-  EXPECT_EQ(f["controller"]["theta0"], json({2.0 * 0.25, 2.0 * 9.0 * 0.5}));
-}
-
-TEST(Laws, MisuseNamesThePointer) {
-  const json sl = {{"law", "slotine_li"}, {"gamma", {1.0, 1.0}}};
-  const json sm = {{"law", "sliding_mode"}};
-  auto with = [](json law, const std::string& key, json value) {
-    json j = pendulum_with(law);
-    j["controller"][key] = std::move(value);
-    return j;
-  };
-  EXPECT_TRUE(has_issue(pendulum_with({{"law", "slotine_li"}}), "/controller/gamma", "required"));
-  EXPECT_TRUE(has_issue(with(sl, "gamma", {1.0, 2.0, 3.0}), "/controller/gamma", "array of 2"));
-  EXPECT_TRUE(has_issue(with(sl, "gamma", {1.0, 0.0}), "/controller/gamma/1", "> 0"));
-  EXPECT_TRUE(has_issue(with(sl, "theta0", {1.0}), "/controller/theta0", "array of 2"));
-  EXPECT_TRUE(has_issue(with(sl, "KD", {1.0, 2.0, 3.0}), "/controller/KD", "array of 2"));
-  EXPECT_TRUE(has_issue(with(sl, "KD", {1.0, -2.0}), "/controller/KD/1", ">= 0"));
-  EXPECT_TRUE(has_issue(with(sl, "lambda", 0.0), "/controller/lambda", "> 0"));
-  EXPECT_TRUE(has_issue(with(sl, "adaptation", {{"kind", "sgfpt"}}), "/controller/adaptation",
-                        "does not apply"));
-  EXPECT_TRUE(has_issue(with(sm, "response", "mean"), "/controller/response", "does not apply"));
-  EXPECT_TRUE(has_issue(with(sm, "K", {1.0}), "/controller/K", "array of 2"));
-  EXPECT_TRUE(has_issue(with(sm, "phi", 0.0), "/controller/phi", "> 0"));
-  EXPECT_TRUE(has_issue(with(sm, "gamma", {1.0, 1.0}), "/controller/gamma", "unknown key"));
-  EXPECT_TRUE(has_issue(with(sm, "lamda", 3.0), "/controller/lamda", "lambda"));
-  json k = pendulum_with(sm);
-  k["kinematics"] = {{"lambda", 4.0}};
-  EXPECT_TRUE(has_issue(k, "/kinematics", "does not apply"));
-  json bad_model = pendulum_with(sl);
-  bad_model["controller"]["model"] = {{"kind", "sigmoidal"}};
-  EXPECT_TRUE(has_issue(bad_model, "/controller/model/kind", "expected"));
 }
