@@ -77,3 +77,16 @@ TEST(Laws, MisuseNamesThePointer) {
   bad_model["controller"]["model"] = {{"kind", "sigmoidal"}};
   EXPECT_TRUE(has_issue(bad_model, "/controller/model/kind", "expected"));
 }
+
+TEST(Laws, AMisspelledLawIsTheOnlyIssue) {
+  // Its keys belong to the law meant: not reported as unknown to fpt besides the law's name.
+  json j = pendulum_with({{"law", "slotine-li"}, {"gamma", {1.0, 1.0}}, {"KD", {1.0, 1.0}},
+                          {"lambda", 5.0}, {"K", {1.0, 1.0}}, {"phi", 0.1}});
+  const std::vector<io::Issue> issues = issues_of(j);
+  ASSERT_EQ(issues.size(), 1u) << issues.back().pointer << ": " << issues.back().message;
+  EXPECT_EQ(issues[0].pointer, "/controller/law");
+  EXPECT_NE(issues[0].message.find("did you mean 'slotine_li'"), std::string::npos) << issues[0].message;
+  j["controller"]["law"] = "pid";
+  j["controller"]["gain"] = 1.0;  // a key of no law is still unknown
+  EXPECT_TRUE(has_issue(j, "/controller/gain", "unknown key"));
+}

@@ -343,7 +343,20 @@ bool read_controller(const Object& o, ControllerConfig& c, const std::filesystem
     c.adaptation.tuner.alpha_max.assign(n, 1.0);
     return period_ok;
   }
-  o.check_keys(kControllerKeys);
+  if (law_ok) {
+    o.check_keys(kControllerKeys);
+  } else {
+    // An unknown law: every law's keys are accepted, so that the name alone is reported and not
+    // each key of the law that was meant as unknown to fpt.
+    std::vector<std::string> keys(std::begin(kControllerKeys), std::end(kControllerKeys));
+    for (const std::string& name : law_names()) {
+      const LawEntry* law = find_law(name);
+      if (law == nullptr || name == "fpt") continue;
+      for (std::string& k : detail::param_keys(law->default_params()))
+        if (std::find(keys.begin(), keys.end(), k) == keys.end()) keys.push_back(std::move(k));
+    }
+    o.check_keys(views(keys));
+  }
   const bool period_ok = o.number("period", c.period, positive);
   o.enumeration("response", c.response);
   read_model(o.object("model"), c.model, base, plant, plant_config);
