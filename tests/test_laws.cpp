@@ -3,12 +3,15 @@
 // descriptors: test_laws_descriptor.cpp).
 #include <algorithm>
 #include <cstdio>
+#include <stdexcept>
 #include <cmath>
 #include <string>
 #include <vector>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
+
+#include <sgfpt/law/sliding_mode.hpp>
 
 #include "law_test_util.hpp"
 
@@ -185,4 +188,18 @@ TEST(Laws, SlotineLiWithoutDampingConservesVUpToADriftThatShrinksWithT) {
   EXPECT_LT(drift[0], 0.2);
   EXPECT_LT(drift[1], 0.5 * drift[0]);
   EXPECT_LT(drift[2], 0.5 * drift[1]);
+}
+
+TEST(Laws, AConfigBuiltInCodeWithoutTheLawsParametersIsAnError) {
+  // Not a crash: the laws' constructors check what they are given (the reader always gives it).
+  ExperimentConfig c = io::parse_descriptor(pendulum_with({{"law", "slotine_li"}, {"gamma", {1.0, 1.0}}}));
+  c.controller.law = "sliding_mode";  // slotine_li's parameters under another law
+  EXPECT_THROW(Simulation{c}, std::invalid_argument);
+  c.controller.law_params = AnyParams{};
+  EXPECT_THROW(Simulation{c}, std::invalid_argument);
+  c = io::parse_descriptor(pendulum_with({{"law", "sliding_mode"}}));
+  c.controller.law_params.get<SlidingModeParams>()->K = {1.0};  // one gain for two joints
+  EXPECT_THROW(Simulation{c}, std::invalid_argument);
+  c.controller.law_params.get<SlidingModeParams>()->K = {1.0, 2.0};
+  EXPECT_NO_THROW(Simulation{c});
 }

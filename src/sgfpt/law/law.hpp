@@ -9,6 +9,7 @@
 
 #include <memory>
 #include <span>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -58,6 +59,16 @@ class Law {
                          const Vec<N>& dq, const Vec<N>& f_prev, Vec<N>& Q, double* before,
                          double* after) = 0;
 };
+
+/// The law parameters of config c as P (a law's constructor); throws std::invalid_argument when
+/// they are not a P, e.g. a Config built in code that names the law without giving its
+/// parameters (the descriptor reader always does).
+template <class P>
+const P& law_params_of(const ExperimentConfig& c) {
+  if (const P* p = c.controller.law_params.template get<P>()) return *p;
+  throw std::invalid_argument("control law '" + c.controller.law +
+                              "': controller.law_params are not this law's parameters");
+}
 
 /// "{}" of `pattern` replaced by 1 … n, or the pattern itself when it has none.
 std::vector<std::string> joint_columns(std::string_view pattern, int n);

@@ -5,6 +5,8 @@
 
 #include <algorithm>
 #include <memory>
+#include <stdexcept>
+#include <string>
 #include <string_view>
 #include <utility>
 #include <vector>
@@ -43,9 +45,13 @@ class SlidingModeLaw final : public Law<N> {
   static constexpr std::string_view name = "sliding_mode";  ///< the descriptor's `controller.law`
   using Params = SlidingModeParams;  ///< lambda, K, phi
 
-  /// The law of the Config's law parameters over the approximate model m.
+  /// The law of the Config's law parameters over the approximate model m; throws
+  /// std::invalid_argument when they are not sliding_mode's or K has not N entries.
   SlidingModeLaw(const ExperimentConfig& c, std::unique_ptr<Model<N>> m)
-      : p_(*c.controller.law_params.get<Params>()), model_(std::move(m)) {}
+      : p_(law_params_of<Params>(c)), model_(std::move(m)) {
+    if (p_.K.size() != static_cast<std::size_t>(N))
+      throw std::invalid_argument("sliding_mode: K needs " + std::to_string(N) + " entries");
+  }
 
   /// ddq{j}_ref, s{j} before the plant's columns; nothing after.
   LawColumns columns() const override {

@@ -57,9 +57,10 @@ class SlotineLiLaw final : public Law<N> {
   using Params = SlotineLiParams;  ///< lambda, KD, gamma, theta0
 
   /// The law of the Config's law parameters with the regressor of model m's plant; throws
-  /// std::invalid_argument when the plant has none or the sizes do not match it.
+  /// std::invalid_argument when they are not slotine_li's, the plant has none or the sizes do
+  /// not match it.
   SlotineLiLaw(const ExperimentConfig& c, std::unique_ptr<Model<N>> m)
-      : p_(*c.controller.law_params.get<Params>()), model_(std::move(m)),
+      : p_(law_params_of<Params>(c)), model_(std::move(m)),
         T_(c.controller.period) {
     const auto p = static_cast<std::size_t>(model_->theta_size());
     if (p == 0) throw std::invalid_argument("slotine_li needs a plant with a regressor");
