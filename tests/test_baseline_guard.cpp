@@ -1,7 +1,7 @@
 // The baseline guard: one run of each baseline law on each plant (euler, 1e-4 s per 1e-3 s
 // period, Q held, 1000 cycles) must end bit for bit where an independent re-implementation of
-// docs/model.md §2, §14–16 with the evaluation orders given there ends (a Python script written
-// from the page; the values below in hex). Parameters are no powers of two, so that a change
+// docs/model.md §2, §14–16 with the evaluation orders given there ends (the values below in hex:
+// tests/data/baseline_guard/reference.py --guard cases.json prints them). Parameters are no powers of two, so that a change
 // of any product's or sum's order in a plant, a regressor, a law or a metric changes the last
 // bits of the final state or of the metrics. A build with -march=native may contract
 // multiply-adds into FMAs and is exempt (none of our presets is).
