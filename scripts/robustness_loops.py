@@ -58,6 +58,8 @@ METRIC_TITLES = {"max_abs_error": "max |e| [rad]", "rms_error": "rms e [rad]"}
 # A law "loses its accuracy" at the first level whose median error (max over joints) is more
 # than LOSS times its ideal-loop value.
 LOSS = 10.0
+# A run that ends ok (finite, |dq| <= 1e6) with max |e| above LOST rad has lost the trajectory.
+LOST = 0.1
 
 
 def sigma_name(s):
@@ -219,6 +221,10 @@ def noise_table(dirpath, n, prefix=""):
     """{(law, sigma): {metric: entry}} from stats.csv; entry: joints [(median, lo, hi)|None],
     value = the joint with the largest median, fail_note."""
     rows = read_summary(os.path.join(dirpath, "stats.csv"))
+    lost = {}  # block -> seeds that ended ok with max |e| > LOST on some joint
+    for r in read_summary(os.path.join(dirpath, "summary.csv")):
+        if r["status"] == "ok" and max(float(r[f"max_abs_error_{j}"]) for j in range(1, n + 1)) > LOST:
+            lost[r["block"]] = lost.get(r["block"], 0) + 1
     out = {}
     for law in LAWS:
         for s in SIGMA_Q:
@@ -235,6 +241,8 @@ def noise_table(dirpath, n, prefix=""):
                     else:
                         js.append((num(r["median"]), num(r["ci95_low"]), num(r["ci95_high"])))
                 note = f" ({failed}/{ok + failed} div.)" if 0 < failed else ""
+                if lost.get(block):
+                    note += f" ({lost[block]}/{ok + failed} lost)"
                 value = None if js[0] is None else max(js, key=lambda t: t[0])
                 out[(law, s, metric)] = {"joints": js, "value": value, "fail_note": note,
                                          "failed": failed, "total": ok + failed}
@@ -309,12 +317,12 @@ def figure(path_base, title, xlabel, levels, xpos, xtics, logx, table, metric, n
     name = os.path.basename(path_base)
     write_text(path_base + ".dat", "\n".join(dat) + "\n")
     gp = [f"# {title}; data {name}.dat (index 2*(law*{n} + joint) lines, +1 diverged)",
-          f"set terminal pngcairo size {560 * n},480 font 'DejaVu Sans,10'",
+          f"set terminal pngcairo size {680 * n},480 font 'DejaVu Sans,10'",
           f"set output '{name}.png'",
           f"set multiplot layout 1,{n} title '{title}' noenhanced",
           "set logscale y", f"set yrange [{lo:g}:{hi:g}]", "set format y '10^{%T}'",
           f"set xlabel '{xlabel}' noenhanced", f"set ylabel '{METRIC_TITLES[metric]}'",
-          "set grid", "set key bottom right font ',9' box opaque"]
+          "set grid", "set key outside right top vertical font ',9'"]
     if logx:
         gp.append("set logscale x")
     gp.append(f"set xrange [{xpos[0] / 2 if logx else xpos[0] - 0.5:g}:{xpos[-1] * 2 if logx else xpos[-1] + 0.5:g}]")
@@ -423,7 +431,10 @@ def cmd_report(out, args):
             figure(os.path.join(pdir, f"delay_{metric}"), f"{plant}: sensor delay, no noise",
                    "delay d [control cycles of 1 ms]", DELAYS, DELAYS, [str(d) for d in DELAYS],
                    False, delay, metric, n, ref)
-        sections[plant] = (n, noise, noise_qdq, delay, sat, sat_run, levels_sat)
+        runs = {r["run"]: r for r in read_summary(os.path.join(dirpath, "delay", "summary.csv"))}
+        torque2 = (float(runs["fpt_none_from0"][f"max_abs_torque_{n}"]),
+                   float(runs["fpt_none-0000"][f"max_abs_torque_{n}"]))  # last joint: start, window
+        sections[plant] = (n, noise, noise_qdq, delay, sat, sat_run, levels_sat, torque2)
     write_text(os.path.join(out, "tables.md"), tables_md(sections))
     write_text(os.path.join(out, "README.md"), readme_md(sections))
 
@@ -434,9 +445,10 @@ def tables_md(sections):
          "the study is described in [README.md](README.md). Errors in rad, joint 1 / joint 2, "
          "t ≥ metrics.from. Noise: median over the 20 seeds with its 95 % bootstrap interval "
          "[low, high] (stats.csv); \"diverged\" when half or more of the seeds diverged, "
-         "\"(k/20 div.)\" when k seeds did (the median is then over the others). Delay and "
+         "\"(k/20 div.)\" when k seeds did (the median is then over the others), \"(k/20 lost)\" "
+         f"when k seeds ended ok but with max |e| > {LOST:g} rad on some joint (in the median). Delay and "
          "saturation: one deterministic run per cell.", ""]
-    for plant, (n, noise, noise_qdq, delay, sat, sat_run, levels_sat) in sections.items():
+    for plant, (n, noise, noise_qdq, delay, sat, sat_run, levels_sat, _) in sections.items():
         t.append(f"## {plant}")
         t.append("")
         for metric in METRICS:
@@ -477,7 +489,7 @@ def breaks_md(sections):
     """The data-driven table of where each law breaks."""
     t = ["| plant | law | ideal max \\|e\\| [rad] | noise: > 10× | noise: any seed diverged | delay: > 10× | delay: diverged | saturation (window peak): > 10× | diverged | saturation (run peak): > 10× | diverged |",
          "|---|---|---|---|---|---|---|---|---|---|---|"]
-    for plant, (n, noise, noise_qdq, delay, sat, sat_run, levels_sat) in sections.items():
+    for plant, (n, noise, noise_qdq, delay, sat, sat_run, levels_sat, _) in sections.items():
         bn = breaks(noise, SIGMA_Q, "noise")
         bd = breaks(delay, DELAYS, "delay")
         bs = breaks(sat, levels_sat, "saturation")
@@ -492,19 +504,190 @@ def breaks_md(sections):
     return "\n".join(t)
 
 
+def compact_table(table, levels, level_names, metric="max_abs_error"):
+    """Median (noise) or value of the max over joints; diverged / lost noted."""
+    lines = ["| law | " + " | ".join(level_names) + " |", "|---|" + "---|" * len(levels)]
+    for law in LAWS:
+        cells = []
+        for lv in levels:
+            e = table[(law, lv, metric)]
+            if e["value"] is None:
+                cells.append("**diverged**" + e["fail_note"])
+            else:
+                v = fmt(e["value"][0])
+                cells.append((f"**{v}**" if e["value"][0] > LOST else v) + e["fail_note"])
+        lines.append(f"| {law} | " + " | ".join(cells) + " |")
+    return "\n".join(lines)
+
+
+def figure_links(plant):
+    return "\n".join(f"![{plant}, {kind}, {metric}]({plant}/{kind}_{metric}.png)"
+                     for kind in ("noise", "delay") for metric in METRICS)
+
+
 def readme_md(sections):
-    return README.format(breaks=breaks_md(sections), k_dq=K_DQ, k_ddq=K_DDQ, seeds=SEEDS,
-                         sigmas=", ".join(sigma_name(s) for s in SIGMA_Q),
-                         delays=", ".join(str(d) for d in DELAYS),
+    sig = [sigma_name(s) for s in SIGMA_Q]
+    sat_names = ["∞"] + [f"{f:g}" for f in FRACTIONS]
+    per_plant = []
+    for plant, (n, noise, noise_qdq, delay, sat, sat_run, levels_sat, _) in sections.items():
+        vmax = max_speed(plant)
+        per_plant.append(f"""### {plant}
+
+Sensor noise, median over the {SEEDS} seeds of max |e| [rad] (the larger of the joints' medians):
+
+{compact_table(noise, SIGMA_Q, sig)}
+
+The same without noise on the observed acceleration (σ_ddq = 0; σ_q and σ_dq as above):
+
+{compact_table(noise_qdq, SIGMA_Q, sig)}
+
+Sensor delay d [cycles], max |e| [rad] (max over joints; d·T·max|q̇ᴺ| = d × {fmt(PERIOD * max(vmax))} rad):
+
+{compact_table(delay, DELAYS, [str(d) for d in DELAYS])}
+
+Actuator saturation, max |e| [rad] (max over joints), Q_max = fraction × the ideal run's max |Q| over the metric window (t ≥ metrics.from, summary.json's max_abs_torque):
+
+{compact_table(sat, levels_sat, sat_names)}
+
+and Q_max = fraction × the ideal run's max |Q| over the whole run (start-up included):
+
+{compact_table(sat_run, levels_sat, sat_names)}
+
+{figure_links(plant)}
+""")
+    return README.format(breaks=breaks_md(sections), per_plant="\n".join(per_plant),
+                         k_dq=f"{K_DQ:g}", k_ddq=f"{K_DDQ:g}", seeds=SEEDS, sigmas=", ".join(sig),
+                         delays=", ".join(str(d) for d in DELAYS), w=f"{FILTER_W:g}",
                          fractions=", ".join(f"{f:g}" for f in FRACTIONS), loss=f"{LOSS:g}",
-                         every=EVERY)
+                         lost=f"{LOST:g}", every=EVERY, q_start=fmt(sections["pendulum"][-1][0]),
+                         q_window=fmt(sections["pendulum"][-1][1]))
 
 
 README = """# Non-ideal loops: sensor noise, sensor delay, actuator saturation
 
-(generated by `scripts/robustness_loops.sh`; do not edit here, edit `scripts/robustness_loops.py`)
+The five laws of the [law comparison](../compare/README.md) — `fpt_none`, `fpt_sgfpt`,
+`fpt_sgfpt_tuner`, `slotine_li`, `sliding_mode` — each at the gains the comparison tuned for it
+on an ideal loop, on the paper's pendulum (fully soft fuzzy model) and on Slotine & Li's two-link
+arm (analytic model, exact at the nominal parameters), each on its nominal plant, against the
+non-ideal loops of [docs/model.md §17](../../docs/model.md#17-non-ideal-loops). The descriptors
+are the `experiments` lists of `experiments/compare/{{pendulum,arm}}.suite.json` (series every
+{every}th cycle; the metrics use every cycle), so the σ = 0, d = 0 and Q_max = ∞ columns are the
+comparison's nominal runs.
+
+Rebuilt by `scripts/robustness_loops.sh` (about a minute on 2 cores, about 2500 runs), which writes
+the suites `experiments/robustness/<plant>.{{noise,delay,saturation}}.suite.json` with
+`scripts/robustness_loops.py`, runs them in a temporary directory and keeps only
+machine-independent files here: per plant `noise_stats.csv` (the noise suite's stats.csv),
+`delay_summary.csv` and `saturation_summary.csv` (summary.csv without the wall time), the
+figures with their `.gp` and `.dat`, and [tables.md](tables.md) (joint-wise medians with their
+95 % bootstrap intervals, max |e| and rms e). This page is written by the same script.
+
+## What is varied
+
+1. **Sensor noise.** σ_q ∈ {{{sigmas}}} rad on every joint, with σ_dq = {k_dq} σ_q s⁻¹ and
+   σ_ddq = {k_ddq} σ_q s⁻². Why these ratios: q is measured, dq and the observed acceleration
+   (the response f fed to SGFPT) are taken from it by a differentiating low-pass filter of
+   bandwidth W = {w} rad/s, five times the largest tuned Λ (20 s⁻¹), critically damped of second
+   order for dq and of third order for ddq. White position noise of σ_q per period T = 1 ms
+   through such filters has σ_dq = σ_q (T W³/4)^½ = 15.8 σ_q s⁻¹ and σ_ddq = σ_q (3 T W⁵/16)^½
+   = 1369 σ_q s⁻², rounded to {k_dq} and {k_ddq}. The noise itself stays white (§17.2 draws it
+   independently per cycle and channel). {seeds} seeds per level, through a Monte Carlo block
+   `{{"/controller/sensor/noise/seed": {{"index": 0}}}}`: seed i is the same for every law and
+   level, so the levels and laws see the same standard-normal draws, scaled. A second set of
+   blocks (`<law>.qdq.s<σ>`) repeats the levels with σ_ddq = 0 to separate the acceleration
+   channel, which only the SGFPT laws read.
+2. **Sensor delay** d ∈ {{{delays}}} control cycles, no noise, one deterministic run per law.
+3. **Actuator saturation** Q_max,j = fraction × the largest |Q_j| the law's ideal run needs,
+   fractions {{∞, {fractions}}}, per joint, one run each. The brief's reference is summary.json's
+   `max_abs_torque`, which is taken over the metric window (t ≥ 2 s for the pendulum, ≥ 1 s for
+   the arm); on the pendulum the start-up from the initial offset (0.05 rad) needs far more than
+   that (joint 2: {q_start} N·m for `fpt_none` against {q_window} N·m in the window), so the study also
+   repeats the fractions of the peak over the whole run (the delay suite's `<law>_from0` runs,
+   metrics from t = 0; blocks `<law>.run` of the saturation suite).
+
+Errors are max |e| and rms e over the metric window of each plant, on the true state. A level
+where half or more of the seeds diverged is "diverged"; "(k/20 div.)" counts diverged seeds
+otherwise. The simulator calls a run diverged only when its state becomes non-finite or
+|dq| > 1e6, so an arm that spins is `ok`: values above {lost} rad are set in bold, and "(k/20 lost)"
+counts the seeds that ended `ok` with max |e| > {lost} rad on some joint.
+
+## Where each law breaks
+
+First level at which the median max |e| (the larger of the joints) exceeds {loss}× the law's
+ideal-loop value (or the run diverges or is lost), and first level at which any run diverges;
+— when none of the levels does:
 
 {breaks}
+
+- **Noise: the tuner is the weak point.** Non-adaptive FPT, Slotine–Li and sliding mode degrade
+  gracefully: their max |e| grows roughly like σ_q and stays below 8e-4 rad at σ_q = 1e-3 rad on
+  both plants, never 10× their ideal value except sliding mode on the arm at 1e-3 (its ideal
+  error is the smallest, 2.9e-5). SGFPT without the tuner keeps its advantage only while the
+  noise is small: on the pendulum its error follows σ_q (1.4e-5 at 1e-5; 1.1e-4 at 1e-4, level
+  with sliding mode's 1.3e-4 and non-adaptive FPT's 1.6e-4; 1.3e-3 at 1e-3, the worst but the
+  tuner's), two thirds of it from the acceleration channel (4.5e-4 at 1e-3 without it). With the
+  forgetting-buffer tuner, the smallest noise, σ_q = 1e-5 rad, already multiplies the pendulum's
+  max |e| by about 110 (5.6e-6 to 6.4e-4, 45× SGFPT without tuner), and that happens with σ_ddq = 0
+  too (6.3e-4), so the tuner reacts to the noise on q and dq, not only to that of the response.
+  On the arm the tuner loses the trajectory in 9 of 20 seeds at σ_q = 3e-4 (2 of 20 without
+  acceleration noise) and in every seed at 1e-3 (median max |e| of hundreds of rad: the arm
+  spins). No run diverged in the simulator's sense.
+- **Delay: one cycle costs the accurate laws their accuracy.** Each law compares the delayed q_{{k−d}} with
+  the current qᴺ(t_k) (§17.2), so a law that tracks well drives the plant d·T ahead of the
+  trajectory and max |e| ≈ d·T·max|q̇ᴺ| (the dotted line in the delay figures): 3.6e-4 / 4.5e-4 rad
+  per cycle on the pendulum's joints, 3.3e-3 / 4.9e-3 on the arm's. From d = 1 on, every law that
+  survives sits at 1.0 to 1.5 times that line (the SGFPT laws within 10 %; Slotine–Li's 2× on the
+  pendulum's joint 1 at d = 1 is its own ideal error added), so SGFPT's advantage is gone at
+  d = 1 and no law's adaptation compensates the delay (none predicts). Stability differs:
+  Slotine–Li diverges from d = 2 on both plants (presumably its high-gain velocity feedback,
+  K_D = 300 and 100 N·m·s/rad, loses its phase margin to the delay); both SGFPT laws
+  diverge at d = 10 on the arm; non-adaptive FPT and sliding mode survive d = 10 on both.
+- **Saturation: SGFPT has no protection against an unreachable request.** With the window-peak
+  reference every law loses the pendulum's joint 2 already at 1.5× (the clipped start-up throws
+  it off its trajectory and none recovers; max |e2| of 0.5–20 rad) and SGFPT with or without tuner
+  diverges at 1.2×. With the whole-run reference the start-up peak is a short spike: clipping it
+  to 0.8× leaves the errors of non-adaptive FPT, Slotine–Li and sliding mode after 2 s unchanged,
+  but makes both SGFPT laws diverge — while the torque is clamped the response cannot follow the
+  deformed request, and the deformation keeps growing (no law here has anti-windup). On the arm,
+  which starts on its trajectory, 1.0× changes nothing for any law and 0.8× makes every law lose
+  the trajectory (the fast 1 Hz trajectory needs the torque it is denied), sliding mode least
+  (0.9 / 1.9 rad), SGFPT most (1.6e2 rad on joint 1).
+
+## Tables and figures
+
+Figures: median of max |e| and of rms e per joint (one panel per joint, the medians' 95 %
+bootstrap intervals as error bars) against σ_q (log–log; σ_q = 0 drawn at the left end) and
+against d, one line per law; a level where the law diverged is a cross on the "diverged" row at
+the top. Colours (colour-blind safe): fpt_none #E69F00, fpt_sgfpt #009E73, fpt_sgfpt_tuner
+#0072B2, slotine_li #D55E00, sliding_mode #CC79A7.
+
+{per_plant}
+## Checks the study makes
+
+- The σ = 0 noise blocks (20 seeds), the d = 0 delay runs (a `sensor` object with delay 0) and
+  the saturation suite's `<law>_inf` runs (no `sensor`, no `actuator`) give the same max |e| and
+  rms e, bit for bit, for every law (the report stops otherwise): an unset or zero non-ideality
+  leaves the run as it was.
+- Laws that do not read the observed acceleration (`fpt_none`, `slotine_li`, `sliding_mode`)
+  give identical tables with and without σ_ddq.
+- No bug of the loop implementation was found: divergence and loss happen where the laws'
+  structure predicts (above), and the delay error matches d·T·max|q̇ᴺ| to within about 20 %.
+
+## Limits
+
+- One nominal plant, one trajectory and one metric window per plant; the plant's parameters
+  are not varied here (the comparison does that on an ideal loop). The arm's model is exact,
+  the pendulum's is the fuzzy model.
+- Gains tuned on an ideal loop and not retuned: a lower Λ or K_D would move every breaking
+  point; the study says how the tuned laws behave, not how far each law can be made robust.
+- The noise is white, Gaussian and independent per cycle and channel, with fixed ratios between
+  the channels from one filter bandwidth: a real filtered derivative is correlated over 1/W and
+  lags, which this noise model does not have. The acceleration channel's share is measured
+  (σ_ddq = 0 blocks), not the effect of another W.
+- Delay without prediction, a constant whole number of cycles, the same for every channel.
+- Saturation without anti-windup in any law, and relative to each law's own need, so the
+  absolute limits differ slightly between laws; no rate limit.
+- 20 seeds give the medians' intervals; the worst seeds are only in noise_stats.csv (min, max).
 """
 
 
