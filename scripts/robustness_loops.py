@@ -574,7 +574,7 @@ are the `experiments` lists of `experiments/compare/{{pendulum,arm}}.suite.json`
 {every}th cycle; the metrics use every cycle), so the σ = 0, d = 0 and Q_max = ∞ columns are the
 comparison's nominal runs.
 
-Rebuilt by `scripts/robustness_loops.sh` (about a minute on 2 cores, about 2500 runs), which writes
+Rebuilt by `scripts/robustness_loops.sh` (2360 runs, under a minute on 2 cores), which writes
 the suites `experiments/robustness/<plant>.{{noise,delay,saturation}}.suite.json` with
 `scripts/robustness_loops.py`, runs them in a temporary directory and keeps only
 machine-independent files here: per plant `noise_stats.csv` (the noise suite's stats.csv),
@@ -598,7 +598,7 @@ figures with their `.gp` and `.dat`, and [tables.md](tables.md) (joint-wise medi
    channel, which only the SGFPT laws read.
 2. **Sensor delay** d ∈ {{{delays}}} control cycles, no noise, one deterministic run per law.
 3. **Actuator saturation** Q_max,j = fraction × the largest |Q_j| the law's ideal run needs,
-   fractions {{∞, {fractions}}}, per joint, one run each. The brief's reference is summary.json's
+   fractions {{∞, {fractions}}}, per joint, one run each. The first reference is summary.json's
    `max_abs_torque`, which is taken over the metric window (t ≥ 2 s for the pendulum, ≥ 1 s for
    the arm); on the pendulum the start-up from the initial offset (0.05 rad) needs far more than
    that (joint 2: {q_start} N·m for `fpt_none` against {q_window} N·m in the window), so the study also
