@@ -347,14 +347,12 @@ def figure(path_base, title, xlabel, levels, xpos, xtics, logx, table, metric, n
     write_text(path_base + ".gp", "\n".join(gp) + "\n")
 
 
-def breaks(table, levels, label):
+def breaks(table, levels):
     """Per law: the first level where it diverges (any seed / most seeds) and where its median
     error (max over joints) exceeds LOSS x its level-0 value."""
     out = {}
     for law in LAWS:
         first_any = first_most = first_loss = None
-        for metric in METRICS:
-            pass
         e0 = table[(law, levels[0], "max_abs_error")]["value"]
         for lv in levels[1:]:
             e = table[(law, lv, "max_abs_error")]
@@ -490,10 +488,10 @@ def breaks_md(sections):
     t = ["| plant | law | ideal max \\|e\\| [rad] | noise: > 10× | noise: any seed diverged | delay: > 10× | delay: diverged | saturation (window peak): > 10× | diverged | saturation (run peak): > 10× | diverged |",
          "|---|---|---|---|---|---|---|---|---|---|---|"]
     for plant, (n, noise, noise_qdq, delay, sat, sat_run, levels_sat, _) in sections.items():
-        bn = breaks(noise, SIGMA_Q, "noise")
-        bd = breaks(delay, DELAYS, "delay")
-        bs = breaks(sat, levels_sat, "saturation")
-        br = breaks(sat_run, levels_sat, "saturation")
+        bn = breaks(noise, SIGMA_Q)
+        bd = breaks(delay, DELAYS)
+        bs = breaks(sat, levels_sat)
+        br = breaks(sat_run, levels_sat)
         for law in LAWS:
             e0 = delay[(law, 0, "max_abs_error")]["value"][0]
             t.append(f"| {plant} | {law} | {fmt(e0)} | {level_name('noise', bn[law][2])} | "
