@@ -79,7 +79,7 @@ const char* const kIntegrators[] = {"euler", "semi_implicit_euler", "rk4", "cvod
 }  // namespace
 
 // Eq. 17.3 worked out by hand with Python integers masked to 64 bits and math.log / math.cos
-// (Debian's /usr/bin/python3: tests/data/loop/reference.py's nu(), the same formula), printed
+// (Debian's /usr/bin/python3 tests/data/loop/noise_values.py, written from the docs alone), printed
 // with "%.17g". mix(0 + 1·γ) = 0xe220a8397b1dcdaf is SplitMix64's well-known first output for
 // seed 0.
 TEST(LoopNoise, MatchesValuesWorkedOutFromTheFormula) {
@@ -92,15 +92,15 @@ TEST(LoopNoise, MatchesValuesWorkedOutFromTheFormula) {
   };
   const Case cases[] = {
       {0ULL, 0L, 0, 1, -0.45275774021745807},
-      {0ULL, 0L, 1, 1, 2.6506058120796701},
-      {0ULL, 0L, 2, 1, -0.98860412462432771},
+      {0ULL, 0L, 1, 1, 2.6506058120796698},
+      {0ULL, 0L, 2, 1, -0.98860412462432767},
       {1ULL, 0L, 0, 1, -0.028249746095854695},
-      {1ULL, 7L, 2, 2, -0.1391577741006018},
-      {9223372036854775807ULL, 0L, 0, 1, 1.786144110102759},
-      {9223372036854775807ULL, 123456789L, 5, 2, -0.46244120908066202},
+      {1ULL, 7L, 2, 2, -0.13915777410060179},
+      {9223372036854775807ULL, 0L, 0, 1, 1.7861441101027591},
+      {9223372036854775807ULL, 123456789L, 5, 2, -0.462441209080662},
       {42ULL, 1000000000000L, 3, 2, -0.41239673060580789},
       {12345ULL, 1099511627779L, 1, 1, 0.84272091301030339},
-      {0ULL, 1L, 0, 3, 0.99331595169005439},
+      {0ULL, 1L, 0, 3, 0.99331595169005438},
   };
   for (const Case& c : cases)
     EXPECT_EQ(sensor_noise(c.seed, c.k, c.channel, c.n), c.nu) << c.seed << " " << c.k << " " << c.channel;
@@ -146,6 +146,7 @@ TEST(LoopDisturbance, StepActsFromItsCycleOnForEveryIntegrator) {
 
 TEST(LoopDisturbance, StartOfCycleResponseUsesTheCyclesOwnIndex) {
   json j = free_mass("euler");
+  j["controller"]["law"] = "fpt";  // the responses are the fpt law's
   j["controller"]["response"] = "start_of_cycle";
   j["plant"]["disturbance"] = json::parse(R"([{"steps": [{"t": 0.5, "value": 0.75}]}])");
   const std::vector<double> zero(1000, 0.0);
@@ -241,13 +242,13 @@ TEST(LoopActuator, InactiveLimitsChangeNothingAndActiveOnesClamp) {
   // Cycle 0: the command only saturated, not rate limited against a previous torque of 0.
   const double Q0 = free.table.at(0, "Q1");
   EXPECT_EQ(o.table.at(0, "Q1"), std::clamp(Q0, -Qmax, Qmax));
-  EXPECT_GT(std::abs(o.table.at(0, "Q1")), R * 1e-3);
   // A rate limit alone: cycle 0 applies the command as it is, cycle 1 moves at most R·T from it.
+  const double R0 = 0.1 * std::abs(Q0) / 1e-3;  // R0·T well below |Q_0|
   json rate = duffing();
-  rate["controller"]["actuator"] = {{"rate_limit", {R}}};
+  rate["controller"]["actuator"] = {{"rate_limit", {R0}}};
   const Outcome r = run(rate);
   EXPECT_EQ(r.table.at(0, "Q1"), Q0);
-  EXPECT_LE(std::abs(r.table.at(1, "Q1") - Q0), R * 1e-3 * (1 + 1e-12));
+  EXPECT_LE(std::abs(r.table.at(1, "Q1") - Q0), R0 * 1e-3 * (1 + 1e-12));
 }
 
 // d = 0 and σ = 0: the same rows as without a sensor; a delay d shifts what the law receives.
@@ -282,6 +283,32 @@ TEST(LoopSensor, FptUsesTheDesiredAccelerationUntilAResponseArrives) {
   EXPECT_NE(o.table.at(5, "ddq1_def"), o.table.at(5, "ddq1_des"));
   // The plant's state columns stay noise-free: the first row is the initial state.
   EXPECT_EQ(o.table.at(0, "q1"), 0.05);
+}
+
+// RFPT (eq. 4.11) receives f̃_{k−1−d} = f_{k−1−d} + σ ν(k−1−d, 2n): each r_k recomputed from the
+// series' own (true) ddq1_real of row k − 1 − d, its ddq1_des and the previous ddq1_def.
+TEST(LoopSensor, RfptReceivesTheNoisyResponseOfDPlusOneCyclesBefore) {
+  const long d = 2;
+  const double sigma = 0.05, K = 1e5, B = -1.0, A = 1e-5;
+  json j = duffing("fpt");
+  j["controller"]["adaptation"] = {{"kind", "rfpt"}};
+  j["controller"]["sensor"] = {{"delay", d}, {"noise", {{"seed", 11}, {"q", {1e-4}}, {"ddq", {sigma}}}}};
+  const Outcome o = run(j);
+  ASSERT_EQ(o.summary.status, RunStatus::ok) << o.summary.message;
+  const Table& tb = o.table;
+  for (std::size_t k = 0; k < tb.rows.size(); ++k) {
+    const double des = tb.at(k, "ddq1_des");
+    if (static_cast<long>(k) <= d) {
+      ASSERT_EQ(tb.at(k, "ddq1_def"), des) << k;
+      continue;
+    }
+    const std::size_t from = k - 1 - static_cast<std::size_t>(d);
+    const double f = tb.at(from, "ddq1_real") + sigma * sensor_noise(11, static_cast<long>(from), 2, 1);
+    const double h = f - des, norm = std::sqrt(h * h);
+    const double Bf = B * std::tanh(A * norm), r_prev = tb.at(k - 1, "ddq1_def");
+    const double r = norm > 1e-12 ? (1 + Bf) * r_prev + ((Bf * K) * h) / norm : r_prev;
+    ASSERT_NEAR(tb.at(k, "ddq1_def"), r, 1e-13 * std::abs(r)) << k;
+  }
 }
 
 namespace {

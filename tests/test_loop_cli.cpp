@@ -195,5 +195,7 @@ TEST_F(LoopCli, AccuracyStudyUnderADisturbance) {
   EXPECT_EQ(open, 3);
   const Csv orders = read_csv(dir_ / "acc" / "orders.csv");
   for (const auto& row : orders.rows)
-    if (row[0] == "euler" && row[1] == "open_loop") EXPECT_NEAR(std::stod(row[2]), 1.0, 0.1);
+    if (row[0] == "euler" && row[1] == "open_loop") {
+      EXPECT_NEAR(std::stod(row[2]), 1.0, 0.1);
+    }
 }
