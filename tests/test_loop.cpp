@@ -342,6 +342,8 @@ TEST(LoopValidation, EachBadValueIsReportedAtItsPointer) {
       {"/controller/sensor", json::parse(R"({"noise": {"q": [-0.1]}})"), "/controller/sensor/noise/q/0"},
       {"/controller/sensor", json::parse(R"({"noise": {"qdot": [0.1, 0.2]}})"), "/controller/sensor/noise/qdot"},
       {"/controller/sensor", json::parse(R"({"noise": {"seed": -1}})"), "/controller/sensor/noise/seed"},
+      {"/controller/sensor", json::parse(R"({"noise": {"seed": 9223372036854775808}})"), "/controller/sensor/noise/seed"},
+      {"/controller/sensor", json::parse(R"({"noise": {"seed": 1e19}})"), "/controller/sensor/noise/seed"},
       {"/controller/sensor", json::parse(R"({"delay": -1})"), "/controller/sensor/delay"},
       {"/controller/sensor", json::parse(R"({"delay": 1.5})"), "/controller/sensor/delay"},
       {"/controller/sensor", json::parse(R"({"dealy": 1})"), "/controller/sensor/dealy"},
@@ -362,6 +364,15 @@ TEST(LoopValidation, EachBadValueIsReportedAtItsPointer) {
   ok["plant"]["disturbance"] = json::parse(R"([{"steps": [{"t": 0.0100000000001, "value": 1}]}])");
   ok["controller"]["sensor"] = json::parse(R"({"delay": 2, "noise": {"seed": 9223372036854775807, "q": [0.1]}})");
   EXPECT_EQ(pointers(ok), std::vector<std::string>{});
+  // 2^63 is refused under the exact bound (not one that prints as 2^63 itself).
+  json big = duffing();
+  big["controller"]["sensor"] = json::parse(R"({"noise": {"seed": 9223372036854775808}})");
+  try {
+    (void)io::parse_descriptor(big);
+    ADD_FAILURE() << "accepted";
+  } catch (const io::DescriptorError& e) {
+    EXPECT_EQ(e.issues().at(0).message, "expected an integer in [0, 9223372036854775807], got 9223372036854775808");
+  }
 }
 
 TEST(LoopValidation, ResolvedDescriptorRoundTrips) {

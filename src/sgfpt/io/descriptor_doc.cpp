@@ -121,7 +121,7 @@ const std::vector<KeyDoc>& key_docs() {
       {"/plant/disturbance/i/steps/i/t", "", "number >= 0", "the control instant k_s T from which a step acts (κ ≥ k_s); within 1e-9 of a multiple of the period [s]", "required", nullptr, false},
       {"/plant/disturbance/i/steps/i/value", "", "number", "the step's height v [N·m]", "required", nullptr, false},
       {"/controller/sensor/delay", "", "integer in [0, 1000000]", "d: the law receives the state of d cycles before, the noise-free initial state until it has one, and the response of d + 1 cycles before (§17.2); a `sensor` object is written to experiment.json only when given", "0", nullptr, false},
-      {"/controller/sensor/noise/seed", "", "integer >= 0", "S of the counter-based SplitMix64 generator of the noise ν(k, channel) (§17.2, eq. 17.3)", "0", nullptr, false},
+      {"/controller/sensor/noise/seed", "", "integer in [0, 9223372036854775807]", "S of the counter-based SplitMix64 generator of the noise ν(k, channel) (§17.2, eq. 17.3)", "0", nullptr, false},
       {"/controller/sensor/noise/q", "", "n numbers >= 0", "σ of the Gaussian noise on the received q [rad]", "zeros", nullptr, false},
       {"/controller/sensor/noise/qdot", "", "n numbers >= 0", "σ of the noise on the received dq [rad/s]", "zeros", nullptr, false},
       {"/controller/sensor/noise/ddq", "", "n numbers >= 0", "σ of the noise on the observed response f [rad/s²]", "zeros", nullptr, false},

@@ -89,8 +89,16 @@ void read_sensor(const Object& o, SensorConfig& s, std::size_t n) {
   o.integer("delay", s.delay, Range{0.0, 1e6});
   const Object noise = o.object("noise");
   noise.check_keys(kNoiseKeys);
+  // S in [0, 2^63 − 1]: a value above it is named with the exact bound (as a double the bound
+  // would print as 2^63, a range that seems to include the rejected 2^63).
   long seed = 0;
-  if (noise.integer("seed", seed, Range{0.0, 9223372036854775807.0})) s.seed = static_cast<std::uint64_t>(seed);
+  const json* sv = noise.get("seed");
+  if (sv != nullptr && (sv->is_number_unsigned() ? sv->get<std::uint64_t>() > 9223372036854775807ULL
+                                                 : sv->is_number_float() && sv->get<double>() >= 0x1p63)) {
+    noise.issues().add(noise.at("seed"), "expected an integer in [0, 9223372036854775807], got " + sv->dump());
+  } else if (noise.integer("seed", seed, non_negative)) {
+    s.seed = static_cast<std::uint64_t>(seed);
+  }
   noise.numbers("q", s.sigma_q, n, non_negative);
   noise.numbers("qdot", s.sigma_dq, n, non_negative);
   noise.numbers("ddq", s.sigma_ddq, n, non_negative);
