@@ -273,6 +273,34 @@ TEST(LoopSensor, IdealSensorIsByteIdenticalAndDelayShiftsTheState) {
   }
 }
 
+// Two joints: channel j is q_j's noise, n + j dq_j's (eq. 17.3 with n = 2); with a delay of 1
+// the pendulum's s_j of row k is recomputed from the true rows k − 1 and ν(k − 1, ·).
+TEST(LoopSensor, TwoJointsUseTheirOwnChannels) {
+  json j = json::parse(R"({"name": "p2", "duration": 0.3, "plant": {"m": 0.5, "L": 1.5, "g": 9.81,
+      "disturbance": [{"offset": 0.1}, {"terms": [{"amplitude": 0.2, "omega": 5}]}]},
+    "trajectory": {"q1": {"offset": 0.9, "terms": [{"amplitude": 0.3, "omega": 1.2}]},
+                   "q2": {"terms": [{"amplitude": 0.5, "omega": 0.9}]}},
+    "initial_state": {"q": [0.95, -0.05], "qdot": [0.0, 0.0]},
+    "controller": {"law": "sliding_mode", "model": {"kind": "analytic"},
+                   "sensor": {"delay": 1, "noise": {"seed": 5, "q": [1e-3, 2e-3], "qdot": [3e-3, 4e-3]}}},
+    "integrator": {"kind": "rk4", "step": 2.5e-4}})");
+  const Outcome o = run(j);
+  ASSERT_EQ(o.summary.status, RunStatus::ok) << o.summary.message;
+  const double sq[2] = {1e-3, 2e-3}, sdq[2] = {3e-3, 4e-3}, a[2] = {0.3, 0.5}, w[2] = {1.2, 0.9};
+  for (std::size_t k = 1; k < o.table.rows.size(); ++k) {
+    const double t = static_cast<double>(k) * 1e-3;
+    for (int i = 0; i < 2; ++i) {
+      const std::string n = std::to_string(i + 1);
+      const long from = static_cast<long>(k) - 1;
+      const double q = o.table.at(k - 1, "q" + n) + sq[i] * sensor_noise(5, from, i, 2);
+      const double dq = o.table.at(k - 1, "dq" + n) + sdq[i] * sensor_noise(5, from, 2 + i, 2);
+      const double qn = o.table.at(k, "q" + n + "_nom"), dqn = a[i] * w[i] * std::cos(w[i] * t);
+      const double s = dq - (dqn + 20.0 * (qn - q));
+      ASSERT_NEAR(o.table.at(k, "s" + n), s, 1e-12) << k << " joint " << n;
+    }
+  }
+}
+
 // fpt with a delay d: no response has arrived while k ≤ d, so r_k = ddqDes_k there.
 TEST(LoopSensor, FptUsesTheDesiredAccelerationUntilAResponseArrives) {
   json j = duffing("fpt");

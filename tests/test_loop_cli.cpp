@@ -128,7 +128,8 @@ TEST_F(LoopCli, InvalidLoopKeysExitTwoAndWriteNothing) {
 
 namespace {
 
-// A suite of noisy runs: a grid over σ_q and a Monte Carlo block over the noise seed.
+// A suite of noisy runs: a grid over σ_q and a Monte Carlo block over the noise seed, σ_dq and
+// the disturbance's offset.
 std::string noisy_suite() {
   json base = reference_descriptor();
   base["duration"] = 0.5;
@@ -137,6 +138,7 @@ std::string noisy_suite() {
                {"parameters", {{"/controller/sensor/noise/q/0", {0.0, 0.001, 0.01}}}}};
   json mc = {{"name", "seed"}, {"base", base}, {"samples", 4}, {"seed", 3},
              {"parameters", {{"/controller/sensor/noise/seed", {{"index", 0}}},
+                             {"/controller/sensor/noise/qdot/0", {{"uniform", {0.0, 0.05}}}},
                              {"/plant/disturbance/0/offset", {{"uniform", {-0.3, 0.3}}}}}}};
   return json{{"name", "noisy"}, {"grid", grid}, {"monte_carlo", mc}}.dump();
 }
