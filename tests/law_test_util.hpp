@@ -1,9 +1,10 @@
-// Helpers of the baseline laws' tests (test_laws.cpp, test_laws_descriptor.cpp): the paper's
+// Helpers of the baseline laws' and the loop's tests (test_laws*.cpp, test_loop.cpp): the paper's
 // pendulum with a law's keys, a run into a table of rows, the issues of a descriptor.
 #pragma once
 
 #include <algorithm>
 #include <cmath>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -55,10 +56,12 @@ struct Outcome {
   Table table;
 };
 
-inline Outcome run(const json& j) {
+// The run of descriptor j; with `open_loop`, driven by those recorded torques instead of its law.
+inline Outcome run(const json& j, std::span<const double> open_loop = {}) {
   Simulation sim(io::parse_descriptor(j));
   Outcome o;
   o.table.header = sim.header();
+  if (!open_loop.empty()) sim.drive_open_loop(open_loop);
   o.summary = sim.run(&o.table);
   return o;
 }

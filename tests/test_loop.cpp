@@ -11,6 +11,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "law_test_util.hpp"
 #include <sgfpt/io/descriptor.hpp>
 #include <sgfpt/loop/noise.hpp>
 #include <sgfpt/simulation.hpp>
@@ -20,34 +21,9 @@ using nlohmann::json;
 
 namespace {
 
-struct Table final : RowSink {
-  std::vector<std::string> header;
-  std::vector<std::vector<double>> rows;  // t first
-  void row(const Row& r) override {
-    std::vector<double> v{r.t};
-    v.insert(v.end(), r.values.begin(), r.values.end());
-    rows.push_back(std::move(v));
-  }
-  double at(std::size_t i, const std::string& column) const {
-    const auto it = std::find(header.begin(), header.end(), column);
-    EXPECT_NE(it, header.end()) << column;
-    return rows[i][static_cast<std::size_t>(it - header.begin())];
-  }
-};
-
-struct Outcome {
-  RunSummary summary;
-  Table table;
-};
-
-Outcome run(const json& j, std::span<const double> open_loop = {}) {
-  Simulation sim(io::parse_descriptor(j));
-  Outcome o;
-  o.table.header = sim.header();
-  if (!open_loop.empty()) sim.drive_open_loop(open_loop);
-  o.summary = sim.run(&o.table);
-  return o;
-}
+using law_test::Outcome;
+using law_test::run;
+using law_test::Table;
 
 // The one-joint duffing plant under a law, Euler 1e-4 at T = 1e-3.
 json duffing(const std::string& law = "sliding_mode", double duration = 0.3) {
