@@ -54,6 +54,10 @@ file(GLOB SGFPT_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/cl
 # header-only and needed only to compile them.
 add_library(sgfpt_cli OBJECT ${SGFPT_CLI_SOURCES})
 add_library(sgfpt::cli ALIAS sgfpt_cli)
+# One translation unit for all of them: CLI11 2.1 is header-only without a compiled mode, and
+# compiling it costs ~20 s of CPU per file at -O3 (~40 s under the sanitizers), nine times over.
+# Hence the subcommands' file-local names (in anonymous namespaces) must differ between files.
+set_target_properties(sgfpt_cli PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 0)
 target_link_libraries(sgfpt_cli PUBLIC sgfpt_plot sgfpt_accuracy sgfpt_suite sgfpt_io sgfpt_fuzzy_io
                                        fmt::fmt
                                 PRIVATE $<BUILD_INTERFACE:CLI11::CLI11> $<BUILD_INTERFACE:sgfpt_warnings>)
