@@ -173,6 +173,17 @@ TEST_F(ReportTest, RunReportHasStatusMetricsFiguresDescriptor) {
     for (const auto& e : fs::directory_iterator(r)) pngs += e.path().extension() == ".png";
     EXPECT_GT(pngs, 0u);
     EXPECT_EQ(report_test::figures(html).size(), pngs);
+    // Figures there already are left as they are: a second report draws nothing.
+    std::map<std::string, ino_t> inodes;
+    struct stat st {};
+    for (const auto& e : fs::directory_iterator(r))
+      if (::stat(e.path().c_str(), &st) == 0) inodes[e.path().filename().string()] = st.st_ino;
+    report(r);
+    for (const auto& [name, ino] : inodes)
+      if (!name.starts_with("report.")) {
+        ASSERT_EQ(::stat((r / name).c_str(), &st), 0) << name;
+        EXPECT_EQ(st.st_ino, ino) << name << " was rewritten";
+      }
   }
 }
 

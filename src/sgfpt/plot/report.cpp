@@ -44,16 +44,17 @@ std::string read_text(const fs::path& file) {
   return s.str();
 }
 
-// Draws DIR's figures as `sgfpt plot DIR` would when one of them is missing (a suite that
-// `sgfpt compare` drew into has PNGs, but not plot's); returns why they could not be, or "".
-std::string draw_missing_figures(const fs::path& dir, const std::string& gnuplot) {
+// Draws DIR's figures as `sgfpt plot DIR` would when it holds none of them yet (only, in a suite,
+// the figures of `sgfpt compare`); a directory with figures is left as it is. Returns why they
+// could not be drawn, or "".
+std::string draw_figures_if_none(const fs::path& dir, const std::string& gnuplot) {
+  const std::vector<std::string> pngs = pngs_in(dir);
+  const bool any = std::any_of(pngs.begin(), pngs.end(), [](const std::string& p) {
+    return p != "compare.png" && p != "distributions.png";
+  });
+  if (any) return "";
   try {
-    const std::vector<Figure> figures = prepare_directory(dir);
-    std::error_code ec;
-    const bool missing = std::any_of(figures.begin(), figures.end(), [&](const Figure& f) {
-      return !fs::is_regular_file(dir / (f.name + ".png"), ec);
-    });
-    if (missing) draw(dir, figures, gnuplot);
+    draw(dir, prepare_directory(dir), gnuplot);
     return "";
   } catch (const std::exception& e) {  // GnuplotMissing, NothingToDraw, PlotInputError, IoError
     return fmt::format("The figures were not drawn: {}", e.what());
@@ -126,7 +127,7 @@ ReportResult write_report(const fs::path& given, const std::string& gnuplot) {
   doc.sections.push_back({"tables", "Tables", std::move(c.tables)});
 
   DocSection figures{"figures", "Figures", {}};
-  const std::string why = draw_missing_figures(dir, gnuplot);
+  const std::string why = draw_figures_if_none(dir, gnuplot);
   if (!why.empty()) {
     figures.items.push_back(DocItem::paragraph(why));
     result.notes.push_back(why);

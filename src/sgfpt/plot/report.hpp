@@ -15,15 +15,16 @@ namespace sgfpt::plot {
 
 /// What write_report did.
 struct ReportResult {
-  std::filesystem::path markdown, html;  ///< DIR/report.md, DIR/report.html
+  std::filesystem::path markdown;  ///< DIR/report.md
+  std::filesystem::path html;      ///< DIR/report.html
   std::vector<std::string> notes;        ///< what could not be shown (e.g. gnuplot missing)
 };
 
 /// Writes DIR/report.md and DIR/report.html, each through a temporary name and a rename. DIR
 /// must be a directory marked run, suite or accuracy holding that kind's files; otherwise
-/// throws io::OutputRefused or PlotInputError before anything is written. When DIR holds no PNG
-/// yet, its figures are drawn first as `sgfpt plot DIR` draws them (`gnuplot` as for --gnuplot);
-/// a figure that cannot be drawn becomes a note in the report, not an error.
+/// throws io::OutputRefused or PlotInputError before anything is written. When DIR holds no
+/// figure yet (a suite: none but sgfpt compare's), they are drawn first as `sgfpt plot DIR` draws
+/// them (`gnuplot` as for --gnuplot); figures that cannot be drawn become a note, not an error.
 ReportResult write_report(const std::filesystem::path& dir, const std::string& gnuplot);
 
 /// The report's own provenance (which sgfpt, build, machine and command wrote it).

@@ -163,7 +163,7 @@ h2 { font-size: 1.3em; border-bottom: 2px solid #0072b2; padding-bottom: 0.2em; 
 p.intro { color: #444; margin: 0.3em 0; }
 .scroll { overflow-x: auto; margin: 0.8em 0 1.4em; }
 table { border-collapse: collapse; font-size: 0.85em; }
-caption { text-align: left; font-weight: bold; padding: 0.3em 0; }
+caption { text-align: left; font-weight: bold; padding: 0.3em 0; white-space: nowrap; }
 th, td { border: 1px solid #c8c8c8; padding: 0.25em 0.55em; text-align: left; white-space: nowrap; }
 td { font-family: "DejaVu Sans Mono", monospace; }
 thead th { background: #e8f1f8; }
