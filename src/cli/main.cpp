@@ -8,6 +8,7 @@
 #include <sgfpt/io/descriptor_error.hpp>
 #include <sgfpt/io/interrupt.hpp>
 #include <sgfpt/io/output_dir.hpp>
+#include <sgfpt/io/provenance.hpp>
 #include <sgfpt/io/run_writer.hpp>
 
 namespace sgfpt::cli {
@@ -20,6 +21,7 @@ std::vector<Command>& commands() {
 int main(int argc, char** argv) {
   namespace cli = sgfpt::cli;
   namespace io = sgfpt::io;
+  io::set_command_line(argc, argv);  // the outputs' provenance: argv and the start time
   CLI::App app{"sgfpt — adaptive control by sigmoid generated fixed point transformations"};
   app.set_version_flag("--version", std::string("sgfpt ") + io::version());
   app.require_subcommand(1);

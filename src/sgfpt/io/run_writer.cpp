@@ -9,6 +9,7 @@
 
 #include <sgfpt/io/enum_names.hpp>
 #include <sgfpt/io/interrupt.hpp>
+#include <sgfpt/io/provenance.hpp>
 #include <sgfpt/io/resolved.hpp>
 
 namespace sgfpt::io {
@@ -76,6 +77,7 @@ nlohmann::json summary_json(const ExperimentConfig& c, const RunSummary& s) {
                    {"torque_variation", pair(s.torque_variation)}}},
       {"final_state", json(s.final_state)},
       {"wall_time_s", s.wall_time_s},
+      {"provenance", provenance()},
   };
 }
 

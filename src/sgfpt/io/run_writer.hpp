@@ -42,7 +42,7 @@ class CsvSeriesWriter final : public RowSink {
   std::vector<char> buffer_;  // one row's text, sized for the header's columns
 };
 
-/// summary.json of a run of `c` (docs/model.md §10).
+/// summary.json of a run of `c` (docs/model.md §10), with this process's provenance().
 nlohmann::json summary_json(const ExperimentConfig& c, const RunSummary& s);
 
 
