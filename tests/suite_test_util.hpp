@@ -1,5 +1,5 @@
 // Helpers for the suite tests: temporary directories, running the sgfpt executable, and the
-// comparison of two suite output directories byte for byte except the wall times.
+// comparison of two suite output directories byte for byte except the wall times and provenance.
 #pragma once
 
 #include <sys/wait.h>
@@ -78,8 +78,8 @@ inline std::vector<std::string> files_below(const fs::path& root) {
   return out;
 }
 
-// "" when a and b hold the same files with the same bytes, wall times aside; else the first
-// difference.
+// "" when a and b hold the same files with the same bytes, wall times and provenance aside
+// (every .json compared with "provenance" and "wall_time_s" removed); else the first difference.
 inline std::string compare_dirs(const fs::path& a, const fs::path& b) {
   const auto fa = files_below(a), fb = files_below(b);
   if (fa != fb) return "different file lists (" + std::to_string(fa.size()) + " vs " + std::to_string(fb.size()) + ")";
@@ -87,9 +87,11 @@ inline std::string compare_dirs(const fs::path& a, const fs::path& b) {
     std::string ta = read_text(a / f), tb = read_text(b / f);
     if (f == "summary.csv") {
       ta = without_wall_times(ta), tb = without_wall_times(tb);
-    } else if (fs::path(f).filename() == "summary.json") {
-      auto ja = nlohmann::json::parse(ta), jb = nlohmann::json::parse(tb);
-      ja.erase("wall_time_s"), jb.erase("wall_time_s");
+    } else if (fs::path(f).extension() == ".json") {
+      // summary.json, suite.json and the CSV files' *.provenance.json: without "provenance"
+      // (host, build, start time, command line) and "wall_time_s", which differ by design.
+      auto ja = nlohmann::ordered_json::parse(ta), jb = nlohmann::ordered_json::parse(tb);
+      for (const char* key : {"provenance", "wall_time_s"}) ja.erase(key), jb.erase(key);
       ta = ja.dump(), tb = jb.dump();
     }
     if (ta != tb) return f + " differs";

@@ -198,14 +198,19 @@ TEST_F(AccuracyCli, ShortStudyEndToEnd) {
 
 }  // namespace
 
-// --no-timings: the same study twice gives the same bytes in every file (no wall time anywhere),
-// and the work-precision figure is still drawn from the rhs counts.
+// --no-timings: the same study twice gives the same bytes in every file (no wall time anywhere;
+// reference.json without its provenance), and the work-precision figure is still drawn from the
+// rhs counts.
 TEST_F(AccuracyCli, NoTimingsMakesTheStudyFilesReproducible) {
   const fs::path study = write("study.json", valid_study());
   for (const char* out : {"a", "b"})
     ASSERT_EQ(sgfpt("accuracy '" + study.string() + "' --out '" + (dir_ / out).string() + "' --quiet --no-timings"), 0) << err_;
-  for (const char* f : {"accuracy.csv", "reference.json", "orders.csv", "work_precision.dat", "work_precision.gp"})
+  for (const char* f : {"accuracy.csv", "orders.csv", "work_precision.dat", "work_precision.gp"})
     EXPECT_EQ(read_text(dir_ / "a" / f), read_text(dir_ / "b" / f)) << f;
+  // reference.json with its "provenance" removed (start time and command line differ by design).
+  auto without_provenance = [](nlohmann::json j) { return j.erase("provenance") == 1 ? j.dump(2) : std::string("no provenance"); };
+  EXPECT_EQ(without_provenance(nlohmann::json::parse(read_text(dir_ / "a" / "reference.json"))),
+            without_provenance(nlohmann::json::parse(read_text(dir_ / "b" / "reference.json"))));
   const auto rows = read_csv(dir_ / "a" / "accuracy.csv");
   ASSERT_GT(rows.size(), 1u);
   EXPECT_EQ(rows[0].back(), "wall_time_s");

@@ -40,9 +40,13 @@ TEST_F(ValidateCli, PaperSuiteIsTheSuiteJsonThatSuiteWrites) {
   EXPECT_FALSE(fs::exists(dir_ / "out"));
   const Result s = sgfpt("suite " + quoted(suite) + " --out " + quoted(dir_ / "out") + " -q -j 2");
   ASSERT_EQ(s.status, 0) << s.err;
-  const std::string written = cli_test::slurp(dir_ / "out/suite.json");
-  EXPECT_EQ(json::parse(v.out), json::parse(written));
-  EXPECT_EQ(v.out, written);  // byte for byte, too
+  // suite.json is the resolved suite plus, last, the provenance of the session that wrote it
+  // (host, build, time): compared without it.
+  nlohmann::ordered_json written = nlohmann::ordered_json::parse(cli_test::slurp(dir_ / "out/suite.json"));
+  ASSERT_TRUE(written.contains("provenance"));
+  written.erase("provenance");
+  EXPECT_EQ(json::parse(v.out), json::parse(written.dump()));
+  EXPECT_EQ(v.out, written.dump(2) + "\n");  // byte for byte, too
 }
 
 TEST_F(ValidateCli, ShowPrintsTheFirstRunsResolved) {

@@ -14,6 +14,7 @@
 
 #include "command.hpp"
 #include <sgfpt/io/output_dir.hpp>
+#include <sgfpt/io/provenance.hpp>
 #include <sgfpt/plot/plot.hpp>
 #include <sgfpt/plot/plot_compare.hpp>
 
@@ -54,16 +55,21 @@ int run(const CompareOptions& o) {
       std::vector<fs::path> files{csv};
       for (const std::string& name : {fig_name, dist_name})
         for (const char* ext : {".dat", ".gp", ".png"}) files.push_back(fig_dir / (name + ext));
+      files.push_back(fig_dir / io::provenance_sidecar_name(csv.filename().string()));
       for (const fs::path& f : files)
         if (fs::symlink_status(f, ec).type() != fs::file_type::not_found)
-          throw io::OutputRefused(fmt::format("{} exists; --out writes only new files ({}, and its figures' "
-                                              ".dat, .gp, .png beside it)", f.string(), o.out));
+          throw io::OutputRefused(fmt::format("{} exists; --out writes only new files ({}, and beside it "
+                                              "its .provenance.json and its figures' .dat, .gp, .png)",
+                                              f.string(), o.out));
       if (csv.extension() != ".csv")
         throw io::OutputRefused(fmt::format("{}: --out FILE names a .csv file", o.out));
     }
     c = plot::compare_suite(dir, o.baseline, o.metric, fig_name, dist_name);
     for (const std::string& why : c.unpaired) fmt::print(stderr, "note: left out, not paired: {}\n", why);
     io::write_file_atomically(csv, c.csv);
+    // Beside it, not in it: compare.csv stays byte-identical across machines.
+    io::write_file_atomically(fig_dir / io::provenance_sidecar_name(csv.filename().string()),
+                              io::provenance_sidecar(csv.filename().string()));
     if (o.out.empty())  // the previous comparison's figure files (sgfpt's own, in its suite directory)
       for (const std::string& name : {fig_name, dist_name})
         for (const char* ext : {".png", ".dat", ".gp"}) fs::remove(fig_dir / (name + ext), ec);

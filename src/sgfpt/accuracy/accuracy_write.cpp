@@ -8,6 +8,7 @@
 
 #include <sgfpt/accuracy/accuracy.hpp>
 #include <sgfpt/io/descriptor_reader.hpp>
+#include <sgfpt/io/provenance.hpp>
 #include <sgfpt/io/resolved.hpp>
 #include <sgfpt/io/run_writer.hpp>
 
@@ -134,6 +135,7 @@ json reference_json(const AccuracyStudy& s, const AccuracyResult& r) {
        "recorded Q_k). It must be below every reported error_max; errors below "
        "resolution_floor (10x it) are left out of the order fits"},
       {"study_wall_time_s", r.wall_time_s},
+      {"provenance", provenance()},
   };
 }
 

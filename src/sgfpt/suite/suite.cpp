@@ -73,7 +73,7 @@ bool is_reserved_run_id(const std::string& id) {
     return true;
   for (const char* ext : {".png", ".gp", ".dat"})  // sgfpt plot's files in a suite directory
     if (id.ends_with(ext)) return true;
-  return false;
+  return id.ends_with(".provenance.json");  // the sidecars of stats.csv and compare.csv
 }
 
 bool is_valid_suite_name(const std::string& name) {

@@ -365,7 +365,8 @@ Suite Suite::from_json(const ordered_json& j, const fs::path& base_dir, long max
   s.max_runs_ = std::clamp(max_runs, 1L, kMaxRunsCeiling);
   Reader r{base_dir, s.max_runs_, {}, {}};
   if (!j.is_object()) throw DescriptorError({{"", "expected a suite (an object), got " + type_name(json(j))}});
-  r.check_keys(j, "", {"name", "description", "experiments", "grid", "monte_carlo"});
+  // "provenance": a suite DIR/suite.json runs again as it is; what made it is not the suite's.
+  r.check_keys(j, "", {"name", "description", "experiments", "grid", "monte_carlo", "provenance"});
   if (!j.contains("name") || !j["name"].is_string() || !is_valid_suite_name(j["name"].get<std::string>()))
     r.add("/name", "expected the suite's name, a non-empty string of at most 64 letters, digits, "
                    "'.', '_' or '-', not starting with '.' (it names files), got " +

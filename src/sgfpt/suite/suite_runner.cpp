@@ -15,6 +15,7 @@
 #include <fmt/format.h>
 
 #include <sgfpt/io/interrupt.hpp>
+#include <sgfpt/io/provenance.hpp>
 #include <sgfpt/io/run_writer.hpp>
 #include <sgfpt/io/csv.hpp>
 #include <sgfpt/stats/counter_rng.hpp>
@@ -39,6 +40,22 @@ std::string csv_value(const json& v) {
 }
 
 std::string suite_text(const Suite& suite) { return suite.resolved().dump(2) + "\n"; }
+
+// DIR/suite.json: the resolved suite and, last, the provenance of the session that began it.
+std::string suite_file_text(const Suite& suite) {
+  nlohmann::ordered_json j = suite.resolved();
+  j["provenance"] = provenance();
+  return j.dump(2) + "\n";
+}
+
+// Whether DIR/suite.json's text is this suite's: the resolved suite byte for byte, its
+// provenance aside (a resume by another build, host or at another time is the same suite).
+bool same_suite(const std::string& text, const Suite& suite) {
+  nlohmann::ordered_json j = nlohmann::ordered_json::parse(text, nullptr, false);
+  if (!j.is_object()) return false;
+  j.erase("provenance");
+  return j.dump(2) + "\n" == suite_text(suite);
+}
 
 // summary.json's per-joint values of a metric; none (empty cells) when the run's summary has no
 // such key: a run written by an sgfpt before the metric existed, kept by --resume.
@@ -200,7 +217,7 @@ SuiteOutput prepare_output(const Suite& suite, const SuiteOptions& o) {
     out.lock_ = DirectoryLock(out.final_);  // before anything is looked at or removed
     bool ok = false;
     const std::string text = read_bytes(out.final_ / "suite.json", ok);
-    if (!ok || text != suite_text(suite))
+    if (!ok || !same_suite(text, suite))
       throw SuiteUsageError(fmt::format("{} holds another suite (its suite.json differs); --resume needs the same suite, --force replaces it", o.out.string()));
     check_inputs_unchanged(out.final_, suite);
     // Leftovers of a killed process: we hold the lock, so nobody else is writing them.
@@ -212,7 +229,7 @@ SuiteOutput prepare_output(const Suite& suite, const SuiteOptions& o) {
   if (exists) out.old_lock_ = DirectoryLock(out.final_);  // --force: nobody is running the old one
   auto staged = std::make_unique<StagedDirectory>(out.final_, OutputKind::suite, exists);
   out.lock_ = DirectoryLock(staged->path());  // moves with the directory
-  write_file_atomically(staged->path() / "suite.json", suite_text(suite));
+  write_file_atomically(staged->path() / "suite.json", suite_file_text(suite));
   write_inputs(staged->path(), suite);
   if (!exists) {
     staged->commit();  // DIR appears marked, locked, with suite.json and inputs/
@@ -336,6 +353,8 @@ long assemble_summary(const Suite& suite, const fs::path& out) {
   fs::rename(tmp, file, ec);
   if (ec) throw IoError(fmt::format("cannot rename {} to {}: {}", tmp.string(), file.string(), ec.message()));
   write_file_atomically(out / "stats.csv", stats_text(blocks, joints));
+  // Beside it, not in it: stats.csv stays byte-identical across -j, ranks and machines.
+  write_file_atomically(out / provenance_sidecar_name("stats.csv"), provenance_sidecar("stats.csv"));
   return failures;
 }
 

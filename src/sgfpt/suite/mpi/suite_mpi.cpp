@@ -10,6 +10,7 @@
 #include <fmt/format.h>
 
 #include <sgfpt/io/interrupt.hpp>
+#include <sgfpt/io/provenance.hpp>
 #include <sgfpt/io/run_writer.hpp>
 
 namespace sgfpt::suite {
@@ -129,6 +130,10 @@ int run_suite_mpi(const std::filesystem::path& suite_file, const SuiteOptions& o
   int rank = 0, size = 1;
   MPI_Comm_rank(MPI_COMM_WORLD, &rank);
   MPI_Comm_size(MPI_COMM_WORLD, &size);
+  char library[MPI_MAX_LIBRARY_VERSION_STRING] = {};
+  int length = 0;
+  MPI_Get_library_version(library, &length);
+  set_mpi(std::string(library, static_cast<std::size_t>(length)), size);  // every rank's outputs say so
   std::optional<Suite> suite;
   try {
     suite.emplace(Suite::load(suite_file, max_runs));
