@@ -88,7 +88,19 @@ endforeach()
 if(TARGET test_fuzz_regressions)
   target_include_directories(test_fuzz_regressions PRIVATE ${PROJECT_SOURCE_DIR}/fuzz)
 endif()
-foreach(t test_suite_mpi test_loop_cli)
+# What the provenance must say, as CMake found it (not as the code under test reads it).
+if(TARGET test_provenance)
+  target_compile_definitions(test_provenance PRIVATE
+    SGFPT_CMAKE_PROJECT_VERSION="${PROJECT_VERSION}"
+    SGFPT_CMAKE_SUNDIALS_VERSION="${SUNDIALS_VERSION}"
+    SGFPT_CMAKE_EIGEN_VERSION="${Eigen3_VERSION}"
+    SGFPT_CMAKE_FMT_VERSION="${fmt_VERSION}"
+    SGFPT_CMAKE_NLOHMANN_JSON_VERSION="${nlohmann_json_VERSION}"
+    SGFPT_CMAKE_BUILD_TYPE="${CMAKE_BUILD_TYPE}"
+    SGFPT_CMAKE_COMPILER_ID="${CMAKE_CXX_COMPILER_ID}"
+    SGFPT_CMAKE_COMPILER_VERSION="${CMAKE_CXX_COMPILER_VERSION}")
+endif()
+foreach(t test_suite_mpi test_loop_cli test_provenance)
   if(SGFPT_MPI AND TARGET ${t})
     target_compile_definitions(${t} PRIVATE SGFPT_MPIEXEC="${MPIEXEC_EXECUTABLE}")
   endif()
