@@ -1,7 +1,8 @@
 // `sgfpt compare DIR --baseline BLOCK [--metric M] [--out FILE] [--gnuplot PATH] [--quiet]`:
 // paired comparison of a suite's blocks with a baseline block (docs/suites.md, "Statistics"):
-// compare.csv, the paired scatter compare.png and the per-block box plots distributions.png
-// (with --out FILE.csv: FILE.png and FILE_distributions.png). Exit codes: those of command.hpp (2 for a
+// compare.csv with compare.provenance.json beside it, the paired scatter compare.png and the
+// per-block box plots distributions.png (with --out FILE.csv: FILE.provenance.json, FILE.png and
+// FILE_distributions.png). Exit codes: those of command.hpp (2 for a
 // directory that is not a suite's, an unknown block or metric, no shared samples, an existing
 // --out file), 3 when no pair can be drawn, 4 when gnuplot is missing (the data are written).
 #include <filesystem>
