@@ -80,6 +80,20 @@ std::vector<report_test::HtmlTable> tables_named(const std::string& html, const 
   return out;
 }
 
+// The provenance section: the results' own object(s) and the report's, both as tables that name
+// the sgfpt version and git revision.
+void expect_provenance(const fs::path& dir) {
+  const std::string html = slurp(dir / "report.html");
+  for (const char* prefix : {"Results: provenance in ", "This report"}) {
+    const auto t = tables_named(html, prefix);
+    ASSERT_FALSE(t.empty()) << prefix;
+    std::set<std::string> keys;
+    for (const auto& row : t.front().cells) keys.insert(row.front());
+    EXPECT_TRUE(keys.count("sgfpt_version")) << prefix;
+    EXPECT_TRUE(keys.count("git_revision")) << prefix;
+  }
+}
+
 // A CSV shown per block: one table per block, the file's header, and its rows all there.
 void expect_csv_per_block(const fs::path& dir, const std::string& file) {
   const std::string html = slurp(dir / "report.html");
@@ -151,6 +165,7 @@ TEST_F(ReportTest, RunReportHasStatusMetricsFiguresDescriptor) {
   const fs::path r = run("run");
   report(r);
   expect_well_formed(r, "experiment.json");
+  expect_provenance(r);
   const std::string html = slurp(r / "report.html");
   const json summary = json::parse(slurp(r / "summary.json"));
   const auto metrics = tables_named(html, "Metrics");
@@ -194,6 +209,7 @@ TEST_F(ReportTest, SuiteReportHasStatsCompareAndStatusCounts) {
   ASSERT_TRUE(fs::is_regular_file(s / "compare.csv"));
   report(s);
   expect_well_formed(s, "suite.json");
+  expect_provenance(s);
   expect_csv_per_block(s, "stats.csv");
   expect_csv_per_block(s, "compare.csv");
   const auto counts = tables_named(slurp(s / "report.html"), "Run statuses");
@@ -212,6 +228,7 @@ TEST_F(ReportTest, AccuracyReportHasItsTables) {
   const fs::path a = study();
   report(a);
   expect_well_formed(a, "study.json");
+  expect_provenance(a);
   const std::string html = slurp(a / "report.html");
   for (const std::string f : {"accuracy.csv", "orders.csv"}) {
     const auto t = tables_named(html, f);

@@ -10,6 +10,7 @@
 #include <fmt/format.h>
 
 #include <sgfpt/io/output_dir.hpp>
+#include <sgfpt/io/provenance.hpp>
 #include <sgfpt/plot/plot.hpp>
 #include <sgfpt/plot/report_internal.hpp>
 
@@ -17,12 +18,8 @@ namespace sgfpt::plot {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-// ---- PROVENANCE HOOK -------------------------------------------------------------------------
-// The one place the report learns its own provenance. To be wired at merge to
-// sgfpt::io::provenance() (<sgfpt/io/provenance.hpp>); until then nothing is recorded, and the
-// report says "not recorded".
-json report_provenance() { return json::object(); }
-// -----------------------------------------------------------------------------------------------
+// The report's own provenance: who wrote report.md/report.html, beside what made the data.
+json report_provenance() { return io::provenance(); }
 
 namespace {
 
@@ -61,8 +58,8 @@ std::string draw_figures_if_none(const fs::path& dir, const std::string& gnuplot
   }
 }
 
-// The provenance a JSON file records: its `provenance` object (provenance.json: the file itself
-// when it has no such key).
+// The provenance a JSON file records: its `provenance` object (summary.json, suite.json,
+// reference.json, and the *.provenance.json files beside stats.csv and compare.csv).
 std::optional<json> provenance_of(const fs::path& file) {
   std::error_code ec;
   if (!fs::is_regular_file(file, ec)) return std::nullopt;
@@ -73,7 +70,6 @@ std::optional<json> provenance_of(const fs::path& file) {
     return std::nullopt;
   }
   if (j.is_object() && j.contains("provenance") && j["provenance"].is_object()) return j["provenance"];
-  if (file.filename() == "provenance.json" && j.is_object() && !j.empty()) return j;
   return std::nullopt;
 }
 

@@ -115,7 +115,7 @@ ReportContent content_run(const fs::path& dir) {
     c.tables.push_back(DocItem::of_table(std::move(t)));
   }
   c.descriptor = "experiment.json";
-  c.provenance_files = {"summary.json", "experiment.json", "provenance.json"};
+  c.provenance_files = {"summary.json"};
   return c;
 }
 
@@ -189,7 +189,7 @@ ReportContent content_suite(const fs::path& dir) {
     tables_per_block(read_table(dir / "compare.csv"), "compare.csv", c.tables);
   }
   c.descriptor = "suite.json";
-  c.provenance_files = {"suite.json", "provenance.json"};
+  c.provenance_files = {"suite.json", "stats.provenance.json", "compare.provenance.json"};
   return c;
 }
 
@@ -218,7 +218,7 @@ ReportContent content_accuracy(const fs::path& dir) {
                                                     {"final_state", "self_convergence", "provenance"})));
   }
   c.descriptor = "study.json";
-  c.provenance_files = {"reference.json", "study.json", "provenance.json"};
+  c.provenance_files = {"reference.json"};
   return c;
 }
 
