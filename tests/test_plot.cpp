@@ -162,16 +162,20 @@ TEST_F(PlotTest, SuiteGridListMonteCarloAndAccuracy) {
     fs::create_directories(dir_ / name);
     std::ofstream(dir_ / name / "summary.csv") << csv;
     std::ofstream(dir_ / name / "suite.json")
-        << (name == "mc" ? R"({"name": "mc", "monte_carlo": {"samples": 60}})" : R"({"name": "g"})");
+        << (name == "mc" ? R"({"name": "mc", "monte_carlo": [{"name": "mc", "samples": 60, "parameters": {"/a": {}, "/b": {}}}]})"
+                         : R"({"name": "g", "grid": [{"name": "g", "parameters": {"/a": [0, 1, 2, 3], "/b": [0, 1, 2]}}]})");
     sgfpt::io::write_marker(dir_ / name, sgfpt::io::OutputKind::suite);  // plot writes only into sgfpt's
     ASSERT_EQ(sh(exe() + " plot '" + (dir_ / name).string() + "'"), 0) << name;
   }
-  expect_figure(dir_ / "grid", "heatmap");
-  expect_figure(dir_ / "grid", "metrics");
-  expect_figure(dir_ / "mc", "histograms");
+  // Figures are named by their block (tests/test_plot_suite_figures.cpp checks their scripts).
+  expect_figure(dir_ / "grid", "g_heatmap");
+  expect_figure(dir_ / "grid", "g_metrics");
+  expect_figure(dir_ / "grid", "g_histograms");
+  expect_figure(dir_ / "mc", "mc_histograms");
+  EXPECT_GT(coloured_pixels(decode_png(dir_ / "mc" / "mc_boxplots.png")), 300u);  // compare's own size
   // The counts' axis starts at 0: gnuplot's autoscale would start it at the smallest count,
   // hiding every bar of that height.
-  EXPECT_NE(slurp(dir_ / "mc" / "histograms.gp").find("set yrange [0:*]"), std::string::npos);
+  EXPECT_NE(slurp(dir_ / "mc" / "mc_histograms.gp").find("set yrange [0:*]"), std::string::npos);
 
   std::string acc = "integrator,setting,mode,error_max,error_rms,error_final,rhs_evaluations,steps,wall_time_s\n";
   for (const char* integ : {"euler", "rk4"})
@@ -245,8 +249,8 @@ TEST_F(PlotTest, SuiteWithoutMetricsExitsThreeAndAPartialOneIsDrawn) {
   // Some runs with metrics: those are drawn, the failed one is a labelled gap.
   ASSERT_EQ(sh(exe() + " plot '" + (dir_ / "some").string() + "'", dir_ / "err.txt"), 0)
       << slurp(dir_ / "err.txt");
-  expect_figure(dir_ / "some", "metrics", 300);
-  EXPECT_NE(slurp(dir_ / "some" / "metrics.dat").find("a (singular),NaN"), std::string::npos);
+  expect_figure(dir_ / "some", "experiments_metrics", 300);
+  EXPECT_NE(slurp(dir_ / "some" / "experiments_metrics.dat").find("a (singular),NaN"), std::string::npos);
 }
 
 }  // namespace

@@ -279,20 +279,23 @@ TEST_F(PlotLaws, SuitesOfOneJointWithExtraMetricColumns) {
     fs::create_directories(dir_ / name);
     std::ofstream(dir_ / name / "summary.csv") << csv;
     std::ofstream(dir_ / name / "suite.json")
-        << (name == "mc" ? R"({"name": "mc", "monte_carlo": {"samples": 40}})" : json{{"name", name}}.dump());
+        << (name == "mc"     ? R"({"name": "mc", "monte_carlo": [{"name": "mc", "samples": 40}]})"
+            : name == "grid" ? R"({"name": "grid", "grid": [{"name": "g", "parameters": {"/a": [0, 1, 2, 3], "/b": [0, 1, 2]}}]})"
+                             : json{{"name", name}}.dump());
     sgfpt::io::write_marker(dir_ / name, sgfpt::io::OutputKind::suite);
     const cli_test::Result r = plot(quoted(dir_ / name));
     ASSERT_EQ(r.status, 0) << name << ": " << r.err;
   }
-  expect_figure(dir_ / "grid", "heatmap");
-  expect_figure(dir_ / "grid", "metrics", 300);
-  expect_figure(dir_ / "list", "metrics", 300);
-  expect_figure(dir_ / "mc", "histograms", 300);
-  const std::string dat = slurp(dir_ / "list" / "metrics.dat");
-  EXPECT_EQ(dat.substr(0, dat.find('\n')), "# index,label,max_abs_error_1,rms_error_1,wall_time_s");
-  EXPECT_NE(slurp(dir_ / "list" / "metrics.gp").find("using 1:5:(0.6):xtic(2)"), std::string::npos);
-  EXPECT_NE(slurp(dir_ / "grid" / "heatmap.gp").find("the joint, per grid point"), std::string::npos);
-  EXPECT_NE(slurp(dir_ / "mc" / "histograms.gp").find("layout 2,1"), std::string::npos);
+  // Figures are named by their block (docs/suites.md, "Figures"); "l" is not in suite.json: bars.
+  expect_figure(dir_ / "grid", "g_heatmap");
+  expect_figure(dir_ / "grid", "g_metrics", 300);
+  expect_figure(dir_ / "list", "l_metrics", 300);
+  expect_figure(dir_ / "mc", "mc_histograms", 300);
+  const std::string dat = slurp(dir_ / "list" / "l_metrics.dat");
+  EXPECT_EQ(dat.substr(0, dat.find('\n')), "# index,label,max_abs_error_1,rms_error_1");
+  EXPECT_EQ(slurp(dir_ / "list" / "l_metrics.gp").find("wall"), std::string::npos);
+  EXPECT_NE(slurp(dir_ / "grid" / "g_heatmap.gp").find("(max over t), 12 of 12 runs ok"), std::string::npos);
+  EXPECT_NE(slurp(dir_ / "mc" / "mc_histograms.gp").find("layout 2,1"), std::string::npos);
 }
 
 }  // namespace

@@ -111,7 +111,7 @@ Figure scatter_figure(const std::string& name, const std::string& baseline,
     b += title_line(metric_title(metrics[m]));
     b += fmt::format("set xrange [{0}:{1}]\nset yrange [{0}:{1}]\n", number(lo / pad), number(hi * pad));
     b += m == 0 ? kKey : "unset key\n";
-    b += "plot x with lines dt 2 lc rgb '#000000' notitle";
+    b += fmt::format("plot x with lines dt 2 lc rgb '{}' notitle", kColors[6]);
     for (const ScatterSeries& s : series)
       if (s.metric == m)
         b += fmt::format(", \\\n  '{}.dat' index {} using 1:2 with points pt {} ps 0.7 lc rgb '{}' notitle", name,
@@ -124,7 +124,7 @@ Figure scatter_figure(const std::string& name, const std::string& baseline,
         b += fmt::format(", \\\n  keyentry with points pt {} ps 1.2 lc rgb '{}' title {} noenhanced", point_type(joint),
                          colour(s), quote(label));
       }
-      b += ", \\\n  keyentry with lines dt 2 lc rgb '#000000' title 'y = x (equal)'";
+      b += fmt::format(", \\\n  keyentry with lines dt 2 lc rgb '{}' title 'y = x (equal)'", kColors[6]);
     }
     b += "\n";
   }
@@ -134,7 +134,8 @@ Figure scatter_figure(const std::string& name, const std::string& baseline,
 
 Distributions distributions(const Table& t, std::size_t status_col, const std::vector<std::string>& blocks,
                             const std::vector<std::vector<std::size_t>>& rows,
-                            const std::vector<MetricColumn>& metrics, const std::string& name) {
+                            const std::vector<MetricColumn>& metrics, const std::string& name,
+                            const std::string& title) {
   Distributions d;
   std::string names;
   for (std::size_t k = 0; k < blocks.size(); ++k) names += fmt::format("{}{} {}", k ? "," : "", k, blocks[k]);
@@ -196,8 +197,9 @@ Distributions distributions(const Table& t, std::size_t status_col, const std::v
   }
   std::string b = multiplot(metric_list.size(), std::max<std::size_t>(450, 100 + 90 * blocks.size()),
                             joints, 8,
-                            "distribution per block over its ok runs: box q25-q75 with the median, whiskers "
-                            "5th-95th percentile, circles min and max");
+                            title.empty() ? "distribution per block over its ok runs: box q25-q75 with the "
+                                            "median, whiskers 5th-95th percentile, circles min and max"
+                                          : title);
   b += fmt::format("set logscale y\nset xrange [-0.6:{}]\nset xtics ({}) noenhanced{}\nunset mxtics\n"
                    "set grid noxtics ytics\n",
                    number(double(blocks.size()) - 0.4), xtics,

@@ -60,9 +60,12 @@ struct Distributions {
 /// 95th percentiles, min and max as circles (type-7 quantiles, stats::quantile_sorted, as
 /// stats.csv's). `rows` are each block's row indices in `t`; a joint's colour is parts::colour.
 /// NAME.dat has a data block per (metric, joint) drawn, rows
-/// "block_index,joint,x,n,min,p05,q25,median,q75,p95,max" for blocks with n >= 1.
+/// "block_index,joint,x,n,min,p05,q25,median,q75,p95,max" for blocks with n >= 1. `title` is
+/// the figure's (empty: compare's, which says what the boxes are); the suite's box plots of a
+/// Monte Carlo block reuse this with that block alone.
 Distributions distributions(const Table& t, std::size_t status_col, const std::vector<std::string>& blocks,
                             const std::vector<std::vector<std::size_t>>& rows,
-                            const std::vector<MetricColumn>& metrics, const std::string& name);
+                            const std::vector<MetricColumn>& metrics, const std::string& name,
+                            const std::string& title = "");
 
 }  // namespace sgfpt::plot::compare_parts

@@ -12,26 +12,23 @@
 
 namespace sgfpt::plot {
 
-/// The shape of a suite, detected from its files: a Monte Carlo study when suite.json has a
-/// non-empty "monte_carlo" entry; a grid when summary.csv has exactly two varied columns with 2..25 distinct
-/// values each; otherwise a list.
-enum class SuiteShape { list, grid, monte_carlo };
-
 /// The columns of summary.csv that are not varied pointers.
 bool is_metric_column(const std::string& name);
-/// The shape of the suite with this summary.csv and suite.json (see SuiteShape).
-SuiteShape suite_shape(const Table& summary, const nlohmann::json& suite);
 
 /// Whether dir holds a suite's output: summary.csv and suite.json.
 bool is_suite_dir(const std::filesystem::path& dir);
-/// metrics.png (bars: errors and wall time per run), heatmap.png (max error over the grid) or
-/// histograms.png (the distribution of the errors); writes the .dat each reads.
+/// One figure set per block of the suite, each named `<block>_<kind>` (docs/suites.md,
+/// "Figures"): `_metrics` (errors per run) for the listed experiments and grids, `_histograms`
+/// for grids and Monte Carlo blocks, `_boxplots` for Monte Carlo blocks, `_heatmap` for grids of
+/// two parameters; writes the .dat each reads. A block without any metric value gets none.
 std::vector<Figure> suite_figures(const std::filesystem::path& dir);
 
 /// Whether dir holds an accuracy study's output: accuracy.csv.
 bool is_accuracy_dir(const std::filesystem::path& dir);
 /// work_precision.png: error versus wall time and versus right-hand-side evaluations, log-log,
-/// one line per integrator (and per mode when there are several).
+/// one line per integrator (and per mode when there are several), the reference's accuracy per
+/// mode (reference.json's self-convergence) as a horizontal line, order-1 and order-4 slope
+/// guides on the evaluations panel, one compact legend below the panels.
 std::vector<Figure> accuracy_figures(const std::filesystem::path& dir);
 
 /// `sgfpt accuracy`'s figures: draws accuracy_figures(staged) in the staged directory of a study

@@ -1,5 +1,6 @@
-// Suite figures: bars for a list of runs, a heat map for a two-parameter grid, histograms for a
-// Monte Carlo study (issue 5).
+// Suite figures, one set per block (docs/suites.md, "Figures"): bars per run for the listed
+// experiments and grids, histograms for grids and Monte Carlo blocks, box plots for Monte Carlo
+// blocks, a heat map for two-parameter grids (plot_suite_heatmap.cpp).
 #include <algorithm>
 #include <cmath>
 #include <map>
@@ -8,20 +9,18 @@
 #include <fmt/format.h>
 
 #include <sgfpt/io/run_writer.hpp>
+#include <sgfpt/plot/plot_compare_figures.hpp>
 #include <sgfpt/plot/plot_studies.hpp>
-#include <sgfpt/suite/suite_runner.hpp>
+#include <sgfpt/plot/plot_suite_parts.hpp>
 
 namespace sgfpt::plot {
 using namespace sgfpt::io;  // the layer below
+using namespace suite_parts;
 namespace fs = std::filesystem;
 
-namespace {
+namespace suite_parts {
 
-// The drawn metrics, per joint: max_abs_error_1..n, then rms_error_1..n (n from the columns;
-// any other metric columns, such as iae_j or effort_j, are left out of the figures).
-struct Metric {
-  std::string column, title;
-};
+namespace {
 
 int joints_of(const Table& t) {
   int n = 0;
@@ -29,6 +28,24 @@ int joints_of(const Table& t) {
   if (n == 0) t.require("max_abs_error_1");  // throws, naming the file
   return n;
 }
+
+// A block list of suite.json ("grid" or "monte_carlo"): an array of blocks, or one block.
+void listed(const nlohmann::json& suite, const char* key, Block::Kind kind, const char* default_name,
+            std::map<std::string, Block>& out) {
+  if (!suite.is_object() || !suite.contains(key)) return;
+  const nlohmann::json& v = suite[key];
+  for (const nlohmann::json& b : v.is_array() ? v : nlohmann::json::array({v})) {
+    if (!b.is_object()) continue;
+    Block block;
+    block.kind = kind;
+    block.name = b.contains("name") && b["name"].is_string() ? b["name"].get<std::string>() : default_name;
+    if (b.contains("parameters") && b["parameters"].is_object())
+      for (const auto& [pointer, _] : b["parameters"].items()) block.parameters.push_back(pointer);
+    out[block.name] = block;
+  }
+}
+
+}  // namespace
 
 std::vector<Metric> metrics_of(const Table& t) {
   const int n = joints_of(t);
@@ -39,26 +56,47 @@ std::vector<Metric> metrics_of(const Table& t) {
   return m;
 }
 
-std::string csv_value(std::optional<double> x) { return x ? number(*x) : "NaN"; }
-
-std::vector<size_t> varied_columns(const Table& t) {
-  std::vector<size_t> v;
-  for (size_t i = 0; i < t.header.size(); ++i)
-    if (!is_metric_column(t.header[i])) v.push_back(i);
-  return v;
+bool ok(const Table& t, const std::vector<std::string>& row) {
+  const auto s = t.column("status");
+  return !s || row[*s] == "ok";
 }
 
-// Distinct values of a column: numerically sorted when all are numbers, else in file order.
-std::vector<std::string> distinct(const Table& t, size_t col) {
+std::vector<std::string> distinct(const Table& t, size_t col, const std::vector<size_t>& rows) {
   std::vector<std::string> v;
-  for (const auto& r : t.rows)
-    if (std::find(v.begin(), v.end(), r[col]) == v.end()) v.push_back(r[col]);
+  for (size_t r : rows)
+    if (std::find(v.begin(), v.end(), t.rows[r][col]) == v.end()) v.push_back(t.rows[r][col]);
   if (std::all_of(v.begin(), v.end(), [](const std::string& s) { return to_number(s).has_value(); }))
-    std::sort(v.begin(), v.end(), [](const std::string& a, const std::string& b) {
-      return *to_number(a) < *to_number(b);
-    });
+    std::sort(v.begin(), v.end(), [](const std::string& a, const std::string& b) { return *to_number(a) < *to_number(b); });
   return v;
 }
+
+std::vector<Block> blocks_of(const Table& t, const nlohmann::json& suite) {
+  std::map<std::string, Block> known;
+  listed(suite, "grid", Block::Kind::grid, "grid", known);
+  listed(suite, "monte_carlo", Block::Kind::monte_carlo, "mc", known);
+  const auto col = t.column("block");
+  std::vector<Block> blocks;
+  for (size_t r = 0; r < t.rows.size(); ++r) {
+    const std::string name = col ? t.rows[r][*col] : "all";
+    auto it = std::find_if(blocks.begin(), blocks.end(), [&](const Block& b) { return b.name == name; });
+    if (it == blocks.end()) {
+      Block b = known.count(name) ? known.at(name) : Block{};
+      b.name = name;
+      // A pointer summary.csv lacks (a hand-edited file) cannot be drawn against.
+      std::erase_if(b.parameters, [&](const std::string& p) { return !t.column(p); });
+      it = blocks.insert(blocks.end(), b);
+    }
+    it->rows.push_back(r);
+    it->ok += ok(t, t.rows[r]) ? 1 : 0;
+  }
+  return blocks;
+}
+
+}  // namespace suite_parts
+
+namespace {
+
+std::string csv_value(std::optional<double> x) { return x ? number(*x) : "NaN"; }
 
 std::string suite_name(const fs::path& dir, const nlohmann::json& suite) {
   if (suite.is_object() && suite.contains("name") && suite["name"].is_string())
@@ -66,42 +104,57 @@ std::string suite_name(const fs::path& dir, const nlohmann::json& suite) {
   return fs::absolute(dir).lexically_normal().filename().string();
 }
 
-bool ok(const Table& t, const std::vector<std::string>& row) {
-  const auto s = t.column("status");
-  return !s || row[*s] == "ok";
-}
+std::string counts(const Block& b) { return fmt::format("{} of {} runs ok", b.ok, b.rows.size()); }
 
-Figure bars(const fs::path& dir, const Table& t, const std::string& name) {
+// The errors per run, log y. A grid's runs are labelled by their parameter values (the x label
+// names the parameters), the listed experiments by their run ids. Wall time is left out: it is
+// the machine's, not the controller's (summary.csv keeps it).
+Figure bars(const fs::path& dir, const Table& t, const Block& block, const std::string& suite) {
+  const std::string name = block.name + "_metrics";
   const size_t run = t.require("run");
   const std::vector<Metric> metrics = metrics_of(t);
-  std::vector<size_t> m;
+  const bool by_values = block.kind == Block::Kind::grid && !block.parameters.empty();
+  std::vector<size_t> params;
+  for (const std::string& p : block.parameters) params.push_back(t.require(p));
   std::string data = "# index,label";
-  for (const Metric& x : metrics) m.push_back(t.require(x.column)), data += "," + x.column;
-  data += ",wall_time_s\n";
-  const auto wall = t.column("wall_time_s");
-  for (size_t i = 0; i < t.rows.size(); ++i) {
-    const auto& r = t.rows[i];
-    std::string label = r[run];
-    if (!ok(t, r)) label += " (" + r[t.require("status")] + ")";
-    std::replace(label.begin(), label.end(), ',', ';');
-    data += fmt::format("{},{}", i, label);
-    for (size_t c : m) data += fmt::format(",{}", csv_value(to_number(r[c])));
-    data += fmt::format(",{}\n", csv_value(wall ? to_number(r[*wall]) : std::nullopt));
-  }
-  write_file_atomically(dir / "metrics.dat", data);
+  for (const Metric& x : metrics) data += "," + x.column;
+  data += "\n";
   size_t longest = 0;
-  for (const auto& r : t.rows) longest = std::max(longest, r[run].size());
-  const bool many = t.rows.size() > 12 || longest * t.rows.size() > 90;  // labels would collide
-  std::string b = fmt::format(
-      "set multiplot title {} noenhanced font ',18'\n"
-      "set lmargin at screen 0.12\nset rmargin at screen 0.80\n"
-      "set tmargin at screen 0.91\nset bmargin at screen 0.52\n"
+  std::vector<std::string> labels;  // the x tics: the values "v1, v2", or the run id
+  for (size_t i = 0; i < block.rows.size(); ++i) {
+    const auto& r = t.rows[block.rows[i]];
+    std::string label;
+    if (by_values)
+      for (size_t k = 0; k < params.size(); ++k) label += (k ? ", " : "") + r[params[k]];
+    else
+      label = r[run];
+    if (!ok(t, r)) label += " (" + r[t.require("status")] + ")";
+    longest = std::max(longest, label.size());
+    labels.push_back(label);
+    std::replace(label.begin(), label.end(), ',', ';');  // the .dat is CSV
+    data += fmt::format("{},{}", i, label);
+    for (const Metric& m : metrics) data += fmt::format(",{}", csv_value(to_number(r[t.require(m.column)])));
+    data += "\n";
+  }
+  write_file_atomically(dir / (name + ".dat"), data);
+  const size_t n_runs = block.rows.size();
+  const bool many = n_runs > 12 || longest * n_runs > 90;  // labels would collide side by side
+  std::string tics;  // at each run's slot centre; every k-th one of many runs, so they do not overlap
+  const size_t every = std::max<size_t>(1, (n_runs + 39) / 40);
+  for (size_t i = 0; i < n_runs; i += every) tics += fmt::format("{}{} {}", tics.empty() ? "" : ", ", quote(labels[i]), i);
+  std::string xlabel = "run";
+  if (by_values) {
+    xlabel.clear();
+    for (size_t k = 0; k < block.parameters.size(); ++k)
+      xlabel += (k ? ", " : "") + parameter_label(block.parameters[k]);
+  }
+  std::string b = title_line(fmt::format("{}, block {}: tracking error per run ({})", suite, block.name, counts(block)));
+  b += fmt::format(
       "set style fill solid 0.85 border -1\nset key outside right top\n"
-      "set xrange [-0.6:{}]\nset xtics 1 noenhanced {}\nset format x ''\n",
-      quote(name + ": tracking error and cost per run"), number(double(t.rows.size()) - 0.4),
-      many ? "rotate by 45 right font ',11'" : "font ',12'");
-  b += "set logscale y\nset format y '10^{%L}'\nset ylabel 'tracking error (rad)'\n";
-  const size_t nb = m.size(), n = nb / 2;
+      "set xrange [-0.6:{}]\nset xtics ({}) noenhanced {}\nset xlabel {} noenhanced\n"
+      "set logscale y\nset format y '10^{{%L}}'\nset ylabel 'tracking error (rad)'\n",
+      number(double(n_runs) - 0.4), tics, many ? "rotate by 45 right font ',12'" : "font ',13'", quote(xlabel));
+  const size_t nb = metrics.size(), n = nb / 2;
   if (n > 2) b += "set key font ',11' spacing 1 maxcols 1\n";  // 2n entries in one column
   b += "plot ";
   // 2n bars per run side by side in 0.8 of its slot; with more than 4 joints a joint's two bars
@@ -109,91 +162,30 @@ Figure bars(const fs::path& dir, const Table& t, const std::string& name) {
   const double spacing = 0.8 / double(nb);
   for (size_t k = 0; k < nb; ++k) {
     const bool by_joint = n > 4;
-    b += fmt::format("{}'metrics.dat' using ($1{}):{}:({}) with boxes {}lc rgb '{}' title {}",
-                     k ? ", \\\n  " : "",
-                     nb <= 4 ? fmt::format("{:+.2f}", -0.4 + spacing * (double(k) + 0.5))
-                             : fmt::format("{:+.4f}", -0.4 + spacing * (double(k) + 0.5)),
-                     3 + k, nb <= 4 ? fmt::format("{:.2f}", 0.9 * spacing) : fmt::format("{:.4f}", 0.9 * spacing),
+    b += fmt::format("{}{} using ($1{:+.4f}):{}:({:.4f}) with boxes {}lc rgb '{}' title {}", k ? ", \\\n  " : "",
+                     quote(name + ".dat"), -0.4 + spacing * (double(k) + 0.5), 3 + k, 0.9 * spacing,
                      by_joint && k >= n ? "fs pattern 4 " : "",
-                     by_joint ? kColors[k % n] : kColors[k], quote(metrics[k].title));
+                     by_joint ? kColors[k % n] : kColors[k % 8], quote(metrics[k].title));
   }
-  b += "\nunset logscale y\nset format y '%.3g'\nset ylabel 'wall time (s)'\nset yrange [0:*]\n"
-       "set format x '% g'\nset tmargin at screen 0.47\n"
-       "stats 'metrics.dat' using " + std::to_string(3 + nb) + " name 'W' nooutput\n"
-       "if (W_max > 0) { set ytics 10**floor(log10(W_max/2.5)) }\n";
-  b += many ? "set bmargin at screen 0.24\n" : "set bmargin at screen 0.12\n";
-  b += "set xlabel 'run'\n";
-  b += fmt::format("plot 'metrics.dat' using 1:{}:(0.6):xtic(2) with boxes lc rgb '{}' title "
-                   "'wall time'\nunset multiplot\n", 3 + nb, kColors[4]);
-  return {"metrics", b};
-}
-
-Figure heatmap(const fs::path& dir, const Table& t, const std::string& name) {
-  const std::vector<size_t> v = varied_columns(t);
-  const std::vector<std::string> xs = distinct(t, v[0]), ys = distinct(t, v[1]);
-  std::vector<size_t> maxima;  // max_abs_error_1..n
-  for (int j = 1; j <= joints_of(t); ++j) maxima.push_back(t.require(fmt::format("max_abs_error_{}", j)));
-  std::map<std::pair<size_t, size_t>, std::pair<std::string, std::string>> cells;
-  for (const auto& r : t.rows) {
-    const size_t ix = size_t(std::find(xs.begin(), xs.end(), r[v[0]]) - xs.begin());
-    const size_t iy = size_t(std::find(ys.begin(), ys.end(), r[v[1]]) - ys.begin());
-    std::optional<double> e;
-    if (ok(t, r)) {
-      for (size_t c : maxima) {
-        const auto x = to_number(r[c]);
-        if (!x) { e.reset(); break; }
-        e = std::max(e.value_or(*x), *x);
-      }
-    }
-    cells[{ix, iy}] = {csv_value(e), e ? fmt::format("{:.1e}", *e) : r[t.require("status")]};
-  }
-  std::string data = maxima.size() == 2 ? "# ix,iy,max(max_abs_error_1,max_abs_error_2),label\n"
-                                        : fmt::format("# ix,iy,max(max_abs_error_1..{}),label\n", maxima.size());
-  for (size_t ix = 0; ix < xs.size(); ++ix) {
-    for (size_t iy = 0; iy < ys.size(); ++iy) {
-      auto it = cells.find({ix, iy});
-      data += fmt::format("{},{},{},{}\n", ix, iy, it == cells.end() ? "NaN" : it->second.first,
-                          it == cells.end() ? "missing" : it->second.second);
-    }
-    data += "\n";
-  }
-  write_file_atomically(dir / "heatmap.dat", data);
-  auto tics = [](const std::vector<std::string>& vals) {
-    std::string s = "(";
-    for (size_t i = 0; i < vals.size(); ++i) s += fmt::format("{}{} {}", i ? ", " : "", quote(vals[i]), i);
-    return s + ")";
-  };
-  std::string b = title_line(name + ": max tracking error, max over t and " +
-                             (maxima.size() == 1 ? std::string("the joint") : maxima.size() == 2 ? std::string("both joints") : "all joints") +
-                             ", per grid point");
-  b += "set xlabel " + quote(t.header[v[0]]) + " noenhanced\nset ylabel " + quote(t.header[v[1]]) +
-       " noenhanced\n";
-  b += "set xtics " + tics(xs) + "\nset ytics " + tics(ys) +
-       "\nset xtics noenhanced\nset ytics noenhanced\nunset grid\nunset key\n";
-  b += fmt::format("set xrange [-0.5:{}]\nset yrange [-0.5:{}]\n", number(double(xs.size()) - 0.5),
-                   number(double(ys.size()) - 0.5));
-  b += "set logscale cb\nset format cb '10^{%L}'\nset cblabel 'max tracking error (rad)'\n"
-       "set palette defined (0 '#440154', 1 '#3b528b', 2 '#21918c', 3 '#5ec962', 4 '#fde725')\n"
-       "set object 1 rectangle from graph 0,0 to graph 1,1 behind fc rgb '#dddddd' fs solid\n"
-       "set style textbox opaque margins 2,2 noborder\n";
-  b += "plot 'heatmap.dat' using 1:2:3 with image";
-  if (xs.size() * ys.size() <= 100)
-    b += ", \\\n  '' using 1:2:4 with labels boxed font ',13' tc rgb 'black'";
   b += "\n";
-  return {"heatmap", b};
+  return {name, b};
 }
 
-Figure histograms(const fs::path& dir, const Table& t, const std::string& name) {
+// Histograms of the log10 of each metric over the block's ok runs; counts from 0.
+Figure histograms(const fs::path& dir, const Table& t, const Block& block, const std::string& suite) {
+  const std::string name = block.name + "_histograms";
   const std::vector<Metric> metrics = metrics_of(t);
-  std::string data = fmt::format("# per metric (index 0..{}): log10 bin centre,count,bin width\n", metrics.size() - 1);
-  size_t n_ok = 0;
-  for (const auto& r : t.rows) n_ok += ok(t, r) ? 1 : 0;
-  std::vector<double> tic_steps;
+  std::string data = fmt::format("# block {}, per metric (index 0..{}): log10 bin centre,count,bin width\n",
+                                 block.name, metrics.size() - 1);
+  struct Range {
+    double lo, hi, step;
+  };
+  std::vector<Range> ranges;
   for (const Metric& metric : metrics) {
     const size_t c = t.require(metric.column);
     std::vector<double> logs;
-    for (const auto& r : t.rows)
-      if (auto x = to_number(r[c]); x && *x > 0.0 && ok(t, r)) logs.push_back(std::log10(*x));
+    for (size_t r : block.rows)
+      if (auto x = to_number(t.rows[r][c]); x && *x > 0.0 && ok(t, t.rows[r])) logs.push_back(std::log10(*x));
     if (logs.empty()) logs.push_back(0.0), data += "# no data\n";
     const auto [lo, hi] = std::minmax_element(logs.begin(), logs.end());
     const size_t bins = std::clamp<size_t>(size_t(std::sqrt(double(logs.size()))), 5, 40);
@@ -203,24 +195,46 @@ Figure histograms(const fs::path& dir, const Table& t, const std::string& name) 
     for (size_t i = 0; i < bins; ++i)
       data += fmt::format("{},{},{}\n", number(*lo + width * (double(i) + 0.5)), count[i], number(width));
     data += "\n\n";
-    double step = 0.1;  // at most ~6 tics per panel
-    for (double s : {0.1, 0.2, 0.5, 1.0, 2.0, 5.0})
-      if (step = s; (*hi - *lo + width) / s <= 6.0) break;
-    tic_steps.push_back(step);
+    // The x range: the bins and half a bin either side; about five tics over it (1, 2 or 5
+    // times a power of ten, however narrow the spread of a Monte Carlo block).
+    const double span = *hi - *lo + 2 * width, p = std::pow(10.0, std::floor(std::log10(span / 5)));
+    double step = 10 * p;
+    for (double m : {1.0, 2.0, 5.0})
+      if (span / (m * p) <= 6.0) {
+        step = m * p;
+        break;
+      }
+    ranges.push_back({*lo - width, *hi + width, step});
   }
-  write_file_atomically(dir / "histograms.dat", data);
+  write_file_atomically(dir / (name + ".dat"), data);
   std::string b = fmt::format(
       "set multiplot layout 2,{} title {} noenhanced font ',18'\n"
-      "set style fill solid 0.85 border -1\nset ylabel 'runs'\nset yrange [0:*]\nset key top right\n",
+      "set style fill solid 0.85 border -1\nset ylabel 'runs'\nset yrange [0:*]\nset offsets 0, 0, graph 0.12, 0\n"
+      "set key top right\nset format x '%.4g'\n",
       metrics.size() / 2,
-      quote(fmt::format("{}: distribution of the tracking errors ({} of {} runs ok)", name, n_ok,
-                        t.rows.size())));
+      quote(fmt::format("{}, block {}: distribution of the tracking errors ({})", suite, block.name, counts(block))));
   for (size_t k = 0; k < metrics.size(); ++k)
-    b += fmt::format("set xtics {}\nset xlabel 'log_{{10}} {} (rad)'\nplot 'histograms.dat' index {} "
-                     "using 1:2:3 with boxes lc rgb '{}' title {}\n", number(tic_steps[k]),
-                     metrics[k].title, k, kColors[k % 8], quote(metrics[k].title));
+    b += fmt::format("set xrange [{}:{}]\nset xtics {}\nset xlabel 'log_{{10}} {} (rad)'\nplot {} index {} "
+                     "using 1:2:3 with boxes lc rgb '{}' title {}\n", number(ranges[k].lo), number(ranges[k].hi),
+                     number(ranges[k].step), metrics[k].title, quote(name + ".dat"), k, kColors[k % 8],
+                     quote(metrics[k].title));
   b += "unset multiplot\n";
-  return {"histograms", b};
+  return {name, b};
+}
+
+// Box plots of a Monte Carlo block: the compare figure's distributions (type-7 quantiles) over
+// this block alone.
+Figure boxplots(const fs::path& dir, const Table& t, const Block& block, const std::string& suite) {
+  const std::string name = block.name + "_boxplots";
+  std::vector<compare_parts::MetricColumn> columns;
+  for (const compare_parts::MetricColumn& m : compare_parts::metric_columns(t))
+    if (m.metric == "max_abs_error" || m.metric == "rms_error") columns.push_back(m);
+  compare_parts::Distributions d = compare_parts::distributions(
+      t, t.require("status"), {block.name}, {block.rows}, columns, name,
+      fmt::format("{}, block {} ({}): box q25-q75, median, whiskers p5-p95, circles min and max", suite,
+                  block.name, counts(block)));
+  write_file_atomically(dir / (name + ".dat"), d.data);
+  return d.figure;
 }
 
 }  // namespace
@@ -229,18 +243,6 @@ bool is_metric_column(const std::string& n) {
   // The varied columns are JSON pointers ("/controller/..."); every other column (run, status,
   // the per-joint metrics of any n, metrics added later, counts, times) is not varied.
   return !n.starts_with('/');
-}
-
-SuiteShape suite_shape(const Table& t, const nlohmann::json& suite) {
-  // The resolved suite.json lists its blocks: "monte_carlo": [] when there is none.
-  if (suite.is_object() && suite.contains("monte_carlo") && !suite["monte_carlo"].is_null() &&
-      !suite["monte_carlo"].empty() && suite["monte_carlo"] != false)
-    return SuiteShape::monte_carlo;
-  const std::vector<size_t> v = varied_columns(t);
-  if (v.size() != 2) return SuiteShape::list;
-  const size_t nx = distinct(t, v[0]).size(), ny = distinct(t, v[1]).size();
-  const bool few = nx >= 2 && ny >= 2 && nx <= 25 && ny <= 25 && t.rows.size() <= nx * ny;
-  return few ? SuiteShape::grid : SuiteShape::list;
 }
 
 bool is_suite_dir(const fs::path& dir) {
@@ -267,12 +269,31 @@ std::vector<Figure> suite_figures(const fs::path& dir) {
   }
   const nlohmann::json suite = read_json(dir / "suite.json");
   const std::string name = suite_name(dir, suite);
-  switch (suite_shape(t, suite)) {
-    case SuiteShape::grid: return {heatmap(dir, t, name), bars(dir, t, name)};
-    case SuiteShape::monte_carlo: return {histograms(dir, t, name)};
-    case SuiteShape::list: break;
+  std::vector<Figure> figures;
+  for (const Block& b : blocks_of(t, suite)) {
+    bool values = false;  // a block without any metric value has nothing to draw; the others do
+    for (const Metric& c : metrics_of(t))
+      for (size_t r : b.rows) values = values || (ok(t, t.rows[r]) && to_number(t.rows[r][t.require(c.column)]));
+    if (!values) continue;
+    switch (b.kind) {
+      case Block::Kind::experiments:
+        figures.push_back(bars(dir, t, b, name));
+        break;
+      case Block::Kind::grid: {
+        const bool two = b.parameters.size() == 2 && distinct(t, t.require(b.parameters[0]), b.rows).size() >= 2 &&
+                         distinct(t, t.require(b.parameters[1]), b.rows).size() >= 2;
+        if (two) figures.push_back(heatmap(dir, t, b, name));
+        figures.push_back(bars(dir, t, b, name));
+        figures.push_back(histograms(dir, t, b, name));
+        break;
+      }
+      case Block::Kind::monte_carlo:
+        figures.push_back(histograms(dir, t, b, name));
+        figures.push_back(boxplots(dir, t, b, name));
+        break;
+    }
   }
-  return {bars(dir, t, name)};
+  return figures;
 }
 
 }  // namespace sgfpt::plot
