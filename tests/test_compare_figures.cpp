@@ -8,7 +8,10 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <set>
 #include <sstream>
+
+#include <sgfpt/plot/plot_gnuplot.hpp>
 
 #include "png_test_util.hpp"
 #include "suite_test_util.hpp"
@@ -94,6 +97,33 @@ class CompareFigures : public ::testing::Test {
 TempDir* CompareFigures::dir_ = nullptr;
 
 }  // namespace
+
+// Every panel has its own labelled log ticks within its range (gnuplot's own label decades only,
+// so a panel spanning less than one had a single label), and only Okabe–Ito colours.
+TEST_F(CompareFigures, EveryPanelHasLabelledTicksAndThePalette) {
+  ASSERT_EQ(suite_test::sgfpt("compare " + suite().string() + " --baseline none --gnuplot /no/such/gnuplot", dir_->path).code, 4);
+  const std::set<std::string> palette(std::begin(sgfpt::plot::kColors), std::end(sgfpt::plot::kColors));
+  for (const char* name : {"compare", "distributions"}) {
+    SCOPED_TRACE(name);
+    const std::string gp = suite_test::read_text(suite() / (std::string(name) + ".gp"));
+    EXPECT_EQ(count(gp, "\nset ytics ('"), kMetrics.size());
+    std::istringstream in(gp);
+    double lo = 0, hi = 0;
+    for (std::string line; std::getline(in, line);) {
+      if (line.starts_with("set yrange [")) lo = std::stod(line.substr(12)), hi = std::stod(line.substr(line.find(':') + 1));
+      if (!line.starts_with("set ytics ('")) continue;
+      size_t tics = 0;
+      for (size_t at = line.find("' "); at != std::string::npos; at = line.find("' ", at + 1), ++tics) {
+        const double v = std::stod(line.substr(at + 2));
+        EXPECT_GE(v, lo * (1 - 1e-9)) << line;
+        EXPECT_LE(v, hi * (1 + 1e-9)) << line;
+      }
+      EXPECT_GE(tics, 2u) << line;
+    }
+    for (size_t at = gp.find("rgb '#"); at != std::string::npos; at = gp.find("rgb '#", at + 1))
+      EXPECT_TRUE(palette.count(gp.substr(at + 5, 7))) << gp.substr(at, 14);
+  }
+}
 
 TEST_F(CompareFigures, ScatterHasAPanelPerMetricTheDiagonalAndOneLegend) {
   const auto r = suite_test::sgfpt("compare " + suite().string() + " --baseline none --gnuplot /no/such/gnuplot", dir_->path);

@@ -9,6 +9,7 @@
 
 #include <sgfpt/plot/plot_gnuplot.hpp>
 #include <sgfpt/plot/plot_suite_parts.hpp>
+#include <sgfpt/plot/plot_tics.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -222,6 +223,11 @@ TEST(SuiteFigureParts, ColourBarAndParameterNames) {
   const auto tics = lines_with(lin, "set cbtics (");
   ASSERT_EQ(tics.size(), 1u);
   EXPECT_GE(std::count(tics[0].begin(), tics[0].end(), ',') + 1, 3) << lin;
+  // Less than a decade: several labelled ticks, all in range, as plain numbers.
+  const std::string narrow = sgfpt::plot::log_tics(0.11, 0.45);
+  EXPECT_EQ(narrow, "('0.2' 0.2, '0.3' 0.3, '0.4' 0.4)");
+  EXPECT_EQ(sgfpt::plot::log_tics(2e-6, 3e-2).find("'10^{-6}' 1e-06"), std::string::npos);  // below lo
+  EXPECT_NE(sgfpt::plot::log_tics(2e-6, 3e-2).find("'10^{-5}' 1e-05"), std::string::npos);
   EXPECT_EQ(parameter_label("/controller/sensor/noise/q/0"), "noise.q[0]");
   EXPECT_EQ(parameter_label("/plant/m"), "plant.m");
   EXPECT_EQ(parameter_label("/kinematics/lambda"), "Λ (kinematics.lambda)");

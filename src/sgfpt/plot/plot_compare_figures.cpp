@@ -10,6 +10,7 @@
 #include <fmt/format.h>
 
 #include <sgfpt/plot/plot_run_parts.hpp>
+#include <sgfpt/plot/plot_tics.hpp>
 #include <sgfpt/stats/stats.hpp>
 
 namespace sgfpt::plot::compare_parts {
@@ -109,7 +110,9 @@ Figure scatter_figure(const std::string& name, const std::string& baseline,
     // decades shown (at least a factor 1.2).
     const double pad = std::max(1.2, std::pow(hi / lo, 0.05));
     b += title_line(metric_title(metrics[m]));
-    b += fmt::format("set xrange [{0}:{1}]\nset yrange [{0}:{1}]\n", number(lo / pad), number(hi * pad));
+    // Labelled ticks even on a panel spanning less than a decade.
+    b += fmt::format("set xrange [{0}:{1}]\nset yrange [{0}:{1}]\nset xtics {2}\nset ytics {2}\n", number(lo / pad),
+                     number(hi * pad), log_tics(lo / pad, hi * pad));
     b += m == 0 ? kKey : "unset key\n";
     b += fmt::format("plot x with lines dt 2 lc rgb '{}' notitle", kColors[6]);
     for (const ScatterSeries& s : series)
@@ -152,6 +155,7 @@ Distributions distributions(const Table& t, std::size_t status_col, const std::v
     const bool first = metric == metric_list.front();
     panels += title_line(metric_title(metric)) + (first ? kKey : "unset key\n");
     std::string plots;
+    double lo = INFINITY, hi = 0;  // the panel's positive values: its range and ticks
     for (const MetricColumn& m : metrics) {
       if (m.metric != metric) continue;
       std::string block_rows;
@@ -162,6 +166,8 @@ Distributions distributions(const Table& t, std::size_t status_col, const std::v
             if (const auto x = to_number(t.rows[r][m.col])) v.push_back(*x);
         if (v.empty()) continue;
         std::sort(v.begin(), v.end());
+        for (double x : v)
+          if (x > 0) lo = std::min(lo, x), hi = std::max(hi, x);
         const double x = double(k) + (double(m.joint) - (double(joints) + 1) / 2) * width;
         block_rows += fmt::format("{},{},{},{}", k, m.joint, number(x), v.size());
         for (double p : {0.0, 0.05, 0.25, 0.5, 0.75, 0.95, 1.0})
@@ -181,7 +187,10 @@ Distributions distributions(const Table& t, std::size_t status_col, const std::v
           plots.empty() ? "" : ", \\\n  ", file, index++, number(width * 0.9), c);
     }
     // No value of this metric in any block: an empty panel (a fixed range, nothing to autoscale).
-    panels += plots.empty() ? "set yrange [0.1:10]\n" : "set autoscale y\n";
+    if (plots.empty() || hi == 0) lo = 0.1, hi = 10;
+    const double pad = std::max(1.15, std::pow(hi / lo, 0.05));  // 5 % of the decades shown, at least 15 %
+    panels += fmt::format("set yrange [{}:{}]\nset ytics {}\n", number(lo / pad), number(hi * pad),
+                          log_tics(lo / pad, hi * pad));
     if (plots.empty()) plots = "NaN notitle";
     if (first)
       for (std::size_t j : drawn_joints)

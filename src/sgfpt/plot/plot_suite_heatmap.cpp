@@ -9,6 +9,7 @@
 
 #include <sgfpt/io/run_writer.hpp>
 #include <sgfpt/plot/plot_suite_parts.hpp>
+#include <sgfpt/plot/plot_tics.hpp>
 
 namespace sgfpt::plot::suite_parts {
 namespace fs = std::filesystem;
@@ -41,13 +42,6 @@ const std::map<std::string, std::string>& symbols() {
 
 bool all_digits(const std::string& s) {
   return !s.empty() && std::all_of(s.begin(), s.end(), [](char c) { return c >= '0' && c <= '9'; });
-}
-
-// A tick label in gnuplot's enhanced text: 10^{k}, or m×10^{k}.
-std::string power_label(double v) {
-  const int k = int(std::floor(std::log10(v) + 1e-9));
-  const long m = std::lround(v / std::pow(10.0, k));
-  return m == 1 ? fmt::format("10^{{{}}}", k) : fmt::format("{}×10^{{{}}}", m, k);
 }
 
 // 1, 2 or 5 times a power of ten, the smallest at least x.
@@ -93,13 +87,9 @@ std::string colour_bar(double lo, double hi) {
   std::string b;
   if (hi / lo >= 10.0) {
     // Whole decades, so that the bar starts and ends on a labelled tick.
-    const int k0 = int(std::floor(std::log10(lo) + 1e-9)), k1 = int(std::ceil(std::log10(hi) - 1e-9));
-    const bool fine = k1 - k0 < 3;
-    for (int k = k0; k <= k1; ++k)
-      for (double m : fine ? std::vector<double>{1, 2, 5} : std::vector<double>{1})
-        if (k < k1 || m == 1) tics.push_back({m * std::pow(10.0, k), ""});
-    for (auto& [v, label] : tics) label = power_label(v);
-    b += fmt::format("set logscale cb\nset cbrange [{}:{}]\n", number(std::pow(10.0, k0)), number(std::pow(10.0, k1)));
+    const double a = std::pow(10.0, std::floor(std::log10(lo) + 1e-9)), z = std::pow(10.0, std::ceil(std::log10(hi) - 1e-9));
+    return fmt::format("set logscale cb\nset cbrange [{}:{}]\nset cbtics {}\nset mcbtics default\n", number(a),
+                       number(z), log_tics(a, z));
   } else {
     if (hi <= lo) lo *= 0.9, hi *= 1.1;  // one value: a bar around it
     const double step = nice_step((hi - lo) / 4);
