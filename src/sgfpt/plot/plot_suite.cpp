@@ -165,7 +165,7 @@ Figure bars(const fs::path& dir, const Table& t, const Block& block, const std::
     b += fmt::format("{}{} using ($1{:+.4f}):{}:({:.4f}) with boxes {}lc rgb '{}' title {}", k ? ", \\\n  " : "",
                      quote(name + ".dat"), -0.4 + spacing * (double(k) + 0.5), 3 + k, 0.9 * spacing,
                      by_joint && k >= n ? "fs pattern 4 " : "",
-                     by_joint ? kColors[k % n] : kColors[k % 8], quote(metrics[k].title));
+                     by_joint ? kColors[k % n] : kColors[k % 7], quote(metrics[k].title));
   }
   b += "\n";
   return {name, b};
@@ -216,7 +216,7 @@ Figure histograms(const fs::path& dir, const Table& t, const Block& block, const
   for (size_t k = 0; k < metrics.size(); ++k)
     b += fmt::format("set xrange [{}:{}]\nset xtics {}\nset xlabel 'log_{{10}} {} (rad)'\nplot {} index {} "
                      "using 1:2:3 with boxes lc rgb '{}' title {}\n", number(ranges[k].lo), number(ranges[k].hi),
-                     number(ranges[k].step), metrics[k].title, quote(name + ".dat"), k, kColors[k % 8],
+                     number(ranges[k].step), metrics[k].title, quote(name + ".dat"), k, kColors[k % 7],
                      quote(metrics[k].title));
   b += "unset multiplot\n";
   return {name, b};

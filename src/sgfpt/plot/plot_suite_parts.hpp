@@ -17,7 +17,12 @@ namespace sgfpt::plot::suite_parts {
 
 /// One block of a suite: the listed experiments, a grid or a Monte Carlo block.
 struct Block {
-  enum class Kind { experiments, grid, monte_carlo };
+  /// What made the block's runs.
+  enum class Kind {
+    experiments,  ///< the listed experiments (or a block suite.json does not list)
+    grid,         ///< a grid block
+    monte_carlo   ///< a Monte Carlo block
+  };
   std::string name;                     ///< summary.csv's `block` value
   Kind kind = Kind::experiments;        ///< from suite.json; experiments when it does not list it
   std::vector<std::string> parameters;  ///< the block's pointers, in suite.json's order
@@ -29,10 +34,13 @@ struct Block {
 /// an older sgfpt, is one block "all" of kind experiments).
 std::vector<Block> blocks_of(const Table& t, const nlohmann::json& suite);
 
-/// A drawn metric: max_abs_error_1..n, then rms_error_1..n (n from the columns).
+/// A drawn metric.
 struct Metric {
-  std::string column, title;
+  std::string column;  ///< its summary.csv column, e.g. "max_abs_error_1"
+  std::string title;   ///< its legend entry, e.g. "max |e_1|"
 };
+/// The drawn metrics: max_abs_error_1..n, then rms_error_1..n (n from the columns). Throws
+/// PlotInputError naming the file when a column is missing.
 std::vector<Metric> metrics_of(const Table& t);
 
 /// Whether a row ended ok (a table without a status column: every row).
