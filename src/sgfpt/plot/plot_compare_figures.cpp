@@ -10,6 +10,7 @@
 #include <fmt/format.h>
 
 #include <sgfpt/plot/plot_run_parts.hpp>
+#include <sgfpt/plot/plot_tics.hpp>
 #include <sgfpt/stats/stats.hpp>
 
 namespace sgfpt::plot::compare_parts {
@@ -109,9 +110,11 @@ Figure scatter_figure(const std::string& name, const std::string& baseline,
     // decades shown (at least a factor 1.2).
     const double pad = std::max(1.2, std::pow(hi / lo, 0.05));
     b += title_line(metric_title(metrics[m]));
-    b += fmt::format("set xrange [{0}:{1}]\nset yrange [{0}:{1}]\n", number(lo / pad), number(hi * pad));
+    // Labelled ticks even on a panel spanning less than a decade.
+    b += fmt::format("set xrange [{0}:{1}]\nset yrange [{0}:{1}]\nset xtics {2}\nset ytics {2}\n", number(lo / pad),
+                     number(hi * pad), log_tics(lo / pad, hi * pad));
     b += m == 0 ? kKey : "unset key\n";
-    b += "plot x with lines dt 2 lc rgb '#000000' notitle";
+    b += fmt::format("plot x with lines dt 2 lc rgb '{}' notitle", kColors[6]);
     for (const ScatterSeries& s : series)
       if (s.metric == m)
         b += fmt::format(", \\\n  '{}.dat' index {} using 1:2 with points pt {} ps 0.7 lc rgb '{}' notitle", name,
@@ -124,7 +127,7 @@ Figure scatter_figure(const std::string& name, const std::string& baseline,
         b += fmt::format(", \\\n  keyentry with points pt {} ps 1.2 lc rgb '{}' title {} noenhanced", point_type(joint),
                          colour(s), quote(label));
       }
-      b += ", \\\n  keyentry with lines dt 2 lc rgb '#000000' title 'y = x (equal)'";
+      b += fmt::format(", \\\n  keyentry with lines dt 2 lc rgb '{}' title 'y = x (equal)'", kColors[6]);
     }
     b += "\n";
   }
@@ -134,7 +137,8 @@ Figure scatter_figure(const std::string& name, const std::string& baseline,
 
 Distributions distributions(const Table& t, std::size_t status_col, const std::vector<std::string>& blocks,
                             const std::vector<std::vector<std::size_t>>& rows,
-                            const std::vector<MetricColumn>& metrics, const std::string& name) {
+                            const std::vector<MetricColumn>& metrics, const std::string& name,
+                            const std::string& title) {
   Distributions d;
   std::string names;
   for (std::size_t k = 0; k < blocks.size(); ++k) names += fmt::format("{}{} {}", k ? "," : "", k, blocks[k]);
@@ -151,6 +155,7 @@ Distributions distributions(const Table& t, std::size_t status_col, const std::v
     const bool first = metric == metric_list.front();
     panels += title_line(metric_title(metric)) + (first ? kKey : "unset key\n");
     std::string plots;
+    double lo = INFINITY, hi = 0;  // the panel's positive values: its range and ticks
     for (const MetricColumn& m : metrics) {
       if (m.metric != metric) continue;
       std::string block_rows;
@@ -161,6 +166,8 @@ Distributions distributions(const Table& t, std::size_t status_col, const std::v
             if (const auto x = to_number(t.rows[r][m.col])) v.push_back(*x);
         if (v.empty()) continue;
         std::sort(v.begin(), v.end());
+        for (double x : v)
+          if (x > 0) lo = std::min(lo, x), hi = std::max(hi, x);
         const double x = double(k) + (double(m.joint) - (double(joints) + 1) / 2) * width;
         block_rows += fmt::format("{},{},{},{}", k, m.joint, number(x), v.size());
         for (double p : {0.0, 0.05, 0.25, 0.5, 0.75, 0.95, 1.0})
@@ -180,7 +187,10 @@ Distributions distributions(const Table& t, std::size_t status_col, const std::v
           plots.empty() ? "" : ", \\\n  ", file, index++, number(width * 0.9), c);
     }
     // No value of this metric in any block: an empty panel (a fixed range, nothing to autoscale).
-    panels += plots.empty() ? "set yrange [0.1:10]\n" : "set autoscale y\n";
+    if (plots.empty() || hi == 0) lo = 0.1, hi = 10;
+    const double pad = std::max(1.15, std::pow(hi / lo, 0.05));  // 5 % of the decades shown, at least 15 %
+    panels += fmt::format("set yrange [{}:{}]\nset ytics {}\n", number(lo / pad), number(hi * pad),
+                          log_tics(lo / pad, hi * pad));
     if (plots.empty()) plots = "NaN notitle";
     if (first)
       for (std::size_t j : drawn_joints)
@@ -196,8 +206,9 @@ Distributions distributions(const Table& t, std::size_t status_col, const std::v
   }
   std::string b = multiplot(metric_list.size(), std::max<std::size_t>(450, 100 + 90 * blocks.size()),
                             joints, 8,
-                            "distribution per block over its ok runs: box q25-q75 with the median, whiskers "
-                            "5th-95th percentile, circles min and max");
+                            title.empty() ? "distribution per block over its ok runs: box q25-q75 with the "
+                                            "median, whiskers 5th-95th percentile, circles min and max"
+                                          : title);
   b += fmt::format("set logscale y\nset xrange [-0.6:{}]\nset xtics ({}) noenhanced{}\nunset mxtics\n"
                    "set grid noxtics ytics\n",
                    number(double(blocks.size()) - 0.4), xtics,
