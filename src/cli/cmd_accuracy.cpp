@@ -1,4 +1,4 @@
-// `sgfpt accuracy STUDY.json --out DIR [--force] [--quiet] [--gnuplot PATH]` (docs/model.md §12, issue 3):
+// `sgfpt accuracy STUDY.json --out DIR [--force] [--quiet] [--gnuplot PATH] [--format png,svg,pdf]` (docs/model.md §12, issue 3):
 // candidate integrators against a tight CVODE reference, closed and open loop. Exit codes:
 // 0 the study completed (candidate runs that failed numerically are rows with empty errors,
 // listed in DIR/failures.csv), 2 an invalid study (nothing written), 3 the reference run
@@ -10,6 +10,7 @@
 #include <fmt/format.h>
 
 #include "command.hpp"
+#include "format_option.hpp"
 #include <sgfpt/accuracy/accuracy.hpp>
 #include <sgfpt/io/output_dir.hpp>
 #include <sgfpt/io/resolved.hpp>
@@ -20,7 +21,7 @@ namespace sgfpt::cli {
 namespace {
 
 struct AccuracyOptions {
-  std::string file, out, gnuplot;
+  std::string file, out, gnuplot, format;
   bool force = false, quiet = false, no_timings = false, no_work_limit = false;
 };
 
@@ -43,7 +44,7 @@ int run(const AccuracyOptions& o) {
   if (o.no_timings) accuracy::drop_timings(result);
   const std::string figure = accuracy::write_study(
       study, result, out.resolved, o.force, [&](const std::filesystem::path& staged) {
-        return plot::draw_accuracy_figures(staged, out.resolved, o.gnuplot);
+        return plot::draw_accuracy_figures(staged, out.resolved, o.gnuplot, formats_of(o.format));
       });
   for (const std::string& w : accuracy::reference_warnings(result)) fmt::print(stderr, "warning: {}\n", w);
   if (!figure.empty()) fmt::print(stderr, "warning: {}\n", figure);
@@ -66,6 +67,7 @@ const Registrar accuracy_command{{[](CLI::App& app) -> std::function<int()> {
   sub->add_flag("--force", o->force, "replace an existing accuracy-study directory written by sgfpt (nothing else)");
   sub->add_flag("--quiet,-q", o->quiet, "no progress lines (warnings are still printed)");
   sub->add_option("--gnuplot", o->gnuplot, "the gnuplot program (default: gnuplot on PATH)");
+  add_format_option(sub, o->format);
   sub->add_flag("--no-work-limit", o->no_work_limit, kNoWorkLimitHelp);
   sub->add_flag("--no-timings", o->no_timings,
                 "leave wall times out (empty cells, null; no wall-time panel): output that does "

@@ -1,4 +1,4 @@
-// `sgfpt compare DIR --baseline BLOCK [--metric M] [--out FILE] [--gnuplot PATH] [--quiet]`:
+// `sgfpt compare DIR --baseline BLOCK [--metric M] [--out FILE] [--gnuplot PATH] [--format png,svg,pdf] [--quiet]`:
 // paired comparison of a suite's blocks with a baseline block (docs/suites.md, "Statistics"):
 // compare.csv, the paired scatter compare.png and the per-block box plots distributions.png
 // (with --out FILE.csv: FILE.png and FILE_distributions.png). Exit codes: those of command.hpp (2 for a
@@ -13,6 +13,7 @@
 #include <fmt/format.h>
 
 #include "command.hpp"
+#include "format_option.hpp"
 #include <sgfpt/io/output_dir.hpp>
 #include <sgfpt/plot/plot.hpp>
 #include <sgfpt/plot/plot_compare.hpp>
@@ -23,7 +24,7 @@ namespace {
 namespace fs = std::filesystem;
 
 struct CompareOptions {
-  std::string dir, baseline, metric, out, gnuplot;
+  std::string dir, baseline, metric, out, gnuplot, format;
   bool quiet = false;
 };
 
@@ -31,6 +32,7 @@ int run(const CompareOptions& o) {
   fs::path csv, fig_dir;
   std::string fig_name = "compare", dist_name = "distributions";
   plot::Comparison c;
+  const std::vector<std::string> formats = formats_of(o.format);
   try {
     const fs::path dir = io::real_output_path(o.dir);
     const std::optional<std::string> kind = io::marker_kind(dir);
@@ -53,11 +55,11 @@ int run(const CompareOptions& o) {
         throw io::OutputRefused(fmt::format("{}: no such directory", fig_dir.string()));
       std::vector<fs::path> files{csv};
       for (const std::string& name : {fig_name, dist_name})
-        for (const char* ext : {".dat", ".gp", ".png"}) files.push_back(fig_dir / (name + ext));
+        for (const char* ext : {".dat", ".gp", ".png", ".svg", ".pdf"}) files.push_back(fig_dir / (name + ext));
       for (const fs::path& f : files)
         if (fs::symlink_status(f, ec).type() != fs::file_type::not_found)
           throw io::OutputRefused(fmt::format("{} exists; --out writes only new files ({}, and its figures' "
-                                              ".dat, .gp, .png beside it)", f.string(), o.out));
+                                              ".dat, .gp, .png, .svg, .pdf beside it)", f.string(), o.out));
       if (csv.extension() != ".csv")
         throw io::OutputRefused(fmt::format("{}: --out FILE names a .csv file", o.out));
     }
@@ -66,7 +68,7 @@ int run(const CompareOptions& o) {
     io::write_file_atomically(csv, c.csv);
     if (o.out.empty())  // the previous comparison's figure files (sgfpt's own, in its suite directory)
       for (const std::string& name : {fig_name, dist_name})
-        for (const char* ext : {".png", ".dat", ".gp"}) fs::remove(fig_dir / (name + ext), ec);
+        for (const char* ext : {".png", ".svg", ".pdf", ".dat", ".gp"}) fs::remove(fig_dir / (name + ext), ec);
     if (c.drawable == 0) {
       fmt::print(stderr, "error: {} written; no pair where both runs ended ok with values > 0: nothing to draw\n",
                  csv.string());
@@ -74,7 +76,7 @@ int run(const CompareOptions& o) {
     }
     io::write_file_atomically(fig_dir / (fig_name + ".dat"), c.data);
     io::write_file_atomically(fig_dir / (dist_name + ".dat"), c.distributions_data);
-    plot::draw(fig_dir, {c.figure, c.distributions}, o.gnuplot);
+    plot::draw(fig_dir, {c.figure, c.distributions}, o.gnuplot, formats);
   } catch (const plot::PlotInputError& e) {
     fmt::print(stderr, "error: {}\n", e.what());
     return kExitBadInput;
@@ -83,9 +85,11 @@ int run(const CompareOptions& o) {
                (fig_dir / (fig_name + ".gp")).string());
     return plot::kExitNoGnuplot;
   }
-  if (!o.quiet)
-    fmt::print("{}\n{}\n{}\n", csv.string(), (fig_dir / (fig_name + ".png")).string(),
-               (fig_dir / (dist_name + ".png")).string());
+  if (!o.quiet) {
+    fmt::print("{}\n", csv.string());
+    for (const std::string& name : {fig_name, dist_name})
+      for (const std::string& format : formats) fmt::print("{}\n", (fig_dir / (name + "." + format)).string());
+  }
   return kExitOk;
 }
 
@@ -100,6 +104,7 @@ const Registrar compare_command{{[](CLI::App& app) -> std::function<int()> {
   sub->add_option("--out,-o", o->out, "write a new FILE.csv (and FILE.png, FILE_distributions.png beside it) "
                                       "instead of DIR/compare.csv");
   sub->add_option("--gnuplot", o->gnuplot, "the gnuplot program (default: gnuplot on PATH)");
+  add_format_option(sub, o->format);
   sub->add_flag("--quiet,-q", o->quiet, "print nothing on success");
   return [o] { return run(*o); };
 }, 32}};

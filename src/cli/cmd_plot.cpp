@@ -1,5 +1,5 @@
 // `sgfpt plot DIR | RUN1 RUN2 ... --overlay --out DIR | --fixed-point SIGMOID.json --out DIR |
-//  --fuzzy MODEL.json --out DIR | --paper DIR [--gnuplot PATH]`: PNG figures drawn by gnuplot, each beside its .gp script.
+//  --fuzzy MODEL.json --out DIR | --paper DIR [--gnuplot PATH] [--format png,svg,pdf]`: figures drawn by gnuplot, each beside its .gp script.
 // Exit codes: those of command.hpp, 3 when there is nothing to draw (a run without data rows, a
 // suite without metrics), plus 4 when gnuplot is missing (the data and the .gp scripts are
 // written all the same, so `gnuplot NAME.gp` can draw them later).
@@ -11,6 +11,7 @@
 #include <fmt/format.h>
 
 #include "command.hpp"
+#include "format_option.hpp"
 #include <sgfpt/io/output_dir.hpp>
 #include <sgfpt/plot/plot.hpp>
 #include <sgfpt/plot/plot_overlay.hpp>
@@ -23,7 +24,7 @@ namespace fs = std::filesystem;
 
 struct PlotOptions {
   std::vector<std::string> dirs;
-  std::string fixed_point, fuzzy, out, paper, gnuplot;
+  std::string fixed_point, fuzzy, out, paper, gnuplot, format;
   bool overlay = false, quiet = false;
 };
 
@@ -46,6 +47,7 @@ int run(const PlotOptions& o) {
     fmt::print(stderr, "error: --out DIR goes with --overlay, --fixed-point or --fuzzy (and only with them)\n");
     return kExitBadInput;
   }
+  const std::vector<std::string> formats = formats_of(o.format);
   fs::path dir;
   std::vector<plot::Figure> figures;
   std::string table;
@@ -102,7 +104,7 @@ int run(const PlotOptions& o) {
       if (fresh) io::write_marker(dir, io::OutputKind::plot);
     }
     if (!table.empty() && !o.quiet) fmt::print("{}\n", table);
-    plot::draw(dir, figures, o.gnuplot);
+    plot::draw(dir, figures, o.gnuplot, formats);
   } catch (const plot::PlotInputError& e) {
     fmt::print(stderr, "error: {}\n", e.what());
     return kExitBadInput;
@@ -116,14 +118,15 @@ int run(const PlotOptions& o) {
     return plot::kExitNoGnuplot;
   }
   if (!o.quiet)
-    for (const plot::Figure& f : figures) fmt::print("{}\n", (dir / (f.name + ".png")).string());
+    for (const plot::Figure& f : figures)
+      for (const std::string& format : formats) fmt::print("{}\n", (dir / (f.name + "." + format)).string());
   return kExitOk;
 }
 
 const Registrar plot_command{{[](CLI::App& app) -> std::function<int()> {
   auto o = std::make_shared<PlotOptions>();
   CLI::App* sub = app.add_subcommand(
-      "plot", "draw PNG figures with gnuplot (a run, suite or accuracy directory; a sigmoid's "
+      "plot", "draw figures with gnuplot (PNG; SVG and PDF with --format) (a run, suite or accuracy directory; a sigmoid's "
               "fixed points; a fuzzy model; the paper's figure set); exit 4 if gnuplot is missing");
   sub->add_option("dir", o->dirs,
                   "a run, suite or accuracy-study directory; with --overlay, two or more run "
@@ -142,6 +145,7 @@ const Registrar plot_command{{[](CLI::App& app) -> std::function<int()> {
                   "paper results directory (the six paper runs in DIR/runs/ or DIR/): draw "
                   "fig01..fig14 and write summary.md");
   sub->add_option("--gnuplot", o->gnuplot, "the gnuplot program (default: gnuplot on PATH)");
+  add_format_option(sub, o->format);
   sub->add_flag("--quiet,-q", o->quiet, "print nothing on success");
   return [o] { return run(*o); };
 }, 40}};

@@ -550,8 +550,12 @@ ExperimentConfig load_descriptor(const std::filesystem::path& file) {
 
 ExperimentConfig load_descriptor_fragment(const std::filesystem::path& file,
                                           std::string_view pointer, std::string_view what) {
-  const json fragment = read_json_file(file, what);
-  const std::filesystem::path base = file.parent_path();
+  return load_descriptor_fragment(read_json_file(file, what), file.parent_path(), pointer,
+                                  file.string());
+}
+
+ExperimentConfig load_descriptor_fragment(const json& fragment, const std::filesystem::path& base,
+                                          std::string_view pointer, std::string_view source) {
   if (fragment.is_object() && fragment.contains("controller")) return parse_descriptor(fragment, base);
   json d = {{"name", "fragment"},
             {"duration", 1.0},
@@ -566,7 +570,7 @@ ExperimentConfig load_descriptor_fragment(const std::filesystem::path& file,
     std::vector<Issue> issues = e.issues();
     for (Issue& i : issues) {
       if (i.pointer.rfind(prefix, 0) == 0) i.pointer = i.pointer.substr(prefix.size());
-      i.message = file.string() + ": " + i.message;
+      i.message = std::string(source) + ": " + i.message;
     }
     throw DescriptorError(std::move(issues));
   }

@@ -37,6 +37,12 @@ ExperimentConfig load_descriptor(const std::filesystem::path& file);
 ExperimentConfig load_descriptor_fragment(const std::filesystem::path& file,
                                           std::string_view pointer, std::string_view what);
 
+/// The same for an object already read (e.g. given inline on the command line): `source` names
+/// it in the messages, fuzzy files are read relative to `base`.
+ExperimentConfig load_descriptor_fragment(const nlohmann::json& fragment,
+                                          const std::filesystem::path& base,
+                                          std::string_view pointer, std::string_view source);
+
 /// The entry of `known` closest to `key` when it is close: equal ignoring case, or within
 /// Levenshtein distance 2 (ignoring case) and that distance is smaller than both lengths (so
 /// that "x" does not suggest "A"). "" when nothing is close.

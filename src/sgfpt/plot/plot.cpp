@@ -40,10 +40,11 @@ std::vector<Figure> prepare_directory(const fs::path& dir) {
   return figures;
 }
 
-void draw(const fs::path& dir, const std::vector<Figure>& figures, const std::string& gnuplot) {
+void draw(const fs::path& dir, const std::vector<Figure>& figures, const std::string& gnuplot,
+          const std::vector<std::string>& formats) {
   write_scripts(dir, figures);
   const std::string program = find_gnuplot(gnuplot);
-  for (const Figure& f : figures) render(program, dir, f.name);
+  for (const Figure& f : figures) render(program, dir, f.name, formats);
 }
 
 }  // namespace sgfpt::plot

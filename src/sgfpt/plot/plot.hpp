@@ -19,22 +19,26 @@ namespace sgfpt::plot {
 /// several. Throws PlotInputError when it holds none of them.
 std::vector<Figure> prepare_directory(const std::filesystem::path& dir);
 
-/// F(x), the identity and the fixed points of the sigmoid object in SIGMOID.json (as at
-/// /controller/adaptation/sigmoid of a descriptor) into OUT/fixed_point.{dat,gp,png}. Descriptor
-/// problems throw DescriptorError with pointers relative to the file's root.
-std::vector<Figure> prepare_fixed_point(const std::filesystem::path& sigmoid_json,
+/// F(x), the identity and the fixed points of a sigmoid object (as at
+/// /controller/adaptation/sigmoid of a descriptor) into OUT/fixed_point.{dat,gp,png}. `sigmoid`
+/// is a file's path or, when it starts with '{', the object's JSON text itself (named `option`
+/// in messages). Descriptor problems throw DescriptorError with pointers relative to the
+/// object's root.
+std::vector<Figure> prepare_fixed_point(const std::string& sigmoid,
                                         const std::filesystem::path& out,
-                                        const std::string& name = "fixed_point");
+                                        const std::string& name = "fixed_point",
+                                        const std::string& option = "--fixed-point");
 
-/// sin, mu_s, cos, mu_c of the model object in MODEL.json (as at /controller/model) into
-/// OUT/fuzzy.{dat,gp,png}.
-std::vector<Figure> prepare_fuzzy(const std::filesystem::path& model_json,
+/// sin, mu_s, cos, mu_c of a model object (as at /controller/model; a path or inline JSON text
+/// as for prepare_fixed_point) into OUT/fuzzy.{dat,gp,png}.
+std::vector<Figure> prepare_fuzzy(const std::string& model,
                                   const std::filesystem::path& out,
-                                  const std::string& name = "fuzzy");
+                                  const std::string& name = "fuzzy",
+                                  const std::string& option = "--fuzzy");
 
-/// Writes the scripts of `figures` into DIR and, unless gnuplot is missing, draws them. Throws
-/// GnuplotMissing (after writing the scripts), IoError.
+/// Writes the scripts of `figures` into DIR and, unless gnuplot is missing, draws each in every
+/// one of `formats` (kFormats). Throws GnuplotMissing (after writing the scripts), IoError.
 void draw(const std::filesystem::path& dir, const std::vector<Figure>& figures,
-          const std::string& gnuplot);
+          const std::string& gnuplot, const std::vector<std::string>& formats = {"png"});
 
 }  // namespace sgfpt::plot

@@ -125,11 +125,11 @@ std::vector<Figure> accuracy_figures(const fs::path& dir) {
 }
 
 std::string draw_accuracy_figures(const fs::path& staged, const fs::path& out,
-                                  const std::string& gnuplot) {
+                                  const std::string& gnuplot, const std::vector<std::string>& formats) {
   const fs::path& d = staged;
   std::string figure_problem;
   try {
-    plot::draw(d, plot::accuracy_figures(d), gnuplot);
+    plot::draw(d, plot::accuracy_figures(d), gnuplot, formats);
   } catch (const plot::GnuplotMissing& e) {
     figure_problem = fmt::format("{} The data are written; draw the figure later with "
                                  "`sgfpt plot {}`.", e.what(), out.string());

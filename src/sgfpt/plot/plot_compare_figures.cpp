@@ -36,10 +36,9 @@ std::string multiplot(std::size_t n, std::size_t panel_width, std::size_t entrie
   const std::size_t strip = 30 + 26 * ((entries + per_row - 1) / per_row);  // the legend's rows
   const std::size_t height = 95 + rows * 360 + strip;
   return fmt::format(
-      "set terminal pngcairo size {},{} enhanced font 'Sans,12' linewidth 1.5\nset output out\n"
-      "set multiplot layout {},{} margins 0.07,0.98,{},{} spacing 0.07,0.1 title {} noenhanced "
+      "{}set multiplot layout {},{} margins 0.07,0.98,{},{} spacing 0.07,0.1 title {} noenhanced "
       "font ',15'\nset format xy '%g'\nset tics font ',10'\n",
-      width, height, rows, cols, number(double(strip + 45) / double(height)),
+      terminal(int(width), int(height), "Sans,12", 1.5), rows, cols, number(double(strip + 45) / double(height)),
       number(1.0 - 85.0 / double(height)), quote(title));
 }
 

@@ -118,6 +118,26 @@ nlohmann::json read_json(const fs::path& file) {
   }
 }
 
+std::optional<std::pair<double, double>> time_span(const fs::path& file) {
+  std::istringstream in(read_text(file));
+  std::string line, first, last;
+  bool header = true;
+  while (std::getline(in, line)) {
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (line.empty()) continue;
+    if (header) {
+      header = false;
+      continue;
+    }
+    if (first.empty()) first = line;
+    last = line;
+  }
+  if (first.empty()) return std::nullopt;
+  const auto t0 = to_number(split_fields(first).front()), t1 = to_number(split_fields(last).front());
+  if (!t0 || !t1) return std::nullopt;
+  return std::make_pair(*t0, *t1);
+}
+
 void downsample_csv(const fs::path& from, const fs::path& to, size_t every) {
   std::istringstream in(read_text(from));
   std::string out, line, last;

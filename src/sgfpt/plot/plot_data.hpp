@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -30,6 +31,10 @@ Table read_table(const std::filesystem::path& file);
 
 /// Whether a CSV file has a data row after its header (reads no further than that row).
 bool has_data_row(const std::filesystem::path& file);
+
+/// The first and last value of the first column (t) of a CSV file's data rows: the time span a
+/// time-axis figure of it draws. Nothing when it has no data row or those values are not numbers.
+std::optional<std::pair<double, double>> time_span(const std::filesystem::path& file);
 
 /// A field as a number: nothing when empty, "null", not a number or not finite.
 std::optional<double> to_number(const std::string& field);

@@ -4,6 +4,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstdlib>
 #include <cstring>
@@ -48,20 +49,59 @@ std::string title_line(std::string_view title) {
   return "set title " + quote(title) + " noenhanced\n";
 }
 
+std::vector<std::string> parse_formats(std::string_view list, std::string_view option) {
+  const auto bad = [&](const std::string& why) {
+    return PlotInputError(fmt::format("{} '{}': {}; expected a comma-separated list of png, svg, "
+                                      "pdf (each at most once), e.g. png,svg,pdf",
+                                      option, list, why));
+  };
+  std::vector<std::string> formats;
+  std::string_view rest = list;
+  while (true) {
+    const size_t comma = rest.find(',');
+    const std::string item(rest.substr(0, comma));
+    if (item.empty()) throw bad("empty format");
+    if (std::find(std::begin(kFormats), std::end(kFormats), item) == std::end(kFormats))
+      throw bad("unknown format '" + item + "'");
+    if (std::find(formats.begin(), formats.end(), item) != formats.end())
+      throw bad("'" + item + "' given twice");
+    formats.push_back(item);
+    if (comma == std::string_view::npos) break;
+    rest.remove_prefix(comma + 1);
+  }
+  return formats;
+}
+
+std::string terminal(int width, int height, std::string_view font, double linewidth) {
+  // pdfcairo sizes are in inches; at 72 pt/in its fonts and lines scale as on the PNG canvas.
+  return fmt::format(
+      "if (!exists(\"fmt\")) fmt = 'png'\n"
+      "if (fmt eq 'svg') {{\n"
+      "  set terminal svg size {0},{1} dynamic enhanced font '{2}' linewidth {3} background '#ffffff'\n"
+      "}} else {{ if (fmt eq 'pdf') {{\n"
+      "  set terminal pdfcairo size {4}in,{5}in enhanced font '{2}' linewidth {3}\n"
+      "}} else {{\n"
+      "  set terminal pngcairo size {0},{1} enhanced font '{2}' linewidth {3}\n"
+      "}} }}\n"
+      "set output out\n",
+      width, height, font, number(linewidth), number(width / 72.0), number(height / 72.0));
+}
+
 std::string script_text(const Figure& f) {
   return fmt::format(
       "# {0}.png, drawn by `sgfpt plot`. Restyle freely and redraw with `gnuplot {0}.gp`\n"
-      "# in this directory (the data are read by relative path).\n"
-      "if (!exists(\"out\")) out = {1}\n"
-      "set terminal pngcairo size 1200,800 enhanced font 'Sans,16' linewidth 2\n"
-      "set output out\n"
+      "# in this directory (the data are read by relative path); `gnuplot -e \"fmt='svg'\" {0}.gp`\n"
+      "# or fmt='pdf' draws {0}.svg or {0}.pdf.\n"
+      "if (!exists(\"fmt\")) fmt = 'png'\n"
+      "if (!exists(\"out\")) out = {1}.'.'.fmt\n"
+      "{3}"
       "set encoding utf8\n"
       "set datafile separator ','\n"
       "set grid\n"
       "set key box opaque spacing 1.3\n"
       "{2}"
       "unset output\n",
-      f.name, quote(f.name + ".png"), f.body);
+      f.name, quote(f.name), f.body, terminal(1200, 800, "Sans,16", 2));
 }
 
 void write_scripts(const fs::path& dir, const std::vector<Figure>& figures) {
@@ -88,11 +128,14 @@ std::string find_gnuplot(const std::string& requested) {
   throw GnuplotMissing(fmt::format("{} not found on PATH. {}", name, kInstallHint));
 }
 
-void render(const std::string& gnuplot, const fs::path& dir, const std::string& name) {
-  const std::string png = name + ".png";
-  const std::string tmp = fmt::format(".{}.tmp-{}", png, ::getpid());
+namespace {
+
+void render_one(const std::string& gnuplot, const fs::path& dir, const std::string& name,
+                const std::string& format) {
+  const std::string image = name + "." + format;
+  const std::string tmp = fmt::format(".{}.tmp-{}", image, ::getpid());
   const std::string script = name + ".gp";
-  const std::string assign = "out=" + quote(tmp);
+  const std::string assign = "fmt=" + quote(format) + "; out=" + quote(tmp);
   std::vector<std::string> args{gnuplot, "-e", assign, script};
   std::vector<char*> argv;
   for (std::string& a : args) argv.push_back(a.data());
@@ -118,17 +161,26 @@ void render(const std::string& gnuplot, const fs::path& dir, const std::string& 
     fs::remove(tmp_path, ec);
     const std::string how = WIFEXITED(status) ? fmt::format("exit status {}", WEXITSTATUS(status))
                                               : fmt::format("signal {}", WTERMSIG(status));
-    throw IoError(fmt::format("gnuplot failed on {} ({})", (dir / script).string(), how));
+    throw IoError(fmt::format("gnuplot failed on {} ({}, format {})", (dir / script).string(), how,
+                              format));
   }
   if (!fs::is_regular_file(tmp_path, ec) || fs::file_size(tmp_path, ec) == 0) {
     fs::remove(tmp_path, ec);
-    throw IoError(fmt::format("gnuplot wrote no image for {}", (dir / script).string()));
+    throw IoError(fmt::format("gnuplot wrote no image for {} (format {})", (dir / script).string(),
+                              format));
   }
-  fs::rename(tmp_path, dir / png, ec);
+  fs::rename(tmp_path, dir / image, ec);
   if (ec) {
     fs::remove(tmp_path, ec);
-    throw IoError(fmt::format("cannot rename {} to {}", tmp_path.string(), (dir / png).string()));
+    throw IoError(fmt::format("cannot rename {} to {}", tmp_path.string(), (dir / image).string()));
   }
+}
+
+}  // namespace
+
+void render(const std::string& gnuplot, const fs::path& dir, const std::string& name,
+            const std::vector<std::string>& formats) {
+  for (const std::string& f : formats) render_one(gnuplot, dir, name, f);
 }
 
 }  // namespace sgfpt::plot

@@ -36,16 +36,30 @@ class NothingToDraw : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-/// One figure: NAME.png drawn by NAME.gp in a directory. `body` is the gnuplot text after the
-/// common preamble (terminal pngcairo 1200x800, output, CSV separator, grid).
+/// The image formats a figure can be drawn in (`--format`), by gnuplot's pngcairo, svg and
+/// pdfcairo terminals; NAME.png is the default.
+inline constexpr const char* kFormats[] = {"png", "svg", "pdf"};
+
+/// The formats of a `--format` list: a comma-separated, non-empty subset of kFormats in any
+/// order, each at most once. Throws PlotInputError naming `option` and the accepted values.
+std::vector<std::string> parse_formats(std::string_view list, std::string_view option = "--format");
+
+/// The lines that choose the terminal by the script variable `fmt` ('png' unless set with
+/// `-e`) at a canvas of width x height (pixels for PNG and SVG; the same size at 72 points per
+/// inch for PDF, so that all three have one layout) and open `out`.
+std::string terminal(int width, int height, std::string_view font, double linewidth);
+
+/// One figure: NAME.png (NAME.svg, NAME.pdf) drawn by NAME.gp in a directory. `body` is the
+/// gnuplot text after the common preamble (terminal 1200x800, output, CSV separator, grid).
 struct Figure {
   std::string name;  ///< NAME: the files NAME.gp and NAME.png
   std::string body;  ///< the gnuplot text after the common preamble
 };
 
 /// The complete script of a figure: a comment saying how to redraw it, the preamble, the body.
-/// The output file is the variable `out` (default NAME.png), so a caller can render to a
-/// temporary name with `gnuplot -e "out='...'" NAME.gp`.
+/// The format is the variable `fmt` (default 'png') and the output file the variable `out`
+/// (default NAME.fmt), so a caller can render any format to a temporary name with
+/// `gnuplot -e "fmt='pdf'; out='...'" NAME.gp`.
 std::string script_text(const Figure& f);
 
 /// Writes DIR/NAME.gp for each figure (atomically). Throws IoError.
@@ -56,10 +70,11 @@ void write_scripts(const std::filesystem::path& dir, const std::vector<Figure>& 
 /// that says how to install it.
 std::string find_gnuplot(const std::string& requested);
 
-/// Runs `gnuplot -e "out='<tmp>'" NAME.gp` in DIR (posix_spawn, no shell), checks its exit status
-/// and renames the temporary PNG to DIR/NAME.png. Throws IoError when gnuplot fails or writes no
-/// image.
-void render(const std::string& gnuplot, const std::filesystem::path& dir, const std::string& name);
+/// For each format F: runs `gnuplot -e "fmt='F'; out='<tmp>'" NAME.gp` in DIR (posix_spawn, no
+/// shell), checks its exit status and renames the temporary image to DIR/NAME.F. Throws IoError
+/// when gnuplot fails or writes no image.
+void render(const std::string& gnuplot, const std::filesystem::path& dir, const std::string& name,
+            const std::vector<std::string>& formats = {"png"});
 
 /// Helpers for writing scripts.
 std::string quote(std::string_view text);           ///< a gnuplot single-quoted string

@@ -75,12 +75,12 @@ std::string small(int n) { return n > 3 ? "set tics font ',10'\nset ylabel font 
 
 std::string data_file(size_t k) { return fmt::format("overlay_{}.csv", k + 1); }
 
-Figure error_figure(const std::vector<std::string>& labels, int n) {
+Figure error_figure(const std::vector<std::string>& labels, int n, const std::string& xrange) {
   std::string b = fmt::format(
       "set multiplot layout {},2 margins 0.115,0.965,0.09,0.92 spacing 0.1,{} title {} noenhanced "
-      "font ',17'\n{}",
+      "font ',17'\n{}{}",
       n, n > 3 ? "0.025" : "0.05", quote(fmt::format("tracking error e_j = q_j^N - q_j of {} runs", labels.size())),
-      small(n));
+      small(n), xrange);
   for (int j = 1; j <= n; ++j) {
     const bool last = j == n;
     b += last ? "set format x '% g'\nset xlabel 't (s)'\n" : "set format x ''\nunset xlabel\n";
@@ -107,12 +107,13 @@ Figure error_figure(const std::vector<std::string>& labels, int n) {
   return {"overlay_error", b};
 }
 
-Figure torque_figure(const std::vector<std::string>& labels, int n) {
+Figure torque_figure(const std::vector<std::string>& labels, int n, const std::string& xrange) {
   std::string b = fmt::format(
       "set multiplot layout {},1 margins 0.12,0.76,0.09,0.92 spacing 0,{} title {} noenhanced "
       "font ',17'\n{}"
-      "set key outside right top Left reverse noenhanced\n",
-      n, n > 3 ? "0.025" : "0.05", quote(fmt::format("torque Q_j of {} runs", labels.size())), small(n));
+      "set key outside right top Left reverse noenhanced\n{}",
+      n, n > 3 ? "0.025" : "0.05", quote(fmt::format("torque Q_j of {} runs", labels.size())), small(n),
+      xrange);
   for (int j = 1; j <= n; ++j) {
     b += parts::x_axis(j - 1, n);
     if (j == 2) b += "unset key\n";  // the legend once, beside joint 1's panel
@@ -157,7 +158,16 @@ std::vector<Figure> prepare_overlay(const std::vector<fs::path>& dirs, const fs:
   if (ec) throw IoError(fmt::format("cannot create {}: {}", out.string(), ec.message()));
   for (size_t k = 0; k < data.size(); ++k) write_file_atomically(out / data_file(k), data[k]);
   const std::vector<std::string> labels = overlay_labels(runs, dirs);
-  return {error_figure(labels, n), torque_figure(labels, n)};
+  // One time axis for all: from the earliest start to the latest end of the runs' data.
+  RunPlot all;
+  for (const RunPlot& r : runs) {
+    if (!r.span) continue;
+    if (!all.span) all.span = r.span;
+    all.span->first = std::min(all.span->first, r.span->first);
+    all.span->second = std::max(all.span->second, r.span->second);
+  }
+  const std::string xrange = parts::time_range(all);
+  return {error_figure(labels, n, xrange), torque_figure(labels, n, xrange)};
 }
 
 }  // namespace sgfpt::plot

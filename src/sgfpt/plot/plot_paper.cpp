@@ -98,7 +98,7 @@ PaperSet prepare_paper(const fs::path& dir) {
   // Fig. 1: the tanh-generated F of the paper, K = 0.5, D = 0.6.
   write_file_atomically(dir / "data" / "fig01_sigmoid.json",
                         "{\"kind\": \"tanh_generated\", \"K\": 0.5, \"D\": 0.6}\n");
-  for (Figure& f : prepare_fixed_point(dir / "data" / "fig01_sigmoid.json", dir, "fig01_fixed_points")) {
+  for (Figure& f : prepare_fixed_point((dir / "data" / "fig01_sigmoid.json").string(), dir, "fig01_fixed_points")) {
     f.body = "# Fig. 1 of the paper\n" + f.body;
     set.figures.push_back(std::move(f));
   }
@@ -112,6 +112,7 @@ PaperSet prepare_paper(const fs::path& dir) {
       downsample_csv(run / "series.csv", dir / "data" / (name + ".csv"), kEvery);
       RunPlot r = run_plot_of(run);
       r.data = "data/" + name + ".csv";
+      r.span = time_span(dir / r.data);
       const bool adaptive = std::string(variant) == "adaptive";
       r.label = name;
       const int n = m.first_figure;
@@ -131,11 +132,11 @@ PaperSet prepare_paper(const fs::path& dir) {
       add(n + 2, accelerations_figure(r, fig(2, "accelerations")), "accelerations (desired, deformed, realized)");
       add(n + 3, tuning_figure(r, fig(3, "tuning")), "tuned parameters and forgetting buffer");
       if (m.first_figure == 2) {  // Fig. 6 sits between the affine and the soft model's figures
-        for (Figure& f : prepare_fuzzy(find_run(dir, "fully_soft_adaptive") / "experiment.json", dir,
-                                       "fig06_fuzzy_sin_cos")) {
+        for (Figure& f : prepare_fuzzy((find_run(dir, "fully_soft_adaptive") / "experiment.json").string(),
+                                       dir, "fig06_fuzzy_sin_cos")) {
           f.body = "# Fig. 6 of the paper\n" + f.body;
-          captions += "| fig06_fuzzy_sin_cos.png | Fig. 6: sin (black), μs (blue), cos (green), "
-                      "μc (red) |\n";
+          captions += "| fig06_fuzzy_sin_cos.png | Fig. 6: sin (black), μs (blue), cos (bluish "
+                      "green, dashed), μc (vermillion) |\n";
           set.figures.push_back(std::move(f));
         }
       }

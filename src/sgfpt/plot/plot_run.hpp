@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <sgfpt/plot/plot_gnuplot.hpp>
@@ -27,7 +28,15 @@ struct RunPlot {
   int parameters = 0;         ///< p: the columns theta1..thetap (slotine_li)
   std::optional<double> phi;  ///< sliding_mode's boundary layer controller.phi, when known
   std::string adaptation;     ///< fpt's controller.adaptation.kind (e.g. "sgfpt"), when known
+  std::string tuner;          ///< fpt's controller.adaptation.tuner.kind, when known
+  /// t of the data's first and last row: the x range of every time-axis figure (gnuplot's
+  /// autoscaling when unknown).
+  std::optional<std::pair<double, double>> span;
 };
+
+/// Whether the tuning figure shows something: fpt with the SGFPT adaptation and the
+/// forgetting-buffer tuner on (elsewhere α stays put or nothing uses it, docs/model.md §4.4).
+bool draws_tuning(const RunPlot& r);
 
 /// The series columns of a law for n joints and p estimated parameters (docs/model.md §15.3);
 /// empty for a law whose columns are unknown.
@@ -35,14 +44,16 @@ std::vector<std::string> series_columns(const std::string& law, int joints, int 
 /// The laws whose series the run figures draw.
 inline constexpr const char* kPlottedLaws[] = {"fpt", "slotine_li", "sliding_mode"};
 
-/// q_j with their nominal curves (top) and the tracking errors e_j = q_j^N - q_j (bottom).
+/// q_j with their nominal curves (top), the tracking errors e_j = q_j^N - q_j in a unit scaled
+/// to them (rad, mrad, µrad, ...; middle) and |e_j| on a log scale (bottom).
 Figure tracking_figure(const RunPlot& r, const std::string& name = "tracking");
 /// |e_j| on a log scale.
 Figure tracking_error_figure(const RunPlot& r, const std::string& name = "tracking_error");
 /// One panel per joint: ddq_des, ddq_def (r_k), ddq_real (f_k) for fpt; ddq_ref, ddq_real for
 /// the baselines.
 Figure accelerations_figure(const RunPlot& r, const std::string& name = "accelerations");
-/// fpt: the tuned alpha_j (top) and the forgetting-buffer content b_j (bottom).
+/// fpt: the tuned alpha_j (top) and the forgetting-buffer content b_j (bottom, (rad/s^2)^2 in
+/// a power of ten scaled to it).
 Figure tuning_figure(const RunPlot& r, const std::string& name = "tuning");
 /// The baselines: the sliding variable s_j (top) and |s_j| on a log scale (bottom), with the
 /// boundary layer ±phi when r.phi is set.

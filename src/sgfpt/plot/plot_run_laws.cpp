@@ -55,9 +55,9 @@ Figure sliding_figure(const RunPlot& r, const std::string& name) {
   }
   if (layer) {
     const std::string phi = number(*r.phi);
-    top += fmt::format(", \\\n  {0} with lines dt 2 lw 1.5 lc rgb '#555555' title '±φ = {0}', \\\n"
-                       "  -{0} with lines dt 2 lw 1.5 lc rgb '#555555' notitle", phi);
-    bottom += fmt::format(", \\\n  {0} with lines dt 2 lw 1.5 lc rgb '#555555' title 'φ = {0}'", phi);
+    top += fmt::format(", \\\n  {0} with lines dt 2 lw 1.5 lc rgb '{1}' title '±φ = {0}', \\\n"
+                       "  -{0} with lines dt 2 lw 1.5 lc rgb '{1}' notitle", phi, kInk);
+    bottom += fmt::format(", \\\n  {0} with lines dt 2 lw 1.5 lc rgb '{1}' title 'φ = {0}'", phi, kInk);
   }
   b += "plot " + top + "\n";
   b += "set format x '% g'\nset xlabel 't (s)'\nset ylabel '|s_j| (rad/s)'\n"
@@ -70,7 +70,7 @@ Figure sliding_figure(const RunPlot& r, const std::string& name) {
 
 Figure parameters_figure(const RunPlot& r, const std::string& name) {
   std::string b = title_line(r.title_prefix + r.label + ": parameter estimates θ̂ (Slotine–Li)");
-  b += "set xlabel 't (s)'\nset ylabel 'θ̂_i'\nset key outside right top Left reverse\n";
+  b += time_range(r) + "set xlabel 't (s)'\nset ylabel 'θ̂_i'\nset key outside right top Left reverse\n";
   b += metrics_marker(r);
   b += "plot ";
   for (int i = 1; i <= r.parameters; ++i)
@@ -135,6 +135,8 @@ RunPlot run_plot_of(const fs::path& dir) {
   if (const auto* phi = at(e, {"controller", "phi"}); phi && phi->is_number()) r.phi = phi->get<double>();
   if (const auto* kind = at(e, {"controller", "adaptation", "kind"}); kind && kind->is_string())
     r.adaptation = *kind;
+  if (const auto* kind = at(e, {"controller", "adaptation", "tuner", "kind"}); kind && kind->is_string())
+    r.tuner = *kind;
 
   const fs::path series = dir / "series.csv";
   if (std::find(std::begin(kPlottedLaws), std::end(kPlottedLaws), r.law) == std::end(kPlottedLaws))
@@ -156,6 +158,7 @@ RunPlot run_plot_of(const fs::path& dir) {
         series.string(), r.law,
         r.joints ? fmt::format(" for {} joint{}", r.joints, r.joints == 1 ? "" : "s") : "",
         r.joints ? joined(expected) : "t,q1,..", joined(h)));
+  r.span = time_span(series);
   return r;
 }
 
@@ -174,8 +177,8 @@ std::vector<Figure> run_figures(const fs::path& dir) {
                                     (dir / "series.csv").string(), why));
   }
   std::vector<Figure> f{tracking_figure(r), tracking_error_figure(r), accelerations_figure(r)};
-  if (r.law == "fpt") f.push_back(tuning_figure(r));
-  else f.push_back(sliding_figure(r));
+  if (draws_tuning(r)) f.push_back(tuning_figure(r));
+  if (r.law != "fpt") f.push_back(sliding_figure(r));
   if (r.law == "slotine_li" && r.parameters > 0) f.push_back(parameters_figure(r));
   return f;
 }

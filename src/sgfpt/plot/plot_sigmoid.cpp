@@ -8,6 +8,7 @@
 #include <sgfpt/fuzzy/fuzzy_approximator.hpp>
 #include <sgfpt/io/descriptor.hpp>
 #include <sgfpt/io/enum_names.hpp>
+#include <sgfpt/io/input_file.hpp>
 #include <sgfpt/io/params_json.hpp>
 #include <sgfpt/io/run_writer.hpp>
 #include <sgfpt/plot/plot.hpp>
@@ -41,13 +42,23 @@ std::string formula(const SigmoidConfig& s) {
   return text;
 }
 
+// A descriptor object from a file or, when `arg` starts with '{', from the text itself (the
+// command line's inline form), validated by the descriptor's rules either way.
+ExperimentConfig fragment(const std::string& arg, std::string_view pointer, std::string_view what,
+                          const std::string& option) {
+  const size_t first = arg.find_first_not_of(" \t\r\n");
+  if (first == std::string::npos || arg[first] != '{')
+    return load_descriptor_fragment(fs::path(arg), pointer, what);
+  const std::string source = option + " (inline JSON)";
+  return load_descriptor_fragment(parse_json_text(arg, source), fs::current_path(), pointer, source);
+}
+
 }  // namespace
 
-std::vector<Figure> prepare_fixed_point(const fs::path& sigmoid_json, const fs::path& out,
-                                        const std::string& name) {
-  const SigmoidConfig s =
-      load_descriptor_fragment(sigmoid_json, "/controller/adaptation/sigmoid", "sigmoid")
-          .controller.adaptation.sigmoid;
+std::vector<Figure> prepare_fixed_point(const std::string& sigmoid, const fs::path& out,
+                                        const std::string& name, const std::string& option) {
+  const SigmoidConfig s = fragment(sigmoid, "/controller/adaptation/sigmoid", "sigmoid", option)
+                              .controller.adaptation.sigmoid;
   const Sigmoid F(s);
   double lo = 0.0, hi = 0.0;
   fixed_point_scan_range(s, lo, hi);
@@ -75,17 +86,39 @@ std::vector<Figure> prepare_fixed_point(const fs::path& sigmoid_json, const fs::
     fp += fmt::format("{},{},{}\n", number(p.x), number(p.slope), p.contractive() ? 1 : 0);
   write_file_atomically(out / (name + "_points.dat"), fp);
 
-  // A page title (the plot is square and narrower than the title).
+  // The drawn ranges (the data keep the wider sampled range): the fixed points with a small
+  // margin, and in y what F and the identity reach there (F clipped where it runs off towards a
+  // pole of its domain).
+  double xa = a, xb = b;
+  if (!points.empty()) {
+    const double m = std::max(0.3, 0.3 * (points.back().x - points.front().x));
+    xa = std::max(a, points.front().x - m);
+    xb = std::min(b, points.back().x + m);
+  }
+  double ya = xa, yb = xb;
+  for (int i = 0; i <= kSamples; ++i) {
+    const double x = a + (b - a) * i / kSamples;
+    bool in_domain = true;
+    const double y = F(x, in_domain);
+    if (x < xa || x > xb || !in_domain || !std::isfinite(y)) continue;
+    ya = std::min(ya, y);
+    yb = std::max(yb, y);
+  }
+  ya = std::max(ya, xa - (xb - xa));
+  yb = std::min(yb, xb + (xb - xa));
+  const double pad = 0.03 * (yb - ya);
+
   std::string body = "set label 10 " + quote("Fixed points of " + formula(s) + " (" +
                                              s.kind + ")") +
                      " at screen 0.5, screen 0.955 center noenhanced font ',17'\n";
   body += "set xlabel 'x (dimensionless)'\nset ylabel 'F(x) (dimensionless)'\n"
-          "set lmargin at screen 0.10\nset rmargin at screen 0.56\nset tmargin at screen 0.90\nset bmargin at screen 0.12\n"
-          "set key at screen 0.58, screen 0.90 top left Left reverse\n";
-  body += fmt::format("set xrange [{0}:{1}]\nset yrange [{0}:{1}]\n", number(a), number(b));
+          "set lmargin at screen 0.09\nset rmargin at screen 0.97\nset tmargin at screen 0.90\nset bmargin at screen 0.12\n"
+          "set key inside bottom right Left reverse opaque box\n";
+  body += fmt::format("set xrange [{}:{}]\nset yrange [{}:{}]\n", number(xa), number(xb),
+                      number(ya - pad), number(yb + pad));
   body += fmt::format("plot {0} using 1:2 with lines lw 2.5 lc rgb '{1}' title 'F(x)', \\\n"
-                      "  {0} using 1:1 with lines dt 2 lc rgb '#777777' title 'identity y = x'",
-                      quote(name + ".dat"), kColors[0]);
+                      "  {0} using 1:1 with lines dt 2 lc rgb '{2}' title 'identity y = x'",
+                      quote(name + ".dat"), kColors[0], kColors[6]);
   for (size_t i = 0; i < points.size(); ++i) {
     const FixedPoint& p = points[i];
     const bool c = p.contractive();
@@ -99,10 +132,9 @@ std::vector<Figure> prepare_fixed_point(const fs::path& sigmoid_json, const fs::
   return {{name, body}};
 }
 
-std::vector<Figure> prepare_fuzzy(const fs::path& model_json, const fs::path& out,
-                                  const std::string& name) {
-  const ModelConfig m =
-      load_descriptor_fragment(model_json, "/controller/model", "model").controller.model;
+std::vector<Figure> prepare_fuzzy(const std::string& model, const fs::path& out,
+                                  const std::string& name, const std::string& option) {
+  const ModelConfig m = fragment(model, "/controller/model", "model", option).controller.model;
   const FuzzyApproximator mus(m.fuzzy_sin, [](double x) { return std::sin(x); });
   const FuzzyApproximator muc(m.fuzzy_cos, [](double x) { return std::cos(x); });
   const double a = std::min(m.fuzzy_sin.range[0], m.fuzzy_cos.range[0]);
@@ -140,14 +172,15 @@ std::vector<Figure> prepare_fuzzy(const fs::path& model_json, const fs::path& ou
           "set key outside right top\nset rmargin at screen 0.74\nset tmargin at screen 0.90\n";
   body += fmt::format("set xrange [{}:{}]\nset yrange [-1.15:1.15]\n", number(a), number(b));
   const std::string d = quote(name + ".dat"), n = quote(name + "_nodes.dat");
+  // Okabe–Ito: each function and its approximation in related hues told apart by shape too.
   body += fmt::format(
-      "plot {0} using 1:2 with lines lw 3 lc rgb 'black' title 'sin(x)', \\\n"
-      "  {0} using 1:3 with lines lw 1.5 lc rgb 'blue' title 'μ_s(x)', \\\n"
-      "  {1} index 0 using 1:2 with points pt 7 ps 1.2 lc rgb 'blue' title 'μ_s rule nodes', \\\n"
-      "  {0} using 1:4 with lines lw 3 lc rgb '#00a000' title 'cos(x)', \\\n"
-      "  {0} using 1:5 with lines lw 1.5 lc rgb 'red' title 'μ_c(x)', \\\n"
-      "  {1} index 1 using 1:2 with points pt 5 ps 1.2 lc rgb 'red' title 'μ_c rule nodes'\n",
-      d, n);
+      "plot {0} using 1:2 with lines lw 3 lc rgb '{2}' title 'sin(x)', \\\n"
+      "  {0} using 1:3 with lines lw 1.5 lc rgb '{3}' title 'μ_s(x)', \\\n"
+      "  {1} index 0 using 1:2 with points pt 7 ps 1.2 lc rgb '{3}' title 'μ_s rule nodes', \\\n"
+      "  {0} using 1:4 with lines lw 3 dt 2 lc rgb '{4}' title 'cos(x)', \\\n"
+      "  {0} using 1:5 with lines lw 1.5 lc rgb '{5}' title 'μ_c(x)', \\\n"
+      "  {1} index 1 using 1:2 with points pt 5 ps 1.2 lc rgb '{5}' title 'μ_c rule nodes'\n",
+      d, n, kColors[6], kColors[0], kColors[2], kColors[1]);
   return {{name, body}};
 }
 

@@ -38,6 +38,7 @@ std::vector<Figure> accuracy_figures(const std::filesystem::path& dir);
 /// being written to `out` (`gnuplot` as for `sgfpt plot --gnuplot`). A figure that cannot be
 /// drawn is not fatal: returns its message (empty when drawn), for accuracy::write_study.
 std::string draw_accuracy_figures(const std::filesystem::path& staged,
-                                  const std::filesystem::path& out, const std::string& gnuplot);
+                                  const std::filesystem::path& out, const std::string& gnuplot,
+                                  const std::vector<std::string>& formats = {"png"});
 
 }  // namespace sgfpt::plot
