@@ -191,9 +191,10 @@ TEST_F(PlotFigures, TrackingHasLogErrorPanelAndScaledUnit) {
   const std::string s = slurp(r / "tracking.gp");
   const size_t end = s.find("set ylabel 'q_j (rad)'");
   ASSERT_NE(end, std::string::npos);
-  std::ofstream(r / "unit.gp") << "set datafile separator ','\n" << s.substr(s.find("emax = 0"), end - s.find("emax = 0"))
+  std::ofstream(r / "unit.gp") << "set datafile separator ','\nset print 'unit.txt'\n"
+                               << s.substr(s.find("emax = 0"), end - s.find("emax = 0"))
                                << "print eunit, ' ', elo, ' ', ehi\n";
-  ASSERT_EQ(sh("cd " + q(r) + " && gnuplot unit.gp 2>unit.txt"), 0);
+  ASSERT_EQ(sh("cd " + q(r) + " && gnuplot unit.gp"), 0);
   std::istringstream out(slurp(r / "unit.txt"));
   std::string unit;
   double lo = 0, hi = 0;
@@ -245,7 +246,7 @@ void expect_formats(const fs::path& dir, const std::string& name) {
   const std::string svg = slurp(dir / (name + ".svg"));
   EXPECT_NE(svg.find("<svg"), std::string::npos) << name;
   std::smatch m;
-  ASSERT_TRUE(std::regex_search(svg, m, std::regex(R"(<svg[^>]*width="([0-9.]+)"[^>]*height="([0-9.]+)\")"))) << name;
+  ASSERT_TRUE(std::regex_search(svg, m, std::regex(R"re(<svg[^>]*viewBox="0 0 ([0-9.]+) ([0-9.]+)")re"))) << name;
   EXPECT_NEAR(std::stod(m[1]) / std::stod(m[2]), 1.5, 1e-3) << name;
   const std::string pdf = slurp(dir / (name + ".pdf"));
   EXPECT_EQ(pdf.substr(0, 4), "%PDF") << name;

@@ -71,7 +71,7 @@ class PlotLaws : public cli_test::ScratchTest {
     fs::create_directories(d);
     controller["law"] = law;
     if (law == "sliding_mode" && !controller.contains("phi")) controller["phi"] = 0.05;
-    if (law == "fpt" && !controller.contains("adaptation")) controller["adaptation"] = {{"kind", "sgfpt"}};
+    if (law == "fpt" && !controller.contains("adaptation")) controller["adaptation"] = {{"kind", "sgfpt"}, {"tuner", {{"kind", "forgetting_buffer"}}}};
     const json e = {{"name", name}, {"duration", 1.0}, {"plant", {{"kind", n == 1 ? "duffing" : "p"}}},
                     {"controller", controller}, {"metrics", {{"from", 0.2}}}};
     std::ofstream(d / "experiment.json") << e.dump(2);

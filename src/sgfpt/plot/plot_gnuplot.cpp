@@ -75,9 +75,8 @@ std::vector<std::string> parse_formats(std::string_view list, std::string_view o
 std::string terminal(int width, int height, std::string_view font, double linewidth) {
   // pdfcairo sizes are in inches; at 72 pt/in its fonts and lines scale as on the PNG canvas.
   return fmt::format(
-      "if (!exists(\"fmt\")) fmt = 'png'\n"
       "if (fmt eq 'svg') {{\n"
-      "  set terminal svg size {0},{1} dynamic enhanced font '{2}' linewidth {3} background '#ffffff'\n"
+      "  set terminal svg size {0},{1} enhanced font '{2}' linewidth {3} background '#ffffff'\n"
       "}} else {{ if (fmt eq 'pdf') {{\n"
       "  set terminal pdfcairo size {4}in,{5}in enhanced font '{2}' linewidth {3}\n"
       "}} else {{\n"

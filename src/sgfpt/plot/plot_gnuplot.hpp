@@ -44,8 +44,8 @@ inline constexpr const char* kFormats[] = {"png", "svg", "pdf"};
 /// order, each at most once. Throws PlotInputError naming `option` and the accepted values.
 std::vector<std::string> parse_formats(std::string_view list, std::string_view option = "--format");
 
-/// The lines that choose the terminal by the script variable `fmt` ('png' unless set with
-/// `-e`) at a canvas of width x height (pixels for PNG and SVG; the same size at 72 points per
+/// The lines that choose the terminal by the script variable `fmt` (which script_text's
+/// preamble sets: 'png' unless set with `-e`) at a canvas of width x height (pixels for PNG and SVG; the same size at 72 points per
 /// inch for PDF, so that all three have one layout) and open `out`.
 std::string terminal(int width, int height, std::string_view font, double linewidth);
 
