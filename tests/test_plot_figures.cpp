@@ -156,6 +156,10 @@ TEST_F(PlotFigures, TimeAxesAreTheDataSpan) {
     EXPECT_DOUBLE_EQ(ranges[0].first, t0);
     EXPECT_DOUBLE_EQ(ranges[0].second, t1);
   }
+  // Its linear error panels in a unit scaled to the errors, as the tracking figure's.
+  const std::string err = slurp(dir_ / "overlay" / "overlay_error.gp");
+  EXPECT_NE(err.find("'t':(escale*column('e1'))"), std::string::npos);
+  EXPECT_NE(err.find("set ylabel sprintf('e_1 (%s)', eunit)"), std::string::npos);
   expect_okabe_ito(r);
   expect_okabe_ito(dir_ / "overlay");
 }

@@ -88,14 +88,24 @@ Figure error_figure(const std::vector<std::string>& labels, int n, const std::st
       // With many rows the log panels show every other decade, so that the labels do not touch.
       if (log) b += fmt::format("set logscale y\nset format y '10^{{%L}}'\nset ytics {}\n", n > 3 ? "100" : "autofreq");
       else b += "unset logscale y\nset format y '% g'\nset ytics autofreq\n";
-      b += fmt::format("set ylabel '{}'\n", log ? fmt::format("|e_{}| (rad)", j) : fmt::format("e_{} (rad)", j));
+      if (!log) {  // the linear panel in a unit scaled to joint j's errors of all runs
+        b += "emax = 0\n";
+        for (size_t k = 0; k < labels.size(); ++k)
+          b += fmt::format("stats [*:*][*:*] {} using (v = abs(column('e{}')), emax = (v > emax ? v : emax), 0) "
+                           "nooutput\n", quote(data_file(k)), j);
+        b += parts::error_unit();
+        b += fmt::format("set ylabel sprintf('e_{} (%s)', eunit)\n", j);
+      } else {
+        b += fmt::format("set ylabel '|e_{}| (rad)'\n", j);
+      }
       // The legend once, in the log panel of joint 1 (its top right is where the errors have
       // decayed); the other panels have none.
       const bool legend = j == 1 && log;
       b += legend ? "set key top right opaque box font ',12' noenhanced\n" : "unset key\n";
       b += "plot ";
       for (size_t k = 0; k < labels.size(); ++k) {
-        const std::string spec = log ? fmt::format("'t':(abs(column('e{}')))", j) : fmt::format("'t':'e{}'", j);
+        const std::string spec = log ? fmt::format("'t':(abs(column('e{}')))", j)
+                                     : fmt::format("'t':(escale*column('e{}'))", j);
         const std::string title = legend ? "title " + quote(labels[k]) : std::string("notitle");
         b += fmt::format("{}{} using {} with lines lw 1.5 lc rgb '{}' {}", k ? ", \\\n  " : "",
                          quote(data_file(k)), spec, parts::colour(int(k) + 1), title);

@@ -51,6 +51,13 @@ std::string x_axis(int row, int rows) {
 
 std::string error_of(int j) { return fmt::format("(column('q{0}_nom')-column('q{0}'))", j); }
 
+std::string error_unit() {
+  // The largest unit that keeps the numbers below 1000 (never tick labels like "0.0004").
+  return "ek = emax > 0 ? floor(log10(emax)/3.0) : 0\n"
+         "ek = ek < -4 ? -4 : (ek > 0 ? 0 : ek)\n"
+         "escale = 10.0**(-3*ek); eunit = word('prad nrad µrad mrad rad', 5 + ek)\n";
+}
+
 std::string error_stats(const RunPlot& r) {
   std::string b = "emax = 0; emin = 1e300\n";
   for (int j = 1; j <= r.joints; ++j)
@@ -58,11 +65,8 @@ std::string error_stats(const RunPlot& r) {
         "stats [*:*][*:*] {} using (v = abs{}, emax = (v > emax ? v : emax), "
         "emin = (v > 0 && v < emin ? v : emin), 0) nooutput\n",
         quote(r.data), error_of(j));
-  // The linear panel in the largest unit that keeps the numbers below 1000 (never "0.0004").
-  b += "ek = emax > 0 ? floor(log10(emax)/3.0) : 0\n"
-       "ek = ek < -4 ? -4 : (ek > 0 ? 0 : ek)\n"
-       "escale = 10.0**(-3*ek); eunit = word('prad nrad µrad mrad rad', 5 + ek)\n"
-       // No log of zero: the smallest positive |e|, at least 1e-12, to its decade.
+  b += error_unit();
+  b += // No log of zero: the smallest positive |e|, at least 1e-12, to its decade.
        "elo = emin < 1e300 ? (emin > 1e-12 ? emin : 1e-12) : 1e-12\n"
        "elo = 10.0**floor(log10(elo))\n"
        "ehi = emax > elo ? 10.0**ceil(log10(emax)) : 10*elo\n"

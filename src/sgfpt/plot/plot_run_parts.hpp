@@ -19,6 +19,8 @@ std::string time_range(const RunPlot& r);
 /// 1000) and the log panel's range [elo:ehi]: from the decade of the smallest positive |e|
 /// (never below 1e-12) to the decade above emax.
 std::string error_stats(const RunPlot& r);
+/// From `emax` (the largest |e| in rad), `escale` and `eunit` as in error_stats.
+std::string error_unit();
 /// The log-scale |e_j| panel (bottom of the tracking figures), after error_stats.
 std::string log_error_panel(const RunPlot& r);
 /// "DATA using SPEC with lines STYLE lc rgb 'COLOR' title 'TITLE'".

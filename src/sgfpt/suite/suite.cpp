@@ -71,7 +71,7 @@ std::string safe_id(const std::string& name) {
 bool is_reserved_run_id(const std::string& id) {
   if (id == "summary.csv" || id == "stats.csv" || id == "compare.csv" || id == "suite.json" || id == "inputs")
     return true;
-  for (const char* ext : {".png", ".gp", ".dat"})  // sgfpt plot's files in a suite directory
+  for (const char* ext : {".png", ".svg", ".pdf", ".gp", ".dat"})  // sgfpt plot's files in a suite directory
     if (id.ends_with(ext)) return true;
   return false;
 }
