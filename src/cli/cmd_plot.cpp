@@ -135,11 +135,12 @@ const Registrar plot_command{{[](CLI::App& app) -> std::function<int()> {
                 "draw the runs DIR... (plants of the same joint count) in one figure of the "
                 "tracking errors and one of the torques, into --out");
   sub->add_option("--fixed-point", o->fixed_point,
-                  "sigmoid object as at /controller/adaptation/sigmoid (or a descriptor): draw "
-                  "F(x), the identity and the fixed points into --out");
+                  "sigmoid object as at /controller/adaptation/sigmoid (or a descriptor), a JSON "
+                  "file or the object itself ('{\"kind\": ...}'): draw F(x), the identity and the "
+                  "fixed points into --out");
   sub->add_option("--fuzzy", o->fuzzy,
-                  "model object as at /controller/model (or a descriptor): draw sin, mu_s, cos, "
-                  "mu_c into --out");
+                  "model object as at /controller/model (or a descriptor), a JSON file or the "
+                  "object itself: draw sin, mu_s, cos, mu_c into --out");
   sub->add_option("--out,-o", o->out, "output directory for --overlay / --fixed-point / --fuzzy");
   sub->add_option("--paper", o->paper,
                   "paper results directory (the six paper runs in DIR/runs/ or DIR/): draw "

@@ -192,7 +192,9 @@ TEST_F(Extension, ASuiteOfTheOneJointPlantHasOneColumnPerJoint) {
 // (exit 2) and nothing is written.
 TEST_F(Extension, RunFiguresOfTheOneJointPlant) {
   if (std::system("command -v gnuplot >/dev/null 2>&1") != 0) GTEST_SKIP() << "gnuplot not installed";
-  ASSERT_EQ(run(oscillator("fpt")).status, 0);
+  json tuned = oscillator("fpt");  // the tuning figure is drawn only with the tuner on
+  tuned["controller"]["adaptation"] = {{"kind", "sgfpt"}, {"tuner", {{"kind", "forgetting_buffer"}}}};
+  ASSERT_EQ(run(tuned).status, 0);
   cli_test::Result r = sgfpt("plot " + cli_test::quoted(dir_ / "out"));
   ASSERT_EQ(r.status, 0) << r.err;
   for (const char* f : {"tracking", "tracking_error", "accelerations", "tuning"}) {
