@@ -1,8 +1,9 @@
 /// @file
 /// Figures drawn by gnuplot (issue 5): each figure is a gnuplot script NAME.gp kept beside its
 /// images (NAME.png; NAME.svg, NAME.pdf on request), reading its data in place by relative
-/// path, so that `cd DIR && gnuplot NAME.gp` redraws it after a user restyles it. This layer writes the scripts and runs gnuplot; what to draw is
-/// decided by plot_run, plot_suite, plot_accuracy, plot_sigmoid and plot_paper.
+/// path, so that `cd DIR && gnuplot NAME.gp` redraws it after a user restyles it. This layer
+/// writes the scripts and runs gnuplot; what to draw is decided by plot_run, plot_suite,
+/// plot_accuracy, plot_sigmoid and plot_paper.
 #pragma once
 
 #include <filesystem>
