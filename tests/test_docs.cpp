@@ -100,7 +100,9 @@ TEST_F(DescriptorDocCli, CliPageNamesEveryCommandAndOption) {
   commands.push_back("fuzzy export");
   int options = 0;
   for (const std::string& c : commands) {
-    if (c != "fuzzy") EXPECT_NE(page.find("## `sgfpt " + c), std::string::npos) << c;
+    if (c != "fuzzy") {
+      EXPECT_NE(page.find("## `sgfpt " + c), std::string::npos) << c;
+    }
     const cli_test::Result help = sgfpt(c + " --help");
     ASSERT_EQ(help.status, 0) << c;
     for (std::sregex_iterator it(help.out.begin(), help.out.end(), option), end; it != end; ++it) {
