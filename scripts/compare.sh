@@ -27,8 +27,10 @@ keep() {  # keep SRC DEST: copy beside, rename into place
 # 1. The textbook case.
 "$sgfpt" run experiments/baselines/two_link_arm_slotine_li.json --out "$tmp/textbook" >/dev/null || true
 "$sgfpt" plot "$tmp/textbook" --quiet
+"$sgfpt" report "$tmp/textbook" --quiet
+keep "$tmp/textbook/report.html" results/baselines/two_link_arm_slotine_li/report.html
 $py -c 'import json, sys; s = json.load(open(sys.argv[1])); s.pop("wall_time_s"); print(json.dumps(s, indent=2, sort_keys=True))' \
-  "$tmp/textbook/summary.json" > "$tmp/textbook_summary.json"  # without the wall time
+  "$tmp/textbook/summary.json" > "$tmp/textbook_summary.json"  # without the wall time, with the provenance
 keep "$tmp/textbook_summary.json" results/baselines/two_link_arm_slotine_li/summary.json
 for f in tracking.png tracking_error.png sliding.png parameters.png; do
   keep "$tmp/textbook/$f" "results/baselines/two_link_arm_slotine_li/$f"
@@ -59,7 +61,9 @@ $py scripts/compare_study.py select "$tmp/pendulum_tuning" "$tmp/arm_tuning"
 for p in pendulum arm; do
   "$sgfpt" suite "experiments/compare/$p.suite.json" --out "$tmp/$p" --quiet || true
   "$sgfpt" compare "$tmp/$p" --baseline fpt_sgfpt_tuner >/dev/null
-  for f in stats.csv compare.csv compare.png distributions.png; do
+  "$sgfpt" report "$tmp/$p" --quiet
+  for f in stats.csv stats.provenance.json compare.csv compare.provenance.json compare.png \
+           distributions.png report.html; do
     [ -f "$tmp/$p/$f" ] && keep "$tmp/$p/$f" "results/compare/$p/$f"
   done
   "$sgfpt" plot "$tmp/$p/nominal_fpt_none" "$tmp/$p/nominal_fpt_sgfpt_tuner" \

@@ -48,5 +48,12 @@ for p in pendulum arm; do
   (cd "$tmp/report/$p" && for g in *.gp; do gnuplot "$g"; done)
   for f in "$tmp/report/$p"/*.{csv,dat,gp,png}; do keep "$f" "$out/$p/$(basename "$f")"; done
 done
+# Each suite's provenance. No report.html: with a figure set per block (110 figures for a noise
+# suite) they weigh 1–6 MB each; README.md and tables.md are these suites' report.
+for p in pendulum arm; do
+  for k in delay saturation noise; do
+    keep "$tmp/$p/$k/stats.provenance.json" "$out/$p/${k}_stats.provenance.json"
+  done
+done
 for f in README.md tables.md; do keep "$tmp/report/$f" "$out/$f"; done
 echo "robustness_loops.sh: experiments/robustness/ and $out/ rebuilt" >&2

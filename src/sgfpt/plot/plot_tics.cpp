@@ -13,7 +13,9 @@ namespace sgfpt::plot {
 
 std::string log_tics(double lo, double hi) {
   const int k0 = int(std::floor(std::log10(lo) + 1e-9)), k1 = int(std::floor(std::log10(hi) + 1e-9));
-  const std::vector<std::vector<int>> choices = {{1}, {1, 2, 5}, {1, 2, 3, 5, 7}, {1, 2, 3, 4, 5, 6, 7, 8, 9}};
+  // The sparsest set that gives three ticks: the panels of a compare figure are ~300 px wide, and
+  // seven m×10^k labels there overlap.
+  const std::vector<std::vector<int>> choices = {{1}, {1, 3}, {1, 2, 5}, {1, 2, 3, 5, 7}, {1, 2, 3, 4, 5, 6, 7, 8, 9}};
   std::vector<std::pair<double, int>> tics;  // value, exponent
   const int every = k1 - k0 > 8 ? 2 : 1;     // many decades: every second one
   for (const std::vector<int>& ms : choices) {
@@ -24,7 +26,7 @@ std::string log_tics(double lo, double hi) {
         const double v = k >= 0 ? m * std::pow(10.0, k) : m / std::pow(10.0, -k);  // 0.3, not 0.30000000000000004
         if (v >= lo * (1 - 1e-9) && v <= hi * (1 + 1e-9)) tics.push_back({v, k});
       }
-    if (tics.size() >= 4) break;
+    if (tics.size() >= 3) break;
   }
   bool plain = true;
   for (const auto& [v, k] : tics) plain = plain && v >= 1e-3 * (1 - 1e-9) && v < 1e4;

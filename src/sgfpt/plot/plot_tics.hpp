@@ -7,9 +7,9 @@
 
 namespace sgfpt::plot {
 
-/// "('label' value, ...)" for a log axis over [lo, hi] (0 < lo <= hi): 1, 2, 5 or more values per
-/// decade, as many as make at least four ticks in range (one per decade, or per second decade,
-/// when that already makes four). Labels are plain numbers when every tick is in [0.001, 10000),
+/// "('label' value, ...)" for a log axis over [lo, hi] (0 < lo <= hi): the sparsest of 1; 1, 3;
+/// 1, 2, 5; 1, 2, 3, 5, 7 or 1…9 per decade that makes at least three ticks in range (one per
+/// decade, or per second decade over more than eight decades). Labels are plain numbers when every tick is in [0.001, 10000),
 /// else m×10^{k} in gnuplot's enhanced text.
 std::string log_tics(double lo, double hi);
 

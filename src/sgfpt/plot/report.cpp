@@ -120,8 +120,7 @@ ReportResult write_report(const fs::path& given, const std::string& gnuplot) {
   doc.title = c.title;
   doc.intro = c.intro;
   doc.intro.push_back(fmt::format("Report written by sgfpt {} (sgfpt report).", io::version()));
-  doc.sections.push_back({"tables", "Tables", std::move(c.tables)});
-
+  // Figures first: what a reader takes in at a glance; the tables (long for a suite) after them.
   DocSection figures{"figures", "Figures", {}};
   const std::string why = draw_figures_if_none(dir, gnuplot);
   if (!why.empty()) {
@@ -132,6 +131,7 @@ ReportResult write_report(const fs::path& given, const std::string& gnuplot) {
   for (const std::string& p : pngs) figures.items.push_back(DocItem::figure(p));
   if (pngs.empty() && figures.items.empty()) figures.items.push_back(DocItem::paragraph("No figures."));
   doc.sections.push_back(std::move(figures));
+  doc.sections.push_back({"tables", "Tables", std::move(c.tables)});
 
   DocSection descriptor{"descriptor", "Resolved descriptor", {}};
   if (fs::is_regular_file(dir / c.descriptor, ec))

@@ -224,6 +224,11 @@ std::string render_html(const Doc& doc, const fs::path& dir) {
   out += kStyle;
   out += "<body>\n<main>\n<h1>" + html_escape(doc.title) + "</h1>\n";
   for (const std::string& p : doc.intro) out += "<p class=\"intro\">" + html_escape(p) + "</p>\n";
+  out += "<nav>";  // the sections at a glance, before the long tables
+  for (size_t i = 0; i < doc.sections.size(); ++i)
+    out += std::string(i ? " · " : "") + "<a href=\"#" + html_escape(doc.sections[i].id) + "\">" +
+           html_escape(doc.sections[i].title) + "</a>";
+  out += "</nav>\n";
   for (const DocSection& s : doc.sections) {
     out += "<section id=\"" + html_escape(s.id) + "\">\n<h2>" + html_escape(s.title) + "</h2>\n";
     for (const DocItem& i : s.items) {
