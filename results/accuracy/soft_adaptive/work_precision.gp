@@ -1,7 +1,15 @@
 # work_precision.png, drawn by `sgfpt plot`. Restyle freely and redraw with `gnuplot work_precision.gp`
-# in this directory (the data are read by relative path).
-if (!exists("out")) out = 'work_precision.png'
-set terminal pngcairo size 1200,800 enhanced font 'Sans,16' linewidth 2
+# in this directory (the data are read by relative path); `gnuplot -e "fmt='svg'" work_precision.gp`
+# or fmt='pdf' draws work_precision.svg or work_precision.pdf.
+if (!exists("fmt")) fmt = 'png'
+if (!exists("out")) out = 'work_precision'.'.'.fmt
+if (fmt eq 'svg') {
+  set terminal svg size 1200,800 enhanced font 'Sans,16' linewidth 2 background '#ffffff'
+} else { if (fmt eq 'pdf') {
+  set terminal pdfcairo size 16.666666666666668in,11.11111111111111in enhanced font 'Sans,16' linewidth 2
+} else {
+  set terminal pngcairo size 1200,800 enhanced font 'Sans,16' linewidth 2
+} }
 set output out
 set encoding utf8
 set datafile separator ','
@@ -14,26 +22,35 @@ set format y '10^{%L}'
 set ylabel 'max_k ||q_k - q_{ref,k}||_∞ (rad)'
 unset key
 set tmargin at screen 0.91
-set bmargin at screen 0.43
+set bmargin at screen 0.21000000000000002
+set label 1 'reference accuracy (closed_loop): 1.6e-05' at graph 0.02, first 1.645473648737017e-05 offset 0,0.6 font ',11' tc rgb '#000000' noenhanced
+set label 2 'reference accuracy (open_loop): 7.0e-12' at graph 0.02, first 6.974837374329468e-12 offset 0,0.6 font ',11' tc rgb '#000000' noenhanced
 set xlabel 'right-hand-side evaluations'
 set lmargin at screen 0.11
 set rmargin at screen 0.97
+set label 3 'order 1' at 40000000, 8.148686278234078e-07 offset 0.5,-0.3 font ',12' tc rgb '#000000'
+set label 4 'order 4' at 1462579.629015714, 7.123107659268159e-12 offset 0.5,-0.3 font ',12' tc rgb '#000000'
 plot 'work_precision.dat' index 0 using 2:3 with linespoints pt 4 ps 1.5 dt 1 lc rgb '#0072b2' title 'euler (closed_loop)' noenhanced, \
-  'work_precision.dat' index 1 using 2:3 with linespoints pt 5 ps 1.5 dt 2 lc rgb '#0072b2' title 'euler (open_loop)' noenhanced, \
+  'work_precision.dat' index 1 using 2:3 with linespoints pt 5 ps 1.5 dt 4 lc rgb '#0072b2' title 'euler (open_loop)' noenhanced, \
   'work_precision.dat' index 2 using 2:3 with linespoints pt 6 ps 1.5 dt 1 lc rgb '#d55e00' title 'semi_implicit_euler (closed_loop)' noenhanced, \
-  'work_precision.dat' index 3 using 2:3 with linespoints pt 7 ps 1.5 dt 2 lc rgb '#d55e00' title 'semi_implicit_euler (open_loop)' noenhanced, \
+  'work_precision.dat' index 3 using 2:3 with linespoints pt 7 ps 1.5 dt 4 lc rgb '#d55e00' title 'semi_implicit_euler (open_loop)' noenhanced, \
   'work_precision.dat' index 4 using 2:3 with linespoints pt 8 ps 1.5 dt 1 lc rgb '#009e73' title 'rk4 (closed_loop)' noenhanced, \
-  'work_precision.dat' index 5 using 2:3 with linespoints pt 9 ps 1.5 dt 2 lc rgb '#009e73' title 'rk4 (open_loop)' noenhanced, \
+  'work_precision.dat' index 5 using 2:3 with linespoints pt 9 ps 1.5 dt 4 lc rgb '#009e73' title 'rk4 (open_loop)' noenhanced, \
   'work_precision.dat' index 6 using 2:3 with linespoints pt 10 ps 1.5 dt 1 lc rgb '#cc79a7' title 'cvode_adams (closed_loop)' noenhanced, \
-  'work_precision.dat' index 7 using 2:3 with linespoints pt 11 ps 1.5 dt 2 lc rgb '#cc79a7' title 'cvode_adams (open_loop)' noenhanced, \
+  'work_precision.dat' index 7 using 2:3 with linespoints pt 11 ps 1.5 dt 4 lc rgb '#cc79a7' title 'cvode_adams (open_loop)' noenhanced, \
   'work_precision.dat' index 8 using 2:3 with linespoints pt 12 ps 1.5 dt 1 lc rgb '#e69f00' title 'cvode_bdf (closed_loop)' noenhanced, \
-  'work_precision.dat' index 9 using 2:3 with linespoints pt 13 ps 1.5 dt 2 lc rgb '#e69f00' title 'cvode_bdf (open_loop)' noenhanced, \
+  'work_precision.dat' index 9 using 2:3 with linespoints pt 13 ps 1.5 dt 4 lc rgb '#e69f00' title 'cvode_bdf (open_loop)' noenhanced, \
   'work_precision.dat' index 10 using 2:3 with linespoints pt 4 ps 1.5 dt 1 lc rgb '#56b4e9' title 'arkode_dormand_prince_7_4_5 (closed_loop)' noenhanced, \
-  'work_precision.dat' index 11 using 2:3 with linespoints pt 5 ps 1.5 dt 2 lc rgb '#56b4e9' title 'arkode_dormand_prince_7_4_5 (open_loop)' noenhanced
+  'work_precision.dat' index 11 using 2:3 with linespoints pt 5 ps 1.5 dt 4 lc rgb '#56b4e9' title 'arkode_dormand_prince_7_4_5 (open_loop)' noenhanced, \
+  'work_precision.dat' index 12 using 2:3 with lines dt 2 lw 1.5 lc rgb '#000000' notitle, \
+  'work_precision.dat' index 13 using 2:3 with lines dt 2 lw 1.5 lc rgb '#000000' notitle, \
+  1.645473648737017e-05 with lines dt 3 lw 1.5 lc rgb '#000000' notitle, \
+  6.974837374329468e-12 with lines dt 3 lw 1.5 lc rgb '#000000' notitle
+unset label
 set lmargin at screen 0.02
 set rmargin at screen 0.98
-set tmargin at screen 0.31
-set bmargin at screen 0.01
+set tmargin at screen 0.11
+set bmargin at screen 0.005
 unset border
 unset tics
 unset xlabel
@@ -42,18 +59,14 @@ unset grid
 unset logscale
 set xrange [0:1]
 set yrange [0:1]
-set key center center horizontal maxcols 2 Left reverse font ',13'
-plot NaN with linespoints pt 4 ps 1.5 dt 1 lc rgb '#0072b2' title 'euler (closed_loop)' noenhanced, \
-  NaN with linespoints pt 5 ps 1.5 dt 2 lc rgb '#0072b2' title 'euler (open_loop)' noenhanced, \
-  NaN with linespoints pt 6 ps 1.5 dt 1 lc rgb '#d55e00' title 'semi_implicit_euler (closed_loop)' noenhanced, \
-  NaN with linespoints pt 7 ps 1.5 dt 2 lc rgb '#d55e00' title 'semi_implicit_euler (open_loop)' noenhanced, \
-  NaN with linespoints pt 8 ps 1.5 dt 1 lc rgb '#009e73' title 'rk4 (closed_loop)' noenhanced, \
-  NaN with linespoints pt 9 ps 1.5 dt 2 lc rgb '#009e73' title 'rk4 (open_loop)' noenhanced, \
-  NaN with linespoints pt 10 ps 1.5 dt 1 lc rgb '#cc79a7' title 'cvode_adams (closed_loop)' noenhanced, \
-  NaN with linespoints pt 11 ps 1.5 dt 2 lc rgb '#cc79a7' title 'cvode_adams (open_loop)' noenhanced, \
-  NaN with linespoints pt 12 ps 1.5 dt 1 lc rgb '#e69f00' title 'cvode_bdf (closed_loop)' noenhanced, \
-  NaN with linespoints pt 13 ps 1.5 dt 2 lc rgb '#e69f00' title 'cvode_bdf (open_loop)' noenhanced, \
-  NaN with linespoints pt 4 ps 1.5 dt 1 lc rgb '#56b4e9' title 'arkode_dormand_prince_7_4_5 (closed_loop)' noenhanced, \
-  NaN with linespoints pt 5 ps 1.5 dt 2 lc rgb '#56b4e9' title 'arkode_dormand_prince_7_4_5 (open_loop)' noenhanced
+set key center center horizontal maxcols 4 Left reverse font ',12' samplen 3
+plot NaN with linespoints pt 4 ps 1.5 lc rgb '#0072b2' title 'euler' noenhanced, \
+  NaN with linespoints pt 6 ps 1.5 lc rgb '#d55e00' title 'semi_implicit_euler' noenhanced, \
+  NaN with linespoints pt 8 ps 1.5 lc rgb '#009e73' title 'rk4' noenhanced, \
+  NaN with linespoints pt 10 ps 1.5 lc rgb '#cc79a7' title 'cvode_adams' noenhanced, \
+  NaN with linespoints pt 12 ps 1.5 lc rgb '#e69f00' title 'cvode_bdf' noenhanced, \
+  NaN with linespoints pt 4 ps 1.5 lc rgb '#56b4e9' title 'arkode_dormand_prince_7_4_5' noenhanced, \
+  NaN with lines dt 1 lc rgb '#000000' title 'closed_loop' noenhanced, \
+  NaN with lines dt 4 lc rgb '#000000' title 'open_loop' noenhanced
 unset multiplot
 unset output
