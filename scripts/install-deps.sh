@@ -7,6 +7,8 @@ packages=(
   libeigen3-dev nlohmann-json3-dev libcli11-dev libfmt-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libsundials-dev libfuzzylite-dev zlib1g-dev
+  # tests/test_fuzzy_conformance.cpp: fuzzylite's examples and their datasets (/usr/share/doc/fuzzylite/examples)
+  fuzzylite
   # Monte Carlo designs (src/sgfpt/suite/suite.cpp): Boost.Math's inverse normal CDF, Boost.Random's Sobol sequence; header-only
   libboost-dev
   libopenmpi-dev openmpi-bin

@@ -7,9 +7,12 @@
 
 #include <filesystem>
 #include <memory>
+#include <string>
+#include <vector>
 
 #include <sgfpt/config.hpp>
 #include <sgfpt/fuzzy/fuzzy_system.hpp>
+#include <sgfpt/fuzzy_io/fuzzy_eval.hpp>
 #include <sgfpt/fuzzy_io/fuzzy_file.hpp>
 
 namespace sgfpt::io {
@@ -19,6 +22,18 @@ namespace sgfpt::io {
 /// unreadable file, an extension other than .fll/.fis, and everything fuzzy_system_from_text
 /// refuses.
 std::shared_ptr<const FuzzySystem> load_fuzzy_system(const std::filesystem::path& file);
+
+/// A fuzzy file's text and format, read and checked as load_fuzzy_system reads it (`sgfpt fuzzy
+/// eval` builds its evaluators from this).
+struct FuzzyFileText {
+  std::string text;
+  fuzzy_io::FuzzyFormat format;
+};
+FuzzyFileText read_fuzzy_file(const std::filesystem::path& file);
+
+/// A fuzzylite dataset (.fld), read bounded; throws FuzzyFileError (a gzipped file: decompress
+/// it first).
+std::vector<fuzzy_io::DatasetRow> read_fuzzy_dataset(const std::filesystem::path& file);
 
 /// The model of MODEL.json: a whole descriptor (its /controller/model) or a /controller/model
 /// object alone (fuzzy files relative to MODEL.json's directory). Throws DescriptorError, with

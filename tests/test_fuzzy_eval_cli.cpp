@@ -1,0 +1,145 @@
+// Issue 21: `sgfpt fuzzy eval` end to end — its CSV, --fld against fuzzylite's dataset, the
+// forced paths, and exit 2 with a message for bad input.
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include <sgfpt/fuzzy_io/fuzzy_file.hpp>
+#include <sgfpt/io/model_files.hpp>
+
+namespace {
+
+namespace fs = std::filesystem;
+using namespace sgfpt;
+
+const fs::path kSource = SGFPT_SOURCE_DIR;
+const fs::path kExamples = "/usr/share/doc/fuzzylite/examples";
+
+std::string slurp(const fs::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+std::vector<std::vector<std::string>> csv_rows(const std::string& text) {
+  std::vector<std::vector<std::string>> rows;
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);) {
+    std::vector<std::string> cells;
+    std::istringstream cs(line);
+    for (std::string c; std::getline(cs, c, ',');) cells.push_back(c);
+    rows.push_back(cells);
+  }
+  return rows;
+}
+
+class FuzzyEvalCli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("sgfpt_fuzzy_eval_" + std::to_string(::getpid()) + "_" +
+            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  int sgfpt(const std::string& args) const {
+    const std::string command = std::string("'") + SGFPT_EXE + "' " + args + " > '" +
+                                (dir_ / "stdout.txt").string() + "' 2> '" +
+                                (dir_ / "stderr.txt").string() + "'";
+    const int raw = std::system(command.c_str());
+    return WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+  }
+  std::string out() const { return slurp(dir_ / "stdout.txt"); }
+  std::string err() const { return slurp(dir_ / "stderr.txt"); }
+  fs::path dir_;
+};
+
+// --at and --grid print x,y with y the descriptor's evaluator's value, read back exactly.
+TEST_F(FuzzyEvalCli, AtAndGridPrintTheDescriptorsValues) {
+  const fs::path file = kSource / "experiments/fuzzy/mu_s.fll";
+  const auto system = io::load_fuzzy_system(file);
+  ASSERT_TRUE(system->compiled);
+  ASSERT_EQ(sgfpt("fuzzy eval '" + file.string() + "' --at -1.25 0 0.1 3"), 0) << err();
+  auto rows = csv_rows(out());
+  ASSERT_EQ(rows.size(), 5u);
+  EXPECT_EQ(rows[0], (std::vector<std::string>{"x", "y"}));
+  const double xs[] = {-1.25, 0, 0.1, 3};
+  for (int i = 0; i < 4; ++i) {
+    ASSERT_EQ(rows[i + 1].size(), 2u);
+    EXPECT_EQ(std::stod(rows[i + 1][0]), xs[i]);
+    EXPECT_EQ(std::stod(rows[i + 1][1]), (*system->compiled)(xs[i])) << "x = " << xs[i];
+  }
+  ASSERT_EQ(sgfpt("fuzzy eval '" + file.string() + "' --grid -2 2 5 --engine fuzzylite"), 0) << err();
+  rows = csv_rows(out());
+  ASSERT_EQ(rows.size(), 6u);
+  EXPECT_EQ(rows[1][0], "-2");
+  EXPECT_EQ(rows[3][0], "0");
+  EXPECT_EQ(rows[5][0], "2");
+}
+
+// --fld: x,y,expected,difference, with y within the conformance tolerance of the dataset and NaN
+// where fuzzylite's dataset has NaN (no rule fires at Ambient 0 in SimpleDimmer).
+TEST_F(FuzzyEvalCli, FldComparesWithFuzzylitesDataset) {
+  if (!fs::is_directory(kExamples)) GTEST_SKIP() << kExamples << " is absent (Debian's fuzzylite package)";
+  for (const std::string engine : {"", " --engine fuzzylite", " --engine compiled"}) {
+    const fs::path base = kExamples / "takagi-sugeno/SimpleDimmer";
+    ASSERT_EQ(sgfpt("fuzzy eval '" + base.string() + ".fll' --fld '" + base.string() + ".fld'" + engine), 0) << err();
+    const auto rows = csv_rows(out());
+    ASSERT_EQ(rows.size(), 1025u) << engine;
+    EXPECT_EQ(rows[0], (std::vector<std::string>{"x", "y", "expected", "difference"}));
+    EXPECT_EQ(rows[1][1], "nan");
+    EXPECT_EQ(rows[1][2], "nan");
+    for (std::size_t i = 2; i < rows.size(); ++i) {
+      const double y = std::stod(rows[i][1]), expected = std::stod(rows[i][2]);
+      if (std::isnan(expected)) {  // no rule fires in either: agreement, difference 0
+        EXPECT_EQ(rows[i][1], "nan") << engine << " row " << i;
+        EXPECT_EQ(rows[i][3], "0") << engine << " row " << i;
+        continue;
+      }
+      EXPECT_LE(std::abs(y - expected), 1e-9 + 1e-8 * std::abs(expected)) << engine << " row " << i;
+      EXPECT_EQ(std::stod(rows[i][3]), y - expected);
+    }
+  }
+}
+
+// Bad input: exit 2, a message naming what is wrong, nothing on stdout.
+TEST_F(FuzzyEvalCli, BadInputExitsTwo) {
+  const fs::path good = kSource / "experiments/fuzzy/mu_s.fll";
+  std::ofstream(dir_ / "two.fll") << "Engine: e\nInputVariable: a\n  range: 0 1\nInputVariable: b\n  range: 0 1\n"
+                                     "OutputVariable: y\n  range: 0 1\n";
+  EXPECT_EQ(sgfpt("fuzzy eval '" + (dir_ / "two.fll").string() + "' --at 0"), 2);
+  EXPECT_NE(err().find("exactly one input and one output"), std::string::npos) << err();
+  EXPECT_EQ(out(), "");
+  EXPECT_EQ(sgfpt("fuzzy eval '" + good.string() + "'"), 2);
+  EXPECT_NE(err().find("--at"), std::string::npos) << err();
+  EXPECT_EQ(sgfpt("fuzzy eval '" + good.string() + "' --grid 1 0 5"), 2);
+  EXPECT_NE(err().find("--grid"), std::string::npos) << err();
+  std::ofstream(dir_ / "bad.fld") << "x y\n0.5 oops\n";
+  EXPECT_EQ(sgfpt("fuzzy eval '" + good.string() + "' --fld '" + (dir_ / "bad.fld").string() + "'"), 2);
+  EXPECT_NE(err().find("bad.fld:2"), std::string::npos) << err();
+  EXPECT_EQ(out(), "");
+  EXPECT_EQ(sgfpt("fuzzy eval '" + good.string() + "' --fld '" + (dir_ / "missing.fld").string() + "'"), 2);
+  EXPECT_NE(err().find("missing.fld"), std::string::npos) << err();
+  // A Mamdani system has no compiled evaluator: forcing one says why.
+  std::ofstream(dir_ / "m.fll") << "Engine: m\nInputVariable: x\n  range: 0 1\n  term: a Triangle 0 0.5 1\n"
+                                   "OutputVariable: y\n  range: 0 1\n  defuzzifier: Centroid 100\n"
+                                   "  default: nan\n  aggregation: Maximum\n  term: b Triangle 0 0.5 1\n"
+                                   "RuleBlock: r\n  implication: Minimum\n  activation: General\n"
+                                   "  rule: if x is a then y is b\n";
+  EXPECT_EQ(sgfpt("fuzzy eval '" + (dir_ / "m.fll").string() + "' --at 0.5"), 0) << err();
+  EXPECT_EQ(sgfpt("fuzzy eval '" + (dir_ / "m.fll").string() + "' --at 0.5 --engine compiled"), 2);
+  EXPECT_NE(err().find("does not compile"), std::string::npos) << err();
+}
+
+}  // namespace
