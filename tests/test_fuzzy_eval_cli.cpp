@@ -3,6 +3,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -140,6 +141,45 @@ TEST_F(FuzzyEvalCli, BadInputExitsTwo) {
   EXPECT_EQ(sgfpt("fuzzy eval '" + (dir_ / "m.fll").string() + "' --at 0.5"), 0) << err();
   EXPECT_EQ(sgfpt("fuzzy eval '" + (dir_ / "m.fll").string() + "' --at 0.5 --engine compiled"), 2);
   EXPECT_NE(err().find("does not compile"), std::string::npos) << err();
+}
+
+// `sgfpt plot --fuzzy FILE.fll`: a data column per input set (its membership in [0, 1]) and the
+// curve y(x) as the descriptor's evaluator computes it, drawn in two panels; a bad file exits 2
+// and creates nothing.
+TEST_F(FuzzyEvalCli, PlotDrawsTheSetsAndTheCurve) {
+  const fs::path file = kSource / "experiments/fuzzy/mu_c.fis";
+  const auto system = io::load_fuzzy_system(file);
+  const fs::path out = dir_ / "plot";
+  ASSERT_EQ(sgfpt("plot --fuzzy '" + file.string() + "' --out '" + out.string() + "'"), 0) << err();
+  EXPECT_TRUE(fs::exists(out / "fuzzy.png"));
+  const std::string gp = slurp(out / "fuzzy.gp");
+  EXPECT_NE(gp.find("set multiplot layout 2,1"), std::string::npos);
+  EXPECT_NE(gp.find("unset multiplot"), std::string::npos);
+  const std::string data = slurp(out / "fuzzy.dat");
+  const auto rows = csv_rows(data);
+  ASSERT_GT(rows.size(), 100u);
+  ASSERT_GE(rows[0].size(), 4u) << "x, y and the sets";
+  EXPECT_EQ(rows[0][0], "# x");
+  const std::string fis = slurp(file);  // [Input1] comes first: its NumMFs is the first
+  const std::size_t terms = std::stoul(fis.substr(fis.find("NumMFs=") + 7));
+  EXPECT_EQ(rows[0].size(), 2 + terms) << "one column per input set of " << file;
+  double lo = 1, hi = 0;
+  for (std::size_t i = 1; i < rows.size(); ++i) {
+    ASSERT_EQ(rows[i].size(), rows[0].size()) << "row " << i;
+    const double x = std::stod(rows[i][0]);
+    EXPECT_EQ(std::stod(rows[i][1]), (*system->compiled)(x)) << "x = " << x;
+    for (std::size_t c = 2; c < rows[i].size(); ++c) {
+      lo = std::min(lo, std::stod(rows[i][c]));
+      hi = std::max(hi, std::stod(rows[i][c]));
+    }
+  }
+  EXPECT_GE(lo, 0.0);
+  EXPECT_LE(hi, 1.0);
+  EXPECT_GT(hi, 0.99) << "a set reaches its peak on the grid";
+  std::ofstream(dir_ / "bad.fll") << "Engine: e\nInputVariable: x\n  range: 1 0\nOutputVariable: y\n  range: 0 1\n";
+  EXPECT_EQ(sgfpt("plot --fuzzy '" + (dir_ / "bad.fll").string() + "' --out '" + (dir_ / "bad").string() + "'"), 2);
+  EXPECT_NE(err().find("bad.fll"), std::string::npos) << err();
+  EXPECT_FALSE(fs::exists(dir_ / "bad"));
 }
 
 }  // namespace

@@ -140,7 +140,7 @@ const Registrar plot_command{{[](CLI::App& app) -> std::function<int()> {
                   "fixed points into --out");
   sub->add_option("--fuzzy", o->fuzzy,
                   "model object as at /controller/model (or a descriptor), a JSON file or the "
-                  "object itself: draw sin, mu_s, cos, mu_c into --out");
+                  "object itself: draw sin, mu_s, cos, mu_c into --out; or a .fll/.fis file: its input sets and input-output curve");
   sub->add_option("--out,-o", o->out, "output directory for --overlay / --fixed-point / --fuzzy");
   sub->add_option("--paper", o->paper,
                   "paper results directory (the six paper runs in DIR/runs/ or DIR/): draw "

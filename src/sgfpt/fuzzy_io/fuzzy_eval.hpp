@@ -15,11 +15,16 @@
 namespace sgfpt::fuzzy_io {
 
 /// Which evaluator: the one a descriptor would use, or one forced.
-enum class EvalPath { automatic, compiled, fuzzylite };
+enum class EvalPath {
+  automatic,  ///< the descriptor's: compiled where the file compiles, else the Engine
+  compiled,   ///< sgfpt's TakagiSugenoSystem
+  fuzzylite   ///< fuzzylite's Engine
+};
 
 /// One row of a dataset: its first two columns (input, output).
 struct DatasetRow {
-  double x, y;
+  double x;  ///< the input (first column)
+  double y;  ///< fuzzylite's output (second column; NaN where no rule fired)
 };
 
 /// The text of a fuzzylite dataset (.fld; io::read_fuzzy_dataset reads one): a header line of

@@ -26,8 +26,8 @@ std::shared_ptr<const FuzzySystem> load_fuzzy_system(const std::filesystem::path
 /// A fuzzy file's text and format, read and checked as load_fuzzy_system reads it (`sgfpt fuzzy
 /// eval` builds its evaluators from this).
 struct FuzzyFileText {
-  std::string text;
-  fuzzy_io::FuzzyFormat format;
+  std::string text;              ///< the file's content
+  fuzzy_io::FuzzyFormat format;  ///< by its extension
 };
 FuzzyFileText read_fuzzy_file(const std::filesystem::path& file);
 

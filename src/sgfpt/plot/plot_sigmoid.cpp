@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include <sgfpt/fuzzy/fuzzy_approximator.hpp>
+#include <sgfpt/fuzzy_io/fuzzy_file.hpp>
 #include <sgfpt/io/descriptor.hpp>
 #include <sgfpt/io/enum_names.hpp>
 #include <sgfpt/io/input_file.hpp>
@@ -134,6 +135,7 @@ std::vector<Figure> prepare_fixed_point(const std::string& sigmoid, const fs::pa
 
 std::vector<Figure> prepare_fuzzy(const std::string& model, const fs::path& out,
                                   const std::string& name, const std::string& option) {
+  if (fuzzy_io::fuzzy_format_of(model)) return prepare_fuzzy_file(model, out, name);  // a .fll/.fis
   const ModelConfig m = fragment(model, "/controller/model", "model", option).controller.model;
   const FuzzyApproximator mus(m.fuzzy_sin, [](double x) { return std::sin(x); });
   const FuzzyApproximator muc(m.fuzzy_cos, [](double x) { return std::cos(x); });
