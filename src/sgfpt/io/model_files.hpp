@@ -23,12 +23,13 @@ namespace sgfpt::io {
 /// refuses.
 std::shared_ptr<const FuzzySystem> load_fuzzy_system(const std::filesystem::path& file);
 
-/// A fuzzy file's text and format, read and checked as load_fuzzy_system reads it (`sgfpt fuzzy
-/// eval` builds its evaluators from this).
+/// A fuzzy file's text and format.
 struct FuzzyFileText {
   std::string text;              ///< the file's content
   fuzzy_io::FuzzyFormat format;  ///< by its extension
 };
+/// The file read and checked as load_fuzzy_system reads it (`sgfpt fuzzy eval` builds its
+/// evaluators from this); throws FuzzyFileError likewise.
 FuzzyFileText read_fuzzy_file(const std::filesystem::path& file);
 
 /// A fuzzylite dataset (.fld), read bounded; throws FuzzyFileError (a gzipped file: decompress

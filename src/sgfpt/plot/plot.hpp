@@ -31,14 +31,15 @@ std::vector<Figure> prepare_fixed_point(const std::string& sigmoid,
 
 /// sin, mu_s, cos, mu_c of a model object (as at /controller/model; a path or inline JSON text
 /// as for prepare_fixed_point) into OUT/fuzzy.{dat,gp,png}.
-/// A .fll/.fis file given to prepare_fuzzy (by its extension) goes here instead: its input
-/// sets and input–output curve into OUT/fuzzy.{dat,gp,png}; PlotInputError for a bad file.
-std::vector<Figure> prepare_fuzzy_file(const std::string& file, const std::filesystem::path& out,
-                                       const std::string& name = "fuzzy");
 std::vector<Figure> prepare_fuzzy(const std::string& model,
                                   const std::filesystem::path& out,
                                   const std::string& name = "fuzzy",
                                   const std::string& option = "--fuzzy");
+
+/// A .fll/.fis file given to prepare_fuzzy (by its extension) goes here instead: its input
+/// sets and input–output curve into OUT/fuzzy.{dat,gp,png}; PlotInputError for a bad file.
+std::vector<Figure> prepare_fuzzy_file(const std::string& file, const std::filesystem::path& out,
+                                       const std::string& name = "fuzzy");
 
 /// Writes the scripts of `figures` into DIR and, unless gnuplot is missing, draws each in every
 /// one of `formats` (kFormats). Throws GnuplotMissing (after writing the scripts), IoError.
