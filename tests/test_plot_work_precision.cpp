@@ -88,12 +88,9 @@ TEST(WorkPrecision, FloorSlopeGuidesAndCompactLegend) {
   // The legend: integrators and modes once each (4 entries), in a strip of <= 15 % of the height.
   const size_t legend = gp.find("unset label\n");
   ASSERT_NE(legend, std::string::npos);
-  const std::smatch m = [&] {
-    std::smatch x;
-    const std::string tail = gp.substr(legend);
-    std::regex_search(tail, x, std::regex("set tmargin at screen ([0-9.]+)"));
-    return x;
-  }();
+  const std::string tail = gp.substr(legend);  // outlives m: a smatch points into the string it searched
+  std::smatch m;
+  std::regex_search(tail, m, std::regex("set tmargin at screen ([0-9.]+)"));
   ASSERT_EQ(m.size(), 2u);
   EXPECT_LE(std::stod(m[1]), 0.15);
   const std::string key = gp.substr(legend);
