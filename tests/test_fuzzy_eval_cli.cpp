@@ -14,6 +14,7 @@
 
 #include <gtest/gtest.h>
 
+#include "cli_test_util.hpp"
 #include <sgfpt/fuzzy_io/fuzzy_file.hpp>
 #include <sgfpt/io/model_files.hpp>
 
@@ -44,26 +45,16 @@ std::vector<std::vector<std::string>> csv_rows(const std::string& text) {
   return rows;
 }
 
-class FuzzyEvalCli : public ::testing::Test {
+// The shared scratch fixture; the last command's output kept for out() and err().
+class FuzzyEvalCli : public cli_test::ScratchTest {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("sgfpt_fuzzy_eval_" + std::to_string(::getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
+  int sgfpt(const std::string& args) {
+    last_ = ScratchTest::sgfpt(args);
+    return last_.status;
   }
-  void TearDown() override { fs::remove_all(dir_); }
-  int sgfpt(const std::string& args) const {
-    const std::string command = std::string("'") + SGFPT_EXE + "' " + args + " > '" +
-                                (dir_ / "stdout.txt").string() + "' 2> '" +
-                                (dir_ / "stderr.txt").string() + "'";
-    const int raw = std::system(command.c_str());
-    return WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-  }
-  std::string out() const { return slurp(dir_ / "stdout.txt"); }
-  std::string err() const { return slurp(dir_ / "stderr.txt"); }
-  fs::path dir_;
+  std::string out() const { return last_.out; }
+  std::string err() const { return last_.err; }
+  cli_test::Result last_;
 };
 
 // --at and --grid print x,y with y the descriptor's evaluator's value, read back exactly.
