@@ -4,6 +4,8 @@ set -euo pipefail
 
 packages=(
   cmake g++ make pkg-config
+  # the presets' generator (CMakePresets.json): objects of the tests compile while the libraries link
+  ninja-build
   libeigen3-dev nlohmann-json3-dev libcli11-dev libfmt-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libsundials-dev libfuzzylite-dev zlib1g-dev

@@ -59,16 +59,18 @@ function(sgfpt_test_libraries file out)
   set(${out} ${libs} PARENT_SCOPE)
 endfunction()
 
-# The tests' own code at -O1 in Release: the libraries under test keep -O3, and the test files
-# (GoogleTest and nlohmann-json initialiser lists) compile a third faster. The arithmetic is the
-# same at every level (no -ffast-math, no FMA contraction under -std=c++20).
-# SGFPT_TEST_CXX_FLAGS (the asan preset: -O0) comes last and wins: there the libraries keep -O1
-# and the test files, which mostly check and spawn, compile 2.3x faster (58 s -> 25 s of CPU for
-# test_descriptor.cpp under ASan + UBSan), which is most of that tree's build time.
+# The tests' own code at -O0 in Release: the libraries under test keep -O3, the test files
+# (GoogleTest and nlohmann-json initialiser lists), which mostly check and spawn, compile 1.6x
+# faster than at -O1 (test_descriptor.cpp: 17 -> 10.5 s of CPU) and ctest takes 36 s instead of
+# 33. The arithmetic is the same at every level (no -ffast-math, no FMA contraction in C++20).
+# SGFPT_TEST_CXX_FLAGS comes last and wins. The asan preset's "-O0 -fno-sanitize=undefined":
+# the libraries and the executable keep -O1 with ASan + UBSan, the test files get ASan only at
+# -O0 (test_descriptor.cpp: 58 s of CPU at -O1 with both, 20 s at -O0 with both, 13 s at -O0
+# with ASan alone), which is most of that tree's build time.
 set(SGFPT_TEST_CXX_FLAGS "" CACHE STRING "Extra flags of the test files only (after the build type's)")
 separate_arguments(sgfpt_test_flags UNIX_COMMAND "${SGFPT_TEST_CXX_FLAGS}")
 add_library(sgfpt_test_options INTERFACE)
-target_compile_options(sgfpt_test_options INTERFACE $<$<CONFIG:Release>:-O1> ${sgfpt_test_flags})
+target_compile_options(sgfpt_test_options INTERFACE $<$<CONFIG:Release>:-O0> ${sgfpt_test_flags})
 
 # One executable per unit; each is registered test by test with ctest.
 function(sgfpt_test name)

@@ -113,6 +113,14 @@ std::string grid_suite(const std::string& name, double duration, int runs) {
          R"(, "parameters": {"/kinematics/lambda": [)" + values + "]}}}";
 }
 
+// A grid over /duration run one after the other (-j 1): the short first run completes at once,
+// the 600 s second one (~0.25 s in Release, ~10 s under ASan) is still running when the test
+// signals, and the short rest keep the resume cheap.
+std::string staggered_suite(const std::string& name) {
+  return R"({"name": ")" + name + R"(", "grid": {"name": "g", "base": )" + descriptor(0.05, 1000) +
+         R"(, "parameters": {"/duration": [0.05, 600, 0.06, 0.07]}}})";
+}
+
 pid_t dead_pid() {
   const pid_t p = ::fork();
   if (p == 0) ::_exit(0);
@@ -269,7 +277,7 @@ TEST_F(DataSafety, SigtermStopsAnAccuracyStudy) {
 }
 
 TEST_F(DataSafety, SigintStopsASuiteThatResumeCompletes) {
-  write_text(dir() / "slow.suite.json", grid_suite("slow", 1500.0, 4));
+  write_text(dir() / "slow.suite.json", staggered_suite("slow"));
   Child c(suite_args(dir() / "out", "slow.suite.json"), dir());
   ASSERT_TRUE(eventually([&] { return has_complete_run(dir() / "out"); }));
   ::kill(c.pid, SIGINT);
@@ -287,7 +295,7 @@ TEST_F(DataSafety, SigintStopsASuiteThatResumeCompletes) {
 TEST_F(DataSafety, ForcedSuiteKilledMidwayKeepsTheOldSuiteWhole) {
   ASSERT_EQ(sh(suite_args(dir() / "out"), dir()).code, 0);
   const std::string before = read_text(dir() / "out" / "summary.csv");
-  write_text(dir() / "slow.suite.json", grid_suite("slow", 1500.0, 4));
+  write_text(dir() / "slow.suite.json", staggered_suite("slow"));
   {
     Child c(suite_args(dir() / "out", "slow.suite.json") + " --force", dir());
     // The new suite is built beside the old one: wait for its first complete run there.
