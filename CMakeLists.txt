@@ -18,6 +18,29 @@ option(SGFPT_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(SGFPT_FUZZ "Build only the libFuzzer targets of fuzz/ (clang; preset fuzz)" OFF)
 option(SGFPT_MPI "Spread suites over MPI ranks (OpenMPI)" OFF)
 
+# The Python package (python/, docs/python.md): AUTO builds it when pybind11 is found. Debian's
+# /usr/bin/python3 (where NumPy and pandas are) unless another Python_EXECUTABLE is given.
+set(SGFPT_PYTHON AUTO CACHE STRING "Build the Python package: ON, OFF or AUTO (when pybind11 is found)")
+set(SGFPT_WITH_PYTHON OFF)
+if(SGFPT_PYTHON AND NOT SGFPT_FUZZ)
+  if(NOT DEFINED Python_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "The Python the package is built for")
+  endif()
+  set(PYBIND11_FINDPYTHON ON)
+  if(SGFPT_PYTHON STREQUAL "AUTO")
+    find_package(pybind11 2.10 CONFIG QUIET)
+  else()
+    find_package(pybind11 2.10 CONFIG REQUIRED)
+  endif()
+  set(SGFPT_WITH_PYTHON ${pybind11_FOUND})
+endif()
+if(SGFPT_WITH_PYTHON)
+  # The static libraries go into the extension module too. -fPIC changes no arithmetic; without
+  # semantic interposition GCC inlines as it does without -fPIC.
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+  add_compile_options(-fno-semantic-interposition)
+endif()
+
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3.11 REQUIRED)
 find_package(CLI11 REQUIRED)
@@ -75,6 +98,10 @@ add_custom_target(descriptor-doc
   DEPENDS sgfpt
   COMMENT "Writing docs/descriptor.md"
   VERBATIM)
+
+if(SGFPT_WITH_PYTHON)
+  add_subdirectory(python)
+endif()
 
 add_subdirectory(docs)  # target docs, the API reference; after the fuzz preset returns, which stays unchanged
 

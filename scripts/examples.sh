@@ -28,6 +28,7 @@ fi
 # -O1: the examples only have to build and run, and the CI's budget is tight (2 cores).
 for dir in examples/*/; do
   name=$(basename "$dir")
+  [ -f "$dir/CMakeLists.txt" ] || continue  # examples/python: below, against the installed package
   echo "-- example $name" >&2
   cmake -S "$dir" -B "$tmp/build/$name" -DCMAKE_PREFIX_PATH="$prefix" \
         -DCMAKE_BUILD_TYPE=Release "-DCMAKE_CXX_FLAGS_RELEASE=-O1 -DNDEBUG" \
@@ -67,3 +68,23 @@ export PKG_CONFIG_PATH="$prefix/lib/pkgconfig"
 g++ -std=c++20 -O1 examples/row_sink/main.cpp -o "$tmp/row_sink_pc" \
     $(pkg-config --cflags --libs sgfpt)
 "$tmp/row_sink_pc" examples/row_sink/affine_adaptive.json
+
+# The Python package, installed under the prefix (docs/python.md), imported from there only.
+if [ -d "$build/python/sgfpt" ]; then  # built (pybind11 found): it must install and run
+  echo "-- example python (the installed package)" >&2
+  [ -f "$prefix/lib/python3/dist-packages/sgfpt/__init__.py" ] || { echo "examples.sh: cmake --install put no Python package in $prefix/lib/python3/dist-packages/sgfpt" >&2; exit 1; }
+  export PYTHONPATH="$prefix/lib/python3/dist-packages" MPLBACKEND=Agg PYTHONDONTWRITEBYTECODE=1
+  where=$(/usr/bin/python3 -c "import sgfpt; print(sgfpt.__file__)")
+  case "$where" in
+    "$prefix"/*) ;;
+    *) echo "examples.sh: import sgfpt found $where, not the install in $prefix" >&2; exit 1 ;;
+  esac
+  status=$(/usr/bin/python3 -c "import sgfpt; print(sgfpt.run('experiments/paper/fully_soft_adaptive.json').summary['status'])")
+  [ "$status" = "ok" ] || { echo "examples.sh: the installed package's paper run says '$status'" >&2; exit 1; }
+  for script in examples/python/*.py; do
+    /usr/bin/python3 "$script" "$tmp/run/python"
+  done
+  for f in fully_soft_adaptive.png laws.png; do
+    [ -s "$tmp/run/python/$f" ] || { echo "examples.sh: examples/python wrote no $f" >&2; exit 1; }
+  done
+fi

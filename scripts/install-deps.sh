@@ -17,6 +17,8 @@ packages=(
   gnuplot-nox
   # tests/test_stats.cpp: scipy.stats.wilcoxon is the oracle of the signed-rank test
   python3-scipy
+  # python/ (docs/python.md): the extension module for Debian's python3, its tests and example
+  pybind11-dev python3-dev python3-numpy python3-pandas python3-pytest python3-matplotlib
   # scripts/docs.sh: the API reference (docs/Doxyfile.in; HAVE_DOT=NO, so no graphviz)
   doxygen
   # scripts/fuzz.sh: clang and libFuzzer, OpenMP for clang, llvm-symbolizer for stack traces

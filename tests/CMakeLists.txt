@@ -70,7 +70,26 @@ endfunction()
 set(SGFPT_TEST_CXX_FLAGS "" CACHE STRING "Extra flags of the test files only (after the build type's)")
 separate_arguments(sgfpt_test_flags UNIX_COMMAND "${SGFPT_TEST_CXX_FLAGS}")
 add_library(sgfpt_test_options INTERFACE)
-target_compile_options(sgfpt_test_options INTERFACE $<$<CONFIG:Release>:-O0> ${sgfpt_test_flags})
+target_compile_options(sgfpt_test_options INTERFACE $<$<CONFIG:Release>:-O0> ${sgfpt_test_flags} -Winvalid-pch)
+
+# One precompiled header for every test file: GoogleTest, nlohmann-json and the standard headers
+# are a third of a test file's compile time (test_descriptor.cpp at -O0: 12.6 -> 8.1 s of CPU).
+# Its flags are the test files' (REUSE_FROM needs them equal); a test's extra -D of a macro the
+# header does not use keeps it valid (fmt is left out: FMT_SHARED differs between tests), and
+# -Winvalid-pch says so should one ever not be.
+# Its host is an executable, as the tests are: with position-independent code on (the Python
+# module), executables compile with -fPIE and libraries with -fPIC, and GCC would refuse it.
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/test_pch.cpp "int main() { return 0; }  // hosts the tests' precompiled header\n")
+add_executable(sgfpt_test_pch ${CMAKE_CURRENT_BINARY_DIR}/test_pch.cpp)
+target_link_libraries(sgfpt_test_pch PRIVATE GTest::gtest nlohmann_json::nlohmann_json sgfpt_warnings
+                                             sgfpt_test_options)
+target_compile_definitions(sgfpt_test_pch PRIVATE
+  SGFPT_EXE="$<TARGET_FILE:sgfpt>"
+  SGFPT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_precompile_headers(sgfpt_test_pch PRIVATE
+  <gtest/gtest.h> <nlohmann/json.hpp>
+  <algorithm> <cmath> <cstdlib> <filesystem> <fstream> <functional> <map> <memory> <optional>
+  <regex> <set> <sstream> <string> <vector>)
 
 # One executable per unit; each is registered test by test with ctest.
 function(sgfpt_test name)
@@ -82,6 +101,7 @@ function(sgfpt_test name)
     SGFPT_EXE="$<TARGET_FILE:sgfpt>"
     SGFPT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   add_dependencies(${name} sgfpt)
+  target_precompile_headers(${name} REUSE_FROM sgfpt_test_pch)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 endfunction()
 
@@ -127,4 +147,27 @@ endforeach()
 # malloc/free pair).
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   set_source_files_properties(test_allocations.cpp PROPERTIES COMPILE_OPTIONS -Wno-mismatched-new-delete)
+endif()
+
+# The Python package's tests (python/tests, pytest; docs/python.md), one ctest test per file,
+# against the build tree's package and executable. Bytecode and pytest's cache stay out of the
+# source tree; each file's temporary directories are below build/…/python/pytest/<file>.
+if(TARGET sgfpt_python)
+  execute_process(COMMAND ${Python_EXECUTABLE} -c "import pytest, numpy, pandas, scipy"
+                  RESULT_VARIABLE sgfpt_pytest_missing OUTPUT_QUIET ERROR_QUIET)
+  if(sgfpt_pytest_missing)
+    message(WARNING "${Python_EXECUTABLE} lacks pytest, NumPy, pandas or SciPy: the Python tests are not registered (scripts/install-deps.sh installs them)")
+  else()
+    file(MAKE_DIRECTORY ${PROJECT_BINARY_DIR}/python/pytest)  # pytest makes only the last level
+    file(GLOB SGFPT_PYTEST_FILES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/python/tests/test_*.py)
+    foreach(file IN LISTS SGFPT_PYTEST_FILES)
+      get_filename_component(name ${file} NAME_WE)
+      add_test(NAME python.${name}
+               COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider
+                       --basetemp=${PROJECT_BINARY_DIR}/python/pytest/${name} ${file}
+               WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}/python/tests)
+      set_tests_properties(python.${name} PROPERTIES TIMEOUT 300 ENVIRONMENT
+        "PYTHONPATH=${PROJECT_BINARY_DIR}/python;PYTHONDONTWRITEBYTECODE=1;SGFPT_EXE=$<TARGET_FILE:sgfpt>;SGFPT_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+    endforeach()
+  endif()
 endif()

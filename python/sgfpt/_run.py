@@ -1,0 +1,102 @@
+"""One experiment: sgfpt.run, sgfpt.validate, sgfpt.load_run and their Run."""
+
+import json
+import os
+
+import numpy as np
+import pandas as pd
+
+from . import _sgfpt as _core
+from ._source import source as _source
+
+
+class Run:
+    """The results of one experiment, as ``sgfpt run`` writes them into a directory.
+
+    Attributes
+    ----------
+    series : pandas.DataFrame
+        series.csv: exactly its columns (``t`` first, then the plant's and the law's columns,
+        docs/model.md §10) and the same doubles, bit for bit, one row per output cycle.
+    summary : dict
+        summary.json: ``status`` (``"ok"`` or why the run stopped), ``t_end``, the metrics, the
+        final state, the provenance.
+    experiment : dict
+        experiment.json: the resolved descriptor, every default filled in; running it again
+        gives the same run.
+    """
+
+    def __init__(self, series, summary, experiment, *, _texts=None, _inputs=()):
+        self.series = series
+        self.summary = summary
+        self.experiment = experiment
+        self._texts = _texts  # (summary.json, experiment.json) as the core wrote them
+        self._inputs = list(_inputs)
+
+    def __repr__(self):
+        return (f"<sgfpt.Run {self.experiment.get('name', '?')!r}: {self.summary.get('status')}, "
+                f"{len(self.series)} rows x {len(self.series.columns)} columns>")
+
+    def to_dir(self, path, force=False):
+        """Writes series.csv, summary.json and experiment.json into the directory ``path`` as
+        ``sgfpt run --out path`` would: built beside it under a temporary name and renamed, so
+        ``path`` holds the old run or the new one, whole.
+
+        ``path`` must not exist, unless ``force`` is true and it is a run directory sgfpt
+        wrote (anything else raises OutputRefused and nothing is written). Returns ``path``.
+        """
+        summary, experiment = self._texts or (json.dumps(self.summary, indent=2) + "\n",
+                                              json.dumps(self.experiment, indent=2) + "\n")
+        values = np.ascontiguousarray(self.series.to_numpy(dtype=np.float64))
+        _core.write_run(os.fspath(path), bool(force), [str(c) for c in self.series.columns],
+                        values, summary, experiment, self._inputs)
+        return path
+
+
+def validate(descriptor, *, work_limit=True):
+    """Validates an experiment descriptor and returns it resolved (a dict with every default
+    filled in: what experiment.json holds).
+
+    ``descriptor`` is a dict, a path or JSON text. Raises DescriptorError, whose ``errors``
+    list every problem as ``(pointer, message)``; nothing is run. ``work_limit=False`` lifts
+    the bound on a run's work (``--no-work-limit``).
+    """
+    return json.loads(_core.validate(_source(descriptor, "descriptor"), bool(work_limit)))
+
+
+def run(descriptor, *, every=None, work_limit=True):
+    """Runs one experiment in process and returns its Run (series, summary, experiment).
+
+    ``descriptor`` is a dict, a path or JSON text (see the package's help). ``every``, when
+    given, replaces the descriptor's ``/output/every`` (a series row every this many control
+    cycles). The GIL is released while the simulation runs; Ctrl-C stops it at the next
+    control cycle and raises KeyboardInterrupt. A run that fails numerically is not an
+    exception: its ``summary["status"]`` says why (``"diverged"``, …) and the series ends there.
+
+    Raises DescriptorError for an invalid descriptor (nothing is run).
+
+    >>> r = sgfpt.run("experiments/paper/fully_soft_adaptive.json")
+    >>> r.summary["status"], r.series["q1"].iloc[-1]
+    """
+    if every is not None and (isinstance(every, bool) or not isinstance(every, int)):
+        raise TypeError(f"every must be an int, not {type(every).__name__}")
+    header, values, summary, experiment, inputs = _core.run(
+        _source(descriptor, "descriptor"), every, bool(work_limit))
+    series = pd.DataFrame(values, columns=header, copy=False)
+    return Run(series, json.loads(summary), json.loads(experiment), _texts=(summary, experiment),
+               _inputs=inputs)
+
+
+def _read_text(path):
+    with open(path, encoding="utf-8") as f:
+        return f.read()
+
+
+def load_run(path):
+    """Reads a run directory that ``sgfpt run`` (or a suite) wrote: its Run, with the series'
+    doubles exactly as written (shortest round-trip text, parsed exactly)."""
+    path = os.fspath(path)
+    series = pd.read_csv(os.path.join(path, "series.csv"), float_precision="round_trip",
+                         dtype=np.float64)
+    summary, experiment = (_read_text(os.path.join(path, f)) for f in ("summary.json", "experiment.json"))
+    return Run(series, json.loads(summary), json.loads(experiment), _texts=(summary, experiment))

@@ -1,0 +1,47 @@
+"""How a descriptor given from Python reaches the C++ core: a path, or JSON text."""
+
+import json
+import math
+import os
+
+from . import _sgfpt as _core
+from ._errors import DescriptorError
+
+
+def _finite(value, pointer=""):
+    """The JSON pointer of the first NaN or infinity in ``value``, or None (JSON has neither)."""
+    if isinstance(value, float) and not math.isfinite(value):
+        return pointer
+    if isinstance(value, dict):
+        for k, v in value.items():
+            p = _finite(v, pointer + "/" + str(k).replace("~", "~0").replace("/", "~1"))
+            if p is not None:
+                return p
+    if isinstance(value, (list, tuple)):
+        for i, v in enumerate(value):
+            p = _finite(v, f"{pointer}/{i}")
+            if p is not None:
+                return p
+    return None
+
+
+def source(obj, what):
+    """``obj`` (a dict, a path or JSON text) as the core's Source; ``what`` names it."""
+    if isinstance(obj, dict):
+        bad = _finite(obj)
+        if bad is not None:
+            raise DescriptorError(f"{bad or '(root)'}: expected a finite number (JSON has no NaN or infinity)",
+                                  [(bad, "expected a finite number (JSON has no NaN or infinity)")])
+        try:
+            text = json.dumps(obj, allow_nan=False)
+        except (TypeError, ValueError) as e:
+            raise DescriptorError(f"(root): the {what} is not representable as JSON: {e}",
+                                  [("", f"the {what} is not representable as JSON: {e}")]) from None
+        return _core.Source(False, text)
+    if isinstance(obj, os.PathLike):
+        return _core.Source(True, os.fspath(obj))
+    if isinstance(obj, str):
+        if obj.lstrip().startswith("{"):
+            return _core.Source(False, obj)
+        return _core.Source(True, obj)
+    raise TypeError(f"the {what} must be a dict, a path or JSON text, not {type(obj).__name__}")

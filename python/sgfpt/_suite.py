@@ -1,0 +1,135 @@
+"""Suites and accuracy studies: sgfpt.run_suite, run_accuracy, load_suite, load_accuracy."""
+
+import json
+import os
+import warnings
+
+import numpy as np
+import pandas as pd
+
+from . import _sgfpt as _core
+from ._source import source as _source
+
+# summary.csv's columns that are not numbers (docs/suites.md).
+_TEXT = ("run", "block", "status")
+_COUNTS = ("sample", "integrator_steps", "rhs_evaluations")
+_NA = ["", "nan", "-nan", "NaN"]
+
+
+def run_suite(suite, out, *, jobs=None, resume=False, force=False, progress=True,
+              max_runs=None, work_limit=True):
+    """Runs every experiment of a suite (a list, grid or Monte Carlo) into the directory ``out``,
+    as ``sgfpt suite`` does, and returns its summary (load_suite(out)).
+
+    ``suite`` is a dict, a path or JSON text; every run is validated before any is run
+    (DescriptorError). ``jobs``: simulations at once (None: every core). ``resume``: complete a
+    suite that was stopped in ``out``; ``force``: replace the suite in ``out`` (built beside
+    it, swapped in when complete). ``progress``: a line per finished run on the process's
+    stderr. ``max_runs`` refuses larger suites (default 1e6).
+
+    The GIL is released while the suite runs, so other Python threads go on. Ctrl-C stops it
+    after the runs in flight have stopped and raises KeyboardInterrupt; the runs completed
+    stay in ``out`` and ``resume=True`` completes the suite. Runs that fail numerically are
+    rows with their status (not exceptions). Raises OutputRefused / UsageError for a wrong
+    use of ``out`` (nothing written).
+    """
+    if resume and force:
+        raise ValueError("resume and force exclude each other")
+    if jobs is not None and (isinstance(jobs, bool) or not isinstance(jobs, int) or jobs < 1):
+        raise ValueError(f"jobs must be a positive int or None (every core), got {jobs!r}")
+    if max_runs is None:
+        max_runs = _core.default_max_runs()
+    _core.run_suite(_source(suite, "suite"), os.fspath(out), jobs or 0, bool(resume), bool(force),
+                    not progress, int(max_runs), bool(work_limit))
+    return load_suite(out)
+
+
+def _numeric(column):
+    """A column of values as numbers when every present value is one, else as written."""
+    present = column.dropna()
+    converted = pd.to_numeric(present, errors="coerce")
+    if converted.notna().all():
+        return pd.to_numeric(column, errors="coerce")
+    return column
+
+
+def load_suite(path):
+    """Reads a suite directory's summary.csv as a DataFrame: one row per run, in run order.
+
+    Columns: ``run`` (the run id, str), ``block`` (category), ``sample`` (Int64, <NA> outside
+    Monte Carlo blocks), ``status`` (category: ``ok`` or why a run stopped), the varied
+    parameters named by their JSON pointers (numbers when every value is one), the per-joint
+    metrics ``<metric>_<joint>`` (float64, NaN for a run without metrics), ``integrator_steps``
+    and ``rhs_evaluations`` (Int64) and ``wall_time_s``. The doubles are exactly those written.
+    """
+    file = os.path.join(os.fspath(path), "summary.csv")
+    with open(file, encoding="utf-8") as f:
+        header = f.readline().rstrip("\n").split(",")
+    text = {c: str for c in header if c in _TEXT or c.startswith("/")}
+    frame = pd.read_csv(file, dtype=text, keep_default_na=False,
+                        na_values={c: _NA for c in header if c not in _TEXT},
+                        float_precision="round_trip")
+    for c in frame.columns:
+        if c in ("block", "status"):
+            frame[c] = frame[c].astype("category")
+        elif c in _COUNTS:
+            frame[c] = frame[c].astype("Int64")
+        elif c.startswith("/"):
+            frame[c] = _numeric(frame[c].replace("", np.nan))
+        elif c not in _TEXT:
+            frame[c] = frame[c].astype(np.float64)
+    frame.attrs["path"] = os.fspath(path)
+    return frame
+
+
+class Accuracy:
+    """An accuracy study's results (docs/model.md §12), as ``sgfpt accuracy`` writes them.
+
+    Attributes: ``accuracy`` (accuracy.csv: one row per candidate setting and mode, the error
+    against the reference and the work), ``orders`` (orders.csv: the fitted order of each
+    fixed-step candidate per mode), ``failures`` (failures.csv: the candidate runs that
+    failed), ``reference`` (reference.json: the reference and its self-convergence), ``study``
+    (study.json: the resolved study), ``path``.
+    """
+
+    def __init__(self, path):
+        self.path = os.fspath(path)
+        read = lambda name: pd.read_csv(os.path.join(self.path, name), float_precision="round_trip",
+                                        keep_default_na=False, na_values=_NA)
+        self.accuracy = read("accuracy.csv")
+        self.orders = read("orders.csv")
+        self.failures = read("failures.csv")
+        for name in ("reference", "study"):
+            with open(os.path.join(self.path, name + ".json"), encoding="utf-8") as f:
+                setattr(self, name, json.load(f))
+
+    def __repr__(self):
+        return f"<sgfpt.Accuracy {self.study.get('name', '?')!r}: {len(self.accuracy)} rows>"
+
+
+def load_accuracy(path):
+    """Reads an accuracy-study directory (accuracy.csv, orders.csv, failures.csv,
+    reference.json, study.json) as an Accuracy."""
+    return Accuracy(path)
+
+
+def run_accuracy(study, out, *, force=False, progress=True, figures=True, timings=True,
+                 formats=("png",), gnuplot="", work_limit=True):
+    """Runs an accuracy study (candidate integrators against a tight CVODE reference, closed
+    and open loop) into the directory ``out``, as ``sgfpt accuracy`` does, and returns its
+    Accuracy.
+
+    ``study`` is a dict, a path or JSON text. ``figures``: draw work_precision in ``formats``
+    (png, svg, pdf) with gnuplot (a figure that cannot be drawn is a warning). ``timings=False``
+    leaves wall times out (``--no-timings``). Warnings about the reference are issued with
+    :mod:`warnings`. Ctrl-C stops it (KeyboardInterrupt; nothing is written). Raises
+    ReferenceFailed when the reference run fails, DescriptorError for an invalid study.
+    """
+    if isinstance(formats, str):
+        formats = [formats]
+    found = _core.run_accuracy(_source(study, "accuracy study"), os.fspath(out), bool(force),
+                               not progress, bool(figures), bool(timings), bool(work_limit),
+                               os.fspath(gnuplot), ",".join(formats))
+    for w in found:
+        warnings.warn(w, RuntimeWarning, stacklevel=2)
+    return load_accuracy(out)

@@ -1,0 +1,122 @@
+// sgfpt.run, sgfpt.validate and Run.to_dir: one experiment in process, its series in memory.
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include <fmt/format.h>
+#include <pybind11/numpy.h>
+#include <pybind11/stl.h>
+
+#include "py_common.hpp"
+#include <sgfpt/io/descriptor.hpp>
+#include <sgfpt/io/interrupt.hpp>
+#include <sgfpt/io/output_dir.hpp>
+#include <sgfpt/io/resolved.hpp>
+#include <sgfpt/io/run_writer.hpp>
+#include <sgfpt/io/work_limit.hpp>
+#include <sgfpt/simulation.hpp>
+
+namespace sgfpt::python {
+namespace {
+namespace fs = std::filesystem;
+
+// The descriptor read the way `sgfpt run` reads it (load_descriptor), `every` set at
+// /output/every before validation so that a bad value is reported there.
+ExperimentConfig load(const Source& s, std::optional<long> every) {
+  nlohmann::json j = s.json("descriptor");
+  if (every && j.is_object() && (!j.contains("output") || j["output"].is_object()))
+    j["output"]["every"] = *every;
+  return io::parse_descriptor(j, s.is_path ? fs::path(s.text).parent_path() : fs::current_path());
+}
+
+// Every row of the run, row-major: t and then the header's other columns.
+class Collector final : public RowSink {
+ public:
+  Collector(std::size_t columns, long rows_hint) : columns_(columns) {
+    data_.reserve(columns * static_cast<std::size_t>(std::clamp(rows_hint, 1L, 1L << 16)));
+  }
+  void row(const Row& r) override {
+    data_.push_back(r.t);
+    data_.insert(data_.end(), r.values.begin(), r.values.end());
+  }
+  std::vector<double> take() { return std::move(data_); }
+
+ private:
+  std::size_t columns_;
+  std::vector<double> data_;
+};
+
+// A (rows x columns) float64 array owning `v`'s memory.
+py::array_t<double> matrix(std::vector<double>&& v, std::size_t columns) {
+  auto* owned = new std::vector<double>(std::move(v));
+  py::capsule free_it(owned, [](void* p) { delete static_cast<std::vector<double>*>(p); });
+  const auto rows = static_cast<py::ssize_t>(columns ? owned->size() / columns : 0);
+  const auto cols = static_cast<py::ssize_t>(columns);
+  return py::array_t<double>({rows, cols}, {cols * py::ssize_t(sizeof(double)), py::ssize_t(sizeof(double))},
+                             owned->data(), free_it);
+}
+
+py::tuple run(const Source& source, std::optional<long> every, bool work_limit) {
+  io::set_work_limit(work_limit);
+  const ExperimentConfig c = load(source, every);  // DescriptorError before any work
+  std::vector<std::string> header;
+  std::vector<double> data;
+  std::string summary, experiment;
+  call_interruptibly([&] {
+    Simulation sim(c);
+    header = sim.header();
+    Collector rows(header.size(), sim.cycles_total() / std::max(1, c.output_every) + 1);
+    const RunSummary s = sim.run(&rows, io::interrupt_flag());
+    if (!sim.finished()) io::throw_if_interrupted(fmt::format("run {} stopped at t = {} s", c.name, s.t_end));
+    data = rows.take();
+    summary = io::summary_json(c, s).dump(2) + "\n";
+    experiment = io::to_json(c).dump(2) + "\n";
+  });
+  std::vector<std::string> inputs;
+  for (const fs::path& p : io::input_files(c)) inputs.push_back(p.string());
+  const std::size_t columns = header.size();
+  return py::make_tuple(header, matrix(std::move(data), columns), summary, experiment, inputs);
+}
+
+// The files of `sgfpt run` (io::run_experiment) from a run's data: staged, put in place whole.
+void write_run(const std::string& out, bool force, const std::vector<std::string>& header,
+               const py::array_t<double, py::array::c_style | py::array::forcecast>& values,
+               const std::string& summary, const std::string& experiment,
+               const std::vector<std::string>& inputs) {
+  if (values.ndim() != 2 || static_cast<std::size_t>(values.shape(1)) != header.size() || header.empty())
+    throw py::value_error(fmt::format("the series must be a matrix of {} columns", header.size()));
+  const std::vector<fs::path> input_paths(inputs.begin(), inputs.end());
+  const io::OutputTarget target = io::check_output(out, io::OutputKind::run, force, input_paths);
+  const double* a = values.data();
+  const auto rows = static_cast<std::size_t>(values.shape(0)), cols = header.size();
+  py::gil_scoped_release unlocked;  // `values` stays alive: the caller holds it
+  io::StagedDirectory dir(target.resolved, io::OutputKind::run, force);
+  io::write_file_atomically(dir.path() / "experiment.json", experiment);
+  io::CsvSeriesWriter series(dir.path() / "series.csv", header);
+  for (std::size_t i = 0; i < rows; ++i) {
+    Row r;
+    r.t = a[i * cols];
+    r.values = std::span<const double>(a + i * cols + 1, cols - 1);
+    series.row(r);
+  }
+  series.close();
+  io::write_file_atomically(dir.path() / "summary.json", summary);
+  dir.commit();
+}
+
+}  // namespace
+
+void bind_run(py::module_& m) {
+  py::class_<Source>(m, "Source")
+      .def(py::init([](bool is_path, std::string text) { return Source{is_path, std::move(text)}; }),
+           py::arg("is_path"), py::arg("text"));
+  m.def("validate", [](const Source& s, bool work_limit) {
+    io::set_work_limit(work_limit);
+    return io::to_json(load(s, std::nullopt)).dump();
+  }, py::arg("source"), py::arg("work_limit") = true);
+  m.def("run", &run, py::arg("source"), py::arg("every") = py::none(), py::arg("work_limit") = true);
+  m.def("write_run", &write_run, py::arg("out"), py::arg("force"), py::arg("header"),
+        py::arg("values"), py::arg("summary"), py::arg("experiment"), py::arg("inputs"));
+}
+
+}  // namespace sgfpt::python

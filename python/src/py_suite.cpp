@@ -1,0 +1,100 @@
+// sgfpt.run_suite and sgfpt.run_accuracy: the work of `sgfpt suite` and `sgfpt accuracy`, in
+// process, with the GIL released and Ctrl-C stopping it as a signal stops the CLI.
+#include <fmt/format.h>
+#include <pybind11/stl.h>
+
+#include "py_common.hpp"
+#include <sgfpt/accuracy/accuracy.hpp>
+#include <sgfpt/io/input_file.hpp>
+#include <sgfpt/io/interrupt.hpp>
+#include <sgfpt/io/output_dir.hpp>
+#include <sgfpt/io/resolved.hpp>
+#include <sgfpt/io/work_limit.hpp>
+#include <sgfpt/plot/plot_gnuplot.hpp>
+#include <sgfpt/plot/plot_studies.hpp>
+#include <sgfpt/suite/suite.hpp>
+#include <sgfpt/suite/suite_runner.hpp>
+
+namespace sgfpt::python {
+namespace {
+namespace fs = std::filesystem;
+
+// As Suite::load does for a file: the strict checks first, then the document's own key order,
+// which orders grids and samples.
+suite::Suite load_suite(const Source& s, long max_runs) {
+  if (s.is_path) return suite::Suite::load(s.text, max_runs);
+  (void)io::parse_json_text(s.text, "suite (JSON text)");
+  return suite::Suite::from_json(nlohmann::ordered_json::parse(s.text), s.base(), max_runs);
+}
+
+int run_suite(const Source& source, const std::string& out, int jobs, bool resume, bool force,
+              bool quiet, long max_runs, bool work_limit) {
+  if (resume && force) throw py::value_error("resume and force exclude each other");
+  if (jobs < 0) throw py::value_error(fmt::format("jobs must be 0 (all cores) or more, got {}", jobs));
+  io::set_work_limit(work_limit);
+  suite::SuiteOptions o;
+  o.out = out;
+  o.jobs = jobs;
+  o.resume = resume;
+  o.force = force;
+  o.quiet = quiet;
+  std::vector<fs::path> inputs;
+  if (source.is_path) inputs.emplace_back(source.text);
+  suite::check_suite_output(o, inputs);  // a refused DIR is said before a large suite is expanded
+  const suite::Suite s = load_suite(source, max_runs);  // every run validated before any is run
+  int code = 0;
+  call_interruptibly([&] {
+    try {
+      code = suite::run_suite(s, o);
+    } catch (const io::Interrupted& e) {  // the CLI's advice, in this API's words
+      std::string what = e.what();
+      const std::string cli = "`sgfpt suite ... --resume`";
+      if (const auto at = what.find(cli); at != std::string::npos) what.replace(at, cli.size(), "run_suite(..., resume=True)");
+      throw io::Interrupted(e.signal(), what);
+    }
+  });
+  return code;
+}
+
+std::vector<std::string> run_accuracy(const Source& source, const std::string& out, bool force,
+                                      bool quiet, bool figures, bool timings, bool work_limit,
+                                      const std::string& gnuplot, const std::string& formats) {
+  io::set_work_limit(work_limit);
+  const std::vector<std::string> format_list = plot::parse_formats(formats, "formats");
+  const accuracy::AccuracyStudy study =
+      source.is_path ? accuracy::load_study(source.text)
+                     : accuracy::parse_study(source.json("accuracy study"), source.base());
+  std::vector<fs::path> inputs = io::input_files(study.experiment);
+  if (source.is_path) inputs.emplace_back(source.text);
+  const io::OutputTarget target = io::check_output(out, io::OutputKind::accuracy, force, inputs);
+  std::vector<std::string> warnings;
+  call_interruptibly([&] {
+    accuracy::AccuracyProgress progress;
+    if (!quiet) progress = [](const std::string& line) { fmt::print(stderr, "{}\n", line); };
+    accuracy::AccuracyResult result = accuracy::run_study(study, progress);
+    if (!timings) accuracy::drop_timings(result);
+    accuracy::StudyFigures draw;
+    if (figures)
+      draw = [&](const fs::path& staged) {
+        return plot::draw_accuracy_figures(staged, target.resolved, gnuplot, format_list);
+      };
+    const std::string figure = accuracy::write_study(study, result, target.resolved, force, draw);
+    warnings = accuracy::reference_warnings(result);
+    if (!figure.empty()) warnings.push_back(figure);
+  });
+  return warnings;
+}
+
+}  // namespace
+
+void bind_suite(py::module_& m) {
+  m.def("run_suite", &run_suite, py::arg("source"), py::arg("out"), py::arg("jobs"),
+        py::arg("resume"), py::arg("force"), py::arg("quiet"), py::arg("max_runs"),
+        py::arg("work_limit"));
+  m.def("default_max_runs", [] { return suite::kDefaultMaxRuns; });
+  m.def("run_accuracy", &run_accuracy, py::arg("source"), py::arg("out"), py::arg("force"),
+        py::arg("quiet"), py::arg("figures"), py::arg("timings"), py::arg("work_limit"),
+        py::arg("gnuplot"), py::arg("formats"));
+}
+
+}  // namespace sgfpt::python

@@ -1,0 +1,131 @@
+"""Every error path: a clear exception naming the JSON pointer, nothing run or written."""
+
+import json
+import os
+
+import pytest
+
+import sgfpt
+from conftest import quick
+
+
+def errors_of(call, *args, **kw):
+    with pytest.raises(sgfpt.DescriptorError) as e:
+        call(*args, **kw)
+    assert isinstance(e.value, ValueError)
+    assert e.value.errors and all(isinstance(p, str) and m for p, m in e.value.errors)
+    return e.value
+
+
+def test_validate_returns_the_resolved_descriptor():
+    v = sgfpt.validate(quick())
+    assert v["controller"]["adaptation"]["A"] == -8.0
+    assert "sigmoid" in v["controller"]["adaptation"]  # defaults filled in
+    assert sgfpt.validate(v) == v
+
+
+def test_every_problem_is_listed_at_its_pointer():
+    d = quick()
+    d["controller"]["adaptation"]["A"] = "big"
+    d["duration"] = -1
+    d["integrator"]["stepp"] = 1e-4
+    e = errors_of(sgfpt.validate, d)
+    pointers = [p for p, _ in e.errors]
+    assert "/controller/adaptation/A" in pointers
+    assert "/duration" in pointers
+    assert any(p.startswith("/integrator") for p in pointers)
+    assert "/controller/adaptation/A" in str(e)
+    assert any("step" in m for p, m in e.errors if p.startswith("/integrator"))  # did you mean
+
+
+def test_run_raises_before_any_work():
+    d = quick()
+    d["controller"]["model"]["kind"] = "no_such_model"
+    e = errors_of(sgfpt.run, d)
+    assert e.errors[0][0] == "/controller/model/kind"
+
+
+def test_json_text_syntax_errors_give_the_position():
+    e = errors_of(sgfpt.validate, '{"name": "x", "duration": }')
+    assert "line 1" in str(e) and "column" in str(e)
+
+
+def test_duplicate_keys_in_json_text_are_refused():
+    text = json.dumps(quick())[:-1] + ', "duration": 2.0}'
+    errors_of(sgfpt.validate, text)
+
+
+def test_a_missing_file_is_a_descriptor_error(tmp_path):
+    e = errors_of(sgfpt.run, str(tmp_path / "none.json"))
+    assert e.errors[0][0] == "" and "none.json" in e.errors[0][1]
+
+
+def test_nan_and_objects_json_cannot_hold():
+    d = quick()
+    d["controller"]["adaptation"]["A"] = float("nan")
+    assert errors_of(sgfpt.validate, d).errors[0][0] == "/controller/adaptation/A"
+    d = quick()
+    d["name"] = {1, 2}
+    errors_of(sgfpt.validate, d)
+
+
+def test_wrong_python_types_are_type_errors():
+    for bad in (42, None, b"{}", ["x"]):
+        with pytest.raises(TypeError):
+            sgfpt.run(bad)
+    with pytest.raises(TypeError):
+        sgfpt.run(quick(), every="10")
+
+
+def test_a_bad_every_is_reported_at_its_pointer():
+    assert errors_of(sgfpt.run, quick(), every=0).errors[0][0] == "/output/every"
+
+
+def test_the_work_limit_and_its_lifting():
+    d = quick(1e9, 1000)
+    e = errors_of(sgfpt.validate, d)
+    assert "--no-work-limit" in str(e) or "work" in str(e)
+    assert sgfpt.validate(d, work_limit=False)["duration"] == 1e9
+
+
+def test_suite_errors(tmp_path):
+    bad = {"name": "s", "grid": {"base": quick(), "parameters": {"/controller/adaptation/A": "x"}}}
+    e = errors_of(sgfpt.run_suite, bad, tmp_path / "o")
+    assert any(p.startswith("/grid/parameters") for p, _ in e.errors)
+    assert not (tmp_path / "o").exists()
+    with pytest.raises(ValueError):
+        sgfpt.run_suite(bad, tmp_path / "o", resume=True, force=True)
+    with pytest.raises(ValueError):
+        sgfpt.run_suite(bad, tmp_path / "o", jobs=0)
+    (tmp_path / "mine").mkdir()
+    (tmp_path / "mine" / "data.txt").write_text("keep")
+    good = {"name": "s", "experiments": [quick(0.05, 10)]}
+    with pytest.raises(sgfpt.SgfptError):
+        sgfpt.run_suite(good, tmp_path / "mine", progress=False)
+    with pytest.raises(sgfpt.SgfptError):
+        sgfpt.run_suite(good, tmp_path / "mine", force=True, progress=False)
+    assert os.listdir(tmp_path / "mine") == ["data.txt"]
+
+
+def test_accuracy_and_sigmoid_errors(tmp_path):
+    e = errors_of(sgfpt.run_accuracy, {"name": "a", "experiment": quick(), "candidates": "x"},
+                  tmp_path / "acc")
+    assert any(p.startswith("/candidates") for p, _ in e.errors)
+    assert not (tmp_path / "acc").exists()
+    e = errors_of(sgfpt.sigmoid, {"kind": "tanh_generated", "K": "half"})
+    assert e.errors[0][0].endswith("/K")
+    errors_of(sgfpt.sigmoid, {"kind": "no_such_sigmoid"})
+    with pytest.raises(ValueError):
+        sgfpt.run_accuracy({"name": "a", "experiment": quick(), "candidates": []}, tmp_path / "acc",
+                           formats="gif")
+
+
+def test_the_interpreter_survives_a_hostile_descriptor():
+    deep = {}
+    cur = deep
+    for _ in range(200):
+        cur["a"] = {}
+        cur = cur["a"]
+    errors_of(sgfpt.validate, deep)
+    errors_of(sgfpt.validate, "{" * 100000)
+    assert sgfpt.run(quick(0.05, 10)).summary["status"] == "ok"
