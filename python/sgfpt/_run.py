@@ -7,6 +7,8 @@ import numpy as np
 import pandas as pd
 
 from . import _sgfpt as _core
+from ._source import integer as _integer
+from ._source import path as _path
 from ._source import source as _source
 
 
@@ -27,6 +29,7 @@ class Run:
     """
 
     def __init__(self, series, summary, experiment, *, _texts=None, _inputs=()):
+        self._header = [str(c) for c in series.columns]  # series.csv's, as produced
         self.series = series
         self.summary = summary
         self.experiment = experiment
@@ -43,12 +46,20 @@ class Run:
         ``path`` holds the old run or the new one, whole.
 
         ``path`` must not exist, unless ``force`` is true and it is a run directory sgfpt
-        wrote (anything else raises OutputRefused and nothing is written). Returns ``path``.
+        wrote and holds none of the run's input files (anything else raises OutputRefused and
+        nothing is written). Returns ``path``.
+
+        The run is written as it was produced: ``series``' values as they are now (its columns
+        must still be series.csv's, in order), summary.json and experiment.json as the core
+        wrote them (edits of the ``summary`` and ``experiment`` dicts are not written).
         """
+        columns = [str(c) for c in self.series.columns]
+        if columns != self._header:
+            raise ValueError(f"the series' columns are no longer series.csv's: {columns} != {self._header}")
         summary, experiment = self._texts or (json.dumps(self.summary, indent=2) + "\n",
                                               json.dumps(self.experiment, indent=2) + "\n")
         values = np.ascontiguousarray(self.series.to_numpy(dtype=np.float64))
-        _core.write_run(os.fspath(path), bool(force), [str(c) for c in self.series.columns],
+        _core.write_run(_path(path, "the run directory"), bool(force), columns,
                         values, summary, experiment, self._inputs)
         return path
 
@@ -78,8 +89,8 @@ def run(descriptor, *, every=None, work_limit=True):
     >>> r = sgfpt.run("experiments/paper/fully_soft_adaptive.json")
     >>> r.summary["status"], r.series["q1"].iloc[-1]
     """
-    if every is not None and (isinstance(every, bool) or not isinstance(every, int)):
-        raise TypeError(f"every must be an int, not {type(every).__name__}")
+    if every is not None:
+        every = _integer(every, "every", -(2**62), 2**62)  # its range: the descriptor's rules
     header, values, summary, experiment, inputs = _core.run(
         _source(descriptor, "descriptor"), every, bool(work_limit))
     series = pd.DataFrame(values, columns=header, copy=False)
@@ -95,7 +106,7 @@ def _read_text(path):
 def load_run(path):
     """Reads a run directory that ``sgfpt run`` (or a suite) wrote: its Run, with the series'
     doubles exactly as written (shortest round-trip text, parsed exactly)."""
-    path = os.fspath(path)
+    path = _path(path, "the run directory")
     series = pd.read_csv(os.path.join(path, "series.csv"), float_precision="round_trip",
                          dtype=np.float64)
     summary, experiment = (_read_text(os.path.join(path, f)) for f in ("summary.json", "experiment.json"))

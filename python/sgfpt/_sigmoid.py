@@ -13,6 +13,14 @@ FixedPoint.__doc__ = """A fixed point x = F(x) of a sigmoid generator: ``x``, F'
 there, and whether it is ``contractive`` (|F'(x)| < 1: the SGFPT iteration converges near it)."""
 
 
+def _numbers(x):
+    """``x`` as float64 (any shape); TypeError for what is not numbers (str, None, objects)."""
+    a = np.asarray(x)
+    if a.dtype.kind not in "biuf":
+        raise TypeError(f"expected a number or an array of numbers, got {type(x).__name__} of dtype {a.dtype}")
+    return a.astype(np.float64, copy=False)
+
+
 def _result(y, x):
     return float(y) if np.ndim(x) == 0 else y
 
@@ -36,15 +44,15 @@ class Sigmoid:
 
     def __call__(self, x):
         """F(x), elementwise; NaN where F is undefined (outside its domain)."""
-        return _result(self._core.value(np.asarray(x, dtype=np.float64)), x)
+        return _result(self._core.value(_numbers(x)), x)
 
     def derivative(self, x):
         """dF/dx, elementwise; NaN outside the domain."""
-        return _result(self._core.derivative(np.asarray(x, dtype=np.float64)), x)
+        return _result(self._core.derivative(_numbers(x)), x)
 
     def in_domain(self, x):
         """Whether F is defined at x, elementwise (bool, or an array of bool)."""
-        d = self._core.in_domain(np.asarray(x, dtype=np.float64)) != 0.0
+        d = self._core.in_domain(_numbers(x)) != 0.0
         return bool(d) if np.ndim(x) == 0 else d
 
     @property
@@ -77,7 +85,8 @@ def sigmoid(spec):
 
 
 def fixed_point(spec):
-    """The contractive fixed point (nearest 0) of the sigmoid ``spec`` as a FixedPoint, or None
-    when it has none. ``sigmoid(spec).fixed_points`` lists every fixed point (Fig. 1 shows
+    """The contractive fixed point (nearest 0) of the sigmoid ``spec`` as a FixedPoint (None only
+    for a registered kind whose rules allow none; the built-in kinds' rules require one, so a
+    spec without one is a DescriptorError). ``sigmoid(spec).fixed_points`` lists every fixed point (Fig. 1 shows
     both of tanh's: one repelling, one contractive)."""
     return sigmoid(spec).fixed_point

@@ -2,6 +2,7 @@
 
 import json
 import math
+import numbers
 import os
 
 from . import _sgfpt as _core
@@ -25,6 +26,27 @@ def _finite(value, pointer=""):
     return None
 
 
+def path(obj, what):
+    """``obj`` (str or os.PathLike) as a str path; ``what`` names it in the errors."""
+    if isinstance(obj, os.PathLike):
+        obj = os.fspath(obj)
+    if not isinstance(obj, str):
+        raise TypeError(f"{what} must be a str or os.PathLike path, not {type(obj).__name__}")
+    if "\0" in obj:
+        raise ValueError(f"{what} contains a NUL character: {obj!r}")
+    return obj
+
+
+def integer(value, what, lo, hi):
+    """``value`` as an int in [lo, hi] (any integral type, not bool)."""
+    if isinstance(value, bool) or not isinstance(value, numbers.Integral):
+        raise TypeError(f"{what} must be an int, not {type(value).__name__}")
+    value = int(value)
+    if not lo <= value <= hi:
+        raise ValueError(f"{what} must be in [{lo}, {hi}], got {value}")
+    return value
+
+
 def source(obj, what):
     """``obj`` (a dict, a path or JSON text) as the core's Source; ``what`` names it."""
     if isinstance(obj, dict):
@@ -38,10 +60,8 @@ def source(obj, what):
             raise DescriptorError(f"(root): the {what} is not representable as JSON: {e}",
                                   [("", f"the {what} is not representable as JSON: {e}")]) from None
         return _core.Source(False, text)
-    if isinstance(obj, os.PathLike):
-        return _core.Source(True, os.fspath(obj))
-    if isinstance(obj, str):
-        if obj.lstrip().startswith("{"):
-            return _core.Source(False, obj)
-        return _core.Source(True, obj)
+    if isinstance(obj, str) and obj.lstrip().startswith(("{", "[")):  # JSON text
+        return _core.Source(False, obj)
+    if isinstance(obj, (str, os.PathLike)):
+        return _core.Source(True, path(obj, f"the {what}'s path"))
     raise TypeError(f"the {what} must be a dict, a path or JSON text, not {type(obj).__name__}")

@@ -8,6 +8,8 @@ import numpy as np
 import pandas as pd
 
 from . import _sgfpt as _core
+from ._source import integer as _integer
+from ._source import path as _path
 from ._source import source as _source
 
 # summary.csv's columns that are not numbers (docs/suites.md).
@@ -22,7 +24,7 @@ def run_suite(suite, out, *, jobs=None, resume=False, force=False, progress=True
     as ``sgfpt suite`` does, and returns its summary (load_suite(out)).
 
     ``suite`` is a dict, a path or JSON text; every run is validated before any is run
-    (DescriptorError). ``jobs``: simulations at once (None: every core). ``resume``: complete a
+    (DescriptorError). ``jobs``: simulations at once (None or 0: every core). ``resume``: complete a
     suite that was stopped in ``out``; ``force``: replace the suite in ``out`` (built beside
     it, swapped in when complete). ``progress``: a line per finished run on the process's
     stderr. ``max_runs`` refuses larger suites (default 1e6).
@@ -35,12 +37,12 @@ def run_suite(suite, out, *, jobs=None, resume=False, force=False, progress=True
     """
     if resume and force:
         raise ValueError("resume and force exclude each other")
-    if jobs is not None and (isinstance(jobs, bool) or not isinstance(jobs, int) or jobs < 1):
-        raise ValueError(f"jobs must be a positive int or None (every core), got {jobs!r}")
-    if max_runs is None:
-        max_runs = _core.default_max_runs()
-    _core.run_suite(_source(suite, "suite"), os.fspath(out), jobs or 0, bool(resume), bool(force),
-                    not progress, int(max_runs), bool(work_limit))
+    jobs = 0 if jobs is None else _integer(jobs, "jobs", 0, 4096)  # 0, as None: every core
+    max_runs = _core.default_max_runs() if max_runs is None else \
+        _integer(max_runs, "max_runs", 1, _core.max_runs_ceiling())
+    out = _path(out, "the suite directory")
+    _core.run_suite(_source(suite, "suite"), out, jobs, bool(resume), bool(force),
+                    not progress, max_runs, bool(work_limit))
     return load_suite(out)
 
 
@@ -56,13 +58,14 @@ def _numeric(column):
 def load_suite(path):
     """Reads a suite directory's summary.csv as a DataFrame: one row per run, in run order.
 
-    Columns: ``run`` (the run id, str), ``block`` (category), ``sample`` (Int64, <NA> outside
-    Monte Carlo blocks), ``status`` (category: ``ok`` or why a run stopped), the varied
+    Columns: ``run`` (the run id, str), ``block`` (category), ``sample`` (Int64: the run's index
+    in its grid or Monte Carlo block, <NA> for listed experiments), ``status`` (category: ``ok`` or why a run stopped), the varied
     parameters named by their JSON pointers (numbers when every value is one), the per-joint
     metrics ``<metric>_<joint>`` (float64, NaN for a run without metrics), ``integrator_steps``
     and ``rhs_evaluations`` (Int64) and ``wall_time_s``. The doubles are exactly those written.
     """
-    file = os.path.join(os.fspath(path), "summary.csv")
+    path = _path(path, "the suite directory")
+    file = os.path.join(path, "summary.csv")
     with open(file, encoding="utf-8") as f:
         header = f.readline().rstrip("\n").split(",")
     text = {c: str for c in header if c in _TEXT or c.startswith("/")}
@@ -78,7 +81,7 @@ def load_suite(path):
             frame[c] = _numeric(frame[c].replace("", np.nan))
         elif c not in _TEXT:
             frame[c] = frame[c].astype(np.float64)
-    frame.attrs["path"] = os.fspath(path)
+    frame.attrs["path"] = path
     return frame
 
 
@@ -93,7 +96,7 @@ class Accuracy:
     """
 
     def __init__(self, path):
-        self.path = os.fspath(path)
+        self.path = _path(path, "the accuracy-study directory")
         read = lambda name: pd.read_csv(os.path.join(self.path, name), float_precision="round_trip",
                                         keep_default_na=False, na_values=_NA)
         self.accuracy = read("accuracy.csv")
@@ -127,9 +130,10 @@ def run_accuracy(study, out, *, force=False, progress=True, figures=True, timing
     """
     if isinstance(formats, str):
         formats = [formats]
-    found = _core.run_accuracy(_source(study, "accuracy study"), os.fspath(out), bool(force),
-                               not progress, bool(figures), bool(timings), bool(work_limit),
-                               os.fspath(gnuplot), ",".join(formats))
+    found = _core.run_accuracy(_source(study, "accuracy study"), _path(out, "the study directory"),
+                               bool(force), not progress, bool(figures), bool(timings),
+                               bool(work_limit), _path(gnuplot, "gnuplot") if gnuplot else "",
+                               ",".join(formats))
     for w in found:
         warnings.warn(w, RuntimeWarning, stacklevel=2)
     return load_accuracy(out)

@@ -5,6 +5,7 @@
 #include <atomic>
 #include <chrono>
 #include <future>
+#include <mutex>
 #include <thread>
 
 #include <pybind11/stl.h>
@@ -17,6 +18,7 @@
 #include <sgfpt/io/io_error.hpp>
 #include <sgfpt/io/output_dir.hpp>
 #include <sgfpt/io/provenance.hpp>
+#include <sgfpt/io/work_limit.hpp>
 #include <sgfpt/plot/plot_gnuplot.hpp>
 #include <sgfpt/suite/suite_runner.hpp>
 
@@ -62,6 +64,23 @@ void set_error(const char* name, const std::string& message) {
 }
 
 }  // namespace
+
+namespace {
+std::mutex g_limit_mutex;
+int g_unlimited = 0;  // calls in flight that lifted the work limit
+}  // namespace
+
+WorkLimit::WorkLimit(bool enforce) : enforce_(enforce) {
+  std::lock_guard lock(g_limit_mutex);
+  if (!enforce_) ++g_unlimited;
+  io::set_work_limit(g_unlimited == 0);
+}
+
+WorkLimit::~WorkLimit() {
+  std::lock_guard lock(g_limit_mutex);
+  if (!enforce_) --g_unlimited;
+  io::set_work_limit(g_unlimited == 0);
+}
 
 void call_interruptibly(const std::function<void()>& work) {
   CallInFlight call;
@@ -125,6 +144,8 @@ void register_errors(py::module_&) {
       PyErr_SetString(PyExc_OSError, e.what());
     } catch (const plot::PlotInputError& e) {
       PyErr_SetString(PyExc_ValueError, e.what());
+    } catch (const std::filesystem::filesystem_error& e) {  // e.g. a removed current directory
+      PyErr_SetString(PyExc_OSError, e.what());
     }
   });
 }

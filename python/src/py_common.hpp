@@ -3,6 +3,7 @@
 #pragma once
 
 #include <filesystem>
+#include <functional>
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -27,6 +28,19 @@ struct Source {
 /// cycle the way a signal stops the CLI (temporary directories removed, a suite resumable), and
 /// the exception is raised, carrying the work's own message. No signal handler is installed.
 void call_interruptibly(const std::function<void()>& work);
+
+/// The work limit (io::set_work_limit) for the length of one call: lifted while any call that
+/// passed work_limit=False is in flight, enforced otherwise.
+class WorkLimit {
+ public:
+  explicit WorkLimit(bool enforce);
+  ~WorkLimit();
+  WorkLimit(const WorkLimit&) = delete;
+  WorkLimit& operator=(const WorkLimit&) = delete;
+
+ private:
+  bool enforce_;
+};
 
 /// The Python exception classes of sgfpt/_errors.py and the translation of the C++ ones.
 void register_errors(py::module_& m);

@@ -13,7 +13,6 @@
 #include <sgfpt/io/output_dir.hpp>
 #include <sgfpt/io/resolved.hpp>
 #include <sgfpt/io/run_writer.hpp>
-#include <sgfpt/io/work_limit.hpp>
 #include <sgfpt/simulation.hpp>
 
 namespace sgfpt::python {
@@ -57,7 +56,7 @@ py::array_t<double> matrix(std::vector<double>&& v, std::size_t columns) {
 }
 
 py::tuple run(const Source& source, std::optional<long> every, bool work_limit) {
-  io::set_work_limit(work_limit);
+  const WorkLimit limit(work_limit);
   const ExperimentConfig c = load(source, every);  // DescriptorError before any work
   std::vector<std::string> header;
   std::vector<double> data;
@@ -74,6 +73,7 @@ py::tuple run(const Source& source, std::optional<long> every, bool work_limit) 
   });
   std::vector<std::string> inputs;
   for (const fs::path& p : io::input_files(c)) inputs.push_back(p.string());
+  if (source.is_path) inputs.push_back(source.text);  // as `sgfpt run`: to_dir never replaces it
   const std::size_t columns = header.size();
   return py::make_tuple(header, matrix(std::move(data), columns), summary, experiment, inputs);
 }
@@ -111,7 +111,7 @@ void bind_run(py::module_& m) {
       .def(py::init([](bool is_path, std::string text) { return Source{is_path, std::move(text)}; }),
            py::arg("is_path"), py::arg("text"));
   m.def("validate", [](const Source& s, bool work_limit) {
-    io::set_work_limit(work_limit);
+    const WorkLimit limit(work_limit);
     return io::to_json(load(s, std::nullopt)).dump();
   }, py::arg("source"), py::arg("work_limit") = true);
   m.def("run", &run, py::arg("source"), py::arg("every") = py::none(), py::arg("work_limit") = true);

@@ -11,6 +11,9 @@
 namespace sgfpt::python {
 namespace {
 
+// Converted (copied when strided, reversed or of another dtype) to contiguous doubles.
+using Array = py::array_t<double, py::array::c_style | py::array::forcecast>;
+
 // A sigmoid and what the resolved descriptor says of it.
 struct PySigmoid {
   SigmoidConfig config;
@@ -27,7 +30,7 @@ struct PySigmoid {
 
   // f(x) elementwise over any array shape (a Python float gives a 0-d array).
   template <class Fn>
-  static py::array_t<double> map(const py::array_t<double, py::array::forcecast>& x, Fn f) {
+  static py::array_t<double> map(const Array& x, Fn f) {
     py::array_t<double> y(std::vector<py::ssize_t>(x.shape(), x.shape() + x.ndim()));
     const auto n = x.size();
     const double* in = x.data();
@@ -48,21 +51,21 @@ void bind_sigmoid(py::module_& m) {
       .def(py::init(&PySigmoid::load), py::arg("source"))
       .def_property_readonly("kind", [](const PySigmoid& s) { return s.config.kind; })
       .def_property_readonly("resolved", [](const PySigmoid& s) { return s.resolved; })
-      .def("value", [](const PySigmoid& s, const py::array_t<double, py::array::forcecast>& x) {
+      .def("value", [](const PySigmoid& s, const Array& x) {
         return PySigmoid::map(x, [&](double v) {
           bool in_domain = true;
           const double y = s.F(v, in_domain);
           return in_domain ? y : std::numeric_limits<double>::quiet_NaN();
         });
       })
-      .def("derivative", [](const PySigmoid& s, const py::array_t<double, py::array::forcecast>& x) {
+      .def("derivative", [](const PySigmoid& s, const Array& x) {
         return PySigmoid::map(x, [&](double v) {
           bool in_domain = true;
           (void)s.F(v, in_domain);
           return in_domain ? s.F.derivative(v) : std::numeric_limits<double>::quiet_NaN();
         });
       })
-      .def("in_domain", [](const PySigmoid& s, const py::array_t<double, py::array::forcecast>& x) {
+      .def("in_domain", [](const PySigmoid& s, const Array& x) {
         return PySigmoid::map(x, [&](double v) {
           bool in_domain = true;
           (void)s.F(v, in_domain);

@@ -9,7 +9,6 @@
 #include <sgfpt/io/interrupt.hpp>
 #include <sgfpt/io/output_dir.hpp>
 #include <sgfpt/io/resolved.hpp>
-#include <sgfpt/io/work_limit.hpp>
 #include <sgfpt/plot/plot_gnuplot.hpp>
 #include <sgfpt/plot/plot_studies.hpp>
 #include <sgfpt/suite/suite.hpp>
@@ -31,7 +30,7 @@ int run_suite(const Source& source, const std::string& out, int jobs, bool resum
               bool quiet, long max_runs, bool work_limit) {
   if (resume && force) throw py::value_error("resume and force exclude each other");
   if (jobs < 0) throw py::value_error(fmt::format("jobs must be 0 (all cores) or more, got {}", jobs));
-  io::set_work_limit(work_limit);
+  const WorkLimit limit(work_limit);
   suite::SuiteOptions o;
   o.out = out;
   o.jobs = jobs;
@@ -41,9 +40,10 @@ int run_suite(const Source& source, const std::string& out, int jobs, bool resum
   std::vector<fs::path> inputs;
   if (source.is_path) inputs.emplace_back(source.text);
   suite::check_suite_output(o, inputs);  // a refused DIR is said before a large suite is expanded
-  const suite::Suite s = load_suite(source, max_runs);  // every run validated before any is run
   int code = 0;
   call_interruptibly([&] {
+    // Validating every run of a large suite takes a while: without the GIL too.
+    const suite::Suite s = load_suite(source, max_runs);
     try {
       code = suite::run_suite(s, o);
     } catch (const io::Interrupted& e) {  // the CLI's advice, in this API's words
@@ -59,7 +59,7 @@ int run_suite(const Source& source, const std::string& out, int jobs, bool resum
 std::vector<std::string> run_accuracy(const Source& source, const std::string& out, bool force,
                                       bool quiet, bool figures, bool timings, bool work_limit,
                                       const std::string& gnuplot, const std::string& formats) {
-  io::set_work_limit(work_limit);
+  const WorkLimit limit(work_limit);
   const std::vector<std::string> format_list = plot::parse_formats(formats, "formats");
   const accuracy::AccuracyStudy study =
       source.is_path ? accuracy::load_study(source.text)
@@ -92,6 +92,7 @@ void bind_suite(py::module_& m) {
         py::arg("resume"), py::arg("force"), py::arg("quiet"), py::arg("max_runs"),
         py::arg("work_limit"));
   m.def("default_max_runs", [] { return suite::kDefaultMaxRuns; });
+  m.def("max_runs_ceiling", [] { return suite::kMaxRunsCeiling; });
   m.def("run_accuracy", &run_accuracy, py::arg("source"), py::arg("out"), py::arg("force"),
         py::arg("quiet"), py::arg("figures"), py::arg("timings"), py::arg("work_limit"),
         py::arg("gnuplot"), py::arg("formats"));

@@ -3,6 +3,8 @@
 import json
 import os
 
+import numpy as np
+
 import pytest
 
 import sgfpt
@@ -13,7 +15,8 @@ def errors_of(call, *args, **kw):
     with pytest.raises(sgfpt.DescriptorError) as e:
         call(*args, **kw)
     assert isinstance(e.value, ValueError)
-    assert e.value.errors and all(isinstance(p, str) and m for p, m in e.value.errors)
+    assert e.value.errors and all(p == "" or p.startswith("/") for p, _ in e.value.errors)
+    assert all(m and m in str(e.value) for _, m in e.value.errors)  # what says every problem
     return e.value
 
 
@@ -64,9 +67,22 @@ def test_nan_and_objects_json_cannot_hold():
     d = quick()
     d["controller"]["adaptation"]["A"] = float("nan")
     assert errors_of(sgfpt.validate, d).errors[0][0] == "/controller/adaptation/A"
+    d["controller"]["adaptation"]["A"] = float("-inf")
+    assert errors_of(sgfpt.validate, d).errors[0][0] == "/controller/adaptation/A"
     d = quick()
     d["name"] = {1, 2}
-    errors_of(sgfpt.validate, d)
+    e = errors_of(sgfpt.validate, d)
+    assert e.errors[0][0] == "" and "not representable as JSON" in e.errors[0][1]
+
+
+def test_nul_in_a_path_is_refused(tmp_path):
+    (tmp_path / "a").write_text("{}")
+    with pytest.raises(ValueError, match="NUL"):
+        sgfpt.run(str(tmp_path / "a") + "\0b.json")
+    r = sgfpt.run(quick(0.05, 10))
+    with pytest.raises(ValueError, match="NUL"):
+        r.to_dir(str(tmp_path / "o") + "\0x")
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["a"]
 
 
 def test_wrong_python_types_are_type_errors():
@@ -75,6 +91,9 @@ def test_wrong_python_types_are_type_errors():
             sgfpt.run(bad)
     with pytest.raises(TypeError):
         sgfpt.run(quick(), every="10")
+    with pytest.raises(ValueError):
+        sgfpt.run(quick(), every=2**70)
+    assert sgfpt.run(quick(0.05, 10), every=np.int64(5)).experiment["output"]["every"] == 5
 
 
 def test_a_bad_every_is_reported_at_its_pointer():
@@ -82,10 +101,11 @@ def test_a_bad_every_is_reported_at_its_pointer():
 
 
 def test_the_work_limit_and_its_lifting():
-    d = quick(1e9, 1000)
+    d = quick(1e9, 1000)  # 1e13 control cycles
     e = errors_of(sgfpt.validate, d)
-    assert "--no-work-limit" in str(e) or "work" in str(e)
+    assert e.errors[0][0] == "/duration" and "control cycles" in e.errors[0][1], e.errors
     assert sgfpt.validate(d, work_limit=False)["duration"] == 1e9
+    errors_of(sgfpt.validate, d)  # lifted for that call only
 
 
 def test_suite_errors(tmp_path):
@@ -93,13 +113,18 @@ def test_suite_errors(tmp_path):
     e = errors_of(sgfpt.run_suite, bad, tmp_path / "o")
     assert any(p.startswith("/grid/parameters") for p, _ in e.errors)
     assert not (tmp_path / "o").exists()
-    with pytest.raises(ValueError):
-        sgfpt.run_suite(bad, tmp_path / "o", resume=True, force=True)
-    with pytest.raises(ValueError):
-        sgfpt.run_suite(bad, tmp_path / "o", jobs=0)
+    good = {"name": "s", "experiments": [quick(0.05, 10)]}
+    for kw, error in (({"resume": True, "force": True}, ValueError), ({"jobs": -1}, ValueError),
+                      ({"jobs": 1.5}, TypeError), ({"max_runs": 0}, ValueError)):
+        with pytest.raises(error) as e:
+            sgfpt.run_suite(good, tmp_path / "o", progress=False, **kw)
+        assert not isinstance(e.value, sgfpt.SgfptError), kw
+    assert not (tmp_path / "o").exists()
+    for out in (b"o", 3):
+        with pytest.raises(TypeError):
+            sgfpt.run_suite(good, out, progress=False)
     (tmp_path / "mine").mkdir()
     (tmp_path / "mine" / "data.txt").write_text("keep")
-    good = {"name": "s", "experiments": [quick(0.05, 10)]}
     with pytest.raises(sgfpt.SgfptError):
         sgfpt.run_suite(good, tmp_path / "mine", progress=False)
     with pytest.raises(sgfpt.SgfptError):
@@ -112,6 +137,8 @@ def test_accuracy_and_sigmoid_errors(tmp_path):
                   tmp_path / "acc")
     assert any(p.startswith("/candidates") for p, _ in e.errors)
     assert not (tmp_path / "acc").exists()
+    with pytest.raises(TypeError):
+        sgfpt.sigmoid({"kind": "tanh_generated", "K": 0.5, "D": 0.6})("1.0")
     e = errors_of(sgfpt.sigmoid, {"kind": "tanh_generated", "K": "half"})
     assert e.errors[0][0].endswith("/K")
     errors_of(sgfpt.sigmoid, {"kind": "no_such_sigmoid"})

@@ -22,6 +22,10 @@ try:
     print("finished")
 except KeyboardInterrupt as e:
     print("KeyboardInterrupt:", e)
+    if what == "run":  # the process goes on: the next call runs (the stop flag was cleared)
+        short = json.load(open(arg))
+        short["duration"] = 0.05
+        print("after:", sgfpt.run(short).summary["status"])
     sys.exit(7)
 """
 
@@ -74,3 +78,4 @@ def test_ctrl_c_stops_a_run(tmp_path):
     out, err = p.communicate(timeout=120)
     assert p.returncode == 7, (out, err)
     assert "KeyboardInterrupt: interrupted by SIGINT: run quick stopped at t = " in out, out
+    assert "after: ok" in out, out

@@ -90,6 +90,26 @@ def test_to_dir_force_replaces_only_a_run_directory(tmp_path):
     assert os.listdir(tmp_path / "mine") == ["notes.txt"]
 
 
+def test_to_dir_never_replaces_a_directory_holding_the_descriptor(tmp_path):
+    r = sgfpt.run(quick(0.05, 10))
+    r.to_dir(tmp_path / "d")
+    (tmp_path / "d" / "mine.json").write_text(json.dumps(quick(0.05, 10)))  # the user's file in it
+    again = sgfpt.run(tmp_path / "d" / "mine.json")
+    with pytest.raises(sgfpt.OutputRefused, match="input"):
+        again.to_dir(tmp_path / "d", force=True)
+    assert (tmp_path / "d" / "mine.json").exists()
+    cli = sgfpt_cli("run", tmp_path / "d" / "mine.json", "--out", tmp_path / "d", "--force", check=False)
+    assert cli.returncode == 2  # the CLI refuses it too
+
+
+def test_to_dir_refuses_a_series_with_other_columns(tmp_path):
+    r = sgfpt.run(quick(0.05, 10))
+    r.series["extra"] = 1.0
+    with pytest.raises(ValueError, match="columns"):
+        r.to_dir(tmp_path / "r")
+    assert not (tmp_path / "r").exists()
+
+
 def test_a_diverging_run_is_a_status_not_an_exception():
     d = quick(10.0, 100)
     d["controller"]["adaptation"]["A"] = 4.0

@@ -27,6 +27,17 @@ def test_the_generator_is_the_closed_form():
     assert F(np.zeros((3, 4))).shape == (3, 4)
 
 
+def test_strided_reversed_and_transposed_arrays():
+    F = sgfpt.sigmoid(FIG1)
+    x = np.linspace(-0.5, 4.0, 24)
+    for view in (x[::2], x[::-1], x.reshape(4, 6).T, x.reshape(4, 6)[:, 1::2], x.astype(np.float32)):
+        np.testing.assert_array_equal(F(view), F(np.ascontiguousarray(view, dtype=np.float64)))
+        np.testing.assert_allclose(F(view), F_closed(np.asarray(view, dtype=np.float64)), rtol=1e-13, atol=1e-15)
+        assert F(view).shape == view.shape
+    big = np.linspace(0, 1, 200_001)[::-1]
+    np.testing.assert_array_equal(F.derivative(big), F.derivative(big.copy()))
+
+
 def test_the_domain():
     F = sgfpt.sigmoid(FIG1)
     edge = np.arctanh(-0.5)  # tanh(x) - 0.5 = -1

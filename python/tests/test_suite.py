@@ -64,7 +64,7 @@ def test_run_suite_equals_the_cli(tmp_path):
 
 def test_resume_and_force(tmp_path):
     suite = {"name": "s", "experiments": [quick(0.05, 10)]}
-    sgfpt.run_suite(suite, tmp_path / "o", progress=False)
+    sgfpt.run_suite(suite, tmp_path / "o", progress=False, jobs=0)  # 0: every core, as -j 0
     with pytest.raises(sgfpt.SgfptError):
         sgfpt.run_suite(suite, tmp_path / "o", progress=False)
     assert len(sgfpt.run_suite(suite, tmp_path / "o", resume=True, progress=False)) == 1

@@ -1,5 +1,6 @@
 #include <sgfpt/io/work_limit.hpp>
 
+#include <atomic>
 #include <cmath>
 
 #include <fmt/format.h>
@@ -15,7 +16,7 @@
 namespace sgfpt::io {
 
 namespace {
-bool g_work_limit = true;  // written only before threads start (see set_work_limit)
+std::atomic<bool> g_work_limit{true};  // atomic: the Python package's calls may set it from any thread
 
 // A registered integer parameter of the integrator (e.g. max_steps), if it has one.
 class IntegerField final : public FieldVisitor {
@@ -55,8 +56,8 @@ std::string count(double x) {
   return x < 1e15 ? fmt::format("{:.0f}", x) : fmt::format("{:.3g}", x);
 }
 
-void set_work_limit(bool enabled) { g_work_limit = enabled; }
-bool work_limit_enabled() { return g_work_limit; }
+void set_work_limit(bool enabled) { g_work_limit.store(enabled); }
+bool work_limit_enabled() { return g_work_limit.load(); }
 
 WorkEstimate estimate_work(const ExperimentConfig& c) {
   WorkEstimate w;

@@ -19,8 +19,8 @@ inline constexpr double kMaxSubstepsPerPeriod = 1e6;
 inline constexpr double kMaxIntegratorSteps = 1e10;
 inline constexpr double kMaxAdaptiveCycles = 1e9;  ///< the adaptive limit: control cycles
 
-/// Process-wide (default on). Set once by the CLI before any descriptor is parsed and before any
-/// thread starts; read by every parse_descriptor.
+/// Process-wide (default on), read by every parse_descriptor. The CLI sets it once, before any
+/// descriptor is parsed; the Python package lifts it while any call that asked so runs.
 void set_work_limit(bool enabled);
 /// Whether the work limit is enforced (set_work_limit).
 bool work_limit_enabled();
