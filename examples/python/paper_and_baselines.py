@@ -51,11 +51,15 @@ def laws(out):
         suite = json.load(f)
     rows = []
     fig, ax = plt.subplots(figsize=(9, 4))
-    for d in suite["experiments"]:
+    # Okabe-Ito colours; dashed where a law's curve may lie on another's (the tuner is inert at
+    # the tuned A = -2, so fpt_sgfpt_tuner is fpt_sgfpt's curve).
+    styles = [("#E69F00", "-"), ("#0072B2", "-"), ("#56B4E9", "--"), ("#D55E00", "-"), ("#009E73", "-")]
+    for d, (colour, line) in zip(suite["experiments"], styles * 4):
         r = sgfpt.run(d)
         s = r.series
         label = d["name"].removeprefix("nominal_")
-        ax.semilogy(s["t"], (s["q1"] - s["q1_nom"]).abs(), label=label, linewidth=1)
+        ax.semilogy(s["t"], (s["q1"] - s["q1_nom"]).abs(), label=label, linewidth=1,
+                    color=colour, linestyle=line)
         m = r.summary["metrics"]
         rows.append({"law": label, "status": r.summary["status"], "max|e1|": m["max_abs_error"][0],
                      "max|e2|": m["max_abs_error"][1], "rms e1": m["rms_error"][0],
