@@ -45,6 +45,9 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3.11 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(fmt REQUIRED)
+# Header-only, inside sgfpt_io alone (series.csv's numbers: io/shortest.cpp), so not a
+# dependency of the installed package.
+find_package(dragonbox 1.1 REQUIRED)
 # Header-only, in sgfpt_suite's sources alone (the Monte Carlo designs), so not a dependency of
 # the installed package.
 find_package(Boost 1.74 REQUIRED)

@@ -10,8 +10,9 @@ add_executable(sgfpt_bench
   bench_sigmoid.cpp
   bench_inputs.cpp
   bench_parse.cpp
+  bench_output.cpp
 )
-target_link_libraries(sgfpt_bench PRIVATE sgfpt_io benchmark::benchmark_main PkgConfig::FUZZYLITE sgfpt_warnings)
+target_link_libraries(sgfpt_bench PRIVATE sgfpt_io fmt::fmt benchmark::benchmark_main PkgConfig::FUZZYLITE sgfpt_warnings)
 target_compile_definitions(sgfpt_bench PRIVATE SGFPT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # fuzzylite's headers are not -Wshadow/-Wconversion clean; they are a system dependency.
 target_include_directories(sgfpt_bench SYSTEM PRIVATE ${FUZZYLITE_INCLUDE_DIRS})

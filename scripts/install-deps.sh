@@ -7,6 +7,8 @@ packages=(
   # the presets' generator (CMakePresets.json): objects of the tests compile while the libraries link
   ninja-build
   libeigen3-dev nlohmann-json3-dev libcli11-dev libfmt-dev
+  # src/sgfpt/io/shortest.cpp: series.csv's numbers (header-only)
+  libdragonbox-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libsundials-dev libfuzzylite-dev zlib1g-dev
   # tests/test_fuzzy_conformance.cpp: fuzzylite's examples and their datasets (/usr/share/doc/fuzzylite/examples)

@@ -8,6 +8,7 @@
 
 #include <regex>
 #include <set>
+#include <sstream>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -307,7 +308,16 @@ TEST_F(ReportTest, SecondCallReplacesTheFilesByARename) {
   ASSERT_EQ(::stat((a / "report.md").c_str(), &second_md), 0);
   EXPECT_NE(first_html.st_ino, second_html.st_ino);
   EXPECT_NE(first_md.st_ino, second_md.st_ino);
-  EXPECT_EQ(slurp(a / "report.md"), before);
+  // The same report, but for the report's own start time (each `sgfpt report` is a process of
+  // its own, and the two may straddle a second).
+  const auto without_start_time = [](const std::string& text) {
+    std::string out, line;
+    std::istringstream in(text);
+    while (std::getline(in, line))
+      if (line.find("| start_time |") == std::string::npos) out += line + "\n";
+    return out;
+  };
+  EXPECT_EQ(without_start_time(slurp(a / "report.md")), without_start_time(before));
   EXPECT_EQ(report_test::unbalanced(slurp(dir_ / "old.html")), "");
   for (const auto& e : fs::directory_iterator(a))
     EXPECT_FALSE(e.path().filename().string().starts_with(".report")) << e.path();

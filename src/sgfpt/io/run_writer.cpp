@@ -11,12 +11,13 @@
 #include <sgfpt/io/interrupt.hpp>
 #include <sgfpt/io/provenance.hpp>
 #include <sgfpt/io/resolved.hpp>
+#include <sgfpt/io/shortest.hpp>
 
 namespace sgfpt::io {
 namespace fs = std::filesystem;
 
 CsvSeriesWriter::CsvSeriesWriter(const fs::path& file, const std::vector<std::string>& header)
-    : path_(file), buffer_(32 * (header.size() + 1)) {  // a shortest double is at most 24 chars
+    : path_(file), buffer_((kShortestMaxChars + 1) * header.size() + kShortestBufferBytes) {  // numbers and commas
   f_ = std::fopen(file.c_str(), "wb");
   if (!f_) throw IoError(fmt::format("cannot create {}: {}", file.string(), std::strerror(errno)));
   std::setvbuf(f_, nullptr, _IOFBF, 1 << 20);
@@ -32,7 +33,10 @@ CsvSeriesWriter::~CsvSeriesWriter() {
 void CsvSeriesWriter::row(const Row& r) {
   char* const buf = buffer_.data();
   char* p = buf;
-  auto put = [&p](double v) { p = fmt::format_to(p, "{},", v); };
+  auto put = [&p](double v) {  // fmt::format("{}", v)'s bytes (shortest.hpp), 2-3x faster
+    p = write_shortest(p, v);
+    *p++ = ',';
+  };
   put(r.t);
   for (double v : r.values) put(v);
   p[-1] = '\n';

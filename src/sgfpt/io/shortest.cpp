@@ -1,0 +1,113 @@
+#include <sgfpt/io/shortest.hpp>
+
+#include <bit>
+#include <cstdint>
+#include <cstring>
+
+#include <dragonbox/dragonbox.h>
+
+namespace sgfpt::io {
+namespace {
+
+constexpr char kPairs[] =
+    "00010203040506070809101112131415161718192021222324252627282930313233343536373839"
+    "40414243444546474849505152535455565758596061626364656667686970717273747576777879"
+    "8081828384858687888990919293949596979899";
+
+constexpr std::uint64_t kPow10[20] = {1ull, 10ull, 100ull, 1000ull, 10000ull, 100000ull, 1000000ull,
+                                      10000000ull, 100000000ull, 1000000000ull, 10000000000ull,
+                                      100000000000ull, 1000000000000ull, 10000000000000ull,
+                                      100000000000000ull, 1000000000000000ull, 10000000000000000ull,
+                                      100000000000000000ull, 1000000000000000000ull,
+                                      10000000000000000000ull};
+
+// The number of decimal digits of v > 0.
+int digit_count(std::uint64_t v) noexcept {
+  const int t = (64 - std::countl_zero(v)) * 1233 >> 12;  // log10 from log2, maybe one short
+  return t + (v >= kPow10[t]);
+}
+
+// The `width` (<= 8) last decimal digits of v < 1e8, leading zeros included, ending at `end`,
+// right to left with two-digit stores: nothing written is read back, so no store stalls.
+void digits8(char* end, std::uint32_t v, int width) noexcept {
+  while (width >= 2) {
+    end -= 2;
+    std::memcpy(end, kPairs + 2 * (v % 100), 2);
+    v /= 100;
+    width -= 2;
+  }
+  if (width) *--end = static_cast<char>('0' + v % 10);
+}
+
+// The `width` (<= 17) last decimal digits of v, ending at `end`.
+void digits(char* end, std::uint64_t v, int width) noexcept {
+  if (width > 8) {
+    digits8(end, static_cast<std::uint32_t>(v % 100'000'000), 8);
+    v /= 100'000'000;
+    end -= 8;
+    width -= 8;
+    if (width > 8) {
+      digits8(end, static_cast<std::uint32_t>(v % 100'000'000), 8);
+      v /= 100'000'000;
+      end -= 8;
+      width -= 8;
+    }
+  }
+  digits8(end, static_cast<std::uint32_t>(v), width);
+}
+
+}  // namespace
+
+char* write_shortest(char* p, double x) noexcept {
+  std::uint64_t bits = 0;
+  std::memcpy(&bits, &x, sizeof bits);
+  const std::uint64_t exponent_bits = (bits >> 52) & 0x7ff, fraction = bits & ((std::uint64_t{1} << 52) - 1);
+  if (bits >> 63) *p++ = '-';  // fmt writes the sign of -0 and of a negative NaN too
+  if (exponent_bits == 0x7ff) {
+    std::memcpy(p, fraction ? "nan" : "inf", 3);
+    return p + 3;
+  }
+  if (exponent_bits == 0 && fraction == 0) {
+    *p = '0';
+    return p + 1;
+  }
+  // x = significand * 10^exponent, the shortest that rounds back to x (no trailing zeros).
+  const auto d = jkj::dragonbox::to_decimal(x, jkj::dragonbox::policy::sign::ignore);
+  const std::uint64_t s = d.significand;
+  const int n = digit_count(s), e10 = d.exponent + n - 1;  // e10: the first digit's exponent
+  if (e10 >= -4 && e10 < 16) {  // fixed, as fmt's general format for doubles
+    if (d.exponent >= 0) {  // an integer: the digits, then `exponent` zeros (n + exponent <= 16)
+      digits(p + n, s, n);
+      std::memset(p + n, '0', 16);  // constant size: one move; only `exponent` of them count
+      return p + n + d.exponent;
+    }
+    if (e10 >= 0) {  // the point among the digits
+      const int after = -d.exponent;
+      const std::uint64_t whole = s / kPow10[after];
+      digits(p + e10 + 1, whole, e10 + 1);
+      p[e10 + 1] = '.';
+      digits(p + e10 + 2 + after, s - whole * kPow10[after], after);
+      return p + e10 + 2 + after;
+    }
+    std::memcpy(p, "0.000", 5);  // 0.000ddd: 1 - e10 characters of it count
+    p += 1 - e10;
+    digits(p + n, s, n);
+    return p + n;
+  }
+  // d[.ddd]e±XX, at least two exponent digits.
+  const std::uint64_t first = s / kPow10[n - 1];
+  *p++ = static_cast<char>('0' + first);
+  if (n > 1) {
+    *p = '.';
+    digits(p + n, s - first * kPow10[n - 1], n - 1);
+    p += n;
+  }
+  *p++ = 'e';
+  *p++ = e10 < 0 ? '-' : '+';
+  const int a = e10 < 0 ? -e10 : e10;
+  if (a >= 100) *p++ = static_cast<char>('0' + a / 100);
+  std::memcpy(p, kPairs + 2 * (a % 100), 2);
+  return p + 2;
+}
+
+}  // namespace sgfpt::io
