@@ -1,5 +1,6 @@
 // series.csv's numbers: io::write_shortest against fmt::format_to(p, "{}", v), the writer it
 // replaced (same bytes, tests/test_shortest.cpp), on the numbers of a paper run's series.
+#include <random>
 #include <vector>
 
 #include <benchmark/benchmark.h>
@@ -29,9 +30,20 @@ const std::vector<double>& series_numbers() {
   return numbers;
 }
 
+// 2^16 doubles of a normal(0, 3) distribution: 16-17 significant digits each.
+const std::vector<double>& full_length_numbers() {
+  static const std::vector<double> numbers = [] {
+    std::mt19937_64 rng(1);
+    std::normal_distribution<double> normal(0.0, 3.0);
+    std::vector<double> v(1 << 16);
+    for (double& x : v) x = normal(rng);
+    return v;
+  }();
+  return numbers;
+}
+
 template <class Write>
-void format_all(benchmark::State& state, Write write) {
-  const std::vector<double>& xs = series_numbers();
+void format_all(benchmark::State& state, const std::vector<double>& xs, Write write) {
   std::vector<char> out(xs.size() * (io::kShortestMaxChars + 1) + io::kShortestBufferBytes);
   for (auto _ : state) {
     char* p = out.data();
@@ -45,13 +57,18 @@ void format_all(benchmark::State& state, Write write) {
   state.SetItemsProcessed(state.iterations() * static_cast<long>(xs.size()));
 }
 
-void BM_SeriesNumbers_fmt(benchmark::State& state) {
-  format_all(state, [](char* p, double x) { return fmt::format_to(p, "{}", x); });
-}
-void BM_SeriesNumbers_write_shortest(benchmark::State& state) {
-  format_all(state, [](char* p, double x) { return io::write_shortest(p, x); });
+char* with_fmt(char* p, double x) { return fmt::format_to(p, "{}", x); }
+char* with_write_shortest(char* p, double x) { return io::write_shortest(p, x); }
+
+void BM_SeriesNumbers_fmt(benchmark::State& s) { format_all(s, series_numbers(), with_fmt); }
+void BM_SeriesNumbers_write_shortest(benchmark::State& s) { format_all(s, series_numbers(), with_write_shortest); }
+void BM_FullLengthNumbers_fmt(benchmark::State& s) { format_all(s, full_length_numbers(), with_fmt); }
+void BM_FullLengthNumbers_write_shortest(benchmark::State& s) {
+  format_all(s, full_length_numbers(), with_write_shortest);
 }
 BENCHMARK(BM_SeriesNumbers_fmt)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_SeriesNumbers_write_shortest)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_FullLengthNumbers_fmt)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_FullLengthNumbers_write_shortest)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
