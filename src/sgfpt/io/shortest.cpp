@@ -78,7 +78,9 @@ char* write_shortest(char* p, double x) noexcept {
   if (e10 >= -4 && e10 < 16) {  // fixed, as fmt's general format for doubles
     if (d.exponent >= 0) {  // an integer: the digits, then `exponent` zeros (n + exponent <= 16)
       digits(p + n, s, n);
-      std::memset(p + n, '0', 16);  // constant size: one move; only `exponent` of them count
+      // Constant size: one move; only `exponent` (<= 15) of them count. It ends at most at
+      // sign + 16 digits + 15 = kShortestBufferBytes.
+      std::memset(p + n, '0', 15);
       return p + n + d.exponent;
     }
     if (e10 >= 0) {  // the point among the digits
