@@ -31,7 +31,7 @@ ExperimentConfig load(const Source& s, std::optional<long> every) {
 // Every row of the run, row-major: t and then the header's other columns.
 class Collector final : public RowSink {
  public:
-  Collector(std::size_t columns, long rows_hint) : columns_(columns) {
+  Collector(std::size_t columns, long rows_hint) {
     data_.reserve(columns * static_cast<std::size_t>(std::clamp(rows_hint, 1L, 1L << 16)));
   }
   void row(const Row& r) override {
@@ -41,7 +41,6 @@ class Collector final : public RowSink {
   std::vector<double> take() { return std::move(data_); }
 
  private:
-  std::size_t columns_;
   std::vector<double> data_;
 };
 

@@ -28,8 +28,7 @@ suite::Suite load_suite(const Source& s, long max_runs) {
 
 int run_suite(const Source& source, const std::string& out, int jobs, bool resume, bool force,
               bool quiet, long max_runs, bool work_limit) {
-  if (resume && force) throw py::value_error("resume and force exclude each other");
-  if (jobs < 0) throw py::value_error(fmt::format("jobs must be 0 (all cores) or more, got {}", jobs));
+  // resume/force and jobs are checked by the Python layer (_suite.py), the only caller.
   const WorkLimit limit(work_limit);
   suite::SuiteOptions o;
   o.out = out;
