@@ -16,7 +16,8 @@ option(SGFPT_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(SGFPT_NATIVE "Compile for this machine's CPU (-march=native)" OFF)
 option(SGFPT_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(SGFPT_FUZZ "Build only the libFuzzer targets of fuzz/ (clang; preset fuzz)" OFF)
-option(SGFPT_MPI "Spread suites over MPI ranks (OpenMPI)" OFF)
+option(SGFPT_MPI "Spread suites over MPI ranks (OpenMPI; the sgfpt-mpi executable)" OFF)
+option(SGFPT_STATIC_COMMAND "Link the sgfpt command's dependencies statically, glibc excepted (start-up)" ON)
 
 # The Python package (python/, docs/python.md): AUTO builds it when pybind11 is found. Debian's
 # /usr/bin/python3 (where NumPy and pandas are) unless another Python_EXECUTABLE is given.
@@ -52,6 +53,33 @@ find_package(dragonbox 1.1 REQUIRED)
 # the installed package.
 find_package(Boost 1.74 REQUIRED)
 
+# The `sgfpt` command links every dependency but glibc statically (docs/install.md, "Start-up"):
+# loading and relocating a dozen shared libraries cost more than the rest of its start together.
+# The libraries name their dependencies through $<IF:${SGFPT_STATIC},static,shared>, true only
+# for a target that sets the property SGFPT_STATIC_DEPENDENCIES (in a library's link interface
+# $<TARGET_PROPERTY:p> is the consumer's), so the tests, the Python module and an installed
+# package's users link them as before. Not with the sanitizers: their runtimes must see the
+# shared libstdc++'s allocation functions.
+set(SGFPT_STATIC "$<BOOL:$<TARGET_PROPERTY:SGFPT_STATIC_DEPENDENCIES>>")
+if(SGFPT_STATIC_COMMAND AND CMAKE_CXX_FLAGS MATCHES "-fsanitize")
+  set(SGFPT_STATIC_COMMAND OFF)
+endif()
+if(SGFPT_STATIC_COMMAND)
+  foreach(archive libstdc++.a libgomp.a)
+    execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=${archive}
+                    OUTPUT_VARIABLE path OUTPUT_STRIP_TRAILING_WHITESPACE)
+    if(NOT IS_ABSOLUTE "${path}")
+      message(WARNING "${archive} not found: the sgfpt command links its dependencies as shared libraries")
+      set(SGFPT_STATIC_COMMAND OFF)
+    endif()
+  endforeach()
+  execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libgomp.a
+                  OUTPUT_VARIABLE SGFPT_GOMP_ARCHIVE OUTPUT_STRIP_TRAILING_WHITESPACE)
+endif()
+# fmt: Debian ships no static libfmt, so the static command compiles fmt's implementation itself
+# (src/cli/static/fmt_compiled.cpp); fmt's headers are the same. Libraries link ${SGFPT_FMT}.
+set(SGFPT_FMT "$<IF:${SGFPT_STATIC},$<BUILD_INTERFACE:sgfpt_fmt_compiled>,fmt::fmt>")
+
 add_library(sgfpt_warnings INTERFACE)
 target_compile_options(sgfpt_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
 if(SGFPT_NATIVE)
@@ -85,14 +113,24 @@ add_library(sgfpt::cli ALIAS sgfpt_cli)
 # Hence the subcommands' file-local names (in anonymous namespaces) must differ between files.
 set_target_properties(sgfpt_cli PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 0)
 target_link_libraries(sgfpt_cli PUBLIC sgfpt_plot sgfpt_accuracy sgfpt_suite sgfpt_io sgfpt_fuzzy_io
-                                       fmt::fmt
+                                       ${SGFPT_FMT}
                                 PRIVATE $<BUILD_INTERFACE:CLI11::CLI11> $<BUILD_INTERFACE:sgfpt_warnings>)
-if(SGFPT_MPI)
-  target_link_libraries(sgfpt_cli PUBLIC sgfpt_suite_mpi)
-  target_compile_definitions(sgfpt_cli PRIVATE SGFPT_WITH_MPI)
-endif()
 add_executable(sgfpt)
 target_link_libraries(sgfpt PRIVATE sgfpt_cli)
+target_link_options(sgfpt PRIVATE -Wl,--as-needed)
+if(SGFPT_STATIC_COMMAND)
+  add_library(sgfpt_fmt_compiled STATIC src/cli/static/fmt_compiled.cpp)
+  target_include_directories(sgfpt_fmt_compiled SYSTEM PRIVATE $<TARGET_PROPERTY:fmt::fmt,INTERFACE_INCLUDE_DIRECTORIES>)
+  set_target_properties(sgfpt PROPERTIES SGFPT_STATIC_DEPENDENCIES ON)
+  target_link_options(sgfpt PRIVATE -static-libstdc++ -static-libgcc)
+endif()
+if(SGFPT_MPI)
+  # MPI only here: OpenMPI's dozen shared libraries were most of `sgfpt`'s start-up. `mpirun
+  # sgfpt suite` hands over to this executable beside it (src/cli/cmd_suite.cpp).
+  add_executable(sgfpt-mpi src/cli/mpi/register_mpi.cpp)
+  target_link_libraries(sgfpt-mpi PRIVATE sgfpt_cli sgfpt_suite_mpi $<BUILD_INTERFACE:sgfpt_warnings>)
+  target_link_options(sgfpt-mpi PRIVATE -Wl,--as-needed)
+endif()
 # docs/descriptor.md is `sgfpt schema`'s output (tests/test_docs.cpp checks it): written
 # beside and renamed, so an interrupted run leaves the old file whole.
 add_custom_target(descriptor-doc

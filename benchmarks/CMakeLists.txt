@@ -12,6 +12,8 @@ add_executable(sgfpt_bench
   bench_parse.cpp
   bench_output.cpp
 )
+add_subdirectory(process)  # whole-process baselines for scripts/bench-process.sh (issue 19)
+
 target_link_libraries(sgfpt_bench PRIVATE sgfpt_io fmt::fmt benchmark::benchmark_main PkgConfig::FUZZYLITE sgfpt_warnings)
 target_compile_definitions(sgfpt_bench PRIVATE SGFPT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # fuzzylite's headers are not -Wshadow/-Wconversion clean; they are a system dependency.

@@ -30,7 +30,12 @@ set(SGFPT_INSTALL_CMAKEDIR ${CMAKE_INSTALL_LIBDIR}/cmake/sgfpt)
 # their kinds (docs/extending.md, "Using your kinds"); not part of sgfpt::sgfpt, which is for
 # programs with a main() of their own.
 set_target_properties(sgfpt_cli PROPERTIES EXPORT_NAME cli)
-install(TARGETS ${SGFPT_PACKAGE_LIBRARIES} sgfpt_all sgfpt sgfpt_cli
+set(SGFPT_PACKAGE_COMMANDS sgfpt)
+if(SGFPT_MPI)
+  list(APPEND SGFPT_PACKAGE_COMMANDS sgfpt-mpi)  # beside `sgfpt`, which hands mpirun's suites to it
+  set_target_properties(sgfpt-mpi PROPERTIES EXPORT_NAME command_mpi)
+endif()
+install(TARGETS ${SGFPT_PACKAGE_LIBRARIES} sgfpt_all ${SGFPT_PACKAGE_COMMANDS} sgfpt_cli
         EXPORT sgfptTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}

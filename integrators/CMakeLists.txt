@@ -25,12 +25,12 @@ target_compile_features(sgfpt_sundials PUBLIC cxx_std_20)
 # PUBLIC: sundials_support.hpp includes SUNDIALS headers (cvode.hpp/arkode.hpp don't).
 target_link_libraries(sgfpt_sundials
   PUBLIC
-    SUNDIALS::cvode_shared
-    SUNDIALS::arkode_shared
-    SUNDIALS::nvecserial_shared
-    SUNDIALS::sunmatrixdense_shared
-    SUNDIALS::sunlinsoldense_shared
-    SUNDIALS::sunnonlinsolfixedpoint_shared
+    $<IF:${SGFPT_STATIC},SUNDIALS::cvode_static,SUNDIALS::cvode_shared>
+    $<IF:${SGFPT_STATIC},SUNDIALS::arkode_static,SUNDIALS::arkode_shared>
+    $<IF:${SGFPT_STATIC},SUNDIALS::nvecserial_static,SUNDIALS::nvecserial_shared>
+    $<IF:${SGFPT_STATIC},SUNDIALS::sunmatrixdense_static,SUNDIALS::sunmatrixdense_shared>
+    $<IF:${SGFPT_STATIC},SUNDIALS::sunlinsoldense_static,SUNDIALS::sunlinsoldense_shared>
+    $<IF:${SGFPT_STATIC},SUNDIALS::sunnonlinsolfixedpoint_static,SUNDIALS::sunnonlinsolfixedpoint_shared>
   PRIVATE
     $<BUILD_INTERFACE:sgfpt_warnings>
 )

@@ -101,6 +101,9 @@ function(sgfpt_test name)
     SGFPT_EXE="$<TARGET_FILE:sgfpt>"
     SGFPT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   add_dependencies(${name} sgfpt)
+  if(TARGET sgfpt-mpi)  # `mpiexec sgfpt suite` runs it
+    add_dependencies(${name} sgfpt-mpi)
+  endif()
   target_precompile_headers(${name} REUSE_FROM sgfpt_test_pch)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 endfunction()
@@ -126,6 +129,9 @@ if(TARGET test_provenance)
     SGFPT_CMAKE_BUILD_TYPE="${CMAKE_BUILD_TYPE}"
     SGFPT_CMAKE_COMPILER_ID="${CMAKE_CXX_COMPILER_ID}"
     SGFPT_CMAKE_COMPILER_VERSION="${CMAKE_CXX_COMPILER_VERSION}")
+endif()
+if(SGFPT_STATIC_COMMAND AND TARGET test_startup)
+  target_compile_definitions(test_startup PRIVATE SGFPT_STATIC_COMMAND)
 endif()
 foreach(t test_suite_mpi test_loop_cli test_provenance)
   if(SGFPT_MPI AND TARGET ${t})

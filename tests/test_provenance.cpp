@@ -112,6 +112,7 @@ void check(const json& p, const std::vector<std::string>& argv, const Window& w,
     ASSERT_TRUE(p["mpi"].is_object()) << p["mpi"];
     EXPECT_EQ(p["mpi"].size(), 2u);
     EXPECT_TRUE(p["mpi"]["library_version"].is_string() && !p["mpi"]["library_version"].get<std::string>().empty());
+    EXPECT_EQ(p["mpi"]["library_version"].get<std::string>().find('\0'), std::string::npos);
     EXPECT_TRUE(p["mpi"]["ranks"].is_number_integer());
   }
 }

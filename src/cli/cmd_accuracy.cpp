@@ -57,23 +57,24 @@ int run(const AccuracyOptions& o) {
   return kExitOk;
 }
 
-const Registrar accuracy_command{{[](CLI::App& app) -> std::function<int()> {
+const Registrar accuracy_command{{.order = 35,
+                              .name = "accuracy",
+                              .description = "accuracy study: candidate integrators against a tight CVODE reference, closed "
+                  "and open loop (accuracy.csv, orders.csv, reference.json, work_precision.png)",
+                              .configure = [](CLI::App& sub) -> std::function<int()> {
   auto o = std::make_shared<AccuracyOptions>();
-  CLI::App* sub = app.add_subcommand(
-      "accuracy", "accuracy study: candidate integrators against a tight CVODE reference, closed "
-                  "and open loop (accuracy.csv, orders.csv, reference.json, work_precision.png)");
-  sub->add_option("study", o->file, "accuracy study (JSON)")->required();
-  sub->add_option("--out,-o", o->out, "output directory (must not exist unless --force)")->required();
-  sub->add_flag("--force", o->force, "replace an existing accuracy-study directory written by sgfpt (nothing else)");
-  sub->add_flag("--quiet,-q", o->quiet, "no progress lines (warnings are still printed)");
-  sub->add_option("--gnuplot", o->gnuplot, "the gnuplot program (default: gnuplot on PATH)");
-  add_format_option(sub, o->format);
-  sub->add_flag("--no-work-limit", o->no_work_limit, kNoWorkLimitHelp);
-  sub->add_flag("--no-timings", o->no_timings,
+  sub.add_option("study", o->file, "accuracy study (JSON)")->required();
+  sub.add_option("--out,-o", o->out, "output directory (must not exist unless --force)")->required();
+  sub.add_flag("--force", o->force, "replace an existing accuracy-study directory written by sgfpt (nothing else)");
+  sub.add_flag("--quiet,-q", o->quiet, "no progress lines (warnings are still printed)");
+  sub.add_option("--gnuplot", o->gnuplot, "the gnuplot program (default: gnuplot on PATH)");
+  add_format_option(&sub, o->format);
+  sub.add_flag("--no-work-limit", o->no_work_limit, kNoWorkLimitHelp);
+  sub.add_flag("--no-timings", o->no_timings,
                 "leave wall times out (empty cells, null; no wall-time panel): output that does "
                 "not depend on the machine, as for committed results");
   return [o] { return run(*o); };
-}, 35}};
+}}};
 
 }  // namespace
 }  // namespace sgfpt::cli

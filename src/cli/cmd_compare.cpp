@@ -100,21 +100,22 @@ int run(const CompareOptions& o) {
   return kExitOk;
 }
 
-const Registrar compare_command{{[](CLI::App& app) -> std::function<int()> {
+const Registrar compare_command{{.order = 32,
+                              .name = "compare",
+                              .description = "paired comparison of a suite's blocks with a baseline block (same sample index): "
+                 "compare.csv, compare.png and distributions.png; exit 4 if gnuplot is missing",
+                              .configure = [](CLI::App& sub) -> std::function<int()> {
   auto o = std::make_shared<CompareOptions>();
-  CLI::App* sub = app.add_subcommand(
-      "compare", "paired comparison of a suite's blocks with a baseline block (same sample index): "
-                 "compare.csv, compare.png and distributions.png; exit 4 if gnuplot is missing");
-  sub->add_option("dir", o->dir, "a suite directory")->required();
-  sub->add_option("--baseline", o->baseline, "the block the others are compared with")->required();
-  sub->add_option("--metric", o->metric, "only this metric (e.g. max_abs_error; default: every metric)");
-  sub->add_option("--out,-o", o->out, "write a new FILE.csv (and FILE.png, FILE_distributions.png beside it) "
+  sub.add_option("dir", o->dir, "a suite directory")->required();
+  sub.add_option("--baseline", o->baseline, "the block the others are compared with")->required();
+  sub.add_option("--metric", o->metric, "only this metric (e.g. max_abs_error; default: every metric)");
+  sub.add_option("--out,-o", o->out, "write a new FILE.csv (and FILE.png, FILE_distributions.png beside it) "
                                       "instead of DIR/compare.csv");
-  sub->add_option("--gnuplot", o->gnuplot, "the gnuplot program (default: gnuplot on PATH)");
-  add_format_option(sub, o->format);
-  sub->add_flag("--quiet,-q", o->quiet, "print nothing on success");
+  sub.add_option("--gnuplot", o->gnuplot, "the gnuplot program (default: gnuplot on PATH)");
+  add_format_option(&sub, o->format);
+  sub.add_flag("--quiet,-q", o->quiet, "print nothing on success");
   return [o] { return run(*o); };
-}, 32}};
+}}};
 
 }  // namespace
 }  // namespace sgfpt::cli

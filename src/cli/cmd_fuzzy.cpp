@@ -85,19 +85,21 @@ int export_fuzzy(const ExportOptions& o) {
   return kExitOk;
 }
 
-const Registrar fuzzy_command{{[](CLI::App& app) -> std::function<int()> {
+const Registrar fuzzy_command{{.order = 60,
+                              .name = "fuzzy",
+                              .description = "fuzzy approximators: export the built-in ones as FLL / FIS files, evaluate a file",
+                              .configure = [](CLI::App& sub) -> std::function<int()> {
   auto o = std::make_shared<ExportOptions>();
   auto e = std::make_shared<FuzzyEvalOptions>();
-  CLI::App* sub = app.add_subcommand("fuzzy", "fuzzy approximators: export the built-in ones as FLL / FIS files, evaluate a file");
-  sub->require_subcommand(1);
-  CLI::App* exp = sub->add_subcommand("export", "write mu_s / mu_c of MODEL.json (a descriptor or a /controller/model object) as fuzzylite FLL or MATLAB FIS");
+  sub.require_subcommand(1);
+  CLI::App* exp = sub.add_subcommand("export", "write mu_s / mu_c of MODEL.json (a descriptor or a /controller/model object) as fuzzylite FLL or MATLAB FIS");
   exp->add_option("model", o->model, "descriptor or model object (JSON)")->required();
   exp->add_option("--format", o->format, "fll or fis")->required()->check(CLI::IsMember({"fll", "fis"}));
   exp->add_option("--function", o->function, "only mu_s (sin) or mu_c (cos)")->check(CLI::IsMember({"sin", "cos"}));
   exp->add_option("--out,-o", o->out, "with --function: a new file (default stdout); without: the directory for mu_s.EXT, mu_c.EXT (new, or one this command made)");
-  CLI::App* ev = add_fuzzy_eval(*sub, *e);
+  CLI::App* ev = add_fuzzy_eval(sub, *e);
   return [o, e, ev] { return ev->parsed() ? run_fuzzy_eval(*e) : export_fuzzy(*o); };
-}, 60}};
+}}};
 
 }  // namespace
 }  // namespace sgfpt::cli

@@ -123,33 +123,34 @@ int run(const PlotOptions& o) {
   return kExitOk;
 }
 
-const Registrar plot_command{{[](CLI::App& app) -> std::function<int()> {
+const Registrar plot_command{{.order = 40,
+                              .name = "plot",
+                              .description = "draw figures with gnuplot (PNG; SVG and PDF with --format) (a run, suite or accuracy directory; a sigmoid's "
+              "fixed points; a fuzzy model; the paper's figure set); exit 4 if gnuplot is missing",
+                              .configure = [](CLI::App& sub) -> std::function<int()> {
   auto o = std::make_shared<PlotOptions>();
-  CLI::App* sub = app.add_subcommand(
-      "plot", "draw figures with gnuplot (PNG; SVG and PDF with --format) (a run, suite or accuracy directory; a sigmoid's "
-              "fixed points; a fuzzy model; the paper's figure set); exit 4 if gnuplot is missing");
-  sub->add_option("dir", o->dirs,
+  sub.add_option("dir", o->dirs,
                   "a run, suite or accuracy-study directory; with --overlay, two or more run "
                   "directories");
-  sub->add_flag("--overlay", o->overlay,
+  sub.add_flag("--overlay", o->overlay,
                 "draw the runs DIR... (plants of the same joint count) in one figure of the "
                 "tracking errors and one of the torques, into --out");
-  sub->add_option("--fixed-point", o->fixed_point,
+  sub.add_option("--fixed-point", o->fixed_point,
                   "sigmoid object as at /controller/adaptation/sigmoid (or a descriptor), a JSON "
                   "file or the object itself ('{\"kind\": ...}'): draw F(x), the identity and the "
                   "fixed points into --out");
-  sub->add_option("--fuzzy", o->fuzzy,
+  sub.add_option("--fuzzy", o->fuzzy,
                   "model object as at /controller/model (or a descriptor), a JSON file or the "
                   "object itself: draw sin, mu_s, cos, mu_c into --out; or a .fll/.fis file: its input sets and input-output curve");
-  sub->add_option("--out,-o", o->out, "output directory for --overlay / --fixed-point / --fuzzy");
-  sub->add_option("--paper", o->paper,
+  sub.add_option("--out,-o", o->out, "output directory for --overlay / --fixed-point / --fuzzy");
+  sub.add_option("--paper", o->paper,
                   "paper results directory (the six paper runs in DIR/runs/ or DIR/): draw "
                   "fig01..fig14 and write summary.md");
-  sub->add_option("--gnuplot", o->gnuplot, "the gnuplot program (default: gnuplot on PATH)");
-  add_format_option(sub, o->format);
-  sub->add_flag("--quiet,-q", o->quiet, "print nothing on success");
+  sub.add_option("--gnuplot", o->gnuplot, "the gnuplot program (default: gnuplot on PATH)");
+  add_format_option(&sub, o->format);
+  sub.add_flag("--quiet,-q", o->quiet, "print nothing on success");
   return [o] { return run(*o); };
-}, 40}};
+}}};
 
 }  // namespace
 }  // namespace sgfpt::cli

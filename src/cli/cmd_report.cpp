@@ -32,17 +32,18 @@ int run(const ReportOptions& o) {
   return kExitOk;
 }
 
-const Registrar report_command{{[](CLI::App& app) -> std::function<int()> {
+const Registrar report_command{{.order = 45,
+                              .name = "report",
+                              .description = "write DIR/report.md and a self-contained DIR/report.html (tables, figures, "
+                "descriptor, provenance) for a run, suite or accuracy-study directory",
+                              .configure = [](CLI::App& sub) -> std::function<int()> {
   auto o = std::make_shared<ReportOptions>();
-  CLI::App* sub = app.add_subcommand(
-      "report", "write DIR/report.md and a self-contained DIR/report.html (tables, figures, "
-                "descriptor, provenance) for a run, suite or accuracy-study directory");
-  sub->add_option("dir", o->dir, "a run, suite or accuracy-study directory written by sgfpt")->required();
-  sub->add_option("--gnuplot", o->gnuplot,
+  sub.add_option("dir", o->dir, "a run, suite or accuracy-study directory written by sgfpt")->required();
+  sub.add_option("--gnuplot", o->gnuplot,
                   "the gnuplot program for figures not drawn yet (default: gnuplot on PATH)");
-  sub->add_flag("--quiet,-q", o->quiet, "print nothing on success");
+  sub.add_flag("--quiet,-q", o->quiet, "print nothing on success");
   return [o] { return run(*o); };
-}, 45}};
+}}};
 
 }  // namespace
 }  // namespace sgfpt::cli

@@ -52,16 +52,18 @@ int run(const RunOptions& o) {
   return kExitOk;
 }
 
-const Registrar run_command{{[](CLI::App& app) -> std::function<int()> {
+const Registrar run_command{{.order = 10,
+                              .name = "run",
+                              .description = "run one experiment into DIR (series.csv, summary.json, experiment.json)",
+                              .configure = [](CLI::App& sub) -> std::function<int()> {
   auto o = std::make_shared<RunOptions>();
-  CLI::App* sub = app.add_subcommand("run", "run one experiment into DIR (series.csv, summary.json, experiment.json)");
-  sub->add_option("experiment", o->file, "experiment descriptor (JSON)")->required();
-  sub->add_option("--out,-o", o->out, "output directory (must not exist unless --force)")->required();
-  sub->add_flag("--force", o->force, "replace an existing run directory written by sgfpt (nothing else)");
-  sub->add_flag("--quiet,-q", o->quiet, "print nothing on success");
-  sub->add_flag("--no-work-limit", o->no_work_limit, kNoWorkLimitHelp);
+  sub.add_option("experiment", o->file, "experiment descriptor (JSON)")->required();
+  sub.add_option("--out,-o", o->out, "output directory (must not exist unless --force)")->required();
+  sub.add_flag("--force", o->force, "replace an existing run directory written by sgfpt (nothing else)");
+  sub.add_flag("--quiet,-q", o->quiet, "print nothing on success");
+  sub.add_flag("--no-work-limit", o->no_work_limit, kNoWorkLimitHelp);
   return [o] { return run(*o); };
-}, 10}};
+}}};
 
 }  // namespace
 }  // namespace sgfpt::cli

@@ -9,14 +9,16 @@
 namespace sgfpt::cli {
 namespace {
 
-const Registrar schema_command{{[](CLI::App& app) -> std::function<int()> {
-  app.add_subcommand("schema", "print the descriptor reference (every key, type, default and "
-                               "range, every registered kind) as Markdown");
+const Registrar schema_command{{.order = 25,
+                              .name = "schema",
+                              .description = "print the descriptor reference (every key, type, default and "
+                               "range, every registered kind) as Markdown",
+                              .configure = [](CLI::App&) -> std::function<int()> {
   return [] {
     std::cout << io::descriptor_reference() << std::flush;
     return kExitOk;
   };
-}, 25}};
+}}};
 
 }  // namespace
 }  // namespace sgfpt::cli

@@ -1,18 +1,21 @@
 // `sgfpt suite SUITE.json --out DIR [-j N] [--resume] [--quiet] [--force]`: every run of a suite
-// (experiments, grids, Monte Carlo) into DIR, on N threads, or spread over MPI ranks when built
-// with SGFPT_MPI and started by mpirun.
+// (experiments, grids, Monte Carlo) into DIR, on N threads, or spread over MPI ranks when started
+// by mpirun (by `sgfpt-mpi`, built with SGFPT_MPI, which `sgfpt` hands the command line over to).
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
 #include <filesystem>
 #include <memory>
 
 #include <fmt/format.h>
 
 #include "command.hpp"
+#include <sgfpt/io/io_error.hpp>
 #include <sgfpt/io/work_limit.hpp>
 #include <sgfpt/suite/suite.hpp>
+#include <sgfpt/suite/mpi_launch.hpp>
 #include <sgfpt/suite/suite_runner.hpp>
-#ifdef SGFPT_WITH_MPI
-#include <sgfpt/suite/mpi/suite_mpi.hpp>
-#endif
 
 namespace sgfpt::cli {
 namespace {
@@ -24,6 +27,19 @@ struct SuiteCliOptions {
   bool no_work_limit = false;
 };
 
+// Under mpirun, an executable without the MPI scheduler replaces itself by `sgfpt-mpi` beside it,
+// with the same arguments (the launcher's environment, which MPI_Init reads, is kept). Returns
+// only when there is none: the suite then runs on threads, as a build without MPI always did.
+void hand_over_to_mpi_executable() {
+  std::error_code ec;
+  const std::filesystem::path self = std::filesystem::read_symlink("/proc/self/exe", ec);
+  if (ec) return;
+  const std::filesystem::path mpi = self.parent_path() / "sgfpt-mpi";
+  if (self == mpi || !std::filesystem::is_regular_file(mpi, ec)) return;
+  ::execv(mpi.c_str(), command_line_arguments());
+  throw io::IoError(fmt::format("cannot start {}: {}", mpi.string(), std::strerror(errno)));
+}
+
 int suite(SuiteCliOptions& o) {
   io::set_work_limit(!o.no_work_limit);
   o.run.out = o.out;
@@ -31,9 +47,10 @@ int suite(SuiteCliOptions& o) {
     // The cheap check first: a refused DIR is said before a large suite is expanded.
     const std::filesystem::path suite_file[] = {o.file};
     suite::check_suite_output(o.run, suite_file);
-#ifdef SGFPT_WITH_MPI
-    if (suite::mpi_launched()) return suite::run_suite_mpi(o.file, o.run, o.max_runs);
-#endif
+    if (suite::mpi_launched()) {
+      if (const suite::MpiSuiteRunner mpi = suite::mpi_suite_runner()) return mpi(o.file, o.run, o.max_runs);
+      hand_over_to_mpi_executable();
+    }
     const suite::Suite s = suite::Suite::load(o.file, o.max_runs);  // validates every run before touching disk
     return suite::run_suite(s, o.run);
   } catch (const suite::SuiteUsageError& e) {
@@ -42,20 +59,22 @@ int suite(SuiteCliOptions& o) {
   }
 }
 
-const Registrar suite_command{{[](CLI::App& app) -> std::function<int()> {
+const Registrar suite_command{{.order = 30,
+                              .name = "suite",
+                              .description = "run every experiment of a suite (list, grid, Monte Carlo) into DIR",
+                              .configure = [](CLI::App& sub) -> std::function<int()> {
   auto o = std::make_shared<SuiteCliOptions>();
-  CLI::App* sub = app.add_subcommand("suite", "run every experiment of a suite (list, grid, Monte Carlo) into DIR");
-  sub->add_option("suite", o->file, "suite file (JSON)")->required();
-  sub->add_option("--out,-o", o->out, "output directory")->required();
-  sub->add_option("-j,--jobs", o->run.jobs, "simulations at once (default: all cores)")->check(CLI::NonNegativeNumber);
-  auto* resume = sub->add_flag("--resume", o->run.resume, "complete an interrupted suite in DIR");
-  sub->add_flag("--force", o->run.force, "replace an existing suite directory written by sgfpt (built beside it, swapped in when complete)")->excludes(resume);
-  sub->add_option("--max-runs", o->max_runs, "refuse suites of more runs than this (default 1e6)")
+  sub.add_option("suite", o->file, "suite file (JSON)")->required();
+  sub.add_option("--out,-o", o->out, "output directory")->required();
+  sub.add_option("-j,--jobs", o->run.jobs, "simulations at once (default: all cores)")->check(CLI::NonNegativeNumber);
+  auto* resume = sub.add_flag("--resume", o->run.resume, "complete an interrupted suite in DIR");
+  sub.add_flag("--force", o->run.force, "replace an existing suite directory written by sgfpt (built beside it, swapped in when complete)")->excludes(resume);
+  sub.add_option("--max-runs", o->max_runs, "refuse suites of more runs than this (default 1e6)")
       ->check(CLI::Range(1L, suite::kMaxRunsCeiling));
-  sub->add_flag("--quiet,-q", o->run.quiet, "no progress on stderr");
-  sub->add_flag("--no-work-limit", o->no_work_limit, kNoWorkLimitHelp);
+  sub.add_flag("--quiet,-q", o->run.quiet, "no progress on stderr");
+  sub.add_flag("--no-work-limit", o->no_work_limit, kNoWorkLimitHelp);
   return [o] { return suite(*o); };
-}, 30}};
+}}};
 
 }  // namespace
 }  // namespace sgfpt::cli

@@ -220,21 +220,22 @@ int validate(const ValidateOptions& o) {
   return validate_descriptor(j, o.file);
 }
 
-const Registrar validate_command{{[](CLI::App& app) -> std::function<int()> {
+const Registrar validate_command{{.order = 20,
+                              .name = "validate",
+                              .description = "check a descriptor, suite or accuracy study (recognised by its keys): the "
+                  "resolved form on stdout, or its errors; the estimated work on stderr",
+                              .configure = [](CLI::App& sub) -> std::function<int()> {
   auto o = std::make_shared<ValidateOptions>();
-  CLI::App* sub = app.add_subcommand(
-      "validate", "check a descriptor, suite or accuracy study (recognised by its keys): the "
-                  "resolved form on stdout, or its errors; the estimated work on stderr");
-  sub->add_option("file", o->file, "descriptor, suite or accuracy study (JSON)")->required();
-  sub->add_option("--show", o->show,
+  sub.add_option("file", o->file, "descriptor, suite or accuracy study (JSON)")->required();
+  sub.add_option("--show", o->show,
                   "suites and studies: stdout becomes {\"suite\"|\"study\": ..., \"runs\": [the "
                   "first N generated runs, resolved]}")
       ->check(CLI::NonNegativeNumber);
-  sub->add_option("--max-runs", o->max_runs, "suites: refuse more runs than this (default 1e6)")
+  sub.add_option("--max-runs", o->max_runs, "suites: refuse more runs than this (default 1e6)")
       ->check(CLI::Range(1L, suite::kMaxRunsCeiling));
-  sub->add_flag("--no-work-limit", o->no_work_limit, kNoWorkLimitHelp);
+  sub.add_flag("--no-work-limit", o->no_work_limit, kNoWorkLimitHelp);
   return [o] { return validate(*o); };
-}, 20}};
+}}};
 
 }  // namespace
 }  // namespace sgfpt::cli

@@ -19,9 +19,18 @@ struct Command {
   // chosen (called after parsing; exceptions are turned into messages and exit codes by main).
   std::function<std::function<int()>(CLI::App&)> setup;
   int order = 100;  // position in --help
+  // Instead of `setup` (the way sgfpt's own commands register): main adds the subcommand `name`
+  // with `description` and calls `configure` on it, which adds the options and returns the
+  // action, only when it is the subcommand on the command line. Building every command's
+  // options costs more than the rest of the start-up together (docs/cli.md, "Start-up").
+  std::string name, description;
+  std::function<std::function<int()>(CLI::App&)> configure;
 };
 
 std::vector<Command>& commands();
+
+// main's argv (null-terminated), for a command that hands its command line to another program.
+char** command_line_arguments();
 
 // --no-work-limit (run, validate, suite, accuracy): lifts the work limit of sgfpt/io/work_limit.hpp.
 // The action applies it before it parses anything (and before any thread starts).

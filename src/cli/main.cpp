@@ -1,6 +1,7 @@
 // The `sgfpt` command: thin; each subcommand (cmd_*.cpp) parses its options and hands over to
 // the library. Errors at the edge become one clear message and an exit code.
 #include <algorithm>
+#include <string_view>
 
 #include <fmt/format.h>
 
@@ -16,23 +17,42 @@ std::vector<Command>& commands() {
   static std::vector<Command> all;
   return all;
 }
+
+namespace {
+char** main_argv = nullptr;  // set first thing in main
+}  // namespace
+char** command_line_arguments() { return main_argv; }
 }  // namespace sgfpt::cli
 
 int main(int argc, char** argv) {
   namespace cli = sgfpt::cli;
   namespace io = sgfpt::io;
   io::set_command_line(argc, argv);  // the outputs' provenance: argv and the start time
+  cli::main_argv = argv;
   CLI::App app{"sgfpt — adaptive control by sigmoid generated fixed point transformations"};
   app.set_version_flag("--version", std::string("sgfpt ") + io::version());
   app.require_subcommand(1);
 
   auto& cmds = cli::commands();
   std::stable_sort(cmds.begin(), cmds.end(), [](auto& a, auto& b) { return a.order < b.order; });
+  // The only options before a subcommand are --help and --version, so the first argument that
+  // is not an option names it.
+  std::string_view chosen;
+  for (int i = 1; i < argc; ++i)
+    if (argv[i][0] != '-') {
+      chosen = argv[i];
+      break;
+    }
   std::vector<std::pair<CLI::App*, std::function<int()>>> actions;
   for (const cli::Command& c : cmds) {
-    const size_t before = app.get_subcommands({}).size();
-    auto action = c.setup(app);
-    actions.emplace_back(app.get_subcommands({})[before], std::move(action));
+    if (!c.configure) {
+      const size_t before = app.get_subcommands({}).size();
+      auto action = c.setup(app);
+      actions.emplace_back(app.get_subcommands({})[before], std::move(action));
+      continue;
+    }
+    CLI::App* sub = app.add_subcommand(c.name, c.description);
+    if (c.name == chosen) actions.emplace_back(sub, c.configure(*sub));
   }
 
   try {

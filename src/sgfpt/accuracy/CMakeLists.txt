@@ -6,4 +6,4 @@ add_library(sgfpt_accuracy ${SGFPT_ACCURACY_SOURCES})
 add_library(sgfpt::accuracy ALIAS sgfpt_accuracy)  # the name the installed package gives it
 set_target_properties(sgfpt_accuracy PROPERTIES EXPORT_NAME accuracy)
 target_link_libraries(sgfpt_accuracy PUBLIC sgfpt_io nlohmann_json::nlohmann_json
-                                     PRIVATE fmt::fmt $<BUILD_INTERFACE:sgfpt_warnings>)
+                                     PRIVATE ${SGFPT_FMT} $<BUILD_INTERFACE:sgfpt_warnings>)

@@ -8,4 +8,9 @@ file(GLOB SGFPT_FUZZY_IO_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*
 add_library(sgfpt_fuzzy_io ${SGFPT_FUZZY_IO_SOURCES})
 add_library(sgfpt::fuzzy_io ALIAS sgfpt_fuzzy_io)  # the name the installed package gives it
 set_target_properties(sgfpt_fuzzy_io PROPERTIES EXPORT_NAME fuzzy_io)
-target_link_libraries(sgfpt_fuzzy_io PUBLIC sgfpt_core PkgConfig::FUZZYLITE PRIVATE fmt::fmt $<BUILD_INTERFACE:sgfpt_warnings>)
+# The static command (top-level CMakeLists.txt) links Debian's libfuzzylite-static.a instead.
+if(SGFPT_STATIC_COMMAND)
+  find_library(SGFPT_FUZZYLITE_ARCHIVE NAMES libfuzzylite-static.a HINTS ${FUZZYLITE_LIBRARY_DIRS} REQUIRED)
+endif()
+target_link_libraries(sgfpt_fuzzy_io PUBLIC sgfpt_core $<IF:${SGFPT_STATIC},${SGFPT_FUZZYLITE_ARCHIVE},PkgConfig::FUZZYLITE>
+                                     PRIVATE ${SGFPT_FMT} $<BUILD_INTERFACE:sgfpt_warnings>)

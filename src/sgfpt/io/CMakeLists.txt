@@ -6,7 +6,7 @@ add_library(sgfpt_io ${SGFPT_IO_SOURCES})
 add_library(sgfpt::io ALIAS sgfpt_io)  # the name the installed package gives it
 set_target_properties(sgfpt_io PROPERTIES EXPORT_NAME io)
 target_link_libraries(sgfpt_io PUBLIC sgfpt_fuzzy_io sgfpt_core nlohmann_json::nlohmann_json
-                               PRIVATE fmt::fmt $<BUILD_INTERFACE:dragonbox::dragonbox>
+                               PRIVATE ${SGFPT_FMT} $<BUILD_INTERFACE:dragonbox::dragonbox>
                                        $<BUILD_INTERFACE:sgfpt_warnings>)
 # The version goes into output markers and --version.
 set_source_files_properties(output_dir.cpp PROPERTIES COMPILE_DEFINITIONS SGFPT_VERSION="${PROJECT_VERSION}")

@@ -8,6 +8,7 @@
 #include <fstream>
 #include <mutex>
 #include <optional>
+#include <string_view>
 #include <vector>
 
 #include <Eigen/Core>
@@ -123,7 +124,8 @@ void set_command_line(int argc, char** argv) {
 }
 
 void set_mpi(const std::string& library_version, int ranks) {
-  const auto e = library_version.find_last_not_of(" \t\r\n");
+  // OpenMPI counts the string's terminating NUL in MPI_Get_library_version's length.
+  const auto e = library_version.find_last_not_of(std::string_view(" \t\r\n\0", 5));
   State& s = state();
   std::lock_guard lock(s.mutex);
   s.mpi = json{{"library_version", library_version.substr(0, e == std::string::npos ? 0 : e + 1)},

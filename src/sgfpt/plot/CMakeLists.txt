@@ -6,4 +6,4 @@ add_library(sgfpt_plot ${SGFPT_PLOT_SOURCES})
 add_library(sgfpt::plot ALIAS sgfpt_plot)  # the name the installed package gives it
 set_target_properties(sgfpt_plot PROPERTIES EXPORT_NAME plot)
 target_link_libraries(sgfpt_plot PUBLIC sgfpt_io nlohmann_json::nlohmann_json
-                                 PRIVATE fmt::fmt $<BUILD_INTERFACE:sgfpt_warnings>)
+                                 PRIVATE ${SGFPT_FMT} $<BUILD_INTERFACE:sgfpt_warnings>)

@@ -8,7 +8,8 @@ add_library(sgfpt_suite ${SGFPT_SUITE_SOURCES})
 add_library(sgfpt::suite ALIAS sgfpt_suite)  # the name the installed package gives it
 set_target_properties(sgfpt_suite PROPERTIES EXPORT_NAME suite)
 target_link_libraries(sgfpt_suite PUBLIC sgfpt_io nlohmann_json::nlohmann_json
-                                  PRIVATE OpenMP::OpenMP_CXX fmt::fmt $<BUILD_INTERFACE:sgfpt_warnings>
+                                  PRIVATE $<IF:${SGFPT_STATIC},${SGFPT_GOMP_ARCHIVE},OpenMP::OpenMP_CXX>
+                                          ${SGFPT_FMT} $<BUILD_INTERFACE:sgfpt_warnings>
                                           $<BUILD_INTERFACE:Boost::headers>)
 
 if(SGFPT_MPI)

@@ -119,12 +119,6 @@ std::string broadcast(std::string text, int rank) {
 
 }  // namespace
 
-bool mpi_launched() {
-  for (const char* v : {"OMPI_COMM_WORLD_SIZE", "PMI_SIZE", "PMIX_RANK"})
-    if (std::getenv(v)) return true;
-  return false;
-}
-
 int run_suite_mpi(const std::filesystem::path& suite_file, const SuiteOptions& o, long max_runs) {
   MpiSession mpi;
   int rank = 0, size = 1;

@@ -8,12 +8,10 @@
 
 #include <filesystem>
 
+#include <sgfpt/suite/mpi_launch.hpp>  // mpi_launched()
 #include <sgfpt/suite/suite_runner.hpp>
 
 namespace sgfpt::suite {
-
-/// Whether this process was started by mpirun/mpiexec (OpenMPI or a PMI launcher).
-bool mpi_launched();
 
 /// Loads the suite on every rank (only rank 0 reports its errors) and runs it; every rank
 /// returns the same exit code.
