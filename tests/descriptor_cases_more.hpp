@@ -151,7 +151,11 @@ inline std::vector<BadCase> more_bad_cases() {
       set_case("UnknownMetricsKey", "/metrics/to", 5.0, "/metrics/to", "unknown key 'to'"),
       set_case("OutputEveryFractional", "/output/every", 2.5, "/output/every", "expected an integer"),
       set_case("OutputEveryNegative", "/output/every", -1, "/output/every", ">= 1"),
-      set_case("UnknownOutputKey", "/output/format", "csv", "/output/format", "unknown key 'format'"),
+      set_case("UnknownOutputKey", "/output/compression", "gzip", "/output/compression", "unknown key 'compression'"),
+      set_case("OutputFormatUnknown", "/output/format", "parquet", "/output/format",
+               "unknown output format 'parquet'; expected one of csv, npy, none"),
+      set_case("OutputFormatNumber", "/output/format", 1, "/output/format",
+               "expected a string (one of csv, npy, none)"),
   };
 }
 

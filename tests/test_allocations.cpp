@@ -1,6 +1,10 @@
 // A control cycle allocates nothing on the heap: counted across a steady run, like Drake's
 // simulator_limit_malloc_test.
+#include <unistd.h>
+
 #include <atomic>
+#include <filesystem>
+#include <string>
 #include <cstdlib>
 #include <new>
 
@@ -64,6 +68,24 @@ TEST_P(ZeroAllocation, StreamingSeriesToAFileDoesNotAllocatePerRow) {
   for (int i = 0; i < 2000; ++i) ASSERT_TRUE(sim.step(&sink));
   EXPECT_EQ(g_allocations.load() - before, 0);
   sink.close();
+}
+
+TEST_P(ZeroAllocation, StreamingSeriesToANpyFileDoesNotAllocatePerRow) {
+  sgfpt::ExperimentConfig c = paper(GetParam());
+  sgfpt::Simulation sim(c);
+  const std::filesystem::path file =
+      std::filesystem::temp_directory_path() / ("sgfpt_alloc_" + std::to_string(::getpid()) + ".npy");
+  {
+    sgfpt::io::NpySeriesWriter sink(file, sim.header());
+    for (int i = 0; i < 10; ++i) sim.step(&sink);
+    const long before = g_allocations.load();
+    // 8000 rows of 19 doubles: more than the writer's 1 MiB block, so a block is written too.
+    for (int i = 0; i < 8000; ++i) ASSERT_TRUE(sim.step(&sink));
+    EXPECT_EQ(g_allocations.load() - before, 0);
+    sink.close();
+  }
+  std::filesystem::remove(file);
+  std::filesystem::remove(std::filesystem::path(file).replace_extension(".json"));
 }
 
 TEST(AllocationCounter, CountsAnAllocation) {  // the counter itself works

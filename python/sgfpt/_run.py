@@ -19,7 +19,8 @@ class Run:
     ----------
     series : pandas.DataFrame
         series.csv: exactly its columns (``t`` first, then the plant's and the law's columns,
-        docs/model.md §10) and the same doubles, bit for bit, one row per output cycle.
+        docs/model.md §10) and the same doubles, bit for bit, one row per output cycle (the
+        same for ``/output/format`` ``"npy"``; no rows for ``"none"``).
     summary : dict
         summary.json: ``status`` (``"ok"`` or why the run stopped), ``t_end``, the metrics, the
         final state, the provenance.
@@ -41,9 +42,10 @@ class Run:
                 f"{len(self.series)} rows x {len(self.series.columns)} columns>")
 
     def to_dir(self, path, force=False):
-        """Writes series.csv, summary.json and experiment.json into the directory ``path`` as
+        """Writes the series, summary.json and experiment.json into the directory ``path`` as
         ``sgfpt run --out path`` would: built beside it under a temporary name and renamed, so
-        ``path`` holds the old run or the new one, whole.
+        ``path`` holds the old run or the new one, whole. The series is written in the run's
+        ``/output/format``: series.csv, series.npy with series.json, or no file for ``"none"``.
 
         ``path`` must not exist, unless ``force`` is true and it is a run directory sgfpt
         wrote and holds none of the run's input files (anything else raises OutputRefused and
@@ -103,11 +105,34 @@ def _read_text(path):
         return f.read()
 
 
+def _read_npy_series(path):
+    """series.npy by numpy.load, its columns from the sidecar series.json (docs/model.md §10)."""
+    sidecar = json.loads(_read_text(os.path.join(path, "series.json")))
+    columns = [str(c) for c in sidecar["columns"]]
+    values = np.load(os.path.join(path, sidecar["file"]), allow_pickle=False)
+    if values.dtype != np.float64 or values.ndim != 2 or values.shape != (sidecar["rows"], len(columns)):
+        raise ValueError(f"{os.path.join(path, sidecar['file'])}: a {values.dtype} array of shape "
+                         f"{values.shape}, series.json says {sidecar['rows']} rows of {len(columns)} float64")
+    return pd.DataFrame(values, columns=columns, copy=False)
+
+
 def load_run(path):
     """Reads a run directory that ``sgfpt run`` (or a suite) wrote: its Run, with the series'
-    doubles exactly as written (shortest round-trip text, parsed exactly)."""
+    doubles exactly as written (series.csv's shortest round-trip text parsed exactly, or
+    series.npy's doubles, by the run's ``/output/format``). A run of format ``"none"`` has an
+    empty series (no rows, no columns: none were recorded)."""
     path = _path(path, "the run directory")
-    series = pd.read_csv(os.path.join(path, "series.csv"), float_precision="round_trip",
-                         dtype=np.float64)
     summary, experiment = (_read_text(os.path.join(path, f)) for f in ("summary.json", "experiment.json"))
-    return Run(series, json.loads(summary), json.loads(experiment), _texts=(summary, experiment))
+    resolved = json.loads(experiment)
+    output = resolved.get("output") if isinstance(resolved, dict) else None
+    form = output.get("format", "csv") if isinstance(output, dict) else "csv"  # older runs: csv
+    if form == "csv":
+        series = pd.read_csv(os.path.join(path, "series.csv"), float_precision="round_trip",
+                             dtype=np.float64)
+    elif form == "npy":
+        series = _read_npy_series(path)
+    elif form == "none":
+        series = pd.DataFrame(dtype=np.float64)
+    else:
+        raise ValueError(f"{os.path.join(path, 'experiment.json')}: unknown /output/format {form!r}")
+    return Run(series, json.loads(summary), resolved, _texts=(summary, experiment))

@@ -63,8 +63,10 @@ py::tuple run(const Source& source, std::optional<long> every, bool work_limit) 
   call_interruptibly([&] {
     Simulation sim(c);
     header = sim.header();
-    Collector rows(header.size(), sim.cycles_total() / std::max(1, c.output_every) + 1);
-    const RunSummary s = sim.run(&rows, io::interrupt_flag());
+    // output.format none keeps no series in memory either: a run timed or summarised only.
+    const bool keep = c.output_format != OutputFormat::none;
+    Collector rows(header.size(), keep ? sim.cycles_total() / std::max(1, c.output_every) + 1 : 0);
+    const RunSummary s = sim.run(keep ? &rows : nullptr, io::interrupt_flag());
     if (!sim.finished()) io::throw_if_interrupted(fmt::format("run {} stopped at t = {} s", c.name, s.t_end));
     data = rows.take();
     summary = io::summary_json(c, s).dump(2) + "\n";
@@ -77,28 +79,35 @@ py::tuple run(const Source& source, std::optional<long> every, bool work_limit) 
   return py::make_tuple(header, matrix(std::move(data), columns), summary, experiment, inputs);
 }
 
-// The files of `sgfpt run` (io::run_experiment) from a run's data: staged, put in place whole.
+// The files of `sgfpt run` (io::run_experiment) from a run's data: staged, put in place whole,
+// the series in the format experiment.json names.
 void write_run(const std::string& out, bool force, const std::vector<std::string>& header,
                const py::array_t<double, py::array::c_style | py::array::forcecast>& values,
                const std::string& summary, const std::string& experiment,
                const std::vector<std::string>& inputs) {
-  if (values.ndim() != 2 || static_cast<std::size_t>(values.shape(1)) != header.size() || header.empty())
+  const std::optional<OutputFormat> format =
+      io::output_format_of(nlohmann::json::parse(experiment, nullptr, /*allow_exceptions=*/false));
+  if (!format) throw py::value_error("the run's experiment.json names no known /output/format");
+  const bool series_file = *format != OutputFormat::none;
+  if (series_file && (values.ndim() != 2 || static_cast<std::size_t>(values.shape(1)) != header.size() ||
+                      header.empty()))
     throw py::value_error(fmt::format("the series must be a matrix of {} columns", header.size()));
   const std::vector<fs::path> input_paths(inputs.begin(), inputs.end());
   const io::OutputTarget target = io::check_output(out, io::OutputKind::run, force, input_paths);
   const double* a = values.data();
-  const auto rows = static_cast<std::size_t>(values.shape(0)), cols = header.size();
+  const auto rows = series_file ? static_cast<std::size_t>(values.shape(0)) : 0, cols = header.size();
   py::gil_scoped_release unlocked;  // `values` stays alive: the caller holds it
   io::StagedDirectory dir(target.resolved, io::OutputKind::run, force);
   io::write_file_atomically(dir.path() / "experiment.json", experiment);
-  io::CsvSeriesWriter series(dir.path() / "series.csv", header);
-  for (std::size_t i = 0; i < rows; ++i) {
-    Row r;
-    r.t = a[i * cols];
-    r.values = std::span<const double>(a + i * cols + 1, cols - 1);
-    series.row(r);
+  if (const std::unique_ptr<io::SeriesWriter> series = io::open_series_writer(*format, dir.path(), header)) {
+    for (std::size_t i = 0; i < rows; ++i) {
+      Row r;
+      r.t = a[i * cols];
+      r.values = std::span<const double>(a + i * cols + 1, cols - 1);
+      series->row(r);
+    }
+    series->close();
   }
-  series.close();
   io::write_file_atomically(dir.path() / "summary.json", summary);
   dir.commit();
 }

@@ -214,6 +214,10 @@ std::optional<double> fixed_step(const IntegratorConfig& i);
 /// The integrator has a fixed step (fixed_step is not nullopt).
 inline bool is_fixed_step(const IntegratorConfig& i) { return fixed_step(i).has_value(); }
 
+/// The file a run writes its series into (docs/model.md §10): series.csv, series.npy with its
+/// sidecar series.json, or none at all.
+enum class OutputFormat { csv, npy, none };
+
 /// One experiment, resolved: what an experiment.json holds, and all that Simulation needs.
 struct ExperimentConfig {
   std::string name;  ///< the descriptor's name
@@ -229,6 +233,7 @@ struct ExperimentConfig {
   IntegratorConfig integrator;  ///< the integrator and its parameters
   double metrics_from = 0.0;  ///< the error metrics start at this t, s
   int output_every = 1;  ///< a row of series.csv every this many cycles
+  OutputFormat output_format = OutputFormat::csv;  ///< the series' file (io::open_series_writer)
   bool operator==(const ExperimentConfig&) const = default;  ///< memberwise
 };
 

@@ -50,7 +50,7 @@ constexpr std::string_view kFuzzyKeys[] = {"sin", "cos"};
 constexpr std::string_view kTunerKeys[] = {"kind",      "beta",     "decrease",
                                            "increase", "alpha_min", "alpha_max"};
 constexpr std::string_view kMetricsKeys[] = {"from"};
-constexpr std::string_view kOutputKeys[] = {"every"};
+constexpr std::string_view kOutputKeys[] = {"every", "format"};
 
 // Adaptation keys per kind (index = AdaptationKind); kAdaptationAll is their union.
 constexpr std::string_view kAdaptationNone[] = {"kind", "scaling", "tuner"};
@@ -539,6 +539,7 @@ ExperimentConfig parse_descriptor(const json& j, const std::filesystem::path& ba
   const Object output = root.object("output");
   output.check_keys(kOutputKeys);
   output.integer("every", c.output_every, detail::at_least(1));
+  output.enumeration("format", c.output_format);
   if (cycles_ok && integrator_ok) check_work(c, issues);
   if (!issues.empty()) throw DescriptorError(issues.take());
   return c;

@@ -129,7 +129,8 @@ const std::vector<KeyDoc>& key_docs() {
       {"/controller/actuator/rate_limit", "", "n numbers > 0", "R: the applied torque moves at most R·T from the previous applied torque (not at k = 0) [N·m/s]", "no rate limit", nullptr, false},
       {"/integrator/kind", "", "string", "the integrator (§8); its parameters are keys of `/integrator` (see [Integrators](#integrators))", "required", integrator_names},
       {"/metrics/from", "", "number >= 0", "the summary's metrics are taken over control instants t_k ≥ from [s]"},
-      {"/output/every", "", "integer >= 1", "series.csv holds every n-th control cycle"},
+      {"/output/every", "", "integer >= 1", "the series holds every n-th control cycle"},
+      {"/output/format", "", "string", "the series' file (§10): `csv` series.csv; `npy` series.npy (float64, C order) with the sidecar series.json naming its columns; `none` no series file (summary.json and experiment.json only)", {}, enum_names<OutputFormat>},
   };
   return docs;
 }

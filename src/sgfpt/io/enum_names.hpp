@@ -48,6 +48,12 @@ struct EnumNames<Response> {
                                                          "mean"};  ///< the JSON names, in enum order
   static constexpr std::string_view what = "response";  ///< for messages
 };
+/// `output.format`
+template <>
+struct EnumNames<OutputFormat> {
+  static constexpr std::array<std::string_view, 3> names{"csv", "npy", "none"};  ///< the JSON names, in enum order
+  static constexpr std::string_view what = "output format";  ///< for messages
+};
 /// The JSON name of value.
 template <class E>
 constexpr std::string_view name_of(E value) {

@@ -103,7 +103,7 @@ json to_json(const ExperimentConfig& c) {
       {"controller", std::move(controller)},
       {"integrator", params(c.integrator.params, {{"kind", c.integrator.kind}})},
       {"metrics", {{"from", c.metrics_from}}},
-      {"output", {{"every", c.output_every}}},
+      {"output", {{"every", c.output_every}, {"format", name_of(c.output_format)}}},
   };
   if (c.controller.law == "fpt") j["kinematics"] = {{"lambda", c.lambda}};
   // The non-ideal loop's objects only when configured: older descriptors resolve as before.

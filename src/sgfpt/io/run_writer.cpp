@@ -54,6 +54,35 @@ void CsvSeriesWriter::close() {
     throw IoError(fmt::format("cannot write {}: {}", path_.string(), std::strerror(err)));
 }
 
+std::optional<std::string> series_file_name(OutputFormat format) {
+  switch (format) {
+    case OutputFormat::csv: return "series.csv";
+    case OutputFormat::npy: return "series.npy";
+    case OutputFormat::none: return std::nullopt;
+  }
+  return std::nullopt;
+}
+
+std::unique_ptr<SeriesWriter> open_series_writer(OutputFormat format, const fs::path& dir,
+                                                 const std::vector<std::string>& header) {
+  const std::optional<std::string> name = series_file_name(format);
+  if (!name) return nullptr;
+  if (format == OutputFormat::npy) return std::make_unique<NpySeriesWriter>(dir / *name, header);
+  return std::make_unique<CsvSeriesWriter>(dir / *name, header);
+}
+
+std::optional<OutputFormat> output_format_of(const nlohmann::json& experiment) {
+  if (!experiment.is_object() || !experiment.contains("output") || !experiment["output"].is_object() ||
+      !experiment["output"].contains("format"))
+    return OutputFormat::csv;
+  const nlohmann::json& f = experiment["output"]["format"];
+  if (!f.is_string()) return std::nullopt;
+  const auto& names = EnumNames<OutputFormat>::names;
+  for (std::size_t i = 0; i < names.size(); ++i)
+    if (f.get<std::string>() == names[i]) return static_cast<OutputFormat>(i);
+  return std::nullopt;
+}
+
 nlohmann::json summary_json(const ExperimentConfig& c, const RunSummary& s) {
   using nlohmann::json;
   auto pair = [&](const std::vector<double>& v) {  // one per joint; null without samples
@@ -90,10 +119,10 @@ RunSummary run_experiment(const ExperimentConfig& c, const fs::path& out, bool r
   StagedDirectory dir(out, OutputKind::run, replace, clean_stale);
   write_file_atomically(dir.path() / "experiment.json", to_json(c).dump(2) + "\n");
   Simulation sim(c);
-  CsvSeriesWriter series(dir.path() / "series.csv", sim.header());
-  RunSummary s = sim.run(&series, interrupt_flag());
+  const std::unique_ptr<SeriesWriter> series = open_series_writer(c.output_format, dir.path(), sim.header());
+  RunSummary s = sim.run(series.get(), interrupt_flag());
   if (!sim.finished()) throw_if_interrupted(fmt::format("run {} stopped at t = {} s", c.name, s.t_end));
-  series.close();
+  if (series) series->close();
   write_file_atomically(dir.path() / "summary.json", summary_json(c, s).dump(2) + "\n");
   dir.commit();
   return s;

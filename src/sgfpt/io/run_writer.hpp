@@ -1,10 +1,14 @@
 /// @file
-/// The files of one run (docs/model.md §10): series.csv (streamed), summary.json, experiment.json,
-/// written into a temporary directory that is renamed into place when complete.
+/// The files of one run (docs/model.md §10): the series (series.csv, or series.npy with its sidecar
+/// series.json, or none; streamed), summary.json, experiment.json, written into a temporary
+/// directory that is renamed into place when complete.
 #pragma once
 
+#include <cstdint>
 #include <cstdio>
 #include <filesystem>
+#include <memory>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -23,8 +27,15 @@ inline constexpr const char* kSeriesHeader =
     "t,q1,q2,dq1,dq2,q1_nom,q2_nom,ddq1_des,ddq2_des,ddq1_def,ddq2_def,ddq1_real,ddq2_real,"
     "Q1,Q2,alpha1,alpha2,buffer1,buffer2";
 
+/// A run's series file: rows streamed in, completed by close().
+class SeriesWriter : public RowSink {
+ public:
+  /// Completes the file; throws IoError if anything failed to be written.
+  virtual void close() = 0;
+};
+
 /// Streams rows to a CSV file; numbers in shortest round-trip form. No allocation per row.
-class CsvSeriesWriter final : public RowSink {
+class CsvSeriesWriter final : public SeriesWriter {
  public:
   /// header: the columns, "t" first (Simulation::header()).
   CsvSeriesWriter(const std::filesystem::path& file, const std::vector<std::string>& header);
@@ -33,7 +44,7 @@ class CsvSeriesWriter final : public RowSink {
   CsvSeriesWriter& operator=(const CsvSeriesWriter&) = delete;
 
   void row(const Row& r) override;  ///< writes one row (throws nothing: a failure is reported by close())
-  void close();  ///< flushes; throws IoError if anything failed to be written
+  void close() override;  ///< flushes; throws IoError if anything failed to be written
 
  private:
   std::FILE* f_ = nullptr;
@@ -41,6 +52,50 @@ class CsvSeriesWriter final : public RowSink {
   bool failed_ = false;
   std::vector<char> buffer_;  // one row's text, sized for the header's columns
 };
+
+/// Streams rows to a NumPy .npy file (format 1.0, '<f8', C order, shape (rows, columns)) and, on
+/// close(), writes the sidecar `<stem>.json` beside it: {"columns", "rows", "file"}
+/// (docs/model.md §10). The row count is unknown until close(): the header is written with room
+/// for a 20-digit count and rewritten in place. Rows are copied into a 1 MiB block written
+/// whole; no allocation per row.
+class NpySeriesWriter final : public SeriesWriter {
+ public:
+  /// header: the columns, "t" first (Simulation::header()).
+  NpySeriesWriter(const std::filesystem::path& file, const std::vector<std::string>& header);
+  ~NpySeriesWriter() override;
+  NpySeriesWriter(const NpySeriesWriter&) = delete;
+  NpySeriesWriter& operator=(const NpySeriesWriter&) = delete;
+
+  void row(const Row& r) override;  ///< buffers one row (throws nothing: a failure is reported by close())
+  void close() override;  ///< writes the rest, the final header and the sidecar; throws IoError on failure
+
+ private:
+  void flush_block();
+  void fail(int err);
+
+  std::FILE* f_ = nullptr;
+  std::filesystem::path path_;
+  std::vector<std::string> columns_;
+  std::size_t header_bytes_ = 0;  // the header's fixed size, a multiple of 64
+  std::vector<double> block_;     // rows not yet written
+  std::size_t used_ = 0;          // doubles of block_ in use
+  std::uint64_t rows_ = 0;
+  bool failed_ = false;
+  int errno_ = 0;                 // of the first failure
+  std::size_t bad_width_ = 0;     // a row's width when it was not the header's (0: none was)
+};
+
+/// The file name of a run's series in `format` ("series.csv", "series.npy"); nullopt for none.
+std::optional<std::string> series_file_name(OutputFormat format);
+
+/// The writer of a run's series in `format` into the run directory `dir`; nullptr for none (a
+/// run without a sink writes no rows). The one place a format picks its writer.
+std::unique_ptr<SeriesWriter> open_series_writer(OutputFormat format, const std::filesystem::path& dir,
+                                                 const std::vector<std::string>& header);
+
+/// The /output/format of a resolved descriptor (an experiment.json): csv when the key is absent
+/// (a run written before it existed), nullopt when it is not one of the formats' names.
+std::optional<OutputFormat> output_format_of(const nlohmann::json& experiment);
 
 /// summary.json of a run of `c` (docs/model.md §10), with this process's provenance().
 nlohmann::json summary_json(const ExperimentConfig& c, const RunSummary& s);

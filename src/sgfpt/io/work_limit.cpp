@@ -69,8 +69,18 @@ WorkEstimate estimate_work(const ExperimentConfig& c) {
     w.rhs_evaluations = *w.integrator_steps * entry->rhs_per_step(c.integrator.params);
   }
   const long every = c.output_every > 0 ? c.output_every : 1;
-  w.series_rows = static_cast<double>((w.cycles + every - 1) / every) + 1;
-  w.series_bytes = w.series_rows * kSeriesBytesPerRow;
+  const double rows = static_cast<double>((w.cycles + every - 1) / every);
+  switch (c.output_format) {
+    case OutputFormat::csv:
+      w.series_rows = rows + 1;
+      w.series_bytes = w.series_rows * kSeriesBytesPerRow;
+      break;
+    case OutputFormat::npy:
+      w.series_rows = rows;
+      w.series_bytes = rows * kNpyBytesPerRow;
+      break;
+    case OutputFormat::none: break;
+  }
   return w;
 }
 
@@ -89,12 +99,21 @@ std::string describe_work(const ExperimentConfig& c, const WorkEstimate& w) {
       out += fmt::format(", at most max_steps = {} steps per cycle", *max_steps);
     out += ")";
   }
-  out += fmt::format("\nestimated series.csv: {} rows (one per {}, plus the header), about {} at "
-                     "an estimated {:.0f} bytes per row\n",
-                     count(w.series_rows),
-                     c.output_every == 1 ? std::string("control cycle")
-                                         : fmt::format("{} control cycles", c.output_every),
-                     byte_size(w.series_bytes), kSeriesBytesPerRow);
+  const std::string per = c.output_every == 1 ? std::string("control cycle")
+                                               : fmt::format("{} control cycles", c.output_every);
+  switch (c.output_format) {
+    case OutputFormat::csv:
+      out += fmt::format("\nestimated series.csv: {} rows (one per {}, plus the header), about {} at "
+                         "an estimated {:.0f} bytes per row\n",
+                         count(w.series_rows), per, byte_size(w.series_bytes), kSeriesBytesPerRow);
+      break;
+    case OutputFormat::npy:
+      out += fmt::format("\nestimated series.npy: {} rows (one per {}), about {} at an estimated "
+                         "{:.0f} bytes per row\n",
+                         count(w.series_rows), per, byte_size(w.series_bytes), kNpyBytesPerRow);
+      break;
+    case OutputFormat::none: out += "\nno series file (output.format none)\n"; break;
+  }
   return out;
 }
 

@@ -31,13 +31,16 @@ struct WorkEstimate {
   std::optional<double> substeps;          ///< per period (fixed step)
   std::optional<double> integrator_steps;  ///< N × substeps (fixed step)
   std::optional<double> rhs_evaluations;   ///< integrator steps × evaluations per step
-  double series_rows = 0;                  ///< ceil(N / output.every) + the header
-  double series_bytes = 0;                 ///< series_rows × kSeriesBytesPerRow
+  double series_rows = 0;                  ///< ceil(N / output.every) (+ the header of csv); 0 for none
+  double series_bytes = 0;                 ///< series_rows × the format's bytes per row
 };
 
 /// Bytes per series.csv row (19 numbers in shortest round-trip form): 287 to 367 on the paper's
 /// six runs. An estimate on the high side, not a bound.
 inline constexpr double kSeriesBytesPerRow = 370;
+
+/// Bytes per series.npy row of the same 19 columns (8 each; the header is under 1 kB).
+inline constexpr double kNpyBytesPerRow = 8 * 19;
 
 /// A count in full below 1e15 ("1000000000000"), else "1.23e+15".
 std::string count(double x);
@@ -48,7 +51,8 @@ std::string byte_size(double bytes);
 /// Of a validated configuration.
 WorkEstimate estimate_work(const ExperimentConfig& c);
 
-/// The lines `sgfpt validate` prints on stderr ("estimated work: ...", "estimated series.csv: ...").
+/// The lines `sgfpt validate` prints on stderr ("estimated work: ...", "estimated series.csv: ..."
+/// or its format's file).
 std::string describe_work(const ExperimentConfig& c, const WorkEstimate& w);
 
 }  // namespace sgfpt::io

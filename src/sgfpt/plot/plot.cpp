@@ -19,6 +19,7 @@ std::vector<Figure> prepare_directory(const fs::path& dir) {
   if (is_suite_dir(dir)) add(suite_figures(dir));
   if (is_accuracy_dir(dir)) add(accuracy_figures(dir));
   if (figures.empty()) {
+    require_csv_series(dir);  // a whole run, written without series.csv
     // Part of a run: name what is missing.
     std::vector<std::string> missing;
     bool some = false;

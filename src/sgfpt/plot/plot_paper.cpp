@@ -28,8 +28,10 @@ constexpr Model kModels[] = {{"affine", "affine model", 2},
                              {"fully_soft", "fully soft computing-based model", 11}};
 
 fs::path find_run(const fs::path& dir, const std::string& name) {
-  for (const fs::path& p : {dir / "runs" / name, dir / name})
+  for (const fs::path& p : {dir / "runs" / name, dir / name}) {
+    require_csv_series(p);
     if (is_run_dir(p)) return p;
+  }
   throw PlotInputError(fmt::format("paper run '{}' not found: expected {} or {} (run the paper "
                                    "suite or `sgfpt run experiments/paper/{}.json` first)",
                                    name, (dir / "runs" / name).string(), (dir / name).string(), name));

@@ -63,10 +63,15 @@ Figure parameters_figure(const RunPlot& r, const std::string& name = "parameters
 
 /// A run directory: series.csv + summary.json + experiment.json.
 bool is_run_dir(const std::filesystem::path& dir);
+/// Throws NothingToDraw, naming `dir` and its /output/format, when `dir` holds a run's
+/// summary.json and experiment.json but no series.csv because the run was written as npy or
+/// none: plot draws from series.csv only. Returns otherwise.
+void require_csv_series(const std::filesystem::path& dir);
 /// RunPlot of a run directory: label, metrics.from, law, adaptation and phi from
 /// experiment.json; joints and parameters from series.csv's header, which must be the law's
 /// (series_columns). Throws PlotInputError when the files are missing or malformed, the law is
-/// not one of kPlottedLaws or the header is not its layout.
+/// not one of kPlottedLaws or the header is not its layout; NothingToDraw as
+/// require_csv_series.
 RunPlot run_plot_of(const std::filesystem::path& dir);
 /// The figures of a run directory for its law (see RunPlot). Throws PlotInputError as
 /// run_plot_of, NothingToDraw when series.csv has no data row.

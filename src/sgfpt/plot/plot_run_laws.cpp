@@ -4,8 +4,11 @@
 
 #include <algorithm>
 #include <fstream>
+#include <optional>
 
 #include <fmt/format.h>
+
+#include <sgfpt/io/run_writer.hpp>
 
 #include <sgfpt/plot/plot_data.hpp>
 #include <sgfpt/plot/plot_run_parts.hpp>
@@ -87,6 +90,20 @@ bool is_run_dir(const fs::path& dir) {
          fs::is_regular_file(dir / "experiment.json", ec);
 }
 
+void require_csv_series(const fs::path& dir) {
+  std::error_code ec;
+  if (fs::exists(dir / "series.csv", ec) || !fs::is_regular_file(dir / "summary.json", ec) ||
+      !fs::is_regular_file(dir / "experiment.json", ec))
+    return;  // a run with series.csv, or not a run: the callers' own checks say what is wrong
+  const std::optional<OutputFormat> format = io::output_format_of(read_json(dir / "experiment.json"));
+  if (!format || *format == OutputFormat::csv) return;
+  const bool npy = *format == OutputFormat::npy;
+  throw NothingToDraw(fmt::format(
+      "{}: the run has no series.csv because it was written with output.format \"{}\" ({}); plot "
+      "draws only runs written with output.format \"csv\"; nothing to draw",
+      dir.string(), npy ? "npy" : "none", npy ? "its series is in series.npy" : "no series was written"));
+}
+
 namespace {
 
 const nlohmann::json* at(const nlohmann::json& j, std::initializer_list<const char*> keys) {
@@ -121,6 +138,7 @@ std::string joined(const std::vector<std::string>& v) {
 }  // namespace
 
 RunPlot run_plot_of(const fs::path& dir) {
+  require_csv_series(dir);
   if (!is_run_dir(dir)) {
     throw PlotInputError(fmt::format(
         "{} is not a run directory (series.csv, summary.json, experiment.json)", dir.string()));
