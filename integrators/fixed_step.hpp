@@ -37,15 +37,26 @@ struct FixedStep {
   template <class System, class State>
   long advance(System& f, double t0, double t1, State& x) const {
     const long n = steps_per_interval > 0 ? steps_per_interval : fixed_step_count(t0, t1, h);
+    // On a local copy: the compiler cannot tell stores into the caller's x from stores into
+    // the system's parameters (both doubles in memory), so it would reload those every step.
+    State y = x;
+    bool timed = false;
     if constexpr (requires { Method::stage_offsets; f.begin_step(t0, h, Method::stage_offsets); }) {
-      // A system that depends on time (a disturbance) learns each step's start, t0 + i h.
-      for (long i = 0; i < n; ++i) {
-        f.begin_step(t0 + static_cast<double>(i) * h, h, Method::stage_offsets);
-        Method::step(f, x, h);
+      if constexpr (requires { f.time_dependent(); }) timed = f.time_dependent();
+      else timed = true;
+    }
+    if (timed) {
+      if constexpr (requires { Method::stage_offsets; f.begin_step(t0, h, Method::stage_offsets); }) {
+        // A system that depends on time (a disturbance) learns each step's start, t0 + i h.
+        for (long i = 0; i < n; ++i) {
+          f.begin_step(t0 + static_cast<double>(i) * h, h, Method::stage_offsets);
+          Method::step(f, y, h);
+        }
       }
     } else {
-      for (long i = 0; i < n; ++i) Method::step(f, x, h);
+      for (long i = 0; i < n; ++i) Method::step(f, y, h);
     }
+    x = y;
     return n;
   }
 };

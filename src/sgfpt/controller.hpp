@@ -113,7 +113,7 @@ class FptLaw : public Law<N> {
       }
     }
     if (!u.in_domain) return LawStatus::domain_error;
-    if (!u.desired.allFinite() || !u.deformed.allFinite()) return LawStatus::not_finite;
+    if (!all_finite(u.desired) || !all_finite(u.deformed)) return LawStatus::not_finite;
     return LawStatus::ok;
   }
 

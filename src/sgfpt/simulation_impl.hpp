@@ -139,9 +139,9 @@ class SimulationOf final : public SimulationBase {
                     "the sigmoid's argument left its domain" + at_time(k, t));
       if (s == LawStatus::not_finite)
         return fail(RunStatus::diverged, "a control signal is not finite" + at_time(k, t));
-      if (actuator_ && Q.allFinite()) Q = actuator_->apply(k, Q);  // the applied torque (17.4)
+      if (actuator_ && all_finite(Q)) Q = actuator_->apply(k, Q);  // the applied torque (17.4)
     }
-    if (!Q.allFinite())
+    if (!all_finite(Q))
       return fail(RunStatus::diverged, "a control signal is not finite" + at_time(k, t));
 
     // Zero-order hold: Q_k is constant while the plant is integrated over [t_k, t_{k+1}].
@@ -170,7 +170,7 @@ class SimulationOf final : public SimulationBase {
     if (singular)
       return fail(RunStatus::singular, "the observed response met " +
                                            std::string(singular_condition<P>()) + at_time(k, t));
-    if (!f.allFinite())
+    if (!all_finite(f))
       return fail(RunStatus::diverged, "the observed response is not finite" + at_time(k, t));
 
     metrics_.add(t, nominal.q - q, Q);
@@ -293,7 +293,9 @@ class SimulationOf final : public SimulationBase {
       }
     }, integrator_);
     if (!ok) return false;
-    if (!x.allFinite() || (x.template tail<N>().cwiseAbs().array() > simulation_detail::kMaxRate).any())
+    bool too_fast = false;
+    for (int j = N; j < 2 * N; ++j) too_fast = too_fast || std::fabs(x[j]) > simulation_detail::kMaxRate;
+    if (!all_finite(x) || too_fast)
       return fail(RunStatus::diverged,
                   "the state is not finite or |dq| > 1e6 after integration" + at_time(k, t));
     return true;

@@ -91,6 +91,9 @@ struct PlantRhs final : OdeSystem {
   const Disturbance<n>* disturbance = nullptr;
   long kappa = 0;  ///< κ of the disturbance's steps: the cycle being integrated
 
+  /// Whether the right-hand side depends on time (a disturbance): only then do the fixed-step
+  /// methods tell it where each step starts.
+  bool time_dependent() const { return disturbance != nullptr; }
   /// A fixed-step method starts a step at t of length h whose stages sit at t + offsets[s]·h.
   void begin_step(double t, double h, std::span<const double> offsets) {
     step_start_ = t;
