@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstring>
 
@@ -17,35 +18,44 @@ namespace sgfpt::io {
 namespace fs = std::filesystem;
 
 CsvSeriesWriter::CsvSeriesWriter(const fs::path& file, const std::vector<std::string>& header)
-    : path_(file), buffer_((kShortestMaxChars + 1) * header.size() + kShortestBufferBytes) {  // numbers and commas
+    : path_(file),
+      row_max_((kShortestMaxChars + 1) * header.size() + kShortestBufferBytes),  // numbers and commas
+      block_(std::max(std::size_t{1} << 20, 2 * row_max_)) {
   f_ = std::fopen(file.c_str(), "wb");
   if (!f_) throw IoError(fmt::format("cannot create {}: {}", file.string(), std::strerror(errno)));
-  std::setvbuf(f_, nullptr, _IOFBF, 1 << 20);
+  std::setvbuf(f_, nullptr, _IONBF, 0);  // the blocks are large already: no second copy
   std::string line;
   for (const std::string& h : header) line += (line.empty() ? "" : ",") + h;
-  if (std::fprintf(f_, "%s\n", line.c_str()) < 0) failed_ = true;
+  line += '\n';
+  if (std::fwrite(line.data(), 1, line.size(), f_) != line.size()) failed_ = true;
 }
 
 CsvSeriesWriter::~CsvSeriesWriter() {
   if (f_) std::fclose(f_);
 }
 
+void CsvSeriesWriter::flush_block() {
+  if (!failed_ && std::fwrite(block_.data(), 1, used_, f_) != used_) failed_ = true;
+  used_ = 0;
+}
+
 void CsvSeriesWriter::row(const Row& r) {
-  char* const buf = buffer_.data();
-  char* p = buf;
-  auto put = [&p](double v) {  // fmt::format("{}", v)'s bytes (shortest.hpp), 2-3x faster
+  if (used_ + row_max_ > block_.size()) flush_block();
+  char* const start = block_.data() + used_;
+  char* p = start;
+  auto put = [&p](double v) {  // fmt::format("{}", v)'s bytes (shortest.hpp)
     p = write_shortest(p, v);
     *p++ = ',';
   };
   put(r.t);
   for (double v : r.values) put(v);
   p[-1] = '\n';
-  if (std::fwrite(buf, 1, static_cast<size_t>(p - buf), f_) != static_cast<size_t>(p - buf))
-    failed_ = true;
+  used_ += static_cast<std::size_t>(p - start);
 }
 
 void CsvSeriesWriter::close() {
   if (!f_) return;
+  flush_block();
   const bool flush_failed = std::fflush(f_) != 0 || std::ferror(f_);
   const int err = errno;
   const bool close_failed = std::fclose(f_) != 0;

@@ -34,7 +34,9 @@ class SeriesWriter : public RowSink {
   virtual void close() = 0;
 };
 
-/// Streams rows to a CSV file; numbers in shortest round-trip form. No allocation per row.
+/// Streams rows to a CSV file; numbers in shortest round-trip form, formatted straight into a
+/// 1 MiB block that is written whole (stdio's buffer would be st_blksize, 4 KiB: a system call
+/// per 4 KiB). No allocation per row.
 class CsvSeriesWriter final : public SeriesWriter {
  public:
   /// header: the columns, "t" first (Simulation::header()).
@@ -47,10 +49,14 @@ class CsvSeriesWriter final : public SeriesWriter {
   void close() override;  ///< flushes; throws IoError if anything failed to be written
 
  private:
+  void flush_block();
+
   std::FILE* f_ = nullptr;
   std::filesystem::path path_;
   bool failed_ = false;
-  std::vector<char> buffer_;  // one row's text, sized for the header's columns
+  std::size_t row_max_ = 0;  // the longest row's text and write_shortest's slack
+  std::vector<char> block_;  // rows not yet written
+  std::size_t used_ = 0;     // bytes of block_ in use
 };
 
 /// Streams rows to a NumPy .npy file (format 1.0, '<f8', C order, shape (rows, columns)) and, on

@@ -27,33 +27,45 @@ int digit_count(std::uint64_t v) noexcept {
   return t + (v >= kPow10[t]);
 }
 
-// The `width` (<= 8) last decimal digits of v < 1e8, leading zeros included, ending at `end`,
-// right to left with two-digit stores: nothing written is read back, so no store stalls.
-void digits8(char* end, std::uint32_t v, int width) noexcept {
-  while (width >= 2) {
-    end -= 2;
-    std::memcpy(end, kPairs + 2 * (v % 100), 2);
-    v /= 100;
-    width -= 2;
-  }
-  if (width) *--end = static_cast<char>('0' + v % 10);
+static_assert(std::endian::native == std::endian::little, "ascii8's byte order");
+
+// The 8 decimal digits of v < 1e8, leading zeros included, as ASCII in memory order (the first
+// digit in the lowest byte). SWAR: one 64-bit word's lanes are split 4+4, then 2+2, then 1+1
+// digits by multiplying with reciprocals, instead of a division per digit pair.
+std::uint64_t ascii8(std::uint32_t v) noexcept {
+  const std::uint64_t hi = v / 10000, lo = v - hi * 10000;
+  std::uint64_t w = hi | (lo << 32);  // two 32-bit lanes < 1e4, the leading digits first
+  const std::uint64_t q = ((w * 5243) >> 19) & 0x0000007F0000007Full;  // lane / 100, exact below 43699
+  w = q | ((w - q * 100) << 16);  // four 16-bit lanes < 100
+  const std::uint64_t t = ((w * 103) >> 10) & 0x000F000F000F000Full;  // lane / 10, exact below 179
+  w = t | ((w - t * 10) << 8);  // eight bytes < 10
+  return w | 0x3030303030303030ull;
 }
 
-// The `width` (<= 17) last decimal digits of v, ending at `end`.
+// The `width` (1 ... 17) last decimal digits of v, ending at `end`, in 8-byte stores from the
+// left: up to 7 bytes after `end` are overwritten with filler (within write_shortest's
+// kShortestBufferBytes, since a number ends at most 25 bytes after its start; whatever follows
+// is written after this).
 void digits(char* end, std::uint64_t v, int width) noexcept {
-  if (width > 8) {
-    digits8(end, static_cast<std::uint32_t>(v % 100'000'000), 8);
-    v /= 100'000'000;
-    end -= 8;
-    width -= 8;
-    if (width > 8) {
-      digits8(end, static_cast<std::uint32_t>(v % 100'000'000), 8);
-      v /= 100'000'000;
-      end -= 8;
-      width -= 8;
-    }
+  char* p = end - width;
+  const auto put = [&p](std::uint64_t chunk, int w) {  // chunk < 10^w, 1 <= w <= 8
+    const std::uint64_t text = ascii8(static_cast<std::uint32_t>(chunk)) >> (8 * (8 - w));
+    std::memcpy(p, &text, 8);
+    p += w;
+  };
+  if (width > 16) {
+    const std::uint64_t top = v / 10'000'000'000'000'000ull;
+    v -= top * 10'000'000'000'000'000ull;
+    put(top, width - 16);
+    width = 16;
   }
-  digits8(end, static_cast<std::uint32_t>(v), width);
+  if (width > 8) {
+    const std::uint64_t top = v / 100'000'000;
+    put(top, width - 8);
+    v -= top * 100'000'000;
+    width = 8;
+  }
+  put(v, width);
 }
 
 }  // namespace

@@ -1,7 +1,8 @@
 /// @file
 /// Doubles as text for series.csv, fast: the bytes of fmt::format("{}", x) (the shortest text
 /// that reads back as x; fixed notation for decimal exponents -4 … 15, else d.ddde±XX), by
-/// Dragonbox and a two-digit table instead of fmt's format-string machinery.
+/// Dragonbox and eight digits per multiply-and-shift sequence instead of fmt's format-string
+/// machinery.
 #pragma once
 
 namespace sgfpt::io {
