@@ -52,9 +52,14 @@ TEST_F(StartupCli, HelpListsEverySubcommandAndEachParsesItsOwnOptions) {
   ASSERT_EQ(top.status, 0) << top.err;
   for (const char* c : {"run", "validate", "schema", "suite", "compare", "accuracy", "plot", "report", "fuzzy"}) {
     EXPECT_NE(top.out.find(std::string("\n  ") + c), std::string::npos) << c << "\n" << top.out;
-    // Without its required arguments each one answers with its own usage, exit 2.
+    // Without its required arguments each one answers with its own usage, exit 2 (schema has
+    // none: it prints the reference).
     const cli_test::Result bare = sgfpt(c);
-    EXPECT_EQ(bare.status, 2) << c << ": " << bare.err;
+    if (std::string(c) == "schema") EXPECT_EQ(bare.status, 0) << bare.err;
+    else EXPECT_EQ(bare.status, 2) << c << ": " << bare.err;
+    // Its own message: the one of its options (plot checks its arguments itself).
+    const char* own = std::string(c) == "plot" ? "give exactly one of" : "required";
+    if (std::string(c) != "schema") EXPECT_NE(bare.err.find(own), std::string::npos) << c << ": " << bare.err;
   }
   const cli_test::Result v = sgfpt("--version");
   EXPECT_EQ(v.status, 0);

@@ -36,7 +36,7 @@ TEST_F(ValidateCli, PaperSuiteIsTheSuiteJsonThatSuiteWrites) {
   // 6 runs of 10 s at a 1 ms period, euler 1e-4 s: 10 substeps a cycle.
   EXPECT_NE(v.err.find("estimated work: 60000 control cycles in all; 6 fixed-step runs: 600000 "
                        "integrator steps"), std::string::npos) << v.err;
-  EXPECT_NE(v.err.find("estimated output: series.csv 60006 rows in all"), std::string::npos) << v.err;
+  EXPECT_NE(v.err.find("estimated output: 60006 series rows in all"), std::string::npos) << v.err;
   EXPECT_FALSE(fs::exists(dir_ / "out"));
   const Result s = sgfpt("suite " + quoted(suite) + " --out " + quoted(dir_ / "out") + " -q -j 2");
   ASSERT_EQ(s.status, 0) << s.err;

@@ -54,7 +54,7 @@ int run(const RunOptions& o) {
 
 const Registrar run_command{{.order = 10,
                               .name = "run",
-                              .description = "run one experiment into DIR (series.csv, summary.json, experiment.json)",
+                              .description = "run one experiment into DIR (series.csv or series.npy, summary.json, experiment.json)",
                               .configure = [](CLI::App& sub) -> std::function<int()> {
   auto o = std::make_shared<RunOptions>();
   sub.add_option("experiment", o->file, "experiment descriptor (JSON)")->required();

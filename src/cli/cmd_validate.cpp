@@ -107,7 +107,7 @@ struct WorkTotal {
   }
 };
 
-// A suite run's files besides series.csv: summary.json, experiment.json, the marker, its
+// A suite run's files besides its series: summary.json, experiment.json, the marker, its
 // summary.csv row (2-4 kB on the paper's runs; high side, as kSeriesBytesPerRow).
 constexpr double kRunOverheadBytes = 5e3;
 
@@ -138,9 +138,10 @@ int validate_suite(const ValidateOptions& o) {
   const double overhead = kRunOverheadBytes * static_cast<double>(total.runs);
   fmt::print(stderr, "suite '{}': {} runs\n{}", s.name(), s.size(), total.work_line());
   fmt::print(stderr,
-             "estimated output: series.csv {} rows in all, about {} at an estimated {:.0f} bytes "
-             "per row, plus about {} per run (summary.json, experiment.json, summary.csv): about "
-             "{} in all, besides inputs/\n",
+             "estimated output: {} series rows in all, about {} (series.csv at an estimated {:.0f} "
+             "bytes per row, series.npy at 8 per number, nothing for output.format none), plus "
+             "about {} per run (summary.json, experiment.json, summary.csv): about {} in all, "
+             "besides inputs/\n",
              io::count(total.series_rows), io::byte_size(total.series_bytes),
              io::kSeriesBytesPerRow, io::byte_size(kRunOverheadBytes),
              io::byte_size(total.series_bytes + overhead));
