@@ -23,6 +23,8 @@ packages=(
   pybind11-dev python3-dev python3-numpy python3-pandas python3-pytest python3-matplotlib
   # scripts/docs.sh: the API reference (docs/Doxyfile.in; HAVE_DOT=NO, so no graphviz)
   doxygen
+  # scripts/bench-process.sh: start-up and whole-process runs side by side (results/bench/)
+  hyperfine
   # scripts/fuzz.sh: clang and libFuzzer, OpenMP for clang, llvm-symbolizer for stack traces
   clang-14 libclang-rt-14-dev libomp-14-dev llvm-14
 )

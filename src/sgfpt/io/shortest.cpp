@@ -42,30 +42,15 @@ std::uint64_t ascii8(std::uint32_t v) noexcept {
   return w | 0x3030303030303030ull;
 }
 
-// The `width` (1 ... 17) last decimal digits of v, ending at `end`, in 8-byte stores from the
-// left: up to 7 bytes after `end` are overwritten with filler (within write_shortest's
-// kShortestBufferBytes, since a number ends at most 25 bytes after its start; whatever follows
-// is written after this).
-void digits(char* end, std::uint64_t v, int width) noexcept {
-  char* p = end - width;
-  const auto put = [&p](std::uint64_t chunk, int w) {  // chunk < 10^w, 1 <= w <= 8
-    const std::uint64_t text = ascii8(static_cast<std::uint32_t>(chunk)) >> (8 * (8 - w));
-    std::memcpy(p, &text, 8);
-    p += w;
-  };
-  if (width > 16) {
-    const std::uint64_t top = v / 10'000'000'000'000'000ull;
-    v -= top * 10'000'000'000'000'000ull;
-    put(top, width - 16);
-    width = 16;
-  }
-  if (width > 8) {
-    const std::uint64_t top = v / 100'000'000;
-    put(top, width - 8);
-    v -= top * 100'000'000;
-    width = 8;
-  }
-  put(v, width);
+// The last 24 decimal digits of v (v < 2^64 has at most 20), leading zeros included, at out:
+// three 8-digit groups whatever v's length, so no branch on it.
+void digits24(char* out, std::uint64_t v) noexcept {
+  const std::uint64_t top = v / 10'000'000'000'000'000ull, rest = v - top * 10'000'000'000'000'000ull;
+  const std::uint64_t mid = rest / 100'000'000, low = rest - mid * 100'000'000;
+  const std::uint64_t text[3] = {ascii8(static_cast<std::uint32_t>(top)),
+                                 ascii8(static_cast<std::uint32_t>(mid)),
+                                 ascii8(static_cast<std::uint32_t>(low))};
+  std::memcpy(out, text, 24);
 }
 
 }  // namespace
@@ -74,46 +59,48 @@ char* write_shortest(char* p, double x) noexcept {
   std::uint64_t bits = 0;
   std::memcpy(&bits, &x, sizeof bits);
   const std::uint64_t exponent_bits = (bits >> 52) & 0x7ff, fraction = bits & ((std::uint64_t{1} << 52) - 1);
-  if (bits >> 63) *p++ = '-';  // fmt writes the sign of -0 and of a negative NaN too
-  if (exponent_bits == 0x7ff) {
+  *p = '-';  // fmt writes the sign of -0 and of a negative NaN too; no branch on it
+  p += bits >> 63;
+  if (exponent_bits == 0x7ff || (exponent_bits == 0 && fraction == 0)) [[unlikely]] {
+    if (exponent_bits == 0) {
+      *p = '0';
+      return p + 1;
+    }
     std::memcpy(p, fraction ? "nan" : "inf", 3);
     return p + 3;
-  }
-  if (exponent_bits == 0 && fraction == 0) {
-    *p = '0';
-    return p + 1;
   }
   // x = significand * 10^exponent, the shortest that rounds back to x (no trailing zeros).
   const auto d = jkj::dragonbox::to_decimal(x, jkj::dragonbox::policy::sign::ignore);
   const std::uint64_t s = d.significand;
   const int n = digit_count(s), e10 = d.exponent + n - 1;  // e10: the first digit's exponent
+  // The n digits once (the end of 24), then laid out by moves of constant size (no division by
+  // a power of ten, which the point's place would need): what lies after the counted bytes is
+  // overwritten later or past the text's end, within kShortestBufferBytes.
+  char t[48] = {};
+  digits24(t, s);
+  const char* const dig = t + 24 - n;  // n <= 17: dig + 24 is inside t
   if (e10 >= -4 && e10 < 16) {  // fixed, as fmt's general format for doubles
     if (d.exponent >= 0) {  // an integer: the digits, then `exponent` zeros (n + exponent <= 16)
-      digits(p + n, s, n);
-      // Constant size: one move; only `exponent` (<= 15) of them count. It ends at most at
-      // sign + 16 digits + 15 = kShortestBufferBytes.
-      std::memset(p + n, '0', 15);
+      std::memcpy(p, dig, 16);
+      std::memset(p + n, '0', 15);  // ends at most at sign + 16 + 15 = 32
       return p + n + d.exponent;
     }
-    if (e10 >= 0) {  // the point among the digits
-      const int after = -d.exponent;
-      const std::uint64_t whole = s / kPow10[after];
-      digits(p + e10 + 1, whole, e10 + 1);
+    if (e10 >= 0) {  // the point among the digits: e10 + 1 <= 16 before it, fewer than 17 after
+      std::memcpy(p, dig, 16);
       p[e10 + 1] = '.';
-      digits(p + e10 + 2 + after, s - whole * kPow10[after], after);
-      return p + e10 + 2 + after;
+      std::memcpy(p + e10 + 2, dig + e10 + 1, 16);  // ends at most at sign + 15 + 2 + 16 = 34
+      return p + n + 1;
     }
     std::memcpy(p, "0.000", 5);  // 0.000ddd: 1 - e10 characters of it count
     p += 1 - e10;
-    digits(p + n, s, n);
+    std::memcpy(p, dig, 24);  // n <= 17 count; ends at most at sign + 5 + 24 = 30
     return p + n;
   }
   // d[.ddd]e±XX, at least two exponent digits.
-  const std::uint64_t first = s / kPow10[n - 1];
-  *p++ = static_cast<char>('0' + first);
+  *p++ = dig[0];
   if (n > 1) {
     *p = '.';
-    digits(p + n, s - first * kPow10[n - 1], n - 1);
+    std::memcpy(p + 1, dig + 1, 16);  // n - 1 <= 16 count
     p += n;
   }
   *p++ = 'e';

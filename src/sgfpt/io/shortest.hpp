@@ -11,8 +11,9 @@ namespace sgfpt::io {
 /// longest, "-0.0001" followed by 17 digits.
 inline constexpr int kShortestMaxChars = 25;
 
-/// The bytes write_shortest may write at p (it copies its text out in one move of this size).
-inline constexpr int kShortestBufferBytes = 32;
+/// The bytes write_shortest may write at p: it lays its text out by moves of constant size, the
+/// longest ending 34 bytes after p (a sign, 16 digits and a point before the last 16 bytes).
+inline constexpr int kShortestBufferBytes = 34;
 
 /// Writes x at p as fmt::format("{}", x) does ("nan", "-nan", "inf", "-inf", "0", "-0"
 /// included) and returns the end of the text; p must have kShortestBufferBytes writable bytes
