@@ -64,13 +64,15 @@ set(SGFPT_STATIC "$<BOOL:$<TARGET_PROPERTY:SGFPT_STATIC_DEPENDENCIES>>")
 if(SGFPT_STATIC_COMMAND AND CMAKE_CXX_FLAGS MATCHES "-fsanitize")
   set(SGFPT_STATIC_COMMAND OFF)
 endif()
+# The compiler's archives; the others are looked for where they are named (fuzzy_io/,
+# integrators/). Whatever is missing, the command is linked as shared, with a warning (below).
+set_property(GLOBAL PROPERTY SGFPT_STATIC_MISSING)
 if(SGFPT_STATIC_COMMAND)
   foreach(archive libstdc++.a libgomp.a)
     execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=${archive}
                     OUTPUT_VARIABLE path OUTPUT_STRIP_TRAILING_WHITESPACE)
     if(NOT IS_ABSOLUTE "${path}")
-      message(WARNING "${archive} not found: the sgfpt command links its dependencies as shared libraries")
-      set(SGFPT_STATIC_COMMAND OFF)
+      set_property(GLOBAL APPEND PROPERTY SGFPT_STATIC_MISSING ${archive})
     endif()
   endforeach()
   execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libgomp.a
@@ -118,6 +120,11 @@ target_link_libraries(sgfpt_cli PUBLIC sgfpt_plot sgfpt_accuracy sgfpt_suite sgf
 add_executable(sgfpt)
 target_link_libraries(sgfpt PRIVATE sgfpt_cli)
 target_link_options(sgfpt PRIVATE -Wl,--as-needed)
+get_property(SGFPT_STATIC_MISSING GLOBAL PROPERTY SGFPT_STATIC_MISSING)
+if(SGFPT_STATIC_COMMAND AND SGFPT_STATIC_MISSING)
+  message(WARNING "not found: ${SGFPT_STATIC_MISSING}; the sgfpt command links its dependencies as shared libraries")
+  set(SGFPT_STATIC_COMMAND OFF)
+endif()
 if(SGFPT_STATIC_COMMAND)
   add_library(sgfpt_fmt_compiled STATIC src/cli/static/fmt_compiled.cpp)
   target_include_directories(sgfpt_fmt_compiled SYSTEM PRIVATE $<TARGET_PROPERTY:fmt::fmt,INTERFACE_INCLUDE_DIRECTORIES>)
@@ -127,8 +134,12 @@ endif()
 if(SGFPT_MPI)
   # MPI only here: OpenMPI's dozen shared libraries were most of `sgfpt`'s start-up. `mpirun
   # sgfpt suite` hands over to this executable beside it (src/cli/cmd_suite.cpp).
-  add_executable(sgfpt-mpi src/cli/mpi/register_mpi.cpp)
-  target_link_libraries(sgfpt-mpi PRIVATE sgfpt_cli sgfpt_suite_mpi $<BUILD_INTERFACE:sgfpt_warnings>)
+  # sgfpt::cli_mpi: the registration alone, for a command of a user's own (docs/extending.md).
+  add_library(sgfpt_cli_mpi OBJECT src/cli/mpi/register_mpi.cpp)
+  add_library(sgfpt::cli_mpi ALIAS sgfpt_cli_mpi)
+  target_link_libraries(sgfpt_cli_mpi PUBLIC sgfpt_suite_mpi PRIVATE $<BUILD_INTERFACE:sgfpt_warnings>)
+  add_executable(sgfpt-mpi)
+  target_link_libraries(sgfpt-mpi PRIVATE sgfpt_cli sgfpt_cli_mpi)
   target_link_options(sgfpt-mpi PRIVATE -Wl,--as-needed)
 endif()
 # docs/descriptor.md is `sgfpt schema`'s output (tests/test_docs.cpp checks it): written

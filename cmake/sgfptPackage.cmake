@@ -32,8 +32,9 @@ set(SGFPT_INSTALL_CMAKEDIR ${CMAKE_INSTALL_LIBDIR}/cmake/sgfpt)
 set_target_properties(sgfpt_cli PROPERTIES EXPORT_NAME cli)
 set(SGFPT_PACKAGE_COMMANDS sgfpt)
 if(SGFPT_MPI)
-  list(APPEND SGFPT_PACKAGE_COMMANDS sgfpt-mpi)  # beside `sgfpt`, which hands mpirun's suites to it
+  list(APPEND SGFPT_PACKAGE_COMMANDS sgfpt-mpi sgfpt_cli_mpi)  # beside `sgfpt`, which hands mpirun's suites to it
   set_target_properties(sgfpt-mpi PROPERTIES EXPORT_NAME command_mpi)
+  set_target_properties(sgfpt_cli_mpi PROPERTIES EXPORT_NAME cli_mpi)
 endif()
 install(TARGETS ${SGFPT_PACKAGE_LIBRARIES} sgfpt_all ${SGFPT_PACKAGE_COMMANDS} sgfpt_cli
         EXPORT sgfptTargets

@@ -23,6 +23,17 @@ target_include_directories(sgfpt_sundials PUBLIC $<BUILD_INTERFACE:${PROJECT_BIN
                                                  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_compile_features(sgfpt_sundials PUBLIC cxx_std_20)
 # PUBLIC: sundials_support.hpp includes SUNDIALS headers (cvode.hpp/arkode.hpp don't).
+# The static command takes Debian's archives, when there are (the top-level CMakeLists.txt
+# reads SGFPT_STATIC_MISSING). SUNDIALS::sunlinsoldense_static itself names
+# sunmatrixdense_shared: the archive comes first on the line, so --as-needed drops the shared one,
+# and tests/test_startup.cpp fails if a shared library ever stays.
+if(SGFPT_STATIC_COMMAND)
+  foreach(component cvode arkode nvecserial sunmatrixdense sunlinsoldense sunnonlinsolfixedpoint)
+    if(NOT TARGET SUNDIALS::${component}_static)
+      set_property(GLOBAL APPEND PROPERTY SGFPT_STATIC_MISSING SUNDIALS::${component}_static)
+    endif()
+  endforeach()
+endif()
 target_link_libraries(sgfpt_sundials
   PUBLIC
     $<IF:${SGFPT_STATIC},SUNDIALS::cvode_static,SUNDIALS::cvode_shared>

@@ -131,11 +131,12 @@ TEST_F(OutputFormatTest, NpyHoldsTheDoublesOfSeriesCsvBitForBit) {
   EXPECT_EQ(sidecar["rows"], npy.rows);
   EXPECT_EQ(sidecar["columns"].get<std::vector<std::string>>(), csv.header);
 
-  // The same run otherwise: experiment.json differs in /output/format alone.
+  // The same run otherwise: experiment.json differs in /output/format alone, which the default
+  // (csv) leaves out, so that descriptors resolve as before the key existed.
   json a = json::parse(slurp(dir_ / "csv" / "experiment.json")), b = json::parse(slurp(dir_ / "npy" / "experiment.json"));
-  EXPECT_EQ(a["output"]["format"], "csv");
+  EXPECT_FALSE(a["output"].contains("format")) << a["output"];
   EXPECT_EQ(b["output"]["format"], "npy");
-  b["output"]["format"] = "csv";
+  b["output"].erase("format");
   EXPECT_EQ(a, b);
 }
 
@@ -193,12 +194,24 @@ TEST_F(OutputFormatTest, WriteFailuresAndWrongRowsAreReportedByClose) {
     EXPECT_NE(std::string(e.what()).find("a row of 2 values, the header has 3 columns"), std::string::npos) << e.what();
   }
   EXPECT_FALSE(fs::exists(dir_ / "s.json"));  // no sidecar for a failed series
+
+  // series.csv: a row wider than the header would overrun its text block; it is refused.
+  io::CsvSeriesWriter c(dir_ / "s.csv", header);
+  const std::vector<double> long_row(40, 1.0);
+  r.values = long_row;
+  c.row(r);
+  try {
+    c.close();
+    ADD_FAILURE() << "close() did not throw";
+  } catch (const io::IoError& e) {
+    EXPECT_NE(std::string(e.what()).find("a row of 41 values, the header has 3 columns"), std::string::npos) << e.what();
+  }
 }
 
 TEST(OutputFormatDescriptor, DefaultIsCsvAndBadValuesNameThePointer) {
   json j = json::parse(slurp(kPaper + "affine_adaptive.json"));
   EXPECT_EQ(io::parse_descriptor(j).output_format, OutputFormat::csv);
-  EXPECT_EQ(io::to_json(io::parse_descriptor(j))["output"], json({{"every", 1}, {"format", "csv"}}));
+  EXPECT_EQ(io::to_json(io::parse_descriptor(j))["output"], json({{"every", 1}}));  // csv: left out
   j["output"]["format"] = "npy";
   const ExperimentConfig npy = io::parse_descriptor(j);
   EXPECT_EQ(npy.output_format, OutputFormat::npy);

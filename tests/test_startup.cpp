@@ -2,7 +2,11 @@
 // the build (sgfpt-mpi has them), and linked statically (SGFPT_STATIC_COMMAND) no shared library
 // but glibc's; the subcommands, whose options are built only for the one on the command line,
 // still all answer.
+#include <sys/wait.h>
+
 #include <cstdio>
+#include <cstdlib>
+#include <filesystem>
 #include <set>
 #include <string>
 
@@ -11,6 +15,7 @@
 namespace {
 
 using cli_test::ScratchTest;
+namespace fs = std::filesystem;
 
 // The DT_NEEDED entries of an ELF file, as readelf prints them.
 std::set<std::string> needed_libraries(const std::string& file) {
@@ -67,6 +72,36 @@ TEST_F(StartupCli, HelpListsEverySubcommandAndEachParsesItsOwnOptions) {
   // An option of another subcommand is not one of this one's.
   const cli_test::Result wrong = sgfpt("schema --jobs 2");
   EXPECT_EQ(wrong.status, 2) << wrong.out;
+}
+
+// `ENV EXE ARGS` in the shell (ENV: variable assignments), stderr captured.
+cli_test::Result run_with(const std::string& env, const fs::path& exe, const std::string& args,
+                          const fs::path& dir) {
+  const std::string command = env + " timeout 60 " + cli_test::quoted(exe) + " " + args + " > /dev/null 2> " +
+                              cli_test::quoted(dir / "err.txt") + " < /dev/null";
+  const int raw = std::system(command.c_str());
+  cli_test::Result r;
+  if (raw != -1 && WIFEXITED(raw)) r.status = WEXITSTATUS(raw);
+  r.err = cli_test::slurp(dir / "err.txt");
+  return r;
+}
+
+// Under a launcher's environment without an MPI scheduler: a copy of sgfpt whose sibling
+// sgfpt-mpi is that copy itself (a link) must not exec itself round, several ranks must not all
+// run the suite into DIR, and one rank runs it on threads.
+TEST_F(StartupCli, WithoutASchedulerOneRankRunsTheSuiteAndSeveralAreRefused) {
+  fs::copy_file(SGFPT_EXE, dir_ / "sgfpt");
+  fs::create_symlink(dir_ / "sgfpt", dir_ / "sgfpt-mpi");
+  const std::string suite = cli_test::quoted(fs::path(SGFPT_SOURCE_DIR) / "experiments" / "paper.suite.json");
+  const cli_test::Result several =
+      run_with("OMPI_COMM_WORLD_SIZE=2", dir_ / "sgfpt", "suite " + suite + " --out " + cli_test::quoted(dir_ / "a") + " -q", dir_);
+  EXPECT_EQ(several.status, 2) << several.err;
+  EXPECT_NE(several.err.find("no MPI scheduler"), std::string::npos) << several.err;
+  EXPECT_FALSE(fs::exists(dir_ / "a"));
+  const cli_test::Result one =
+      run_with("OMPI_COMM_WORLD_SIZE=1", dir_ / "sgfpt", "suite " + suite + " --out " + cli_test::quoted(dir_ / "b") + " -q", dir_);
+  EXPECT_EQ(one.status, 0) << one.err;
+  EXPECT_TRUE(fs::exists(dir_ / "b" / "summary.csv"));
 }
 
 }  // namespace

@@ -47,8 +47,8 @@ def test_load_run_of_npy_equals_load_run_of_csv(paper_npy):
     a, b = sgfpt.load_run(tmp / "csv"), sgfpt.load_run(tmp / "npy")
     pd.testing.assert_frame_equal(a.series, b.series, check_exact=True)
     assert same_bits(a.series.to_numpy(), b.series.to_numpy())
-    assert b.experiment["output"]["format"] == "npy"
-    b.experiment["output"]["format"] = "csv"
+    assert b.experiment["output"]["format"] == "npy" and "format" not in a.experiment["output"]
+    del b.experiment["output"]["format"]
     assert a.experiment == b.experiment
 
 

@@ -3,7 +3,9 @@
 // by mpirun (by `sgfpt-mpi`, built with SGFPT_MPI, which `sgfpt` hands the command line over to).
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <memory>
@@ -27,17 +29,34 @@ struct SuiteCliOptions {
   bool no_work_limit = false;
 };
 
-// Under mpirun, an executable without the MPI scheduler replaces itself by `sgfpt-mpi` beside it,
-// with the same arguments (the launcher's environment, which MPI_Init reads, is kept). Returns
-// only when there is none: the suite then runs on threads, as a build without MPI always did.
+// Under mpirun, `sgfpt` (which has no MPI scheduler) replaces itself by `sgfpt-mpi` beside it,
+// with the same arguments (the launcher's environment, which MPI_Init reads, is kept). Only the
+// command itself: a command of a user's own (sgfpt::cli and their kinds) would lose the kinds,
+// and links sgfpt::cli_mpi instead. Returns when there is nothing to hand over to.
+constexpr const char* kHandedOver = "SGFPT_MPI_HANDED_OVER";  // at most one hand-over per process tree
 void hand_over_to_mpi_executable() {
   std::error_code ec;
   const std::filesystem::path self = std::filesystem::read_symlink("/proc/self/exe", ec);
-  if (ec) return;
+  if (ec || self.filename() != "sgfpt" || std::getenv(kHandedOver)) return;
   const std::filesystem::path mpi = self.parent_path() / "sgfpt-mpi";
-  if (self == mpi || !std::filesystem::is_regular_file(mpi, ec)) return;
+  if (!std::filesystem::is_regular_file(mpi, ec) || std::filesystem::equivalent(self, mpi, ec)) return;
+  ::setenv(kHandedOver, "1", 1);
   ::execv(mpi.c_str(), command_line_arguments());
   throw io::IoError(fmt::format("cannot start {}: {}", mpi.string(), std::strerror(errno)));
+}
+
+// Under mpirun without a scheduler every rank would run the whole suite into the same DIR: one
+// rank runs it on threads, several are refused.
+void refuse_several_ranks() {
+  long ranks = 0;
+  for (const char* v : {"OMPI_COMM_WORLD_SIZE", "PMI_SIZE", "PMIX_SIZE"})
+    if (const char* s = std::getenv(v)) ranks = std::max(ranks, std::strtol(s, nullptr, 10));
+  if (const char* r = std::getenv("PMIX_RANK")) ranks = std::max(ranks, std::strtol(r, nullptr, 10) + 1);
+  if (ranks > 1)
+    throw suite::SuiteUsageError(fmt::format(
+        "started by mpirun with {} ranks, but this executable has no MPI scheduler: each rank would "
+        "run the whole suite. Use sgfpt-mpi (a build with -DSGFPT_MPI=ON), or link sgfpt::cli_mpi "
+        "into a command of your own (docs/extending.md)", ranks));
 }
 
 int suite(SuiteCliOptions& o) {
@@ -50,6 +69,7 @@ int suite(SuiteCliOptions& o) {
     if (suite::mpi_launched()) {
       if (const suite::MpiSuiteRunner mpi = suite::mpi_suite_runner()) return mpi(o.file, o.run, o.max_runs);
       hand_over_to_mpi_executable();
+      refuse_several_ranks();
     }
     const suite::Suite s = suite::Suite::load(o.file, o.max_runs);  // validates every run before touching disk
     return suite::run_suite(s, o.run);

@@ -22,7 +22,7 @@ struct Command {
   // Instead of `setup` (the way sgfpt's own commands register): main adds the subcommand `name`
   // with `description` and calls `configure` on it, which adds the options and returns the
   // action, only when it is the subcommand on the command line. Building every command's
-  // options costs more than the rest of the start-up together (docs/cli.md, "Start-up").
+  // options cost more than the rest of `sgfpt --version` together (results/bench/README.md).
   std::string name, description;
   std::function<std::function<int()>(CLI::App&)> configure;
 };

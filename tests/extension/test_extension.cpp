@@ -170,6 +170,22 @@ TEST_F(Extension, TheTestLawRunsOnThePendulumToo) {
   EXPECT_NEAR(0.1 - s.rows.back()[2], expected, 2e-2 * 0.1);
 }
 
+// A command of one's own has no MPI scheduler unless it links sgfpt::cli_mpi, and does not hand
+// over to sgfpt-mpi (which would not know its kinds): several ranks are refused.
+TEST_F(Extension, SeveralMpiRanksWithoutTheSchedulerAreRefused) {
+  const fs::path suite = write("s.suite.json", json{{"name", "s"}, {"experiments", json::array({"d.json"})}}.dump());
+  write("d.json", oscillator("test_pd").dump());
+  const std::string command = "OMPI_COMM_WORLD_SIZE=3 timeout 60 " + cli_test::quoted(SGFPT_EXE) + " suite " +
+                              cli_test::quoted(suite) + " --out " + cli_test::quoted(dir_ / "so") + " 2> " +
+                              cli_test::quoted(dir_ / "err.txt");
+  const int raw = std::system(command.c_str());
+  ASSERT_TRUE(WIFEXITED(raw));
+  EXPECT_EQ(WEXITSTATUS(raw), 2);
+  EXPECT_NE(cli_test::slurp(dir_ / "err.txt").find("with 3 ranks, but this executable has no MPI scheduler"),
+            std::string::npos) << cli_test::slurp(dir_ / "err.txt");
+  EXPECT_FALSE(fs::exists(dir_ / "so"));
+}
+
 TEST_F(Extension, ASuiteOfTheOneJointPlantHasOneColumnPerJoint) {
   json d = oscillator("test_pd");
   d["duration"] = 0.2;

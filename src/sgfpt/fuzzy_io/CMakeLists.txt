@@ -10,7 +10,10 @@ add_library(sgfpt::fuzzy_io ALIAS sgfpt_fuzzy_io)  # the name the installed pack
 set_target_properties(sgfpt_fuzzy_io PROPERTIES EXPORT_NAME fuzzy_io)
 # The static command (top-level CMakeLists.txt) links Debian's libfuzzylite-static.a instead.
 if(SGFPT_STATIC_COMMAND)
-  find_library(SGFPT_FUZZYLITE_ARCHIVE NAMES libfuzzylite-static.a HINTS ${FUZZYLITE_LIBRARY_DIRS} REQUIRED)
+  find_library(SGFPT_FUZZYLITE_ARCHIVE NAMES libfuzzylite-static.a HINTS ${FUZZYLITE_LIBRARY_DIRS})
+  if(NOT SGFPT_FUZZYLITE_ARCHIVE)
+    set_property(GLOBAL APPEND PROPERTY SGFPT_STATIC_MISSING libfuzzylite-static.a)
+  endif()
 endif()
 target_link_libraries(sgfpt_fuzzy_io PUBLIC sgfpt_core $<IF:${SGFPT_STATIC},${SGFPT_FUZZYLITE_ARCHIVE},PkgConfig::FUZZYLITE>
                                      PRIVATE ${SGFPT_FMT} $<BUILD_INTERFACE:sgfpt_warnings>)

@@ -130,7 +130,7 @@ const std::vector<KeyDoc>& key_docs() {
       {"/integrator/kind", "", "string", "the integrator (§8); its parameters are keys of `/integrator` (see [Integrators](#integrators))", "required", integrator_names},
       {"/metrics/from", "", "number >= 0", "the summary's metrics are taken over control instants t_k ≥ from [s]"},
       {"/output/every", "", "integer >= 1", "the series holds every n-th control cycle"},
-      {"/output/format", "", "string", "the series' file (§10): `csv` series.csv; `npy` series.npy (float64, C order) with the sidecar series.json naming its columns; `none` no series file (summary.json and experiment.json only)", {}, enum_names<OutputFormat>},
+      {"/output/format", "", "string", "the series' file (§10): `csv` series.csv; `npy` series.npy (float64, C order) with the sidecar series.json naming its columns; `none` no series file (summary.json and experiment.json only); experiment.json shows it only when not `csv`", "\"csv\"", enum_names<OutputFormat>, false},
   };
   return docs;
 }

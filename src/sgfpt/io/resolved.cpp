@@ -103,8 +103,11 @@ json to_json(const ExperimentConfig& c) {
       {"controller", std::move(controller)},
       {"integrator", params(c.integrator.params, {{"kind", c.integrator.kind}})},
       {"metrics", {{"from", c.metrics_from}}},
-      {"output", {{"every", c.output_every}, {"format", name_of(c.output_format)}}},
+      {"output", {{"every", c.output_every}}},
   };
+  // Only when not csv, like the non-ideal loop's objects below: a suite started before the key
+  // existed resolves as before, so --resume by this build accepts it.
+  if (c.output_format != OutputFormat::csv) j["output"]["format"] = name_of(c.output_format);
   if (c.controller.law == "fpt") j["kinematics"] = {{"lambda", c.lambda}};
   // The non-ideal loop's objects only when configured: older descriptors resolve as before.
   if (!c.plant.disturbance.empty()) j["plant"]["disturbance"] = detail::disturbance_json(c.plant.disturbance);

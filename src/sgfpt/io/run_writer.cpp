@@ -19,6 +19,7 @@ namespace fs = std::filesystem;
 
 CsvSeriesWriter::CsvSeriesWriter(const fs::path& file, const std::vector<std::string>& header)
     : path_(file),
+      columns_(header.size()),
       row_max_((kShortestMaxChars + 1) * header.size() + kShortestBufferBytes),  // numbers and commas
       block_(std::max(std::size_t{1} << 20, 2 * row_max_)) {
   f_ = std::fopen(file.c_str(), "wb");
@@ -40,6 +41,11 @@ void CsvSeriesWriter::flush_block() {
 }
 
 void CsvSeriesWriter::row(const Row& r) {
+  if (1 + r.values.size() != columns_) {
+    if (bad_width_ == 0) bad_width_ = 1 + r.values.size();
+    failed_ = true;
+    return;
+  }
   if (used_ + row_max_ > block_.size()) flush_block();
   char* const start = block_.data() + used_;
   char* p = start;
@@ -60,6 +66,9 @@ void CsvSeriesWriter::close() {
   const int err = errno;
   const bool close_failed = std::fclose(f_) != 0;
   f_ = nullptr;
+  if (bad_width_ != 0)
+    throw IoError(fmt::format("cannot write {}: a row of {} values, the header has {} columns",
+                              path_.string(), bad_width_, columns_));
   if (failed_ || flush_failed || close_failed)
     throw IoError(fmt::format("cannot write {}: {}", path_.string(), std::strerror(err)));
 }

@@ -54,6 +54,8 @@ class CsvSeriesWriter final : public SeriesWriter {
   std::FILE* f_ = nullptr;
   std::filesystem::path path_;
   bool failed_ = false;
+  std::size_t columns_ = 0;  // the header's
+  std::size_t bad_width_ = 0;  // the first row of another width (it would overrun row_max_)
   std::size_t row_max_ = 0;  // the longest row's text and write_shortest's slack
   std::vector<char> block_;  // rows not yet written
   std::size_t used_ = 0;     // bytes of block_ in use

@@ -7,8 +7,8 @@
 
 namespace sgfpt::io {
 
-/// The most characters write_shortest writes: "-", 17 digits, ".", "e-308" and the fixed form's
-/// longest, "-0.0001" followed by 17 digits.
+/// At least the most characters of write_shortest's text: the longest are 24, "-", 17 digits,
+/// "." and "e-308" (the fixed forms: at most "-0.000" and 17 digits, 23).
 inline constexpr int kShortestMaxChars = 25;
 
 /// The bytes write_shortest may write at p: it lays its text out by moves of constant size, the
