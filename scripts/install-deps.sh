@@ -11,6 +11,8 @@ packages=(
   libdragonbox-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libsundials-dev libfuzzylite-dev zlib1g-dev
+  # src/sgfpt/batch/: one run per SIMD lane (header-only)
+  libxsimd-dev
   # tests/test_fuzzy_conformance.cpp: fuzzylite's examples and their datasets (/usr/share/doc/fuzzylite/examples)
   fuzzylite
   # Monte Carlo designs (src/sgfpt/suite/suite.cpp): Boost.Math's inverse normal CDF, Boost.Random's Sobol sequence; header-only
