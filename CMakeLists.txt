@@ -73,10 +73,10 @@ if(SGFPT_STATIC_COMMAND)
                     OUTPUT_VARIABLE path OUTPUT_STRIP_TRAILING_WHITESPACE)
     if(NOT IS_ABSOLUTE "${path}")
       set_property(GLOBAL APPEND PROPERTY SGFPT_STATIC_MISSING ${archive})
+    elseif(archive STREQUAL "libgomp.a")
+      set(SGFPT_GOMP_ARCHIVE "${path}")
     endif()
   endforeach()
-  execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libgomp.a
-                  OUTPUT_VARIABLE SGFPT_GOMP_ARCHIVE OUTPUT_STRIP_TRAILING_WHITESPACE)
 endif()
 # fmt: Debian ships no static libfmt, so the static command compiles fmt's implementation itself
 # (src/cli/static/fmt_compiled.cpp); fmt's headers are the same. Libraries link ${SGFPT_FMT}.

@@ -42,20 +42,16 @@ struct FixedStep {
     State y = x;
     bool timed = false;
     if constexpr (requires { Method::stage_offsets; f.begin_step(t0, h, Method::stage_offsets); }) {
+      // A system that depends on time (a disturbance) learns each step's start, t0 + i h.
       if constexpr (requires { f.time_dependent(); }) timed = f.time_dependent();
       else timed = true;
-    }
-    if (timed) {
-      if constexpr (requires { Method::stage_offsets; f.begin_step(t0, h, Method::stage_offsets); }) {
-        // A system that depends on time (a disturbance) learns each step's start, t0 + i h.
-        for (long i = 0; i < n; ++i) {
-          f.begin_step(t0 + static_cast<double>(i) * h, h, Method::stage_offsets);
-          Method::step(f, y, h);
-        }
+      for (long i = 0; timed && i < n; ++i) {
+        f.begin_step(t0 + static_cast<double>(i) * h, h, Method::stage_offsets);
+        Method::step(f, y, h);
       }
-    } else {
-      for (long i = 0; i < n; ++i) Method::step(f, y, h);
     }
+    if (!timed)
+      for (long i = 0; i < n; ++i) Method::step(f, y, h);
     x = y;
     return n;
   }

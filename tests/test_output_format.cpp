@@ -172,27 +172,25 @@ TEST_F(OutputFormatTest, WriteFailuresAndWrongRowsAreReportedByClose) {
   const std::vector<double> values{1.0, 2.0};
   Row r;
   r.values = values;
-  {
-    io::NpySeriesWriter w("/dev/full", header);  // every write fails: ENOSPC
-    for (int i = 0; i < 100000; ++i) w.row(r);
+  // close() throws an IoError whose message holds `text`.
+  const auto expect_close_fails = [](io::SeriesWriter& w, const std::string& text) {
     try {
       w.close();
       ADD_FAILURE() << "close() did not throw";
     } catch (const io::IoError& e) {
-      EXPECT_NE(std::string(e.what()).find("cannot write /dev/full: No space left on device"), std::string::npos)
-          << e.what();
+      EXPECT_NE(std::string(e.what()).find(text), std::string::npos) << e.what();
     }
+  };
+  {
+    io::NpySeriesWriter w("/dev/full", header);  // every write fails: ENOSPC
+    for (int i = 0; i < 100000; ++i) w.row(r);
+    expect_close_fails(w, "cannot write /dev/full: No space left on device");
   }
   io::NpySeriesWriter w(dir_ / "s.npy", header);
   const std::vector<double> short_row{1.0};
   r.values = short_row;
   w.row(r);
-  try {
-    w.close();
-    ADD_FAILURE() << "close() did not throw";
-  } catch (const io::IoError& e) {
-    EXPECT_NE(std::string(e.what()).find("a row of 2 values, the header has 3 columns"), std::string::npos) << e.what();
-  }
+  expect_close_fails(w, "a row of 2 values, the header has 3 columns");
   EXPECT_FALSE(fs::exists(dir_ / "s.json"));  // no sidecar for a failed series
 
   // series.csv: a row wider than the header would overrun its text block; it is refused.
@@ -200,12 +198,7 @@ TEST_F(OutputFormatTest, WriteFailuresAndWrongRowsAreReportedByClose) {
   const std::vector<double> long_row(40, 1.0);
   r.values = long_row;
   c.row(r);
-  try {
-    c.close();
-    ADD_FAILURE() << "close() did not throw";
-  } catch (const io::IoError& e) {
-    EXPECT_NE(std::string(e.what()).find("a row of 41 values, the header has 3 columns"), std::string::npos) << e.what();
-  }
+  expect_close_fails(c, "a row of 41 values, the header has 3 columns");
 }
 
 TEST(OutputFormatDescriptor, DefaultIsCsvAndBadValuesNameThePointer) {

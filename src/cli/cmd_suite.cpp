@@ -3,7 +3,6 @@
 // by mpirun (by `sgfpt-mpi`, built with SGFPT_MPI, which `sgfpt` hands the command line over to).
 #include <unistd.h>
 
-#include <algorithm>
 #include <cerrno>
 #include <cstdlib>
 #include <cstring>
@@ -48,11 +47,7 @@ void hand_over_to_mpi_executable() {
 // Under mpirun without a scheduler every rank would run the whole suite into the same DIR: one
 // rank runs it on threads, several are refused.
 void refuse_several_ranks() {
-  long ranks = 0;
-  for (const char* v : {"OMPI_COMM_WORLD_SIZE", "PMI_SIZE", "PMIX_SIZE"})
-    if (const char* s = std::getenv(v)) ranks = std::max(ranks, std::strtol(s, nullptr, 10));
-  if (const char* r = std::getenv("PMIX_RANK")) ranks = std::max(ranks, std::strtol(r, nullptr, 10) + 1);
-  if (ranks > 1)
+  if (const long ranks = suite::launched_ranks(); ranks > 1)
     throw suite::SuiteUsageError(fmt::format(
         "started by mpirun with {} ranks, but this executable has no MPI scheduler: each rank would "
         "run the whole suite. Use sgfpt-mpi (a build with -DSGFPT_MPI=ON), or link sgfpt::cli_mpi "

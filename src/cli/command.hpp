@@ -17,7 +17,7 @@ inline constexpr int kExitOk = 0, kExitIo = 1, kExitBadInput = 2, kExitRunFailed
 struct Command {
   // Adds the subcommand and its options to the app; returns the action to run when it was
   // chosen (called after parsing; exceptions are turned into messages and exit codes by main).
-  std::function<std::function<int()>(CLI::App&)> setup;
+  std::function<std::function<int()>(CLI::App&)> setup = {};
   int order = 100;  // position in --help
   // Instead of `setup` (the way sgfpt's own commands register): main adds the subcommand `name`
   // with `description` and calls `configure` on it, which adds the options and returns the

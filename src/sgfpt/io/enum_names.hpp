@@ -5,6 +5,7 @@
 
 #include <array>
 #include <cstddef>
+#include <optional>
 #include <string_view>
 
 #include <sgfpt/config.hpp>
@@ -58,6 +59,14 @@ struct EnumNames<OutputFormat> {
 template <class E>
 constexpr std::string_view name_of(E value) {
   return EnumNames<E>::names[static_cast<std::size_t>(value)];
+}
+
+/// The enumerator whose JSON name is `name`, or nullopt.
+template <class E>
+constexpr std::optional<E> value_of(std::string_view name) {
+  for (std::size_t i = 0; i < EnumNames<E>::names.size(); ++i)
+    if (EnumNames<E>::names[i] == name) return static_cast<E>(i);
+  return std::nullopt;
 }
 
 }  // namespace sgfpt::io

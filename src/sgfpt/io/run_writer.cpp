@@ -96,10 +96,7 @@ std::optional<OutputFormat> output_format_of(const nlohmann::json& experiment) {
     return OutputFormat::csv;
   const nlohmann::json& f = experiment["output"]["format"];
   if (!f.is_string()) return std::nullopt;
-  const auto& names = EnumNames<OutputFormat>::names;
-  for (std::size_t i = 0; i < names.size(); ++i)
-    if (f.get<std::string>() == names[i]) return static_cast<OutputFormat>(i);
-  return std::nullopt;
+  return value_of<OutputFormat>(f.get<std::string>());
 }
 
 nlohmann::json summary_json(const ExperimentConfig& c, const RunSummary& s) {

@@ -14,6 +14,10 @@ namespace sgfpt::suite {
 /// the environment the launcher sets.
 bool mpi_launched();
 
+/// The number of ranks the launcher's environment gives (the largest of its size variables, or
+/// a PMIx rank + 1); 0 when it gives none.
+long launched_ranks();
+
 /// run_suite_mpi's signature (mpi/suite_mpi.hpp).
 using MpiSuiteRunner = int (*)(const std::filesystem::path& suite_file, const SuiteOptions& o,
                                long max_runs);
