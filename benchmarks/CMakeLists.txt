@@ -14,6 +14,11 @@ add_executable(sgfpt_bench
 )
 add_subdirectory(process)  # whole-process baselines for scripts/bench-process.sh (issue 19)
 
+# The batch engine against the scalar one (issue 20): scripts/bench-batch.sh.
+add_executable(sgfpt_bench_batch bench_batch.cpp)
+target_link_libraries(sgfpt_bench_batch PRIVATE sgfpt_suite sgfpt_batch benchmark::benchmark_main sgfpt_warnings)
+target_compile_definitions(sgfpt_bench_batch PRIVATE SGFPT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
 target_link_libraries(sgfpt_bench PRIVATE sgfpt_io fmt::fmt benchmark::benchmark_main PkgConfig::FUZZYLITE sgfpt_warnings)
 target_compile_definitions(sgfpt_bench PRIVATE SGFPT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # fuzzylite's headers are not -Wshadow/-Wconversion clean; they are a system dependency.

@@ -35,7 +35,7 @@ endfunction()
 function(sgfpt_test_libraries file out)
   sgfpt_test_includes(${file} text)
   set(libs "")
-  foreach(layer fuzzy_io io suite accuracy plot)
+  foreach(layer batch fuzzy_io io suite accuracy plot)
     if(text MATCHES "<sgfpt/${layer}/")
       list(APPEND libs sgfpt_${layer})
     endif()
@@ -64,7 +64,7 @@ endfunction()
 # faster than at -O1 (test_descriptor.cpp: 17 -> 10.5 s of CPU) and ctest takes 36 s instead of
 # 33. The arithmetic is the same at every level (no -ffast-math, no FMA contraction in C++20).
 # SGFPT_TEST_CXX_FLAGS comes last and wins. The asan preset's "-O0 -fno-sanitize=undefined":
-# the libraries and the executable keep -O1 with ASan + UBSan, the test files get ASan only at
+# the libraries and the executable keep -Og with ASan + UBSan, the test files get ASan only at
 # -O0 (test_descriptor.cpp: 58 s of CPU at -O1 with both, 20 s at -O0 with both, 13 s at -O0
 # with ASan alone), which is most of that tree's build time.
 set(SGFPT_TEST_CXX_FLAGS "" CACHE STRING "Extra flags of the test files only (after the build type's)")

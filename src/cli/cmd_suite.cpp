@@ -1,4 +1,4 @@
-// `sgfpt suite SUITE.json --out DIR [-j N] [--resume] [--quiet] [--force]`: every run of a suite
+// `sgfpt suite SUITE.json --out DIR [-j N] [--resume] [--quiet] [--force] [--engine batch]`: every run of a suite
 // (experiments, grids, Monte Carlo) into DIR, on N threads, or spread over MPI ranks when started
 // by mpirun (by `sgfpt-mpi`, built with SGFPT_MPI, which `sgfpt` hands the command line over to).
 #include <unistd.h>
@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
+#include <map>
 #include <memory>
 
 #include <fmt/format.h>
@@ -87,6 +88,10 @@ const Registrar suite_command{{.order = 30,
   sub.add_option("--max-runs", o->max_runs, "refuse suites of more runs than this (default 1e6)")
       ->check(CLI::Range(1L, suite::kMaxRunsCeiling));
   sub.add_flag("--quiet,-q", o->run.quiet, "no progress on stderr");
+  sub.add_option("--engine", o->run.engine, "scalar (default: one run at a time per thread) or batch (runs of one "
+                                            "structure in lockstep, one per SIMD lane; docs/batch.md)")
+      ->transform(CLI::CheckedTransformer(std::map<std::string, suite::Engine>{{"scalar", suite::Engine::scalar},
+                                                                                {"batch", suite::Engine::batch}}));
   sub.add_flag("--no-work-limit", o->no_work_limit, kNoWorkLimitHelp);
   return [o] { return suite(*o); };
 }}};

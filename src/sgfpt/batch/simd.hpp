@@ -4,7 +4,8 @@
 /// lane by lane in the same order of operations). Comparisons give lane masks; min and max keep
 /// std::min / std::max's choice on ties and NaN (xsimd's follow the instruction, which differ on
 /// ±0 and NaN); sin, cos, tanh, atanh, exp are xsimd's, within a few ulps of glibc's, so a lane
-/// agrees with the scalar engine to rounding, not bit for bit.
+/// agrees with the scalar engine to rounding, not bit for bit. Include it before the mathematics:
+/// their calls scalar::select(…) etc. are qualified names, looked up where a template is defined.
 #pragma once
 
 #include <xsimd/xsimd.hpp>
@@ -27,6 +28,11 @@ struct Traits<xsimd::batch<double, A>> {
   using Mask = xsimd::batch_bool<double, A>;  ///< one bit per lane
 };
 
+/// c ? a : b, lane by lane.
+template <class A>
+Batch<A> select(const xsimd::batch_bool<double, A>& c, const Batch<A>& a, const Batch<A>& b) {
+  return xsimd::select(c, a, b);
+}
 /// std::min / std::max lane by lane: min(a, b) = b < a ? b : a, max(a, b) = a < b ? b : a.
 /// More specialised than xsimd's own, which overload resolution therefore passes over.
 /// @{
@@ -80,4 +86,15 @@ struct NumTraits<xsimd::batch<double, A>> : GenericNumTraits<double> {
   /// Real, signed, trivially copyable; one operation per lane.
   enum { IsComplex = 0, IsInteger = 0, IsSigned = 1, RequireInitialization = 0, ReadCost = 1, AddCost = 1, MulCost = 1 };
 };
+/// A double and a batch combine into a batch (T_ * e, v / T of the templated mathematics).
+/// @{
+template <class A, class Op>
+struct ScalarBinaryOpTraits<xsimd::batch<double, A>, double, Op> {
+  using ReturnType = xsimd::batch<double, A>;  ///< the batch
+};
+template <class A, class Op>
+struct ScalarBinaryOpTraits<double, xsimd::batch<double, A>, Op> {
+  using ReturnType = xsimd::batch<double, A>;  ///< the batch
+};
+/// @}
 }  // namespace Eigen

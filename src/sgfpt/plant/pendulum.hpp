@@ -17,22 +17,22 @@ namespace sgfpt {
 inline constexpr double kSingularSine = 1e-9;  ///< |sin q1| below this is singular
 
 /// h(q, dq) of eq. 9a for parameters (m, L, g) and the given sine/cosine of q1.
-template <class T>
-Vec<2, T> pendulum_h(double m, double L, double g, T s, T c, T dq1, T dq2) {
-  const double mL2 = m * (L * L);
+template <class T, class S>
+Vec<2, T> pendulum_h(S m, S L, S g, T s, T c, T dq1, T dq2) {
+  const S mL2 = m * (L * L);
   return Vec<2, T>(-mL2 * s * c * (dq2 * dq2) + m * g * L * s, 2.0 * mL2 * s * c * dq1 * dq2);
 }
 
 /// ddq = H(q)⁻¹ (Q − h(q, dq)). Sets singular when |sin q1| < 1e-9 (then H is not invertible).
 /// Inlined always: it is the innermost call of every integrator substep.
-template <class T>
-[[gnu::always_inline]] inline Vec<2, T> pendulum_acceleration(const PlantParams& p, std::type_identity_t<T> q1,
+template <class T, class S = double>
+[[gnu::always_inline]] inline Vec<2, T> pendulum_acceleration(const PendulumParamsOf<S>& p, std::type_identity_t<T> q1,
                                 std::type_identity_t<T> dq1, std::type_identity_t<T> dq2,
                                 const Vec<2, T>& Q, scalar::Mask<T>& singular) {
   using std::cos, std::sin, scalar::abs;
   const T s = sin(q1), c = cos(q1);
   singular = singular | (abs(s) < kSingularSine);
-  const double mL2 = p.m * (p.L * p.L);
+  const S mL2 = p.m * (p.L * p.L);
   const Vec<2, T> h = pendulum_h(p.m, p.L, p.g, s, c, dq1, dq2);
   return Vec<2, T>((Q[0] - h[0]) / mL2, (Q[1] - h[1]) / (mL2 * (s * s)));
 }
@@ -51,40 +51,43 @@ struct Pendulum {
   static constexpr std::string_view name = "pendulum";  ///< its `plant.kind`
   static constexpr std::string_view singular_condition = "|sin q1| < 1e-9";  ///< the singular set, for messages
   using Params = PlantParams;  ///< m, L, g (paper Table I)
+  /// The parameters over the scalar S (a batch: one run per lane).
+  template <class S>
+  using ParamsOf = PendulumParamsOf<S>;
   using Model = PendulumModel;  ///< exact, analytic, affine, soft, fully_soft
 
   static Params model_defaults() { return {1.0, 1.0, 10.0}; }  ///< paper Table I (approximate)
 
   /// ddq of eq. 9 through pendulum_acceleration(); sets singular on the singular set.
-  template <class T>
-  [[gnu::always_inline]] static Vec<2, T> acceleration(const Params& p, const Vec<2, T>& q, const Vec<2, T>& dq,
+  template <class T, class S = double>
+  [[gnu::always_inline]] static Vec<2, T> acceleration(const ParamsOf<S>& p, const Vec<2, T>& q, const Vec<2, T>& dq,
                                 const Vec<2, T>& Q, scalar::Mask<T>& singular) {
-    return pendulum_acceleration<T>(p, q[0], dq[0], dq[1], Q, singular);
+    return pendulum_acceleration<T, S>(p, q[0], dq[0], dq[1], Q, singular);
   }
   /// Ĥ r + ĥ with the diagonal H multiplied out (the paper's arithmetic, bit for bit).
-  template <class T>
-  static Vec<2, T> torque(const Params& p, const Vec<2, T>& q, const Vec<2, T>& dq,
+  template <class T, class S = double>
+  static Vec<2, T> torque(const ParamsOf<S>& p, const Vec<2, T>& q, const Vec<2, T>& dq,
                           const Vec<2, T>& ddq) {
     using std::cos, std::sin;
     const T s = sin(q[0]), c = cos(q[0]);
-    const double mL2 = p.m * (p.L * p.L);
+    const S mL2 = p.m * (p.L * p.L);
     return Vec<2, T>(mL2 * ddq[0], mL2 * (s * s) * ddq[1]) +
            pendulum_h(p.m, p.L, p.g, s, c, dq[0], dq[1]);
   }
   /// H(q) = diag(m L², m L² sin² q1).
-  template <class T>
-  static Mat<2, T> H(const Params& p, const Vec<2, T>& q) {
+  template <class T, class S = double>
+  static Mat<2, T> H(const ParamsOf<S>& p, const Vec<2, T>& q) {
     using std::sin;
     const T s = sin(q[0]);
-    const double mL2 = p.m * (p.L * p.L);
+    const S mL2 = p.m * (p.L * p.L);
     Mat<2, T> m = Mat<2, T>::Zero();
     m(0, 0) = mL2;
     m(1, 1) = mL2 * (s * s);
     return m;
   }
   /// h(q, dq) of eq. 9a.
-  template <class T>
-  static Vec<2, T> h(const Params& p, const Vec<2, T>& q, const Vec<2, T>& dq) {
+  template <class T, class S = double>
+  static Vec<2, T> h(const ParamsOf<S>& p, const Vec<2, T>& q, const Vec<2, T>& dq) {
     using std::cos, std::sin;
     return pendulum_h(p.m, p.L, p.g, T(sin(q[0])), T(cos(q[0])), dq[0], dq[1]);
   }

@@ -7,11 +7,13 @@
 
 namespace sgfpt {
 
-/// paper Table I (exact values)
-struct PlantParams {
-  double m = 0.5;  ///< mass (kg)
-  double L = 1.5;  ///< length (m)
-  double g = 9.81;  ///< gravitational acceleration (m/s²)
+/// paper Table I (exact values), over the scalar S: double, or a SIMD batch holding one run's
+/// parameters per lane (the batch engine, docs/batch.md).
+template <class S = double>
+struct PendulumParamsOf {
+  S m = S(0.5);  ///< mass (kg)
+  S L = S(1.5);  ///< length (m)
+  S g = S(9.81);  ///< gravitational acceleration (m/s²)
 
   /// The descriptor's `plant.params` keys: m > 0, L > 0, g.
   void fields(FieldVisitor& v) {
@@ -20,7 +22,9 @@ struct PlantParams {
     v.number("g", g);
   }
   /// Member-wise, for tests and round trips.
-  bool operator==(const PlantParams&) const = default;
+  bool operator==(const PendulumParamsOf&) const = default;
 };
+/// The pendulum's parameters of one run.
+using PlantParams = PendulumParamsOf<>;
 
 }  // namespace sgfpt

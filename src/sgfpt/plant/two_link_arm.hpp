@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <string_view>
+#include <type_traits>
 #include <vector>
 
 #include <sgfpt/params.hpp>
@@ -14,15 +15,16 @@
 namespace sgfpt {
 
 /// The arm's physical parameters (docs/model.md §14; Slotine and Li, example 9.2).
-struct TwoLinkArmParams {
-  double m1 = 1.0;  ///< mass of link 1 (kg)
-  double l1 = 1.0;  ///< length of link 1 (m)
-  double me = 2.0;  ///< mass of link 2 with its load (kg)
-  double delta_e = 0.5235987755982988;  ///< angle δe of the load's centre of mass (rad), 30°
-  double I1 = 0.12;  ///< inertia of link 1 about its centre of mass (kg m²)
-  double lc1 = 0.5;  ///< distance of link 1's centre of mass from joint 1 (m)
-  double Ie = 0.25;  ///< inertia of link 2 with its load about its centre of mass (kg m²)
-  double lce = 0.6;  ///< distance of the load's centre of mass from joint 2 (m)
+template <class S = double>
+struct TwoLinkArmParamsOf {
+  S m1 = S(1.0);  ///< mass of link 1 (kg)
+  S l1 = S(1.0);  ///< length of link 1 (m)
+  S me = S(2.0);  ///< mass of link 2 with its load (kg)
+  S delta_e = S(0.5235987755982988);  ///< angle δe of the load's centre of mass (rad), 30°
+  S I1 = S(0.12);  ///< inertia of link 1 about its centre of mass (kg m²)
+  S lc1 = S(0.5);  ///< distance of link 1's centre of mass from joint 1 (m)
+  S Ie = S(0.25);  ///< inertia of link 2 with its load about its centre of mass (kg m²)
+  S lce = S(0.6);  ///< distance of the load's centre of mass from joint 2 (m)
 
   /// The descriptor's `plant` keys: masses and lengths > 0, inertias ≥ 0, δe any finite value.
   void fields(FieldVisitor& v) {
@@ -36,22 +38,28 @@ struct TwoLinkArmParams {
     v.number("lce", lce, positive);
   }
   /// Member-wise, for tests and round trips.
-  bool operator==(const TwoLinkArmParams&) const = default;
+  bool operator==(const TwoLinkArmParamsOf&) const = default;
 };
+/// The arm's parameters of one run.
+using TwoLinkArmParams = TwoLinkArmParamsOf<>;
 
-/// The lumped parameters a1..a4 of (14.3).
-struct TwoLinkArmLumped {
-  double a1;  ///< I1 + m1 lc1² + Ie + me lce² + me l1²
-  double a2;  ///< Ie + me lce²
-  double a3;  ///< me l1 lce cos δe
-  double a4;  ///< me l1 lce sin δe
+/// The lumped parameters a1..a4 of (14.3), over the scalar S of the parameters.
+template <class S = double>
+struct TwoLinkArmLumpedOf {
+  S a1;  ///< I1 + m1 lc1² + Ie + me lce² + me l1²
+  S a2;  ///< Ie + me lce²
+  S a3;  ///< me l1 lce cos δe
+  S a4;  ///< me l1 lce sin δe
   /// (14.3) of the physical parameters p.
-  static TwoLinkArmLumped of(const TwoLinkArmParams& p) {
+  static TwoLinkArmLumpedOf of(const TwoLinkArmParamsOf<S>& p) {
+    using std::cos, std::sin;
     return {p.I1 + p.m1 * (p.lc1 * p.lc1) + p.Ie + p.me * (p.lce * p.lce) + p.me * (p.l1 * p.l1),
-            p.Ie + p.me * (p.lce * p.lce), p.me * p.l1 * p.lce * std::cos(p.delta_e),
-            p.me * p.l1 * p.lce * std::sin(p.delta_e)};
+            p.Ie + p.me * (p.lce * p.lce), p.me * p.l1 * p.lce * cos(p.delta_e),
+            p.me * p.l1 * p.lce * sin(p.delta_e)};
   }
 };
+/// The lumped parameters of one run.
+using TwoLinkArmLumped = TwoLinkArmLumpedOf<>;
 
 /// The two-link arm (docs/model.md §14) as a Plant (sgfpt/plant/plant.hpp): `plant.kind`
 /// "two_link_arm", registered in builtins.cpp. Never singular: det H = a2 (a1 − a2) −
@@ -61,26 +69,29 @@ struct TwoLinkArm {
   static constexpr int dofs = 2;  ///< two joints, q1 (shoulder) and q2 (elbow)
   static constexpr std::string_view name = "two_link_arm";  ///< its `plant.kind`
   using Params = TwoLinkArmParams;  ///< m1, l1, me, delta_e, I1, lc1, Ie, lce
+  /// The parameters over the scalar S (a batch: one run per lane).
+  template <class S>
+  using ParamsOf = TwoLinkArmParamsOf<S>;
 
   /// H(q) of (14.4).
-  template <class T>
-  static Mat<2, T> H(const Params& p, const Vec<2, T>& q) {
+  template <class T, class S = double>
+  static Mat<2, T> H(const ParamsOf<S>& p, const Vec<2, T>& q) {
     using std::cos, std::sin;
-    return H_of<T>(TwoLinkArmLumped::of(p), cos(q[1]), sin(q[1]));
+    return H_of<T>(TwoLinkArmLumpedOf<S>::of(p), T(cos(q[1])), T(sin(q[1])));
   }
   /// h(q, dq) = C(q, dq) dq of (14.5).
-  template <class T>
-  static Vec<2, T> h(const Params& p, const Vec<2, T>& q, const Vec<2, T>& dq) {
+  template <class T, class S = double>
+  static Vec<2, T> h(const ParamsOf<S>& p, const Vec<2, T>& q, const Vec<2, T>& dq) {
     using std::cos, std::sin;
-    return h_of<T>(TwoLinkArmLumped::of(p), cos(q[1]), sin(q[1]), dq);
+    return h_of<T>(TwoLinkArmLumpedOf<S>::of(p), T(cos(q[1])), T(sin(q[1])), dq);
   }
   /// ddq solving H ddq = b = Q − h by Cramer's rule (docs/model.md §14); never singular. The
   /// lumped parameters and cos q2, sin q2 are computed once for H and h.
-  template <class T>
-  static Vec<2, T> acceleration(const Params& p, const Vec<2, T>& q, const Vec<2, T>& dq,
+  template <class T, class S = double>
+  static Vec<2, T> acceleration(const ParamsOf<S>& p, const Vec<2, T>& q, const Vec<2, T>& dq,
                                 const Vec<2, T>& Q, scalar::Mask<T>&) {
     using std::cos, std::sin;
-    const TwoLinkArmLumped a = TwoLinkArmLumped::of(p);
+    const TwoLinkArmLumpedOf<S> a = TwoLinkArmLumpedOf<S>::of(p);
     const T c2 = cos(q[1]), s2 = sin(q[1]);
     const Mat<2, T> m = H_of<T>(a, c2, s2);
     const Vec<2, T> b = Q - h_of<T>(a, c2, s2, dq);
@@ -88,8 +99,8 @@ struct TwoLinkArm {
     return Vec<2, T>((b[0] * m(1, 1) - m(0, 1) * b[1]) / det, (m(0, 0) * b[1] - m(1, 0) * b[0]) / det);
   }
   /// H of (14.4) for the lumped parameters a and c2 = cos q2, s2 = sin q2.
-  template <class T>
-  static Mat<2, T> H_of(const TwoLinkArmLumped& a, T c2, T s2) {
+  template <class T, class S = double>
+  static Mat<2, T> H_of(const TwoLinkArmLumpedOf<S>& a, std::type_identity_t<T> c2, std::type_identity_t<T> s2) {
     Mat<2, T> m;
     m(0, 0) = a.a1 + 2.0 * a.a3 * c2 + 2.0 * a.a4 * s2;  // (14.4)
     m(0, 1) = a.a2 + a.a3 * c2 + a.a4 * s2;
@@ -98,15 +109,16 @@ struct TwoLinkArm {
     return m;
   }
   /// h = C dq of (14.5) for the lumped parameters a and c2, s2, with η = a3 s2 − a4 c2.
-  template <class T>
-  static Vec<2, T> h_of(const TwoLinkArmLumped& a, T c2, T s2, const Vec<2, T>& dq) {
+  template <class T, class S = double>
+  static Vec<2, T> h_of(const TwoLinkArmLumpedOf<S>& a, std::type_identity_t<T> c2, std::type_identity_t<T> s2,
+                        const Vec<2, T>& dq) {
     const T eta = a.a3 * s2 - a.a4 * c2;
     // (14.5): C = [−η dq2, −η (dq1 + dq2); η dq1, 0]
     return Vec<2, T>(-eta * dq[1] * dq[0] - eta * (dq[0] + dq[1]) * dq[1], eta * dq[0] * dq[0]);
   }
   /// H(q) ddq + h(q, dq), (1.5).
-  template <class T>
-  static Vec<2, T> torque(const Params& p, const Vec<2, T>& q, const Vec<2, T>& dq,
+  template <class T, class S = double>
+  static Vec<2, T> torque(const ParamsOf<S>& p, const Vec<2, T>& q, const Vec<2, T>& dq,
                           const Vec<2, T>& ddq) {
     return Vec<2, T>(H<T>(p, q) * ddq + h<T>(p, q, dq));
   }

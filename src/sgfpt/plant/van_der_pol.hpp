@@ -11,10 +11,11 @@
 namespace sgfpt {
 
 /// The Van der Pol oscillator's parameters (docs/model.md §14).
-struct VanDerPolParams {
-  double m = 1.0;  ///< mass (kg)
-  double mu = 1.0;  ///< μ: the strength of the nonlinear damping
-  double k = 1.0;  ///< linear stiffness (N/m)
+template <class S = double>
+struct VanDerPolParamsOf {
+  S m = S(1.0);  ///< mass (kg)
+  S mu = S(1.0);  ///< μ: the strength of the nonlinear damping
+  S k = S(1.0);  ///< linear stiffness (N/m)
 
   /// The descriptor's `plant` keys: m > 0, mu and k any finite value.
   void fields(FieldVisitor& v) {
@@ -23,8 +24,10 @@ struct VanDerPolParams {
     v.number("k", k);
   }
   /// Member-wise, for tests and round trips.
-  bool operator==(const VanDerPolParams&) const = default;
+  bool operator==(const VanDerPolParamsOf&) const = default;
 };
+/// The Van der Pol oscillator's parameters of one run.
+using VanDerPolParams = VanDerPolParamsOf<>;
 
 /// The Van der Pol oscillator as a Plant (sgfpt/plant/plant.hpp): `plant.kind` "van_der_pol",
 /// registered in builtins.cpp. Never singular.
@@ -32,26 +35,29 @@ struct VanDerPol {
   static constexpr int dofs = 1;  ///< one coordinate q1
   static constexpr std::string_view name = "van_der_pol";  ///< its `plant.kind`
   using Params = VanDerPolParams;  ///< m, mu, k
+  /// The parameters over the scalar S (a batch: one run per lane).
+  template <class S>
+  using ParamsOf = VanDerPolParamsOf<S>;
 
   /// H = m (docs/model.md §14).
-  template <class T>
-  static Mat<1, T> H(const Params& p, const Vec<1, T>&) {
+  template <class T, class S = double>
+  static Mat<1, T> H(const ParamsOf<S>& p, const Vec<1, T>&) {
     return Mat<1, T>::Constant(T(p.m));
   }
   /// h = −μ (1 − q²) dq + k q (docs/model.md §14).
-  template <class T>
-  static Vec<1, T> h(const Params& p, const Vec<1, T>& q, const Vec<1, T>& dq) {
+  template <class T, class S = double>
+  static Vec<1, T> h(const ParamsOf<S>& p, const Vec<1, T>& q, const Vec<1, T>& dq) {
     return Vec<1, T>(-p.mu * (1.0 - q[0] * q[0]) * dq[0] + p.k * q[0]);
   }
   /// ddq = (Q − h) / m.
-  template <class T>
-  static Vec<1, T> acceleration(const Params& p, const Vec<1, T>& q, const Vec<1, T>& dq,
+  template <class T, class S = double>
+  static Vec<1, T> acceleration(const ParamsOf<S>& p, const Vec<1, T>& q, const Vec<1, T>& dq,
                                 const Vec<1, T>& Q, scalar::Mask<T>&) {
     return Vec<1, T>((Q[0] - h<T>(p, q, dq)[0]) / p.m);
   }
   /// m ddq + h(q, dq), (1.5).
-  template <class T>
-  static Vec<1, T> torque(const Params& p, const Vec<1, T>& q, const Vec<1, T>& dq,
+  template <class T, class S = double>
+  static Vec<1, T> torque(const ParamsOf<S>& p, const Vec<1, T>& q, const Vec<1, T>& dq,
                           const Vec<1, T>& ddq) {
     return Vec<1, T>(p.m * ddq[0] + h<T>(p, q, dq)[0]);
   }

@@ -179,20 +179,16 @@ class Sigmoid {
  public:
   /// Throws std::invalid_argument for an unregistered kind, std::logic_error when the
   /// parameters are not the kind's Params.
-  explicit Sigmoid(const SigmoidConfig& config) {
-    if (bind<AtanhTanh>(config, atanh_tanh_, Tag::atanh_tanh) ||
-        bind<TanhGenerated>(config, tanh_generated_, Tag::tanh_generated) ||
-        bind<Stretched>(config, stretched_, Tag::stretched) ||
-        bind<Generated>(config, generated_, Tag::generated))
-      return;
-    entry_ = find_sigmoid(config.kind);
-    if (entry_ == nullptr)
-      throw std::invalid_argument("unknown sigmoid kind '" + config.kind + "'");
-    config_ = std::make_shared<const SigmoidConfig>(config);
-    params_ = entry_->params_of(config_->params);
-    if (params_ == nullptr) throw std::logic_error(mismatch(config.kind));
-    tag_ = Tag::registered;
-  }
+  explicit Sigmoid(const SigmoidConfig& config);
+  /// @{
+  /// Out of line (sigmoid.cpp), as the constructor: the batch engine's SIMD files copy a
+  /// Sigmoid but must not emit its code (docs/batch.md, "One binary for every x86-64").
+  Sigmoid(const Sigmoid&);
+  Sigmoid(Sigmoid&&) noexcept;
+  Sigmoid& operator=(const Sigmoid&);
+  Sigmoid& operator=(Sigmoid&&) noexcept;
+  ~Sigmoid();
+  /// @}
 
   /// F(x). Sets in_domain = false (and returns NaN) where F is undefined.
   template <class T>

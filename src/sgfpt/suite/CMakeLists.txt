@@ -7,7 +7,7 @@ file(GLOB SGFPT_SUITE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cp
 add_library(sgfpt_suite ${SGFPT_SUITE_SOURCES})
 add_library(sgfpt::suite ALIAS sgfpt_suite)  # the name the installed package gives it
 set_target_properties(sgfpt_suite PROPERTIES EXPORT_NAME suite)
-target_link_libraries(sgfpt_suite PUBLIC sgfpt_io nlohmann_json::nlohmann_json
+target_link_libraries(sgfpt_suite PUBLIC sgfpt_io sgfpt_batch nlohmann_json::nlohmann_json
                                   PRIVATE $<IF:${SGFPT_STATIC},${SGFPT_GOMP_ARCHIVE},OpenMP::OpenMP_CXX>
                                           ${SGFPT_FMT} $<BUILD_INTERFACE:sgfpt_warnings>
                                           $<BUILD_INTERFACE:Boost::headers>)

@@ -14,8 +14,10 @@
 
 #include <fmt/format.h>
 
+#include <sgfpt/batch/batch.hpp>
 #include <sgfpt/io/interrupt.hpp>
 #include <sgfpt/io/provenance.hpp>
+#include <sgfpt/io/resolved.hpp>
 #include <sgfpt/io/run_writer.hpp>
 #include <sgfpt/io/csv.hpp>
 #include <sgfpt/stats/counter_rng.hpp>
@@ -275,6 +277,77 @@ RunResult execute_run(const Suite& suite, long index, const fs::path& out) {
   return r;
 }
 
+std::string batch_key(const ExperimentConfig& c) {
+  json j = to_json(c);
+  for (const char* key : {"name", "description", "initial_state"}) j.erase(key);
+  j["plant"] = json{{"kind", c.plant.kind}};  // the parameters are per lane (the rest is refused)
+  return j.dump();
+}
+
+BatchPlan plan_batches(const Suite& suite, std::size_t lanes, const std::function<bool(long)>& pending) {
+  BatchPlan plan;
+  std::map<std::string, std::size_t> open;  // key -> its batch that is not full yet
+  for (long i = 0; i < suite.size(); ++i) {
+    if (!pending(i)) continue;
+    const ExperimentConfig c = suite.config(i);
+    if (std::string why = batch::unsupported(c); !why.empty()) {
+      plan.order.emplace_back(false, plan.scalar.size());
+      plan.scalar.push_back(i);
+      plan.why.push_back(std::move(why));
+      continue;
+    }
+    const std::string key = batch_key(c);
+    const auto it = open.find(key);
+    std::size_t b = 0;
+    if (it == open.end()) {
+      b = plan.batches.size();
+      plan.batches.emplace_back();
+      plan.order.emplace_back(true, b);
+      open.emplace(key, b);
+    } else {
+      b = it->second;
+    }
+    plan.batches[b].push_back(i);
+    if (plan.batches[b].size() >= lanes) open.erase(key);
+  }
+  return plan;
+}
+
+std::vector<RunResult> execute_batch(const Suite& suite, std::span<const long> indices, const fs::path& out) {
+  std::vector<ExperimentConfig> configs;
+  configs.reserve(indices.size());
+  for (const long i : indices) configs.push_back(suite.config(i));
+  std::vector<std::unique_ptr<StagedDirectory>> dirs;
+  std::vector<std::unique_ptr<SeriesWriter>> writers;
+  std::vector<RowSink*> sinks;
+  std::vector<const ExperimentConfig*> pointers;
+  for (std::size_t l = 0; l < indices.size(); ++l) {
+    const ExperimentConfig& c = configs[l];
+    // As run_experiment: staged beside DIR/<id>, which an incomplete one is replaced by.
+    dirs.push_back(std::make_unique<StagedDirectory>(out / suite.run_id(indices[l]), OutputKind::run,
+                                                     /*replace=*/true, /*clean_stale=*/false));
+    write_file_atomically(dirs.back()->path() / "experiment.json", to_json(c).dump(2) + "\n");
+    writers.push_back(open_series_writer(c.output_format, dirs.back()->path(), batch::header(c)));
+    sinks.push_back(writers.back().get());
+    pointers.push_back(&c);
+  }
+  const std::vector<RunSummary> summaries = batch::run(batch::best_target(), pointers, sinks, interrupt_flag());
+  std::vector<RunResult> results;
+  for (std::size_t l = 0; l < indices.size(); ++l) {
+    const ExperimentConfig& c = configs[l];
+    const RunSummary& s = summaries[l];
+    if (s.status == RunStatus::ok && s.control_steps < control_cycle_count(c.duration, c.controller.period))
+      throw_if_interrupted(fmt::format("run {} stopped at t = {} s", c.name, s.t_end));
+  }
+  for (std::size_t l = 0; l < indices.size(); ++l) {
+    if (writers[l]) writers[l]->close();
+    write_file_atomically(dirs[l]->path() / "summary.json", summary_json(configs[l], summaries[l]).dump(2) + "\n");
+    dirs[l]->commit();
+    results.push_back({suite.run_id(indices[l]), to_string(summaries[l].status), summaries[l].wall_time_s, false});
+  }
+  return results;
+}
+
 namespace {
 
 // A block's metric values of its ok runs, per (metric, joint), and its runs that did not end ok.
@@ -368,6 +441,58 @@ std::string interrupted_message(const Suite& suite, const SuiteOutput& out, long
                      "completes it", suite.name(), complete, suite.size(), out.final_dir().string());
 }
 
+namespace {
+
+// --engine batch: the plan's work items on `jobs` threads (the runs found complete are skipped
+// before the plan is made, so the batches hold pending runs only; a run's result does not
+// depend on the others of its batch).
+void run_batched(const Suite& suite, const SuiteOptions& o, const SuiteOutput& out, int jobs, SuiteProgress& progress,
+                 std::atomic<bool>& stop, std::atomic<long>& complete, bool& interrupted, std::exception_ptr& error) {
+  const batch::Target& target = batch::best_target();
+  const long n = suite.size();
+  std::vector<char> done(static_cast<std::size_t>(n), 0);
+  for (long i = 0; i < n; ++i) {
+    const json s = read_run_summary(out.work_dir() / suite.run_id(i));
+    if (s.is_null()) continue;
+    done[static_cast<std::size_t>(i)] = 1;
+    ++complete;
+    progress.skipped(s.value("status", "") == "ok");
+  }
+  const BatchPlan plan = plan_batches(suite, target.lanes, [&](long i) { return !done[static_cast<std::size_t>(i)]; });
+  long batched = 0;
+  for (const auto& b : plan.batches) batched += static_cast<long>(b.size());
+  if (!o.quiet) {
+    fmt::print(stderr, "{}: {} runs on the batch engine ({}, {} lanes) in {} batches, {} on the scalar engine{}\n",
+               suite.name(), batched, target.name, target.lanes, plan.batches.size(), plan.scalar.size(),
+               plan.scalar.empty() ? "" : fmt::format(" (the first: {}: {})", suite.run_id(plan.scalar.front()), plan.why.front()));
+  }
+  const long items = static_cast<long>(plan.order.size());
+#pragma omp parallel for schedule(dynamic, 1) num_threads(jobs)
+  for (long w = 0; w < items; ++w) {
+    if (stop.load() || interrupt_flag()->load()) continue;
+    try {
+      const auto [is_batch, at] = plan.order[static_cast<std::size_t>(w)];
+      std::vector<RunResult> results;
+      if (is_batch) results = execute_batch(suite, plan.batches[at], out.work_dir());
+      else results.push_back(execute_run(suite, plan.scalar[at], out.work_dir()));
+      for (const RunResult& r : results) {
+        ++complete;
+        progress.finished(r.id, r.status, r.wall_time_s);
+      }
+    } catch (const Interrupted&) {
+#pragma omp critical(sgfpt_suite_error)
+      interrupted = true;
+      stop = true;
+    } catch (...) {
+#pragma omp critical(sgfpt_suite_error)
+      if (!error) error = std::current_exception();
+      stop = true;
+    }
+  }
+}
+
+}  // namespace
+
 int run_suite(const Suite& suite, const SuiteOptions& o) {
   throw_if_interrupted("before the suite started");
   SuiteOutput out = prepare_output(suite, o);
@@ -378,22 +503,26 @@ int run_suite(const Suite& suite, const SuiteOptions& o) {
   std::atomic<long> complete{0};
   std::exception_ptr error;
   bool interrupted = false;
+  if (o.engine == Engine::batch) {
+    run_batched(suite, o, out, jobs, progress, stop, complete, interrupted, error);
+  } else {
 #pragma omp parallel for schedule(dynamic, 1) num_threads(jobs)
-  for (long i = 0; i < n; ++i) {
-    if (stop.load() || interrupt_flag()->load()) continue;
-    try {
-      const RunResult r = execute_run(suite, i, out.work_dir());
-      ++complete;
-      if (r.skipped) progress.skipped(r.status == "ok");
-      else progress.finished(r.id, r.status, r.wall_time_s);
-    } catch (const Interrupted&) {
+    for (long i = 0; i < n; ++i) {
+      if (stop.load() || interrupt_flag()->load()) continue;
+      try {
+        const RunResult r = execute_run(suite, i, out.work_dir());
+        ++complete;
+        if (r.skipped) progress.skipped(r.status == "ok");
+        else progress.finished(r.id, r.status, r.wall_time_s);
+      } catch (const Interrupted&) {
 #pragma omp critical(sgfpt_suite_error)
-      interrupted = true;
-      stop = true;
-    } catch (...) {
+        interrupted = true;
+        stop = true;
+      } catch (...) {
 #pragma omp critical(sgfpt_suite_error)
-      if (!error) error = std::current_exception();
-      stop = true;
+        if (!error) error = std::current_exception();
+        stop = true;
+      }
     }
   }
   progress.close();

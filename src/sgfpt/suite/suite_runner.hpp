@@ -8,6 +8,9 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <functional>
+#include <utility>
+#include <vector>
 #include <memory>
 #include <span>
 #include <stdexcept>
@@ -28,6 +31,12 @@ class SuiteUsageError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+/// Which engine integrates a suite's runs (docs/batch.md).
+enum class Engine {
+  scalar,  ///< one run at a time per thread (the reference)
+  batch,   ///< runs of one structure in lockstep, one per SIMD lane; the others on the scalar engine
+};
+
 /// How to run a suite: the options of `sgfpt suite` (docs/cli.md).
 struct SuiteOptions {
   std::filesystem::path out;  ///< DIR, the suite's output directory
@@ -36,6 +45,7 @@ struct SuiteOptions {
   /// --resume (complete a stopped suite), --quiet (no progress), --force (replace DIR's suite).
   bool resume = false, quiet = false, force = false;
   /// @}
+  Engine engine = Engine::scalar;  ///< --engine
 };
 
 /// DIR's ownership for one suite process: the lock on it (and, with --force over an existing
@@ -96,6 +106,27 @@ nlohmann::json read_run_summary(const std::filesystem::path& run_dir);
 /// Runs run `index` into `DIR/<id>/` unless it is complete there already (an incomplete directory
 /// is replaced). Throws IoError on file-system failure.
 RunResult execute_run(const Suite& suite, long index, const std::filesystem::path& out);
+
+/// What a batch engine run of a suite's runs may share: the resolved descriptor of run `c` without
+/// its name, description, plant parameters and initial state (docs/batch.md, "Batches").
+std::string batch_key(const ExperimentConfig& c);
+
+/// The work of a suite under --engine batch: batches of run indices (each ascending, of one
+/// batch_key, at most `lanes`, formed in run order: the first `lanes` runs of a key, the next
+/// ones, …, whatever the thread or rank count) and the runs the batch engine does not take, in
+/// the order of their first index. `pending(i)` false leaves run i out (complete already).
+struct BatchPlan {
+  std::vector<std::vector<long>> batches;  ///< run indices per batch
+  std::vector<long> scalar;                ///< runs on the scalar engine
+  std::vector<std::string> why;            ///< why, per scalar run
+  /// The work items in order of their first run: a batch (index < batches.size()) or a scalar run.
+  std::vector<std::pair<bool, std::size_t>> order;
+};
+/// The plan of the suite's pending runs.
+BatchPlan plan_batches(const Suite& suite, std::size_t lanes, const std::function<bool(long)>& pending);
+
+/// Runs a batch of run indices into `DIR/<id>/` (each directory as run_experiment writes it).
+std::vector<RunResult> execute_batch(const Suite& suite, std::span<const long> indices, const std::filesystem::path& out);
 
 /// The percentile-bootstrap seed of a stats.csv row: FNV-1a (64 bit) of the row's first three
 /// fields as written, "<block>,<metric>,<joint>" (docs/suites.md, "Statistics").

@@ -1,0 +1,377 @@
+// The batch engine's baseline half (batch.hpp): what runs it takes, the lanes' bookkeeping in
+// doubles, and the choice of a SIMD target.
+#include <sgfpt/batch/batch.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <cstring>
+#include <cstdlib>
+#include <stdexcept>
+
+#include <xsimd/xsimd.hpp>
+
+#include <sgfpt/controller.hpp>
+#include <sgfpt/integrators/euler.hpp>
+#include <sgfpt/integrators/rk4.hpp>
+#include <sgfpt/integrators/semi_implicit_euler.hpp>
+#include <sgfpt/law/law.hpp>
+#include <sgfpt/loop/sensor.hpp>
+#include <sgfpt/metrics.hpp>
+#include <sgfpt/model/approximate_model.hpp>
+#include <sgfpt/model/model.hpp>
+#include <sgfpt/batch/batch_plants.hpp>
+#include <sgfpt/sigmoid/sigmoid.hpp>
+
+namespace sgfpt::batch {
+
+extern const Target kSse2, kAvx2, kAvx512;  // batch_target.cpp, once per target
+
+namespace {
+
+bool builtin_sigmoid(const std::string& kind) {
+  return kind == AtanhTanh::name || kind == TanhGenerated::name || kind == Stretched::name ||
+         kind == Generated::name;
+}
+
+template <int N>
+using ModelMaker = std::unique_ptr<Model<N>> (*)(const ExperimentConfig&);
+
+template <class P>
+std::unique_ptr<Model<P::dofs>> make_model(const ExperimentConfig& c) {
+  return std::make_unique<ModelOf<P>>(c.controller.model, c.plant.as<typename P::Params>());
+}
+
+}  // namespace
+
+int plant_index(std::string_view kind) {
+  int found = -1;
+  for (int i = 0; i < static_cast<int>(std::tuple_size_v<BatchPlants>); ++i)
+    with_plant(i, [&]<class P>() {
+      if (P::name == kind) found = i;
+    });
+  return found;
+}
+
+namespace {
+
+int dofs_of(int plant) {
+  int n = 0;
+  with_plant(plant, [&]<class P>() { n = P::dofs; });
+  return n;
+}
+
+}  // namespace
+
+std::string unsupported(const ExperimentConfig& c) {
+  if (plant_index(c.plant.kind) < 0) return "plant '" + c.plant.kind + "' is not compiled into the batch engine";
+  if (c.controller.law != "fpt") return "law '" + c.controller.law + "' (the batch engine runs fpt)";
+  const std::string& i = c.integrator.kind;
+  if (i != Euler::name && i != SemiImplicitEuler::name && i != Rk4::name)
+    return "integrator '" + i + "' (the batch engine runs euler, semi_implicit_euler and rk4)";
+  if (!c.plant.disturbance.empty()) return "a disturbance";
+  if (!sensor_is_ideal(c.controller.sensor)) return "sensor noise or delay";
+  if (!c.controller.actuator.saturation.empty() || !c.controller.actuator.rate_limit.empty())
+    return "actuator limits";
+  const AdaptationConfig& a = c.controller.adaptation;
+  if (a.kind == AdaptationKind::sgfpt && !builtin_sigmoid(a.sigmoid.kind))
+    return "sigmoid kind '" + a.sigmoid.kind + "' (the batch engine has the built-in ones)";
+  const ModelConfig& m = c.controller.model;
+  if ((m.kind == ModelKind::soft || m.kind == ModelKind::fully_soft) && (m.fuzzy_sin.system || m.fuzzy_cos.system))
+    return "a fuzzy system read from a file";
+  return "";
+}
+
+template <int N>
+struct LaneBook<N>::Lane {
+  std::unique_ptr<Model<N>> model;
+  TrackingMetrics<N> metrics;
+  RowSink* sink = nullptr;
+  long end = 0;  // the cycle it ended in (running: the current one)
+  long steps = 0, evaluations = 0;
+  RunStatus status = RunStatus::ok;
+  std::string message;
+};
+
+template <int N>
+LaneBook<N>::LaneBook(std::span<const ExperimentConfig* const> configs, std::size_t width,
+                      std::span<RowSink* const> sinks)
+    : configs_(configs.begin(), configs.end()),
+      width_(width),
+      used_(configs.size()),
+      cycles_(configs.empty() ? 0 : control_cycle_count(configs.front()->duration, configs.front()->controller.period)),
+      nominal_(configs.empty() ? std::vector<NominalCoordinate>{} : configs.front()->trajectory) {
+  if (used_ < 1 || used_ > width_ || width_ > running_.size())
+    throw std::invalid_argument("a batch of " + std::to_string(width) + " lanes holds 1 to " +
+                                std::to_string(width) + " runs, not " + std::to_string(used_));
+  const ExperimentConfig& c0 = config();
+  const int plant = plant_index(c0.plant.kind);
+  ModelMaker<N> make = nullptr;
+  std::string_view singular;
+  with_plant(plant, [&]<class P>() {
+    if constexpr (P::dofs == N) {
+      make = make_model<P>;
+      singular = singular_condition<P>();
+    }
+  });
+  if (!make) throw std::invalid_argument("plant '" + c0.plant.kind + "' has no batch loop of " + std::to_string(N) + " joints");
+  singular_ = std::string(singular);
+  if (c0.controller.adaptation.kind == AdaptationKind::sgfpt) x_star_ = fixed_point_of(c0.controller.adaptation);
+  lanes_.reserve(used_);
+  for (std::size_t l = 0; l < used_; ++l) {
+    const ExperimentConfig& c = *configs_[l];
+    if (c.plant.kind != c0.plant.kind) throw std::invalid_argument("the runs of a batch share their plant kind");
+    lanes_.push_back(Lane{make(c), TrackingMetrics<N>(c.metrics_from, c.controller.period),
+                          l < sinks.size() ? sinks[l] : nullptr});
+    running_[l] = cycles_ > 0;
+  }
+  values_.assign(9 * N, 0.0);
+}
+
+template <int N>
+LaneBook<N>::~LaneBook() = default;
+
+template <int N>
+const ExperimentConfig& LaneBook<N>::config() const {
+  return *configs_.front();
+}
+
+template <int N>
+NominalSample<N> LaneBook<N>::nominal(double t) const {
+  return nominal_.at(t);
+}
+
+template <int N>
+const bool* LaneBook<N>::running() const {
+  return running_.data();
+}
+
+template <int N>
+void LaneBook<N>::plant_params(double* packed, std::size_t fields) const {
+  for (std::size_t l = 0; l < width_; ++l) {
+    const ExperimentConfig& c = *configs_[l < used_ ? l : 0];
+    std::vector<double> d(fields);
+    // The Params of every batch plant are `fields` doubles (BatchSimulationOf checks it).
+    with_plant(plant_index(c.plant.kind), [&]<class P>() {
+      if constexpr (P::dofs == N) {
+        static_assert(sizeof(typename P::Params) % sizeof(double) == 0);
+        if (fields * sizeof(double) != sizeof(typename P::Params)) throw std::logic_error("plant parameters' size");
+        const typename P::Params p = c.plant.as<typename P::Params>();
+        std::memcpy(d.data(), &p, sizeof p);
+      }
+    });
+    for (std::size_t f = 0; f < fields; ++f) packed[f * width_ + l] = d[f];
+  }
+}
+
+template <int N>
+void LaneBook<N>::initial_state(double* x) const {
+  for (std::size_t l = 0; l < width_; ++l) {
+    const ExperimentConfig& c = *configs_[l < used_ ? l : 0];
+    for (std::size_t j = 0; j < static_cast<std::size_t>(N); ++j) {
+      x[j * width_ + l] = c.initial_q[j];
+      x[(N + j) * width_ + l] = c.initial_qdot[j];
+    }
+  }
+}
+
+template <int N>
+bool LaneBook<N>::any_running() const {
+  return std::any_of(running_.begin(), running_.begin() + static_cast<long>(used_), [](bool r) { return r; });
+}
+
+template <int N>
+void LaneBook<N>::torques(const double* q, const double* dq, const double* r, double* Q) const {
+  const auto at = [this](const double* a, std::size_t l) {
+    Vec<N> v;
+    for (std::size_t j = 0; j < static_cast<std::size_t>(N); ++j) v[static_cast<int>(j)] = a[j * width_ + l];
+    return v;
+  };
+  for (std::size_t l = 0; l < width_; ++l) {
+    const Vec<N> Ql = l < used_ && running_[l] ? lanes_[l].model->torque(at(q, l), at(dq, l), at(r, l)) : Vec<N>::Zero();
+    for (std::size_t j = 0; j < static_cast<std::size_t>(N); ++j) Q[j * width_ + l] = Ql[static_cast<int>(j)];
+  }
+}
+
+template <int N>
+void LaneBook<N>::fail(const bool* ok, Failure f, long k, double t) {
+  RunStatus status = RunStatus::diverged;
+  std::string what;
+  switch (f) {
+    case Failure::domain: status = RunStatus::domain_error; what = "the sigmoid's argument left its domain"; break;
+    case Failure::control: what = "a control signal is not finite"; break;
+    case Failure::plant_singular: status = RunStatus::singular; what = "the plant met " + singular_; break;
+    case Failure::state: what = "the state is not finite or |dq| > 1e6 after integration"; break;
+    case Failure::response_singular:
+      status = RunStatus::singular;
+      what = "the observed response met " + singular_;
+      break;
+    case Failure::response: what = "the observed response is not finite"; break;
+  }
+  for (std::size_t l = 0; l < used_; ++l) {
+    if (ok[l] || !running_[l]) continue;
+    running_[l] = false;
+    Lane& lane = lanes_[l];
+    lane.end = k;
+    lane.status = status;
+    // SimulationOf's at_time().
+    lane.message = what + " in control cycle " + std::to_string(k) + " (t = " + std::to_string(t) + " s)";
+  }
+}
+
+template <int N>
+void LaneBook<N>::count_integration(long steps, long evaluations) {
+  for (std::size_t l = 0; l < used_; ++l)
+    if (running_[l]) {
+      lanes_[l].steps += steps;
+      lanes_[l].evaluations += evaluations;
+    }
+}
+
+template <int N>
+void LaneBook<N>::record(long k, double t, const NominalSample<N>& nominal, const double* q, const double* dq,
+                         const double* Q, const double* desired, const double* deformed, const double* f,
+                         const double* alpha, const double* buffer) {
+  const bool row = k % config().output_every == 0;
+  for (std::size_t l = 0; l < used_; ++l) {
+    if (!running_[l]) continue;
+    Lane& lane = lanes_[l];
+    Vec<N> ql, Ql;
+    for (int j = 0; j < N; ++j) {
+      ql[j] = q[static_cast<std::size_t>(j) * width_ + l];
+      Ql[j] = Q[static_cast<std::size_t>(j) * width_ + l];
+    }
+    lane.metrics.add(t, nominal.q - ql, Ql);
+    if (!row || lane.sink == nullptr) continue;
+    // SimulationOf's columns: q, dq, q_nom, ddq_des, ddq_def, ddq_real, Q, alpha, buffer.
+    double* v = values_.data();
+    for (const double* group : {q, dq, static_cast<const double*>(nullptr), desired, deformed, f, Q, alpha, buffer})
+      for (int j = 0; j < N; ++j)
+        *v++ = group ? group[static_cast<std::size_t>(j) * width_ + l] : nominal.q[j];
+    Row r;
+    r.k = k;
+    r.t = t;
+    r.n = N;
+    r.values = values_;
+    r.response_at = static_cast<std::size_t>(5 * N);
+    r.Q_at = r.response_at + static_cast<std::size_t>(N);
+    lane.sink->row(r);
+  }
+}
+
+template <int N>
+void LaneBook<N>::next_cycle(long k_next) {
+  k_ = k_next;
+  if (k_next < cycles_) return;
+  for (std::size_t l = 0; l < used_; ++l)
+    if (running_[l]) {
+      running_[l] = false;
+      lanes_[l].end = k_next;
+    }
+}
+
+template <int N>
+RunSummary LaneBook<N>::summary(std::size_t l, const double* x) const {
+  const Lane& lane = lanes_[l];
+  const long k = running_[l] ? k_ : lane.end;
+  RunSummary s;
+  s.status = lane.status;
+  s.message = lane.status == RunStatus::ok
+                  ? (running_[l] ? "running: " : "completed ") + std::to_string(k) + " control cycles"
+                  : lane.message;
+  s.t_end = static_cast<double>(k) * config().controller.period;
+  s.control_steps = k;
+  s.integrator_steps = lane.steps;
+  s.rhs_evaluations = lane.evaluations;
+  const auto assign = [](std::vector<double>& to, const Vec<N>& v) { to.assign(v.data(), v.data() + N); };
+  assign(s.max_abs_error, lane.metrics.max_abs());
+  assign(s.rms_error, lane.metrics.rms());
+  assign(s.iae, lane.metrics.iae());
+  assign(s.ise, lane.metrics.ise());
+  assign(s.effort, lane.metrics.effort());
+  assign(s.max_abs_torque, lane.metrics.max_abs_torque());
+  assign(s.torque_variation, lane.metrics.torque_variation());
+  s.metric_samples = lane.metrics.count();
+  for (std::size_t i = 0; i < static_cast<std::size_t>(2 * N); ++i) s.final_state.push_back(x[i * width_ + l]);
+  return s;
+}
+
+template class LaneBook<1>;
+template class LaneBook<2>;
+template class LaneBook<3>;
+template class LaneBook<4>;
+template class LaneBook<5>;
+template class LaneBook<6>;
+
+std::span<const Target* const> compiled_targets() {
+  static const Target* const targets[] = {&kSse2, &kAvx2, &kAvx512};
+  return targets;
+}
+
+bool cpu_runs(const Target& t) {
+  const auto available = xsimd::available_architectures();
+  const std::string_view name = t.name;
+  if (name == "sse2") return available.sse2;
+  if (name == "fma3+avx2") return available.fma3_avx2;
+  if (name == "avx512f") return available.avx512f;
+  return false;
+}
+
+const Target& best_target() {
+  static const Target* chosen = [] {
+    const char* wanted = std::getenv("SGFPT_BATCH_TARGET");
+    const Target* best = nullptr;
+    for (const Target* t : compiled_targets()) {
+      if (!cpu_runs(*t)) continue;
+      if (wanted != nullptr && *wanted != '\0') {
+        if (std::string_view(wanted) == t->name) return t;
+        continue;
+      }
+      best = t;  // baseline first, widest last
+    }
+    if (wanted != nullptr && *wanted != '\0')
+      throw std::invalid_argument(std::string("SGFPT_BATCH_TARGET=") + wanted +
+                                  ": not a compiled target this CPU runs (sse2, fma3+avx2, avx512f)");
+    return best;
+  }();
+  return *chosen;
+}
+
+namespace {
+
+template <int N>
+std::vector<RunSummary> run_of(const Target& t, int plant, std::span<const ExperimentConfig* const> configs,
+                               std::span<RowSink* const> sinks, const std::atomic<bool>* stop) {
+  LaneBook<N> book(configs, t.lanes, sinks);
+  std::vector<double> x(2 * N * t.lanes);
+  t.run(plant, &book, stop, x.data());
+  std::vector<RunSummary> out;
+  for (std::size_t l = 0; l < book.used(); ++l) out.push_back(book.summary(l, x.data()));
+  return out;
+}
+
+}  // namespace
+
+std::vector<RunSummary> run(const Target& t, std::span<const ExperimentConfig* const> configs,
+                            std::span<RowSink* const> sinks, const std::atomic<bool>* stop) {
+  if (configs.empty()) return {};
+  for (const ExperimentConfig* c : configs)
+    if (const std::string why = unsupported(*c); !why.empty())
+      throw std::invalid_argument("the batch engine does not run " + c->name + ": " + why);
+  const auto start = std::chrono::steady_clock::now();
+  const int plant = plant_index(configs.front()->plant.kind);
+  std::vector<RunSummary> out;
+  with_plant(plant, [&]<class P>() { out = run_of<P::dofs>(t, plant, configs, sinks, stop); });
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  for (RunSummary& s : out) s.wall_time_s = wall / static_cast<double>(out.size());
+  return out;
+}
+
+std::vector<std::string> header(const ExperimentConfig& c) {
+  const int n = dofs_of(plant_index(c.plant.kind));
+  std::vector<std::string> h{"t"};
+  for (const char* g : {"q{}", "dq{}", "q{}_nom", "ddq{}_des", "ddq{}_def", "ddq{}_real", "Q{}", "alpha{}", "buffer{}"})
+    for (std::string& s : joint_columns(g, n)) h.push_back(std::move(s));
+  return h;
+}
+
+}  // namespace sgfpt::batch

@@ -1,0 +1,136 @@
+/// @file
+/// The batch engine (docs/batch.md): runs of one structure integrated in lockstep, one run per
+/// SIMD lane. This header needs no SIMD type: the suite and the tests choose a target and hand
+/// it configurations; the lanes' bookkeeping in doubles (models, metrics, rows, messages) is
+/// compiled here, with the project's own flags, so that a target's file, compiled with its
+/// instruction set, holds nothing a baseline caller could end up running (docs/batch.md, "One
+/// binary for every x86-64").
+#pragma once
+
+#include <array>
+#include <atomic>
+#include <cstddef>
+#include <memory>
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <sgfpt/config.hpp>
+#include <sgfpt/simulation.hpp>
+#include <sgfpt/trajectory.hpp>
+
+namespace sgfpt::batch {
+
+/// Why the batch engine does not run c ("" when it does): the runs it does not take go to the
+/// scalar engine (docs/batch.md, "Scope").
+std::string unsupported(const ExperimentConfig& c);
+
+/// The index of a plant kind among the batch engine's plants (batch_plants.hpp), or -1.
+int plant_index(std::string_view kind);
+
+/// How a lane ends early: the scalar loop's checks, in its order (docs/model.md §10).
+enum class Failure {
+  domain,             ///< the sigmoid's argument left its domain (domain_error)
+  control,            ///< a control signal is not finite (diverged)
+  plant_singular,     ///< the plant met its singular set while integrated (singular)
+  state,              ///< the state is not finite or |dq| > 1e6 (diverged)
+  response_singular,  ///< the observed response met the singular set (singular)
+  response,           ///< the observed response is not finite (diverged)
+};
+
+/// The per-run part of a batch of N joints, in doubles, lane by lane: the runs' configurations,
+/// their approximate models, metrics, rows and statuses. Arrays of a joint-indexed quantity are
+/// laid out [joint][lane], width() lanes each.
+template <int N>
+class LaneBook {
+ public:
+  /// 1 … width configurations of one batch_key; rows of run l go to sinks[l] (null or absent:
+  /// none). Throws std::invalid_argument when they do not fit.
+  LaneBook(std::span<const ExperimentConfig* const> configs, std::size_t width, std::span<RowSink* const> sinks);
+  ~LaneBook();
+  LaneBook(const LaneBook&) = delete;
+  LaneBook& operator=(const LaneBook&) = delete;
+
+  std::size_t width() const { return width_; }  ///< lanes of the target
+  std::size_t used() const { return used_; }  ///< lanes holding a run
+  const ExperimentConfig& config() const;  ///< lane 0's (the shared settings)
+  long cycles() const { return cycles_; }  ///< the runs' N
+  /// x* of the SGFPT sigmoid (adaptation sgfpt), computed once for the batch; else 0.
+  double x_star() const { return x_star_; }
+  /// The plants' parameters as doubles, [field][lane] (unused lanes repeat lane 0), `fields` per plant.
+  void plant_params(double* packed, std::size_t fields) const;
+  /// The initial states, [coordinate][lane].
+  void initial_state(double* x) const;
+  /// The nominal trajectory, shared by the lanes.
+  NominalSample<N> nominal(double t) const;
+
+  /// Whether lane l is still running, for every lane (unused lanes: false).
+  const bool* running() const;
+  /// Whether any lane is still running.
+  bool any_running() const;
+  /// The models' torques for the deformed accelerations r at (q, dq), of the running lanes (0 elsewhere).
+  void torques(const double* q, const double* dq, const double* r, double* Q) const;
+  /// The running lanes where ok[l] is false end at cycle k (t = t_k) with the failure's status.
+  void fail(const bool* ok, Failure f, long k, double t);
+  /// Counts one control cycle's integration to every running lane.
+  void count_integration(long steps, long evaluations);
+  /// Cycle k completed on the running lanes: its metrics and, every output.every-th cycle, the
+  /// row of each lane with a sink. Arrays [joint][lane]; those of the row only read when written.
+  void record(long k, double t, const NominalSample<N>& nominal, const double* q, const double* dq,
+              const double* Q, const double* desired, const double* deformed, const double* f,
+              const double* alpha, const double* buffer);
+  /// Cycle k + 1 begins: the runs that reached N end ok.
+  void next_cycle(long k_next);
+
+  /// Lane l's summary (wall time 0) with its final state x, [coordinate][lane].
+  RunSummary summary(std::size_t l, const double* x) const;
+
+ private:
+  struct Lane;
+  std::vector<const ExperimentConfig*> configs_;
+  std::size_t width_, used_;
+  long cycles_, k_ = 0;
+  double x_star_ = 0.0;
+  NominalTrajectory<N> nominal_;
+  std::vector<Lane> lanes_;
+  std::array<bool, 64> running_{};  // a target has at most 64 lanes
+  std::vector<double> values_;  // one row's columns
+  std::string singular_;        // the plant's singular condition
+};
+
+// Compiled in batch.cpp only: a target's file, compiled with its instruction set, must not
+// emit a copy of these that a baseline caller could be linked to.
+extern template class LaneBook<1>;
+extern template class LaneBook<2>;
+extern template class LaneBook<3>;
+extern template class LaneBook<4>;
+extern template class LaneBook<5>;
+extern template class LaneBook<6>;
+
+/// One SIMD target's batch loop (batch_target.cpp, compiled once per target).
+struct Target {
+  const char* name;  ///< xsimd's name of the architecture ("sse2", "fma3+avx2", "avx512f")
+  std::size_t lanes;  ///< doubles per batch
+  /// The runs of book on the plant of index `plant` (batch_plants.hpp) to their end, or until *stop. N is the plant's
+  /// joint count; book is a LaneBook<N>; the final states go to x, [coordinate][lane].
+  void (*run)(int plant, void* book, const std::atomic<bool>* stop, double* x);
+};
+
+/// The targets compiled into this build, baseline first (SSE2: every x86-64).
+std::span<const Target* const> compiled_targets();
+/// Whether this CPU runs target t (asked of code compiled without t's instruction set).
+bool cpu_runs(const Target& t);
+/// The widest compiled target this CPU runs; SGFPT_BATCH_TARGET=<name> picks another.
+const Target& best_target();
+
+/// Runs 1 … t.lanes configurations of one batch_key in lockstep on target t; rows of run l to
+/// sinks[l]. The summaries in the configurations' order, each with the batch's wall time
+/// divided among its runs. With *stop set, the runs stopped are "running" (summary.message).
+std::vector<RunSummary> run(const Target& t, std::span<const ExperimentConfig* const> configs,
+                            std::span<RowSink* const> sinks, const std::atomic<bool>* stop = nullptr);
+
+/// The series' columns of a batch-run configuration (the law fpt's: Simulation::header()).
+std::vector<std::string> header(const ExperimentConfig& c);
+
+}  // namespace sgfpt::batch

@@ -1,0 +1,248 @@
+/// @file
+/// The control loop of docs/model.md §6–8 for up to W runs of one plant P at once, one run per
+/// lane of an xsimd batch of architecture A (docs/batch.md). Included only by batch_target.cpp,
+/// which is compiled once per SIMD target.
+///
+/// Lane l follows the scalar loop (SimulationOf<P>, simulation_impl.hpp) in the same order of
+/// operations: the plant, the kinematic block, the deformation, the tuner and the integrator on
+/// batches (their T = Batch<A> instantiations); the nominal trajectory (shared), the approximate
+/// models, the metrics and the rows in doubles through the LaneBook, compiled with the project's
+/// flags. A lane that fails is masked off at that cycle: its state stays as the scalar engine
+/// leaves it, its later arithmetic is ignored.
+#pragma once
+
+// First: scalar::min, select, none … of a batch must be declared before the templated
+// mathematics that names them (a qualified name is looked up where the template is defined).
+#include <sgfpt/batch/simd.hpp>
+
+#include <array>
+#include <atomic>
+#include <cstddef>
+#include <cstring>
+#include <type_traits>
+#include <optional>
+
+#include <sgfpt/adaptation/forgetting_buffer.hpp>
+#include <sgfpt/adaptation/rfpt.hpp>
+#include <sgfpt/adaptation/sgfpt.hpp>
+#include <sgfpt/batch/batch.hpp>
+#include <sgfpt/config.hpp>
+#include <sgfpt/integrator_params.hpp>
+#include <sgfpt/integrators/euler.hpp>
+#include <sgfpt/integrators/fixed_step.hpp>
+#include <sgfpt/integrators/rk4.hpp>
+#include <sgfpt/integrators/semi_implicit_euler.hpp>
+#include <sgfpt/kinematics.hpp>
+#include <sgfpt/plant/plant.hpp>
+
+namespace sgfpt::batch {
+
+/// P's parameters over the scalar S, when P declares them (`template <class S> using ParamsOf`).
+template <class P, class S>
+concept HasParamsOf = requires { typename P::template ParamsOf<S>; };
+
+/// The vector part of a batch of plant P on architecture A (see the file's description).
+template <Plant P, class A>
+  requires HasParamsOf<P, Batch<A>>
+class BatchSimulationOf {
+ public:
+  static constexpr int N = P::dofs;  ///< joints
+  using B = Batch<A>;  ///< one double per run
+  using M = xsimd::batch_bool<double, A>;  ///< one flag per run
+  static constexpr std::size_t W = B::size;  ///< lanes
+  using V = Vec<N, B>;  ///< per-joint vectors of every lane
+  using X = Vec<2 * N, B>;  ///< the states (q, dq)
+  using PB = typename P::template ParamsOf<B>;  ///< the plants' parameters, one run per lane
+
+  /// The batch of book (width W); the settings every lane shares are lane 0's.
+  explicit BatchSimulationOf(LaneBook<N>& book)
+      : book_(book),
+        c_(book.config()),
+        kinematics_(c_.lambda, c_.controller.period),
+        tuner_(c_.controller.adaptation.tuner, c_.controller.adaptation.scaling),
+        T_(c_.controller.period) {
+    using Params = typename P::Params;
+    static_assert(std::is_trivially_copyable_v<Params> && std::is_trivially_copyable_v<PB> &&
+                      sizeof(Params) % sizeof(double) == 0 && sizeof(PB) == sizeof(Params) * W,
+                  "ParamsOf<S> must hold only S members, in the order of Params's doubles");
+    constexpr std::size_t fields = sizeof(Params) / sizeof(double);
+    alignas(64) double packed[fields * W];
+    book.plant_params(packed, fields);
+    std::memcpy(static_cast<void*>(&params_), packed, sizeof params_);
+    alignas(64) double x[2 * N * W];
+    book.initial_state(x);
+    for (int i = 0; i < 2 * N; ++i) x_[i] = B::load_unaligned(x + i * W);
+    const AdaptationConfig& a = c_.controller.adaptation;
+    if (a.kind == AdaptationKind::sgfpt) sgfpt_.emplace(a, book.x_star());
+    if (a.kind == AdaptationKind::rfpt) rfpt_.emplace(a);
+    h_ = c_.integrator.as<FixedStepParams>().step;
+    substeps_ = substeps_per_period(T_, h_);
+    if (c_.integrator.kind == SemiImplicitEuler::name) method_ = Method::semi_implicit_euler;
+    else if (c_.integrator.kind == Rk4::name) method_ = Method::rk4;
+    else method_ = Method::euler;  // unsupported() let nothing else through
+  }
+
+  /// Every lane to its end, or until *stop at a cycle boundary.
+  void run(const std::atomic<bool>* stop) {
+    while (book_.any_running() && !(stop != nullptr && stop->load(std::memory_order_relaxed))) step();
+  }
+
+  /// The states, [coordinate][lane].
+  void state(double* x) const {
+    for (int i = 0; i < 2 * N; ++i) x_[i].store_unaligned(x + i * W);
+  }
+
+ private:
+  using Flags = std::array<bool, W>;
+  using Joints = std::array<double, N * W>;  // [joint][lane]
+
+  static Flags flags(const M& m) {
+    alignas(64) double a[W];
+    xsimd::select(m, B(1.0), B(0.0)).store_unaligned(a);
+    Flags f;
+    for (std::size_t l = 0; l < W; ++l) f[l] = a[l] != 0.0;
+    return f;
+  }
+  static M mask_of(const bool* f) {
+    alignas(64) double a[W];
+    for (std::size_t l = 0; l < W; ++l) a[l] = f[l] ? 1.0 : 0.0;
+    return B::load_unaligned(a) != B(0.0);
+  }
+  static void store(const V& v, Joints& out) {
+    for (int j = 0; j < N; ++j) v[j].store_unaligned(out.data() + j * W);
+  }
+  template <int K>
+  static M finite(const Vec<K, B>& v) {
+    M ok = xsimd::isfinite(v[0]);
+    for (int j = 1; j < K; ++j) ok = ok && xsimd::isfinite(v[j]);
+    return ok;
+  }
+  void check(const M& ok, Failure f, long k, double t) {
+    if (xsimd::all(ok)) return;
+    const Flags g = flags(ok);
+    book_.fail(g.data(), f, k, t);
+  }
+
+  struct Rhs {  // the plants under the held inputs, every lane at once
+    const PB* params;
+    V Q;
+    M singular = M(false);  // not M{false}: a braced list is batch_bool's initializer_list of lanes
+    long evaluations = 0;
+    [[gnu::always_inline]] X operator()(const X& x) {
+      ++evaluations;
+      const V a = P::template acceleration<B, B>(*params, V(x.template head<N>()), V(x.template tail<N>()), Q,
+                                                 singular);
+      X dx;
+      dx.template head<N>() = x.template tail<N>();
+      dx.template tail<N>() = a;
+      return dx;
+    }
+  };
+
+  // Cycle k on every lane (SimulationOf::step's order).
+  void step() {
+    const long k = k_;
+    const double t = static_cast<double>(k) * T_;
+    const NominalSample<N> nominal = book_.nominal(t);
+    V qN, dqN, ddqN;
+    for (int j = 0; j < N; ++j) {
+      qN[j] = B(nominal.q[j]);
+      dqN[j] = B(nominal.dq[j]);
+      ddqN[j] = B(nominal.ddq[j]);
+    }
+    const V q = x_.template head<N>(), dq = x_.template tail<N>();
+
+    // The law fpt (FptLaw::compute, docs/model.md §3–7).
+    const V desired = kinematics_.desired_acceleration(qN, dqN, ddqN, q, dq);
+    const V alpha = tuner_.alpha();
+    V deformed = desired;
+    M in_domain(true);
+    if (k > 0) {  // no response before cycle 1 (the ideal loop has no delay)
+      if (sgfpt_) deformed = sgfpt_->deformed_acceleration(r_prev_, f_prev_, desired, alpha, in_domain);
+      else if (rfpt_) deformed = rfpt_->deformed_acceleration(r_prev_, f_prev_, desired);
+    }
+    tuner_.update(k, deformed, r_prev_);
+    const V buffer = tuner_.buffer();
+    Joints qa, dqa, ra, Qa;
+    store(q, qa);
+    store(dq, dqa);
+    store(deformed, ra);
+    book_.torques(qa.data(), dqa.data(), ra.data(), Qa.data());
+    r_prev_ = deformed;
+    V Q;
+    for (int j = 0; j < N; ++j) Q[j] = B::load_unaligned(Qa.data() + j * W);
+    check(in_domain, Failure::domain, k, t);
+    check(finite(desired) && finite(deformed), Failure::control, k, t);
+    check(finite(Q), Failure::control, k, t);
+
+    // Zero-order hold over [t_k, t_{k+1}].
+    Rhs rhs{&params_, Q};
+    X x = x_;
+    const double t1 = static_cast<double>(k + 1) * T_;
+    long substeps = 0;
+    switch (method_) {
+      case Method::euler: substeps = FixedStep<Euler>{h_, substeps_}.advance(rhs, t, t1, x); break;
+      case Method::semi_implicit_euler: substeps = FixedStep<SemiImplicitEuler>{h_, substeps_}.advance(rhs, t, t1, x); break;
+      case Method::rk4: substeps = FixedStep<Rk4>{h_, substeps_}.advance(rhs, t, t1, x); break;
+    }
+    book_.count_integration(substeps, rhs.evaluations);
+    check(!rhs.singular, Failure::plant_singular, k, t);
+    M slow(true);
+    for (int j = N; j < 2 * N; ++j) slow = slow && !(xsimd::abs(x[j]) > B(kMaxRate));
+    check(finite(x) && slow, Failure::state, k, t);
+
+    // The response observed for r_k (docs/model.md §7).
+    V f;
+    M singular(false);
+    switch (c_.controller.response) {
+      case Response::end_of_cycle:
+        f = P::template acceleration<B, B>(params_, V(x.template head<N>()), V(x.template tail<N>()), Q, singular);
+        break;
+      case Response::start_of_cycle:
+        f = P::template acceleration<B, B>(params_, q, dq, Q, singular);
+        break;
+      case Response::mean:
+        f = (x.template tail<N>() - x_.template tail<N>()) / T_;
+        break;
+    }
+    check(!singular, Failure::response_singular, k, t);
+    check(finite(f), Failure::response, k, t);
+
+    Joints da, fa, aa, ba;
+    if (k % c_.output_every == 0) {
+      store(desired, da);
+      store(f, fa);
+      store(alpha, aa);
+      store(buffer, ba);
+    }
+    book_.record(k, t, nominal, qa.data(), dqa.data(), Qa.data(), da.data(), ra.data(), fa.data(), aa.data(),
+                 ba.data());
+
+    const M keep = mask_of(book_.running());
+    for (int i = 0; i < 2 * N; ++i) x_[i] = xsimd::select(keep, x[i], x_[i]);
+    f_prev_ = f;
+    k_ = k + 1;
+    book_.next_cycle(k_);
+  }
+
+  static constexpr double kMaxRate = 1e6;  // |dq| above this is divergence (the scalar loop's)
+
+  LaneBook<N>& book_;
+  const ExperimentConfig& c_;
+  KinematicBlock<N, B> kinematics_;
+  // optional and an enum, not std::variant: its bad_variant_access would be code of no
+  // architecture in a target's file (batch.no_shared_code).
+  std::optional<SgfptDeformation<N, B>> sgfpt_;  // adaptation sgfpt
+  std::optional<RfptDeformation<N, B>> rfpt_;    // adaptation rfpt
+  ForgettingBufferTuner<N, B> tuner_;
+  enum class Method { euler, semi_implicit_euler, rk4 } method_ = Method::euler;
+  double h_ = 0.0;  // the integrator's step
+  long substeps_ = 0;  // per control period
+  PB params_;
+  double T_;
+  long k_ = 0;
+  X x_;
+  V f_prev_ = V::Constant(B(0.0)), r_prev_ = V::Constant(B(0.0));
+};
+
+}  // namespace sgfpt::batch

@@ -1,0 +1,277 @@
+// The batch engine (issue 20, docs/batch.md) on every compiled SIMD target this CPU runs: each
+// lane of a batch ends as the scalar engine (the reference) ends the same run — the same status,
+// message, cycle counts and step counts, the final state and the metrics within 1e-12 relative,
+// every series value within 1e-12 of its column's largest magnitude — for every batch plant, adaptation kind without the tuner, fixed-step
+// integrator and response kind; lanes that fail at different cycles are masked off with the
+// scalar engine's statuses while the others go on; with the tuner, the statuses agree.
+#include <algorithm>
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <sgfpt/batch/batch.hpp>
+#include <sgfpt/io/descriptor.hpp>
+#include <sgfpt/simulation.hpp>
+
+namespace {
+
+using nlohmann::json;
+using namespace sgfpt;
+
+const char* const kArmTrajectory =
+    R"({"q1":{"offset":0.5235987755982988,"terms":[{"amplitude":0.5235987755982988,)"
+    R"("omega":6.283185307179586,"phase":-1.5707963267948966}]},)"
+    R"("q2":{"offset":0.7853981633974483,"terms":[{"amplitude":0.7853981633974483,)"
+    R"("omega":6.283185307179586,"phase":-1.5707963267948966}]}})";
+const char* const kOneJointTrajectory =
+    R"({"q1":{"offset":0.2,"terms":[{"amplitude":1.1,"omega":1.3,"phase":0.4},{"amplitude":0.2,"omega":5.0}]}})";
+const char* const kPendulumTrajectory =
+    R"({"q1":{"offset":0.9,"terms":[{"amplitude":0.3,"omega":1.2,"phase":0.0}]},)"
+    R"("q2":{"offset":0.0,"terms":[{"amplitude":0.5,"omega":0.9,"phase":0.0}]}})";
+const char* const kFuzzy =
+    R"("fuzzy":{"sin":{"membership":"triangle","rules":9,"range":[-3.141592653589793,3.141592653589793]},)"
+    R"("cos":{"membership":"triangle","rules":9,"range":[-3.141592653589793,3.141592653589793]}})";
+
+struct Case {
+  const char* name;
+  const char* plant;  // every parameter given: lane l scales each by its factor
+  const char* trajectory;
+  const char* initial_state;
+  const char* controller;
+  const char* integrator;
+};
+
+const std::string kSgfpt =
+    R"({"kind":"sgfpt","A":-8.0,"sigmoid":{"kind":"atanh_tanh","D":0.3},"tuner":{"kind":"none"}})";
+
+const Case kCases[] = {
+    {"pendulum_fully_soft_sgfpt_euler", R"({"m":0.5,"L":1.5,"g":9.81})", kPendulumTrajectory,
+     R"({"q":[0.95,-0.05],"qdot":[0.0,0.0]})", nullptr, R"({"kind":"euler","step":1e-4})"},
+    {"pendulum_affine_none_semi_implicit", R"({"m":0.5,"L":1.5,"g":9.81})", kPendulumTrajectory,
+     R"({"q":[0.95,-0.05],"qdot":[0.0,0.0]})",
+     R"({"period":0.001,"model":{"kind":"affine"},"adaptation":{"kind":"none"}})",
+     R"({"kind":"semi_implicit_euler","step":1e-4})"},
+    {"pendulum_analytic_rfpt_rk4_start", R"({"m":0.5,"L":1.5,"g":9.81})", kPendulumTrajectory,
+     R"({"q":[0.95,-0.05],"qdot":[0.1,0.0]})",
+     R"({"period":0.001,"response":"start_of_cycle","model":{"kind":"analytic","m":0.6,"g":9.0},)"
+     R"("adaptation":{"kind":"rfpt"}})",
+     R"({"kind":"rk4","step":2.5e-4})"},
+    {"pendulum_exact_sgfpt_siso_mean", R"({"m":0.5,"L":1.5,"g":9.81})", kPendulumTrajectory,
+     R"({"q":[0.95,-0.05],"qdot":[0.0,0.0]})",
+     R"({"period":0.001,"response":"mean","model":{"kind":"exact"},"adaptation":{"kind":"sgfpt",)"
+     R"("mode":"siso","A":-6.0,"sigmoid":{"kind":"tanh_generated"}}})",
+     R"({"kind":"euler","step":1e-4})"},
+    {"arm_analytic_sgfpt_rk4", R"({"kind":"two_link_arm","m1":1.0,"l1":1.0,"me":2.4,"delta_e":0.5,"I1":0.12,"lc1":0.5,"Ie":0.25,"lce":0.6})",
+     kArmTrajectory, R"({"q":[0.1,-0.2],"qdot":[0.3,0.0]})",
+     R"({"period":0.001,"model":{"kind":"analytic","me":1.7,"Ie":0.3},"adaptation":{"kind":"sgfpt","A":-0.05}})",
+     R"({"kind":"rk4","step":2.5e-4})"},
+    {"duffing_analytic_rfpt_euler", R"({"kind":"duffing","m":1.0,"c":0.25,"k":-1.0,"k3":1.3})", kOneJointTrajectory,
+     R"({"q":[-0.5],"qdot":[0.1]})",
+     R"({"period":0.001,"model":{"kind":"analytic","k3":1.5,"m":0.8},"adaptation":{"kind":"rfpt"}})",
+     R"({"kind":"euler","step":1e-4})"},
+    {"van_der_pol_exact_none_semi_implicit", R"({"kind":"van_der_pol","m":1.0,"mu":1.7,"k":1.1})", kOneJointTrajectory,
+     R"({"q":[-0.5],"qdot":[0.1]})", R"({"period":0.001,"model":{"kind":"exact"},"adaptation":{"kind":"none"}})",
+     R"({"kind":"semi_implicit_euler","step":1e-4})"},
+};
+
+json controller_of(const Case& c) {
+  if (c.controller) return json::parse(c.controller);
+  return json::parse(std::string(R"({"period":0.001,"model":{"kind":"fully_soft",)") + kFuzzy +
+                     R"(},"adaptation":)" + kSgfpt + "}");
+}
+
+// Lane l's run: the plant's parameters scaled by a factor of its own, the initial state moved.
+ExperimentConfig lane_config(const Case& c, std::size_t l, double duration = 2.0) {
+  static const double factors[] = {1.0, 0.85, 1.1, 1.2, 0.9, 1.05, 0.95, 1.15};
+  json plant = json::parse(c.plant);
+  for (auto& [key, value] : plant.items())
+    if (value.is_number()) value = value.get<double>() * factors[l % 8];
+  json init = json::parse(c.initial_state);
+  for (json& q : init["q"]) q = q.get<double>() + 0.01 * static_cast<double>(l);
+  const json d = {{"name", std::string(c.name) + "_" + std::to_string(l)}, {"duration", duration},
+                  {"plant", plant}, {"trajectory", json::parse(c.trajectory)}, {"initial_state", init},
+                  {"controller", controller_of(c)}, {"integrator", json::parse(c.integrator)},
+                  {"kinematics", {{"lambda", 4.0}}}, {"metrics", {{"from", 0.5}}}, {"output", {{"every", 7}}}};
+  return io::parse_descriptor(d);
+}
+
+struct Rows final : RowSink {
+  std::vector<long> k;
+  std::vector<std::vector<double>> values;
+  void row(const Row& r) override {
+    k.push_back(r.k);
+    values.emplace_back(r.values.begin(), r.values.end());
+  }
+};
+
+// |a − b| <= 1e-12 max(|b|, scale), or equal (infinities, zeros).
+::testing::AssertionResult close(double a, double b, double scale) {
+  if (a == b || std::fabs(a - b) <= 1e-12 * std::max(std::fabs(b), scale)) return ::testing::AssertionSuccess();
+  return ::testing::AssertionFailure() << a << " vs scalar " << b << " (relative "
+                                       << std::fabs(a - b) / std::max(std::fabs(b), scale) << ")";
+}
+
+void expect_close(const std::vector<double>& a, const std::vector<double>& b, const char* what) {
+  ASSERT_EQ(a.size(), b.size()) << what;
+  double scale = 0.0;
+  for (double x : b) scale = std::max(scale, std::fabs(x));
+  for (std::size_t i = 0; i < a.size(); ++i) EXPECT_TRUE(close(a[i], b[i], 1e-3 * scale)) << what << "[" << i << "]";
+}
+
+struct Scalar {
+  RunSummary summary;
+  Rows rows;
+};
+
+Scalar scalar_run(const ExperimentConfig& c) {
+  Scalar s;
+  Simulation sim(c);
+  s.summary = sim.run(&s.rows);
+  return s;
+}
+
+// Lane by lane, the batch's outcome is the scalar one's; rows within 1e-12 of each column's scale.
+void expect_as_scalar(const RunSummary& b, const Rows& rows, const Scalar& s, bool values) {
+  EXPECT_EQ(to_string(b.status), to_string(s.summary.status));
+  EXPECT_EQ(b.message, s.summary.message);
+  EXPECT_EQ(b.t_end, s.summary.t_end);
+  EXPECT_EQ(b.control_steps, s.summary.control_steps);
+  EXPECT_EQ(b.integrator_steps, s.summary.integrator_steps);
+  EXPECT_EQ(b.rhs_evaluations, s.summary.rhs_evaluations);
+  EXPECT_EQ(b.metric_samples, s.summary.metric_samples);
+  EXPECT_EQ(rows.k, s.rows.k);
+  // A failed run's state is the one it failed from: the same, unless it wandered off first.
+  if (!values || s.summary.status != RunStatus::ok) return;
+  expect_close(b.final_state, s.summary.final_state, "final_state");
+  expect_close(b.max_abs_error, s.summary.max_abs_error, "max_abs_error");
+  expect_close(b.rms_error, s.summary.rms_error, "rms_error");
+  expect_close(b.iae, s.summary.iae, "iae");
+  expect_close(b.ise, s.summary.ise, "ise");
+  expect_close(b.effort, s.summary.effort, "effort");
+  expect_close(b.max_abs_torque, s.summary.max_abs_torque, "max_abs_torque");
+  expect_close(b.torque_variation, s.summary.torque_variation, "torque_variation");
+  ASSERT_EQ(rows.values.size(), s.rows.values.size());
+  if (rows.values.empty()) return;
+  const std::size_t columns = s.rows.values.front().size();
+  for (std::size_t j = 0; j < columns; ++j) {
+    double scale = 0.0;
+    for (const auto& r : s.rows.values) scale = std::max(scale, std::fabs(r[j]));
+    int failures = 0;
+    // A series value within 1e-12 of its column's largest magnitude: an acceleration that
+    // passes near zero carries the rounding of the terms it is the difference of.
+    for (std::size_t i = 0; i < rows.values.size() && failures < 3; ++i)
+      if (!close(rows.values[i][j], s.rows.values[i][j], scale)) {
+        ++failures;
+        ADD_FAILURE() << "row " << rows.k[i] << " column " << j << ": "
+                      << close(rows.values[i][j], s.rows.values[i][j], scale).message();
+      }
+  }
+}
+
+std::vector<const batch::Target*> runnable() {
+  std::vector<const batch::Target*> out;
+  for (const batch::Target* t : batch::compiled_targets())
+    if (batch::cpu_runs(*t)) out.push_back(t);
+  return out;
+}
+
+// Runs configs (at most a batch) on t and compares each lane with its scalar run.
+void compare(const batch::Target& t, const std::vector<ExperimentConfig>& configs, bool values) {
+  std::vector<const ExperimentConfig*> pointers;
+  std::vector<Rows> rows(configs.size());
+  std::vector<RowSink*> sinks;
+  for (std::size_t l = 0; l < configs.size(); ++l) {
+    pointers.push_back(&configs[l]);
+    sinks.push_back(&rows[l]);
+  }
+  const std::vector<RunSummary> got = batch::run(t, pointers, sinks);
+  ASSERT_EQ(got.size(), configs.size());
+  for (std::size_t l = 0; l < configs.size(); ++l) {
+    SCOPED_TRACE(std::string(t.name) + " lane " + std::to_string(l) + " " + configs[l].name);
+    expect_as_scalar(got[l], rows[l], scalar_run(configs[l]), values);
+  }
+}
+
+TEST(BatchEngine, BaselineTargetIsCompiledAndRuns) {
+  const auto targets = batch::compiled_targets();
+  ASSERT_FALSE(targets.empty());
+  EXPECT_STREQ(targets.front()->name, "sse2");
+  EXPECT_TRUE(batch::cpu_runs(*targets.front()));
+  EXPECT_TRUE(batch::cpu_runs(batch::best_target()));
+  EXPECT_GE(batch::best_target().lanes, 2u);
+}
+
+class BatchAgreement : public ::testing::TestWithParam<Case> {};
+
+TEST_P(BatchAgreement, EveryLaneEndsAsItsScalarRun) {
+  for (const batch::Target* t : runnable()) {
+    std::vector<ExperimentConfig> configs;
+    for (std::size_t l = 0; l < t->lanes; ++l) configs.push_back(lane_config(GetParam(), l));
+    ASSERT_EQ(batch::unsupported(configs.front()), "");
+    compare(*t, configs, true);
+    // A batch that is not full: the unused lanes change nothing.
+    configs.resize(1);
+    compare(*t, configs, true);
+  }
+}
+
+void PrintTo(const Case& c, std::ostream* os) { *os << c.name; }
+INSTANTIATE_TEST_SUITE_P(Plants, BatchAgreement, ::testing::ValuesIn(kCases),
+                         [](const auto& info) { return std::string(info.param.name); });
+
+// Lanes that fail in different cycles and checks are masked off with the scalar statuses and
+// messages; the others run to the end as their scalar runs.
+TEST(BatchEngine, FailingLanesAreMaskedOffAsTheScalarEngineEndsThem) {
+  const Case& c = kCases[0];
+  for (const batch::Target* t : runnable()) {
+    std::vector<ExperimentConfig> configs;
+    for (std::size_t l = 0; l < t->lanes; ++l) configs.push_back(lane_config(c, l));
+    // The last lane runs to the end; the others fail in their own ways.
+    configs[0].initial_qdot = {0.0, 2e6};                   // |dq| > 1e6 after the first integration
+    if (t->lanes > 2) configs[1].initial_q = {0.0, 0.0};    // the singular set, in the first integration
+    if (t->lanes > 3) configs[2].initial_q = {1e308, 0.0};  // an infinite desired acceleration
+    compare(*t, configs, true);
+    std::vector<const ExperimentConfig*> pointers;
+    for (const ExperimentConfig& x : configs) pointers.push_back(&x);
+    const std::vector<RunSummary> got = batch::run(*t, pointers, {});
+    EXPECT_EQ(got[0].status, RunStatus::diverged);
+    if (t->lanes > 2) EXPECT_EQ(got[1].status, RunStatus::singular);
+    if (t->lanes > 3) EXPECT_EQ(got[2].status, RunStatus::diverged);
+    EXPECT_EQ(got.back().status, RunStatus::ok);
+  }
+}
+
+// With the tuner (chaotic: digits depart after a while), the statuses and counts agree.
+TEST(BatchEngine, WithTheTunerTheStatusesAgree) {
+  Case c = kCases[0];
+  const std::string controller = std::string(R"({"period":0.001,"model":{"kind":"fully_soft",)") + kFuzzy +
+                                 R"(},"adaptation":{"kind":"sgfpt","A":-8.0,"sigmoid":{"kind":"atanh_tanh","D":0.3},)"
+                                 R"("tuner":{"kind":"forgetting_buffer"}}})";
+  c.controller = controller.c_str();
+  for (const batch::Target* t : runnable()) {
+    std::vector<ExperimentConfig> configs;
+    for (std::size_t l = 0; l < t->lanes; ++l) configs.push_back(lane_config(c, l));
+    compare(*t, configs, false);
+  }
+}
+
+TEST(BatchEngine, RunsOutsideItsScopeAreNamed) {
+  ExperimentConfig c = lane_config(kCases[0], 0);
+  EXPECT_EQ(batch::unsupported(c), "");
+  ExperimentConfig law = c;
+  law.controller.law = "slotine_li";
+  EXPECT_NE(batch::unsupported(law).find("slotine_li"), std::string::npos);
+  ExperimentConfig cvode = c;
+  cvode.integrator.kind = "cvode";
+  EXPECT_NE(batch::unsupported(cvode).find("cvode"), std::string::npos);
+  ExperimentConfig noisy = c;
+  noisy.controller.sensor.delay = 2;
+  EXPECT_NE(batch::unsupported(noisy), "");
+  std::vector<const ExperimentConfig*> pointers{&law};
+  EXPECT_THROW(batch::run(batch::best_target(), pointers, {}), std::invalid_argument);
+}
+
+}  // namespace
