@@ -19,7 +19,7 @@ _NA = ["", "nan", "-nan", "NaN"]
 
 
 def run_suite(suite, out, *, jobs=None, resume=False, force=False, progress=True,
-              max_runs=None, work_limit=True):
+              max_runs=None, work_limit=True, engine="scalar"):
     """Runs every experiment of a suite (a list, grid or Monte Carlo) into the directory ``out``,
     as ``sgfpt suite`` does, and returns its summary (load_suite(out)).
 
@@ -27,7 +27,9 @@ def run_suite(suite, out, *, jobs=None, resume=False, force=False, progress=True
     (DescriptorError). ``jobs``: simulations at once (None or 0: every core). ``resume``: complete a
     suite that was stopped in ``out``; ``force``: replace the suite in ``out`` (built beside
     it, swapped in when complete). ``progress``: a line per finished run on the process's
-    stderr. ``max_runs`` refuses larger suites (default 1e6).
+    stderr. ``max_runs`` refuses larger suites (default 1e6). ``engine``: "scalar" (one run at a
+    time per thread, the reference) or "batch" (runs of one structure in lockstep, one per SIMD
+    lane; the others on the scalar engine), as ``sgfpt suite --engine``.
 
     The GIL is released while the suite runs, so other Python threads go on. Ctrl-C stops it
     after the runs in flight have stopped and raises KeyboardInterrupt; the runs completed
@@ -37,12 +39,14 @@ def run_suite(suite, out, *, jobs=None, resume=False, force=False, progress=True
     """
     if resume and force:
         raise ValueError("resume and force exclude each other")
+    if engine not in ("scalar", "batch"):
+        raise ValueError(f"engine must be 'scalar' or 'batch', not {engine!r}")
     jobs = 0 if jobs is None else _integer(jobs, "jobs", 0, 4096)  # 0, as None: every core
     max_runs = _core.default_max_runs() if max_runs is None else \
         _integer(max_runs, "max_runs", 1, _core.max_runs_ceiling())
     out = _path(out, "the suite directory")
     _core.run_suite(_source(suite, "suite"), out, jobs, bool(resume), bool(force),
-                    not progress, max_runs, bool(work_limit))
+                    not progress, max_runs, bool(work_limit), engine)
     return load_suite(out)
 
 

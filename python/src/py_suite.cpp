@@ -27,7 +27,7 @@ suite::Suite load_suite(const Source& s, long max_runs) {
 }
 
 int run_suite(const Source& source, const std::string& out, int jobs, bool resume, bool force,
-              bool quiet, long max_runs, bool work_limit) {
+              bool quiet, long max_runs, bool work_limit, const std::string& engine) {
   // resume/force and jobs are checked by the Python layer (_suite.py), the only caller.
   const WorkLimit limit(work_limit);
   suite::SuiteOptions o;
@@ -36,6 +36,7 @@ int run_suite(const Source& source, const std::string& out, int jobs, bool resum
   o.resume = resume;
   o.force = force;
   o.quiet = quiet;
+  o.engine = engine == "batch" ? suite::Engine::batch : suite::Engine::scalar;  // _suite.py checked it
   std::vector<fs::path> inputs;
   if (source.is_path) inputs.emplace_back(source.text);
   suite::check_suite_output(o, inputs);  // a refused DIR is said before a large suite is expanded
@@ -89,7 +90,7 @@ std::vector<std::string> run_accuracy(const Source& source, const std::string& o
 void bind_suite(py::module_& m) {
   m.def("run_suite", &run_suite, py::arg("source"), py::arg("out"), py::arg("jobs"),
         py::arg("resume"), py::arg("force"), py::arg("quiet"), py::arg("max_runs"),
-        py::arg("work_limit"));
+        py::arg("work_limit"), py::arg("engine"));
   m.def("default_max_runs", [] { return suite::kDefaultMaxRuns; });
   m.def("max_runs_ceiling", [] { return suite::kMaxRunsCeiling; });
   m.def("run_accuracy", &run_accuracy, py::arg("source"), py::arg("out"), py::arg("force"),

@@ -62,6 +62,22 @@ def test_run_suite_equals_the_cli(tmp_path):
     assert (tmp_path / "py" / "stats.csv").read_bytes() == (tmp_path / "cli" / "stats.csv").read_bytes()
 
 
+def test_run_suite_engine_batch_equals_the_cli(tmp_path):
+    suite = {"name": "s", "monte_carlo": {"base": quick(0.3, 10), "samples": 5, "seed": 3,
+             "parameters": {"/plant/m": {"uniform": [0.4, 0.6]}}}}
+    (tmp_path / "s.suite.json").write_text(json.dumps(suite))
+    sgfpt_cli("suite", tmp_path / "s.suite.json", "--out", tmp_path / "cli", "-q", "--engine", "batch")
+    py = sgfpt.run_suite(tmp_path / "s.suite.json", tmp_path / "py", progress=False, engine="batch")
+    cli = sgfpt.load_suite(tmp_path / "cli")
+    pd.testing.assert_frame_equal(py.drop(columns="wall_time_s"), cli.drop(columns="wall_time_s"))
+    for run in py["run"]:
+        a, b = ((tmp_path / d / run / "series.csv").read_bytes() for d in ("py", "cli"))
+        assert a == b, run
+    with pytest.raises(ValueError, match="engine"):
+        sgfpt.run_suite(suite, tmp_path / "x", progress=False, engine="gpu")
+    assert not (tmp_path / "x").exists()
+
+
 def test_resume_and_force(tmp_path):
     suite = {"name": "s", "experiments": [quick(0.05, 10)]}
     sgfpt.run_suite(suite, tmp_path / "o", progress=False, jobs=0)  # 0: every core, as -j 0

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 namespace sgfpt::scalar {
 
@@ -26,6 +27,9 @@ inline double select(bool c, double a, double b) { return c ? a : b; }
 inline double min(double a, double b) { return std::min(a, b); }
 inline double max(double a, double b) { return std::max(a, b); }
 /// @}
+/// (sin x, cos x), per lane: one range reduction for both (GCC makes one sincos call of the two
+/// for a double, as it did of the separate calls).
+inline std::pair<double, double> sincos(double x) { return {std::sin(x), std::cos(x)}; }
 /// |x| and std::isfinite, per lane.
 /// @{
 inline double abs(double x) { return std::fabs(x); }

@@ -45,6 +45,11 @@ Batch<A> max(const Batch<A>& a, const Batch<A>& b) {
   return xsimd::select(a < b, b, a);
 }
 /// @}
+/// (sin x, cos x) lane by lane, one range reduction for both.
+template <class A>
+std::pair<Batch<A>, Batch<A>> sincos(const Batch<A>& x) {
+  return xsimd::sincos(x);
+}
 /// |x| and isfinite, lane by lane.
 /// @{
 template <class A>

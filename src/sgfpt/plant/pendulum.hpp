@@ -29,8 +29,8 @@ template <class T, class S = double>
 [[gnu::always_inline]] inline Vec<2, T> pendulum_acceleration(const PendulumParamsOf<S>& p, std::type_identity_t<T> q1,
                                 std::type_identity_t<T> dq1, std::type_identity_t<T> dq2,
                                 const Vec<2, T>& Q, scalar::Mask<T>& singular) {
-  using std::cos, std::sin, scalar::abs;
-  const T s = sin(q1), c = cos(q1);
+  using scalar::abs, scalar::sincos;
+  const auto [s, c] = sincos(q1);
   singular = singular | (abs(s) < kSingularSine);
   const S mL2 = p.m * (p.L * p.L);
   const Vec<2, T> h = pendulum_h(p.m, p.L, p.g, s, c, dq1, dq2);
