@@ -143,7 +143,9 @@ void expect_as_scalar(const RunSummary& b, const Rows& rows, const Scalar& s, bo
   EXPECT_EQ(b.rhs_evaluations, s.summary.rhs_evaluations);
   EXPECT_EQ(b.metric_samples, s.summary.metric_samples);
   EXPECT_EQ(rows.k, s.rows.k);
-  // A failed run's state is the one it failed from: the same, unless it wandered off first.
+  // A failed run's state is the one it failed from: in cycle 0 its initial state, exactly (the
+  // batch keeps it when it moves the lane away); later, as far as it had wandered off.
+  if (s.summary.status != RunStatus::ok && s.summary.control_steps == 0) EXPECT_EQ(b.final_state, s.summary.final_state);
   if (!values || s.summary.status != RunStatus::ok) return;
   expect_close(b.final_state, s.summary.final_state, "final_state");
   expect_close(b.max_abs_error, s.summary.max_abs_error, "max_abs_error");
@@ -241,6 +243,42 @@ TEST(BatchEngine, FailingLanesAreMaskedOffAsTheScalarEngineEndsThem) {
     if (t->lanes > 2) EXPECT_EQ(got[1].status, RunStatus::singular);
     if (t->lanes > 3) EXPECT_EQ(got[2].status, RunStatus::diverged);
     EXPECT_EQ(got.back().status, RunStatus::ok);
+    // The running lane's digits do not depend on its batch-mates: alone, it ends bit for bit
+    // the same (the failed lanes were moved off their huge states before the next sine).
+    const std::vector<const ExperimentConfig*> alone{pointers.back()};
+    const RunSummary single = batch::run(*t, alone, {}).front();
+    EXPECT_EQ(single.final_state, got.back().final_state);
+    EXPECT_EQ(single.iae, got.back().iae);
+    EXPECT_EQ(single.effort, got.back().effort);
+  }
+}
+
+// A run's digits do not depend on the runs it shares a batch with: alone, it ends bit for bit as
+// beside a run whose angle is 1e308 (which fails in cycle 0), with its angles about 0.9 + 4π,
+// where xsimd reduces a sine's argument by the method all the lanes' arguments allow.
+TEST(BatchEngine, ARunsDigitsDoNotDependOnItsBatchMates) {
+  const std::string far = R"({"q1":{"offset":13.466370614359172,"terms":[{"amplitude":0.3,"omega":1.2,"phase":0.0}]},)"
+                          R"("q2":{"offset":0.0,"terms":[{"amplitude":0.5,"omega":0.9,"phase":0.0}]}})";
+  const Case c{"far", R"({"m":0.5,"L":1.5,"g":9.81})", far.c_str(), R"({"q":[13.5,-0.05],"qdot":[0.0,0.0]})",
+               R"({"period":0.001,"model":{"kind":"analytic"},"adaptation":{"kind":"none"}})",
+               R"({"kind":"euler","step":1e-4})"};
+  for (const batch::Target* t : runnable()) {
+    std::vector<ExperimentConfig> configs;
+    for (std::size_t l = 0; l < t->lanes; ++l) configs.push_back(lane_config(c, l));
+    configs[0].initial_q = {1e308, 0.0};
+    std::vector<const ExperimentConfig*> pointers;
+    for (const ExperimentConfig& x : configs) pointers.push_back(&x);
+    const std::vector<RunSummary> together = batch::run(*t, pointers, {});
+    ASSERT_EQ(together[0].status, RunStatus::diverged);
+    for (std::size_t l = 1; l < configs.size(); ++l) {
+      SCOPED_TRACE(std::string(t->name) + " lane " + std::to_string(l));
+      const std::vector<const ExperimentConfig*> alone{pointers[l]};
+      const RunSummary single = batch::run(*t, alone, {}).front();
+      ASSERT_EQ(together[l].status, RunStatus::ok) << together[l].message;
+      EXPECT_EQ(single.final_state, together[l].final_state);
+      EXPECT_EQ(single.iae, together[l].iae);
+      EXPECT_EQ(single.torque_variation, together[l].torque_variation);
+    }
   }
 }
 

@@ -8,8 +8,6 @@
 #include <cstdlib>
 #include <stdexcept>
 
-#include <xsimd/xsimd.hpp>
-
 #include <sgfpt/controller.hpp>
 #include <sgfpt/integrators/euler.hpp>
 #include <sgfpt/integrators/rk4.hpp>
@@ -86,10 +84,11 @@ struct LaneBook<N>::Lane {
   std::unique_ptr<Model<N>> model;
   TrackingMetrics<N> metrics;
   RowSink* sink = nullptr;
+  std::vector<double> final_state = {};  // kept by park()
   long end = 0;  // the cycle it ended in (running: the current one)
   long steps = 0, evaluations = 0;
   RunStatus status = RunStatus::ok;
-  std::string message;
+  std::string message = {};
 };
 
 template <int N>
@@ -270,6 +269,19 @@ void LaneBook<N>::next_cycle(long k_next) {
 }
 
 template <int N>
+std::array<bool, 64> LaneBook<N>::park(const double* x) {
+  std::array<bool, 64> now{};
+  for (std::size_t l = 0; l < width_; ++l) {
+    if (running_[l] || parked_[l]) continue;
+    parked_[l] = now[l] = true;
+    if (l >= used_) continue;  // an unused lane: nothing to keep
+    std::vector<double>& f = lanes_[l].final_state;
+    for (std::size_t i = 0; i < static_cast<std::size_t>(2 * N); ++i) f.push_back(x[i * width_ + l]);
+  }
+  return now;
+}
+
+template <int N>
 RunSummary LaneBook<N>::summary(std::size_t l, const double* x) const {
   const Lane& lane = lanes_[l];
   const long k = running_[l] ? k_ : lane.end;
@@ -291,7 +303,9 @@ RunSummary LaneBook<N>::summary(std::size_t l, const double* x) const {
   assign(s.max_abs_torque, lane.metrics.max_abs_torque());
   assign(s.torque_variation, lane.metrics.torque_variation());
   s.metric_samples = lane.metrics.count();
-  for (std::size_t i = 0; i < static_cast<std::size_t>(2 * N); ++i) s.final_state.push_back(x[i * width_ + l]);
+  if (parked_[l]) s.final_state = lane.final_state;
+  else
+    for (std::size_t i = 0; i < static_cast<std::size_t>(2 * N); ++i) s.final_state.push_back(x[i * width_ + l]);
   return s;
 }
 
@@ -308,11 +322,13 @@ std::span<const Target* const> compiled_targets() {
 }
 
 bool cpu_runs(const Target& t) {
-  const auto available = xsimd::available_architectures();
+  // GCC's, not xsimd 8.1's: xsimd reads the CPUID bits only, GCC's also whether the operating
+  // system saves the AVX and AVX-512 registers (XGETBV), without which they fault.
+  __builtin_cpu_init();
   const std::string_view name = t.name;
-  if (name == "sse2") return available.sse2;
-  if (name == "fma3+avx2") return available.fma3_avx2;
-  if (name == "avx512f") return available.avx512f;
+  if (name == "sse2") return __builtin_cpu_supports("sse2");
+  if (name == "fma3+avx2") return __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
+  if (name == "avx512f") return __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("fma");
   return false;
 }
 
@@ -362,7 +378,7 @@ std::vector<RunSummary> run(const Target& t, std::span<const ExperimentConfig* c
   std::vector<RunSummary> out;
   with_plant(plant, [&]<class P>() { out = run_of<P::dofs>(t, plant, configs, sinks, stop); });
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  for (RunSummary& s : out) s.wall_time_s = wall / static_cast<double>(out.size());
+  for (RunSummary& s : out) s.wall_time_s = wall / static_cast<double>(out.size());  // shared evenly
   return out;
 }
 

@@ -83,7 +83,14 @@ class LaneBook {
   /// Cycle k + 1 begins: the runs that reached N end ok.
   void next_cycle(long k_next);
 
-  /// Lane l's summary (wall time 0) with its final state x, [coordinate][lane].
+  /// Keeps the final state of every lane that has ended and not been parked yet (x: the
+  /// states, [coordinate][lane]) and returns which lanes those are: the batch loop then moves
+  /// them to a harmless state, so that their later arithmetic (xsimd reduces every lane's sine
+  /// by its slow path when one lane's argument is huge or not finite) touches no running lane.
+  std::array<bool, 64> park(const double* x);
+
+  /// Lane l's summary (wall time 0) with the final states x of the lanes still running at the
+  /// end, [coordinate][lane] (a parked lane's is the one park() kept).
   RunSummary summary(std::size_t l, const double* x) const;
 
  private:
@@ -95,6 +102,7 @@ class LaneBook {
   NominalTrajectory<N> nominal_;
   std::vector<Lane> lanes_;
   std::array<bool, 64> running_{};  // a target has at most 64 lanes
+  std::array<bool, 64> parked_{};
   std::vector<double> values_;  // one row's columns
   std::string singular_;        // the plant's singular condition
 };

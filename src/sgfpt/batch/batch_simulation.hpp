@@ -15,6 +15,7 @@
 // mathematics that names them (a qualified name is looked up where the template is defined).
 #include <sgfpt/batch/simd.hpp>
 
+#include <algorithm>
 #include <array>
 #include <atomic>
 #include <cstddef>
@@ -139,6 +140,22 @@ class BatchSimulationOf {
     }
   };
 
+  // The lanes that have ended: their state kept by the book, then moved onto the nominal
+  // trajectory (q, dq), where nothing they compute is huge or not finite. xsimd reduces the
+  // sine's argument of every lane by a scalar loop over the lanes when one lane's is above 8e5
+  // or not finite: a diverged lane left where it was would slow every later cycle down.
+  void park(const V& q, const V& dq) {
+    alignas(64) double states[2 * N * W];
+    state(states);
+    const auto parked = book_.park(states);
+    if (std::none_of(parked.begin(), parked.begin() + W, [](bool p) { return p; })) return;
+    const M away = mask_of(parked.data());
+    for (int j = 0; j < N; ++j) {
+      x_[j] = xsimd::select(away, q[j], x_[j]);
+      x_[N + j] = xsimd::select(away, dq[j], x_[N + j]);
+    }
+  }
+
   // Cycle k on every lane (SimulationOf::step's order).
   void step() {
     const long k = k_;
@@ -174,6 +191,8 @@ class BatchSimulationOf {
     check(in_domain, Failure::domain, k, t);
     check(finite(desired) && finite(deformed), Failure::control, k, t);
     check(finite(Q), Failure::control, k, t);
+
+    park(qN, dqN);  // before the lanes that failed here are integrated
 
     // Zero-order hold over [t_k, t_{k+1}].
     Rhs rhs{&params_, Q};
@@ -220,6 +239,7 @@ class BatchSimulationOf {
 
     const M keep = mask_of(book_.running());
     for (int i = 0; i < 2 * N; ++i) x_[i] = xsimd::select(keep, x[i], x_[i]);
+    park(qN, dqN);
     f_prev_ = f;
     k_ = k + 1;
     book_.next_cycle(k_);

@@ -288,6 +288,8 @@ BatchPlan plan_batches(const Suite& suite, std::size_t lanes, const std::functio
   BatchPlan plan;
   std::map<std::string, std::size_t> open;  // key -> its batch that is not full yet
   for (long i = 0; i < suite.size(); ++i) {
+    // Planning a large suite takes a while (each run generated once more): a signal stops it.
+    if ((i & 1023) == 0 && interrupt_flag()->load()) throw_if_interrupted("while the suite's batches were planned");
     if (!pending(i)) continue;
     const ExperimentConfig c = suite.config(i);
     if (std::string why = batch::unsupported(c); !why.empty()) {
@@ -331,7 +333,8 @@ std::vector<RunResult> execute_batch(const Suite& suite, std::span<const long> i
     sinks.push_back(writers.back().get());
     pointers.push_back(&c);
   }
-  const std::vector<RunSummary> summaries = batch::run(batch::best_target(), pointers, sinks, interrupt_flag());
+  const batch::Target& target = batch::best_target();
+  const std::vector<RunSummary> summaries = batch::run(target, pointers, sinks, interrupt_flag());
   std::vector<RunResult> results;
   for (std::size_t l = 0; l < indices.size(); ++l) {
     const ExperimentConfig& c = configs[l];
@@ -341,7 +344,9 @@ std::vector<RunResult> execute_batch(const Suite& suite, std::span<const long> i
   }
   for (std::size_t l = 0; l < indices.size(); ++l) {
     if (writers[l]) writers[l]->close();
-    write_file_atomically(dirs[l]->path() / "summary.json", summary_json(configs[l], summaries[l]).dump(2) + "\n");
+    json summary = summary_json(configs[l], summaries[l]);
+    summary["provenance"]["engine"] = fmt::format("batch ({}, {} lanes)", target.name, target.lanes);  // which digits
+    write_file_atomically(dirs[l]->path() / "summary.json", summary.dump(2) + "\n");
     dirs[l]->commit();
     results.push_back({suite.run_id(indices[l]), to_string(summaries[l].status), summaries[l].wall_time_s, false});
   }
@@ -458,7 +463,13 @@ void run_batched(const Suite& suite, const SuiteOptions& o, const SuiteOutput& o
     ++complete;
     progress.skipped(s.value("status", "") == "ok");
   }
-  const BatchPlan plan = plan_batches(suite, target.lanes, [&](long i) { return !done[static_cast<std::size_t>(i)]; });
+  BatchPlan plan;
+  try {
+    plan = plan_batches(suite, target.lanes, [&](long i) { return !done[static_cast<std::size_t>(i)]; });
+  } catch (const Interrupted&) {
+    interrupted = true;
+    return;
+  }
   long batched = 0;
   for (const auto& b : plan.batches) batched += static_cast<long>(b.size());
   if (!o.quiet) {

@@ -136,6 +136,9 @@ int run_suite_mpi(const std::filesystem::path& suite_file, const SuiteOptions& o
     return 2;
   }
   if (size == 1) return run_suite(*suite, o);
+  // Ranks are handed single run indices: the batch engine needs its batches on one rank.
+  if (o.engine == Engine::batch && rank == 0 && !o.quiet)
+    fmt::print(stderr, "note: --engine batch is not spread over MPI ranks yet; the {} ranks run the scalar engine\n", size);
 
   // Rank 0 prepares DIR; the others wait for its verdict (0: go on, else the exit code), then
   // for the directory the runs go into.
