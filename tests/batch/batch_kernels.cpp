@@ -1,6 +1,7 @@
 // One SIMD target's instantiation of the mathematics templated on T (batch_kernels.hpp); built
 // with that target's flags and SGFPT_BATCH_ARCH (the xsimd architecture), SGFPT_BATCH_ISA (its
-// Isa) and SGFPT_BATCH_TARGET (the Target's name) by tests/batch/CMakeLists.txt.
+// Isa) and SGFPT_BATCH_TARGET (the Target's name) by sgfpt_batch_target()
+// (src/sgfpt/batch/CMakeLists.txt).
 #include "batch_kernels.hpp"
 
 #include <sgfpt/batch/simd.hpp>

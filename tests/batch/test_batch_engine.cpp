@@ -310,6 +310,17 @@ TEST(BatchEngine, RunsOutsideItsScopeAreNamed) {
   EXPECT_NE(batch::unsupported(noisy), "");
   std::vector<const ExperimentConfig*> pointers{&law};
   EXPECT_THROW(batch::run(batch::best_target(), pointers, {}), std::invalid_argument);
+  // Runs that differ in more than the per-lane settings share no batch.
+  ExperimentConfig other = lane_config(kCases[0], 1);
+  EXPECT_TRUE(batch::same_batch(c, other));
+  other.lambda = 5.0;
+  EXPECT_FALSE(batch::same_batch(c, other));
+  const std::vector<const ExperimentConfig*> mixed{&c, &other};
+  EXPECT_THROW(batch::run(batch::best_target(), mixed, {}), std::invalid_argument);
+  // An analytic model's parameters follow the plant's when not given: per lane but the pendulum's.
+  ExperimentConfig duffing = lane_config(kCases[5], 0), duffing2 = lane_config(kCases[5], 2);
+  EXPECT_FALSE(duffing.controller.model == duffing2.controller.model);
+  EXPECT_TRUE(batch::same_batch(duffing, duffing2));
 }
 
 }  // namespace

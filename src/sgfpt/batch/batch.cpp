@@ -4,11 +4,15 @@
 
 #include <algorithm>
 #include <chrono>
-#include <cstring>
+#include <cmath>
 #include <cstdlib>
+#include <cstring>
 #include <stdexcept>
+#include <type_traits>
 
+#include <sgfpt/batch/batch_plants.hpp>
 #include <sgfpt/controller.hpp>
+#include <sgfpt/fuzzy/fuzzy_approximator.hpp>
 #include <sgfpt/integrators/euler.hpp>
 #include <sgfpt/integrators/rk4.hpp>
 #include <sgfpt/integrators/semi_implicit_euler.hpp>
@@ -17,7 +21,6 @@
 #include <sgfpt/metrics.hpp>
 #include <sgfpt/model/approximate_model.hpp>
 #include <sgfpt/model/model.hpp>
-#include <sgfpt/batch/batch_plants.hpp>
 #include <sgfpt/sigmoid/sigmoid.hpp>
 
 namespace sgfpt::batch {
@@ -79,6 +82,17 @@ std::string unsupported(const ExperimentConfig& c) {
   return "";
 }
 
+bool same_batch(const ExperimentConfig& a, const ExperimentConfig& b) {
+  ExperimentConfig c = b;
+  c.name = a.name;
+  c.description = a.description;
+  c.plant.params = a.plant.params;
+  c.initial_q = a.initial_q;
+  c.initial_qdot = a.initial_qdot;
+  if (a.plant.kind != Pendulum::name) c.controller.model.params = a.controller.model.params;
+  return c == a;
+}
+
 template <int N>
 struct LaneBook<N>::Lane {
   std::unique_ptr<Model<N>> model;
@@ -124,10 +138,38 @@ LaneBook<N>::LaneBook(std::span<const ExperimentConfig* const> configs, std::siz
     running_[l] = cycles_ > 0;
   }
   values_.assign(9 * N, 0.0);
+  // The pendulum's μs and μc as its model builds them (approximate_model.hpp), for
+  // triangle_tables().
+  const ModelConfig& m = c0.controller.model;
+  if (c0.plant.kind == Pendulum::name && !m.fuzzy_sin.system && !m.fuzzy_cos.system &&
+      m.fuzzy_sin.rules >= 2 && m.fuzzy_cos.rules >= 2) {
+    const FuzzyApproximator mus(m.fuzzy_sin, [](double x) { return std::sin(x); });
+    const FuzzyApproximator muc(m.fuzzy_cos, [](double x) { return std::cos(x); });
+    tables_[0] = mus.nodes();
+    tables_[1] = mus.consequents();
+    tables_[2] = muc.nodes();
+    tables_[3] = muc.consequents();
+  }
 }
 
 template <int N>
 LaneBook<N>::~LaneBook() = default;
+
+template <int N>
+bool LaneBook<N>::triangle_tables(TriangleTable& sin, TriangleTable& cos) const {
+  const ModelConfig& m = config().controller.model;
+  if (config().plant.kind != Pendulum::name) return false;
+  const auto table = [](const FuzzyPartition& p, const std::vector<double>& c, const std::vector<double>& y) {
+    // FuzzyApproximator's spacing and nodes (uniform_nodes): the same numbers.
+    return TriangleTable{c.data(), y.data(), c.size(), p.range[0], p.range[1],
+                         (p.range[1] - p.range[0]) / (p.rules - 1)};
+  };
+  for (const FuzzyPartition* p : {&m.fuzzy_sin, &m.fuzzy_cos})
+    if (p->system || p->membership.kind != TriangleMembership::name || p->rules < 2) return false;
+  sin = table(m.fuzzy_sin, tables_[0], tables_[1]);
+  cos = table(m.fuzzy_cos, tables_[2], tables_[3]);
+  return true;
+}
 
 template <int N>
 const ExperimentConfig& LaneBook<N>::config() const {
@@ -370,9 +412,13 @@ std::vector<RunSummary> run_of(const Target& t, int plant, std::span<const Exper
 std::vector<RunSummary> run(const Target& t, std::span<const ExperimentConfig* const> configs,
                             std::span<RowSink* const> sinks, const std::atomic<bool>* stop) {
   if (configs.empty()) return {};
-  for (const ExperimentConfig* c : configs)
+  for (const ExperimentConfig* c : configs) {
     if (const std::string why = unsupported(*c); !why.empty())
       throw std::invalid_argument("the batch engine does not run " + c->name + ": " + why);
+    if (!same_batch(*configs.front(), *c))
+      throw std::invalid_argument("runs " + configs.front()->name + " and " + c->name +
+                                  " differ in more than the plant's parameters and the initial state");
+  }
   const auto start = std::chrono::steady_clock::now();
   const int plant = plant_index(configs.front()->plant.kind);
   std::vector<RunSummary> out;

@@ -26,6 +26,11 @@ namespace sgfpt::batch {
 /// scalar engine (docs/batch.md, "Scope").
 std::string unsupported(const ExperimentConfig& c);
 
+/// Whether a and b may share a batch: equal but for the name, the description, the plant's
+/// parameters, the initial state and, for a plant other than the pendulum, the analytic model's
+/// parameters (which default to the plant's), all of which are per lane.
+bool same_batch(const ExperimentConfig& a, const ExperimentConfig& b);
+
 /// The index of a plant kind among the batch engine's plants (batch_plants.hpp), or -1.
 int plant_index(std::string_view kind);
 
@@ -39,13 +44,22 @@ enum class Failure {
   response,           ///< the observed response is not finite (diverged)
 };
 
+/// A built-in triangle partition (docs/model.md §5.1) as the batch loop reads it: the linear
+/// interpolation of y on the uniform nodes c (n of them, spacing h) of x clamped to [lo, hi].
+struct TriangleTable {
+  const double* c = nullptr;  ///< the nodes
+  const double* y = nullptr;  ///< the consequents
+  std::size_t n = 0;  ///< nodes
+  double lo = 0.0, hi = 0.0, h = 0.0;  ///< the range and the spacing
+};
+
 /// The per-run part of a batch of N joints, in doubles, lane by lane: the runs' configurations,
 /// their approximate models, metrics, rows and statuses. Arrays of a joint-indexed quantity are
 /// laid out [joint][lane], width() lanes each.
 template <int N>
 class LaneBook {
  public:
-  /// 1 … width configurations of one batch_key; rows of run l go to sinks[l] (null or absent:
+  /// 1 … width configurations that may share a batch; rows of run l go to sinks[l] (null or absent:
   /// none). Throws std::invalid_argument when they do not fit.
   LaneBook(std::span<const ExperimentConfig* const> configs, std::size_t width, std::span<RowSink* const> sinks);
   ~LaneBook();
@@ -64,6 +78,10 @@ class LaneBook {
   void initial_state(double* x) const;
   /// The nominal trajectory, shared by the lanes.
   NominalSample<N> nominal(double t) const;
+
+  /// The μs and μc partitions of the pendulum's soft models when both are built-in triangle
+  /// partitions (the batch loop interpolates them on batches); false otherwise.
+  bool triangle_tables(TriangleTable& sin, TriangleTable& cos) const;
 
   /// Whether lane l is still running, for every lane (unused lanes: false).
   const bool* running() const;
@@ -105,6 +123,7 @@ class LaneBook {
   std::array<bool, 64> parked_{};
   std::vector<double> values_;  // one row's columns
   std::string singular_;        // the plant's singular condition
+  std::vector<double> tables_[4];  // the triangle partitions' nodes and consequents: c, y of μs, of μc
 };
 
 // Compiled in batch.cpp only: a target's file, compiled with its instruction set, must not
@@ -132,7 +151,8 @@ bool cpu_runs(const Target& t);
 /// The widest compiled target this CPU runs; SGFPT_BATCH_TARGET=<name> picks another.
 const Target& best_target();
 
-/// Runs 1 … t.lanes configurations of one batch_key in lockstep on target t; rows of run l to
+/// Runs 1 … t.lanes configurations that may share a batch (same_batch; else
+/// std::invalid_argument) in lockstep on target t; rows of run l to
 /// sinks[l]. The summaries in the configurations' order, each with the batch's wall time
 /// divided among its runs. With *stop set, the runs stopped are "running" (summary.message).
 std::vector<RunSummary> run(const Target& t, std::span<const ExperimentConfig* const> configs,

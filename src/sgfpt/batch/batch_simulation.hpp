@@ -20,8 +20,9 @@
 #include <atomic>
 #include <cstddef>
 #include <cstring>
-#include <type_traits>
+#include <limits>
 #include <optional>
+#include <type_traits>
 
 #include <sgfpt/adaptation/forgetting_buffer.hpp>
 #include <sgfpt/adaptation/rfpt.hpp>
@@ -34,6 +35,7 @@
 #include <sgfpt/integrators/rk4.hpp>
 #include <sgfpt/integrators/semi_implicit_euler.hpp>
 #include <sgfpt/kinematics.hpp>
+#include <sgfpt/plant/pendulum.hpp>
 #include <sgfpt/plant/plant.hpp>
 
 namespace sgfpt::batch {
@@ -78,6 +80,14 @@ class BatchSimulationOf {
     if (a.kind == AdaptationKind::rfpt) rfpt_.emplace(a);
     h_ = c_.integrator.as<FixedStepParams>().step;
     substeps_ = substeps_per_period(T_, h_);
+    // The model on batches where it has a form here (see torque()), else lane by lane.
+    const ModelKind kind = c_.controller.model.kind;
+    // The other plants' models stay lane by lane: their H and h take more sines than the
+    // plant's, and xsimd's would round the arm's torque 1e-12 away from the scalar one in 2 s.
+    if constexpr (kPendulumFamily) {
+      if (kind == ModelKind::soft || kind == ModelKind::fully_soft) vector_model_ = book.triangle_tables(mus_, muc_);
+      else vector_model_ = true;
+    }
     if (c_.integrator.kind == SemiImplicitEuler::name) method_ = Method::semi_implicit_euler;
     else if (c_.integrator.kind == Rk4::name) method_ = Method::rk4;
     else method_ = Method::euler;  // unsupported() let nothing else through
@@ -156,6 +166,52 @@ class BatchSimulationOf {
     }
   }
 
+  // A built-in triangle partition at x (FuzzyApproximator: clamp, the cell, the interpolation),
+  // in the scalar one's operations; the nodes and consequents read lane by lane.
+  static B interpolate(const TriangleTable& t, const B& x) {
+    const B xc = xsimd::select(x < B(t.lo), B(t.lo), xsimd::select(B(t.hi) < x, B(t.hi), x));  // std::clamp
+    B cell = xsimd::floor((xc - t.lo) / t.h);
+    cell = xsimd::select(cell > B(static_cast<double>(t.n - 2)), B(static_cast<double>(t.n - 2)), cell);
+    cell = xsimd::select(cell >= B(0.0), cell, B(0.0));  // NaN (a lane that failed): cell 0
+    alignas(64) double i[W], c[W], y0[W], y1[W];
+    cell.store_aligned(i);
+    for (std::size_t l = 0; l < W; ++l) {
+      const auto at = static_cast<std::size_t>(i[l]);
+      c[l] = t.c[at];
+      y0[l] = t.y[at];
+      y1[l] = t.y[at + 1];
+    }
+    const B w = (xc - B::load_aligned(c)) / t.h;
+    return (1.0 - w) * B::load_aligned(y0) + w * B::load_aligned(y1);
+  }
+
+  // The pendulum model's torque Ĥ r + ĥ (docs/model.md §5) on every lane, as PendulumModel
+  // computes it in doubles.
+  V torque(const V& q, const V& dq, const V& r) const {
+    const ModelConfig& m = c_.controller.model;
+    if constexpr (kPendulumFamily) {
+      const auto inertia = [&](const B& mL2, const B& s) { return V(mL2 * r[0], mL2 * (s * s) * r[1]); };
+      const V h_const(B(m.h_const[0]), B(m.h_const[1]));
+      switch (m.kind) {
+        case ModelKind::exact: {
+          const auto [s, c] = scalar::sincos(q[0]);
+          return inertia(params_.m * (params_.L * params_.L), s) + pendulum_h(params_.m, params_.L, params_.g, s, c, dq[0], dq[1]);
+        }
+        case ModelKind::analytic: {
+          const auto [s, c] = scalar::sincos(q[0]);
+          return inertia(B(m.m * (m.L * m.L)), s) + pendulum_h(m.m, m.L, m.g, s, c, dq[0], dq[1]);
+        }
+        case ModelKind::affine: return inertia(B(m.m * (m.L * m.L)), xsimd::sin(q[0])) + h_const;
+        case ModelKind::soft: return inertia(B(m.m * (m.L * m.L)), interpolate(mus_, q[0])) + h_const;
+        case ModelKind::fully_soft: {
+          const B s = interpolate(mus_, q[0]), c = interpolate(muc_, q[0]);
+          return inertia(B(m.m * (m.L * m.L)), s) + pendulum_h(m.m, m.L, m.g, s, c, dq[0], dq[1]);
+        }
+      }
+    }
+    return V::Constant(B(std::numeric_limits<double>::quiet_NaN()));  // the book's (vector_model_ false)
+  }
+
   // Cycle k on every lane (SimulationOf::step's order).
   void step() {
     const long k = k_;
@@ -184,10 +240,15 @@ class BatchSimulationOf {
     store(q, qa);
     store(dq, dqa);
     store(deformed, ra);
-    book_.torques(qa.data(), dqa.data(), ra.data(), Qa.data());
-    r_prev_ = deformed;
     V Q;
-    for (int j = 0; j < N; ++j) Q[j] = B::load_unaligned(Qa.data() + j * W);
+    if (vector_model_) {
+      Q = torque(q, dq, deformed);
+      store(Q, Qa);
+    } else {
+      book_.torques(qa.data(), dqa.data(), ra.data(), Qa.data());
+      for (int j = 0; j < N; ++j) Q[j] = B::load_unaligned(Qa.data() + j * W);
+    }
+    r_prev_ = deformed;
     check(in_domain, Failure::domain, k, t);
     check(finite(desired) && finite(deformed), Failure::control, k, t);
     check(finite(Q), Failure::control, k, t);
@@ -246,6 +307,8 @@ class BatchSimulationOf {
   }
 
   static constexpr double kMaxRate = 1e6;  // |dq| above this is divergence (the scalar loop's)
+  // The pendulum's own model family (exact, analytic, affine, soft, fully_soft).
+  static constexpr bool kPendulumFamily = std::is_same_v<P, Pendulum>;
 
   LaneBook<N>& book_;
   const ExperimentConfig& c_;
@@ -256,6 +319,8 @@ class BatchSimulationOf {
   std::optional<RfptDeformation<N, B>> rfpt_;    // adaptation rfpt
   ForgettingBufferTuner<N, B> tuner_;
   enum class Method { euler, semi_implicit_euler, rk4 } method_ = Method::euler;
+  bool vector_model_ = false;  // torque() on batches, else the book's lane by lane
+  TriangleTable mus_, muc_;    // the soft models' partitions
   double h_ = 0.0;  // the integrator's step
   long substeps_ = 0;  // per control period
   PB params_;

@@ -281,12 +281,17 @@ std::string batch_key(const ExperimentConfig& c) {
   json j = to_json(c);
   for (const char* key : {"name", "description", "initial_state"}) j.erase(key);
   j["plant"] = json{{"kind", c.plant.kind}};  // the parameters are per lane (the rest is refused)
+  // So are an analytic model's parameters but the pendulum's (batch::same_batch): they default
+  // to the plant's.
+  if (c.plant.kind != "pendulum") j["controller"]["model"] = json{{"kind", j["controller"]["model"]["kind"]}};
   return j.dump();
 }
 
 BatchPlan plan_batches(const Suite& suite, std::size_t lanes, const std::function<bool(long)>& pending) {
   BatchPlan plan;
-  std::map<std::string, std::size_t> open;  // key -> its batch that is not full yet
+  // key -> its batch that is not full yet, and that batch's first run (a run joins it only when
+  // batch::same_batch agrees with the key).
+  std::map<std::string, std::pair<std::size_t, ExperimentConfig>> open;
   for (long i = 0; i < suite.size(); ++i) {
     // Planning a large suite takes a while (each run generated once more): a signal stops it.
     if ((i & 1023) == 0 && interrupt_flag()->load()) throw_if_interrupted("while the suite's batches were planned");
@@ -299,15 +304,19 @@ BatchPlan plan_batches(const Suite& suite, std::size_t lanes, const std::functio
       continue;
     }
     const std::string key = batch_key(c);
-    const auto it = open.find(key);
+    auto it = open.find(key);
+    if (it != open.end() && !batch::same_batch(it->second.second, c)) {
+      open.erase(it);  // cannot happen while batch_key holds all the shared settings; a new batch
+      it = open.end();
+    }
     std::size_t b = 0;
     if (it == open.end()) {
       b = plan.batches.size();
       plan.batches.emplace_back();
       plan.order.emplace_back(true, b);
-      open.emplace(key, b);
+      open.emplace(key, std::make_pair(b, c));
     } else {
-      b = it->second;
+      b = it->second.first;
     }
     plan.batches[b].push_back(i);
     if (plan.batches[b].size() >= lanes) open.erase(key);
