@@ -1,7 +1,8 @@
 // `sgfpt suite --engine batch` end to end (issue 20, docs/batch.md): the same bytes for -j 1 and
 // -j 2 and after a --resume, the runs outside the batch engine's scope counted and run by the
 // scalar engine, and every run's files of the scalar engine's form: the same experiment.json,
-// series columns and rows, statuses, messages and counts, metrics within 1e-12 relative (no tuner).
+// series columns and rows, statuses, messages and counts, metrics within 1e-12 relative (no tuner;
+// the law slotine_li run lane by lane beside the plants on batches).
 #include <cmath>
 #include <string>
 
@@ -28,7 +29,7 @@ std::string base(const std::string& name = "b", const std::string& integrator = 
 }
 
 std::string suite_text() {
-  // Two runs the batch engine does not take (slotine_li, cvode); a grid of two structures
+  // A run of slotine_li (its law lane by lane), one the batch engine does not take (cvode); a grid of two structures
   // (A = -2, -8: one batch each) and a Monte Carlo of 9 plants (batches of the lanes' width).
   json slotine = json::parse(base("slotine"));
   slotine["controller"] = json::parse(R"({"law": "slotine_li", "model": {"kind": "analytic"}, "gamma": [0.3, 0.7]})");
@@ -51,8 +52,8 @@ TEST(SuiteBatch, SameBytesForOneAndTwoThreadsAndAfterAResume) {
   const std::string suite = "suite " + (t / "s.suite.json").string() + " --engine batch --out ";
   const auto a = suite_test::sgfpt(suite + (t / "j1").string() + " -j 1", t.path);
   ASSERT_EQ(a.code, 0) << a.err;
-  EXPECT_NE(a.err.find("batched: 11 runs on the batch engine"), std::string::npos) << a.err;
-  EXPECT_NE(a.err.find(", 2 on the scalar engine (the first: slotine: law 'slotine_li'"), std::string::npos) << a.err;
+  EXPECT_NE(a.err.find("batched: 12 runs on the batch engine"), std::string::npos) << a.err;
+  EXPECT_NE(a.err.find(", 1 on the scalar engine (the first: cvode: integrator 'cvode'"), std::string::npos) << a.err;
   const auto b = suite_test::sgfpt(suite + (t / "j2").string() + " -j 2 -q", t.path);
   ASSERT_EQ(b.code, 0) << b.err;
   EXPECT_EQ(b.err, "");

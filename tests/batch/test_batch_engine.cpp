@@ -72,6 +72,20 @@ const Case kCases[] = {
      R"({"q":[-0.5],"qdot":[0.1]})",
      R"({"period":0.001,"model":{"kind":"analytic","k3":1.5,"m":0.8},"adaptation":{"kind":"rfpt"}})",
      R"({"kind":"euler","step":1e-4})"},
+    // Laws other than fpt run lane by lane through their interface, the plant on batches.
+    {"arm_slotine_li_rk4", R"({"kind":"two_link_arm","m1":1.0,"l1":1.0,"me":2.4,"delta_e":0.5,"I1":0.12,"lc1":0.5,"Ie":0.25,"lce":0.6})",
+     kArmTrajectory, R"({"q":[0.1,-0.2],"qdot":[0.3,0.0]})",
+     R"({"law":"slotine_li","period":0.001,"model":{"kind":"analytic","me":1.7,"Ie":0.3},)"
+     R"("lambda":15.0,"KD":[80.0,120.0],"gamma":[0.03,0.05,0.1,0.3]})",
+     R"({"kind":"rk4","step":2.5e-4})"},
+    {"pendulum_sliding_mode_euler", R"({"m":0.5,"L":1.5,"g":9.81})", kPendulumTrajectory,
+     R"({"q":[0.95,-0.05],"qdot":[0.0,0.0]})",
+     R"({"law":"sliding_mode","period":0.001,"model":{"kind":"analytic","m":0.6,"g":9.0}})",
+     R"({"kind":"euler","step":1e-4})"},
+    {"duffing_sliding_mode_semi_implicit", R"({"kind":"duffing","m":1.0,"c":0.3,"k":-1.2,"k3":0.9})", kOneJointTrajectory,
+     R"({"q":[-0.5],"qdot":[0.1]})",
+     R"({"law":"sliding_mode","period":0.001,"model":{"kind":"analytic","k3":0.7,"c":0.1},"K":[20.0]})",
+     R"({"kind":"semi_implicit_euler","step":1e-4})"},
     {"van_der_pol_exact_none_semi_implicit", R"({"kind":"van_der_pol","m":1.0,"mu":1.7,"k":1.1})", kOneJointTrajectory,
      R"({"q":[-0.5],"qdot":[0.1]})", R"({"period":0.001,"model":{"kind":"exact"},"adaptation":{"kind":"none"}})",
      R"({"kind":"semi_implicit_euler","step":1e-4})"},
@@ -91,10 +105,11 @@ ExperimentConfig lane_config(const Case& c, std::size_t l, double duration = 2.0
     if (value.is_number()) value = value.get<double>() * factors[l % 8];
   json init = json::parse(c.initial_state);
   for (json& q : init["q"]) q = q.get<double>() + 0.01 * static_cast<double>(l);
-  const json d = {{"name", std::string(c.name) + "_" + std::to_string(l)}, {"duration", duration},
-                  {"plant", plant}, {"trajectory", json::parse(c.trajectory)}, {"initial_state", init},
-                  {"controller", controller_of(c)}, {"integrator", json::parse(c.integrator)},
-                  {"kinematics", {{"lambda", 4.0}}}, {"metrics", {{"from", 0.5}}}, {"output", {{"every", 7}}}};
+  json d = {{"name", std::string(c.name) + "_" + std::to_string(l)}, {"duration", duration},
+            {"plant", plant}, {"trajectory", json::parse(c.trajectory)}, {"initial_state", init},
+            {"controller", controller_of(c)}, {"integrator", json::parse(c.integrator)},
+            {"metrics", {{"from", 0.5}}}, {"output", {{"every", 7}}}};
+  if (d["controller"].value("law", "fpt") == "fpt") d["kinematics"] = {{"lambda", 4.0}};
   return io::parse_descriptor(d);
 }
 
@@ -300,8 +315,8 @@ TEST(BatchEngine, RunsOutsideItsScopeAreNamed) {
   ExperimentConfig c = lane_config(kCases[0], 0);
   EXPECT_EQ(batch::unsupported(c), "");
   ExperimentConfig law = c;
-  law.controller.law = "slotine_li";
-  EXPECT_NE(batch::unsupported(law).find("slotine_li"), std::string::npos);
+  law.controller.law = "no_such_law";
+  EXPECT_NE(batch::unsupported(law).find("no_such_law"), std::string::npos);
   ExperimentConfig cvode = c;
   cvode.integrator.kind = "cvode";
   EXPECT_NE(batch::unsupported(cvode).find("cvode"), std::string::npos);

@@ -21,6 +21,7 @@
 #include <sgfpt/metrics.hpp>
 #include <sgfpt/model/approximate_model.hpp>
 #include <sgfpt/model/model.hpp>
+#include <sgfpt/registry.hpp>
 #include <sgfpt/sigmoid/sigmoid.hpp>
 
 namespace sgfpt::batch {
@@ -36,10 +37,21 @@ bool builtin_sigmoid(const std::string& kind) {
 
 template <int N>
 using ModelMaker = std::unique_ptr<Model<N>> (*)(const ExperimentConfig&);
+template <int N>
+using LawMaker = std::unique_ptr<Law<N>> (*)(const ExperimentConfig&);
 
 template <class P>
 std::unique_ptr<Model<P::dofs>> make_model(const ExperimentConfig& c) {
   return std::make_unique<ModelOf<P>>(c.controller.model, c.plant.as<typename P::Params>());
+}
+
+// A law other than fpt as SimulationOf::make_law makes it: over the plant's model family,
+// through the Model<N> interface.
+template <class P>
+std::unique_ptr<Law<P::dofs>> make_law(const ExperimentConfig& c) {
+  const LawEntry* law = find_law(c.controller.law);
+  if (!law) throw std::invalid_argument("unknown control law '" + c.controller.law + "'");
+  return law->template factory<P::dofs>()(c, make_model<P>(c));
 }
 
 }  // namespace
@@ -65,7 +77,7 @@ int dofs_of(int plant) {
 
 std::string unsupported(const ExperimentConfig& c) {
   if (plant_index(c.plant.kind) < 0) return "plant '" + c.plant.kind + "' is not compiled into the batch engine";
-  if (c.controller.law != "fpt") return "law '" + c.controller.law + "' (the batch engine runs fpt)";
+  if (c.controller.law != "fpt" && !find_law(c.controller.law)) return "law '" + c.controller.law + "' is not registered";
   const std::string& i = c.integrator.kind;
   if (i != Euler::name && i != SemiImplicitEuler::name && i != Rk4::name)
     return "integrator '" + i + "' (the batch engine runs euler, semi_implicit_euler and rk4)";
@@ -89,7 +101,14 @@ bool same_batch(const ExperimentConfig& a, const ExperimentConfig& b) {
   c.plant.params = a.plant.params;
   c.initial_q = a.initial_q;
   c.initial_qdot = a.initial_qdot;
-  if (a.plant.kind != Pendulum::name) c.controller.model.params = a.controller.model.params;
+  if (b.controller.law != "fpt") {
+    // Its law and model are made and run lane by lane: their parameters (θ̂(0) and the
+    // analytic model's default to the plant's) are per lane.
+    c.controller.law_params = a.controller.law_params;
+    c.controller.model = a.controller.model;
+  } else if (a.plant.kind != Pendulum::name) {
+    c.controller.model.params = a.controller.model.params;  // lane by lane too
+  }
   return c == a;
 }
 
@@ -98,6 +117,8 @@ struct LaneBook<N>::Lane {
   std::unique_ptr<Model<N>> model;
   TrackingMetrics<N> metrics;
   RowSink* sink = nullptr;
+  std::unique_ptr<Law<N>> law = {};  // a law run lane by lane (lane_law())
+  std::vector<double> columns = {};  // its columns of this cycle: before, then after
   std::vector<double> final_state = {};  // kept by park()
   long end = 0;  // the cycle it ended in (running: the current one)
   long steps = 0, evaluations = 0;
@@ -119,13 +140,16 @@ LaneBook<N>::LaneBook(std::span<const ExperimentConfig* const> configs, std::siz
   const ExperimentConfig& c0 = config();
   const int plant = plant_index(c0.plant.kind);
   ModelMaker<N> make = nullptr;
+  LawMaker<N> make_lane_law = nullptr;
   std::string_view singular;
   with_plant(plant, [&]<class P>() {
     if constexpr (P::dofs == N) {
       make = make_model<P>;
+      make_lane_law = make_law<P>;
       singular = singular_condition<P>();
     }
   });
+  lane_law_ = c0.controller.law != "fpt";
   if (!make) throw std::invalid_argument("plant '" + c0.plant.kind + "' has no batch loop of " + std::to_string(N) + " joints");
   singular_ = std::string(singular);
   if (c0.controller.adaptation.kind == AdaptationKind::sgfpt) x_star_ = fixed_point_of(c0.controller.adaptation);
@@ -135,9 +159,16 @@ LaneBook<N>::LaneBook(std::span<const ExperimentConfig* const> configs, std::siz
     if (c.plant.kind != c0.plant.kind) throw std::invalid_argument("the runs of a batch share their plant kind");
     lanes_.push_back(Lane{make(c), TrackingMetrics<N>(c.metrics_from, c.controller.period),
                           l < sinks.size() ? sinks[l] : nullptr});
+    if (lane_law_) {
+      lanes_.back().law = make_lane_law(c);
+      const LawColumns columns = lanes_.back().law->columns();
+      before_ = columns.before.size();
+      after_ = columns.after.size();
+      lanes_.back().columns.assign(before_ + after_, 0.0);
+    }
     running_[l] = cycles_ > 0;
   }
-  values_.assign(9 * N, 0.0);
+  values_.assign(lane_law_ ? 5 * N + before_ + after_ : 9 * N, 0.0);
   // The pendulum's μs and μc as its model builds them (approximate_model.hpp), for
   // triangle_tables().
   const ModelConfig& m = c0.controller.model;
@@ -234,6 +265,34 @@ void LaneBook<N>::torques(const double* q, const double* dq, const double* r, do
 }
 
 template <int N>
+void LaneBook<N>::law_step(long k, double t, const NominalSample<N>& nominal, const double* q, const double* dq,
+                           const double* f_prev, double* Q) {
+  const auto at = [this](const double* a, std::size_t l) {
+    Vec<N> v;
+    for (std::size_t j = 0; j < static_cast<std::size_t>(N); ++j) v[static_cast<int>(j)] = a[j * width_ + l];
+    return v;
+  };
+  const bool row = k % config().output_every == 0;
+  std::array<bool, 64> domain{}, finite{};
+  domain.fill(true);
+  finite.fill(true);
+  for (std::size_t l = 0; l < width_; ++l) {
+    Vec<N> Ql = Vec<N>::Zero();
+    if (l < used_ && running_[l]) {
+      Lane& lane = lanes_[l];
+      double* before = row && lane.sink ? lane.columns.data() : nullptr;
+      double* after = before ? before + before_ : nullptr;
+      const LawStatus s = lane.law->step(k, nominal, at(q, l), at(dq, l), at(f_prev, l), Ql, before, after);
+      domain[l] = s != LawStatus::domain_error;
+      finite[l] = s != LawStatus::not_finite;
+    }
+    for (std::size_t j = 0; j < static_cast<std::size_t>(N); ++j) Q[j * width_ + l] = Ql[static_cast<int>(j)];
+  }
+  fail(domain.data(), Failure::domain, k, t);
+  fail(finite.data(), Failure::control, k, t);
+}
+
+template <int N>
 void LaneBook<N>::fail(const bool* ok, Failure f, long k, double t) {
   RunStatus status = RunStatus::diverged;
   std::string what;
@@ -283,17 +342,27 @@ void LaneBook<N>::record(long k, double t, const NominalSample<N>& nominal, cons
     }
     lane.metrics.add(t, nominal.q - ql, Ql);
     if (!row || lane.sink == nullptr) continue;
-    // SimulationOf's columns: q, dq, q_nom, ddq_des, ddq_def, ddq_real, Q, alpha, buffer.
+    // SimulationOf's columns: q, dq, q_nom, the law's before groups (fpt: ddq_des, ddq_def),
+    // ddq_real, Q, the law's after groups (fpt: alpha, buffer).
     double* v = values_.data();
-    for (const double* group : {q, dq, static_cast<const double*>(nullptr), desired, deformed, f, Q, alpha, buffer})
-      for (int j = 0; j < N; ++j)
-        *v++ = group ? group[static_cast<std::size_t>(j) * width_ + l] : nominal.q[j];
+    const auto put = [&](const double* group) {
+      for (int j = 0; j < N; ++j) *v++ = group ? group[static_cast<std::size_t>(j) * width_ + l] : nominal.q[j];
+    };
+    put(q);
+    put(dq);
+    put(nullptr);
+    if (lane_law_) v = std::copy_n(lane.columns.data(), before_, v);
+    else put(desired), put(deformed);
+    put(f);
+    put(Q);
+    if (lane_law_) v = std::copy_n(lane.columns.data() + before_, after_, v);
+    else put(alpha), put(buffer);
     Row r;
     r.k = k;
     r.t = t;
     r.n = N;
     r.values = values_;
-    r.response_at = static_cast<std::size_t>(5 * N);
+    r.response_at = static_cast<std::size_t>(3 * N) + (lane_law_ ? before_ : static_cast<std::size_t>(2 * N));
     r.Q_at = r.response_at + static_cast<std::size_t>(N);
     lane.sink->row(r);
   }
@@ -429,11 +498,7 @@ std::vector<RunSummary> run(const Target& t, std::span<const ExperimentConfig* c
 }
 
 std::vector<std::string> header(const ExperimentConfig& c) {
-  const int n = dofs_of(plant_index(c.plant.kind));
-  std::vector<std::string> h{"t"};
-  for (const char* g : {"q{}", "dq{}", "q{}_nom", "ddq{}_des", "ddq{}_def", "ddq{}_real", "Q{}", "alpha{}", "buffer{}"})
-    for (std::string& s : joint_columns(g, n)) h.push_back(std::move(s));
-  return h;
+  return Simulation(c).header();  // the scalar engine's, whatever the law
 }
 
 }  // namespace sgfpt::batch

@@ -27,8 +27,9 @@ namespace sgfpt::batch {
 std::string unsupported(const ExperimentConfig& c);
 
 /// Whether a and b may share a batch: equal but for the name, the description, the plant's
-/// parameters, the initial state and, for a plant other than the pendulum, the analytic model's
-/// parameters (which default to the plant's), all of which are per lane.
+/// parameters, the initial state and what is made lane by lane: under a law other than fpt its
+/// parameters and the model, under fpt the model's parameters of a plant other than the
+/// pendulum (an analytic model's default to the plant's).
 bool same_batch(const ExperimentConfig& a, const ExperimentConfig& b);
 
 /// The index of a plant kind among the batch engine's plants (batch_plants.hpp), or -1.
@@ -89,6 +90,14 @@ class LaneBook {
   bool any_running() const;
   /// The models' torques for the deformed accelerations r at (q, dq), of the running lanes (0 elsewhere).
   void torques(const double* q, const double* dq, const double* r, double* Q) const;
+  /// Whether the law is one the batch loop runs lane by lane through its Law<N> interface
+  /// (every law but fpt, which it runs on batches).
+  bool lane_law() const { return lane_law_; }
+  /// Cycle k of the lane-by-lane law on the running lanes (SimulationOf's law step): Q_k from
+  /// the measured state (q, dq) and the previous response f_prev; its columns kept for a row of
+  /// this cycle; a lane whose law reports a domain error or a signal not finite fails here.
+  void law_step(long k, double t, const NominalSample<N>& nominal, const double* q, const double* dq,
+                const double* f_prev, double* Q);
   /// The running lanes where ok[l] is false end at cycle k (t = t_k) with the failure's status.
   void fail(const bool* ok, Failure f, long k, double t);
   /// Counts one control cycle's integration to every running lane.
@@ -124,6 +133,8 @@ class LaneBook {
   std::vector<double> values_;  // one row's columns
   std::string singular_;        // the plant's singular condition
   std::vector<double> tables_[4];  // the triangle partitions' nodes and consequents: c, y of μs, of μc
+  bool lane_law_ = false;
+  std::size_t before_ = 0, after_ = 0;  // the law's columns before ddq*_real and after Q*
 };
 
 // Compiled in batch.cpp only: a target's file, compiled with its instruction set, must not

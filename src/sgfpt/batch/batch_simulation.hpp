@@ -225,6 +225,20 @@ class BatchSimulationOf {
     }
     const V q = x_.template head<N>(), dq = x_.template tail<N>();
 
+    Joints qa, dqa, Qa;
+    store(q, qa);
+    store(dq, dqa);
+    V Q;
+    if (book_.lane_law()) {  // any other law: lane by lane, through its interface
+      Joints fa;
+      store(f_prev_, fa);
+      book_.law_step(k, t, nominal, qa.data(), dqa.data(), fa.data(), Qa.data());
+      for (int j = 0; j < N; ++j) Q[j] = B::load_unaligned(Qa.data() + j * W);
+      check(finite(Q), Failure::control, k, t);
+      integrate_and_observe(k, t, nominal, qN, dqN, q, dq, Q, qa, dqa, Qa, nullptr);
+      return;
+    }
+
     // The law fpt (FptLaw::compute, docs/model.md §3–7).
     const V desired = kinematics_.desired_acceleration(qN, dqN, ddqN, q, dq);
     const V alpha = tuner_.alpha();
@@ -236,11 +250,8 @@ class BatchSimulationOf {
     }
     tuner_.update(k, deformed, r_prev_);
     const V buffer = tuner_.buffer();
-    Joints qa, dqa, ra, Qa;
-    store(q, qa);
-    store(dq, dqa);
+    Joints ra;
     store(deformed, ra);
-    V Q;
     if (vector_model_) {
       Q = torque(q, dq, deformed);
       store(Q, Qa);
@@ -253,6 +264,20 @@ class BatchSimulationOf {
     check(finite(desired) && finite(deformed), Failure::control, k, t);
     check(finite(Q), Failure::control, k, t);
 
+    const FptColumns columns{&desired, &deformed, &alpha, &buffer, &ra};
+    integrate_and_observe(k, t, nominal, qN, dqN, q, dq, Q, qa, dqa, Qa, &columns);
+  }
+
+  struct FptColumns {  // fpt's signals of this cycle, for its rows
+    const V *desired, *deformed, *alpha, *buffer;
+    const Joints* deformed_lanes;
+  };
+
+  // The rest of cycle k (SimulationOf::step after the law): the hold, the response, the checks,
+  // the metrics and rows, the commit.
+  void integrate_and_observe(long k, double t, const NominalSample<N>& nominal, const V& qN, const V& dqN,
+                             const V& q, const V& dq, const V& Q, const Joints& qa, const Joints& dqa,
+                             const Joints& Qa, const FptColumns* fpt) {
     park(qN, dqN);  // before the lanes that failed here are integrated
 
     // Zero-order hold over [t_k, t_{k+1}].
@@ -290,13 +315,16 @@ class BatchSimulationOf {
 
     Joints da, fa, aa, ba;
     if (k % c_.output_every == 0) {
-      store(desired, da);
       store(f, fa);
-      store(alpha, aa);
-      store(buffer, ba);
+      if (fpt) {
+        store(*fpt->desired, da);
+        store(*fpt->alpha, aa);
+        store(*fpt->buffer, ba);
+      }
     }
-    book_.record(k, t, nominal, qa.data(), dqa.data(), Qa.data(), da.data(), ra.data(), fa.data(), aa.data(),
-                 ba.data());
+    book_.record(k, t, nominal, qa.data(), dqa.data(), Qa.data(), da.data(), fpt ? fpt->deformed_lanes->data() : da.data(),
+                 fa.data(), aa.data(), ba.data());
+
 
     const M keep = mask_of(book_.running());
     for (int i = 0; i < 2 * N; ++i) x_[i] = xsimd::select(keep, x[i], x_[i]);

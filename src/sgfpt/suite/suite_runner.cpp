@@ -281,9 +281,17 @@ std::string batch_key(const ExperimentConfig& c) {
   json j = to_json(c);
   for (const char* key : {"name", "description", "initial_state"}) j.erase(key);
   j["plant"] = json{{"kind", c.plant.kind}};  // the parameters are per lane (the rest is refused)
-  // So are an analytic model's parameters but the pendulum's (batch::same_batch): they default
-  // to the plant's.
-  if (c.plant.kind != "pendulum") j["controller"]["model"] = json{{"kind", j["controller"]["model"]["kind"]}};
+  // So is what the batch loop makes lane by lane (batch::same_batch): under a law other than fpt
+  // its parameters and the model, under fpt the model's parameters but the pendulum's.
+  json& controller = j["controller"];
+  if (c.controller.law != "fpt") {
+    json kept = json::object();
+    for (const char* key : {"law", "period", "response", "sensor", "actuator"})
+      if (controller.contains(key)) kept[key] = controller[key];
+    controller = kept;
+  } else if (c.plant.kind != "pendulum") {
+    controller["model"] = json{{"kind", controller["model"]["kind"]}};
+  }
   return j.dump();
 }
 
