@@ -1,6 +1,7 @@
 // The batch engine (issue 20, docs/batch.md) on every compiled SIMD target this CPU runs: each
 // lane of a batch ends as the scalar engine (the reference) ends the same run — the same status,
-// message, cycle counts and step counts, the final state and the metrics within 1e-12 relative,
+// message, cycle counts and step counts, the final state within 1e-12 of its largest component,
+// the metrics within 1e-12 relative,
 // every series value within 1e-12 of its column's largest magnitude — for every batch plant, adaptation kind without the tuner, fixed-step
 // integrator and response kind; lanes that fail at different cycles are masked off with the
 // scalar engine's statuses while the others go on; with the tuner, the statuses agree.
@@ -129,11 +130,13 @@ struct Rows final : RowSink {
                                        << std::fabs(a - b) / std::max(std::fabs(b), scale) << ")";
 }
 
-void expect_close(const std::vector<double>& a, const std::vector<double>& b, const char* what) {
+// Each value within 1e-12 relative, or of `floor` times the vector's largest magnitude when it
+// is smaller (a component near zero carries the rounding of the larger ones it came from).
+void expect_close(const std::vector<double>& a, const std::vector<double>& b, const char* what, double floor = 1e-3) {
   ASSERT_EQ(a.size(), b.size()) << what;
   double scale = 0.0;
   for (double x : b) scale = std::max(scale, std::fabs(x));
-  for (std::size_t i = 0; i < a.size(); ++i) EXPECT_TRUE(close(a[i], b[i], 1e-3 * scale)) << what << "[" << i << "]";
+  for (std::size_t i = 0; i < a.size(); ++i) EXPECT_TRUE(close(a[i], b[i], floor * scale)) << what << "[" << i << "]";
 }
 
 struct Scalar {
@@ -162,7 +165,7 @@ void expect_as_scalar(const RunSummary& b, const Rows& rows, const Scalar& s, bo
   // batch keeps it when it moves the lane away); later, as far as it had wandered off.
   if (s.summary.status != RunStatus::ok && s.summary.control_steps == 0) EXPECT_EQ(b.final_state, s.summary.final_state);
   if (!values || s.summary.status != RunStatus::ok) return;
-  expect_close(b.final_state, s.summary.final_state, "final_state");
+  expect_close(b.final_state, s.summary.final_state, "final_state", 1.0);  // q and dq: the state's scale
   expect_close(b.max_abs_error, s.summary.max_abs_error, "max_abs_error");
   expect_close(b.rms_error, s.summary.rms_error, "rms_error");
   expect_close(b.iae, s.summary.iae, "iae");

@@ -21,7 +21,8 @@ class ForgettingBufferTuner {
   using V = Vec<N, T>;  ///< per-joint vectors over T
   /// initial_alpha and c.alpha_max have N entries (the descriptor reader guarantees it).
   ForgettingBufferTuner(const TunerConfig& c, const std::vector<double>& initial_alpha)
-      : c_(c), on_(c.kind == TunerKind::forgetting_buffer) {
+      : beta_(c.beta), decrease_(c.decrease), increase_(c.increase), alpha_min_(c.alpha_min),
+        on_(c.kind == TunerKind::forgetting_buffer) {
     for (int j = 0; j < N; ++j) {
       alpha_[j] = initial_alpha[static_cast<std::size_t>(j)];
       alpha_max_[j] = c.alpha_max[static_cast<std::size_t>(j)];
@@ -34,18 +35,18 @@ class ForgettingBufferTuner {
     const V d = r - r_prev;
     if (k >= 2) {
       for (int j = 0; j < N; ++j) {
-        buffer_[j] = c_.beta * buffer_[j] + d[j] * d_prev_[j];
+        buffer_[j] = beta_ * buffer_[j] + d[j] * d_prev_[j];
         if constexpr (std::is_same_v<T, double>) {
           // A branch for doubles: the selects below make α a compare-and-move chain that the
           // next cycle waits on; the branch is speculated past (the same arithmetic, 20 % faster
           // per controller step with the tuner).
-          alpha_[j] = buffer_[j] < 0.0 ? std::max(c_.alpha_min, c_.decrease * alpha_[j])
-                                       : std::min(alpha_max_[j], c_.increase * alpha_[j]);
+          alpha_[j] = buffer_[j] < 0.0 ? std::max(alpha_min_, decrease_ * alpha_[j])
+                                       : std::min(alpha_max_[j], increase_ * alpha_[j]);
           continue;
         }
         const auto fluctuating = buffer_[j] < 0.0;
-        const T scaled = scalar::select(fluctuating, T(c_.decrease), T(c_.increase)) * alpha_[j];
-        alpha_[j] = scalar::select(fluctuating, scalar::max(T(c_.alpha_min), scaled),
+        const T scaled = scalar::select(fluctuating, T(decrease_), T(increase_)) * alpha_[j];
+        alpha_[j] = scalar::select(fluctuating, scalar::max(T(alpha_min_), scaled),
                                    scalar::min(alpha_max_[j], scaled));
       }
     }
@@ -58,7 +59,9 @@ class ForgettingBufferTuner {
   const V& buffer() const { return buffer_; }
 
  private:
-  TunerConfig c_;
+  // The configuration's numbers, not the configuration (its vector): the batch engine's SIMD
+  // files build a tuner and must emit no code of std::vector's (batch.no_shared_code).
+  double beta_, decrease_, increase_, alpha_min_;
   V alpha_, alpha_max_;
   V buffer_ = V::Zero(), d_prev_ = V::Zero();
   bool on_;

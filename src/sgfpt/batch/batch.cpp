@@ -13,6 +13,7 @@
 #include <sgfpt/batch/batch_plants.hpp>
 #include <sgfpt/controller.hpp>
 #include <sgfpt/fuzzy/fuzzy_approximator.hpp>
+#include <sgfpt/integrator_params.hpp>
 #include <sgfpt/integrators/euler.hpp>
 #include <sgfpt/integrators/rk4.hpp>
 #include <sgfpt/integrators/semi_implicit_euler.hpp>
@@ -150,6 +151,8 @@ LaneBook<N>::LaneBook(std::span<const ExperimentConfig* const> configs, std::siz
     }
   });
   lane_law_ = c0.controller.law != "fpt";
+  method_ = c0.integrator.kind == SemiImplicitEuler::name ? 1 : c0.integrator.kind == Rk4::name ? 2 : 0;
+  step_ = c0.integrator.as<FixedStepParams>().step;
   if (!make) throw std::invalid_argument("plant '" + c0.plant.kind + "' has no batch loop of " + std::to_string(N) + " joints");
   singular_ = std::string(singular);
   if (c0.controller.adaptation.kind == AdaptationKind::sgfpt) x_star_ = fixed_point_of(c0.controller.adaptation);

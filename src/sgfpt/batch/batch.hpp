@@ -71,6 +71,9 @@ class LaneBook {
   std::size_t used() const { return used_; }  ///< lanes holding a run
   const ExperimentConfig& config() const;  ///< lane 0's (the shared settings)
   long cycles() const { return cycles_; }  ///< the runs' N
+  /// The fixed-step method: 0 euler, 1 semi_implicit_euler, 2 rk4; and its step.
+  int method() const { return method_; }
+  double step() const { return step_; }  ///< the fixed-step method's step h
   /// x* of the SGFPT sigmoid (adaptation sgfpt), computed once for the batch; else 0.
   double x_star() const { return x_star_; }
   /// The plants' parameters as doubles, [field][lane] (unused lanes repeat lane 0), `fields` per plant.
@@ -126,6 +129,8 @@ class LaneBook {
   std::size_t width_, used_;
   long cycles_, k_ = 0;
   double x_star_ = 0.0;
+  int method_ = 0;
+  double step_ = 0.0;
   NominalTrajectory<N> nominal_;
   std::vector<Lane> lanes_;
   std::array<bool, 64> running_{};  // a target has at most 64 lanes

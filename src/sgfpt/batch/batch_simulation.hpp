@@ -29,7 +29,6 @@
 #include <sgfpt/adaptation/sgfpt.hpp>
 #include <sgfpt/batch/batch.hpp>
 #include <sgfpt/config.hpp>
-#include <sgfpt/integrator_params.hpp>
 #include <sgfpt/integrators/euler.hpp>
 #include <sgfpt/integrators/fixed_step.hpp>
 #include <sgfpt/integrators/rk4.hpp>
@@ -78,7 +77,7 @@ class BatchSimulationOf {
     const AdaptationConfig& a = c_.controller.adaptation;
     if (a.kind == AdaptationKind::sgfpt) sgfpt_.emplace(a, book.x_star());
     if (a.kind == AdaptationKind::rfpt) rfpt_.emplace(a);
-    h_ = c_.integrator.as<FixedStepParams>().step;
+    h_ = book.step();
     substeps_ = substeps_per_period(T_, h_);
     // The model on batches where it has a form here (see torque()), else lane by lane.
     const ModelKind kind = c_.controller.model.kind;
@@ -88,9 +87,7 @@ class BatchSimulationOf {
       if (kind == ModelKind::soft || kind == ModelKind::fully_soft) vector_model_ = book.triangle_tables(mus_, muc_);
       else vector_model_ = true;
     }
-    if (c_.integrator.kind == SemiImplicitEuler::name) method_ = Method::semi_implicit_euler;
-    else if (c_.integrator.kind == Rk4::name) method_ = Method::rk4;
-    else method_ = Method::euler;  // unsupported() let nothing else through
+    method_ = static_cast<Method>(book.method());  // the book's: no string compared here
   }
 
   /// Every lane to its end, or until *stop at a cycle boundary.
