@@ -62,7 +62,8 @@ endfunction()
 # The tests' own code at -O0 in Release: the libraries under test keep -O3, the test files
 # (GoogleTest and nlohmann-json initialiser lists), which mostly check and spawn, compile 1.6x
 # faster than at -O1 (test_descriptor.cpp: 17 -> 10.5 s of CPU) and ctest takes 36 s instead of
-# 33. The arithmetic is the same at every level (no -ffast-math, no FMA contraction in C++20).
+# 33. The arithmetic is the same at every level (no -ffast-math; no FMA to contract into: the
+# flags target baseline x86-64).
 # SGFPT_TEST_CXX_FLAGS comes last and wins. The asan preset's "-O0 -fno-sanitize=undefined":
 # the libraries and the executable keep -Og with ASan + UBSan, the test files get ASan only at
 # -O0 (test_descriptor.cpp: 58 s of CPU at -O1 with both, 20 s at -O0 with both, 13 s at -O0

@@ -79,7 +79,9 @@ TEST(SuiteBatch, EveryRunHasTheScalarEnginesFiles) {
   for (const std::string& f : suite_test::files_below(t / "s")) {
     SCOPED_TRACE(f);
     const fs::path name = fs::path(f).filename();
-    if (name == "experiment.json") EXPECT_EQ(suite_test::read_text(t / "s" / f), suite_test::read_text(t / "b" / f));
+    if (name == "experiment.json") {
+      EXPECT_EQ(suite_test::read_text(t / "s" / f), suite_test::read_text(t / "b" / f));
+    }
     if (name == "series.csv") {
       const std::string x = suite_test::read_text(t / "s" / f), y = suite_test::read_text(t / "b" / f);
       EXPECT_EQ(x.substr(0, x.find('\n')), y.substr(0, y.find('\n')));  // the columns

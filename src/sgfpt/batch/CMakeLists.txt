@@ -37,7 +37,10 @@ function(sgfpt_batch_target file prefix consumer)
     # -O2 whatever the build type (the asan preset's -Og included): the file must inline the
     # small functions of no architecture it calls (Eigen's, a configuration's copy) rather than
     # emit copies of them compiled with its instruction set (batch.no_shared_code).
-    target_compile_options(${prefix}_${name} PRIVATE ${flags} -O2)
+    # -ffp-contract=off: GCC fuses a * b + c into an FMA where the target has one (C++'s default
+    # is fast), which the scalar engine, compiled for baseline x86-64, never does; unfused, a
+    # lane does the scalar arithmetic (xsimd's own functions aside).
+    target_compile_options(${prefix}_${name} PRIVATE ${flags} -O2 -ffp-contract=off)
     target_compile_definitions(${prefix}_${name} PRIVATE "SGFPT_BATCH_ARCH=${arch}"
                                SGFPT_BATCH_ISA=${isa} SGFPT_BATCH_TARGET=${object})
     target_link_libraries(${prefix}_${name} PRIVATE sgfpt_core sgfpt_xsimd sgfpt_warnings ${ARGN})

@@ -66,15 +66,7 @@ int plant_index(std::string_view kind) {
   return found;
 }
 
-namespace {
 
-int dofs_of(int plant) {
-  int n = 0;
-  with_plant(plant, [&]<class P>() { n = P::dofs; });
-  return n;
-}
-
-}  // namespace
 
 std::string unsupported(const ExperimentConfig& c) {
   if (plant_index(c.plant.kind) < 0) return "plant '" + c.plant.kind + "' is not compiled into the batch engine";
@@ -119,7 +111,8 @@ struct LaneBook<N>::Lane {
   TrackingMetrics<N> metrics;
   RowSink* sink = nullptr;
   std::unique_ptr<Law<N>> law = {};  // a law run lane by lane (lane_law())
-  std::vector<double> columns = {};  // its columns of this cycle: before, then after
+  std::vector<double> columns = {};  // its columns of this cycle: before, then after (and one spare)
+  std::size_t before = 0, after = 0;  // its column counts (a law's own may depend on its parameters)
   std::vector<double> final_state = {};  // kept by park()
   long end = 0;  // the cycle it ended in (running: the current one)
   long steps = 0, evaluations = 0;
@@ -162,16 +155,20 @@ LaneBook<N>::LaneBook(std::span<const ExperimentConfig* const> configs, std::siz
     if (c.plant.kind != c0.plant.kind) throw std::invalid_argument("the runs of a batch share their plant kind");
     lanes_.push_back(Lane{make(c), TrackingMetrics<N>(c.metrics_from, c.controller.period),
                           l < sinks.size() ? sinks[l] : nullptr});
+    std::size_t row_width = 9 * N;  // fpt's row
     if (lane_law_) {
-      lanes_.back().law = make_lane_law(c);
-      const LawColumns columns = lanes_.back().law->columns();
-      before_ = columns.before.size();
-      after_ = columns.after.size();
-      lanes_.back().columns.assign(before_ + after_, 0.0);
+      Lane& lane = lanes_.back();
+      lane.law = make_lane_law(c);
+      const LawColumns columns = lane.law->columns();
+      lane.before = columns.before.size();
+      lane.after = columns.after.size();
+      // One spare: a law without columns still gets pointers on a row's cycle, as in SimulationOf.
+      lane.columns.assign(lane.before + lane.after + 1, 0.0);
+      row_width = 5 * N + lane.before + lane.after;
     }
+    values_.resize(std::max(values_.size(), row_width));
     running_[l] = cycles_ > 0;
   }
-  values_.assign(lane_law_ ? 5 * N + before_ + after_ : 9 * N, 0.0);
   // The pendulum's μs and μc as its model builds them (approximate_model.hpp), for
   // triangle_tables().
   const ModelConfig& m = c0.controller.model;
@@ -284,7 +281,7 @@ void LaneBook<N>::law_step(long k, double t, const NominalSample<N>& nominal, co
     if (l < used_ && running_[l]) {
       Lane& lane = lanes_[l];
       double* before = row && lane.sink ? lane.columns.data() : nullptr;
-      double* after = before ? before + before_ : nullptr;
+      double* after = before ? before + lane.before : nullptr;
       const LawStatus s = lane.law->step(k, nominal, at(q, l), at(dq, l), at(f_prev, l), Ql, before, after);
       domain[l] = s != LawStatus::domain_error;
       finite[l] = s != LawStatus::not_finite;
@@ -347,25 +344,26 @@ void LaneBook<N>::record(long k, double t, const NominalSample<N>& nominal, cons
     if (!row || lane.sink == nullptr) continue;
     // SimulationOf's columns: q, dq, q_nom, the law's before groups (fpt: ddq_des, ddq_def),
     // ddq_real, Q, the law's after groups (fpt: alpha, buffer).
-    double* v = values_.data();
+    double* const first = values_.data();
+    double* v = first;
     const auto put = [&](const double* group) {
       for (int j = 0; j < N; ++j) *v++ = group ? group[static_cast<std::size_t>(j) * width_ + l] : nominal.q[j];
     };
     put(q);
     put(dq);
     put(nullptr);
-    if (lane_law_) v = std::copy_n(lane.columns.data(), before_, v);
+    if (lane_law_) v = std::copy_n(lane.columns.data(), lane.before, v);
     else put(desired), put(deformed);
     put(f);
     put(Q);
-    if (lane_law_) v = std::copy_n(lane.columns.data() + before_, after_, v);
+    if (lane_law_) v = std::copy_n(lane.columns.data() + lane.before, lane.after, v);
     else put(alpha), put(buffer);
     Row r;
     r.k = k;
     r.t = t;
     r.n = N;
-    r.values = values_;
-    r.response_at = static_cast<std::size_t>(3 * N) + (lane_law_ ? before_ : static_cast<std::size_t>(2 * N));
+    r.values = std::span<const double>(first, static_cast<std::size_t>(v - first));  // this lane's width
+    r.response_at = static_cast<std::size_t>(3 * N) + (lane_law_ ? lane.before : static_cast<std::size_t>(2 * N));
     r.Q_at = r.response_at + static_cast<std::size_t>(N);
     lane.sink->row(r);
   }

@@ -139,7 +139,6 @@ class LaneBook {
   std::string singular_;        // the plant's singular condition
   std::vector<double> tables_[4];  // the triangle partitions' nodes and consequents: c, y of μs, of μc
   bool lane_law_ = false;
-  std::size_t before_ = 0, after_ = 0;  // the law's columns before ddq*_real and after Q*
 };
 
 // Compiled in batch.cpp only: a target's file, compiled with its instruction set, must not

@@ -294,7 +294,7 @@ class BatchSimulationOf {
     check(finite(x) && slow, Failure::state, k, t);
 
     // The response observed for r_k (docs/model.md §7).
-    V f;
+    V f = V::Constant(B(0.0));
     M singular(false);
     switch (c_.controller.response) {
       case Response::end_of_cycle:

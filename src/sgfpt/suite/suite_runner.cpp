@@ -314,7 +314,7 @@ BatchPlan plan_batches(const Suite& suite, std::size_t lanes, const std::functio
     const std::string key = batch_key(c);
     auto it = open.find(key);
     if (it != open.end() && !batch::same_batch(it->second.second, c)) {
-      open.erase(it);  // cannot happen while batch_key holds all the shared settings; a new batch
+      open.erase(it);  // a setting the key does not show (a hand-built configuration's): a new batch
       it = open.end();
     }
     std::size_t b = 0;
