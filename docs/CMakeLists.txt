@@ -25,7 +25,7 @@ endif()
 # GitHub heading anchors (descriptor.md#plants, cli.md#limits-on-inputs-and-work) nor model.md's
 # link to ../README.md, and the pages stay GitHub Markdown (descriptor.md is `sgfpt schema`'s
 # output); suites.md and accuracy.md link into descriptor.md.
-set(SGFPT_DOC_PAGES extending.md install.md)
+set(SGFPT_DOC_PAGES extending.md install.md batch.md)
 
 set(inputs ${PROJECT_SOURCE_DIR}/docs/api.md)
 foreach(page IN LISTS SGFPT_DOC_PAGES)

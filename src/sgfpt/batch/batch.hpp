@@ -51,7 +51,9 @@ struct TriangleTable {
   const double* c = nullptr;  ///< the nodes
   const double* y = nullptr;  ///< the consequents
   std::size_t n = 0;  ///< nodes
-  double lo = 0.0, hi = 0.0, h = 0.0;  ///< the range and the spacing
+  double lo = 0.0;  ///< the range's lower end (the first node)
+  double hi = 0.0;  ///< the range's upper end (the last node)
+  double h = 0.0;  ///< the node spacing
 };
 
 /// The per-run part of a batch of N joints, in doubles, lane by lane: the runs' configurations,
@@ -163,7 +165,8 @@ struct Target {
 std::span<const Target* const> compiled_targets();
 /// Whether this CPU runs target t (asked of code compiled without t's instruction set).
 bool cpu_runs(const Target& t);
-/// The widest compiled target this CPU runs; SGFPT_BATCH_TARGET=<name> picks another.
+/// The widest compiled target this CPU runs; the environment's SGFPT_BATCH_TARGET (a target's
+/// name) picks another.
 const Target& best_target();
 
 /// Runs 1 … t.lanes configurations that may share a batch (same_batch; else

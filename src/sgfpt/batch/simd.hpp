@@ -91,15 +91,14 @@ struct NumTraits<xsimd::batch<double, A>> : GenericNumTraits<double> {
   /// Real, signed, trivially copyable; one operation per lane.
   enum { IsComplex = 0, IsInteger = 0, IsSigned = 1, RequireInitialization = 0, ReadCost = 1, AddCost = 1, MulCost = 1 };
 };
-/// A double and a batch combine into a batch (T_ * e, v / T of the templated mathematics).
-/// @{
+/// A batch and a double combine into a batch (v / T of the templated mathematics).
 template <class A, class Op>
 struct ScalarBinaryOpTraits<xsimd::batch<double, A>, double, Op> {
   using ReturnType = xsimd::batch<double, A>;  ///< the batch
 };
+/// A double and a batch combine into a batch (T_ * e of the templated mathematics).
 template <class A, class Op>
 struct ScalarBinaryOpTraits<double, xsimd::batch<double, A>, Op> {
   using ReturnType = xsimd::batch<double, A>;  ///< the batch
 };
-/// @}
 }  // namespace Eigen
