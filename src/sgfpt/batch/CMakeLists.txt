@@ -15,7 +15,7 @@ set(SGFPT_BATCH_TARGETS
     "sse2|xsimd::sse2|kSse2|"
     "avx2|xsimd::fma3<xsimd::avx2>|kAvx2|-mavx2,-mfma"
     # GCC 12 warns inside its own avx512fintrin.h about xsimd's use of _mm512_undefined_pd.
-    "avx512|xsimd::avx512f|kAvx512|-mavx512f,-mfma,-Wno-maybe-uninitialized"
+    "avx512|xsimd::avx512f|kAvx512|-mavx512f,-mfma,-Wno-maybe-uninitialized,-Wno-uninitialized"
     CACHE INTERNAL "")
 
 # sgfpt_batch_target(<file> <prefix> <target to add the objects to> [libraries]): <file> compiled

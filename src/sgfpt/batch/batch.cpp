@@ -169,6 +169,7 @@ LaneBook<N>::LaneBook(std::span<const ExperimentConfig* const> configs, std::siz
     values_.resize(std::max(values_.size(), row_width));
     running_[l] = cycles_ > 0;
   }
+  to_park_ = used_ < width_;  // the unused lanes, which repeat lane 0 until moved away
   // The pendulum's μs and μc as its model builds them (approximate_model.hpp), for
   // triangle_tables().
   const ModelConfig& m = c0.controller.model;
@@ -310,6 +311,7 @@ void LaneBook<N>::fail(const bool* ok, Failure f, long k, double t) {
   for (std::size_t l = 0; l < used_; ++l) {
     if (ok[l] || !running_[l]) continue;
     running_[l] = false;
+    to_park_ = true;
     Lane& lane = lanes_[l];
     lane.end = k;
     lane.status = status;
@@ -383,6 +385,7 @@ void LaneBook<N>::next_cycle(long k_next) {
 template <int N>
 std::array<bool, 64> LaneBook<N>::park(const double* x) {
   std::array<bool, 64> now{};
+  to_park_ = false;
   for (std::size_t l = 0; l < width_; ++l) {
     if (running_[l] || parked_[l]) continue;
     parked_[l] = now[l] = true;

@@ -72,7 +72,6 @@ class LaneBook {
   std::size_t width() const { return width_; }  ///< lanes of the target
   std::size_t used() const { return used_; }  ///< lanes holding a run
   const ExperimentConfig& config() const;  ///< lane 0's (the shared settings)
-  long cycles() const { return cycles_; }  ///< the runs' N
   /// The fixed-step method: 0 euler, 1 semi_implicit_euler, 2 rk4; and its step.
   int method() const { return method_; }
   double step() const { return step_; }  ///< the fixed-step method's step h
@@ -120,6 +119,9 @@ class LaneBook {
   /// them to a harmless state, so that their later arithmetic (xsimd reduces every lane's sine
   /// by its slow path when one lane's argument is huge or not finite) touches no running lane.
   std::array<bool, 64> park(const double* x);
+  /// Whether a lane has ended (or was never used) since the last park(): only then is there
+  /// anything to park.
+  bool lanes_to_park() const { return to_park_; }
 
   /// Lane l's summary (wall time 0) with the final states x of the lanes still running at the
   /// end, [coordinate][lane] (a parked lane's is the one park() kept).
@@ -137,6 +139,7 @@ class LaneBook {
   std::vector<Lane> lanes_;
   std::array<bool, 64> running_{};  // a target has at most 64 lanes
   std::array<bool, 64> parked_{};
+  bool to_park_ = false;
   std::vector<double> values_;  // one row's columns
   std::string singular_;        // the plant's singular condition
   std::vector<double> tables_[4];  // the triangle partitions' nodes and consequents: c, y of μs, of μc

@@ -152,6 +152,7 @@ class BatchSimulationOf {
   // sine's argument of every lane by a scalar loop over the lanes when one lane's is above 8e5
   // or not finite: a diverged lane left where it was would slow every later cycle down.
   void park(const V& q, const V& dq) {
+    if (!book_.lanes_to_park()) return;  // the usual cycle: nothing ended
     alignas(64) double states[2 * N * W];
     state(states);
     const auto parked = book_.park(states);

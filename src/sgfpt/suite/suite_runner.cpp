@@ -465,11 +465,40 @@ std::string interrupted_message(const Suite& suite, const SuiteOutput& out, long
 
 namespace {
 
-// --engine batch: the plan's work items on `jobs` threads (the runs found complete are skipped
-// before the plan is made, so the batches hold pending runs only; a run's result does not
-// depend on the others of its batch).
+// How the work of a suite ends: complete runs, and whether a signal or an error stopped it.
+struct SuiteRunState {
+  std::atomic<bool> stop{false};
+  std::atomic<long> complete{0};
+  bool interrupted = false;
+  std::exception_ptr error;
+};
+
+// work(0) … work(count − 1) on `jobs` OpenMP threads, handed out one at a time; after an error
+// or a signal no further item starts (the first error is kept, Interrupted marks the state).
+template <class Work>
+void run_items(long count, int jobs, SuiteRunState& state, const Work& work) {
+#pragma omp parallel for schedule(dynamic, 1) num_threads(jobs)
+  for (long i = 0; i < count; ++i) {
+    if (state.stop.load() || interrupt_flag()->load()) continue;
+    try {
+      work(i);
+    } catch (const Interrupted&) {
+#pragma omp critical(sgfpt_suite_error)
+      state.interrupted = true;
+      state.stop = true;
+    } catch (...) {
+#pragma omp critical(sgfpt_suite_error)
+      if (!state.error) state.error = std::current_exception();
+      state.stop = true;
+    }
+  }
+}
+
+// --engine batch: the plan's work items (the runs found complete are skipped before the plan is
+// made, so the batches hold pending runs only; a run's result does not depend on the others of
+// its batch).
 void run_batched(const Suite& suite, const SuiteOptions& o, const SuiteOutput& out, int jobs, SuiteProgress& progress,
-                 std::atomic<bool>& stop, std::atomic<long>& complete, bool& interrupted, std::exception_ptr& error) {
+                 SuiteRunState& state) {
   const batch::Target& target = batch::best_target();
   const long n = suite.size();
   std::vector<char> done(static_cast<std::size_t>(n), 0);
@@ -477,14 +506,14 @@ void run_batched(const Suite& suite, const SuiteOptions& o, const SuiteOutput& o
     const json s = read_run_summary(out.work_dir() / suite.run_id(i));
     if (s.is_null()) continue;
     done[static_cast<std::size_t>(i)] = 1;
-    ++complete;
+    ++state.complete;
     progress.skipped(s.value("status", "") == "ok");
   }
   BatchPlan plan;
   try {
     plan = plan_batches(suite, target.lanes, [&](long i) { return !done[static_cast<std::size_t>(i)]; });
   } catch (const Interrupted&) {
-    interrupted = true;
+    state.interrupted = true;
     return;
   }
   long batched = 0;
@@ -494,29 +523,16 @@ void run_batched(const Suite& suite, const SuiteOptions& o, const SuiteOutput& o
                suite.name(), batched, target.name, target.lanes, plan.batches.size(), plan.scalar.size(),
                plan.scalar.empty() ? "" : fmt::format(" (the first: {}: {})", suite.run_id(plan.scalar.front()), plan.why.front()));
   }
-  const long items = static_cast<long>(plan.order.size());
-#pragma omp parallel for schedule(dynamic, 1) num_threads(jobs)
-  for (long w = 0; w < items; ++w) {
-    if (stop.load() || interrupt_flag()->load()) continue;
-    try {
-      const auto [is_batch, at] = plan.order[static_cast<std::size_t>(w)];
-      std::vector<RunResult> results;
-      if (is_batch) results = execute_batch(suite, plan.batches[at], out.work_dir());
-      else results.push_back(execute_run(suite, plan.scalar[at], out.work_dir()));
-      for (const RunResult& r : results) {
-        ++complete;
-        progress.finished(r.id, r.status, r.wall_time_s);
-      }
-    } catch (const Interrupted&) {
-#pragma omp critical(sgfpt_suite_error)
-      interrupted = true;
-      stop = true;
-    } catch (...) {
-#pragma omp critical(sgfpt_suite_error)
-      if (!error) error = std::current_exception();
-      stop = true;
+  run_items(static_cast<long>(plan.order.size()), jobs, state, [&](long w) {
+    const auto [is_batch, at] = plan.order[static_cast<std::size_t>(w)];
+    std::vector<RunResult> results;
+    if (is_batch) results = execute_batch(suite, plan.batches[at], out.work_dir());
+    else results.push_back(execute_run(suite, plan.scalar[at], out.work_dir()));
+    for (const RunResult& r : results) {
+      ++state.complete;
+      progress.finished(r.id, r.status, r.wall_time_s);
     }
-  }
+  });
 }
 
 }  // namespace
@@ -527,35 +543,21 @@ int run_suite(const Suite& suite, const SuiteOptions& o) {
   const long n = suite.size();
   const int jobs = static_cast<int>(std::min<long>(resolve_jobs(o.jobs), n));
   SuiteProgress progress(n, o.quiet);
-  std::atomic<bool> stop{false};
-  std::atomic<long> complete{0};
-  std::exception_ptr error;
-  bool interrupted = false;
+  SuiteRunState state;
   if (o.engine == Engine::batch) {
-    run_batched(suite, o, out, jobs, progress, stop, complete, interrupted, error);
+    run_batched(suite, o, out, jobs, progress, state);
   } else {
-#pragma omp parallel for schedule(dynamic, 1) num_threads(jobs)
-    for (long i = 0; i < n; ++i) {
-      if (stop.load() || interrupt_flag()->load()) continue;
-      try {
-        const RunResult r = execute_run(suite, i, out.work_dir());
-        ++complete;
-        if (r.skipped) progress.skipped(r.status == "ok");
-        else progress.finished(r.id, r.status, r.wall_time_s);
-      } catch (const Interrupted&) {
-#pragma omp critical(sgfpt_suite_error)
-        interrupted = true;
-        stop = true;
-      } catch (...) {
-#pragma omp critical(sgfpt_suite_error)
-        if (!error) error = std::current_exception();
-        stop = true;
-      }
-    }
+    run_items(n, jobs, state, [&](long i) {
+      const RunResult r = execute_run(suite, i, out.work_dir());
+      ++state.complete;
+      if (r.skipped) progress.skipped(r.status == "ok");
+      else progress.finished(r.id, r.status, r.wall_time_s);
+    });
   }
   progress.close();
-  if (error) std::rethrow_exception(error);
-  if (interrupted || interrupt_signal() != 0) throw_if_interrupted(interrupted_message(suite, out, complete.load()));
+  if (state.error) std::rethrow_exception(state.error);
+  if (state.interrupted || interrupt_signal() != 0)
+    throw_if_interrupted(interrupted_message(suite, out, state.complete.load()));
   const long failures = assemble_summary(suite, out.work_dir());
   out.commit();
   if (!o.quiet)
