@@ -1,8 +1,10 @@
 // The batch engine against the scalar engine (issue 20) on one core: every run of
 // experiments/sweeps/robustness_mc.suite.json enlarged to 2000 samples per block, series off
 // (output.format none), in process (no run directories). Runs per second per core: the
-// `runs_per_s` counter; batch over scalar is the ratio of the two benchmarks of a block.
+// `runs_per_s` counter; batch over scalar is the ratio of the two benchmarks of a block. The
+// block "nonideal" is the adaptive one under the non-ideal loop (a noise study).
 #include <cstddef>
+#include <cstdint>
 #include <fstream>
 #include <map>
 #include <string>
@@ -34,6 +36,20 @@ const std::map<std::string, std::vector<ExperimentConfig>>& blocks() {
     const suite::Suite s = suite::Suite::from_json(j, std::string(SGFPT_SOURCE_DIR) + "/experiments/sweeps");
     std::map<std::string, std::vector<ExperimentConfig>> out;
     for (long i = 0; i < s.size(); ++i) out[s.run(i).block].push_back(s.config(i));
+    // A noise study on the adaptive block's plants: each run with its own sensor-noise seed,
+    // a disturbance torque (in every Euler substep) and saturated torques.
+    std::vector<ExperimentConfig>& nonideal = out["nonideal"];
+    for (const ExperimentConfig& c : out.at("adaptive")) {
+      ExperimentConfig n = c;
+      n.plant.disturbance.resize(2);
+      n.plant.disturbance[0].terms = {{0.2, 5.0, 0.0}};
+      n.plant.disturbance[1].offset = 0.05;
+      n.controller.sensor.seed = static_cast<std::uint64_t>(nonideal.size());
+      n.controller.sensor.sigma_q = {1e-4, 1e-4};
+      n.controller.sensor.sigma_dq = {1e-3, 1e-3};
+      n.controller.actuator.saturation = {12.0, 12.0};
+      nonideal.push_back(std::move(n));
+    }
     return out;
   }();
   return runs;
@@ -74,5 +90,7 @@ BENCHMARK_CAPTURE(BM_Scalar, nonadaptive, "nonadaptive")->Unit(benchmark::kSecon
 BENCHMARK_CAPTURE(BM_Batch, nonadaptive, "nonadaptive")->Unit(benchmark::kSecond)->Iterations(1);
 BENCHMARK_CAPTURE(BM_Scalar, adaptive, "adaptive")->Unit(benchmark::kSecond)->Iterations(1);
 BENCHMARK_CAPTURE(BM_Batch, adaptive, "adaptive")->Unit(benchmark::kSecond)->Iterations(1);
+BENCHMARK_CAPTURE(BM_Scalar, nonideal, "nonideal")->Unit(benchmark::kSecond)->Iterations(1);
+BENCHMARK_CAPTURE(BM_Batch, nonideal, "nonideal")->Unit(benchmark::kSecond)->Iterations(1);
 
 }  // namespace

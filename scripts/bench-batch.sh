@@ -29,10 +29,11 @@ ctx = best["context"]
 lines = ["# The batch engine against the scalar engine (issue 20)", "",
          f"`scripts/bench-batch.sh` on {ctx['host_name']}, {ctx['num_cpus']} CPUs at {ctx['mhz_per_cpu']} MHz, "
          f"{ctx['date']}: every run of `experiments/sweeps/robustness_mc.suite.json` with 2000 samples per block and "
-         "`output.format` none, in process on one core (benchmarks/bench_batch.cpp).", "",
+         "`output.format` none, in process on one core (benchmarks/bench_batch.cpp); `nonideal` is the adaptive "
+         "block with a sensor-noise seed per run, a disturbance torque and saturated torques.", "",
          "| block | scalar runs/s | batch runs/s (target) | batch / scalar | SSE2 batch runs/s | SSE2 / scalar |",
          "|---|---|---|---|---|---|"]
-for block in ("nonadaptive", "adaptive"):
+for block in ("nonadaptive", "adaptive", "nonideal"):
     s = rate[("BM_Scalar", block)][0]
     b, label = rate[("BM_Batch", block)]
     e = rate[("BM_Batch_sse2", block)][0]

@@ -2,7 +2,8 @@
 // -j 2 and after a --resume, the runs outside the batch engine's scope counted and run by the
 // scalar engine, and every run's files of the scalar engine's form: the same experiment.json,
 // series columns and rows, statuses, messages and counts, metrics within 1e-12 relative (no tuner;
-// the law slotine_li run lane by lane beside the plants on batches).
+// the law slotine_li run lane by lane beside the plants on batches; a noise study of disturbed,
+// saturated runs).
 #include <cmath>
 #include <string>
 
@@ -30,11 +31,18 @@ std::string base(const std::string& name = "b", const std::string& integrator = 
 
 std::string suite_text() {
   // A run of slotine_li (its law lane by lane), one the batch engine does not take (cvode); a grid of two structures
-  // (A = -2, -8: one batch each) and a Monte Carlo of 9 plants (batches of the lanes' width).
+  // (A = -2, -8: one batch each), the noise study and a Monte Carlo of 9 plants (batches of the lanes' width).
+  // A noise study (a seed per run) on disturbed plants with saturated torques: one batch structure.
+  json noisy = json::parse(base());
+  noisy["plant"] = json::parse(R"({"disturbance": [{"offset": 0.1, "terms": [{"amplitude": 0.3, "omega": 6.0}]},
+                                                    {"steps": [{"t": 0.5, "value": -0.2}]}]})");
+  noisy["controller"]["sensor"] = json::parse(R"({"delay": 1, "noise": {"seed": 0, "q": [1e-4, 1e-4], "ddq": [0.01, 0.01]}})");
+  noisy["controller"]["actuator"] = json::parse(R"({"saturation": [8.0, 8.0], "rate_limit": [3000.0, 3000.0]})");
   json slotine = json::parse(base("slotine"));
   slotine["controller"] = json::parse(R"({"law": "slotine_li", "model": {"kind": "analytic"}, "gamma": [0.3, 0.7]})");
   return R"({"name": "batched", "experiments": [)" + slotine.dump() + ", " + base("cvode", R"({"kind": "cvode"})") +
-         R"(], "grid": {"name": "g", "base": )" + base() + R"(, "parameters": {"/controller/adaptation/A": [-2, -8]}},
+         R"(], "grid": [{"name": "g", "base": )" + base() + R"(, "parameters": {"/controller/adaptation/A": [-2, -8]}},
+    {"name": "noisy", "base": )" + noisy.dump() + R"(, "parameters": {"/controller/sensor/noise/seed": [1, 2, 3, 4, 5]}}],
     "monte_carlo": {"name": "mc", "base": )" + base() + R"(, "samples": 9, "seed": 5,
       "parameters": {"/plant/m": {"uniform": [0.4, 0.6]}, "/plant/L": {"uniform": [1.2, 1.8]},
                      "/initial_state/q/0": {"uniform": [0.9, 1.0]}}}})";
@@ -52,7 +60,7 @@ TEST(SuiteBatch, SameBytesForOneAndTwoThreadsAndAfterAResume) {
   const std::string suite = "suite " + (t / "s.suite.json").string() + " --engine batch --out ";
   const auto a = suite_test::sgfpt(suite + (t / "j1").string() + " -j 1", t.path);
   ASSERT_EQ(a.code, 0) << a.err;
-  EXPECT_NE(a.err.find("batched: 12 runs on the batch engine"), std::string::npos) << a.err;
+  EXPECT_NE(a.err.find("batched: 17 runs on the batch engine"), std::string::npos) << a.err;
   EXPECT_NE(a.err.find(", 1 on the scalar engine (the first: cvode: integrator 'cvode'"), std::string::npos) << a.err;
   const auto b = suite_test::sgfpt(suite + (t / "j2").string() + " -j 2 -q", t.path);
   ASSERT_EQ(b.code, 0) << b.err;

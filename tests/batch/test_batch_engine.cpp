@@ -63,7 +63,7 @@ const Case kCases[] = {
     {"pendulum_exact_sgfpt_siso_mean", R"({"m":0.5,"L":1.5,"g":9.81})", kPendulumTrajectory,
      R"({"q":[0.95,-0.05],"qdot":[0.0,0.0]})",
      R"({"period":0.001,"response":"mean","model":{"kind":"exact"},"adaptation":{"kind":"sgfpt",)"
-     R"("mode":"siso","A":-6.0,"sigmoid":{"kind":"tanh_generated"}}})",
+     R"("mode":"siso","A":-2.0,"sigmoid":{"kind":"tanh_generated"}}})",
      R"({"kind":"euler","step":1e-4})"},
     {"arm_analytic_sgfpt_rk4", R"({"kind":"two_link_arm","m1":1.0,"l1":1.0,"me":2.4,"delta_e":0.5,"I1":0.12,"lc1":0.5,"Ie":0.25,"lce":0.6})",
      kArmTrajectory, R"({"q":[0.1,-0.2],"qdot":[0.3,0.0]})",
@@ -98,8 +98,11 @@ json controller_of(const Case& c) {
                      R"(},"adaptation":)" + kSgfpt + "}");
 }
 
+// Changes lane l's descriptor (the non-ideal loop's cases).
+using Edit = void (*)(json& descriptor, std::size_t lane);
+
 // Lane l's run: the plant's parameters scaled by a factor of its own, the initial state moved.
-ExperimentConfig lane_config(const Case& c, std::size_t l, double duration = 2.0) {
+ExperimentConfig lane_config(const Case& c, std::size_t l, double duration = 2.0, Edit edit = nullptr) {
   static const double factors[] = {1.0, 0.85, 1.1, 1.2, 0.9, 1.05, 0.95, 1.15};
   json plant = json::parse(c.plant);
   for (auto& [key, value] : plant.items())
@@ -111,6 +114,7 @@ ExperimentConfig lane_config(const Case& c, std::size_t l, double duration = 2.0
             {"controller", controller_of(c)}, {"integrator", json::parse(c.integrator)},
             {"metrics", {{"from", 0.5}}}, {"output", {{"every", 7}}}};
   if (d["controller"].value("law", "fpt") == "fpt") d["kinematics"] = {{"lambda", 4.0}};
+  if (edit) edit(d, l);
   return io::parse_descriptor(d);
 }
 
@@ -191,6 +195,14 @@ void expect_as_scalar(const RunSummary& b, const Rows& rows, const Scalar& s, bo
   }
 }
 
+// The scalar runs of an agreement case complete (a case whose runs fail compares statuses only).
+void expect_all_complete(const std::vector<ExperimentConfig>& configs) {
+  for (const ExperimentConfig& c : configs) {
+    const RunSummary s = Simulation(c).run(nullptr, nullptr);
+    EXPECT_EQ(s.status, RunStatus::ok) << c.name << ": " << s.message;
+  }
+}
+
 std::vector<const batch::Target*> runnable() {
   std::vector<const batch::Target*> out;
   for (const batch::Target* t : batch::compiled_targets())
@@ -231,6 +243,7 @@ TEST_P(BatchAgreement, EveryLaneEndsAsItsScalarRun) {
     std::vector<ExperimentConfig> configs;
     for (std::size_t l = 0; l < t->lanes; ++l) configs.push_back(lane_config(GetParam(), l));
     ASSERT_EQ(batch::unsupported(configs.front()), "");
+    expect_all_complete(configs);  // else only their statuses would be compared
     compare(*t, configs, true);
     // A batch that is not full: the unused lanes change nothing.
     configs.resize(1);
@@ -241,6 +254,124 @@ TEST_P(BatchAgreement, EveryLaneEndsAsItsScalarRun) {
 void PrintTo(const Case& c, std::ostream* os) { *os << c.name; }
 INSTANTIATE_TEST_SUITE_P(Plants, BatchAgreement, ::testing::ValuesIn(kCases),
                          [](const auto& info) { return std::string(info.param.name); });
+
+// The non-ideal loop (docs/model.md §17) in the batch engine: disturbances, sensor noise and
+// delay, actuator limits, each lane's own (but the delay), on the cases above.
+struct LoopCase {
+  const char* name;
+  std::size_t base;  // index in kCases
+  Edit edit;
+};
+
+// n joints' disturbance objects: an offset, a sine and a step at 0.5 s, scaled by `scale`.
+json disturbance(std::size_t n, double scale) {
+  json d = json::array();
+  for (std::size_t j = 0; j < n; ++j)
+    d.push_back({{"offset", 0.05 * scale},
+                 {"terms", {{{"amplitude", 0.4 * scale}, {"omega", 7.0 + static_cast<double>(j)}, {"phase", 0.3}}}},
+                 {"steps", {{{"t", 0.5}, {"value", -0.3 * scale}}}}});
+  return d;
+}
+std::size_t joints(const json& d) { return d["initial_state"]["q"].size(); }
+json sigmas(const json& d, double s) { return json(std::vector<double>(joints(d), s)); }
+
+const LoopCase kLoopCases[] = {
+    // Each lane its own disturbance (computed lane by lane), the response at t_{k+1} with κ = k + 1.
+    {"disturbance_per_lane_sgfpt_euler", 0,
+     [](json& d, std::size_t l) { d["plant"]["disturbance"] = disturbance(joints(d), 1.0 + 0.1 * static_cast<double>(l)); }},
+    // One disturbance for every lane (computed once), RK4's stage times, the response at t_k; noise of a seed per lane.
+    {"shared_disturbance_noise_rfpt_rk4_start", 2,
+     [](json& d, std::size_t l) {
+       d["plant"]["disturbance"] = disturbance(joints(d), 1.0);
+       d["controller"]["sensor"] = {{"noise", {{"seed", 11 + l}, {"q", sigmas(d, 1e-3)}, {"qdot", sigmas(d, 1e-2)}}}};
+     }},
+    // A delay with noise on every channel, saturation and a rate limit.
+    {"delay_noise_actuator_sgfpt", 0,
+     [](json& d, std::size_t l) {
+       d["controller"]["sensor"] = {{"delay", 1},
+                                    {"noise", {{"seed", 5 * l}, {"q", sigmas(d, 1e-4)}, {"qdot", sigmas(d, 1e-3)},
+                                               {"ddq", sigmas(d, 0.01)}}}};
+       d["controller"]["actuator"] = {{"saturation", sigmas(d, 6.0 + 0.5 * static_cast<double>(l))},
+                                      {"rate_limit", sigmas(d, 3000.0)}};
+     }},
+    // The mean response (a difference quotient: the states' rounding over T) under noise and
+    // saturation; a delay here would make the deformation ring at the scale of that rounding.
+    {"noise_actuator_sgfpt_siso_mean", 3,
+     [](json& d, std::size_t l) {
+       d["controller"]["sensor"] = {{"noise", {{"seed", 9 + l}, {"q", sigmas(d, 1e-4)}, {"ddq", sigmas(d, 1e-3)}}}};
+       d["controller"]["actuator"] = {{"saturation", sigmas(d, 6.0 + 2.0 * static_cast<double>(l))}};
+     }},
+    // The arm's model lane by lane, its torque saturated in even lanes, noise on the response in odd ones.
+    {"arm_actuator_ddq_noise_rk4", 4,
+     [](json& d, std::size_t l) {
+       if (l % 2 == 0) d["controller"]["actuator"] = {{"saturation", sigmas(d, 250.0)}};
+       if (l % 2 == 1) d["controller"]["sensor"] = {{"noise", {{"seed", l}, {"ddq", sigmas(d, 0.1)}}}};
+     }},
+    // A law lane by lane under a disturbance and noise (its s from the received values).
+    {"slotine_li_disturbance_noise", 6,
+     [](json& d, std::size_t l) {
+       d["plant"]["disturbance"] = disturbance(joints(d), 0.5);
+       d["controller"]["sensor"] = {{"noise", {{"seed", 100 + l}, {"q", sigmas(d, 1e-4)}}}};
+     }},
+    {"sliding_mode_actuator_disturbance", 7,
+     [](json& d, std::size_t l) {
+       d["plant"]["disturbance"] = disturbance(joints(d), 1.0);
+       d["controller"]["actuator"] = {{"saturation", sigmas(d, 6.0)}, {"rate_limit", sigmas(d, 2000.0 + 100.0 * static_cast<double>(l))}};
+     }},
+    // Some lanes with ideal sensors (σ 0), the others noisy.
+    {"duffing_some_lanes_noisy_rfpt", 5,
+     [](json& d, std::size_t l) {
+       if (l % 2 == 0) d["controller"]["sensor"] = {{"noise", {{"seed", 3}, {"q", sigmas(d, 2e-3)}, {"qdot", sigmas(d, 2e-2)}}}};
+     }},
+    // A delay alone (no ν drawn), the model on batches, a disturbance with semi-implicit Euler.
+    {"delay_disturbance_none_semi_implicit", 1,
+     [](json& d, std::size_t) {
+       d["controller"]["sensor"] = {{"delay", 5}};
+       d["plant"]["disturbance"] = disturbance(joints(d), 0.5);
+     }},
+};
+
+class BatchLoopAgreement : public ::testing::TestWithParam<LoopCase> {};
+
+TEST_P(BatchLoopAgreement, EveryLaneEndsAsItsScalarRun) {
+  const LoopCase& loop = GetParam();
+  for (const batch::Target* t : runnable()) {
+    std::vector<ExperimentConfig> configs;
+    for (std::size_t l = 0; l < t->lanes; ++l) configs.push_back(lane_config(kCases[loop.base], l, 2.0, loop.edit));
+    ASSERT_EQ(batch::unsupported(configs.front()), "");
+    expect_all_complete(configs);  // else only their statuses would be compared
+    for (std::size_t l = 1; l < configs.size(); ++l) ASSERT_TRUE(batch::same_batch(configs[0], configs[l])) << l;
+    compare(*t, configs, true);
+    configs.erase(configs.begin());  // lane 1's run in lane 0
+    configs.resize(1);
+    compare(*t, configs, true);
+  }
+}
+
+void PrintTo(const LoopCase& c, std::ostream* os) { *os << c.name; }
+INSTANTIATE_TEST_SUITE_P(NonIdealLoops, BatchLoopAgreement, ::testing::ValuesIn(kLoopCases),
+                         [](const auto& info) { return std::string(info.param.name); });
+
+// The loop's effects are visible (the cases above test something): each case changes lane 0's
+// run, and a saturated torque stays within its limit, which the ideal run exceeds.
+TEST(BatchEngine, TheNonIdealLoopChangesTheRuns) {
+  const batch::Target& t = batch::best_target();
+  for (const LoopCase& loop : kLoopCases) {
+    SCOPED_TRACE(loop.name);
+    const ExperimentConfig ideal = lane_config(kCases[loop.base], 0), c = lane_config(kCases[loop.base], 0, 2.0, loop.edit);
+    const std::vector<const ExperimentConfig*> one{&ideal}, other{&c};
+    const RunSummary a = batch::run(t, one, {}).front(), b = batch::run(t, other, {}).front();
+    ASSERT_EQ(b.status, RunStatus::ok) << b.message;
+    EXPECT_NE(a.iae, b.iae);
+    const std::vector<double>& limit = c.controller.actuator.saturation;
+    bool acted = false;
+    for (std::size_t j = 0; j < limit.size(); ++j) {
+      EXPECT_LE(b.max_abs_torque[j], limit[j]);
+      acted = acted || a.max_abs_torque[j] > limit[j];
+    }
+    if (!limit.empty()) EXPECT_TRUE(acted);
+  }
+}
 
 // Lanes that fail in different cycles and checks are masked off with the scalar statuses and
 // messages; the others run to the end as their scalar runs.
@@ -323,9 +454,24 @@ TEST(BatchEngine, RunsOutsideItsScopeAreNamed) {
   ExperimentConfig cvode = c;
   cvode.integrator.kind = "cvode";
   EXPECT_NE(batch::unsupported(cvode).find("cvode"), std::string::npos);
+  // The sensors' noise, the actuator's limits and the disturbance are per lane; the delay and
+  // whether the plants are disturbed are shared.
   ExperimentConfig noisy = c;
-  noisy.controller.sensor.delay = 2;
-  EXPECT_NE(batch::unsupported(noisy), "");
+  noisy.controller.sensor.seed = 7;
+  noisy.controller.sensor.sigma_q = {1e-3, 1e-3};
+  noisy.controller.actuator.saturation = {5.0, 5.0};
+  EXPECT_EQ(batch::unsupported(noisy), "");
+  EXPECT_TRUE(batch::same_batch(c, noisy));
+  ExperimentConfig late = c;
+  late.controller.sensor.delay = 2;
+  EXPECT_EQ(batch::unsupported(late), "");
+  EXPECT_FALSE(batch::same_batch(c, late));
+  ExperimentConfig disturbed = c, disturbed2 = c;
+  disturbed.plant.disturbance.resize(2);
+  disturbed.plant.disturbance[0].offset = 0.1;
+  disturbed2.plant.disturbance.resize(2);
+  EXPECT_FALSE(batch::same_batch(c, disturbed));
+  EXPECT_TRUE(batch::same_batch(disturbed2, disturbed));
   std::vector<const ExperimentConfig*> pointers{&law};
   EXPECT_THROW(batch::run(batch::best_target(), pointers, {}), std::invalid_argument);
   // Runs that differ in more than the per-lane settings share no batch.

@@ -18,6 +18,8 @@
 #include <sgfpt/integrators/rk4.hpp>
 #include <sgfpt/integrators/semi_implicit_euler.hpp>
 #include <sgfpt/law/law.hpp>
+#include <sgfpt/loop/actuator.hpp>
+#include <sgfpt/loop/disturbance.hpp>
 #include <sgfpt/loop/sensor.hpp>
 #include <sgfpt/metrics.hpp>
 #include <sgfpt/model/approximate_model.hpp>
@@ -74,10 +76,6 @@ std::string unsupported(const ExperimentConfig& c) {
   const std::string& i = c.integrator.kind;
   if (i != Euler::name && i != SemiImplicitEuler::name && i != Rk4::name)
     return "integrator '" + i + "' (the batch engine runs euler, semi_implicit_euler and rk4)";
-  if (!c.plant.disturbance.empty()) return "a disturbance";
-  if (!sensor_is_ideal(c.controller.sensor)) return "sensor noise or delay";
-  if (!c.controller.actuator.saturation.empty() || !c.controller.actuator.rate_limit.empty())
-    return "actuator limits";
   const AdaptationConfig& a = c.controller.adaptation;
   if (a.kind == AdaptationKind::sgfpt && !builtin_sigmoid(a.sigmoid.kind))
     return "sigmoid kind '" + a.sigmoid.kind + "' (the batch engine has the built-in ones)";
@@ -102,6 +100,13 @@ bool same_batch(const ExperimentConfig& a, const ExperimentConfig& b) {
   } else if (a.plant.kind != Pendulum::name) {
     c.controller.model.params = a.controller.model.params;  // lane by lane too
   }
+  // The non-ideal loop is per lane (docs/model.md §17) but for whether the plants are disturbed
+  // (the integration asks for stage times or not) and the sensors' delay (when fpt deforms).
+  if (a.plant.disturbance.empty() == b.plant.disturbance.empty()) c.plant.disturbance = a.plant.disturbance;
+  const long delay = c.controller.sensor.delay;
+  c.controller.sensor = a.controller.sensor;
+  c.controller.sensor.delay = delay;
+  c.controller.actuator = a.controller.actuator;
   return c == a;
 }
 
@@ -113,6 +118,9 @@ struct LaneBook<N>::Lane {
   std::unique_ptr<Law<N>> law = {};  // a law run lane by lane (lane_law())
   std::vector<double> columns = {};  // its columns of this cycle: before, then after (and one spare)
   std::size_t before = 0, after = 0;  // its column counts (a law's own may depend on its parameters)
+  std::unique_ptr<Disturbance<N>> disturbance = {};  // the non-ideal loop's parts, when given
+  std::unique_ptr<Sensor<N>> sensor = {};
+  std::unique_ptr<Actuator<N>> actuator = {};
   std::vector<double> final_state = {};  // kept by park()
   long end = 0;  // the cycle it ended in (running: the current one)
   long steps = 0, evaluations = 0;
@@ -168,7 +176,28 @@ LaneBook<N>::LaneBook(std::span<const ExperimentConfig* const> configs, std::siz
     }
     values_.resize(std::max(values_.size(), row_width));
     running_[l] = cycles_ > 0;
+    // The non-ideal loop (docs/model.md §17) as SimulationOf makes it, each part when it changes something.
+    Lane& lane = lanes_.back();
+    const double T = c.controller.period;
+    if (!c.plant.disturbance.empty()) lane.disturbance = std::make_unique<Disturbance<N>>(c.plant.disturbance, T);
+    if (!sensor_is_ideal(c.controller.sensor)) {
+      Vec<N> q0, dq0;
+      for (int j = 0; j < N; ++j) {
+        q0[j] = c.initial_q[static_cast<std::size_t>(j)];
+        dq0[j] = c.initial_qdot[static_cast<std::size_t>(j)];
+      }
+      lane.sensor = std::make_unique<Sensor<N>>(c.controller.sensor, q0, dq0);
+    }
+    const ActuatorConfig& a = c.controller.actuator;
+    if (!a.saturation.empty() || !a.rate_limit.empty()) lane.actuator = std::make_unique<Actuator<N>>(a, T);
+    sensed_ = sensed_ || lane.sensor;
+    actuated_ = actuated_ || lane.actuator;
   }
+  disturbed_ = !c0.plant.disturbance.empty();
+  shared_disturbance_ = std::all_of(configs_.begin(), configs_.end(), [&](const ExperimentConfig* c) {
+    return c->plant.disturbance == c0.plant.disturbance;
+  });
+  delay_ = c0.controller.sensor.delay;
   to_park_ = used_ < width_;  // the unused lanes, which repeat lane 0 until moved away
   // The pendulum's μs and μc as its model builds them (approximate_model.hpp), for
   // triangle_tables().
@@ -291,6 +320,64 @@ void LaneBook<N>::law_step(long k, double t, const NominalSample<N>& nominal, co
   }
   fail(domain.data(), Failure::domain, k, t);
   fail(finite.data(), Failure::control, k, t);
+}
+
+template <int N>
+void LaneBook<N>::disturbance(double t, long kappa, double* d) const {
+  const Vec<N> first = lanes_[0].disturbance->at(t, kappa);
+  for (std::size_t l = 0; l < width_; ++l) {
+    Vec<N> v = first;
+    if (l > 0 && !shared_disturbance_)
+      v = l < used_ && running_[l] ? lanes_[l].disturbance->at(t, kappa) : Vec<N>::Zero();
+    for (std::size_t j = 0; j < static_cast<std::size_t>(N); ++j) d[j * width_ + l] = v[static_cast<int>(j)];
+  }
+}
+
+template <int N>
+void LaneBook<N>::receive(long k, const double* q, const double* dq, const double* f_prev, double* q_in,
+                          double* dq_in, double* f_in) {
+  const std::size_t size = static_cast<std::size_t>(N) * width_;
+  std::copy_n(q, size, q_in);
+  std::copy_n(dq, size, dq_in);
+  std::copy_n(f_prev, size, f_in);
+  for (std::size_t l = 0; l < used_; ++l) {
+    Sensor<N>* sensor = lanes_[l].sensor.get();
+    if (!sensor || !running_[l]) continue;
+    Vec<N> ql, dql, qr, dqr, fr = Vec<N>::Zero();
+    for (std::size_t j = 0; j < static_cast<std::size_t>(N); ++j) {
+      ql[static_cast<int>(j)] = q[j * width_ + l];
+      dql[static_cast<int>(j)] = dq[j * width_ + l];
+    }
+    sensor->measure(k, ql, dql, qr, dqr);  // SimulationOf::step's
+    if (k > sensor->delay()) fr = sensor->response(k);
+    for (std::size_t j = 0; j < static_cast<std::size_t>(N); ++j) {
+      q_in[j * width_ + l] = qr[static_cast<int>(j)];
+      dq_in[j * width_ + l] = dqr[static_cast<int>(j)];
+      f_in[j * width_ + l] = fr[static_cast<int>(j)];
+    }
+  }
+}
+
+template <int N>
+void LaneBook<N>::observe(long k, const double* f) {
+  for (std::size_t l = 0; l < used_; ++l) {
+    if (!lanes_[l].sensor || !running_[l]) continue;
+    Vec<N> fl;
+    for (std::size_t j = 0; j < static_cast<std::size_t>(N); ++j) fl[static_cast<int>(j)] = f[j * width_ + l];
+    lanes_[l].sensor->observe(k, fl);
+  }
+}
+
+template <int N>
+void LaneBook<N>::actuate(long k, double* Q) {
+  for (std::size_t l = 0; l < used_; ++l) {
+    if (!lanes_[l].actuator || !running_[l]) continue;
+    Vec<N> Ql;
+    for (std::size_t j = 0; j < static_cast<std::size_t>(N); ++j) Ql[static_cast<int>(j)] = Q[j * width_ + l];
+    if (!all_finite(Ql)) continue;  // SimulationOf applies a finite command only (17.4)
+    Ql = lanes_[l].actuator->apply(k, Ql);
+    for (std::size_t j = 0; j < static_cast<std::size_t>(N); ++j) Q[j * width_ + l] = Ql[static_cast<int>(j)];
+  }
 }
 
 template <int N>

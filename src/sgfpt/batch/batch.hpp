@@ -29,7 +29,8 @@ std::string unsupported(const ExperimentConfig& c);
 /// Whether a and b may share a batch: equal but for the name, the description, the plant's
 /// parameters, the initial state and what is made lane by lane: under a law other than fpt its
 /// parameters and the model, under fpt the model's parameters of a plant other than the
-/// pendulum (an analytic model's default to the plant's).
+/// pendulum (an analytic model's default to the plant's); the disturbance (when both have
+/// one), the sensors' noise (the delay is shared) and the actuator's limits.
 bool same_batch(const ExperimentConfig& a, const ExperimentConfig& b);
 
 /// The index of a plant kind among the batch engine's plants (batch_plants.hpp), or -1.
@@ -102,6 +103,27 @@ class LaneBook {
   /// this cycle; a lane whose law reports a domain error or a signal not finite fails here.
   void law_step(long k, double t, const NominalSample<N>& nominal, const double* q, const double* dq,
                 const double* f_prev, double* Q);
+  /// Whether the plants carry a disturbance torque (every lane's or none: same_batch).
+  bool disturbed() const { return disturbed_; }
+  /// d(t, κ) of every lane (docs/model.md §17.1), [joint][lane]: computed once when the lanes'
+  /// disturbances are equal, else lane by lane (the lanes that have ended get 0).
+  void disturbance(double t, long kappa, double* d) const;
+  /// Whether some lane's sensors change what its law receives (docs/model.md §17.2).
+  bool sensed() const { return sensed_; }
+  /// The sensors' delay d, shared by the lanes (the law deforms from cycle d + 1 on).
+  long delay() const { return delay_; }
+  /// Cycle k's received values of every lane from its true state (q, dq) and the response
+  /// f_prev of the previous cycle: a lane with sensors gets q̃_{k−d}, dq̃_{k−d} and (for k > d)
+  /// f̃_{k−1−d}, one without them its true values. Arrays [joint][lane].
+  void receive(long k, const double* q, const double* dq, const double* f_prev, double* q_in, double* dq_in,
+               double* f_in);
+  /// Records cycle k's response f of every running lane with sensors (its noise drawn here).
+  void observe(long k, const double* f);
+  /// Whether some lane has actuator limits (docs/model.md §17.3).
+  bool actuated() const { return actuated_; }
+  /// The applied torques of cycle k: each running lane with limits whose command Q is finite
+  /// has Q replaced by its actuator's output (saturation, then the rate limit).
+  void actuate(long k, double* Q);
   /// The running lanes where ok[l] is false end at cycle k (t = t_k) with the failure's status.
   void fail(const bool* ok, Failure f, long k, double t);
   /// Counts one control cycle's integration to every running lane.
@@ -144,6 +166,8 @@ class LaneBook {
   std::string singular_;        // the plant's singular condition
   std::vector<double> tables_[4];  // the triangle partitions' nodes and consequents: c, y of μs, of μc
   bool lane_law_ = false;
+  bool disturbed_ = false, shared_disturbance_ = false, sensed_ = false, actuated_ = false;
+  long delay_ = 0;
 };
 
 // Compiled in batch.cpp only: a target's file, compiled with its instruction set, must not

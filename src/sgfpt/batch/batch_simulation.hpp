@@ -88,6 +88,7 @@ class BatchSimulationOf {
       else vector_model_ = true;
     }
     method_ = static_cast<Method>(book.method());  // the book's: no string compared here
+    delay_ = book.delay();
   }
 
   /// Every lane to its end, or until *stop at a cycle boundary.
@@ -131,14 +132,46 @@ class BatchSimulationOf {
     book_.fail(g.data(), f, k, t);
   }
 
+  static V load(const Joints& a) {
+    V v;
+    for (int j = 0; j < N; ++j) v[j] = B::load_unaligned(a.data() + j * W);
+    return v;
+  }
+  // Q + d(t, κ) of every lane (docs/model.md §17.1), d from the book (in doubles, as the scalar loop's).
+  static V disturbed(const LaneBook<N>& book, const V& Q, double t, long kappa) {
+    Joints d;
+    book.disturbance(t, kappa, d.data());
+    return Q + load(d);
+  }
+
   struct Rhs {  // the plants under the held inputs, every lane at once
     const PB* params;
     V Q;
+    const LaneBook<N>* disturbance = nullptr;  // non-null: the plants are disturbed (17.1)
+    long kappa = 0;  // κ of the disturbance's steps: the cycle being integrated
     M singular = M(false);  // not M{false}: a braced list is batch_bool's initializer_list of lanes
     long evaluations = 0;
+    double step_start = 0.0, step = 0.0;  // PlantRhs's stage times, with a disturbance
+    const double* offsets = nullptr;
+    std::size_t stages = 0, stage = 0;
+    bool time_dependent() const { return disturbance != nullptr; }
+    template <std::size_t K>
+    void begin_step(double t, double h, const double (&o)[K]) {
+      step_start = t;
+      step = h;
+      offsets = o;
+      stages = K;
+      stage = 0;
+    }
     [[gnu::always_inline]] X operator()(const X& x) {
       ++evaluations;
-      const V a = P::template acceleration<B, B>(*params, V(x.template head<N>()), V(x.template tail<N>()), Q,
+      V input = Q;
+      if (disturbance != nullptr) {  // the stage's time t_k + i·h + offset, as PlantRhs
+        const double t = step_start + offsets[stage % stages] * step;
+        ++stage;
+        input = disturbed(*disturbance, Q, t, kappa);
+      }
+      const V a = P::template acceleration<B, B>(*params, V(x.template head<N>()), V(x.template tail<N>()), input,
                                                  singular);
       X dx;
       dx.template head<N>() = x.template tail<N>();
@@ -226,40 +259,57 @@ class BatchSimulationOf {
     Joints qa, dqa, Qa;
     store(q, qa);
     store(dq, dqa);
+    // What the law receives: the true values, or the sensors' (docs/model.md §17.2).
+    V q_in = q, dq_in = dq, f_in = f_prev_;
+    Joints qr, dqr, fr;
+    const Joints *q_law = &qa, *dq_law = &dqa;
+    if (book_.sensed() || book_.lane_law()) store(f_prev_, fr);
+    if (book_.sensed()) {
+      Joints fa = fr;
+      book_.receive(k, qa.data(), dqa.data(), fa.data(), qr.data(), dqr.data(), fr.data());
+      q_in = load(qr);
+      dq_in = load(dqr);
+      f_in = load(fr);
+      q_law = &qr;
+      dq_law = &dqr;
+    }
     V Q;
     if (book_.lane_law()) {  // any other law: lane by lane, through its interface
-      Joints fa;
-      store(f_prev_, fa);
-      book_.law_step(k, t, nominal, qa.data(), dqa.data(), fa.data(), Qa.data());
-      for (int j = 0; j < N; ++j) Q[j] = B::load_unaligned(Qa.data() + j * W);
+      book_.law_step(k, t, nominal, q_law->data(), dq_law->data(), fr.data(), Qa.data());
+      if (book_.actuated()) book_.actuate(k, Qa.data());  // the applied torque (17.4)
+      Q = load(Qa);
       check(finite(Q), Failure::control, k, t);
       integrate_and_observe(k, t, nominal, qN, dqN, q, dq, Q, qa, dqa, Qa, nullptr);
       return;
     }
 
     // The law fpt (FptLaw::compute, docs/model.md §3–7).
-    const V desired = kinematics_.desired_acceleration(qN, dqN, ddqN, q, dq);
+    const V desired = kinematics_.desired_acceleration(qN, dqN, ddqN, q_in, dq_in);
     const V alpha = tuner_.alpha();
     V deformed = desired;
     M in_domain(true);
-    if (k > 0) {  // no response before cycle 1 (the ideal loop has no delay)
-      if (sgfpt_) deformed = sgfpt_->deformed_acceleration(r_prev_, f_prev_, desired, alpha, in_domain);
-      else if (rfpt_) deformed = rfpt_->deformed_acceleration(r_prev_, f_prev_, desired);
+    if (k > delay_) {  // no response before cycle 1, or d + 1 with a delay (§17.2)
+      if (sgfpt_) deformed = sgfpt_->deformed_acceleration(r_prev_, f_in, desired, alpha, in_domain);
+      else if (rfpt_) deformed = rfpt_->deformed_acceleration(r_prev_, f_in, desired);
     }
     tuner_.update(k, deformed, r_prev_);
     const V buffer = tuner_.buffer();
     Joints ra;
     store(deformed, ra);
     if (vector_model_) {
-      Q = torque(q, dq, deformed);
+      Q = torque(q_in, dq_in, deformed);
       store(Q, Qa);
     } else {
-      book_.torques(qa.data(), dqa.data(), ra.data(), Qa.data());
-      for (int j = 0; j < N; ++j) Q[j] = B::load_unaligned(Qa.data() + j * W);
+      book_.torques(q_law->data(), dq_law->data(), ra.data(), Qa.data());
+      Q = load(Qa);
     }
     r_prev_ = deformed;
     check(in_domain, Failure::domain, k, t);
     check(finite(desired) && finite(deformed), Failure::control, k, t);
+    if (book_.actuated()) {  // the applied torque of the lanes that have not failed (17.4)
+      book_.actuate(k, Qa.data());
+      Q = load(Qa);
+    }
     check(finite(Q), Failure::control, k, t);
 
     const FptColumns columns{&desired, &deformed, &alpha, &buffer, &ra};
@@ -279,7 +329,7 @@ class BatchSimulationOf {
     park(qN, dqN);  // before the lanes that failed here are integrated
 
     // Zero-order hold over [t_k, t_{k+1}].
-    Rhs rhs{&params_, Q};
+    Rhs rhs{&params_, Q, book_.disturbed() ? &book_ : nullptr, k};
     X x = x_;
     const double t1 = static_cast<double>(k + 1) * T_;
     long substeps = 0;
@@ -297,12 +347,15 @@ class BatchSimulationOf {
     // The response observed for r_k (docs/model.md §7).
     V f = V::Constant(B(0.0));
     M singular(false);
+    // With a disturbance the responses include it: at t_{k+1} with κ = k + 1, at t_k with κ = k.
     switch (c_.controller.response) {
       case Response::end_of_cycle:
-        f = P::template acceleration<B, B>(params_, V(x.template head<N>()), V(x.template tail<N>()), Q, singular);
+        f = P::template acceleration<B, B>(params_, V(x.template head<N>()), V(x.template tail<N>()),
+                                           book_.disturbed() ? disturbed(book_, Q, t1, k + 1) : Q, singular);
         break;
       case Response::start_of_cycle:
-        f = P::template acceleration<B, B>(params_, q, dq, Q, singular);
+        f = P::template acceleration<B, B>(params_, q, dq, book_.disturbed() ? disturbed(book_, Q, t, k) : Q,
+                                           singular);
         break;
       case Response::mean:
         f = (x.template tail<N>() - x_.template tail<N>()) / T_;
@@ -312,6 +365,7 @@ class BatchSimulationOf {
     check(finite(f), Failure::response, k, t);
 
     Joints da, fa, aa, ba;
+    if (book_.sensed()) store(f, fa);
     if (k % c_.output_every == 0) {
       store(f, fa);
       if (fpt) {
@@ -322,7 +376,7 @@ class BatchSimulationOf {
     }
     book_.record(k, t, nominal, qa.data(), dqa.data(), Qa.data(), da.data(), fpt ? fpt->deformed_lanes->data() : da.data(),
                  fa.data(), aa.data(), ba.data());
-
+    if (book_.sensed()) book_.observe(k, fa.data());
 
     const M keep = mask_of(book_.running());
     for (int i = 0; i < 2 * N; ++i) x_[i] = xsimd::select(keep, x[i], x_[i]);
@@ -349,6 +403,7 @@ class BatchSimulationOf {
   TriangleTable mus_, muc_;    // the soft models' partitions
   double h_ = 0.0;  // the integrator's step
   long substeps_ = 0;  // per control period
+  long delay_ = 0;  // the sensors' delay d: fpt deforms from cycle d + 1 on
   PB params_;
   double T_;
   long k_ = 0;

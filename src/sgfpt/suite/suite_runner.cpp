@@ -280,18 +280,22 @@ RunResult execute_run(const Suite& suite, long index, const fs::path& out) {
 std::string batch_key(const ExperimentConfig& c) {
   json j = to_json(c);
   for (const char* key : {"name", "description", "initial_state"}) j.erase(key);
-  j["plant"] = json{{"kind", c.plant.kind}};  // the parameters are per lane (the rest is refused)
+  // The parameters and the disturbance are per lane, but whether there is one.
+  j["plant"] = json{{"kind", c.plant.kind}, {"disturbed", !c.plant.disturbance.empty()}};
   // So is what the batch loop makes lane by lane (batch::same_batch): under a law other than fpt
-  // its parameters and the model, under fpt the model's parameters but the pendulum's.
+  // its parameters and the model, under fpt the model's parameters but the pendulum's; the
+  // sensors' noise (not their delay) and the actuator's limits.
   json& controller = j["controller"];
   if (c.controller.law != "fpt") {
     json kept = json::object();
-    for (const char* key : {"law", "period", "response", "sensor", "actuator"})
+    for (const char* key : {"law", "period", "response"})
       if (controller.contains(key)) kept[key] = controller[key];
     controller = kept;
   } else if (c.plant.kind != "pendulum") {
     controller["model"] = json{{"kind", controller["model"]["kind"]}};
   }
+  controller.erase("actuator");
+  controller["sensor"] = json{{"delay", c.controller.sensor.delay}};
   return j.dump();
 }
 
