@@ -144,32 +144,36 @@ class BatchSimulationOf {
     return Q + load(d);
   }
 
-  struct Rhs {  // the plants under the held inputs, every lane at once
+  // The plants under the held inputs, every lane at once; Disturbed: plus the book's
+  // disturbance at each stage's time (17.1), told by the method (no begin_step otherwise, so
+  // the ideal loop's substeps are not timed at all).
+  struct StageTimes {  // PlantRhs's: where the method's current step starts, its stages' offsets
+    double start = 0.0, step = 0.0;
+    const double* offsets = nullptr;
+    std::size_t count = 1, stage = 0;
+  };
+  struct NoStageTimes {};
+  template <bool Disturbed>
+  struct Rhs {
     const PB* params;
     V Q;
-    const LaneBook<N>* disturbance = nullptr;  // non-null: the plants are disturbed (17.1)
-    long kappa = 0;  // κ of the disturbance's steps: the cycle being integrated
+    const LaneBook<N>* book;
+    long kappa;  // κ of the disturbance's steps: the cycle being integrated
     M singular = M(false);  // not M{false}: a braced list is batch_bool's initializer_list of lanes
     long evaluations = 0;
-    double step_start = 0.0, step = 0.0;  // PlantRhs's stage times, with a disturbance
-    const double* offsets = nullptr;
-    std::size_t stages = 0, stage = 0;
-    bool time_dependent() const { return disturbance != nullptr; }
+    [[no_unique_address]] std::conditional_t<Disturbed, StageTimes, NoStageTimes> times = {};
     template <std::size_t K>
+      requires Disturbed
     void begin_step(double t, double h, const double (&o)[K]) {
-      step_start = t;
-      step = h;
-      offsets = o;
-      stages = K;
-      stage = 0;
+      times = {t, h, o, K, 0};
     }
     [[gnu::always_inline]] X operator()(const X& x) {
       ++evaluations;
       V input = Q;
-      if (disturbance != nullptr) {  // the stage's time t_k + i·h + offset, as PlantRhs
-        const double t = step_start + offsets[stage % stages] * step;
-        ++stage;
-        input = disturbed(*disturbance, Q, t, kappa);
+      if constexpr (Disturbed) {  // the stage's time t_k + i·h + offset, as PlantRhs
+        const double t = times.start + times.offsets[times.stage % times.count] * times.step;
+        ++times.stage;
+        input = disturbed(*book, Q, t, kappa);
       }
       const V a = P::template acceleration<B, B>(*params, V(x.template head<N>()), V(x.template tail<N>()), input,
                                                  singular);
@@ -329,17 +333,20 @@ class BatchSimulationOf {
     park(qN, dqN);  // before the lanes that failed here are integrated
 
     // Zero-order hold over [t_k, t_{k+1}].
-    Rhs rhs{&params_, Q, book_.disturbed() ? &book_ : nullptr, k};
     X x = x_;
     const double t1 = static_cast<double>(k + 1) * T_;
-    long substeps = 0;
-    switch (method_) {
-      case Method::euler: substeps = FixedStep<Euler>{h_, substeps_}.advance(rhs, t, t1, x); break;
-      case Method::semi_implicit_euler: substeps = FixedStep<SemiImplicitEuler>{h_, substeps_}.advance(rhs, t, t1, x); break;
-      case Method::rk4: substeps = FixedStep<Rk4>{h_, substeps_}.advance(rhs, t, t1, x); break;
-    }
-    book_.count_integration(substeps, rhs.evaluations);
-    check(!rhs.singular, Failure::plant_singular, k, t);
+    const auto hold = [&]<bool D>(std::bool_constant<D>) {
+      Rhs<D> rhs{&params_, Q, &book_, k};
+      long substeps = 0;
+      switch (method_) {
+        case Method::euler: substeps = FixedStep<Euler>{h_, substeps_}.advance(rhs, t, t1, x); break;
+        case Method::semi_implicit_euler: substeps = FixedStep<SemiImplicitEuler>{h_, substeps_}.advance(rhs, t, t1, x); break;
+        case Method::rk4: substeps = FixedStep<Rk4>{h_, substeps_}.advance(rhs, t, t1, x); break;
+      }
+      book_.count_integration(substeps, rhs.evaluations);
+      return rhs.singular;
+    };
+    check(!(book_.disturbed() ? hold(std::true_type{}) : hold(std::false_type{})), Failure::plant_singular, k, t);
     M slow(true);
     for (int j = N; j < 2 * N; ++j) slow = slow && !(xsimd::abs(x[j]) > B(kMaxRate));
     check(finite(x) && slow, Failure::state, k, t);
