@@ -34,3 +34,38 @@ TEST(SuiteMpi, TwoRanksWriteTheSameDirectoryAsThreads) {
   EXPECT_EQ(suite_test::compare_dirs(t / "threads", t / "mpi2"), "");
 #endif
 }
+
+// --engine batch over ranks: rank 0 makes the batches from run indices, as a single process
+// does, and hands them out whole, so two worker ranks write the bytes of one threaded process
+// (the tuner's runs included: their digits depend on the batch, not on who ran it).
+TEST(SuiteMpi, BatchesOverRanksWriteTheSameDirectoryAsThreads) {
+#ifndef SGFPT_MPIEXEC
+  GTEST_SKIP() << "built without SGFPT_MPI";
+#else
+  TempDir t("suite_mpi_batch");
+  std::string cvode = suite_test::quick_base(1.0, 10);
+  cvode.replace(cvode.find(R"({"kind": "euler", "step": 1e-4})"), 31, R"({"kind": "cvode"})");
+  cvode.replace(cvode.find("quick"), 5, "cvode");
+  suite_test::write_text(t / "m.suite.json", R"({"name": "m", "experiments": [)" + cvode + R"(],
+      "grid": {"base": )" + suite_test::quick_base(1.0, 10) +
+      R"(, "parameters": {"/controller/adaptation/A": [-2, -8, 4], "/kinematics/lambda": [2, 4, 16]}},
+      "monte_carlo": {"base": )" + suite_test::quick_base(1.0, 10) + R"(, "samples": 8, "seed": 3,
+      "parameters": {"/plant/m": {"uniform": [0.4, 0.6]}}}})");
+  const std::string suite = (t / "m.suite.json").string();
+  const auto threads = suite_test::sgfpt("suite " + suite + " --engine batch --out " + (t / "threads").string() + " -j 2 -q", t.path);
+  ASSERT_EQ(threads.code, 3) << threads.err;  // A = 4 and lambda = 16 diverge
+  const std::string mpirun = std::string("OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 '") + SGFPT_MPIEXEC +
+                             "' --allow-run-as-root --oversubscribe -n 3 '" + SGFPT_EXE + "' ";
+  const std::string cmd = mpirun + "suite " + suite + " --engine batch --out " + (t / "mpi").string() + " -j 1 2>'" +
+                          (t / "mpi_err.txt").string() + "' >/dev/null";
+  const int status = std::system(cmd.c_str());
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 3) << suite_test::read_text(t / "mpi_err.txt");
+  const std::string err = suite_test::read_text(t / "mpi_err.txt");
+  EXPECT_NE(err.find("m: 17 runs on the batch engine"), std::string::npos) << err;
+  EXPECT_NE(err.find(", 1 on the scalar engine (the first: cvode"), std::string::npos) << err;
+  EXPECT_EQ(suite_test::compare_dirs(t / "threads", t / "mpi"), "");
+  // The batch engine's digits, not the scalar engine's: its provenance says so in every batched run.
+  EXPECT_NE(suite_test::read_text(t / "mpi/grid-0000/summary.json").find(R"("engine": "batch ()"), std::string::npos);
+#endif
+}

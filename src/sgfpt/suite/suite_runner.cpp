@@ -523,8 +523,8 @@ void run_batched(const Suite& suite, const SuiteOptions& o, const SuiteOutput& o
   long batched = 0;
   for (const auto& b : plan.batches) batched += static_cast<long>(b.size());
   if (!o.quiet) {
-    fmt::print(stderr, "{}: {} runs on the batch engine ({}, {} lanes) in {} batches, {} on the scalar engine{}\n",
-               suite.name(), batched, target.name, target.lanes, plan.batches.size(), plan.scalar.size(),
+    fmt::print(stderr, "{}: {} runs on the batch engine ({}, {} lanes) in {} batch{}, {} on the scalar engine{}\n",
+               suite.name(), batched, target.name, target.lanes, plan.batches.size(), plan.batches.size() == 1 ? "" : "es", plan.scalar.size(),
                plan.scalar.empty() ? "" : fmt::format(" (the first: {}: {})", suite.run_id(plan.scalar.front()), plan.why.front()));
   }
   run_items(static_cast<long>(plan.order.size()), jobs, state, [&](long w) {

@@ -4,11 +4,14 @@
 
 #include <chrono>
 #include <cstdlib>
+#include <limits>
 #include <optional>
 #include <thread>
+#include <vector>
 
 #include <fmt/format.h>
 
+#include <sgfpt/batch/batch.hpp>
 #include <sgfpt/io/interrupt.hpp>
 #include <sgfpt/io/provenance.hpp>
 #include <sgfpt/io/run_writer.hpp>
@@ -19,8 +22,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// Messages: a request from a worker thread {finished run index or -1, outcome}, answered by
-// an assignment {run index, or -1: stop}; one "done" from each worker rank when its threads
+// Messages: a request from a worker thread {finished work item or -1, outcome}, answered by
+// an assignment {work item, or -1: stop}; one "done" from each worker rank when its threads
 // have stopped.
 enum Tag : int { kRequest = 1, kAssign = 2, kDone = 3 };
 enum Outcome : long { kNone = -1, kRan = 0, kIoFailed = 2, kInterrupted = 3 };
@@ -33,11 +36,75 @@ struct MpiSession {
   MpiSession& operator=(const MpiSession&) = delete;
 };
 
+// The suite's pending work, handed out one item at a time: a run, or under --engine batch a
+// batch of runs (made on rank 0 from run indices only, as a single process makes them).
+struct WorkItem {
+  bool batch = false;
+  std::vector<long> runs;
+};
+
+// Rank 0's items to every rank, flattened: count, then per item: batch, size, run indices.
+std::vector<WorkItem> broadcast_items(const std::vector<WorkItem>& items, int rank) {
+  std::vector<long> flat;
+  if (rank == 0) {
+    flat.push_back(static_cast<long>(items.size()));
+    for (const WorkItem& w : items) {
+      flat.push_back(w.batch ? 1 : 0);
+      flat.push_back(static_cast<long>(w.runs.size()));
+      flat.insert(flat.end(), w.runs.begin(), w.runs.end());
+    }
+  }
+  long n = static_cast<long>(flat.size());
+  MPI_Bcast(&n, 1, MPI_LONG, 0, MPI_COMM_WORLD);
+  flat.resize(static_cast<std::size_t>(n));
+  MPI_Bcast(flat.data(), static_cast<int>(n), MPI_LONG, 0, MPI_COMM_WORLD);
+  if (rank == 0) return items;
+  std::vector<WorkItem> out(static_cast<std::size_t>(flat.at(0)));
+  std::size_t at = 1;
+  for (WorkItem& w : out) {
+    w.batch = flat[at++] != 0;
+    const auto size = static_cast<std::size_t>(flat[at++]);
+    w.runs.assign(flat.begin() + static_cast<long>(at), flat.begin() + static_cast<long>(at + size));
+    at += size;
+  }
+  return out;
+}
+
+// Rank 0: the pending runs as work items (the complete ones counted and reported as skipped);
+// under --engine batch the batch plan for `lanes` lanes, said on stderr as a single process says it.
+std::vector<WorkItem> plan_work(const Suite& suite, const SuiteOptions& o, const fs::path& dir, std::size_t lanes,
+                                SuiteProgress& progress, long& complete) {
+  std::vector<char> done(static_cast<std::size_t>(suite.size()), 0);
+  for (long i = 0; i < suite.size(); ++i) {
+    const nlohmann::json s = read_run_summary(dir / suite.run_id(i));
+    if (s.is_null()) continue;
+    done[static_cast<std::size_t>(i)] = 1;
+    progress.skipped(s.value("status", "") == "ok");  // complete already (--resume)
+    ++complete;
+  }
+  std::vector<WorkItem> items;
+  if (o.engine != Engine::batch) {
+    for (long i = 0; i < suite.size(); ++i)
+      if (!done[static_cast<std::size_t>(i)]) items.push_back({false, {i}});
+    return items;
+  }
+  const BatchPlan plan = plan_batches(suite, lanes, [&](long i) { return !done[static_cast<std::size_t>(i)]; });
+  for (const auto& [is_batch, at] : plan.order)
+    items.push_back(is_batch ? WorkItem{true, plan.batches[at]} : WorkItem{false, {plan.scalar[at]}});
+  if (!o.quiet) {
+    long batched = 0;
+    for (const auto& b : plan.batches) batched += static_cast<long>(b.size());
+    fmt::print(stderr, "{}: {} runs on the batch engine ({} lanes) in {} batch{}, {} on the scalar engine{}\n",
+               suite.name(), batched, lanes, plan.batches.size(), plan.batches.size() == 1 ? "" : "es", plan.scalar.size(),
+               plan.scalar.empty() ? "" : fmt::format(" (the first: {}: {})", suite.run_id(plan.scalar.front()), plan.why.front()));
+  }
+  return items;
+}
+
 // Rank 0: answers requests until every worker rank reports done; returns the runs complete.
-long dispatch(const Suite& suite, const SuiteOptions& o, const fs::path& dir, int workers,
-              bool& io_failed, bool& interrupted) {
-  SuiteProgress progress(suite.size(), o.quiet);
-  long next = 0, complete = 0;
+long dispatch(const Suite& suite, const std::vector<WorkItem>& items, const fs::path& dir, int workers,
+              SuiteProgress& progress, long complete, bool& io_failed, bool& interrupted) {
+  std::size_t next = 0;
   while (workers > 0) {
     int flag = 0;
     MPI_Status st;
@@ -56,31 +123,23 @@ long dispatch(const Suite& suite, const SuiteOptions& o, const fs::path& dir, in
     MPI_Recv(msg, 2, MPI_LONG, st.MPI_SOURCE, kRequest, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
     if (msg[1] == kIoFailed) io_failed = true;
     if (msg[1] == kInterrupted || interrupt_flag()->load()) interrupted = true;
-    if (msg[0] >= 0 && msg[1] == kRan) {
-      ++complete;
-      const std::string id = suite.run_id(msg[0]);
-      const nlohmann::json s = read_run_summary(dir / id);
-      progress.finished(id, s.is_null() ? "?" : s.value("status", "?"), s.is_null() ? 0.0 : s.value("wall_time_s", 0.0));
-    }
-    long assign = -1;
-    while (!io_failed && !interrupted && next < suite.size()) {
-      const long i = next++;
-      const nlohmann::json s = read_run_summary(dir / suite.run_id(i));
-      if (s.is_null()) {
-        assign = i;
-        break;
+    if (msg[0] >= 0 && msg[1] == kRan)
+      for (const long run : items.at(static_cast<std::size_t>(msg[0])).runs) {
+        ++complete;
+        const std::string id = suite.run_id(run);
+        const nlohmann::json s = read_run_summary(dir / id);
+        progress.finished(id, s.is_null() ? "?" : s.value("status", "?"), s.is_null() ? 0.0 : s.value("wall_time_s", 0.0));
       }
-      progress.skipped(s.value("status", "") == "ok");  // complete already (--resume)
-      ++complete;
-    }
+    long assign = -1;
+    if (!io_failed && !interrupted && next < items.size()) assign = static_cast<long>(next++);
     MPI_Send(&assign, 1, MPI_LONG, st.MPI_SOURCE, kAssign, MPI_COMM_WORLD);
   }
   progress.close();
   return complete;
 }
 
-// Ranks 1..R-1: each thread asks for a run, runs it, reports it with its next request.
-void work(const Suite& suite, const fs::path& dir, int threads) {
+// Ranks 1..R-1: each thread asks for a work item, runs it, reports it with its next request.
+void work(const Suite& suite, const std::vector<WorkItem>& items, const fs::path& dir, int threads) {
 #pragma omp parallel num_threads(threads)
   {
     long msg[2] = {-1, kNone};
@@ -94,10 +153,12 @@ void work(const Suite& suite, const fs::path& dir, int threads) {
       if (assign < 0) break;
       msg[0] = assign;
       try {
-        (void)execute_run(suite, assign, dir);
+        const WorkItem& w = items.at(static_cast<std::size_t>(assign));
+        if (w.batch) (void)execute_batch(suite, w.runs, dir);
+        else (void)execute_run(suite, w.runs.front(), dir);
         msg[1] = kRan;
       } catch (const Interrupted&) {
-        msg[1] = kInterrupted;  // rank 0 then hands out no more runs
+        msg[1] = kInterrupted;  // rank 0 then hands out no more work
       } catch (const std::exception& e) {
         fmt::print(stderr, "error: {}\n", e.what());
         msg[1] = kIoFailed;
@@ -136,9 +197,6 @@ int run_suite_mpi(const std::filesystem::path& suite_file, const SuiteOptions& o
     return 2;
   }
   if (size == 1) return run_suite(*suite, o);
-  // Ranks are handed single run indices: the batch engine needs its batches on one rank.
-  if (o.engine == Engine::batch && rank == 0 && !o.quiet)
-    fmt::print(stderr, "note: --engine batch is not spread over MPI ranks yet; the {} ranks run the scalar engine\n", size);
 
   // Rank 0 prepares DIR; the others wait for its verdict (0: go on, else the exit code), then
   // for the directory the runs go into.
@@ -165,9 +223,29 @@ int run_suite_mpi(const std::filesystem::path& suite_file, const SuiteOptions& o
   if (code != 0) return code;
   const fs::path dir = broadcast(rank == 0 ? out.work_dir().string() : std::string(), rank);
 
+  // Batches as wide as the narrowest worker's target (on one kind of machine: the batches of a
+  // single process, so the same bytes); every rank needs its batch engine to take them.
+  long lanes = 0;
+  if (o.engine == Engine::batch) {
+    long mine = rank == 0 ? std::numeric_limits<long>::max() : static_cast<long>(batch::best_target().lanes);
+    MPI_Allreduce(&mine, &lanes, 1, MPI_LONG, MPI_MIN, MPI_COMM_WORLD);
+  }
+  std::optional<SuiteProgress> progress;
+  std::vector<WorkItem> items;
+  long complete = 0;
+  bool io_failed = false, interrupted = false;
   if (rank == 0) {
-    bool io_failed = false, interrupted = false;
-    const long complete = dispatch(*suite, o, dir, size - 1, io_failed, interrupted);
+    progress.emplace(suite->size(), o.quiet);
+    try {
+      items = plan_work(*suite, o, dir, static_cast<std::size_t>(lanes), *progress, complete);
+    } catch (const Interrupted&) {
+      interrupted = true;  // the workers get no work
+    }
+  }
+  items = broadcast_items(items, rank);
+
+  if (rank == 0) {
+    complete = dispatch(*suite, items, dir, size - 1, *progress, complete, io_failed, interrupted);
     try {
       if (io_failed) {
         code = 1;
@@ -189,7 +267,7 @@ int run_suite_mpi(const std::filesystem::path& suite_file, const SuiteOptions& o
   } else {
     int threads = resolve_jobs(o.jobs);
     if (threads > 1 && mpi.provided < MPI_THREAD_SERIALIZED) threads = 1;
-    work(*suite, dir, threads);
+    work(*suite, items, dir, threads);
   }
   MPI_Bcast(&code, 1, MPI_INT, 0, MPI_COMM_WORLD);
   return code;
