@@ -40,8 +40,10 @@ function(sgfpt_batch_target file prefix consumer)
     # -ffp-contract=off: GCC fuses a * b + c into an FMA where the target has one (C++'s default
     # is fast), which the scalar engine, compiled for baseline x86-64, never does; unfused, a
     # lane does the scalar arithmetic (xsimd's own functions aside).
+    # EIGEN_NO_DEBUG: with its assertions (a build without NDEBUG) Eigen's constructors of a
+    # double constant are too big to inline everywhere, and one came out weak and AVX2-compiled.
     target_compile_options(${prefix}_${name} PRIVATE ${flags} -O2 -ffp-contract=off)
-    target_compile_definitions(${prefix}_${name} PRIVATE "SGFPT_BATCH_ARCH=${arch}"
+    target_compile_definitions(${prefix}_${name} PRIVATE EIGEN_NO_DEBUG "SGFPT_BATCH_ARCH=${arch}"
                                SGFPT_BATCH_ISA=${isa} SGFPT_BATCH_TARGET=${object})
     target_link_libraries(${prefix}_${name} PRIVATE sgfpt_core sgfpt_xsimd sgfpt_warnings ${ARGN})
     target_sources(${consumer} PRIVATE $<TARGET_OBJECTS:${prefix}_${name}>)
