@@ -3,6 +3,8 @@
 #include <sgfpt/batch/batch.hpp>
 
 #include <algorithm>
+#include <bit>
+#include <cstdint>
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
@@ -55,6 +57,24 @@ std::unique_ptr<Law<P::dofs>> make_law(const ExperimentConfig& c) {
   const LawEntry* law = find_law(c.controller.law);
   if (!law) throw std::invalid_argument("unknown control law '" + c.controller.law + "'");
   return law->template factory<P::dofs>()(c, make_model<P>(c));
+}
+
+// Equal to the bit (== takes −0 for +0, and d = −0 added to Q = −0 is not d = +0 added to it).
+bool same_bits(const std::vector<JointDisturbance>& a, const std::vector<JointDisturbance>& b) {
+  const auto bits = [](double x) { return std::bit_cast<std::uint64_t>(x); };
+  if (a.size() != b.size()) return false;
+  for (std::size_t j = 0; j < a.size(); ++j) {
+    const JointDisturbance &x = a[j], &y = b[j];
+    if (bits(x.offset) != bits(y.offset) || x.terms.size() != y.terms.size() || x.steps.size() != y.steps.size())
+      return false;
+    for (std::size_t i = 0; i < x.terms.size(); ++i)
+      if (bits(x.terms[i].amplitude) != bits(y.terms[i].amplitude) || bits(x.terms[i].omega) != bits(y.terms[i].omega) ||
+          bits(x.terms[i].phase) != bits(y.terms[i].phase))
+        return false;
+    for (std::size_t i = 0; i < x.steps.size(); ++i)
+      if (bits(x.steps[i].t) != bits(y.steps[i].t) || bits(x.steps[i].value) != bits(y.steps[i].value)) return false;
+  }
+  return true;
 }
 
 }  // namespace
@@ -195,7 +215,7 @@ LaneBook<N>::LaneBook(std::span<const ExperimentConfig* const> configs, std::siz
   }
   disturbed_ = !c0.plant.disturbance.empty();
   shared_disturbance_ = std::all_of(configs_.begin(), configs_.end(), [&](const ExperimentConfig* c) {
-    return c->plant.disturbance == c0.plant.disturbance;
+    return same_bits(c->plant.disturbance, c0.plant.disturbance);
   });
   delay_ = c0.controller.sensor.delay;
   to_park_ = used_ < width_;  // the unused lanes, which repeat lane 0 until moved away
