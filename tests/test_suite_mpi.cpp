@@ -5,20 +5,36 @@
 
 using suite_test::TempDir;
 
+namespace {
+
+// A grid (A = 4 and lambda = 16 diverge) and a Monte Carlo of runs of `duration` s, after `experiments`.
+std::string suite_text(double duration, const std::string& experiments = "") {
+  return R"({"name": "m", )" + experiments + R"("grid": {"base": )" + suite_test::quick_base(duration, 10) +
+         R"(, "parameters": {"/controller/adaptation/A": [-2, -8, 4], "/kinematics/lambda": [2, 4, 16]}},
+      "monte_carlo": {"base": )" + suite_test::quick_base(duration, 10) + R"(, "samples": 8, "seed": 3,
+      "parameters": {"/plant/m": {"uniform": [0.4, 0.6]}}}})";
+}
+
+#ifdef SGFPT_MPIEXEC
+// `mpirun -n ranks sgfpt ` (as root in CI).
+std::string mpirun(int ranks) {
+  return std::string("OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 '") + SGFPT_MPIEXEC +
+         "' --allow-run-as-root --oversubscribe -n " + std::to_string(ranks) + " '" + SGFPT_EXE + "' ";
+}
+#endif
+
+}  // namespace
+
 TEST(SuiteMpi, TwoRanksWriteTheSameDirectoryAsThreads) {
 #ifndef SGFPT_MPIEXEC
   GTEST_SKIP() << "built without SGFPT_MPI";
 #else
   TempDir t("suite_mpi");
-  suite_test::write_text(t / "m.suite.json", R"({"name": "m", "grid": {"base": )" + suite_test::quick_base(2.0, 10) +
-      R"(, "parameters": {"/controller/adaptation/A": [-2, -8, 4], "/kinematics/lambda": [2, 4, 16]}},
-      "monte_carlo": {"base": )" + suite_test::quick_base(2.0, 10) + R"(, "samples": 8, "seed": 3,
-      "parameters": {"/plant/m": {"uniform": [0.4, 0.6]}}}})");
+  suite_test::write_text(t / "m.suite.json", suite_text(2.0));
   const std::string suite = (t / "m.suite.json").string();
   const auto threads = suite_test::sgfpt("suite " + suite + " --out " + (t / "threads").string() + " -j 2 -q", t.path);
   ASSERT_EQ(threads.code, 3) << threads.err;  // A = 4 and lambda = 16 diverge
-  const std::string mpirun = std::string("OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 '") + SGFPT_MPIEXEC +
-                             "' --allow-run-as-root --oversubscribe -n 2 '" + SGFPT_EXE + "' ";
+  const std::string mpirun = ::mpirun(2);
   const std::string cmd = mpirun + "suite " + suite + " --out " + (t / "mpi").string() + " -j 1 2>'" +
                           (t / "mpi_err.txt").string() + "' >/dev/null";
   const int status = std::system(cmd.c_str());
@@ -46,17 +62,11 @@ TEST(SuiteMpi, BatchesOverRanksWriteTheSameDirectoryAsThreads) {
   std::string cvode = suite_test::quick_base(1.0, 10);
   cvode.replace(cvode.find(R"({"kind": "euler", "step": 1e-4})"), 31, R"({"kind": "cvode"})");
   cvode.replace(cvode.find("quick"), 5, "cvode");
-  suite_test::write_text(t / "m.suite.json", R"({"name": "m", "experiments": [)" + cvode + R"(],
-      "grid": {"base": )" + suite_test::quick_base(1.0, 10) +
-      R"(, "parameters": {"/controller/adaptation/A": [-2, -8, 4], "/kinematics/lambda": [2, 4, 16]}},
-      "monte_carlo": {"base": )" + suite_test::quick_base(1.0, 10) + R"(, "samples": 8, "seed": 3,
-      "parameters": {"/plant/m": {"uniform": [0.4, 0.6]}}}})");
+  suite_test::write_text(t / "m.suite.json", suite_text(1.0, R"("experiments": [)" + cvode + "], "));
   const std::string suite = (t / "m.suite.json").string();
   const auto threads = suite_test::sgfpt("suite " + suite + " --engine batch --out " + (t / "threads").string() + " -j 2 -q", t.path);
   ASSERT_EQ(threads.code, 3) << threads.err;  // A = 4 and lambda = 16 diverge
-  const std::string mpirun = std::string("OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 '") + SGFPT_MPIEXEC +
-                             "' --allow-run-as-root --oversubscribe -n 3 '" + SGFPT_EXE + "' ";
-  const std::string cmd = mpirun + "suite " + suite + " --engine batch --out " + (t / "mpi").string() + " -j 1 2>'" +
+  const std::string cmd = mpirun(3) + "suite " + suite + " --engine batch --out " + (t / "mpi").string() + " -j 1 2>'" +
                           (t / "mpi_err.txt").string() + "' >/dev/null";
   const int status = std::system(cmd.c_str());
   ASSERT_TRUE(WIFEXITED(status));

@@ -167,7 +167,9 @@ void expect_as_scalar(const RunSummary& b, const Rows& rows, const Scalar& s, bo
   EXPECT_EQ(rows.k, s.rows.k);
   // A failed run's state is the one it failed from: in cycle 0 its initial state, exactly (the
   // batch keeps it when it moves the lane away); later, as far as it had wandered off.
-  if (s.summary.status != RunStatus::ok && s.summary.control_steps == 0) EXPECT_EQ(b.final_state, s.summary.final_state);
+  if (s.summary.status != RunStatus::ok && s.summary.control_steps == 0) {
+    EXPECT_EQ(b.final_state, s.summary.final_state);
+  }
   if (!values || s.summary.status != RunStatus::ok) return;
   expect_close(b.final_state, s.summary.final_state, "final_state", 1.0);  // q and dq: the state's scale
   expect_close(b.max_abs_error, s.summary.max_abs_error, "max_abs_error");
@@ -253,7 +255,7 @@ TEST_P(BatchAgreement, EveryLaneEndsAsItsScalarRun) {
 
 void PrintTo(const Case& c, std::ostream* os) { *os << c.name; }
 INSTANTIATE_TEST_SUITE_P(Plants, BatchAgreement, ::testing::ValuesIn(kCases),
-                         [](const auto& info) { return std::string(info.param.name); });
+                         [](const auto& param) { return std::string(param.param.name); });
 
 // The non-ideal loop (docs/model.md §17) in the batch engine: disturbances, sensor noise and
 // delay, actuator limits, each lane's own (but the delay), on the cases above.
@@ -350,7 +352,7 @@ TEST_P(BatchLoopAgreement, EveryLaneEndsAsItsScalarRun) {
 
 void PrintTo(const LoopCase& c, std::ostream* os) { *os << c.name; }
 INSTANTIATE_TEST_SUITE_P(NonIdealLoops, BatchLoopAgreement, ::testing::ValuesIn(kLoopCases),
-                         [](const auto& info) { return std::string(info.param.name); });
+                         [](const auto& param) { return std::string(param.param.name); });
 
 // The loop's effects are visible (the cases above test something): each case changes lane 0's
 // run, and a saturated torque stays within its limit, which the ideal run exceeds.
@@ -369,7 +371,9 @@ TEST(BatchEngine, TheNonIdealLoopChangesTheRuns) {
       EXPECT_LE(b.max_abs_torque[j], limit[j]);
       acted = acted || a.max_abs_torque[j] > limit[j];
     }
-    if (!limit.empty()) EXPECT_TRUE(acted);
+    if (!limit.empty()) {
+      EXPECT_TRUE(acted);
+    }
   }
 }
 
@@ -389,8 +393,12 @@ TEST(BatchEngine, FailingLanesAreMaskedOffAsTheScalarEngineEndsThem) {
     for (const ExperimentConfig& x : configs) pointers.push_back(&x);
     const std::vector<RunSummary> got = batch::run(*t, pointers, {});
     EXPECT_EQ(got[0].status, RunStatus::diverged);
-    if (t->lanes > 2) EXPECT_EQ(got[1].status, RunStatus::singular);
-    if (t->lanes > 3) EXPECT_EQ(got[2].status, RunStatus::diverged);
+    if (t->lanes > 2) {
+      EXPECT_EQ(got[1].status, RunStatus::singular);
+    }
+    if (t->lanes > 3) {
+      EXPECT_EQ(got[2].status, RunStatus::diverged);
+    }
     EXPECT_EQ(got.back().status, RunStatus::ok);
     // The running lane's digits do not depend on its batch-mates: alone, it ends bit for bit
     // the same (the failed lanes were moved off their huge states before the next sine).

@@ -302,26 +302,26 @@ bool LaneBook<N>::any_running() const {
 }
 
 template <int N>
+Vec<N> LaneBook<N>::lane_of(const double* a, std::size_t l) const {
+  Vec<N> v;
+  for (int j = 0; j < N; ++j) v[j] = a[static_cast<std::size_t>(j) * width_ + l];
+  return v;
+}
+
+template <int N>
+void LaneBook<N>::set_lane(double* a, std::size_t l, const Vec<N>& v) const {
+  for (int j = 0; j < N; ++j) a[static_cast<std::size_t>(j) * width_ + l] = v[j];
+}
+
+template <int N>
 void LaneBook<N>::torques(const double* q, const double* dq, const double* r, double* Q) const {
-  const auto at = [this](const double* a, std::size_t l) {
-    Vec<N> v;
-    for (std::size_t j = 0; j < static_cast<std::size_t>(N); ++j) v[static_cast<int>(j)] = a[j * width_ + l];
-    return v;
-  };
-  for (std::size_t l = 0; l < width_; ++l) {
-    const Vec<N> Ql = l < used_ && running_[l] ? lanes_[l].model->torque(at(q, l), at(dq, l), at(r, l)) : Vec<N>::Zero();
-    for (std::size_t j = 0; j < static_cast<std::size_t>(N); ++j) Q[j * width_ + l] = Ql[static_cast<int>(j)];
-  }
+  for (std::size_t l = 0; l < width_; ++l)
+    set_lane(Q, l, l < used_ && running_[l] ? lanes_[l].model->torque(lane_of(q, l), lane_of(dq, l), lane_of(r, l)) : Vec<N>::Zero());
 }
 
 template <int N>
 void LaneBook<N>::law_step(long k, double t, const NominalSample<N>& nominal, const double* q, const double* dq,
                            const double* f_prev, double* Q) {
-  const auto at = [this](const double* a, std::size_t l) {
-    Vec<N> v;
-    for (std::size_t j = 0; j < static_cast<std::size_t>(N); ++j) v[static_cast<int>(j)] = a[j * width_ + l];
-    return v;
-  };
   const bool row = k % config().output_every == 0;
   std::array<bool, 64> domain{}, finite{};
   domain.fill(true);
@@ -332,11 +332,11 @@ void LaneBook<N>::law_step(long k, double t, const NominalSample<N>& nominal, co
       Lane& lane = lanes_[l];
       double* before = row && lane.sink ? lane.columns.data() : nullptr;
       double* after = before ? before + lane.before : nullptr;
-      const LawStatus s = lane.law->step(k, nominal, at(q, l), at(dq, l), at(f_prev, l), Ql, before, after);
+      const LawStatus s = lane.law->step(k, nominal, lane_of(q, l), lane_of(dq, l), lane_of(f_prev, l), Ql, before, after);
       domain[l] = s != LawStatus::domain_error;
       finite[l] = s != LawStatus::not_finite;
     }
-    for (std::size_t j = 0; j < static_cast<std::size_t>(N); ++j) Q[j * width_ + l] = Ql[static_cast<int>(j)];
+    set_lane(Q, l, Ql);
   }
   fail(domain.data(), Failure::domain, k, t);
   fail(finite.data(), Failure::control, k, t);
@@ -346,45 +346,31 @@ template <int N>
 void LaneBook<N>::disturbance(double t, long kappa, double* d) const {
   const Vec<N> first = lanes_[0].disturbance->at(t, kappa);
   for (std::size_t l = 0; l < width_; ++l) {
-    Vec<N> v = first;
-    if (l > 0 && !shared_disturbance_)
-      v = l < used_ && running_[l] ? lanes_[l].disturbance->at(t, kappa) : Vec<N>::Zero();
-    for (std::size_t j = 0; j < static_cast<std::size_t>(N); ++j) d[j * width_ + l] = v[static_cast<int>(j)];
+    if (l == 0 || shared_disturbance_) set_lane(d, l, first);
+    else set_lane(d, l, l < used_ && running_[l] ? lanes_[l].disturbance->at(t, kappa) : Vec<N>::Zero());
   }
 }
 
 template <int N>
-void LaneBook<N>::receive(long k, const double* q, const double* dq, const double* f_prev, double* q_in,
-                          double* dq_in, double* f_in) {
+void LaneBook<N>::receive(long k, const double* q, const double* dq, double* q_in, double* dq_in, double* f) {
   const std::size_t size = static_cast<std::size_t>(N) * width_;
   std::copy_n(q, size, q_in);
   std::copy_n(dq, size, dq_in);
-  std::copy_n(f_prev, size, f_in);
   for (std::size_t l = 0; l < used_; ++l) {
     Sensor<N>* sensor = lanes_[l].sensor.get();
     if (!sensor || !running_[l]) continue;
-    Vec<N> ql, dql, qr, dqr, fr = Vec<N>::Zero();
-    for (std::size_t j = 0; j < static_cast<std::size_t>(N); ++j) {
-      ql[static_cast<int>(j)] = q[j * width_ + l];
-      dql[static_cast<int>(j)] = dq[j * width_ + l];
-    }
-    sensor->measure(k, ql, dql, qr, dqr);  // SimulationOf::step's
-    if (k > sensor->delay()) fr = sensor->response(k);
-    for (std::size_t j = 0; j < static_cast<std::size_t>(N); ++j) {
-      q_in[j * width_ + l] = qr[static_cast<int>(j)];
-      dq_in[j * width_ + l] = dqr[static_cast<int>(j)];
-      f_in[j * width_ + l] = fr[static_cast<int>(j)];
-    }
+    Vec<N> qr, dqr;
+    sensor->measure(k, lane_of(q, l), lane_of(dq, l), qr, dqr);  // SimulationOf::step's
+    set_lane(q_in, l, qr);
+    set_lane(dq_in, l, dqr);
+    set_lane(f, l, k > sensor->delay() ? sensor->response(k) : Vec<N>::Zero());
   }
 }
 
 template <int N>
 void LaneBook<N>::observe(long k, const double* f) {
   for (std::size_t l = 0; l < used_; ++l) {
-    if (!lanes_[l].sensor || !running_[l]) continue;
-    Vec<N> fl;
-    for (std::size_t j = 0; j < static_cast<std::size_t>(N); ++j) fl[static_cast<int>(j)] = f[j * width_ + l];
-    lanes_[l].sensor->observe(k, fl);
+    if (lanes_[l].sensor && running_[l]) lanes_[l].sensor->observe(k, lane_of(f, l));
   }
 }
 
@@ -392,11 +378,8 @@ template <int N>
 void LaneBook<N>::actuate(long k, double* Q) {
   for (std::size_t l = 0; l < used_; ++l) {
     if (!lanes_[l].actuator || !running_[l]) continue;
-    Vec<N> Ql;
-    for (std::size_t j = 0; j < static_cast<std::size_t>(N); ++j) Ql[static_cast<int>(j)] = Q[j * width_ + l];
-    if (!all_finite(Ql)) continue;  // SimulationOf applies a finite command only (17.4)
-    Ql = lanes_[l].actuator->apply(k, Ql);
-    for (std::size_t j = 0; j < static_cast<std::size_t>(N); ++j) Q[j * width_ + l] = Ql[static_cast<int>(j)];
+    const Vec<N> Ql = lane_of(Q, l);
+    if (all_finite(Ql)) set_lane(Q, l, lanes_[l].actuator->apply(k, Ql));  // a finite command only, as SimulationOf (17.4)
   }
 }
 
@@ -444,12 +427,7 @@ void LaneBook<N>::record(long k, double t, const NominalSample<N>& nominal, cons
   for (std::size_t l = 0; l < used_; ++l) {
     if (!running_[l]) continue;
     Lane& lane = lanes_[l];
-    Vec<N> ql, Ql;
-    for (int j = 0; j < N; ++j) {
-      ql[j] = q[static_cast<std::size_t>(j) * width_ + l];
-      Ql[j] = Q[static_cast<std::size_t>(j) * width_ + l];
-    }
-    lane.metrics.add(t, nominal.q - ql, Ql);
+    lane.metrics.add(t, nominal.q - lane_of(q, l), lane_of(Q, l));
     if (!row || lane.sink == nullptr) continue;
     // SimulationOf's columns: q, dq, q_nom, the law's before groups (fpt: ddq_des, ddq_def),
     // ddq_real, Q, the law's after groups (fpt: alpha, buffer).

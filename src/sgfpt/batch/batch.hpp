@@ -112,11 +112,10 @@ class LaneBook {
   bool sensed() const { return sensed_; }
   /// The sensors' delay d, shared by the lanes (the law deforms from cycle d + 1 on).
   long delay() const { return delay_; }
-  /// Cycle k's received values of every lane from its true state (q, dq) and the response
-  /// f_prev of the previous cycle: a lane with sensors gets q̃_{k−d}, dq̃_{k−d} and (for k > d)
-  /// f̃_{k−1−d}, one without them its true values. Arrays [joint][lane].
-  void receive(long k, const double* q, const double* dq, const double* f_prev, double* q_in, double* dq_in,
-               double* f_in);
+  /// Cycle k's received values of every lane from its true state (q, dq); f: the previous
+  /// cycle's response in, the received one out. A lane with sensors gets q̃_{k−d}, dq̃_{k−d} and
+  /// f̃_{k−1−d} (0 while k ≤ d), one without them its true values. Arrays [joint][lane].
+  void receive(long k, const double* q, const double* dq, double* q_in, double* dq_in, double* f);
   /// Records cycle k's response f of every running lane with sensors (its noise drawn here).
   void observe(long k, const double* f);
   /// Whether some lane has actuator limits (docs/model.md §17.3).
@@ -151,6 +150,9 @@ class LaneBook {
 
  private:
   struct Lane;
+  /// Lane l of a [joint][lane] array, and lane l of it set to v.
+  Vec<N> lane_of(const double* a, std::size_t l) const;
+  void set_lane(double* a, std::size_t l, const Vec<N>& v) const;  ///< see lane_of()
   std::vector<const ExperimentConfig*> configs_;
   std::size_t width_, used_;
   long cycles_, k_ = 0;

@@ -269,8 +269,7 @@ class BatchSimulationOf {
     const Joints *q_law = &qa, *dq_law = &dqa;
     if (book_.sensed() || book_.lane_law()) store(f_prev_, fr);
     if (book_.sensed()) {
-      Joints fa = fr;
-      book_.receive(k, qa.data(), dqa.data(), fa.data(), qr.data(), dqr.data(), fr.data());
+      book_.receive(k, qa.data(), dqa.data(), qr.data(), dqr.data(), fr.data());
       q_in = load(qr);
       dq_in = load(dqr);
       f_in = load(fr);
@@ -372,14 +371,12 @@ class BatchSimulationOf {
     check(finite(f), Failure::response, k, t);
 
     Joints da, fa, aa, ba;
-    if (book_.sensed()) store(f, fa);
-    if (k % c_.output_every == 0) {
-      store(f, fa);
-      if (fpt) {
-        store(*fpt->desired, da);
-        store(*fpt->alpha, aa);
-        store(*fpt->buffer, ba);
-      }
+    const bool row = k % c_.output_every == 0;
+    if (row || book_.sensed()) store(f, fa);  // the rows' ddq_real, the sensors' response
+    if (row && fpt) {
+      store(*fpt->desired, da);
+      store(*fpt->alpha, aa);
+      store(*fpt->buffer, ba);
     }
     book_.record(k, t, nominal, qa.data(), dqa.data(), Qa.data(), da.data(), fpt ? fpt->deformed_lanes->data() : da.data(),
                  fa.data(), aa.data(), ba.data());

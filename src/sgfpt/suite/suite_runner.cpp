@@ -336,6 +336,27 @@ BatchPlan plan_batches(const Suite& suite, std::size_t lanes, const std::functio
   return plan;
 }
 
+long find_complete(const Suite& suite, const fs::path& out, SuiteProgress& progress, std::vector<char>& done) {
+  done.assign(static_cast<std::size_t>(suite.size()), 0);
+  long complete = 0;
+  for (long i = 0; i < suite.size(); ++i) {
+    const json s = read_run_summary(out / suite.run_id(i));
+    if (s.is_null()) continue;
+    done[static_cast<std::size_t>(i)] = 1;
+    ++complete;
+    progress.skipped(s.value("status", "") == "ok");
+  }
+  return complete;
+}
+
+std::string plan_message(const Suite& suite, const BatchPlan& plan, const std::string& engine) {
+  long batched = 0;
+  for (const auto& b : plan.batches) batched += static_cast<long>(b.size());
+  return fmt::format("{}: {} runs on the batch engine ({}) in {} batch{}, {} on the scalar engine{}", suite.name(), batched,
+                     engine, plan.batches.size(), plan.batches.size() == 1 ? "" : "es", plan.scalar.size(),
+                     plan.scalar.empty() ? "" : fmt::format(" (the first: {}: {})", suite.run_id(plan.scalar.front()), plan.why.front()));
+}
+
 std::vector<RunResult> execute_batch(const Suite& suite, std::span<const long> indices, const fs::path& out) {
   std::vector<ExperimentConfig> configs;
   configs.reserve(indices.size());
@@ -504,15 +525,8 @@ void run_items(long count, int jobs, SuiteRunState& state, const Work& work) {
 void run_batched(const Suite& suite, const SuiteOptions& o, const SuiteOutput& out, int jobs, SuiteProgress& progress,
                  SuiteRunState& state) {
   const batch::Target& target = batch::best_target();
-  const long n = suite.size();
-  std::vector<char> done(static_cast<std::size_t>(n), 0);
-  for (long i = 0; i < n; ++i) {
-    const json s = read_run_summary(out.work_dir() / suite.run_id(i));
-    if (s.is_null()) continue;
-    done[static_cast<std::size_t>(i)] = 1;
-    ++state.complete;
-    progress.skipped(s.value("status", "") == "ok");
-  }
+  std::vector<char> done;
+  state.complete += find_complete(suite, out.work_dir(), progress, done);
   BatchPlan plan;
   try {
     plan = plan_batches(suite, target.lanes, [&](long i) { return !done[static_cast<std::size_t>(i)]; });
@@ -520,13 +534,8 @@ void run_batched(const Suite& suite, const SuiteOptions& o, const SuiteOutput& o
     state.interrupted = true;
     return;
   }
-  long batched = 0;
-  for (const auto& b : plan.batches) batched += static_cast<long>(b.size());
-  if (!o.quiet) {
-    fmt::print(stderr, "{}: {} runs on the batch engine ({}, {} lanes) in {} batch{}, {} on the scalar engine{}\n",
-               suite.name(), batched, target.name, target.lanes, plan.batches.size(), plan.batches.size() == 1 ? "" : "es", plan.scalar.size(),
-               plan.scalar.empty() ? "" : fmt::format(" (the first: {}: {})", suite.run_id(plan.scalar.front()), plan.why.front()));
-  }
+  if (!o.quiet)
+    fmt::print(stderr, "{}\n", plan_message(suite, plan, fmt::format("{}, {} lanes", target.name, target.lanes)));
   run_items(static_cast<long>(plan.order.size()), jobs, state, [&](long w) {
     const auto [is_batch, at] = plan.order[static_cast<std::size_t>(w)];
     std::vector<RunResult> results;

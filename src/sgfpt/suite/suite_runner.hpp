@@ -125,6 +125,15 @@ struct BatchPlan {
 /// The plan of the suite's pending runs.
 BatchPlan plan_batches(const Suite& suite, std::size_t lanes, const std::function<bool(long)>& pending);
 
+/// The runs complete in DIR already (--resume): done[i] set and each reported to progress as
+/// skipped; returns how many.
+long find_complete(const Suite& suite, const std::filesystem::path& out, SuiteProgress& progress,
+                   std::vector<char>& done);
+
+/// The stderr line of a plan: how many runs go to the batch engine (`engine`: its target and
+/// lanes) in how many batches, how many to the scalar engine and why the first does.
+std::string plan_message(const Suite& suite, const BatchPlan& plan, const std::string& engine);
+
 /// Runs a batch of run indices into `DIR/<id>/` (each directory as run_experiment writes it).
 std::vector<RunResult> execute_batch(const Suite& suite, std::span<const long> indices, const std::filesystem::path& out);
 

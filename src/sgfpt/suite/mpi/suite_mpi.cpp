@@ -74,14 +74,8 @@ std::vector<WorkItem> broadcast_items(const std::vector<WorkItem>& items, int ra
 // under --engine batch the batch plan for `lanes` lanes, said on stderr as a single process says it.
 std::vector<WorkItem> plan_work(const Suite& suite, const SuiteOptions& o, const fs::path& dir, std::size_t lanes,
                                 SuiteProgress& progress, long& complete) {
-  std::vector<char> done(static_cast<std::size_t>(suite.size()), 0);
-  for (long i = 0; i < suite.size(); ++i) {
-    const nlohmann::json s = read_run_summary(dir / suite.run_id(i));
-    if (s.is_null()) continue;
-    done[static_cast<std::size_t>(i)] = 1;
-    progress.skipped(s.value("status", "") == "ok");  // complete already (--resume)
-    ++complete;
-  }
+  std::vector<char> done;
+  complete += find_complete(suite, dir, progress, done);
   std::vector<WorkItem> items;
   if (o.engine != Engine::batch) {
     for (long i = 0; i < suite.size(); ++i)
@@ -91,13 +85,7 @@ std::vector<WorkItem> plan_work(const Suite& suite, const SuiteOptions& o, const
   const BatchPlan plan = plan_batches(suite, lanes, [&](long i) { return !done[static_cast<std::size_t>(i)]; });
   for (const auto& [is_batch, at] : plan.order)
     items.push_back(is_batch ? WorkItem{true, plan.batches[at]} : WorkItem{false, {plan.scalar[at]}});
-  if (!o.quiet) {
-    long batched = 0;
-    for (const auto& b : plan.batches) batched += static_cast<long>(b.size());
-    fmt::print(stderr, "{}: {} runs on the batch engine ({} lanes) in {} batch{}, {} on the scalar engine{}\n",
-               suite.name(), batched, lanes, plan.batches.size(), plan.batches.size() == 1 ? "" : "es", plan.scalar.size(),
-               plan.scalar.empty() ? "" : fmt::format(" (the first: {}: {})", suite.run_id(plan.scalar.front()), plan.why.front()));
-  }
+  if (!o.quiet) fmt::print(stderr, "{}\n", plan_message(suite, plan, fmt::format("{} lanes", lanes)));
   return items;
 }
 
