@@ -78,6 +78,26 @@ inline std::vector<std::string> files_below(const fs::path& root) {
   return out;
 }
 
+// A manifest's entries that name something on disk, as a set of lines: the order in which
+// threads and ranks record runs varies, and a recorded file that was later removed (by hand, or
+// a killed writer's) is no difference. Without inputs/ (as files_below).
+inline std::string manifest_set(const fs::path& manifest) {
+  std::istringstream in(read_text(manifest));
+  std::vector<std::string> lines;
+  for (std::string line; std::getline(in, line);) {
+    const auto entry = nlohmann::json::parse(line, nullptr, false);
+    std::error_code ec;
+    if (!line.starts_with("\"inputs/") && entry.is_string() &&
+        fs::exists(fs::symlink_status(manifest.parent_path() / entry.get<std::string>(), ec)))
+      lines.push_back(line);
+  }
+  std::sort(lines.begin(), lines.end());
+  lines.erase(std::unique(lines.begin(), lines.end()), lines.end());
+  std::string out;
+  for (const std::string& l : lines) out += l + "\n";
+  return out;
+}
+
 // "" when a and b hold the same files with the same bytes, wall times and provenance aside
 // (every .json compared with "provenance" and "wall_time_s" removed); else the first difference.
 inline std::string compare_dirs(const fs::path& a, const fs::path& b) {
@@ -87,6 +107,8 @@ inline std::string compare_dirs(const fs::path& a, const fs::path& b) {
     std::string ta = read_text(a / f), tb = read_text(b / f);
     if (f == "summary.csv") {
       ta = without_wall_times(ta), tb = without_wall_times(tb);
+    } else if (fs::path(f).filename() == ".sgfpt-manifest.jsonl") {
+      ta = manifest_set(a / f), tb = manifest_set(b / f);
     } else if (fs::path(f).extension() == ".json") {
       // summary.json, suite.json and the CSV files' *.provenance.json: without "provenance"
       // (host, build, start time, command line) and "wall_time_s", which differ by design.

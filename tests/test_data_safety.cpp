@@ -18,6 +18,8 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <sgfpt/io/io_error.hpp>
+#include <sgfpt/io/manifest.hpp>
 #include <sgfpt/io/output_dir.hpp>
 #include "suite_test_util.hpp"
 
@@ -242,12 +244,21 @@ TEST_F(DataSafety, TemporariesOfDeadProcessesAreCleanedOnlyWhenTheyAreOurs) {
   const fs::path foreign = dir() / (".out.tmp-" + std::to_string(gone) + "-cafebabe");
   fs::create_directories(ours);
   io::write_marker(ours, io::OutputKind::run);
+  io::record_in_manifest(ours, "series.csv");  // as the killed run recorded it before writing
   write_text(ours / "series.csv", "partial");
+  write_text(ours / "mine.txt", "mine");  // not recorded: not sgfpt's, so it and its directory stay
   fs::create_directories(foreign);
   write_text(foreign / "mine", "m");
   ASSERT_EQ(sh(run_args(dir() / "out"), dir()).code, 0);
-  EXPECT_FALSE(fs::exists(ours));
+  EXPECT_FALSE(fs::exists(ours / "series.csv"));
+  EXPECT_EQ(read_text(ours / "mine.txt"), "mine");
   EXPECT_EQ(read_text(foreign / "mine"), "m");
+  fs::remove(ours / "mine.txt");
+  const fs::path empty_ours = dir() / (".out.tmp-" + std::to_string(gone) + "-0123");  // killed before its marker
+  fs::create_directories(empty_ours);
+  ASSERT_EQ(sh(run_args(dir() / "out") + " --force", dir()).code, 0);
+  EXPECT_FALSE(fs::exists(ours));
+  EXPECT_FALSE(fs::exists(empty_ours));
 }
 
 TEST_F(DataSafety, SignalsStopARunAndLeaveNoTemporaryDirectory) {
@@ -503,33 +514,41 @@ TEST_F(DataSafety, PlotWritesOnlyIntoDirectoriesSgfptWrote) {
 
 TEST_F(DataSafety, SuiteInputsAreRecordedWhereTheKernelReadsThem) {
   ASSERT_EQ(sh(suite_args(dir() / "OLD"), dir()).code, 0);
-  fs::create_directories(dir() / "OLD" / "deep");
-  nlohmann::json mine = nlohmann::json::parse(descriptor(0.05, 10));
-  mine["name"] = "mine";
-  write_text(dir() / "OLD" / "tiny.json", mine.dump());
-  fs::create_directories(dir() / "lx");
-  write_text(dir() / "lx" / "tiny.json", descriptor(0.05, 10));  // the decoy a lexical path names
-  fs::create_directory_symlink(dir() / "OLD" / "deep", dir() / "lx" / "lnk");
-  write_text(dir() / "lx" / "x.suite.json", R"({"name": "x", "experiments": ["lnk/../tiny.json"]})");
+  // The input is a file of the old suite's own (so only where it is can refuse the suite), named
+  // through a link into OLD: lexically it is beside the decoy, for the kernel it is in OLD.
+  fs::create_directories(dir() / "lx" / "g-0000");
+  write_text(dir() / "lx" / "g-0000" / "experiment.json", descriptor(0.05, 10));  // the decoy
+  fs::create_directory_symlink(dir() / "OLD" / "inputs", dir() / "lx" / "lnk");
+  write_text(dir() / "lx" / "x.suite.json", R"({"name": "x", "experiments": ["lnk/../g-0000/experiment.json"]})");
   const auto r = sh("suite lx/x.suite.json --out OLD --force -q", dir());
   EXPECT_EQ(r.code, 2) << r.err;
   EXPECT_NE(r.err.find("holds the input file"), std::string::npos) << r.err;
-  EXPECT_TRUE(fs::exists(dir() / "OLD" / "tiny.json"));
+  EXPECT_TRUE(fs::exists(dir() / "OLD" / "g-0000" / "experiment.json"));
 }
 
 TEST_F(DataSafety, ReplacingNeverEntersAMountPoint) {
   ASSERT_EQ(sh(run_args(dir() / "r6"), dir()).code, 0);
-  fs::create_directories(dir() / "r6" / "mnt");
+  // Even a directory the manifest records is another file system's once something is mounted on it.
+  io::create_owned_directories(dir() / "r6" / "mnt");
   fs::create_directories(dir() / "precious");
   write_text(dir() / "precious" / "data.txt", "x");
   if (::mount((dir() / "precious").c_str(), (dir() / "r6" / "mnt").c_str(), nullptr, MS_BIND, nullptr) != 0)
     GTEST_SKIP() << "cannot bind-mount (needs root): " << std::strerror(errno);
-  const auto r = sh(run_args(dir() / "r6") + " --force", dir());
-  EXPECT_EQ(r.code, 0) << r.err;
+  auto r = sh(run_args(dir() / "r6") + " --force", dir());
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_NE(r.err.find("r6/mnt"), std::string::npos) << r.err;
   EXPECT_EQ(read_text(dir() / "precious" / "data.txt"), "x");
-  // The old tree stays where the mount keeps it, under the temporary name; unmount it.
+  // Removing the old tree after a swap never enters it either (a mount made after the check):
+  // what is left is kept, visibly.
+  ::umount2((dir() / "r6" / "mnt").c_str(), MNT_DETACH);
+  {
+    io::StagedDirectory staged(dir() / "r6", io::OutputKind::run, /*replace=*/true);
+    ASSERT_EQ(::mount((dir() / "precious").c_str(), (dir() / "r6" / "mnt").c_str(), nullptr, MS_BIND, nullptr), 0);
+    EXPECT_THROW(staged.commit(), sgfpt::io::IoError);
+  }
+  EXPECT_EQ(read_text(dir() / "precious" / "data.txt"), "x");
   for (const std::string& e : entries(dir()))
-    if (io::is_temporary_name(e) && fs::exists(dir() / e / "mnt")) ::umount2((dir() / e / "mnt").c_str(), MNT_DETACH);
+    if (e.starts_with("r6.kept-") && fs::exists(dir() / e / "mnt")) ::umount2((dir() / e / "mnt").c_str(), MNT_DETACH);
   ::umount2((dir() / "r6" / "mnt").c_str(), MNT_DETACH);
   EXPECT_EQ(read_text(dir() / "precious" / "data.txt"), "x");
 }

@@ -22,6 +22,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <sgfpt/io/manifest.hpp>
 #include <sgfpt/io/output_dir.hpp>
 #include "suite_test_util.hpp"
 
@@ -89,7 +90,7 @@ class IoFault : public ::testing::Test {
     ASSERT_TRUE(fs::exists(d / "suite.json"));
     EXPECT_FALSE(fs::exists(d / "summary.csv"));
     for (const std::string& name : entries(d)) {
-      if (name == sgfpt::io::kMarkerName || name == "inputs") continue;
+      if (name == sgfpt::io::kMarkerName || name == sgfpt::io::kManifestName || name == "inputs") continue;
       EXPECT_FALSE(name.starts_with(".")) << "leftover " << name;
       if (fs::is_directory(d / name)) {
         EXPECT_TRUE(fs::exists(d / name / "summary.json")) << name;
@@ -129,10 +130,10 @@ TEST_F(IoFault, RunOnAFullDiskWhileStreamingTheSeries) {
 TEST_F(IoFault, RunOnADiskThatFillsUpAtSummaryJson) {
   Tmpfs disk(dir() / "disk", "64k");
   MOUNT_OR_SKIP(disk);
-  // Leave three pages: the marker, experiment.json and series.csv take one each, summary.json
-  // finds none.
+  // Leave four pages: the marker, the manifest, experiment.json and series.csv take one each,
+  // summary.json finds none.
   const auto page = static_cast<std::size_t>(::sysconf(_SC_PAGESIZE));
-  write_text(disk.dir / "filler", std::string(64 * 1024 - 3 * page, '\0'));
+  write_text(disk.dir / "filler", std::string(64 * 1024 - 4 * page, '\0'));
   const auto r = sgfpt(run(disk.dir / "out", "small.json"));
   EXPECT_EQ(r.code, 1);
   EXPECT_NE(r.err.find("summary.json: No space left on device"), std::string::npos) << r.err;
@@ -144,12 +145,13 @@ TEST_F(IoFault, RunWithForceOnAFullDiskKeepsTheOldDirectory) {
   MOUNT_OR_SKIP(disk);
   fs::create_directories(disk.dir / "out");
   sgfpt::io::write_marker(disk.dir / "out", sgfpt::io::OutputKind::run);
+  sgfpt::io::record_in_manifest(disk.dir / "out", "summary.json");
   write_text(disk.dir / "out" / "summary.json", "old");
   const auto r = sgfpt(run(disk.dir / "out") + " --force");
   EXPECT_EQ(r.code, 1);
   EXPECT_NE(r.err.find("No space left on device"), std::string::npos) << r.err;
   EXPECT_EQ(entries(disk.dir), Strings{"out"});
-  EXPECT_EQ(entries(disk.dir / "out"), (Strings{".sgfpt-output.json", "summary.json"}));
+  EXPECT_EQ(entries(disk.dir / "out"), (Strings{".sgfpt-manifest.jsonl", ".sgfpt-output.json", "summary.json"}));
   EXPECT_EQ(read_text(disk.dir / "out" / "summary.json"), "old");
 }
 

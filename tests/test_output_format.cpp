@@ -146,7 +146,7 @@ TEST_F(OutputFormatTest, NoneWritesNoSeriesAndTheSameSummary) {
   std::vector<std::string> files;
   for (const auto& e : fs::directory_iterator(dir_ / "none")) files.push_back(e.path().filename().string());
   std::sort(files.begin(), files.end());
-  EXPECT_EQ(files, (std::vector<std::string>{".sgfpt-output.json", "experiment.json", "summary.json"}));
+  EXPECT_EQ(files, (std::vector<std::string>{".sgfpt-manifest.jsonl", ".sgfpt-output.json", "experiment.json", "summary.json"}));
   json a = json::parse(slurp(dir_ / "csv" / "summary.json")), b = json::parse(slurp(dir_ / "none" / "summary.json"));
   for (json* s : {&a, &b}) s->erase("provenance"), s->erase("wall_time_s");
   EXPECT_EQ(a, b);

@@ -108,11 +108,14 @@ TEST(RunOutput, ExistingDirectoryIsRefusedUnlessForced) {
   std::getline(std::ifstream(dir / "keep.txt"), kept);
   EXPECT_EQ(kept, "mine");
   fs::remove_all(dir);
-  // A run directory of sgfpt's own is replaced by a forced run.
+  // A run directory of sgfpt's own is replaced by a forced run, but not while it holds a file
+  // sgfpt did not write (refused before the run; docs/cli.md, "Output directories").
   io::run_experiment(short_run(), dir, false);
   std::ofstream(dir / "keep.txt") << "added later";
+  EXPECT_THROW(io::run_experiment(short_run(), dir, true), io::OutputRefused);
+  EXPECT_TRUE(fs::exists(dir / "keep.txt"));
+  fs::remove(dir / "keep.txt");
   io::run_experiment(short_run(), dir, true);
-  EXPECT_FALSE(fs::exists(dir / "keep.txt"));
   EXPECT_TRUE(fs::exists(dir / "series.csv"));
   // nothing but the final directory is left beside it
   size_t entries = 0;

@@ -9,6 +9,7 @@
 #include <chrono>
 #include <thread>
 
+#include <sgfpt/io/manifest.hpp>
 #include "suite_test_util.hpp"
 
 extern char** environ;
@@ -52,6 +53,9 @@ TEST(SuiteResume, AfterSigkillResumeGivesTheUninterruptedDirectory) {
   EXPECT_GE(before, 10);
   EXPECT_LT(before, kRuns);
   EXPECT_FALSE(fs::exists(t / "killed/summary.csv"));
+  // Runs are recorded in the suite's manifest before their staging directories appear.
+  sgfpt::io::record_in_manifest(t / "killed", "mc-0099/");
+  sgfpt::io::record_in_manifest(t / "killed", "mc-0098/");
   fs::create_directory(t / "killed/.mc-0099.tmp-1-deadbeef");  // a half-written run
   // … and one killed while it wrote its marker: only the marker's temporary file inside.
   fs::create_directory(t / "killed/.mc-0098.tmp-1-deadbeef");

@@ -48,8 +48,9 @@ class Run:
         ``/output/format``: series.csv, series.npy with series.json, or no file for ``"none"``.
 
         ``path`` must not exist, unless ``force`` is true and it is a run directory sgfpt
-        wrote and holds none of the run's input files (anything else raises OutputRefused and
-        nothing is written). Returns ``path``.
+        wrote, holding nothing sgfpt did not write (its manifest says what it wrote) and none
+        of the run's input files (anything else raises OutputRefused, listing what is in the
+        way, and nothing is written). Returns ``path``.
 
         The run is written as it was produced: ``series``' values as they are now (its columns
         must still be series.csv's, in order), summary.json and experiment.json as the core

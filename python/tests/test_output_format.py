@@ -77,7 +77,8 @@ def test_none_keeps_no_series_and_the_same_summary(tmp_path):
         del s["provenance"], s["wall_time_s"]
     assert r.summary == csv.summary
     r.to_dir(tmp_path / "none")
-    assert sorted(os.listdir(tmp_path / "none")) == [".sgfpt-output.json", "experiment.json", "summary.json"]
+    assert sorted(os.listdir(tmp_path / "none")) == [".sgfpt-manifest.jsonl", ".sgfpt-output.json", "experiment.json",
+                                                     "summary.json"]
     back = sgfpt.load_run(tmp_path / "none")
     assert back.series.empty and back.experiment["output"]["format"] == "none"
     back.to_dir(tmp_path / "again")

@@ -90,6 +90,22 @@ def test_to_dir_force_replaces_only_a_run_directory(tmp_path):
     assert os.listdir(tmp_path / "mine") == ["notes.txt"]
 
 
+def test_to_dir_force_keeps_what_the_user_put_inside(tmp_path):
+    # Issue 33, C1: the marker says sgfpt made the directory, not that it wrote all of it.
+    r = sgfpt.run(quick(0.05, 10))
+    r.to_dir(tmp_path / "c1")
+    (tmp_path / "c1" / "notes.txt").write_text("notes")
+    (tmp_path / "c1" / "mine").mkdir()
+    with pytest.raises(sgfpt.OutputRefused, match="notes.txt") as e:
+        r.to_dir(tmp_path / "c1", force=True)
+    assert "mine" in str(e.value)
+    assert (tmp_path / "c1" / "notes.txt").read_text() == "notes"
+    assert (tmp_path / "c1" / "mine").is_dir()
+    (tmp_path / "c1" / "notes.txt").unlink()
+    (tmp_path / "c1" / "mine").rmdir()
+    r.to_dir(tmp_path / "c1", force=True)  # sgfpt's files alone again: replaced
+
+
 def test_to_dir_never_replaces_a_directory_holding_the_descriptor(tmp_path):
     r = sgfpt.run(quick(0.05, 10))
     r.to_dir(tmp_path / "d")

@@ -15,6 +15,7 @@
 
 #include "command.hpp"
 #include "format_option.hpp"
+#include <sgfpt/io/manifest.hpp>
 #include <sgfpt/io/output_dir.hpp>
 #include <sgfpt/io/provenance.hpp>
 #include <sgfpt/plot/plot.hpp>
@@ -75,7 +76,7 @@ int run(const CompareOptions& o) {
                               io::provenance_sidecar(csv.filename().string()));
     if (o.out.empty())  // the previous comparison's figure files (sgfpt's own, in its suite directory)
       for (const std::string& name : {fig_name, dist_name})
-        for (const char* ext : {".png", ".svg", ".pdf", ".dat", ".gp"}) fs::remove(fig_dir / (name + ext), ec);
+        for (const char* ext : {".png", ".svg", ".pdf", ".dat", ".gp"}) io::remove_owned_file(fig_dir / (name + ext));
     if (c.drawable == 0) {
       fmt::print(stderr, "error: {} written; no pair where both runs ended ok with values > 0: nothing to draw\n",
                  csv.string());

@@ -12,6 +12,7 @@
 
 #include "command.hpp"
 #include "format_option.hpp"
+#include <sgfpt/io/manifest.hpp>
 #include <sgfpt/io/output_dir.hpp>
 #include <sgfpt/plot/plot.hpp>
 #include <sgfpt/plot/plot_overlay.hpp>
@@ -21,6 +22,20 @@ namespace sgfpt::cli {
 namespace {
 
 namespace fs = std::filesystem;
+
+// A directory plot makes: created and marked before its first file (each file is then recorded
+// in its manifest), removed again, with what was written into it, when the input is bad.
+struct FreshDirectory {
+  fs::path dir;
+  bool keep = false;
+  void make(const fs::path& d, io::OutputKind kind) {
+    io::prepare_file_directory(d, kind);
+    dir = d;
+  }
+  ~FreshDirectory() {
+    if (!dir.empty() && !keep) io::remove_recorded(dir);
+  }
+};
 
 struct PlotOptions {
   std::vector<std::string> dirs;
@@ -48,18 +63,19 @@ int run(const PlotOptions& o) {
     return kExitBadInput;
   }
   const std::vector<std::string> formats = formats_of(o.format);
+  FreshDirectory made;
   fs::path dir;
   std::vector<plot::Figure> figures;
   std::string table;
   try {
     if (o.overlay) {
-      // As --fixed-point: a new directory (created and marked once the runs are valid) or a plot
+      // As --fixed-point: a new directory (removed again if the runs are not valid) or a plot
       // directory of sgfpt's own.
       bool fresh = false;
       dir = io::check_file_directory(o.out, io::OutputKind::plot, fresh);
+      if (fresh) made.make(dir, io::OutputKind::plot);
       std::vector<fs::path> runs(o.dirs.begin(), o.dirs.end());
       figures = plot::prepare_overlay(runs, dir);
-      if (fresh) io::write_marker(dir, io::OutputKind::plot);
     } else if (!o.dirs.empty()) {
       // Figures go only into a directory sgfpt wrote (a run, a suite, a study).
       const std::string& in = o.dirs.front();
@@ -90,19 +106,21 @@ int run(const PlotOptions& o) {
         if (kind)
           throw io::OutputRefused(fmt::format("{} is an sgfpt {} directory, not a paper figure set", o.paper, *kind));
       }
+      if (!fs::exists(dir)) made.make(dir, io::OutputKind::paper);
+      else if (mark) io::write_marker(dir, io::OutputKind::paper);  // before its files: they are recorded
       plot::PaperSet set = plot::prepare_paper(dir);
-      if (mark) io::write_marker(dir, io::OutputKind::paper);
       figures = std::move(set.figures);
       table = std::move(set.table);
     } else {
-      // A new directory (created and marked once the input is valid) or a plot directory of
+      // A new directory (removed again if the input is not valid) or a plot directory of
       // sgfpt's own: nothing else is written into.
       bool fresh = false;
       dir = io::check_file_directory(o.out, io::OutputKind::plot, fresh);
+      if (fresh) made.make(dir, io::OutputKind::plot);
       figures = o.fuzzy.empty() ? plot::prepare_fixed_point(o.fixed_point, dir)
                                 : plot::prepare_fuzzy(o.fuzzy, dir);
-      if (fresh) io::write_marker(dir, io::OutputKind::plot);
     }
+    made.keep = true;  // the input was good: the data and scripts stay, whatever gnuplot does
     if (!table.empty() && !o.quiet) fmt::print("{}\n", table);
     plot::draw(dir, figures, o.gnuplot, formats);
   } catch (const plot::PlotInputError& e) {

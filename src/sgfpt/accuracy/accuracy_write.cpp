@@ -148,7 +148,12 @@ std::string write_study(const AccuracyStudy& s, const AccuracyResult& r,
   write_file_atomically(d / "failures.csv", failures_csv(r));
   write_file_atomically(d / "reference.json", reference_json(s, r).dump(2) + "\n");
   write_file_atomically(d / "study.json", to_json(s).dump(2) + "\n");
-  const std::string figure_problem = figures ? figures(d) : std::string();
+  std::string figure_problem = figures ? figures(d) : std::string();
+  // The message names the files where they will be, not the staging directory that is renamed.
+  for (std::size_t at = 0; (at = figure_problem.find(d.string(), at)) != std::string::npos;) {
+    figure_problem.replace(at, d.string().size(), dir.final_path().string());
+    at += dir.final_path().string().size();
+  }
   dir.commit();
   return figure_problem;
 }

@@ -21,6 +21,7 @@
 #include <nlohmann/json.hpp>
 
 #include <sgfpt/io/io_error.hpp>
+#include <sgfpt/io/manifest.hpp>
 
 #ifndef SGFPT_VERSION
 #define SGFPT_VERSION "unknown"
@@ -119,7 +120,10 @@ void remove_stale_siblings(const fs::path& parent, const std::string& name) {
 
 }  // namespace
 
-void write_file_atomically(const fs::path& file, const std::string& text) {
+namespace {
+
+// The bytes through a temporary name and a rename, unrecorded (the marker: it makes the owner).
+void write_file_raw(const fs::path& file, const std::string& text) {
   const fs::path tmp = file.parent_path() / fmt::format(".{}.tmp-{}", file.filename().string(), unique_suffix());
   {
     errno = 0;
@@ -142,10 +146,17 @@ void write_file_atomically(const fs::path& file, const std::string& text) {
   }
 }
 
+}  // namespace
+
+void write_file_atomically(const fs::path& file, const std::string& text) {
+  claim_output(file);  // recorded before it exists; refused if it is someone else's
+  write_file_raw(file, text);
+}
+
 void write_marker(const fs::path& dir, OutputKind kind) {
   const nlohmann::json m = {{"sgfpt_output", std::string(kind_name(kind))},
                             {"version", version()}};
-  write_file_atomically(dir / kMarkerName, m.dump() + "\n");
+  write_file_raw(dir / kMarkerName, m.dump() + "\n");
 }
 
 std::optional<std::string> marker_kind(const fs::path& dir) {
@@ -207,6 +218,7 @@ OutputTarget check_output(const fs::path& out, OutputKind kind, bool replace,
   if (*marker != kind_name(kind))
     throw OutputRefused(fmt::format("{} is an sgfpt {} directory, not {}; refusing to replace it",
                                     shown, *marker, what));
+  require_only_sgfpt_files(t.resolved, "--force replaces only what sgfpt wrote");
   return t;
 }
 
@@ -274,27 +286,6 @@ long temporary_name_pid(std::string_view name) {
   return 0;
 }
 
-namespace {
-bool remove_owned_tree(const fs::path& dir);
-
-// A directory holding nothing but temporary files of its own marker: sgfpt's, killed while it
-// wrote the marker (write_marker writes a temporary beside it, then renames it).
-bool holds_only_marker_temporaries(const fs::path& dir) {
-  std::error_code ec;
-  const std::string prefix = std::string(".") + kMarkerName + ".tmp-";
-  bool any = false;
-  for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
-    const std::string name = it->path().filename().string();
-    std::error_code st_ec;
-    if (!name.starts_with(prefix) || !is_temporary_name(name) ||
-        fs::symlink_status(it->path(), st_ec).type() != fs::file_type::regular)
-      return false;
-    any = true;
-  }
-  return !ec && any;
-}
-}  // namespace
-
 bool remove_temporary(const fs::path& path) {
   const std::string name = path.filename().string();
   if (!is_temporary_name(name)) return false;
@@ -302,95 +293,31 @@ bool remove_temporary(const fs::path& path) {
   const fs::file_status st = fs::symlink_status(path, ec);
   if (ec) return false;
   if (st.type() == fs::file_type::directory) {
-    if (!marker_kind(path) && !fs::is_empty(path, ec) && !holds_only_marker_temporaries(path))
-      return false;  // not ours
-    return remove_owned_tree(path);
-  }
-  // Files: only the temporary names of the files sgfpt writes into its directories.
-  for (const char* ours : {".summary.csv.tmp-", ".stats.csv.tmp-", ".compare.csv.tmp-", ".suite.json.tmp-",
-                           "..sgfpt-output.json.tmp-"})
-    if (name.starts_with(ours) && st.type() == fs::file_type::regular) return fs::remove(path, ec) && !ec;
-  return false;
-}
-
-namespace {
-
-// "\040" and the like of /proc/self/mountinfo back to bytes.
-std::string unescape_mount_path(const std::string& s) {
-  std::string out;
-  for (std::size_t i = 0; i < s.size(); ++i) {
-    if (s[i] == '\\' && i + 3 < s.size()) {
-      const std::string oct = s.substr(i + 1, 3);
-      if (oct.size() == 3 && std::all_of(oct.begin(), oct.end(), [](char c) { return c >= '0' && c <= '7'; })) {
-        out.push_back(static_cast<char>(std::stoi(oct, nullptr, 8)));
-        i += 3;
-        continue;
+    // Ours: marked (its manifest says what to remove), or killed before its marker was in place.
+    if (!marker_kind(path)) {
+      const std::string marker_tmp = std::string(".") + kMarkerName + ".tmp-";
+      for (fs::directory_iterator it(path, ec), end; !ec && it != end; it.increment(ec)) {
+        const std::string entry = it->path().filename().string();
+        std::error_code st_ec;
+        if (!entry.starts_with(marker_tmp) || !is_temporary_name(entry) ||
+            fs::symlink_status(it->path(), st_ec).type() != fs::file_type::regular)
+          return false;  // not ours
       }
+      if (ec) return false;
     }
-    out.push_back(s[i]);
+    return remove_recorded(path).complete();
   }
-  return out;
-}
-
-// The mount points strictly inside `root` (resolved).
-std::vector<fs::path> mounts_below(const fs::path& root) {
-  std::vector<fs::path> found;
-  std::ifstream in("/proc/self/mountinfo");
-  for (std::string line; std::getline(in, line);) {
-    std::istringstream fields(line);
-    std::string id, parent, dev, mount_root, mount_point;
-    if (!(fields >> id >> parent >> dev >> mount_root >> mount_point)) continue;
-    const fs::path m = unescape_mount_path(mount_point);
-    if (m != root && contains(root, m)) found.push_back(m);
+  // A file: the temporary of a file sgfpt recorded in this directory, or of a marker.
+  if (st.type() != fs::file_type::regular) return false;
+  const std::string base = name.substr(1, std::min(name.rfind(".tmp-"), name.rfind(".old-")) - 1);
+  const fs::path target = path.parent_path() / base;
+  const bool marker = base == kMarkerName;
+  if (!marker) {
+    const std::optional<Owner> owner = owner_of(target);
+    if (!owner || read_manifest(owner->root).count(owner->rel) == 0) return false;
   }
-  return found;
+  return fs::remove(path, ec) && !ec;
 }
-
-// Removes `dir` recursively without following links, leaving every mount point below it (and so
-// its ancestors) in place. Returns whether everything went.
-bool remove_leaving_mounts(const fs::path& dir, const std::vector<fs::path>& mounts) {
-  bool all = true;
-  std::error_code ec;
-  for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
-    const fs::path p = it->path();
-    const fs::file_status st = fs::symlink_status(p, ec);
-    if (std::find(mounts.begin(), mounts.end(), p) != mounts.end()) {
-      all = false;  // another file system's data: never ours to remove
-      continue;
-    }
-    if (st.type() == fs::file_type::directory) {
-      if (!remove_leaving_mounts(p, mounts)) {
-        all = false;
-        continue;
-      }
-    }
-    std::error_code rm;
-    fs::remove(p, rm);
-    if (rm) all = false;
-  }
-  if (ec) return false;
-  return all;
-}
-
-// Removes one of sgfpt's temporary directories (the only trees sgfpt ever removes: a staging
-// directory, or an old result swapped under a temporary name) recursively, never following a
-// link and never entering a mount point below it (a bind mount inside a run directory is another
-// file system's data: it and its ancestors are left). Returns whether everything was removed.
-bool remove_owned_tree(const fs::path& dir) {
-  if (!is_temporary_name(dir.filename().string())) return false;
-  const fs::path root = resolved_path(dir);
-  const std::vector<fs::path> mounts = mounts_below(root);
-  std::error_code ec;
-  if (mounts.empty()) {
-    fs::remove_all(root, ec);
-    return !ec;
-  }
-  if (!remove_leaving_mounts(root, mounts)) return false;
-  fs::remove(root, ec);
-  return !ec;
-}
-
-}  // namespace
 
 DirectoryLock::DirectoryLock(const fs::path& dir) {
   const fs::path file = dir / kMarkerName;
@@ -423,14 +350,24 @@ DirectoryLock& DirectoryLock::operator=(DirectoryLock&& o) noexcept {
 }
 
 StagedDirectory::StagedDirectory(fs::path final_dir, OutputKind kind, bool replace,
-                                 bool clean_stale)
+                                 bool clean_stale, bool in_owner)
     : final_(real_output_path(final_dir)), kind_(kind), replace_(replace) {
   std::error_code ec;
-  if (fs::exists(fs::symlink_status(final_, ec)) && !replace_)
-    throw OutputRefused(fmt::format("{} exists; pass --force to replace it", final_.string()));
+  const fs::file_status st = fs::symlink_status(final_, ec);
+  if (fs::exists(st)) {
+    if (!replace_) throw OutputRefused(fmt::format("{} exists; pass --force to replace it", final_.string()));
+    // Before any work, as check_output: only a directory of this kind, holding only sgfpt's files.
+    const std::optional<std::string> marker = marker_kind(final_);
+    if (st.type() != fs::file_type::directory || marker != std::optional<std::string>(kind_name(kind_)))
+      throw OutputRefused(fmt::format("{} is not an sgfpt {} directory; refusing to replace it", final_.string(),
+                                      kind_name(kind_)));
+    require_only_sgfpt_files(final_, "a replacement replaces only what sgfpt wrote");
+  }
   const fs::path parent = final_.parent_path();
   fs::create_directories(parent, ec);
   if (ec) throw IoError(fmt::format("cannot create {}: {}", parent.string(), ec.message()));
+  // A suite's run: recorded in the suite's manifest before its staging directory appears.
+  if (in_owner) claim_output(final_, /*directory=*/true);
   if (clean_stale) remove_stale_siblings(parent, final_.filename().string());
   tmp_ = parent / fmt::format(".{}.tmp-{}", final_.filename().string(), unique_suffix());
   if (!fs::create_directory(tmp_, ec) || ec)
@@ -438,14 +375,35 @@ StagedDirectory::StagedDirectory(fs::path final_dir, OutputKind kind, bool repla
   try {
     write_marker(tmp_, kind_);
   } catch (...) {
-    remove_owned_tree(tmp_);  // our own, just made
+    remove_recorded(tmp_);  // our own, just made
     throw;
   }
 }
 
 StagedDirectory::~StagedDirectory() {
-  if (!committed_) remove_owned_tree(tmp_);  // sgfpt's own temporary directory
+  if (!committed_) remove_recorded(tmp_);  // what sgfpt wrote into it, and it when nothing else is there
 }
+
+namespace {
+
+// After a replacement: the old result under a temporary name goes, but for what sgfpt did not
+// write (put there after --force checked it) or could not remove, which stays under a visible
+// name and is reported (IoError: the new result is in place).
+void remove_replaced(const fs::path& old, const fs::path& final_dir) {
+  const Removal r = remove_recorded(old);
+  if (r.complete()) return;
+  const fs::path kept = final_dir.parent_path() / fmt::format("{}.kept-{}", final_dir.filename().string(), unique_suffix());
+  std::error_code ec;
+  fs::rename(old, kept, ec);
+  const fs::path where = ec ? old : kept;
+  std::string why = r.error;
+  for (std::size_t i = 0; i < r.kept.size() && i < 10; ++i)
+    why += (why.empty() ? "" : "; ") + std::string("not sgfpt's: ") + r.kept[i];
+  throw IoError(fmt::format("{} was replaced, but its old content could not all be removed ({}); what is left is "
+                            "in {}", final_dir.string(), why, where.string()));
+}
+
+}  // namespace
 
 void StagedDirectory::commit() {
   std::error_code ec;
@@ -474,7 +432,7 @@ void StagedDirectory::commit() {
                                     final_.string(), kind_name(kind_)));
   if (::renameat2(AT_FDCWD, tmp_.c_str(), AT_FDCWD, final_.c_str(), RENAME_EXCHANGE) == 0) {
     committed_ = true;
-    remove_owned_tree(tmp_);  // now the old result, under our temporary name
+    remove_replaced(tmp_, final_);  // now the old result, under our temporary name
     return;
   }
   const int err = errno;
@@ -492,7 +450,7 @@ void StagedDirectory::commit() {
     throw IoError(fmt::format("cannot rename {} to {}: {}", tmp_.string(), final_.string(), ec.message()));
   }
   committed_ = true;
-  remove_owned_tree(old);
+  remove_replaced(old, final_);
 }
 
 }  // namespace sgfpt::io

@@ -2,12 +2,12 @@
 /// Ownership of output directories: what sgfpt may create, write into, replace and remove.
 ///
 /// Every directory sgfpt creates carries a marker file (kMarkerName) naming its kind and the
-/// sgfpt version. `--force` replaces only an existing directory carrying a marker of the same
-/// kind; anything else (a plain file, an unmarked or foreign directory, a symbolic link, `/`, the
+/// sgfpt version, and a manifest of what sgfpt wrote in it (manifest.hpp). `--force` replaces
+/// only an existing directory carrying a marker of the same kind and holding nothing but what its
+/// manifest records; anything else (a plain file, an unmarked or foreign directory, a symbolic link, `/`, the
 /// home directory, the current directory or one of its ancestors, a directory holding one of the
 /// command's input files) is refused before any work is done. Paths are resolved (symbolic
-/// links, `..`) before the decision. Nothing here removes a tree recursively except a marked
-/// sgfpt directory or sgfpt's own temporary directory.
+/// links, `..`) before the decision. Nothing here removes anything that no manifest records.
 #pragma once
 
 #include <filesystem>
@@ -36,7 +36,9 @@ class OutputRefused : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-/// Writes text to `file` through a temporary name (".NAME.tmp-PID-HEX") and a rename.
+/// Writes text to `file` through a temporary name (".NAME.tmp-PID-HEX") and a rename, recording
+/// it first in the manifest of the marked directory that owns it (claim_output, manifest.hpp):
+/// a file that exists and is not sgfpt's is refused (OutputRefused), never overwritten.
 void write_file_atomically(const std::filesystem::path& file, const std::string& text);
 
 /// Writes DIR/kMarkerName (through a temporary name and a rename).
@@ -76,9 +78,9 @@ bool is_temporary_name(std::string_view name);
 /// The PID embedded in a temporary name, or 0.
 long temporary_name_pid(std::string_view name);
 
-/// Removes `path` recursively if it is an sgfpt temporary directory (a temporary name and a
-/// marker, or empty) or the temporary of a file sgfpt writes into its directories; returns
-/// whether it did. Anything else is left.
+/// Removes `path` if it is an sgfpt temporary directory (a temporary name and a marker, or empty:
+/// what its manifest records, then itself) or the temporary of a file its directory's manifest
+/// records; returns whether it is gone. Anything else is left.
 bool remove_temporary(const std::filesystem::path& path);
 
 
@@ -114,12 +116,16 @@ class DirectoryLock {
 /// commit(), it removes its temporary directory. `final_dir` must have passed check_output.
 /// With `clean_stale`, the temporaries that killed sgfpt processes left beside `final_dir` are
 /// removed first (a scan of the parent: off for the runs of a suite, whose leftovers --resume
-/// removes once, under the suite's lock).
+/// removes once, under the suite's lock). With `in_owner`, final_dir is a part of the marked
+/// directory it is in (a suite's run), recorded in that directory's manifest first. Removing
+/// (the temporary directory, or the old result after a swap) removes only what the manifests
+/// record (manifest.hpp); what else is found stays, under a visible name, and commit() reports
+/// it as an IoError once the new result is in place.
 class StagedDirectory {
  public:
   /// Creates the temporary directory (and its marker) beside final_dir; replace: final_dir may exist (check_output allowed it).
   StagedDirectory(std::filesystem::path final_dir, OutputKind kind, bool replace,
-                  bool clean_stale = true);
+                  bool clean_stale = true, bool in_owner = false);
   /// Removes the temporary directory unless committed.
   ~StagedDirectory();
   /// @{

@@ -10,6 +10,7 @@
 
 #include <sgfpt/io/enum_names.hpp>
 #include <sgfpt/io/interrupt.hpp>
+#include <sgfpt/io/manifest.hpp>
 #include <sgfpt/io/provenance.hpp>
 #include <sgfpt/io/resolved.hpp>
 #include <sgfpt/io/shortest.hpp>
@@ -86,6 +87,7 @@ std::unique_ptr<SeriesWriter> open_series_writer(OutputFormat format, const fs::
                                                  const std::vector<std::string>& header) {
   const std::optional<std::string> name = series_file_name(format);
   if (!name) return nullptr;
+  claim_output(dir / *name);  // recorded in the run directory's manifest before it exists
   if (format == OutputFormat::npy) return std::make_unique<NpySeriesWriter>(dir / *name, header);
   return std::make_unique<CsvSeriesWriter>(dir / *name, header);
 }
@@ -131,8 +133,8 @@ nlohmann::json summary_json(const ExperimentConfig& c, const RunSummary& s) {
 }
 
 RunSummary run_experiment(const ExperimentConfig& c, const fs::path& out, bool replace,
-                          bool clean_stale) {
-  StagedDirectory dir(out, OutputKind::run, replace, clean_stale);
+                          bool clean_stale, bool in_owner) {
+  StagedDirectory dir(out, OutputKind::run, replace, clean_stale, in_owner);
   write_file_atomically(dir.path() / "experiment.json", to_json(c).dump(2) + "\n");
   Simulation sim(c);
   const std::unique_ptr<SeriesWriter> series = open_series_writer(c.output_format, dir.path(), sim.header());

@@ -113,8 +113,8 @@ nlohmann::json summary_json(const ExperimentConfig& c, const RunSummary& s);
 /// an existing run directory). Throws IoError on file-system failure and Interrupted when a
 /// signal stops it (its temporary directory is removed); a numerical failure is the summary's
 /// status.
-/// `clean_stale` as for StagedDirectory.
+/// `clean_stale` and `in_owner` (a suite's run) as for StagedDirectory.
 RunSummary run_experiment(const ExperimentConfig& c, const std::filesystem::path& out, bool replace,
-                          bool clean_stale = true);
+                          bool clean_stale = true, bool in_owner = false);
 
 }  // namespace sgfpt::io

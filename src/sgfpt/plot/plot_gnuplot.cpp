@@ -11,6 +11,8 @@
 
 #include <fmt/format.h>
 
+#include <sgfpt/io/manifest.hpp>
+#include <sgfpt/io/output_dir.hpp>
 #include <sgfpt/io/run_writer.hpp>
 
 extern char** environ;
@@ -132,7 +134,8 @@ namespace {
 void render_one(const std::string& gnuplot, const fs::path& dir, const std::string& name,
                 const std::string& format) {
   const std::string image = name + "." + format;
-  const std::string tmp = fmt::format(".{}.tmp-{}", image, ::getpid());
+  claim_output(dir / image);  // gnuplot writes it: recorded first, and never over someone else's
+  const std::string tmp = fmt::format(".{}.tmp-{}", image, unique_suffix());
   const std::string script = name + ".gp";
   const std::string assign = "fmt=" + quote(format) + "; out=" + quote(tmp);
   std::vector<std::string> args{gnuplot, "-e", assign, script};

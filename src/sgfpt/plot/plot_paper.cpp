@@ -5,6 +5,7 @@
 
 #include <fmt/format.h>
 
+#include <sgfpt/io/manifest.hpp>
 #include <sgfpt/io/run_writer.hpp>
 #include <sgfpt/plot/plot.hpp>
 #include <sgfpt/plot/plot_data.hpp>
@@ -93,9 +94,7 @@ std::string table(const fs::path& dir) {
 
 PaperSet prepare_paper(const fs::path& dir) {
   PaperSet set;
-  std::error_code ec;
-  fs::create_directories(dir / "data", ec);
-  if (ec) throw IoError(fmt::format("cannot create {}: {}", (dir / "data").string(), ec.message()));
+  create_owned_directories(dir / "data");
 
   // Fig. 1: the tanh-generated F of the paper, K = 0.5, D = 0.6.
   write_file_atomically(dir / "data" / "fig01_sigmoid.json",

@@ -9,6 +9,7 @@
 
 #include <fmt/format.h>
 
+#include <sgfpt/io/manifest.hpp>
 #include <sgfpt/io/output_dir.hpp>
 #include <sgfpt/io/provenance.hpp>
 #include <sgfpt/plot/plot.hpp>
@@ -107,6 +108,8 @@ ReportResult write_report(const fs::path& given, const std::string& gnuplot) {
         !fs::is_directory(dir, ec) ? std::string("no such directory")
         : kind                     ? "it is a " + *kind + " directory"
                                    : std::string("no valid sgfpt marker")));
+  // Report reads what DIR holds (every PNG in it) and writes beside it: only sgfpt's files.
+  io::require_only_sgfpt_files(dir, "report writes only into a directory that holds nothing but what sgfpt wrote");
   ReportResult result{dir / "report.md", dir / "report.html", {}};
   for (const fs::path& f : {result.markdown, result.html}) {
     const fs::file_type t = fs::symlink_status(f, ec).type();

@@ -5,7 +5,9 @@
 #include <unistd.h>
 
 #include <atomic>
+#include <cerrno>
 #include <cmath>
+#include <cstring>
 #include <exception>
 #include <fstream>
 #include <map>
@@ -16,6 +18,7 @@
 
 #include <sgfpt/batch/batch.hpp>
 #include <sgfpt/io/interrupt.hpp>
+#include <sgfpt/io/manifest.hpp>
 #include <sgfpt/io/provenance.hpp>
 #include <sgfpt/io/resolved.hpp>
 #include <sgfpt/io/run_writer.hpp>
@@ -134,17 +137,14 @@ void write_inputs(const fs::path& dir, const Suite& suite) {
   const std::vector<fs::path>& files = suite.input_files();
   const fs::path root = common_root(files);
   const fs::path inputs = dir / "inputs";
-  std::error_code ec;
-  fs::create_directory(inputs, ec);
-  if (ec) throw IoError(fmt::format("cannot create {}: {}", inputs.string(), ec.message()));
+  create_owned_directories(inputs);
   json list = json::array();
   for (const fs::path& f : files) {
     const fs::path rel = f.lexically_relative(root);
     bool ok = false;
     const std::string bytes = read_bytes(f, ok);
     if (!ok) throw IoError(fmt::format("cannot read {} to keep its copy in {}", f.string(), inputs.string()));
-    fs::create_directories((inputs / rel).parent_path(), ec);
-    if (ec) throw IoError(fmt::format("cannot create {}: {}", (inputs / rel).parent_path().string(), ec.message()));
+    create_owned_directories((inputs / rel).parent_path());
     write_file_atomically(inputs / rel, bytes);
     list.push_back({{"path", f.string()}, {"copy", rel.string()}});
   }
@@ -182,6 +182,37 @@ void check_inputs_unchanged(const fs::path& dir, const Suite& suite) {
   if (!copies.empty())
     throw SuiteUsageError(fmt::format("{} was read when the suite began but is not now; --resume "
                                       "needs the same inputs, --force starts over", copies.begin()->first));
+}
+
+// --resume, before anything is written or removed: DIR holds nothing but what sgfpt wrote, every
+// directory at a run's id is an sgfpt run directory, and a complete one ran exactly the
+// descriptor the suite generates for that id (experiment.json, provenance aside).
+void check_kept_runs(const fs::path& dir, const Suite& suite) {
+  require_only_sgfpt_files(dir, "--resume completes only a suite directory that holds nothing but what sgfpt wrote");
+  std::error_code ec;
+  for (long i = 0; i < suite.size(); ++i) {
+    if ((i & 255) == 0) throw_if_interrupted("while the runs kept in the suite directory were checked");
+    const std::string id = suite.run_id(i);
+    const fs::path run = dir / id;
+    const fs::file_status st = fs::symlink_status(run, ec);
+    if (st.type() == fs::file_type::not_found || st.type() == fs::file_type::none) continue;
+    const std::optional<std::string> marker = marker_kind(run);
+    if (st.type() != fs::file_type::directory || marker != std::optional<std::string>("run"))
+      throw SuiteUsageError(fmt::format("{} is not an sgfpt run directory ({}); --resume would have to replace it: "
+                                        "move it away, or --force starts the suite over",
+                                        run.string(), marker ? "it is a " + *marker + " directory" : std::string("no valid marker")));
+    if (!fs::exists(run / "summary.json", ec)) continue;  // incomplete: run again (what sgfpt wrote in it goes)
+    bool ok = false;
+    const std::string text = read_bytes(run / "experiment.json", ok);
+    json kept = ok ? json::parse(text, nullptr, false) : json();
+    const json expected = json::parse(to_json(suite.config(i)).dump());  // as the file holds it: through text
+    if (kept.is_object()) kept.erase("provenance");
+    if (kept != expected)
+      throw SuiteUsageError(fmt::format("{} holds a run that is not the suite's run {}: its experiment.json {} "
+                                        "the descriptor the suite generates for it; --resume keeps only the suite's "
+                                        "own runs: move it away, or --force starts the suite over",
+                                        run.string(), id, ok && kept.is_object() ? "differs from" : "is missing or unreadable, not"));
+  }
 }
 
 }  // namespace
@@ -222,6 +253,7 @@ SuiteOutput prepare_output(const Suite& suite, const SuiteOptions& o) {
     if (!ok || !same_suite(text, suite))
       throw SuiteUsageError(fmt::format("{} holds another suite (its suite.json differs); --resume needs the same suite, --force replaces it", o.out.string()));
     check_inputs_unchanged(out.final_, suite);
+    check_kept_runs(out.final_, suite);
     // Leftovers of a killed process: we hold the lock, so nobody else is writing them.
     for (fs::directory_iterator it(out.final_, ec), end; !ec && it != end; it.increment(ec))
       if (is_temporary_name(it->path().filename().string())) remove_temporary(it->path());
@@ -266,7 +298,8 @@ RunResult execute_run(const Suite& suite, long index, const fs::path& out) {
   const fs::path dir = out / r.id;
   json s = read_run_summary(dir);
   if (s.is_null()) {
-    const RunSummary summary = run_experiment(suite.config(index), dir, /*replace=*/true, /*clean_stale=*/false);
+    const RunSummary summary = run_experiment(suite.config(index), dir, /*replace=*/true, /*clean_stale=*/false,
+                                              /*in_owner=*/true);
     r.status = to_string(summary.status);
     r.wall_time_s = summary.wall_time_s;
   } else {
@@ -369,7 +402,7 @@ std::vector<RunResult> execute_batch(const Suite& suite, std::span<const long> i
     const ExperimentConfig& c = configs[l];
     // As run_experiment: staged beside DIR/<id>, which an incomplete one is replaced by.
     dirs.push_back(std::make_unique<StagedDirectory>(out / suite.run_id(indices[l]), OutputKind::run,
-                                                     /*replace=*/true, /*clean_stale=*/false));
+                                                     /*replace=*/true, /*clean_stale=*/false, /*in_owner=*/true));
     write_file_atomically(dirs.back()->path() / "experiment.json", to_json(c).dump(2) + "\n");
     writers.push_back(open_series_writer(c.output_format, dirs.back()->path(), batch::header(c)));
     sinks.push_back(writers.back().get());
@@ -432,6 +465,7 @@ std::uint64_t stats_seed(const std::string& key) { return stats::seed_of(key); }
 
 long assemble_summary(const Suite& suite, const fs::path& out) {
   const fs::path file = out / "summary.csv";
+  claim_output(file);
   std::random_device rd;
   const fs::path tmp = out / fmt::format(".summary.csv.tmp-{}-{:08x}", ::getpid(), rd());
   const auto joints = static_cast<std::size_t>(suite.joints());
@@ -441,7 +475,9 @@ long assemble_summary(const Suite& suite, const fs::path& out) {
   std::size_t block = 0;
   long failures = 0;
   {
+    errno = 0;
     std::ofstream o(tmp, std::ios::binary);
+    if (!o) throw IoError(fmt::format("cannot write {}: {}", file.string(), std::strerror(errno != 0 ? errno : EIO)));
     o << summary_header(suite);
     for (long i = 0; i < suite.size(); ++i) {
       const SuiteRun run = suite.run(i);
@@ -466,8 +502,13 @@ long assemble_summary(const Suite& suite, const fs::path& out) {
       }
       o << summary_row(suite, run, s);
     }
-    o.flush();
-    if (!o) throw IoError(fmt::format("cannot write {}", tmp.string()));
+    o.close();
+    if (!o) {
+      const int err = errno != 0 ? errno : EIO;
+      std::error_code rm;
+      fs::remove(tmp, rm);
+      throw IoError(fmt::format("cannot write {}: {}", file.string(), std::strerror(err)));
+    }
   }
   std::error_code ec;
   fs::rename(tmp, file, ec);

@@ -1,0 +1,357 @@
+#include <sgfpt/io/manifest.hpp>
+
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <cstring>
+#include <fstream>
+#include <sstream>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include <sgfpt/io/interrupt.hpp>
+#include <sgfpt/io/io_error.hpp>
+#include <sgfpt/io/output_dir.hpp>
+
+namespace sgfpt::io {
+namespace fs = std::filesystem;
+
+namespace {
+
+// A manifest larger than this is not one sgfpt wrote (a 1e6-run suite's is ~20 MB).
+constexpr std::uintmax_t kManifestMaxBytes = std::uintmax_t{1} << 30;
+
+bool exists_no_follow(const fs::path& p, fs::file_status& st) {
+  std::error_code ec;
+  st = fs::symlink_status(p, ec);
+  return st.type() != fs::file_type::not_found && st.type() != fs::file_type::none;
+}
+
+// "NAME" of sgfpt's temporary ".NAME.tmp-PID-HEX" / ".NAME.old-PID-HEX".
+std::string temporary_base(const std::string& name) {
+  for (const char* tag : {".tmp-", ".old-"}) {
+    const std::size_t at = name.rfind(tag);
+    if (at != std::string::npos && at > 1) return name.substr(1, at - 1);
+  }
+  return {};
+}
+
+// A directory holding nothing, or nothing but temporaries of its own marker: sgfpt's, killed
+// before or while it wrote the marker (write_marker writes a temporary beside it, then renames).
+bool empty_or_marker_temporaries(const fs::path& dir) {
+  std::error_code ec;
+  const std::string prefix = std::string(".") + kMarkerName + ".tmp-";
+  for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
+    const std::string name = it->path().filename().string();
+    std::error_code st_ec;
+    if (!name.starts_with(prefix) || !is_temporary_name(name) ||
+        fs::symlink_status(it->path(), st_ec).type() != fs::file_type::regular)
+      return false;
+  }
+  return !ec;
+}
+
+// "\040" and the like of /proc/self/mountinfo back to bytes.
+std::string unescape_mount_path(const std::string& s) {
+  std::string out;
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    if (s[i] == '\\' && i + 3 < s.size() && std::all_of(s.begin() + static_cast<long>(i) + 1, s.begin() + static_cast<long>(i) + 4,
+                                                        [](char c) { return c >= '0' && c <= '7'; })) {
+      out.push_back(static_cast<char>(std::stoi(s.substr(i + 1, 3), nullptr, 8)));
+      i += 3;
+      continue;
+    }
+    out.push_back(s[i]);
+  }
+  return out;
+}
+
+bool below(const fs::path& root, const fs::path& p) {
+  auto a = root.begin(), b = p.begin();
+  for (; a != root.end(); ++a, ++b) {
+    if (a->empty()) continue;
+    if (b == p.end() || *a != *b) return false;
+  }
+  return b != p.end();
+}
+
+// The mount points strictly inside `root`: another file system's data is never ours.
+std::vector<fs::path> mounts_below(const fs::path& root) {
+  std::vector<fs::path> found;
+  std::ifstream in("/proc/self/mountinfo");
+  for (std::string line; std::getline(in, line);) {
+    std::istringstream fields(line);
+    std::string id, parent, dev, mount_root, mount_point;
+    if (!(fields >> id >> parent >> dev >> mount_root >> mount_point)) continue;
+    const fs::path m = unescape_mount_path(mount_point);
+    if (below(root, m)) found.push_back(m);
+  }
+  return found;
+}
+
+fs::path absolute_normal(const fs::path& p) {
+  std::error_code ec;
+  fs::path a = fs::absolute(p, ec);
+  if (ec) a = p;
+  a = a.lexically_normal();
+  std::string s = a.string();
+  while (s.size() > 1 && s.back() == '/') s.pop_back();
+  return s;
+}
+
+// One pass over a marked directory: each entry is sgfpt's (recorded, or a temporary of a
+// recorded name) or foreign. `visit` gets (path, ours, nested) for the entries to act on.
+struct Walk {
+  std::vector<fs::path> mounts;
+  bool poll = false;  // checks stop for a signal; removals (which clean up after one) never do
+  std::size_t polled = 0;
+
+  enum class Kind { skip, file, container, nested, staging, foreign };
+
+  Kind classify(const std::unordered_set<std::string>& m, const std::string& prefix, const fs::path& p,
+                const std::string& name) {
+    if (poll && (++polled & 1023) == 0) throw_if_interrupted("while an output directory was checked");
+    if (prefix.empty()) {
+      if (name == kMarkerName || name == kManifestName) return Kind::skip;
+      if (name.starts_with(std::string(".") + kMarkerName + ".tmp-") && is_temporary_name(name)) return Kind::file;
+    }
+    fs::file_status st;
+    if (!exists_no_follow(p, st)) return Kind::skip;  // gone meanwhile
+    if (std::find(mounts.begin(), mounts.end(), p) != mounts.end()) return Kind::foreign;
+    const std::string rel = prefix + name;
+    const std::string base = is_temporary_name(name) ? temporary_base(name) : std::string();
+    if (st.type() == fs::file_type::regular) {
+      if (m.count(rel) != 0) return Kind::file;
+      if (!base.empty() && m.count(prefix + base) != 0) return Kind::file;  // a write in progress, or killed
+      return Kind::foreign;
+    }
+    if (st.type() == fs::file_type::directory) {
+      if (m.count(rel + "/") != 0) return marker_kind(p) ? Kind::nested : Kind::container;
+      // A recorded run being staged (or killed while it was): marked, or not yet.
+      if (!base.empty() && m.count(prefix + base + "/") != 0 &&
+          (marker_kind(p) || empty_or_marker_temporaries(p)))
+        return Kind::staging;
+    }
+    return Kind::foreign;  // a link, a device, a FIFO, anything unrecorded
+  }
+
+  // The foreign entries below `dir` (described by manifest `m`, entries under `prefix`).
+  void find(const std::unordered_set<std::string>& m, const std::string& prefix, const fs::path& dir,
+            std::vector<std::string>& found, std::size_t limit) {
+    std::error_code ec;
+    for (fs::directory_iterator it(dir, ec), end; !ec && it != end && found.size() <= limit; it.increment(ec)) {
+      const fs::path p = it->path();
+      const std::string name = p.filename().string();
+      switch (classify(m, prefix, p, name)) {
+        case Kind::skip:
+        case Kind::file: break;
+        case Kind::container: find(m, prefix + name + "/", p, found, limit); break;
+        case Kind::nested:
+        case Kind::staging: find_owned(p, found, limit); break;
+        case Kind::foreign: found.push_back(p.string()); break;
+      }
+    }
+    if (ec) found.push_back(fmt::format("{} (cannot be read: {})", dir.string(), ec.message()));
+  }
+
+  void find_owned(const fs::path& dir, std::vector<std::string>& found, std::size_t limit) {
+    find(read_manifest(dir), "", dir, found, limit);
+  }
+
+  // Removes what is sgfpt's below `dir`; returns whether `dir` holds nothing else now.
+  bool remove(const std::unordered_set<std::string>& m, const std::string& prefix, const fs::path& dir,
+              Removal& r) {
+    std::vector<fs::path> children;
+    std::error_code ec;
+    for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) children.push_back(it->path());
+    if (ec) {
+      if (r.error.empty()) r.error = fmt::format("cannot read {}: {}", dir.string(), ec.message());
+      return false;
+    }
+    bool all = true;
+    const auto rm = [&](const fs::path& p) {
+      std::error_code e;
+      fs::remove(p, e);
+      if (e) {
+        all = false;
+        if (r.error.empty()) r.error = fmt::format("cannot remove {}: {}", p.string(), e.message());
+      }
+    };
+    for (const fs::path& p : children) {
+      const std::string name = p.filename().string();
+      switch (classify(m, prefix, p, name)) {
+        case Kind::skip: break;
+        case Kind::file: rm(p); break;
+        case Kind::container:
+          if (remove(m, prefix + name + "/", p, r)) rm(p);
+          else all = false;
+          break;
+        case Kind::nested:
+        case Kind::staging:
+          if (!remove_owned(p, r)) all = false;
+          break;
+        case Kind::foreign:
+          all = false;
+          if (r.kept.size() <= 10) r.kept.push_back(p.string());
+          break;
+      }
+    }
+    return all;
+  }
+
+  // Removes the marked directory `dir`'s recorded content and, when nothing else is left, its
+  // manifest, marker and itself. Returns whether it is gone.
+  bool remove_owned(const fs::path& dir, Removal& r) {
+    if (!remove(read_manifest(dir), "", dir, r)) return false;
+    std::error_code ec;
+    fs::remove(dir / kManifestName, ec);
+    fs::remove(dir / kMarkerName, ec);
+    if (!fs::remove(dir, ec) || ec) {
+      if (r.error.empty()) r.error = fmt::format("cannot remove {}: {}", dir.string(), ec ? ec.message() : "not empty");
+      return false;
+    }
+    return true;
+  }
+};
+
+}  // namespace
+
+std::unordered_set<std::string> read_manifest(const fs::path& dir) {
+  std::unordered_set<std::string> entries;
+  const fs::path file = dir / kManifestName;
+  std::error_code ec;
+  const fs::file_status st = fs::symlink_status(file, ec);
+  if (ec || st.type() != fs::file_type::regular) return entries;  // never a link
+  if (fs::file_size(file, ec) > kManifestMaxBytes || ec) return entries;
+  std::ifstream in(file, std::ios::binary);
+  for (std::string line; std::getline(in, line);) {
+    if (in.eof()) break;  // a last line without its newline: a killed append
+    if (line.size() >= 2 && line.front() == '"' && line.back() == '"' && line.find('\\') == std::string::npos) {
+      entries.insert(line.substr(1, line.size() - 2));
+      continue;
+    }
+    const nlohmann::json j = nlohmann::json::parse(line, nullptr, /*allow_exceptions=*/false);
+    if (j.is_string()) entries.insert(j.get<std::string>());
+  }
+  return entries;
+}
+
+void record_in_manifest(const fs::path& dir, std::string_view rel) {
+  const std::string line = nlohmann::json(std::string(rel)).dump() + "\n";
+  const fs::path file = dir / kManifestName;
+  const int fd = ::open(file.c_str(), O_WRONLY | O_APPEND | O_CREAT | O_CLOEXEC | O_NOFOLLOW, 0644);
+  if (fd < 0) throw IoError(fmt::format("cannot record {} in {}: {}", rel, file.string(), std::strerror(errno)));
+  // One write of one line: O_APPEND keeps the lines of threads and ranks whole.
+  const ssize_t n = ::write(fd, line.data(), line.size());
+  const int err = errno;
+  ::close(fd);
+  if (n != static_cast<ssize_t>(line.size()))
+    throw IoError(fmt::format("cannot record {} in {}: {}", rel, file.string(), n < 0 ? std::strerror(err) : "short write"));
+}
+
+std::optional<Owner> owner_of(const fs::path& path) {
+  const fs::path p = absolute_normal(path);
+  fs::path dir = p.parent_path();
+  std::string rel = p.filename().string();
+  for (int depth = 0; depth < 64 && !dir.empty(); ++depth) {
+    if (marker_kind(dir)) {
+      if (depth > 0) {  // every directory between must be one the owner recorded
+        const std::unordered_set<std::string> m = read_manifest(dir);
+        for (std::size_t at = rel.find('/'); at != std::string::npos; at = rel.find('/', at + 1))
+          if (m.count(rel.substr(0, at + 1)) == 0) return std::nullopt;
+      }
+      return Owner{dir, rel};
+    }
+    if (dir == dir.root_path()) break;
+    rel = dir.filename().string() + "/" + rel;
+    dir = dir.parent_path();
+  }
+  return std::nullopt;
+}
+
+void claim_output(const fs::path& path, bool directory) {
+  fs::file_status st;
+  const bool exists = exists_no_follow(path, st);
+  const std::optional<Owner> owner = owner_of(path);
+  if (!owner) {
+    if (exists)
+      throw OutputRefused(fmt::format("{} exists and sgfpt did not write it (it is in no directory sgfpt "
+                                      "made); sgfpt never overwrites a file it did not write", path.string()));
+    return;
+  }
+  const std::string key = owner->rel + (directory ? "/" : "");
+  if (exists) {
+    const bool is_dir = st.type() == fs::file_type::directory;
+    if (st.type() == fs::file_type::symlink || is_dir != directory ||
+        read_manifest(owner->root).count(key) == 0)
+      throw OutputRefused(fmt::format("{} exists and sgfpt did not write it (it is not in {}); sgfpt never "
+                                      "overwrites what it did not write: move it away first",
+                                      path.string(), (owner->root / kManifestName).string()));
+    return;
+  }
+  record_in_manifest(owner->root, key);
+}
+
+void create_owned_directories(const fs::path& dir) {
+  const fs::path d = absolute_normal(dir);
+  fs::file_status st;
+  if (exists_no_follow(d, st)) {
+    if (st.type() != fs::file_type::directory)
+      throw OutputRefused(fmt::format("{} exists and is not a directory", d.string()));
+    return;
+  }
+  create_owned_directories(d.parent_path());
+  claim_output(d, /*directory=*/true);
+  std::error_code ec;
+  if (!fs::create_directory(d, ec) && ec)
+    throw IoError(fmt::format("cannot create {}: {}", d.string(), ec.message()));
+}
+
+bool remove_owned_file(const fs::path& file) {
+  fs::file_status st;
+  if (!exists_no_follow(file, st) || st.type() != fs::file_type::regular) return false;
+  const std::optional<Owner> owner = owner_of(file);
+  if (!owner || read_manifest(owner->root).count(owner->rel) == 0) return false;
+  std::error_code ec;
+  return fs::remove(file, ec) && !ec;
+}
+
+std::vector<std::string> foreign_entries(const fs::path& dir, std::size_t limit) {
+  const fs::path root = absolute_normal(dir);
+  Walk w{mounts_below(root), /*poll=*/true};
+  std::vector<std::string> found;
+  w.find_owned(root, found, limit);
+  return found;
+}
+
+std::string foreign_message(const fs::path& dir, const std::vector<std::string>& found, std::string_view what) {
+  std::string list;
+  for (std::size_t i = 0; i < found.size() && i < 10; ++i) list += "\n  " + found[i];
+  if (found.size() > 10) list += "\n  …";
+  std::error_code ec;
+  const bool legacy = !fs::exists(dir / kManifestName, ec);
+  const std::string count = found.size() > 10 ? std::string("more than 10 paths")
+                            : found.size() == 1 ? std::string("a path") : fmt::format("{} paths", found.size());
+  return fmt::format("{} holds {} that sgfpt did not write (not in its {}{}); {}: move {} elsewhere first:{}",
+                     dir.string(), count, kManifestName,
+                     legacy ? ", which it lacks: an sgfpt that did not record its files wrote it" : "", what,
+                     found.size() == 1 ? "it" : "them", list);
+}
+
+void require_only_sgfpt_files(const fs::path& dir, std::string_view what) {
+  const std::vector<std::string> found = foreign_entries(dir);
+  if (!found.empty()) throw OutputRefused(foreign_message(dir, found, what));
+}
+
+Removal remove_recorded(const fs::path& dir) {
+  const fs::path root = absolute_normal(dir);
+  Walk w{mounts_below(root)};
+  Removal r;
+  w.remove_owned(root, r);
+  return r;
+}
+
+}  // namespace sgfpt::io

@@ -1,0 +1,352 @@
+// What sgfpt may remove or overwrite is what its manifests record (docs/cli.md, "Output
+// directories and --force"): the reproductions of issue 33's data-loss and resume cases (a user's
+// files inside a run, a suite, a report's directory; a foreign run kept by --resume), and the
+// manifest's own rules, each in a temporary directory of its own.
+#include <sys/ioctl.h>
+#include <sys/wait.h>
+#include <fcntl.h>
+#include <linux/fs.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+#include <string>
+#include <unordered_set>
+#include <vector>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <sgfpt/io/io_error.hpp>
+#include <sgfpt/io/manifest.hpp>
+#include <sgfpt/io/output_dir.hpp>
+#include "suite_test_util.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+namespace io = sgfpt::io;
+using suite_test::read_text;
+using suite_test::write_text;
+
+// `sgfpt ARGS` in `cwd`, stderr captured.
+suite_test::Result sh(const std::string& args, const fs::path& cwd) {
+  const fs::path err = cwd / ".stderr.txt";
+  const std::string cmd = "cd '" + cwd.string() + "' && '" + SGFPT_EXE + "' " + args + " >/dev/null 2>'" + err.string() + "'";
+  const int status = std::system(cmd.c_str());
+  suite_test::Result r;
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  r.err = read_text(err);
+  fs::remove(err);
+  return r;
+}
+
+std::set<std::string> lines_of(const std::string& text) {
+  std::set<std::string> out;
+  std::istringstream in(text);
+  for (std::string l; std::getline(in, l);) out.insert(l);
+  return out;
+}
+
+bool contains(const std::string& haystack, const std::string& needle) { return haystack.find(needle) != std::string::npos; }
+
+class Ownership : public ::testing::Test {
+ protected:
+  Ownership() : t_(std::string("own_") + ::testing::UnitTest::GetInstance()->current_test_info()->name()) {
+    write_text(t_ / "e.json", suite_test::quick_base(0.05, 10));
+    write_text(t_ / "s.suite.json", R"({"name": "s", "grid": {"name": "g", "base": )" + suite_test::quick_base(0.05, 10) +
+                                        R"(, "parameters": {"/kinematics/lambda": [2, 3, 4]}}})");
+  }
+  fs::path dir() const { return t_.path; }
+  suite_test::Result run(const std::string& out, const std::string& extra = "") const {
+    return sh("run e.json --out " + out + " -q " + extra, dir());
+  }
+  suite_test::Result suite(const std::string& out, const std::string& extra = "") const {
+    return sh("suite s.suite.json --out " + out + " -q -j 1 " + extra, dir());
+  }
+  suite_test::TempDir t_;
+};
+
+}  // namespace
+
+// C1: a forced run kept nothing the user had put into the old run directory.
+TEST_F(Ownership, ForcedRunRefusesADirectoryWithTheUsersFilesAndKeepsThem) {
+  ASSERT_EQ(run("c1").code, 0);
+  const std::string summary = read_text(dir() / "c1" / "summary.json");
+  write_text(dir() / "c1" / "notes.txt", "notes\n");
+  fs::create_directory(dir() / "c1" / "mine");
+  const auto r = run("c1", "--force");
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_TRUE(contains(r.err, "c1/notes.txt")) << r.err;
+  EXPECT_TRUE(contains(r.err, "c1/mine")) << r.err;
+  EXPECT_TRUE(contains(r.err, "sgfpt did not write")) << r.err;
+  EXPECT_EQ(read_text(dir() / "c1" / "notes.txt"), "notes\n");
+  EXPECT_TRUE(fs::is_directory(dir() / "c1" / "mine"));
+  EXPECT_EQ(read_text(dir() / "c1" / "summary.json"), summary);  // the old run, untouched
+  // Moved out, the directory is sgfpt's alone again and is replaced.
+  fs::remove(dir() / "c1" / "notes.txt");
+  fs::remove(dir() / "c1" / "mine");
+  EXPECT_EQ(run("c1", "--force").code, 0);
+}
+
+// The refusal lists at most ten paths.
+TEST_F(Ownership, TheRefusalListsAtMostTenPaths) {
+  ASSERT_EQ(run("c1").code, 0);
+  for (int i = 0; i < 25; ++i) write_text(dir() / "c1" / ("f" + std::to_string(i)), "x");
+  const auto r = run("c1", "--force");
+  EXPECT_EQ(r.code, 2) << r.err;
+  std::size_t listed = 0;
+  for (std::size_t at = 0; (at = r.err.find("c1/f", at)) != std::string::npos; ++at) ++listed;
+  EXPECT_EQ(listed, 10u) << r.err;
+  EXPECT_TRUE(contains(r.err, "…")) << r.err;
+}
+
+// C1 for suites: a user's analysis.txt and notebooks/ (with a file) inside the suite directory.
+TEST_F(Ownership, ForcedSuiteRefusesTheUsersFilesAtEveryDepth) {
+  ASSERT_EQ(suite("s1").code, 0);
+  write_text(dir() / "s1" / "analysis.txt", "a");
+  fs::create_directories(dir() / "s1" / "notebooks");
+  write_text(dir() / "s1" / "notebooks" / "n.ipynb", "{}");
+  auto r = suite("s1", "--force");
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_TRUE(contains(r.err, "s1/analysis.txt") && contains(r.err, "s1/notebooks")) << r.err;
+  EXPECT_EQ(read_text(dir() / "s1" / "notebooks" / "n.ipynb"), "{}");
+  // A file inside one of the suite's runs, and one inside its inputs/ copy.
+  fs::remove(dir() / "s1" / "analysis.txt");
+  fs::remove_all(dir() / "s1" / "notebooks");  // the test's own
+  write_text(dir() / "s1" / "g-0001" / "mine.txt", "m");
+  write_text(dir() / "s1" / "inputs" / "extra.json", "{}");
+  r = suite("s1", "--force");
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_TRUE(contains(r.err, "g-0001/mine.txt") && contains(r.err, "inputs/extra.json")) << r.err;
+  EXPECT_EQ(read_text(dir() / "s1" / "g-0001" / "mine.txt"), "m");
+  // --resume and report refuse it too.
+  r = suite("s1", "--resume");
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_TRUE(contains(r.err, "g-0001/mine.txt")) << r.err;
+  r = sh("report s1 -q", dir());
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_FALSE(fs::exists(dir() / "s1" / "report.md"));
+}
+
+// C1 for --resume: a marked run directory without summary.json is replaced by a resume, but
+// not when the user put a file into it.
+TEST_F(Ownership, ResumeDoesNotReplaceAnIncompleteRunHoldingTheUsersFile) {
+  ASSERT_EQ(suite("s1").code, 0);
+  fs::remove(dir() / "s1" / "g-0001" / "summary.json");  // as a killed run leaves it: incomplete
+  write_text(dir() / "s1" / "g-0001" / "mine.txt", "m");
+  auto r = suite("s1", "--resume");
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_TRUE(contains(r.err, "g-0001/mine.txt")) << r.err;
+  EXPECT_EQ(read_text(dir() / "s1" / "g-0001" / "mine.txt"), "m");
+  fs::remove(dir() / "s1" / "g-0001" / "mine.txt");
+  r = suite("s1", "--resume");
+  EXPECT_EQ(r.code, 0) << r.err;
+  EXPECT_TRUE(fs::exists(dir() / "s1" / "g-0001" / "summary.json"));
+}
+
+// M1: a run put in place of one of the suite's runs is not the suite's; --resume names it and
+// writes nothing (summary.csv is not rebuilt with its metrics).
+TEST_F(Ownership, ResumeRefusesAForeignRunInPlaceOfTheSuitesOwn) {
+  ASSERT_EQ(suite("s1").code, 0);
+  const std::string csv = read_text(dir() / "s1" / "summary.csv");
+  nlohmann::json other = nlohmann::json::parse(suite_test::quick_base(0.07, 10));
+  write_text(dir() / "other.json", other.dump());
+  ASSERT_EQ(sh("run other.json --out s1/g-0001 --force -q", dir()).code, 0);
+  const auto r = suite("s1", "--resume");
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_TRUE(contains(r.err, "g-0001")) << r.err;
+  EXPECT_TRUE(contains(r.err, "experiment.json")) << r.err;
+  EXPECT_EQ(read_text(dir() / "s1" / "summary.csv"), csv);
+}
+
+// The minor case: a foreign directory in place of a later run is refused before any missing
+// run is written.
+TEST_F(Ownership, ResumeChecksEveryRunBeforeRunningAny) {
+  ASSERT_EQ(suite("s1").code, 0);
+  // Two runs gone (the test's own removal), an unmarked directory at the second's id.
+  fs::remove_all(dir() / "s1" / "g-0000");
+  fs::remove_all(dir() / "s1" / "g-0002");
+  fs::create_directory(dir() / "s1" / "g-0002");
+  auto r = suite("s1", "--resume");
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_TRUE(contains(r.err, "g-0002")) << r.err;
+  EXPECT_FALSE(fs::exists(dir() / "s1" / "g-0000"));  // nothing ran
+}
+
+// A report.md the user wrote is never overwritten; report refuses its directory.
+TEST_F(Ownership, ReportNeverOverwritesAReportTheUserWrote) {
+  ASSERT_EQ(run("c1").code, 0);
+  write_text(dir() / "c1" / "report.md", "my own report\n");
+  const auto r = sh("report c1 -q", dir());
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_TRUE(contains(r.err, "c1/report.md")) << r.err;
+  EXPECT_EQ(read_text(dir() / "c1" / "report.md"), "my own report\n");
+  EXPECT_FALSE(fs::exists(dir() / "c1" / "report.html"));
+}
+
+// sgfpt's own report, figures and their rewrites are recorded, so the run stays replaceable.
+TEST_F(Ownership, WhatPlotAndReportWriteIsRecordedAndReplaced) {
+  ASSERT_EQ(run("c1").code, 0);
+  ASSERT_EQ(sh("report c1 -q", dir()).code, 0) << "report";
+  ASSERT_EQ(sh("report c1 -q", dir()).code, 0) << "a second report";
+  const auto m = io::read_manifest(dir() / "c1");
+  for (const char* f : {"experiment.json", "series.csv", "summary.json", "report.md", "report.html"})
+    EXPECT_EQ(m.count(f), 1u) << f;
+  EXPECT_TRUE(io::foreign_entries(dir() / "c1").empty());
+  EXPECT_EQ(run("c1", "--force").code, 0);
+  EXPECT_FALSE(fs::exists(dir() / "c1" / "report.md"));
+  EXPECT_EQ(io::read_manifest(dir() / "c1"), (std::unordered_set<std::string>{"experiment.json", "series.csv", "summary.json"}));
+}
+
+// A suite's manifest records its own files, inputs/ and its runs; each run has its own.
+TEST_F(Ownership, ASuitesManifestRecordsItsFilesAndRuns) {
+  ASSERT_EQ(suite("s1").code, 0);
+  const auto m = io::read_manifest(dir() / "s1");
+  for (const char* f : {"suite.json", "inputs/", "inputs/manifest.json", "inputs/s.suite.json", "g-0000/", "g-0001/",
+                        "g-0002/", "summary.csv", "stats.csv", "stats.provenance.json"})
+    EXPECT_EQ(m.count(f), 1u) << f;
+  EXPECT_EQ(io::read_manifest(dir() / "s1" / "g-0000").count("summary.json"), 1u);
+  EXPECT_TRUE(io::foreign_entries(dir() / "s1").empty());
+  EXPECT_EQ(suite("s1", "--force").code, 0);
+}
+
+// A directory of an sgfpt from before manifests: nothing in it is known to be sgfpt's.
+TEST_F(Ownership, ADirectoryWithoutAManifestIsNotReplaced) {
+  ASSERT_EQ(run("c1").code, 0);
+  fs::remove(dir() / "c1" / io::kManifestName);
+  const auto r = run("c1", "--force");
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_TRUE(contains(r.err, "did not record its files")) << r.err;
+  EXPECT_TRUE(fs::exists(dir() / "c1" / "summary.json"));
+}
+
+// A link where sgfpt wrote a file is not sgfpt's (and is never followed).
+TEST_F(Ownership, ALinkInPlaceOfARecordedFileIsForeign) {
+  ASSERT_EQ(run("c1").code, 0);
+  write_text(dir() / "precious", "p");
+  fs::remove(dir() / "c1" / "series.csv");
+  fs::create_symlink(dir() / "precious", dir() / "c1" / "series.csv");
+  const auto r = run("c1", "--force");
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_TRUE(contains(r.err, "c1/series.csv")) << r.err;
+  EXPECT_EQ(read_text(dir() / "precious"), "p");
+}
+
+// plot writes into a run directory only names that are free or its own.
+TEST_F(Ownership, PlotNeverOverwritesAFigureTheUserPutThere) {
+  ASSERT_EQ(run("c1").code, 0);
+  ASSERT_EQ(sh("plot c1 -q", dir()).code, 0);
+  // Which figures plot writes: the PNGs it recorded.
+  std::string png;
+  for (const std::string& e : io::read_manifest(dir() / "c1"))
+    if (e.ends_with(".png")) png = e;
+  ASSERT_FALSE(png.empty());
+  ASSERT_EQ(run("c2").code, 0);
+  write_text(dir() / "c2" / png, "my figure");
+  const auto r = sh("plot c2 -q", dir());
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_TRUE(contains(r.err, "sgfpt did not write")) << r.err;
+  EXPECT_EQ(read_text(dir() / "c2" / png), "my figure");
+}
+
+// The manifest's rules, on the library's functions.
+TEST_F(Ownership, ClaimRecordsBeforeWritingAndRefusesOthersFiles) {
+  const fs::path d = dir() / "own";
+  fs::create_directory(d);
+  io::write_marker(d, io::OutputKind::plot);
+  io::write_file_atomically(d / "a.dat", "1");
+  EXPECT_EQ(io::read_manifest(d).count("a.dat"), 1u);
+  io::write_file_atomically(d / "a.dat", "2");  // its own: rewritten, recorded once
+  EXPECT_EQ(read_text(d / "a.dat"), "2");
+  EXPECT_EQ(lines_of(read_text(d / io::kManifestName)), (std::set<std::string>{"\"a.dat\""}));
+  write_text(d / "b.dat", "user");
+  EXPECT_THROW(io::write_file_atomically(d / "b.dat", "x"), io::OutputRefused);
+  EXPECT_EQ(read_text(d / "b.dat"), "user");
+  // Below an unrecorded directory nothing is sgfpt's.
+  fs::create_directory(d / "sub");
+  EXPECT_FALSE(io::owner_of(d / "sub" / "c.dat").has_value());
+  io::create_owned_directories(d / "data" / "deep");
+  ASSERT_TRUE(io::owner_of(d / "data" / "deep" / "c.dat").has_value());
+  EXPECT_EQ(io::owner_of(d / "data" / "deep" / "c.dat")->rel, "data/deep/c.dat");
+  io::write_file_atomically(d / "data" / "deep" / "c.dat", "c");
+  // What is found: the user's b.dat and sub/, not sgfpt's files nor its temporaries.
+  write_text(d / (".a.dat.tmp-" + std::to_string(::getpid()) + "-abc"), "partial");
+  const auto found = io::foreign_entries(d);
+  EXPECT_EQ(std::set<std::string>(found.begin(), found.end()),
+            (std::set<std::string>{(d / "b.dat").string(), (d / "sub").string()}));
+  // Removal takes what is recorded and leaves the rest (and so the directory).
+  const io::Removal r = io::remove_recorded(d);
+  EXPECT_FALSE(r.complete());
+  EXPECT_TRUE(fs::exists(d / "b.dat") && fs::exists(d / "sub"));
+  EXPECT_FALSE(fs::exists(d / "a.dat") || fs::exists(d / "data"));
+  // A file's name with a newline, and a line cut short by a kill, read back as they should.
+  const fs::path e = dir() / "own2";
+  fs::create_directory(e);
+  io::write_marker(e, io::OutputKind::plot);
+  io::record_in_manifest(e, "x\ny");
+  std::ofstream(e / io::kManifestName, std::ios::app) << "\"cut";
+  EXPECT_EQ(io::read_manifest(e), (std::unordered_set<std::string>{"x\ny"}));
+}
+
+// A file that appears in the old result after --force checked it (a race) is kept, under a
+// visible name, and the replacement says so (exit 1) with the new result in place.
+TEST_F(Ownership, AFileThatAppearsDuringAReplacementIsKept) {
+  const fs::path out = dir() / "r";
+  {
+    io::StagedDirectory s(out, io::OutputKind::run, false);
+    io::write_file_atomically(s.path() / "summary.json", "old");
+    s.commit();
+  }
+  io::StagedDirectory s(out, io::OutputKind::run, true);
+  io::write_file_atomically(s.path() / "summary.json", "new");
+  write_text(out / "late.txt", "late");  // after the check, before the swap
+  try {
+    s.commit();
+    ADD_FAILURE() << "commit did not report the kept file";
+  } catch (const io::IoError& e) {
+    EXPECT_TRUE(contains(e.what(), "late.txt")) << e.what();
+  }
+  EXPECT_EQ(read_text(out / "summary.json"), "new");
+  bool kept = false;
+  for (const auto& e : fs::directory_iterator(dir()))
+    if (e.path().filename().string().starts_with("r.kept-")) {
+      kept = true;
+      EXPECT_EQ(read_text(e.path() / "late.txt"), "late");
+      EXPECT_FALSE(fs::exists(e.path() / "summary.json"));  // sgfpt's old file went
+    }
+  EXPECT_TRUE(kept);
+}
+
+// The minor case: an old tree that cannot be removed (an immutable file) is reported, exit 1,
+// and left under a visible name, not as a hidden temporary forever.
+TEST_F(Ownership, AnOldRunThatCannotBeRemovedIsReported) {
+  ASSERT_EQ(run("c1").code, 0);
+  const fs::path f = dir() / "c1" / "summary.json";
+  const int fd = ::open(f.c_str(), O_RDONLY);
+  ASSERT_GE(fd, 0);
+  int flags = 0;
+  const bool immutable = ::ioctl(fd, FS_IOC_GETFLAGS, &flags) == 0 &&
+                         (flags |= FS_IMMUTABLE_FL, ::ioctl(fd, FS_IOC_SETFLAGS, &flags) == 0);
+  if (!immutable) {
+    ::close(fd);
+    GTEST_SKIP() << "cannot make a file immutable here (needs root and a file system with the flag)";
+  }
+  const auto r = run("c1", "--force");
+  flags &= ~FS_IMMUTABLE_FL;
+  ::ioctl(fd, FS_IOC_SETFLAGS, &flags);
+  ::close(fd);
+  EXPECT_EQ(r.code, 1) << r.err;
+  EXPECT_TRUE(contains(r.err, "could not all be removed")) << r.err;
+  bool kept = false, hidden = false;
+  for (const auto& e : fs::directory_iterator(dir())) {
+    const std::string name = e.path().filename().string();
+    kept = kept || name.starts_with("c1.kept-");
+    hidden = hidden || io::is_temporary_name(name);
+  }
+  EXPECT_TRUE(kept);
+  EXPECT_FALSE(hidden);
+  EXPECT_TRUE(fs::exists(dir() / "c1" / "summary.json"));  // the new result
+}
