@@ -220,3 +220,15 @@ TEST_F(AccuracyCli, NoTimingsMakesTheStudyFilesReproducible) {
   EXPECT_TRUE(reference["cost"]["wall_time_s"].is_null());
   EXPECT_EQ(read_text(dir_ / "a" / "work_precision.gp").find("wall time"), std::string::npos);
 }
+
+// A figure that gnuplot fails to draw is a warning naming the study's own directory, where the
+// script is, not the staging directory it was drawn in (gone once the study is in place).
+TEST_F(AccuracyCli, AFigureWarningNamesTheFinalDirectory) {
+  const fs::path study = write("study.json", valid_study());
+  const fs::path out = dir_ / "acc";
+  ASSERT_EQ(sgfpt("accuracy '" + study.string() + "' --out '" + out.string() + "' --quiet --gnuplot /bin/false"), 0) << err_;
+  EXPECT_NE(err_.find("warning: the work-precision figure was not drawn"), std::string::npos) << err_;
+  EXPECT_NE(err_.find((out / "work_precision.gp").string()), std::string::npos) << err_;
+  EXPECT_EQ(err_.find(".tmp-"), std::string::npos) << err_;
+  EXPECT_TRUE(fs::is_regular_file(out / "work_precision.gp"));
+}

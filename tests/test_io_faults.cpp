@@ -225,4 +225,22 @@ TEST_F(IoFault, SuiteIntoAReadOnlyTree) {
   EXPECT_EQ(read_text(disk.dir / "old" / "summary.csv"), before);
 }
 
+// A resume that cannot write says which file and why (it once named a temporary file alone).
+TEST_F(IoFault, ResumeOnAReadOnlyTreeSaysWhatAndWhy) {
+  Tmpfs disk(dir() / "ro", "1m");
+  MOUNT_OR_SKIP(disk);
+  ASSERT_EQ(sgfpt(suite(disk.dir / "s")).code, 0);
+  ASSERT_TRUE(disk.remount(MS_RDONLY)) << std::strerror(errno);
+  auto r = sgfpt(suite(disk.dir / "s") + " --resume");  // complete: only summary.csv to write
+  EXPECT_EQ(r.code, 1);
+  EXPECT_NE(r.err.find((disk.dir / "s" / "summary.csv").string() + ": Read-only file system"), std::string::npos) << r.err;
+  EXPECT_EQ(r.err.find(".tmp-"), std::string::npos) << r.err;
+  ASSERT_TRUE(disk.remount(0)) << std::strerror(errno);
+  fs::remove_all(disk.dir / "s" / "grid-0001");  // the test's own: a run to do
+  ASSERT_TRUE(disk.remount(MS_RDONLY)) << std::strerror(errno);
+  r = sgfpt(suite(disk.dir / "s") + " --resume");
+  EXPECT_EQ(r.code, 1);
+  EXPECT_NE(r.err.find("Read-only file system"), std::string::npos) << r.err;
+}
+
 }  // namespace
