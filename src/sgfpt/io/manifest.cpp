@@ -39,21 +39,6 @@ std::string temporary_base(const std::string& name) {
   return {};
 }
 
-// A directory holding nothing, or nothing but temporaries of its own marker: sgfpt's, killed
-// before or while it wrote the marker (write_marker writes a temporary beside it, then renames).
-bool empty_or_marker_temporaries(const fs::path& dir) {
-  std::error_code ec;
-  const std::string prefix = std::string(".") + kMarkerName + ".tmp-";
-  for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
-    const std::string name = it->path().filename().string();
-    std::error_code st_ec;
-    if (!name.starts_with(prefix) || !is_temporary_name(name) ||
-        fs::symlink_status(it->path(), st_ec).type() != fs::file_type::regular)
-      return false;
-  }
-  return !ec;
-}
-
 // "\040" and the like of /proc/self/mountinfo back to bytes.
 std::string unescape_mount_path(const std::string& s) {
   std::string out;
@@ -237,6 +222,19 @@ std::unordered_set<std::string> read_manifest(const fs::path& dir) {
     if (j.is_string()) entries.insert(j.get<std::string>());
   }
   return entries;
+}
+
+bool empty_or_marker_temporaries(const fs::path& dir) {
+  std::error_code ec;
+  const std::string prefix = std::string(".") + kMarkerName + ".tmp-";
+  for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
+    const std::string name = it->path().filename().string();
+    std::error_code st_ec;
+    if (!name.starts_with(prefix) || !is_temporary_name(name) ||
+        fs::symlink_status(it->path(), st_ec).type() != fs::file_type::regular)
+      return false;
+  }
+  return !ec;
 }
 
 void record_in_manifest(const fs::path& dir, std::string_view rel) {

@@ -30,6 +30,11 @@ inline constexpr const char* kManifestName = ".sgfpt-manifest.jsonl";
 /// The entries of DIR's manifest (directories with a trailing '/'); empty when it has none.
 std::unordered_set<std::string> read_manifest(const std::filesystem::path& dir);
 
+/// Whether DIR holds nothing, or nothing but temporaries of its own marker: a staging directory
+/// of sgfpt's killed before or while it wrote its marker (write_marker writes a temporary beside
+/// it, then renames it).
+bool empty_or_marker_temporaries(const std::filesystem::path& dir);
+
 /// Appends `rel` (a path relative to DIR; a directory ends in '/') to DIR's manifest.
 void record_in_manifest(const std::filesystem::path& dir, std::string_view rel);
 

@@ -294,17 +294,7 @@ bool remove_temporary(const fs::path& path) {
   if (ec) return false;
   if (st.type() == fs::file_type::directory) {
     // Ours: marked (its manifest says what to remove), or killed before its marker was in place.
-    if (!marker_kind(path)) {
-      const std::string marker_tmp = std::string(".") + kMarkerName + ".tmp-";
-      for (fs::directory_iterator it(path, ec), end; !ec && it != end; it.increment(ec)) {
-        const std::string entry = it->path().filename().string();
-        std::error_code st_ec;
-        if (!entry.starts_with(marker_tmp) || !is_temporary_name(entry) ||
-            fs::symlink_status(it->path(), st_ec).type() != fs::file_type::regular)
-          return false;  // not ours
-      }
-      if (ec) return false;
-    }
+    if (!marker_kind(path) && !empty_or_marker_temporaries(path)) return false;  // not ours
     return remove_recorded(path).complete();
   }
   // A file: the temporary of a file sgfpt recorded in this directory, or of a marker.
