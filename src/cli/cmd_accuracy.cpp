@@ -13,6 +13,7 @@
 #include "format_option.hpp"
 #include <sgfpt/accuracy/accuracy.hpp>
 #include <sgfpt/io/output_dir.hpp>
+#include <sgfpt/io/printable.hpp>
 #include <sgfpt/io/resolved.hpp>
 #include <sgfpt/io/work_limit.hpp>
 #include <sgfpt/plot/plot_studies.hpp>
@@ -32,12 +33,12 @@ int run(const AccuracyOptions& o) {
   inputs.emplace_back(o.file);
   const io::OutputTarget out = io::check_output(o.out, io::OutputKind::accuracy, o.force, inputs);  // before the work
   accuracy::AccuracyProgress progress;
-  if (!o.quiet) progress = [](const std::string& line) { fmt::print(stderr, "{}\n", line); };
+  if (!o.quiet) progress = [](const std::string& line) { fmt::print(stderr, "{}\n", io::printable(line)); };
   accuracy::AccuracyResult result;
   try {
     result = accuracy::run_study(study, progress);
   } catch (const accuracy::ReferenceFailed& e) {
-    fmt::print(stderr, "{}: {}\n", study.name, e.what());
+    fmt::print(stderr, "{}: {}\n", study.name, io::printable(e.what()));
     return kExitRunFailed;
   }
   const double wall_time_s = result.wall_time_s;  // still said on the terminal
@@ -46,8 +47,8 @@ int run(const AccuracyOptions& o) {
       study, result, out.resolved, o.force, [&](const std::filesystem::path& staged) {
         return plot::draw_accuracy_figures(staged, out.resolved, o.gnuplot, formats_of(o.format));
       });
-  for (const std::string& w : accuracy::reference_warnings(result)) fmt::print(stderr, "warning: {}\n", w);
-  if (!figure.empty()) fmt::print(stderr, "warning: {}\n", figure);
+  for (const std::string& w : accuracy::reference_warnings(result)) fmt::print(stderr, "warning: {}\n", io::printable(w));
+  if (!figure.empty()) fmt::print(stderr, "warning: {}\n", io::printable(figure));
   if (!o.quiet) {
     long failed = 0;
     for (const accuracy::AccuracyRow& r : result.rows) failed += r.error ? 0 : 1;

@@ -17,6 +17,7 @@
 #include "format_option.hpp"
 #include <sgfpt/io/output_dir.hpp>
 #include <sgfpt/io/provenance.hpp>
+#include <sgfpt/io/printable.hpp>
 #include <sgfpt/plot/plot.hpp>
 #include <sgfpt/plot/plot_compare.hpp>
 
@@ -68,7 +69,7 @@ int run(const CompareOptions& o) {
         throw io::OutputRefused(fmt::format("{}: --out FILE names a .csv file", o.out));
     }
     c = plot::compare_suite(dir, o.baseline, o.metric, fig_name, dist_name);
-    for (const std::string& why : c.unpaired) fmt::print(stderr, "note: left out, not paired: {}\n", why);
+    for (const std::string& why : c.unpaired) fmt::print(stderr, "note: left out, not paired: {}\n", io::printable(why));
     io::write_file_atomically(csv, c.csv);
     // Beside it, not in it: compare.csv stays byte-identical across machines.
     io::write_file_atomically(fig_dir / io::provenance_sidecar_name(csv.filename().string()),
@@ -78,18 +79,18 @@ int run(const CompareOptions& o) {
         for (const char* ext : {".png", ".svg", ".pdf", ".dat", ".gp"}) fs::remove(fig_dir / (name + ext), ec);
     if (c.drawable == 0) {
       fmt::print(stderr, "error: {} written; no pair where both runs ended ok with values > 0: nothing to draw\n",
-                 csv.string());
+                 io::printable(csv.string()));
       return kExitRunFailed;
     }
     io::write_file_atomically(fig_dir / (fig_name + ".dat"), c.data);
     io::write_file_atomically(fig_dir / (dist_name + ".dat"), c.distributions_data);
     plot::draw(fig_dir, {c.figure, c.distributions}, o.gnuplot, formats);
   } catch (const plot::PlotInputError& e) {
-    fmt::print(stderr, "error: {}\n", e.what());
+    fmt::print(stderr, "error: {}\n", io::printable(e.what()));
     return kExitBadInput;
   } catch (const plot::GnuplotMissing& e) {
-    fmt::print(stderr, "error: {}\n  data written: {}\n  script written: {}\n", e.what(), csv.string(),
-               (fig_dir / (fig_name + ".gp")).string());
+    fmt::print(stderr, "error: {}\n  data written: {}\n  script written: {}\n", io::printable(e.what()),
+               io::printable(csv.string()), io::printable((fig_dir / (fig_name + ".gp")).string()));
     return plot::kExitNoGnuplot;
   }
   if (!o.quiet) {

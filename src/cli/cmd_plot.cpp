@@ -13,6 +13,7 @@
 #include "command.hpp"
 #include "format_option.hpp"
 #include <sgfpt/io/output_dir.hpp>
+#include <sgfpt/io/printable.hpp>
 #include <sgfpt/plot/plot.hpp>
 #include <sgfpt/plot/plot_overlay.hpp>
 #include <sgfpt/plot/plot_paper.hpp>
@@ -106,13 +107,13 @@ int run(const PlotOptions& o) {
     if (!table.empty() && !o.quiet) fmt::print("{}\n", table);
     plot::draw(dir, figures, o.gnuplot, formats);
   } catch (const plot::PlotInputError& e) {
-    fmt::print(stderr, "error: {}\n", e.what());
+    fmt::print(stderr, "error: {}\n", io::printable(e.what()));
     return kExitBadInput;
   } catch (const plot::NothingToDraw& e) {
-    fmt::print(stderr, "error: {}\n", e.what());
+    fmt::print(stderr, "error: {}\n", io::printable(e.what()));
     return kExitRunFailed;
   } catch (const plot::GnuplotMissing& e) {
-    fmt::print(stderr, "error: {}\n", e.what());
+    fmt::print(stderr, "error: {}\n", io::printable(e.what()));
     for (const plot::Figure& f : figures)
       fmt::print(stderr, "  script written: {}\n", (dir / (f.name + ".gp")).string());
     return plot::kExitNoGnuplot;

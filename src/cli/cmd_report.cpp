@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 
 #include "command.hpp"
+#include <sgfpt/io/printable.hpp>
 #include <sgfpt/plot/plot_gnuplot.hpp>
 #include <sgfpt/plot/report.hpp>
 
@@ -24,10 +25,10 @@ int run(const ReportOptions& o) {
   try {
     r = plot::write_report(o.dir, o.gnuplot);
   } catch (const plot::PlotInputError& e) {
-    fmt::print(stderr, "error: {}\n", e.what());
+    fmt::print(stderr, "error: {}\n", io::printable(e.what()));
     return kExitBadInput;
   }
-  for (const std::string& n : r.notes) fmt::print(stderr, "note: {}\n", n);
+  for (const std::string& n : r.notes) fmt::print(stderr, "note: {}\n", io::printable(n));
   if (!o.quiet) fmt::print("{}\n{}\n", r.markdown.string(), r.html.string());
   return kExitOk;
 }

@@ -11,6 +11,7 @@
 #include <sgfpt/io/descriptor.hpp>
 #include <sgfpt/io/interrupt.hpp>
 #include <sgfpt/io/output_dir.hpp>
+#include <sgfpt/io/printable.hpp>
 #include <sgfpt/io/resolved.hpp>
 #include <sgfpt/io/run_writer.hpp>
 #include <sgfpt/io/work_limit.hpp>
@@ -32,7 +33,7 @@ int run(const RunOptions& o) {
   io::throw_if_interrupted("before the run started");
   const RunSummary s = io::run_experiment(c, out.resolved, o.force);
   if (!o.quiet) {
-    fmt::print("{}: {} (t_end = {} s, {} control cycles)\n", c.name, to_string(s.status), s.t_end,
+    fmt::print("{}: {} (t_end = {} s, {} control cycles)\n", io::printable(c.name), to_string(s.status), s.t_end,
                s.control_steps);
     if (s.metric_samples) {  // docs/model.md §10, §16
       fmt::print("  max |e| = ({:.3e}) rad, rms = ({:.3e}) rad for t >= {} s\n",
@@ -46,7 +47,7 @@ int run(const RunOptions& o) {
     fmt::print("  wall time {:.3f} ms -> {}\n", s.wall_time_s * 1e3, o.out);
   }
   if (s.status != RunStatus::ok) {
-    fmt::print(stderr, "{}: {}: {}\n", c.name, to_string(s.status), s.message);
+    fmt::print(stderr, "{}: {}: {}\n", io::printable(c.name), to_string(s.status), io::printable(s.message));
     return kExitRunFailed;
   }
   return kExitOk;

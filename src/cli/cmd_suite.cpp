@@ -14,6 +14,7 @@
 
 #include "command.hpp"
 #include <sgfpt/io/io_error.hpp>
+#include <sgfpt/io/printable.hpp>
 #include <sgfpt/io/work_limit.hpp>
 #include <sgfpt/suite/suite.hpp>
 #include <sgfpt/suite/mpi_launch.hpp>
@@ -70,7 +71,7 @@ int suite(SuiteCliOptions& o) {
     const suite::Suite s = suite::Suite::load(o.file, o.max_runs);  // validates every run before touching disk
     return suite::run_suite(s, o.run);
   } catch (const suite::SuiteUsageError& e) {
-    fmt::print(stderr, "error: {}\n", e.what());
+    fmt::print(stderr, "error: {}\n", io::printable(e.what()));
     return kExitBadInput;
   }
 }

@@ -9,6 +9,7 @@
 #include <sgfpt/io/descriptor_error.hpp>
 #include <sgfpt/io/interrupt.hpp>
 #include <sgfpt/io/output_dir.hpp>
+#include <sgfpt/io/printable.hpp>
 #include <sgfpt/io/provenance.hpp>
 #include <sgfpt/io/run_writer.hpp>
 
@@ -67,19 +68,19 @@ int main(int argc, char** argv) {
       if (sub->parsed()) return action();
   } catch (const io::DescriptorError& e) {
     for (const io::Issue& i : e.issues())
-      fmt::print(stderr, "error: {}: {}\n", i.pointer.empty() ? "/" : i.pointer, i.message);
+      fmt::print(stderr, "error: {}: {}\n", i.pointer.empty() ? "/" : io::printable(i.pointer), io::printable(i.message));
     return cli::kExitBadInput;
   } catch (const io::OutputRefused& e) {
-    fmt::print(stderr, "error: {}\n", e.what());
+    fmt::print(stderr, "error: {}\n", io::printable(e.what()));
     return cli::kExitBadInput;
   } catch (const io::Interrupted& e) {
-    fmt::print(stderr, "{}\n", e.what());
+    fmt::print(stderr, "{}\n", io::printable(e.what()));
     return 128 + e.signal();
   } catch (const io::IoError& e) {
-    fmt::print(stderr, "error: {}\n", e.what());
+    fmt::print(stderr, "error: {}\n", io::printable(e.what()));
     return cli::kExitIo;
   } catch (const std::exception& e) {
-    fmt::print(stderr, "internal error: {}\n", e.what());
+    fmt::print(stderr, "internal error: {}\n", io::printable(e.what()));
     return cli::kExitIo;
   }
   return cli::kExitOk;

@@ -2,6 +2,8 @@
 
 #include <utility>
 
+#include <sgfpt/io/printable.hpp>
+
 namespace sgfpt::io {
 
 std::string to_string(const Issue& issue) {
@@ -12,7 +14,7 @@ DescriptorError::DescriptorError(std::vector<Issue> issues) : issues_(std::move(
   if (issues_.empty()) issues_.push_back({"", "invalid descriptor"});
   for (std::size_t i = 0; i < issues_.size(); ++i) {
     if (i > 0) what_ += '\n';
-    what_ += to_string(issues_[i]);
+    what_ += printable(to_string(issues_[i]));  // a message to print: input quoted, escaped
   }
 }
 

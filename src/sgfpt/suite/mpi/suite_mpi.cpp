@@ -13,6 +13,7 @@
 
 #include <sgfpt/batch/batch.hpp>
 #include <sgfpt/io/interrupt.hpp>
+#include <sgfpt/io/printable.hpp>
 #include <sgfpt/io/provenance.hpp>
 #include <sgfpt/io/run_writer.hpp>
 
@@ -148,7 +149,7 @@ void work(const Suite& suite, const std::vector<WorkItem>& items, const fs::path
       } catch (const Interrupted&) {
         msg[1] = kInterrupted;  // rank 0 then hands out no more work
       } catch (const std::exception& e) {
-        fmt::print(stderr, "error: {}\n", e.what());
+        fmt::print(stderr, "error: {}\n", io::printable(e.what()));
         msg[1] = kIoFailed;
       }
     }
@@ -249,7 +250,7 @@ int run_suite_mpi(const std::filesystem::path& suite_file, const SuiteOptions& o
                      size, failures, (out.final_dir() / "summary.csv").string());
       }
     } catch (const std::exception& e) {
-      fmt::print(stderr, "error: {}\n", e.what());
+      fmt::print(stderr, "error: {}\n", io::printable(e.what()));
       code = 1;
     }
   } else {

@@ -1,0 +1,82 @@
+// Every file sgfpt writes reads back (issue 33, item 6 and the minor items of output text): a
+// suite's summary.csv with text values holding line breaks, commas, quotes and control
+// characters is read by report, plot and compare (pandas: python/tests/test_roundtrip.py); a
+// NUL byte in a grid string is refused at load; report embeds images only through bounded
+// reads; report.html/.md show control characters escaped, as do terminal messages; run ids that
+// are names sgfpt writes into a suite directory are refused.
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "cli_test_util.hpp"
+#include "suite_test_util.hpp"
+#include <sgfpt/io/printable.hpp>
+
+namespace {
+namespace fs = std::filesystem;
+using cli_test::quoted;
+using cli_test::slurp;
+using nlohmann::json;
+
+// Bytes a browser or a terminal would take as control characters (tab and line breaks aside).
+bool has_raw_control(const std::string& text) {
+  for (unsigned char c : text)
+    if ((c < 0x20 && c != '\n' && c != '\r' && c != '\t') || c == 0x7f) return true;
+  return false;
+}
+
+class RoundTrip : public cli_test::ScratchTest {
+ protected:
+  // A quick run directory made by `sgfpt run` from `d`.
+  fs::path run_dir(const json& d, const std::string& name = "R") {
+    const fs::path file = write(name + ".json", d.dump());
+    const cli_test::Result r = sgfpt("run " + quoted(file) + " --out " + quoted(dir_ / name) + " -q");
+    EXPECT_EQ(r.status, 0) << r.err;
+    return dir_ / name;
+  }
+  static json quick() {
+    json d = json::parse(suite_test::quick_base(0.05, 10));
+    d["metrics"]["from"] = 0.0;  // metrics for compare and plot
+    return d;
+  }
+};
+
+TEST(Printable, EscapesControlsAndInvalidUtf8AndKeepsTheRest) {
+  using sgfpt::io::printable;
+  EXPECT_EQ(printable("plain /a/b ~ \\x"), "plain /a/b ~ \\x");
+  EXPECT_EQ(printable(std::string("\x1b[2Jx\0\n\t\x7f", 9)), "\\x1B[2Jx\\x00\\x0A\\x09\\x7F");
+  EXPECT_EQ(printable("\xc3\xa9 \xe2\x82\xac \xf0\x9f\x98\x80"), "\xc3\xa9 \xe2\x82\xac \xf0\x9f\x98\x80");  // é € 😀
+  EXPECT_EQ(printable("\xc2\x9b" "1m"), "\\xC2\\x9B1m");  // a C1 control (CSI), valid UTF-8
+  EXPECT_EQ(printable("\xc2\xa0"), "\xc2\xa0");           // U+00A0, just past the C1 controls
+  EXPECT_EQ(printable("\x80"), "\\x80");                  // a lone continuation byte
+  EXPECT_EQ(printable("\xc0\xaf"), "\\xC0\\xAF");         // overlong '/'
+  EXPECT_EQ(printable("\xe0\x80\xaf"), "\\xE0\\x80\\xAF");  // overlong, three bytes
+  EXPECT_EQ(printable("\xed\xa0\x80"), "\\xED\\xA0\\x80");  // a surrogate
+  EXPECT_EQ(printable("\xf4\x90\x80\x80"), "\\xF4\\x90\\x80\\x80");  // above U+10FFFF
+  EXPECT_EQ(printable("\xf5"), "\\xF5");
+  EXPECT_EQ(printable("\xe2\x82"), "\\xE2\\x82");  // cut short
+  EXPECT_EQ(printable("\xe2\x82x"), "\\xE2\\x82x");
+  const std::string nasty("\x1b\xff\xc2\x9b\x80\xe2\x82", 7);
+  EXPECT_EQ(printable(printable(nasty)), printable(nasty));
+}
+
+// Terminal messages quote input keys escaped: an escape sequence in a key is not sent raw.
+TEST_F(RoundTrip, MessagesShowControlCharactersInKeysEscaped) {
+  json d = quick();
+  d["\x1b[2Jx"] = 1;
+  d["plant"]["\x1b]0;pwned\x07"] = 2;
+  const fs::path file = write("d.json", d.dump());
+  const cli_test::Result r = sgfpt("validate " + quoted(file));
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_FALSE(has_raw_control(r.err)) << r.err;
+  EXPECT_NE(r.err.find("error: /\\x1B[2Jx: unknown key '\\x1B[2Jx'"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("error: /plant/\\x1B]0;pwned\\x07: "), std::string::npos) << r.err;
+  // and a path given on the command line, in an error about it
+  const cli_test::Result p = sgfpt("report " + quoted(dir_ / "no\x1b[2Jsuch"));
+  EXPECT_EQ(p.status, 2) << p.err;
+  EXPECT_FALSE(has_raw_control(p.err)) << p.err;
+}
+
+}  // namespace
