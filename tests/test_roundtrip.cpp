@@ -43,6 +43,23 @@ class RoundTrip : public cli_test::ScratchTest {
   }
 };
 
+// Text from files with NUL and other control characters: escaped in report.html and report.md.
+TEST_F(RoundTrip, ReportShowsControlCharactersEscaped) {
+  json d = quick();
+  d["name"] = std::string("n\0m\x1b]0;t\x07", 9);
+  d["description"] = std::string("d\0e\x01\x1b[2J\x7f\xc2\x9b end", 15);
+  const fs::path run = run_dir(d);
+  const cli_test::Result r = sgfpt("report " + quoted(run) + " -q");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const std::string html = slurp(run / "report.html"), md = slurp(run / "report.md");
+  EXPECT_FALSE(has_raw_control(html));
+  EXPECT_FALSE(has_raw_control(md));
+  EXPECT_EQ(html.find("\xc2\x9b"), std::string::npos);
+  EXPECT_NE(html.find("d\\x00e\\x01\\x1B[2J\\x7F\\xC2\\x9B end"), std::string::npos);
+  EXPECT_NE(html.find("<h1>Run n\\x00m\\x1B]0;t\\x07</h1>"), std::string::npos);
+  EXPECT_NE(md.find("d\\\\x00e\\\\x01\\\\x1B\\[2J\\\\x7F\\\\xC2\\\\x9B end"), std::string::npos);  // \ and [ escaped
+}
+
 TEST(Printable, EscapesControlsAndInvalidUtf8AndKeepsTheRest) {
   using sgfpt::io::printable;
   EXPECT_EQ(printable("plain /a/b ~ \\x"), "plain /a/b ~ \\x");

@@ -7,6 +7,7 @@
 
 #include <fmt/format.h>
 
+#include <sgfpt/io/printable.hpp>
 #include <sgfpt/plot/plot_gnuplot.hpp>
 
 namespace sgfpt::plot {
@@ -37,7 +38,26 @@ DocItem DocItem::code(std::string summary, std::string text) {
   return i;
 }
 
-std::string html_escape(const std::string& text) {
+namespace {
+
+// Text from a file with its control characters (but tab and line breaks) and invalid UTF-8 shown
+// as \xNN (io::printable): raw they are invalid in HTML (NUL, U+0001 ...) or garble a viewer.
+std::string visible(const std::string& text) {
+  std::string out;
+  std::size_t begin = 0;
+  for (std::size_t i = 0; i <= text.size(); ++i) {
+    if (i < text.size() && text[i] != '\n' && text[i] != '\r' && text[i] != '\t') continue;
+    out += io::printable(std::string_view(text).substr(begin, i - begin));
+    if (i < text.size()) out += text[i];
+    begin = i + 1;
+  }
+  return out;
+}
+
+}  // namespace
+
+std::string html_escape(const std::string& raw) {
+  const std::string text = visible(raw);
   std::string out;
   out.reserve(text.size());
   for (char c : text) {
@@ -79,9 +99,9 @@ namespace {
 
 // Plain text as Markdown text: the characters that would start markup or raw HTML escaped (a
 // file's text must not become a link, an image or a tag in a renderer).
-std::string md_text(const std::string& text, bool in_table) {
+std::string md_text(const std::string& raw, bool in_table) {
   std::string out;
-  for (char c : text) {
+  for (char c : visible(raw)) {
     switch (c) {
       case '&': out += "&amp;"; break;
       case '<': out += "&lt;"; break;
@@ -207,9 +227,9 @@ std::string render_markdown(const Doc& doc) {
           out += "![" + md_text(i.text, true) + "](" + md_target(i.text) + ")\n\n";
           break;
         case DocItem::Kind::code: {
-          const std::string fence = fence_for(i.text);
+          const std::string text = visible(i.text), fence = fence_for(text);
           out += "<details><summary>" + html_escape(i.summary) + "</summary>\n\n" + fence + "json\n" +
-                 i.text + (i.text.ends_with('\n') ? "" : "\n") + fence + "\n\n</details>\n\n";
+                 text + (text.ends_with('\n') ? "" : "\n") + fence + "\n\n</details>\n\n";
           break;
         }
       }
