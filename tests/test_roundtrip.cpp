@@ -4,6 +4,9 @@
 // NUL byte in a grid string is refused at load; report embeds images only through bounded
 // reads; report.html/.md show control characters escaped, as do terminal messages; run ids that
 // are names sgfpt writes into a suite directory are refused.
+#include <sys/stat.h>
+
+#include <map>
 #include <string>
 #include <vector>
 
@@ -13,12 +16,15 @@
 #include "cli_test_util.hpp"
 #include "suite_test_util.hpp"
 #include <sgfpt/io/printable.hpp>
+#include <sgfpt/plot/report_internal.hpp>
 
 namespace {
 namespace fs = std::filesystem;
 using cli_test::quoted;
 using cli_test::slurp;
 using nlohmann::json;
+
+const std::string kPng = "\x89PNG\r\n\x1a\n";
 
 // Bytes a browser or a terminal would take as control characters (tab and line breaks aside).
 bool has_raw_control(const std::string& text) {
@@ -42,6 +48,86 @@ class RoundTrip : public cli_test::ScratchTest {
     return d;
   }
 };
+
+// M7: a PNG above 50 MiB (sparse: nothing is read), a FIFO and a link out of the directory are
+// named with why instead of embedded; the report is still written, exit 0, without blocking.
+TEST_F(RoundTrip, ReportEmbedsOnlyBoundedRegularFilesOfItsDirectory) {
+  const fs::path run = run_dir(quick());
+  suite_test::write_text(run / "small.png", kPng + "tiny");
+  suite_test::write_text(dir_ / "outside.png", kPng + "outside");
+  fs::create_symlink(dir_ / "outside.png", run / "link_out.png");
+  fs::create_symlink("small.png", run / "link_in.png");
+  ASSERT_EQ(::mkfifo((run / "pipe.png").c_str(), 0600), 0);
+  {
+    std::ofstream big(run / "big.png", std::ios::binary);
+    big << kPng;
+  }
+  fs::resize_file(run / "big.png", 60u << 20);
+  const cli_test::Result r = sgfpt("report " + quoted(run) + " -q");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const std::string html = slurp(run / "report.html"), md = slurp(run / "report.md");
+  EXPECT_LT(html.size(), 1u << 20);  // nothing of big.png in it
+  for (const std::string& text : {html, md}) {
+    EXPECT_NE(text.find("big.png: not embedded: it is 62914560 bytes, above the limit of 50 MiB per image"),
+              std::string::npos);
+    EXPECT_NE(text.find("pipe.png: not embedded: it is a FIFO (named pipe)"), std::string::npos);
+    EXPECT_NE(text.find("link_out.png: not embedded: it is a symbolic link to "), std::string::npos);
+  }
+  EXPECT_NE(r.err.find("note: big.png: not embedded"), std::string::npos) << r.err;
+  EXPECT_NE(html.find("<figure data-file=\"small.png\">"), std::string::npos);
+  EXPECT_NE(html.find("<figure data-file=\"link_in.png\">"), std::string::npos);
+  EXPECT_EQ(html.find("<figure data-file=\"big.png\">"), std::string::npos);
+  EXPECT_EQ(html.find("<figure data-file=\"link_out.png\">"), std::string::npos);
+  EXPECT_EQ(md.find("](big.png)"), std::string::npos);
+  EXPECT_NE(md.find("![small.png](small.png)"), std::string::npos);
+}
+
+// The same judged from metadata alone, as write_report sees the directory.
+TEST(ReportFigures, OnlyBoundedRegularFilesOfTheDirectoryAreEmbedded) {
+  suite_test::TempDir tmp("report_figures");
+  const fs::path dir = tmp / "d";
+  fs::create_directory(dir);
+  suite_test::write_text(dir / "small.png", kPng);
+  suite_test::write_text(tmp / "outside.png", kPng);
+  fs::create_symlink(tmp / "outside.png", dir / "link_out.png");
+  fs::create_symlink("small.png", dir / "link_in.png");
+  fs::create_symlink("nothing.png", dir / "dangling.png");
+  fs::create_directory(dir / "sub.png");
+  ASSERT_EQ(::mkfifo((dir / "pipe.png").c_str(), 0600), 0);
+  suite_test::write_text(dir / "big.png", kPng);
+  fs::resize_file(dir / "big.png", 60u << 20);  // sparse: truncate -s 60M
+  std::map<std::string, std::string> why;
+  for (const auto& f : sgfpt::plot::figure_files(dir)) why[f.name] = f.not_embedded;
+  ASSERT_EQ(why.size(), 7u);
+  EXPECT_EQ(why["small.png"], "");
+  EXPECT_EQ(why["link_in.png"], "");
+  EXPECT_EQ(why["big.png"], "big.png: not embedded: it is 62914560 bytes, above the limit of 50 MiB per image");
+  EXPECT_EQ(why["pipe.png"], "pipe.png: not embedded: it is a FIFO (named pipe)");
+  EXPECT_EQ(why["sub.png"], "sub.png: not embedded: it is a directory");
+  EXPECT_EQ(why["link_out.png"], "link_out.png: not embedded: it is a symbolic link to " +
+                                     fs::canonical(tmp / "outside.png").string() + ", outside the directory");
+  EXPECT_TRUE(why["dangling.png"].starts_with("dangling.png: not embedded: it is a symbolic link to nothing readable"))
+      << why["dangling.png"];
+}
+
+// The total: the images embedded stay within it together, in name order (limits made small).
+TEST(ReportFigures, TheTotalBoundsTheEmbeddedImagesTogether) {
+  suite_test::TempDir tmp("report_total");
+  for (const char* name : {"a.png", "b.png", "c.png"}) suite_test::write_text(tmp / name, std::string(60, 'x'));
+  suite_test::write_text(tmp / "d.png", std::string(20, 'x'));
+  suite_test::write_text(tmp / ".hidden.png", "x");
+  suite_test::write_text(tmp / "e.txt", "x");
+  const auto files = sgfpt::plot::figure_files(tmp.path, 100, 150);
+  ASSERT_EQ(files.size(), 4u);
+  EXPECT_EQ(files[0].name, "a.png");
+  EXPECT_EQ(files[0].not_embedded, "");
+  EXPECT_EQ(files[1].not_embedded, "");
+  EXPECT_EQ(files[2].not_embedded,
+            "c.png: not embedded: it is 60 bytes and the figures embedded before it 120 bytes: together "
+            "above the limit of 150 bytes for all figures");
+  EXPECT_EQ(files[3].not_embedded, "");  // 140 bytes in all
+  EXPECT_EQ(sgfpt::plot::kMaxFigureBytes, 50u << 20);
+}
 
 // Text from files with NUL and other control characters: escaped in report.html and report.md.
 TEST_F(RoundTrip, ReportShowsControlCharactersEscaped) {

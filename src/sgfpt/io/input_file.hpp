@@ -18,8 +18,9 @@ inline constexpr std::size_t kMaxInputBytes = std::size_t{64} << 20;  ///< 64 Mi
 /// The whole content of `file`. `what` names it in messages ("descriptor", "suite", ...).
 /// Throws DescriptorError at the root pointer naming the path and what was expected when the file
 /// is missing, not a regular file (checked with stat before opening, so a FIFO never blocks), or
-/// larger than kMaxInputBytes (also when it grows while being read).
-std::string read_input_file(const std::filesystem::path& file, std::string_view what);
+/// larger than `max_bytes` (also when it grows while being read).
+std::string read_input_file(const std::filesystem::path& file, std::string_view what,
+                            std::size_t max_bytes = kMaxInputBytes);
 
 /// detail::parse_strict (syntax, duplicate keys, nesting depth) of the text of `file`: every
 /// problem is a DescriptorError whose messages start with the path; syntax errors give line,

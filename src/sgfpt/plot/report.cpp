@@ -34,12 +34,75 @@ std::vector<std::string> pngs_in(const fs::path& dir) {
   return out;
 }
 
+// "50 MiB" for a whole number of MiB, else bytes.
+std::string size_text(std::uintmax_t bytes) {
+  constexpr std::uintmax_t mib = std::uintmax_t{1} << 20;
+  return bytes % mib == 0 ? fmt::format("{} MiB", bytes / mib) : fmt::format("{} bytes", bytes);
+}
+
+const char* kind_of(fs::file_type t) {
+  switch (t) {
+    case fs::file_type::directory: return "a directory";
+    case fs::file_type::fifo: return "a FIFO (named pipe)";
+    case fs::file_type::character: return "a character device";
+    case fs::file_type::block: return "a block device";
+    case fs::file_type::socket: return "a socket";
+    default: return "not a regular file";
+  }
+}
+
+// Why `dir/name` cannot be embedded from its metadata alone, or "" (then `size` is its size).
+std::string unembeddable(const fs::path& dir, const std::string& name, std::uintmax_t& size) {
+  const fs::path p = dir / name;
+  std::error_code ec;
+  if (fs::symlink_status(p, ec).type() == fs::file_type::symlink) {
+    const fs::path target = fs::canonical(p, ec);
+    if (ec) return "it is a symbolic link to nothing readable (" + ec.message() + ")";
+    const fs::path rel = target.lexically_relative(fs::canonical(dir, ec));
+    if (rel.empty() || *rel.begin() == "..")
+      return "it is a symbolic link to " + target.string() + ", outside the directory";
+  }
+  const fs::file_status st = fs::status(p, ec);
+  if (ec) return "it cannot be examined (" + ec.message() + ")";
+  if (st.type() != fs::file_type::regular) return std::string("it is ") + kind_of(st.type());
+  size = fs::file_size(p, ec);
+  if (ec) return "it cannot be examined (" + ec.message() + ")";
+  return "";
+}
+
 std::string read_text(const fs::path& file) {
   std::ifstream in(file, std::ios::binary);
   std::ostringstream s;
   s << in.rdbuf();
   return s.str();
 }
+
+}  // namespace
+
+std::vector<FigureFile> figure_files(const fs::path& dir, std::uintmax_t per_image, std::uintmax_t total) {
+  std::vector<FigureFile> out;
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator(dir, ec)) {
+    const std::string name = e.path().filename().string();
+    if (e.path().extension() == ".png" && !name.starts_with(".")) out.push_back({name, ""});
+  }
+  std::sort(out.begin(), out.end(), [](const FigureFile& a, const FigureFile& b) { return a.name < b.name; });
+  std::uintmax_t embedded = 0;
+  for (FigureFile& f : out) {
+    std::uintmax_t size = 0;
+    std::string why = unembeddable(dir, f.name, size);
+    if (why.empty() && size > per_image)
+      why = fmt::format("it is {} bytes, above the limit of {} per image", size, size_text(per_image));
+    else if (why.empty() && size > total - embedded)
+      why = fmt::format("it is {} bytes and the figures embedded before it {} bytes: together above the "
+                        "limit of {} for all figures", size, embedded, size_text(total));
+    if (why.empty()) embedded += size;
+    else f.not_embedded = f.name + ": not embedded: " + why;
+  }
+  return out;
+}
+
+namespace {
 
 // Draws DIR's figures as `sgfpt plot DIR` would when it holds none of them yet (only, in a suite,
 // the figures of `sgfpt compare`); a directory with figures is left as it is. Returns why they
@@ -127,9 +190,16 @@ ReportResult write_report(const fs::path& given, const std::string& gnuplot) {
     figures.items.push_back(DocItem::paragraph(why));
     result.notes.push_back(why);
   }
-  const std::vector<std::string> pngs = pngs_in(dir);
-  for (const std::string& p : pngs) figures.items.push_back(DocItem::figure(p));
-  if (pngs.empty() && figures.items.empty()) figures.items.push_back(DocItem::paragraph("No figures."));
+  const std::vector<FigureFile> pngs = figure_files(dir);
+  for (const FigureFile& f : pngs) {
+    if (f.not_embedded.empty()) {
+      figures.items.push_back(DocItem::figure(f.name));
+    } else {  // in its place, in both renderings; and on stderr
+      figures.items.push_back(DocItem::paragraph(f.not_embedded));
+      result.notes.push_back(f.not_embedded);
+    }
+  }
+  if (figures.items.empty()) figures.items.push_back(DocItem::paragraph("No figures."));
   doc.sections.push_back(std::move(figures));
   doc.sections.push_back({"tables", "Tables", std::move(c.tables)});
 

@@ -4,6 +4,7 @@
 /// missing or malformed, before anything is drawn or written.
 #pragma once
 
+#include <cstdint>
 #include <filesystem>
 #include <functional>
 #include <string>
@@ -24,6 +25,23 @@ struct ReportContent {
   std::string descriptor;                 ///< the resolved descriptor's file name in DIR
   std::vector<std::string> provenance_files;  ///< DIR's JSON files that may hold `provenance`
 };
+
+/// At most this many bytes of one PNG are embedded into report.html, and of all together (the
+/// HTML holds them in base64, 4/3 as many): a bigger file is named with why, not read.
+inline constexpr std::uintmax_t kMaxFigureBytes = std::uintmax_t{50} << 20;    ///< 50 MiB
+inline constexpr std::uintmax_t kMaxFiguresBytes = std::uintmax_t{200} << 20;  ///< 200 MiB
+
+/// A PNG file of the report's directory and why it is not embedded ("" when it is).
+struct FigureFile {
+  std::string name;
+  std::string not_embedded;
+};
+
+/// DIR's `*.png` entries (not hidden) in name order, each judged from its metadata before
+/// anything is read: embedded when it is a regular file in DIR (a symbolic link only to one in
+/// DIR) of at most `per_image` bytes and the embedded ones stay within `total` bytes together.
+std::vector<FigureFile> figure_files(const std::filesystem::path& dir, std::uintmax_t per_image = kMaxFigureBytes,
+                                     std::uintmax_t total = kMaxFiguresBytes);
 
 ReportContent content_run(const std::filesystem::path& dir);
 ReportContent content_suite(const std::filesystem::path& dir);

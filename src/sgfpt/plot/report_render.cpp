@@ -2,13 +2,14 @@
 
 #include <algorithm>
 #include <cctype>
-#include <fstream>
-#include <sstream>
 
 #include <fmt/format.h>
 
+#include <sgfpt/io/descriptor_error.hpp>
+#include <sgfpt/io/input_file.hpp>
 #include <sgfpt/io/printable.hpp>
 #include <sgfpt/plot/plot_gnuplot.hpp>
+#include <sgfpt/plot/report_internal.hpp>
 
 namespace sgfpt::plot {
 namespace fs = std::filesystem;
@@ -158,12 +159,13 @@ void md_table(std::string& out, const DocTable& t) {
   out += "\n";
 }
 
-std::string read_bytes(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw PlotInputError(fmt::format("cannot read {}", file.string()));
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
+// A figure, through the bounded reader: figure_files judged it, but it may have changed since.
+std::string read_figure(const fs::path& file) {
+  try {
+    return io::read_input_file(file, "figure", static_cast<std::size_t>(kMaxFigureBytes));
+  } catch (const io::DescriptorError& e) {
+    throw PlotInputError(e.issues().front().message);
+  }
 }
 
 // No script, no fetch of anything: the Content-Security-Policy says so to the browser too.
@@ -256,7 +258,7 @@ std::string render_html(const Doc& doc, const fs::path& dir) {
         case DocItem::Kind::paragraph: out += "<p>" + html_escape(i.text) + "</p>\n"; break;
         case DocItem::Kind::table: html_table(out, i.table); break;
         case DocItem::Kind::figure: {
-          const std::string png = read_bytes(dir / i.text);
+          const std::string png = read_figure(dir / i.text);
           if (!png.starts_with("\x89PNG\r\n\x1a\n"))
             throw PlotInputError(fmt::format("{} is not a PNG image", (dir / i.text).string()));
           out += "<figure data-file=\"" + html_escape(i.text) + "\"><img src=\"data:image/png;base64," +
