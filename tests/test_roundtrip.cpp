@@ -16,6 +16,8 @@
 #include "cli_test_util.hpp"
 #include "suite_test_util.hpp"
 #include <sgfpt/io/printable.hpp>
+#include <sgfpt/plot/plot_data.hpp>
+#include <sgfpt/plot/plot_gnuplot.hpp>
 #include <sgfpt/plot/report_internal.hpp>
 
 namespace {
@@ -25,6 +27,11 @@ using cli_test::slurp;
 using nlohmann::json;
 
 const std::string kPng = "\x89PNG\r\n\x1a\n";
+
+// The text values of the suite test: every character CSV must quote, control characters, and
+// the strings a type-guessing reader takes for numbers or missing values.
+const std::vector<std::string> kTexts = {"a\nb", "c,d", "e\"f", "g\rh", "\r\n", "", "nan",
+                                         "1.5", "x\x1b[2Jy\x7f", "\xc3\xa9 \"q\",\n\"r\""};
 
 // Bytes a browser or a terminal would take as control characters (tab and line breaks aside).
 bool has_raw_control(const std::string& text) {
@@ -48,6 +55,110 @@ class RoundTrip : public cli_test::ScratchTest {
     return d;
   }
 };
+
+TEST(CsvReader, QuotedFieldsHoldLineBreaksCommasAndQuotes) {
+  suite_test::TempDir tmp("csv_reader");
+  suite_test::write_text(tmp / "t.csv",
+                         "a,\"b\nc\",d\r\n"  // a quoted header name
+                         "1,\"x\ny\",\"p,q\"\n"
+                         "\n"  // a blank line between records
+                         "2,\"\"\"\",\"\r\n\"\r\n"
+                         "3,,\"\"\n"
+                         "4,\"\",\"last\"");  // no line break at the end
+  const sgfpt::plot::Table t = sgfpt::plot::read_table(tmp / "t.csv");
+  EXPECT_EQ(t.header, (std::vector<std::string>{"a", "b\nc", "d"}));
+  ASSERT_EQ(t.rows.size(), 4u);
+  EXPECT_EQ(t.rows[0], (std::vector<std::string>{"1", "x\ny", "p,q"}));
+  EXPECT_EQ(t.rows[1], (std::vector<std::string>{"2", "\"", "\r\n"}));
+  EXPECT_EQ(t.rows[2], (std::vector<std::string>{"3", "", ""}));
+  EXPECT_EQ(t.rows[3], (std::vector<std::string>{"4", "", "last"}));
+  EXPECT_EQ(sgfpt::plot::read_header(tmp / "t.csv"), t.header);
+}
+
+TEST(CsvReader, AMalformedFileNamesTheLineItsRecordStartsOn) {
+  suite_test::TempDir tmp("csv_reader_bad");
+  suite_test::write_text(tmp / "fields.csv", "a,b\n\"1\n\",2\n3\n");
+  try {
+    sgfpt::plot::read_table(tmp / "fields.csv");
+    FAIL() << "read a row of 1 field";
+  } catch (const sgfpt::plot::PlotInputError& e) {
+    EXPECT_NE(std::string(e.what()).find("fields.csv:4: 1 fields, the header has 2"), std::string::npos) << e.what();
+  }
+  suite_test::write_text(tmp / "open.csv", "a,b\n1,2\n3,\"4\n5,6\n");
+  try {
+    sgfpt::plot::read_table(tmp / "open.csv");
+    FAIL() << "read an open quote";
+  } catch (const sgfpt::plot::PlotInputError& e) {
+    EXPECT_NE(std::string(e.what()).find("open.csv:3: a quoted field is not closed"), std::string::npos) << e.what();
+  }
+}
+
+// A series' time span and its downsampled copy, record by record.
+TEST(CsvReader, SeriesHelpersReadRecords) {
+  suite_test::TempDir tmp("csv_series");
+  suite_test::write_text(tmp / "s.csv", "t,\"q\n1\"\n0,1\n0.5,2\n1,3\n1.5,4\n");
+  EXPECT_TRUE(sgfpt::plot::has_data_row(tmp / "s.csv"));
+  const auto span = sgfpt::plot::time_span(tmp / "s.csv");
+  ASSERT_TRUE(span);
+  EXPECT_EQ(span->first, 0.0);
+  EXPECT_EQ(span->second, 1.5);
+  sgfpt::plot::downsample_csv(tmp / "s.csv", tmp / "d.csv", 3);
+  EXPECT_EQ(suite_test::read_text(tmp / "d.csv"), "t,\"q\n1\"\n0,1\n1.5,4\n");
+  suite_test::write_text(tmp / "h.csv", "t,\"q\n1\"\n\n");
+  EXPECT_FALSE(sgfpt::plot::has_data_row(tmp / "h.csv"));
+}
+
+// M6: a grid over /description with text values; two blocks paired sample for sample, so that
+// compare has something to compare.
+TEST_F(RoundTrip, SuiteWithTextValuesIsReadByReportPlotAndCompare) {
+  json alt = quick();
+  alt["controller"]["adaptation"]["A"] = -6.0;
+  const json suite = {{"name", "t"},
+                      {"grid", {{{"name", "base"}, {"base", quick()}, {"parameters", {{"/description", kTexts}}}},
+                                {{"name", "alt"}, {"base", alt}, {"parameters", {{"/description", kTexts}}}}}}};
+  const fs::path file = write("t.suite.json", suite.dump());
+  const fs::path s = dir_ / "S";
+  cli_test::Result r = sgfpt("suite " + quoted(file) + " --out " + quoted(s) + " -q -j 2");
+  ASSERT_EQ(r.status, 0) << r.err;
+
+  const sgfpt::plot::Table t = sgfpt::plot::read_table(s / "summary.csv");
+  ASSERT_EQ(t.rows.size(), 2 * kTexts.size());
+  const std::size_t col = t.require("/description");
+  for (std::size_t i = 0; i < t.rows.size(); ++i) EXPECT_EQ(t.rows[i][col], kTexts[i % kTexts.size()]) << i;
+
+  r = sgfpt("compare " + quoted(s) + " --baseline base -q");
+  EXPECT_TRUE(r.status == 0 || r.status == 4) << r.status << " " << r.err;  // 4: no gnuplot
+  const sgfpt::plot::Table c = sgfpt::plot::read_table(s / "compare.csv");
+  EXPECT_FALSE(c.rows.empty());
+  EXPECT_EQ(c.rows.front()[c.require("n_pairs")], std::to_string(kTexts.size()));
+
+  r = sgfpt("plot " + quoted(s) + " -q");
+  EXPECT_TRUE(r.status == 0 || r.status == 4) << r.status << " " << r.err;
+
+  r = sgfpt("report " + quoted(s) + " -q");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const std::string html = slurp(s / "report.html"), md = slurp(s / "report.md");
+  EXPECT_NE(html.find("20 runs in 2 blocks (base, alt)"), std::string::npos);
+  EXPECT_NE(html.find("compare.csv, block alt"), std::string::npos);
+  EXPECT_FALSE(has_raw_control(html));
+  EXPECT_FALSE(has_raw_control(md));
+}
+
+// A NUL byte cannot round-trip through CSV readers (pandas' C reader cuts the field there): a
+// grid string holding one is refused at load, at its pointer, before anything is written.
+TEST_F(RoundTrip, NulInAGridStringIsRefusedAtItsPointer) {
+  const json suite = {{"name", "t"},
+                      {"grid", {{"base", quick()}, {"parameters", {{"/description", {"ok", std::string("a\0b", 3)}}}}}}};
+  const fs::path file = write("t.suite.json", suite.dump());
+  for (const char* command : {"validate ", "suite "}) {
+    const cli_test::Result r =
+        sgfpt(command + quoted(file) + (std::string(command) == "suite " ? " --out " + quoted(dir_ / "S") : ""));
+    EXPECT_EQ(r.status, 2) << command << r.err;
+    EXPECT_NE(r.err.find("error: /grid/parameters/~1description/1: a string with a NUL byte"), std::string::npos)
+        << r.err;
+  }
+  EXPECT_FALSE(fs::exists(dir_ / "S"));
+}
 
 // M7: a PNG above 50 MiB (sparse: nothing is read), a FIFO and a link out of the directory are
 // named with why instead of embedded; the report is still written, exit 0, without blocking.

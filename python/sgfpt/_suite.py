@@ -1,5 +1,6 @@
 """Suites and accuracy studies: sgfpt.run_suite, run_accuracy, load_suite, load_accuracy."""
 
+import csv
 import json
 import os
 import warnings
@@ -51,7 +52,8 @@ def run_suite(suite, out, *, jobs=None, resume=False, force=False, progress=True
 
 
 def _numeric(column):
-    """A column of values as numbers when every present value is one, else as written."""
+    """A column of values as numbers when every present value is one, else as written (a
+    summary.csv without suite.json or block column: an older sgfpt's, or one copied alone)."""
     present = column.dropna()
     converted = pd.to_numeric(present, errors="coerce")
     if converted.notna().all():
@@ -59,28 +61,75 @@ def _numeric(column):
     return column
 
 
+def _is_number(value):
+    return isinstance(value, (int, float)) and not isinstance(value, bool)
+
+
+def _varied(path):
+    """suite.json's varied pointers: {pointer: (blocks varying it, every value a number, every
+    value an integer)}, or None when suite.json cannot be read."""
+    try:
+        with open(os.path.join(path, "suite.json"), encoding="utf-8") as f:
+            suite = json.load(f)
+        varied = {}
+        for kind in ("grid", "monte_carlo"):
+            for block in suite.get(kind, []):
+                for pointer, spec in block["parameters"].items():
+                    blocks, number, integer = varied.get(pointer, (set(), True, True))
+                    blocks.add(block["name"])
+                    if kind == "grid":  # the values themselves; a Monte Carlo value is a double
+                        number = number and all(_is_number(v) for v in spec)
+                        integer = integer and all(isinstance(v, int) and not isinstance(v, bool) for v in spec)
+                    else:  # a double; an index parameter's is a whole number
+                        integer = integer and "index" in spec
+                    varied[pointer] = (blocks, number, integer)
+        return varied
+    except (OSError, ValueError, KeyError, TypeError, AttributeError):
+        return None
+
+
+def _pointer_column(cells, varies, number, integer):
+    """A varied pointer's column from its cells as written: a run whose block does not vary it
+    is missing (NaN); a number column's cells parsed exactly (int64 when every run has a whole
+    number, else float: correctly rounded), a text column's kept as written, "", "nan" and "1.5"
+    included."""
+    if not number:
+        return pd.Series([c if v else np.nan for c, v in zip(cells, varies)], dtype=object)
+    if integer and all(varies):
+        values = [int(c) if c.lstrip("-").isdigit() else int(float(c)) for c in cells]  # "1e+16"
+        if all(-2**63 <= x < 2**63 for x in values):
+            return pd.Series(values, dtype=np.int64)
+    return pd.Series([float(c) if v else np.nan for c, v in zip(cells, varies)], dtype=np.float64)
+
+
 def load_suite(path):
     """Reads a suite directory's summary.csv as a DataFrame: one row per run, in run order.
 
     Columns: ``run`` (the run id, str), ``block`` (category), ``sample`` (Int64: the run's index
     in its grid or Monte Carlo block, <NA> for listed experiments), ``status`` (category: ``ok`` or why a run stopped), the varied
-    parameters named by their JSON pointers (numbers when every value is one), the per-joint
+    parameters named by their JSON pointers (numbers when every value suite.json gives the
+    pointer is a number, else the text as written: a string value exactly, "", "nan" and "1.5"
+    included; NaN for a run whose block does not vary it), the per-joint
     metrics ``<metric>_<joint>`` (float64, NaN for a run without metrics), ``integrator_steps``
     and ``rhs_evaluations`` (Int64) and ``wall_time_s``. The doubles are exactly those written.
     """
     path = _path(path, "the suite directory")
     file = os.path.join(path, "summary.csv")
-    with open(file, encoding="utf-8") as f:
-        header = f.readline().rstrip("\n").split(",")
+    with open(file, encoding="utf-8", newline="") as f:
+        header = next(csv.reader(f))  # a quoted name stays whole
+    varied = _varied(path) if "block" in header else None
     text = {c: str for c in header if c in _TEXT or c.startswith("/")}
-    frame = pd.read_csv(file, dtype=text, keep_default_na=False,
-                        na_values={c: _NA for c in header if c not in _TEXT},
+    na = {c: _NA for c in header if c not in _TEXT and (varied is None or not c.startswith("/"))}
+    frame = pd.read_csv(file, dtype=text, keep_default_na=False, na_values=na,
                         float_precision="round_trip")
     for c in frame.columns:
         if c in ("block", "status"):
             frame[c] = frame[c].astype("category")
         elif c in _COUNTS:
             frame[c] = frame[c].astype("Int64")
+        elif c.startswith("/") and varied is not None and c in varied:
+            blocks, number, integer = varied[c]
+            frame[c] = _pointer_column(list(frame[c]), [b in blocks for b in frame["block"]], number, integer)
         elif c.startswith("/"):
             frame[c] = _numeric(frame[c].replace("", np.nan))
         elif c not in _TEXT:

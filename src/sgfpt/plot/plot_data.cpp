@@ -3,7 +3,6 @@
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
-#include <sstream>
 
 #include <fmt/format.h>
 
@@ -18,39 +17,76 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::string read_text(const fs::path& file) {
+std::ifstream open_text(const fs::path& file) {
   std::ifstream in(file, std::ios::binary);
   if (!in) throw PlotInputError(fmt::format("cannot read {}", file.string()));
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) throw PlotInputError(fmt::format("cannot read {}", file.string()));
-  return text.str();
+  return in;
 }
 
-std::vector<std::string> split_fields(const std::string& line) {
-  std::vector<std::string> fields(1);
-  bool quoted = false;
-  for (size_t i = 0; i < line.size(); ++i) {
-    const char c = line[i];
-    if (quoted) {
-      if (c == '"' && i + 1 < line.size() && line[i + 1] == '"') {
-        fields.back() += '"';
-        ++i;
-      } else if (c == '"') {
-        quoted = false;
-      } else {
-        fields.back() += c;
+// The records of a CSV file as sgfpt writes them (io/csv.hpp, RFC 4180): a field that starts
+// with a quote is quoted and may hold commas, line breaks and doubled quotes; a record ends at a
+// line break (\n or \r\n) outside quotes; blank lines are skipped.
+class CsvReader {
+ public:
+  CsvReader(std::istream& in, const fs::path& file) : in_(in), file_(file.string()) {}
+
+  // The next record's fields (and, when asked, its text without the line break); false at the
+  // end. Throws PlotInputError for a quoted field the file leaves open, or a read error.
+  bool next(std::vector<std::string>& fields, std::string* raw = nullptr) {
+    std::streambuf& sb = *in_.rdbuf();
+    for (;;) {
+      start_ = line_;
+      fields.assign(1, std::string());
+      if (raw) raw->clear();
+      enum { field_start, unquoted, quoted, closed } state = field_start;
+      bool blank = true, ended = false;
+      for (int c = sb.sbumpc(); c != std::char_traits<char>::eof(); c = sb.sbumpc()) {
+        const char ch = static_cast<char>(c);
+        if (state == quoted) {
+          if (raw) raw->push_back(ch);
+          if (ch == '"') state = closed;
+          else fields.back() += ch;
+          if (ch == '\n') ++line_;
+          continue;
+        }
+        if (ch == '\n' || (ch == '\r' && sb.sgetc() == '\n')) {
+          if (ch == '\r') sb.sbumpc();
+          ++line_;
+          ended = true;
+          break;
+        }
+        if (raw) raw->push_back(ch);
+        blank = false;
+        if (ch == '"' && state == closed) {  // "" inside a quoted field
+          fields.back() += '"';
+          state = quoted;
+        } else if (ch == '"' && state == field_start) {
+          state = quoted;
+        } else if (ch == ',') {
+          fields.emplace_back();
+          state = field_start;
+        } else {  // unquoted text (after a closing quote too, as lenient readers keep it)
+          fields.back() += ch;
+          if (state == field_start) state = unquoted;
+        }
       }
-    } else if (c == '"') {
-      quoted = true;
-    } else if (c == ',') {
-      fields.emplace_back();
-    } else {
-      fields.back() += c;
+      if (in_.bad()) throw PlotInputError(fmt::format("cannot read {}", file_));
+      if (state == quoted)
+        throw PlotInputError(fmt::format("{}:{}: a quoted field is not closed before the end of the file",
+                                         file_, start_));
+      if (!blank) return true;
+      if (!ended) return false;  // the end of the file
     }
   }
-  return fields;
-}
+
+  // The line the last record began on (1-based).
+  std::size_t line() const { return start_; }
+
+ private:
+  std::istream& in_;
+  std::string file_;
+  std::size_t line_ = 1, start_ = 1;
+};
 
 }  // namespace
 
@@ -66,37 +102,33 @@ size_t Table::require(const std::string& name) const {
 }
 
 Table read_table(const fs::path& file) {
-  std::istringstream in(read_text(file));
+  std::ifstream in = open_text(file);
+  CsvReader records(in, file);
   Table t;
   t.file = file.string();
-  std::string line;
-  size_t number = 0;
-  while (std::getline(in, line)) {
-    ++number;
-    if (!line.empty() && line.back() == '\r') line.pop_back();
-    if (line.empty()) continue;
-    std::vector<std::string> fields = split_fields(line);
-    if (t.header.empty()) {
-      t.header = std::move(fields);
-      continue;
-    }
+  if (!records.next(t.header)) throw PlotInputError(fmt::format("{}: empty file, expected a header", t.file));
+  for (std::vector<std::string> fields; records.next(fields);) {
     if (fields.size() != t.header.size()) {
-      throw PlotInputError(fmt::format("{}:{}: {} fields, the header has {}", t.file, number,
+      throw PlotInputError(fmt::format("{}:{}: {} fields, the header has {}", t.file, records.line(),
                                        fields.size(), t.header.size()));
     }
     t.rows.push_back(std::move(fields));
   }
-  if (t.header.empty()) throw PlotInputError(fmt::format("{}: empty file, expected a header", t.file));
   return t;
 }
 
+std::vector<std::string> read_header(const fs::path& file) {
+  std::ifstream in = open_text(file);
+  std::vector<std::string> header;
+  if (!CsvReader(in, file).next(header)) throw PlotInputError(fmt::format("{}: empty file, expected a header", file.string()));
+  return header;
+}
+
 bool has_data_row(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw PlotInputError(fmt::format("cannot read {}", file.string()));
-  int lines = 0;
-  for (std::string line; lines < 2 && std::getline(in, line);)
-    if (!line.empty() && line != "\r") ++lines;
-  return lines == 2;
+  std::ifstream in = open_text(file);
+  CsvReader records(in, file);
+  std::vector<std::string> fields;
+  return records.next(fields) && records.next(fields);
 }
 
 std::optional<double> to_number(const std::string& field) {
@@ -119,44 +151,37 @@ nlohmann::json read_json(const fs::path& file) {
 }
 
 std::optional<std::pair<double, double>> time_span(const fs::path& file) {
-  std::istringstream in(read_text(file));
-  std::string line, first, last;
-  bool header = true;
-  while (std::getline(in, line)) {
-    if (!line.empty() && line.back() == '\r') line.pop_back();
-    if (line.empty()) continue;
-    if (header) {
-      header = false;
-      continue;
-    }
-    if (first.empty()) first = line;
-    last = line;
+  std::ifstream in = open_text(file);
+  CsvReader records(in, file);
+  std::vector<std::string> fields;
+  if (!records.next(fields)) return std::nullopt;  // the header
+  std::optional<std::string> first, last;
+  while (records.next(fields)) {
+    if (!first) first = fields.front();
+    last = std::move(fields.front());
   }
-  if (first.empty()) return std::nullopt;
-  const auto t0 = to_number(split_fields(first).front()), t1 = to_number(split_fields(last).front());
+  if (!first) return std::nullopt;
+  const auto t0 = to_number(*first), t1 = to_number(*last);
   if (!t0 || !t1) return std::nullopt;
   return std::make_pair(*t0, *t1);
 }
 
 void downsample_csv(const fs::path& from, const fs::path& to, size_t every) {
-  std::istringstream in(read_text(from));
-  std::string out, line, last;
+  std::ifstream in = open_text(from);
+  CsvReader records(in, from);
+  std::vector<std::string> fields;
+  std::string out, record, last;
+  if (!records.next(fields, &record)) throw PlotInputError(fmt::format("{}: empty file, expected a header", from.string()));
+  out += record + '\n';
   size_t row = 0;
-  bool header = true, last_written = false;
-  while (std::getline(in, line)) {
-    if (line.empty()) continue;
-    if (header) {
-      out += line + '\n';
-      header = false;
-      continue;
-    }
+  bool last_written = false;
+  while (records.next(fields, &record)) {
     last_written = row % every == 0;
-    if (last_written) out += line + '\n';
-    last = line;
+    if (last_written) out += record + '\n';
+    last = std::move(record);
     ++row;
   }
-  if (header) throw PlotInputError(fmt::format("{}: empty file, expected a header", from.string()));
-  if (!last_written && !last.empty()) out += last + '\n';
+  if (!last_written && row > 0) out += last + '\n';
   write_file_atomically(to, out);
 }
 

@@ -14,7 +14,8 @@
 
 namespace sgfpt::plot {
 
-/// A CSV file with a header line; fields may be double-quoted ("" is a quote).
+/// A CSV file with a header line, RFC 4180 as io/csv.hpp writes it: a double-quoted field may hold
+/// commas, line breaks and quotes ("" is a quote).
 struct Table {
   std::vector<std::string> header;  ///< the header line's column names
   std::vector<std::vector<std::string>> rows;  ///< each as long as the header
@@ -26,8 +27,12 @@ struct Table {
   std::string file;  ///< for messages
 };
 
-/// Throws PlotInputError (unreadable, no header, a row with the wrong field count).
+/// Throws PlotInputError (unreadable, no header, a row with the wrong field count, a quoted field
+/// left open).
 Table read_table(const std::filesystem::path& file);
+
+/// The header record of a CSV file (reads no further). Throws PlotInputError.
+std::vector<std::string> read_header(const std::filesystem::path& file);
 
 /// Whether a CSV file has a data row after its header (reads no further than that row).
 bool has_data_row(const std::filesystem::path& file);

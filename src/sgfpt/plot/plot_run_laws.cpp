@@ -3,7 +3,6 @@
 #include <sgfpt/plot/plot_run.hpp>
 
 #include <algorithm>
-#include <fstream>
 #include <optional>
 
 #include <fmt/format.h>
@@ -115,19 +114,6 @@ const nlohmann::json* at(const nlohmann::json& j, std::initializer_list<const ch
   return p;
 }
 
-std::vector<std::string> header_of(const fs::path& series) {
-  std::ifstream in(series, std::ios::binary);
-  std::string line;
-  if (!in || !std::getline(in, line)) throw PlotInputError(fmt::format("cannot read {}", series.string()));
-  if (!line.empty() && line.back() == '\r') line.pop_back();
-  std::vector<std::string> h(1);
-  for (char c : line) {
-    if (c == ',') h.emplace_back();
-    else h.back().push_back(c);
-  }
-  return h;
-}
-
 std::string joined(const std::vector<std::string>& v) {
   std::string s;
   for (const std::string& x : v) s += (s.empty() ? "" : ",") + x;
@@ -161,7 +147,7 @@ RunPlot run_plot_of(const fs::path& dir) {
     throw PlotInputError(fmt::format(
         "{}: the law '{}' (controller.law) has series columns plot does not know; it draws the "
         "runs of fpt, slotine_li and sliding_mode", (dir / "experiment.json").string(), r.law));
-  const std::vector<std::string> h = header_of(series);
+  const std::vector<std::string> h = read_header(series);
   r.joints = 0;
   while (size_t(r.joints) + 1 < h.size() && h[size_t(r.joints) + 1] == fmt::format("q{}", r.joints + 1))
     ++r.joints;

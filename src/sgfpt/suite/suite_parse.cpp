@@ -308,6 +308,13 @@ struct Reader {
         add(kptr, v.is_array() ? "empty list of values: an empty grid has no runs"
                                : "expected a non-empty array of values, got " + type_name(json(v)));
       } else {
+        // summary.csv holds a string value as its text: a NUL byte there is cut off by CSV
+        // readers (pandas' default one among them), so it cannot round-trip.
+        for (std::size_t k = 0; k < v.size(); ++k)
+          if (v[k].is_string() && v[k].get_ref<const std::string&>().find('\0') != std::string::npos)
+            add(kptr + "/" + std::to_string(k),
+                "a string with a NUL byte (\\u0000) cannot be a grid value: summary.csv holds it as "
+                "text, and CSV readers cut a field at NUL; expected a string without NUL");
         ordered_json values = v;
         for (ordered_json& value : values) absolutize_grid_value(key, value);
         block.grid.push_back({key, std::move(values)});
