@@ -16,6 +16,7 @@
 #include "cli_test_util.hpp"
 #include "suite_test_util.hpp"
 #include <sgfpt/io/printable.hpp>
+#include <sgfpt/io/suite_files.hpp>
 #include <sgfpt/plot/plot_data.hpp>
 #include <sgfpt/plot/plot_gnuplot.hpp>
 #include <sgfpt/plot/report_internal.hpp>
@@ -291,6 +292,36 @@ TEST_F(RoundTrip, MessagesShowControlCharactersInKeysEscaped) {
   const cli_test::Result p = sgfpt("report " + quoted(dir_ / "no\x1b[2Jsuch"));
   EXPECT_EQ(p.status, 2) << p.err;
   EXPECT_FALSE(has_raw_control(p.err)) << p.err;
+}
+
+// Listed experiments whose run ids are names sgfpt writes into the suite directory (report,
+// compare, plot's figures): refused at load, at the experiment's pointer.
+TEST_F(RoundTrip, RunIdsThatAreFilesSgfptWritesIntoTheSuiteAreRefused) {
+  for (const char* name : {"report.html", "report.md", "compare.csv", "compare.provenance.json",
+                           "distributions.dat", "base_metrics.svg", "stats.csv"}) {
+    json d = quick();
+    d["name"] = name;
+    const fs::path file = write("t.suite.json", json{{"name", "t"}, {"experiments", {d}}}.dump());
+    const fs::path out = dir_ / (std::string("S_") + name);
+    const cli_test::Result r = sgfpt("suite " + quoted(file) + " --out " + quoted(out) + " -q");
+    EXPECT_EQ(r.status, 2) << name << "\n" << r.err;
+    EXPECT_NE(r.err.find(std::string("error: /experiments/0: run id '") + name + "' (from the name) is the name of a file sgfpt writes"),
+              std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(out)) << name;
+  }
+  for (const char* name : {"report", "report.html.x", "summary", "my-run"})
+    EXPECT_FALSE(sgfpt::io::suite_files::is_suite_file_name(name)) << name;
+}
+
+// The one list covers what the writers write: plot's image formats and the sidecar names.
+TEST(SuiteFiles, TheListCoversTheWritersNames) {
+  namespace sf = sgfpt::io::suite_files;
+  for (const char* format : sgfpt::plot::kFormats)
+    EXPECT_TRUE(sf::is_suite_file_name(std::string("x_kind.") + format)) << format;
+  for (const char* name : {sf::kSummary, sf::kStats, sf::kCompare, sf::kReportMarkdown, sf::kReportHtml})
+    EXPECT_TRUE(sf::is_suite_file_name(name)) << name;
+  EXPECT_TRUE(sf::is_suite_file_name("stats.provenance.json"));
+  EXPECT_TRUE(sf::is_suite_file_name("compare.gp"));
 }
 
 }  // namespace

@@ -9,6 +9,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <fmt/format.h>
@@ -18,6 +19,7 @@
 #include <sgfpt/io/output_dir.hpp>
 #include <sgfpt/io/provenance.hpp>
 #include <sgfpt/io/printable.hpp>
+#include <sgfpt/io/suite_files.hpp>
 #include <sgfpt/plot/plot.hpp>
 #include <sgfpt/plot/plot_compare.hpp>
 
@@ -46,7 +48,7 @@ int run(const CompareOptions& o) {
                                              "marker of kind suite and summary.csv)", o.dir));
     if (o.out.empty()) {
       // DIR/compare.* are files sgfpt writes into its suite directories (as plot's figures).
-      csv = dir / "compare.csv";
+      csv = dir / io::suite_files::kCompare;
       fig_dir = dir;
     } else {
       // Elsewhere, only new files: never one sgfpt did not write.
@@ -58,7 +60,7 @@ int run(const CompareOptions& o) {
         throw io::OutputRefused(fmt::format("{}: no such directory", fig_dir.string()));
       std::vector<fs::path> files{csv};
       for (const std::string& name : {fig_name, dist_name})
-        for (const char* ext : {".dat", ".gp", ".png", ".svg", ".pdf"}) files.push_back(fig_dir / (name + ext));
+        for (std::string_view ext : io::suite_files::kFigureEndings) files.push_back(fig_dir / (name + std::string(ext)));
       files.push_back(fig_dir / io::provenance_sidecar_name(csv.filename().string()));
       for (const fs::path& f : files)
         if (fs::symlink_status(f, ec).type() != fs::file_type::not_found)
@@ -76,7 +78,7 @@ int run(const CompareOptions& o) {
                               io::provenance_sidecar(csv.filename().string()));
     if (o.out.empty())  // the previous comparison's figure files (sgfpt's own, in its suite directory)
       for (const std::string& name : {fig_name, dist_name})
-        for (const char* ext : {".png", ".svg", ".pdf", ".dat", ".gp"}) fs::remove(fig_dir / (name + ext), ec);
+        for (std::string_view ext : io::suite_files::kFigureEndings) fs::remove(fig_dir / (name + std::string(ext)), ec);
     if (c.drawable == 0) {
       fmt::print(stderr, "error: {} written; no pair where both runs ended ok with values > 0: nothing to draw\n",
                  io::printable(csv.string()));

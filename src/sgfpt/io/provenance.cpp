@@ -17,6 +17,7 @@
 #include <sundials/sundials_config.h>
 
 #include <sgfpt/io/output_dir.hpp>
+#include <sgfpt/io/suite_files.hpp>
 
 namespace sgfpt::io {
 namespace detail {
@@ -138,7 +139,7 @@ std::string provenance_sidecar(const std::string& file) {
 
 std::string provenance_sidecar_name(const std::string& csv_file) {
   const auto dot = csv_file.rfind('.');
-  return (dot == std::string::npos ? csv_file : csv_file.substr(0, dot)) + ".provenance.json";
+  return (dot == std::string::npos ? csv_file : csv_file.substr(0, dot)) + std::string(suite_files::kProvenanceEnding);
 }
 
 }  // namespace sgfpt::io

@@ -11,6 +11,7 @@
 
 #include <sgfpt/io/output_dir.hpp>
 #include <sgfpt/io/provenance.hpp>
+#include <sgfpt/io/suite_files.hpp>
 #include <sgfpt/plot/plot.hpp>
 #include <sgfpt/plot/report_internal.hpp>
 
@@ -170,7 +171,7 @@ ReportResult write_report(const fs::path& given, const std::string& gnuplot) {
         !fs::is_directory(dir, ec) ? std::string("no such directory")
         : kind                     ? "it is a " + *kind + " directory"
                                    : std::string("no valid sgfpt marker")));
-  ReportResult result{dir / "report.md", dir / "report.html", {}};
+  ReportResult result{dir / io::suite_files::kReportMarkdown, dir / io::suite_files::kReportHtml, {}};
   for (const fs::path& f : {result.markdown, result.html}) {
     const fs::file_type t = fs::symlink_status(f, ec).type();
     if (t != fs::file_type::not_found && t != fs::file_type::regular)

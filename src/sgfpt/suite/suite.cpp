@@ -15,6 +15,7 @@
 
 #include <sgfpt/io/descriptor.hpp>
 #include <sgfpt/io/descriptor_reader.hpp>
+#include <sgfpt/io/suite_files.hpp>
 #include <sgfpt/suite/suite_sampling.hpp>
 
 namespace sgfpt::suite {
@@ -68,13 +69,7 @@ std::string safe_id(const std::string& name) {
   return id;
 }
 
-bool is_reserved_run_id(const std::string& id) {
-  if (id == "summary.csv" || id == "stats.csv" || id == "compare.csv" || id == "suite.json" || id == "inputs")
-    return true;
-  for (const char* ext : {".png", ".svg", ".pdf", ".gp", ".dat"})  // sgfpt plot's files in a suite directory
-    if (id.ends_with(ext)) return true;
-  return id.ends_with(".provenance.json");  // the sidecars of stats.csv and compare.csv
-}
+bool is_reserved_run_id(const std::string& id) { return suite_files::is_suite_file_name(id); }
 
 bool is_valid_suite_name(const std::string& name) {
   if (name.empty() || name.size() > 64 || name[0] == '.') return false;
@@ -232,10 +227,15 @@ void Suite::finish() {
                                 std::to_string(k) + "; names must be distinct"});
   }
   for (std::size_t i = 0; i < experiment_ids_.size(); ++i)
-    if (is_reserved_run_id(experiment_ids_[i]))
+    if (is_reserved_run_id(experiment_ids_[i])) {
+      std::string names;
+      for (std::string_view n : suite_files::kNames) names.append(n).append(", ");
+      for (std::string_view e : suite_files::kFigureEndings) names.append("*").append(e).append(", ");
       issues.push_back({"/experiments/" + std::to_string(i),
-                        "run id '" + experiment_ids_[i] + "' (from the name) is the name of a file of the "
-                        "suite directory (summary.csv, suite.json, inputs, figures); rename the experiment"});
+                        "run id '" + experiment_ids_[i] + "' (from the name) is the name of a file sgfpt writes "
+                        "into the suite directory (" + names + "*" + std::string(suite_files::kProvenanceEnding) +
+                        "); rename the experiment"});
+    }
   std::set<std::string> block_names;
   for (SuiteBlock& b : blocks_) {
     if (!block_names.insert(b.name).second)

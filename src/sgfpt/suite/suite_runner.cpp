@@ -20,6 +20,7 @@
 #include <sgfpt/io/resolved.hpp>
 #include <sgfpt/io/run_writer.hpp>
 #include <sgfpt/io/csv.hpp>
+#include <sgfpt/io/suite_files.hpp>
 #include <sgfpt/stats/counter_rng.hpp>
 #include <sgfpt/stats/stats.hpp>
 
@@ -133,7 +134,7 @@ fs::path common_root(const std::vector<fs::path>& files) {
 void write_inputs(const fs::path& dir, const Suite& suite) {
   const std::vector<fs::path>& files = suite.input_files();
   const fs::path root = common_root(files);
-  const fs::path inputs = dir / "inputs";
+  const fs::path inputs = dir / suite_files::kInputs;
   std::error_code ec;
   fs::create_directory(inputs, ec);
   if (ec) throw IoError(fmt::format("cannot create {}: {}", inputs.string(), ec.message()));
@@ -231,7 +232,7 @@ SuiteOutput prepare_output(const Suite& suite, const SuiteOptions& o) {
   if (exists) out.old_lock_ = DirectoryLock(out.final_);  // --force: nobody is running the old one
   auto staged = std::make_unique<StagedDirectory>(out.final_, OutputKind::suite, exists);
   out.lock_ = DirectoryLock(staged->path());  // moves with the directory
-  write_file_atomically(staged->path() / "suite.json", suite_file_text(suite));
+  write_file_atomically(staged->path() / suite_files::kSuite, suite_file_text(suite));
   write_inputs(staged->path(), suite);
   if (!exists) {
     staged->commit();  // DIR appears marked, locked, with suite.json and inputs/
@@ -431,9 +432,9 @@ std::string stats_text(const std::vector<BlockValues>& blocks, std::size_t joint
 std::uint64_t stats_seed(const std::string& key) { return stats::seed_of(key); }
 
 long assemble_summary(const Suite& suite, const fs::path& out) {
-  const fs::path file = out / "summary.csv";
+  const fs::path file = out / suite_files::kSummary;
   std::random_device rd;
-  const fs::path tmp = out / fmt::format(".summary.csv.tmp-{}-{:08x}", ::getpid(), rd());
+  const fs::path tmp = out / fmt::format(".{}.tmp-{}-{:08x}", suite_files::kSummary, ::getpid(), rd());
   const auto joints = static_cast<std::size_t>(suite.joints());
   std::vector<BlockValues> blocks;
   for (const std::string& name : suite.block_names())
@@ -472,9 +473,9 @@ long assemble_summary(const Suite& suite, const fs::path& out) {
   std::error_code ec;
   fs::rename(tmp, file, ec);
   if (ec) throw IoError(fmt::format("cannot rename {} to {}: {}", tmp.string(), file.string(), ec.message()));
-  write_file_atomically(out / "stats.csv", stats_text(blocks, joints));
+  write_file_atomically(out / suite_files::kStats, stats_text(blocks, joints));
   // Beside it, not in it: stats.csv stays byte-identical across -j, ranks and machines.
-  write_file_atomically(out / provenance_sidecar_name("stats.csv"), provenance_sidecar("stats.csv"));
+  write_file_atomically(out / provenance_sidecar_name(suite_files::kStats), provenance_sidecar(suite_files::kStats));
   return failures;
 }
 
