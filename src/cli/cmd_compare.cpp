@@ -9,6 +9,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <fmt/format.h>
@@ -18,6 +19,8 @@
 #include <sgfpt/io/manifest.hpp>
 #include <sgfpt/io/output_dir.hpp>
 #include <sgfpt/io/provenance.hpp>
+#include <sgfpt/io/printable.hpp>
+#include <sgfpt/io/suite_files.hpp>
 #include <sgfpt/plot/plot.hpp>
 #include <sgfpt/plot/plot_compare.hpp>
 
@@ -46,7 +49,7 @@ int run(const CompareOptions& o) {
                                              "marker of kind suite and summary.csv)", o.dir));
     if (o.out.empty()) {
       // DIR/compare.* are files sgfpt writes into its suite directories (as plot's figures).
-      csv = dir / "compare.csv";
+      csv = dir / io::suite_files::kCompare;
       fig_dir = dir;
     } else {
       // Elsewhere, only new files: never one sgfpt did not write.
@@ -58,7 +61,7 @@ int run(const CompareOptions& o) {
         throw io::OutputRefused(fmt::format("{}: no such directory", fig_dir.string()));
       std::vector<fs::path> files{csv};
       for (const std::string& name : {fig_name, dist_name})
-        for (const char* ext : {".dat", ".gp", ".png", ".svg", ".pdf"}) files.push_back(fig_dir / (name + ext));
+        for (std::string_view ext : io::suite_files::kFigureEndings) files.push_back(fig_dir / (name + std::string(ext)));
       files.push_back(fig_dir / io::provenance_sidecar_name(csv.filename().string()));
       for (const fs::path& f : files)
         if (fs::symlink_status(f, ec).type() != fs::file_type::not_found)
@@ -69,28 +72,28 @@ int run(const CompareOptions& o) {
         throw io::OutputRefused(fmt::format("{}: --out FILE names a .csv file", o.out));
     }
     c = plot::compare_suite(dir, o.baseline, o.metric, fig_name, dist_name);
-    for (const std::string& why : c.unpaired) fmt::print(stderr, "note: left out, not paired: {}\n", why);
+    for (const std::string& why : c.unpaired) fmt::print(stderr, "note: left out, not paired: {}\n", io::printable(why));
     io::write_file_atomically(csv, c.csv);
     // Beside it, not in it: compare.csv stays byte-identical across machines.
     io::write_file_atomically(fig_dir / io::provenance_sidecar_name(csv.filename().string()),
                               io::provenance_sidecar(csv.filename().string()));
     if (o.out.empty())  // the previous comparison's figure files (sgfpt's own, in its suite directory)
       for (const std::string& name : {fig_name, dist_name})
-        for (const char* ext : {".png", ".svg", ".pdf", ".dat", ".gp"}) io::remove_owned_file(fig_dir / (name + ext));
+        for (std::string_view ext : io::suite_files::kFigureEndings) io::remove_owned_file(fig_dir / (name + std::string(ext)));
     if (c.drawable == 0) {
       fmt::print(stderr, "error: {} written; no pair where both runs ended ok with values > 0: nothing to draw\n",
-                 csv.string());
+                 io::printable(csv.string()));
       return kExitRunFailed;
     }
     io::write_file_atomically(fig_dir / (fig_name + ".dat"), c.data);
     io::write_file_atomically(fig_dir / (dist_name + ".dat"), c.distributions_data);
     plot::draw(fig_dir, {c.figure, c.distributions}, o.gnuplot, formats);
   } catch (const plot::PlotInputError& e) {
-    fmt::print(stderr, "error: {}\n", e.what());
+    fmt::print(stderr, "error: {}\n", io::printable(e.what()));
     return kExitBadInput;
   } catch (const plot::GnuplotMissing& e) {
-    fmt::print(stderr, "error: {}\n  data written: {}\n  script written: {}\n", e.what(), csv.string(),
-               (fig_dir / (fig_name + ".gp")).string());
+    fmt::print(stderr, "error: {}\n  data written: {}\n  script written: {}\n", io::printable(e.what()),
+               io::printable(csv.string()), io::printable((fig_dir / (fig_name + ".gp")).string()));
     return plot::kExitNoGnuplot;
   }
   if (!o.quiet) {

@@ -2,12 +2,14 @@
 
 #include <algorithm>
 #include <cctype>
-#include <fstream>
-#include <sstream>
 
 #include <fmt/format.h>
 
+#include <sgfpt/io/descriptor_error.hpp>
+#include <sgfpt/io/input_file.hpp>
+#include <sgfpt/io/printable.hpp>
 #include <sgfpt/plot/plot_gnuplot.hpp>
+#include <sgfpt/plot/report_internal.hpp>
 
 namespace sgfpt::plot {
 namespace fs = std::filesystem;
@@ -37,7 +39,26 @@ DocItem DocItem::code(std::string summary, std::string text) {
   return i;
 }
 
-std::string html_escape(const std::string& text) {
+namespace {
+
+// Text from a file with its control characters (but tab and line breaks) and invalid UTF-8 shown
+// as \xNN (io::printable): raw they are invalid in HTML (NUL, U+0001 ...) or garble a viewer.
+std::string visible(const std::string& text) {
+  std::string out;
+  std::size_t begin = 0;
+  for (std::size_t i = 0; i <= text.size(); ++i) {
+    if (i < text.size() && text[i] != '\n' && text[i] != '\r' && text[i] != '\t') continue;
+    out += io::printable(std::string_view(text).substr(begin, i - begin));
+    if (i < text.size()) out += text[i];
+    begin = i + 1;
+  }
+  return out;
+}
+
+}  // namespace
+
+std::string html_escape(const std::string& raw) {
+  const std::string text = visible(raw);
   std::string out;
   out.reserve(text.size());
   for (char c : text) {
@@ -79,9 +100,9 @@ namespace {
 
 // Plain text as Markdown text: the characters that would start markup or raw HTML escaped (a
 // file's text must not become a link, an image or a tag in a renderer).
-std::string md_text(const std::string& text, bool in_table) {
+std::string md_text(const std::string& raw, bool in_table) {
   std::string out;
-  for (char c : text) {
+  for (char c : visible(raw)) {
     switch (c) {
       case '&': out += "&amp;"; break;
       case '<': out += "&lt;"; break;
@@ -138,12 +159,13 @@ void md_table(std::string& out, const DocTable& t) {
   out += "\n";
 }
 
-std::string read_bytes(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw PlotInputError(fmt::format("cannot read {}", file.string()));
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
+// A figure, through the bounded reader: figure_files judged it, but it may have changed since.
+std::string read_figure(const fs::path& file) {
+  try {
+    return io::read_input_file(file, "figure", static_cast<std::size_t>(kMaxFigureBytes));
+  } catch (const io::DescriptorError& e) {
+    throw PlotInputError(e.issues().front().message);
+  }
 }
 
 // No script, no fetch of anything: the Content-Security-Policy says so to the browser too.
@@ -207,9 +229,9 @@ std::string render_markdown(const Doc& doc) {
           out += "![" + md_text(i.text, true) + "](" + md_target(i.text) + ")\n\n";
           break;
         case DocItem::Kind::code: {
-          const std::string fence = fence_for(i.text);
+          const std::string text = visible(i.text), fence = fence_for(text);
           out += "<details><summary>" + html_escape(i.summary) + "</summary>\n\n" + fence + "json\n" +
-                 i.text + (i.text.ends_with('\n') ? "" : "\n") + fence + "\n\n</details>\n\n";
+                 text + (text.ends_with('\n') ? "" : "\n") + fence + "\n\n</details>\n\n";
           break;
         }
       }
@@ -236,7 +258,7 @@ std::string render_html(const Doc& doc, const fs::path& dir) {
         case DocItem::Kind::paragraph: out += "<p>" + html_escape(i.text) + "</p>\n"; break;
         case DocItem::Kind::table: html_table(out, i.table); break;
         case DocItem::Kind::figure: {
-          const std::string png = read_bytes(dir / i.text);
+          const std::string png = read_figure(dir / i.text);
           if (!png.starts_with("\x89PNG\r\n\x1a\n"))
             throw PlotInputError(fmt::format("{} is not a PNG image", (dir / i.text).string()));
           out += "<figure data-file=\"" + html_escape(i.text) + "\"><img src=\"data:image/png;base64," +
