@@ -1,6 +1,8 @@
 // `mpirun -n 2 sgfpt suite ...` writes the same DIR as the threaded run (built with SGFPT_MPI).
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
+#include "signal_test_util.hpp"
 #include "suite_test_util.hpp"
 
 using suite_test::TempDir;
@@ -77,5 +79,35 @@ TEST(SuiteMpi, BatchesOverRanksWriteTheSameDirectoryAsThreads) {
   EXPECT_EQ(suite_test::compare_dirs(t / "threads", t / "mpi"), "");
   // The batch engine's digits, not the scalar engine's: its provenance says so in every batched run.
   EXPECT_NE(suite_test::read_text(t / "mpi/grid-0000/summary.json").find(R"("engine": "batch ()"), std::string::npos);
+#endif
+}
+
+// SIGTERM to the ranks (as a batch scheduler signals a job's tasks) while they validate a suite
+// of 10^6 runs, a minute's work: each stops at its next run, they agree on it, rank 0 says so
+// once, and nothing is written.
+TEST(SuiteMpi, SigtermStopsTheRanksWhileTheyValidate) {
+#ifndef SGFPT_MPIEXEC
+  GTEST_SKIP() << "built without SGFPT_MPI";
+#else
+  TempDir t("suite_mpi_signal");
+  nlohmann::json values = nlohmann::json::array();
+  for (int i = 0; i < 1000; ++i) values.push_back(2.0 + 0.001 * i);
+  const nlohmann::json big = {{"name", "big"},
+                              {"grid", {{"name", "g"}, {"base", nlohmann::json::parse(suite_test::quick_base(0.05, 1000))},
+                                        {"parameters", {{"/kinematics/lambda", values}, {"/controller/adaptation/A", values}}}}}};
+  suite_test::write_text(t / "big.suite.json", big.dump());
+  signal_test::Child c("env " + mpirun(2) + "suite big.suite.json --out out -q", t.path);
+  std::vector<pid_t> ranks;
+  ASSERT_TRUE(signal_test::eventually([&] {
+    ranks = signal_test::children_of(c.pid);
+    return ranks.size() == 2 && signal_test::cpu_seconds(ranks[0]) >= 0.3 && signal_test::cpu_seconds(ranks[1]) >= 0.3;
+  }));
+  for (const pid_t r : ranks) ::kill(r, SIGTERM);
+  EXPECT_NE(c.wait_for(10.0), -1);  // mpirun's own code: it says a rank exited with 143
+  for (const pid_t r : ranks)  // a rank that ignored the signal outlives a killed mpirun
+    if (!signal_test::stat_fields(r).empty()) ::kill(r, SIGKILL);
+  const std::string err = suite_test::read_text(c.err);
+  EXPECT_NE(err.find("interrupted by SIGTERM: suite big stopped while its runs were validated"), std::string::npos) << err;
+  EXPECT_FALSE(suite_test::fs::exists(t / "out"));
 #endif
 }

@@ -121,16 +121,16 @@ int validate_descriptor(const json& j, const fs::path& file) {
 int validate_suite(const ValidateOptions& o) {
   // The validation `sgfpt suite` does before anything else (every generated descriptor parsed,
   // one at a time; more than max_runs runs refused), summing the estimates as it goes: each run
-  // is parsed once, and none is kept.
+  // is parsed once, and none is kept; a signal stops the loading at the next run).
   WorkTotal total;
-  const suite::Suite s = suite::Suite::load(o.file, o.max_runs, [&](long i, const ExperimentConfig& c) {
-    if (i % 4096 == 0) io::throw_if_interrupted("validate stopped");
-    total.add(io::estimate_work(c));
-  });
+  const suite::Suite s = suite::Suite::load(o.file, o.max_runs,
+                                            [&](long, const ExperimentConfig& c) { total.add(io::estimate_work(c)); });
   if (o.show > 0) {
     ordered_json doc = {{"suite", s.resolved()}, {"runs", ordered_json::array()}};
-    for (long i = 0; i < std::min(o.show, s.size()); ++i)
+    for (long i = 0; i < std::min(o.show, s.size()); ++i) {
+      io::throw_if_interrupted("validate stopped");
       doc["runs"].push_back({{"id", s.run_id(i)}, {"descriptor", ordered_json(io::to_json(s.config(i)))}});
+    }
     std::cout << doc.dump(2) << "\n" << std::flush;
   } else {
     std::cout << s.resolved().dump(2) << "\n" << std::flush;  // suite.json, byte for byte
@@ -179,14 +179,19 @@ int validate_study(const ValidateOptions& o) {
     return e;
   };
   WorkTotal total;
-  for (const StudyRun& r : runs) total.add(io::estimate_work(descriptor(r)));
+  for (const StudyRun& r : runs) {
+    io::throw_if_interrupted("validate stopped");
+    total.add(io::estimate_work(descriptor(r)));
+  }
   const json resolved = accuracy::to_json(study);
   if (o.show > 0) {
     ordered_json doc = {{"study", ordered_json(resolved)}, {"runs", ordered_json::array()}};
-    for (std::size_t i = 0; i < std::min(static_cast<std::size_t>(o.show), runs.size()); ++i)
+    for (std::size_t i = 0; i < std::min(static_cast<std::size_t>(o.show), runs.size()); ++i) {
+      io::throw_if_interrupted("validate stopped");
       doc["runs"].push_back({{"run", runs[i].what},
                              {"mode", accuracy::to_string(runs[i].mode)},
                              {"descriptor", ordered_json(io::to_json(descriptor(runs[i])))}});
+    }
     std::cout << doc.dump(2) << "\n" << std::flush;
   } else {
     std::cout << resolved.dump(2) << "\n" << std::flush;  // study.json, byte for byte

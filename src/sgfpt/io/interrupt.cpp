@@ -8,9 +8,9 @@
 namespace sgfpt::io {
 namespace {
 
-std::atomic<bool> g_flag{false};
-std::atomic<int> g_signal{0};
+Stop g_process;  // the handlers' (the CLI's)
 std::atomic<long long> g_first_ns{0};  // CLOCK_MONOTONIC of the first signal
+thread_local Stop* t_stop = nullptr;  // a StopScope's, on this thread
 
 long long monotonic_ns() {
   timespec ts{};
@@ -21,7 +21,7 @@ static_assert(std::atomic<bool>::is_always_lock_free && std::atomic<int>::is_alw
               "the signal handler needs lock-free atomics");
 
 extern "C" void on_signal(int sig) {
-  if (g_flag.load()) {
+  if (g_process.flag.load()) {
     // A second Ctrl-C, a second later or more, stops now, the default way. Repeats within the
     // second (`timeout` signals the process and then its group) and further SIGTERMs are the
     // same request: the clean stop goes on.
@@ -32,8 +32,7 @@ extern "C" void on_signal(int sig) {
     return;
   }
   g_first_ns.store(monotonic_ns());
-  g_signal.store(sig);
-  g_flag.store(true);
+  g_process.request(sig);
 }
 
 }  // namespace
@@ -48,20 +47,26 @@ void install_interrupt_handlers() {
   ::sigaction(SIGTERM, &sa, nullptr);
 }
 
-const std::atomic<bool>* interrupt_flag() { return &g_flag; }
+Stop& current_stop() { return t_stop ? *t_stop : g_process; }
 
-int interrupt_signal() { return g_signal.load(); }
+StopScope::StopScope(Stop* stop) : previous_(t_stop) { t_stop = stop; }
 
-void simulate_interrupt(int signal) {
-  g_signal.store(signal);
-  g_flag.store(signal != 0);
-}
+StopScope::~StopScope() { t_stop = previous_; }
 
-void throw_if_interrupted(const std::string& what) {
-  if (!g_flag.load(std::memory_order_relaxed)) return;
-  const int sig = g_signal.load();
+const std::atomic<bool>* interrupt_flag() { return &current_stop().flag; }
+
+int interrupt_signal() { return current_stop().signal.load(); }
+
+void simulate_interrupt(int signal) { g_process.request(signal); }
+
+void throw_if_interrupted(std::string_view what) {
+  const Stop& stop = current_stop();
+  if (!stop.flag.load(std::memory_order_relaxed)) return;
+  const int sig = stop.signal.load();
   const char* name = sig == SIGINT ? "SIGINT" : sig == SIGTERM ? "SIGTERM" : "a signal";
-  throw Interrupted(sig, std::string("interrupted by ") + name + (what.empty() ? "" : ": " + what));
+  std::string message = std::string("interrupted by ") + name;
+  if (!what.empty()) message.append(": ").append(what);
+  throw Interrupted(sig, message);
 }
 
 }  // namespace sgfpt::io

@@ -15,6 +15,7 @@
 
 #include <sgfpt/io/descriptor.hpp>
 #include <sgfpt/io/descriptor_reader.hpp>
+#include <sgfpt/io/interrupt.hpp>
 #include <sgfpt/suite/suite_sampling.hpp>
 
 namespace sgfpt::suite {
@@ -220,16 +221,23 @@ const char* design_name(Design d) {
 }
 
 void Suite::finish() {
+  // Validating a large suite takes a minute (a million runs): a signal stops it at the next run.
+  const auto poll = [this] {
+    if (interrupt_flag()->load(std::memory_order_relaxed))
+      throw_if_interrupted(fmt::format("suite {} stopped while its runs were validated; nothing was written", name_));
+  };
   std::vector<Issue> issues;
   total_ = static_cast<long>(experiments_.size());
   std::set<std::string> ids(experiment_ids_.begin(), experiment_ids_.end());
   if (ids.size() != experiment_ids_.size()) {
-    for (std::size_t i = 0; i < experiment_ids_.size(); ++i)
+    for (std::size_t i = 0; i < experiment_ids_.size(); ++i) {
+      poll();  // quadratic: seconds for 10^5 experiments
       for (std::size_t k = 0; k < i; ++k)
         if (experiment_ids_[i] == experiment_ids_[k])
           issues.push_back({"/experiments/" + std::to_string(i),
                             "run id '" + experiment_ids_[i] + "' (from the name) is also that of /experiments/" +
                                 std::to_string(k) + "; names must be distinct"});
+    }
   }
   for (std::size_t i = 0; i < experiment_ids_.size(); ++i)
     if (is_reserved_run_id(experiment_ids_[i]))
@@ -288,6 +296,7 @@ void Suite::finish() {
   };
   joints_ = 0;
   for (long i = 0; i < static_cast<long>(experiments_.size()); ++i) {
+    poll();
     note_joints(run(i).descriptor);
     if (t_visit) (*t_visit)(i, parse_descriptor(experiments_[static_cast<std::size_t>(i)]));
   }
@@ -295,6 +304,7 @@ void Suite::finish() {
   // Every generated descriptor is parsed before any run starts.
   std::size_t bad_runs = 0;
   for (long i = static_cast<long>(experiments_.size()); i < total_; ++i) {
+    poll();
     const SuiteRun r = run(i);
     note_joints(r.descriptor);
     std::optional<ExperimentConfig> c;

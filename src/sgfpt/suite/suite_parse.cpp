@@ -5,6 +5,7 @@
 #include <sgfpt/io/descriptor.hpp>
 #include <sgfpt/io/descriptor_reader.hpp>
 #include <sgfpt/io/input_file.hpp>
+#include <sgfpt/io/interrupt.hpp>
 #include <sgfpt/io/resolved.hpp>
 #include <sgfpt/suite/suite.hpp>
 #include <sgfpt/suite/suite_sampling.hpp>
@@ -309,7 +310,10 @@ struct Reader {
                                : "expected a non-empty array of values, got " + type_name(json(v)));
       } else {
         ordered_json values = v;
-        for (ordered_json& value : values) absolutize_grid_value(key, value);
+        for (ordered_json& value : values) {
+          throw_if_interrupted("while the suite's grid values were read");
+          absolutize_grid_value(key, value);
+        }
         block.grid.push_back({key, std::move(values)});
       }
     }
@@ -334,7 +338,10 @@ struct Reader {
     const ordered_json& v = j[key];
     const std::string ptr = std::string("/") + key;
     if (v.is_array())
-      for (std::size_t i = 0; i < v.size(); ++i) block(v[i], ptr + "/" + std::to_string(i), kind, out);
+      for (std::size_t i = 0; i < v.size(); ++i) {
+        throw_if_interrupted("while the suite's blocks were read");  // a descriptor parse each
+        block(v[i], ptr + "/" + std::to_string(i), kind, out);
+      }
     else
       block(v, ptr, kind, out);
   }
@@ -381,6 +388,7 @@ Suite Suite::from_json(const ordered_json& j, const fs::path& base_dir, long max
     const ordered_json& e = j["experiments"];
     if (!e.is_array()) r.add("/experiments", "expected an array of descriptor paths or descriptors");
     for (std::size_t i = 0; e.is_array() && i < e.size(); ++i) {
+      throw_if_interrupted("while the suite's experiments were read");  // a file and a parse each
       json d;
       ExperimentConfig c;
       if (!r.descriptor(e[i], "/experiments/" + std::to_string(i), d, c)) continue;

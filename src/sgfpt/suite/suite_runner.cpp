@@ -340,6 +340,7 @@ long find_complete(const Suite& suite, const fs::path& out, SuiteProgress& progr
   done.assign(static_cast<std::size_t>(suite.size()), 0);
   long complete = 0;
   for (long i = 0; i < suite.size(); ++i) {
+    throw_if_interrupted("while the suite's complete runs were looked for");  // a file read per run
     const json s = read_run_summary(out / suite.run_id(i));
     if (s.is_null()) continue;
     done[static_cast<std::size_t>(i)] = 1;
@@ -444,6 +445,12 @@ long assemble_summary(const Suite& suite, const fs::path& out) {
     std::ofstream o(tmp, std::ios::binary);
     o << summary_header(suite);
     for (long i = 0; i < suite.size(); ++i) {
+      if (interrupt_flag()->load(std::memory_order_relaxed)) {  // a file read per run: seconds for many
+        o.close();
+        std::error_code ec;
+        fs::remove(tmp, ec);
+        throw_if_interrupted("while summary.csv was assembled");
+      }
       const SuiteRun run = suite.run(i);
       const json s = read_run_summary(out / run.id);
       if (s.is_null()) throw IoError(fmt::format("{} is missing its summary.json", (out / run.id).string()));
@@ -502,19 +509,24 @@ struct SuiteRunState {
 // or a signal no further item starts (the first error is kept, Interrupted marks the state).
 template <class Work>
 void run_items(long count, int jobs, SuiteRunState& state, const Work& work) {
-#pragma omp parallel for schedule(dynamic, 1) num_threads(jobs)
-  for (long i = 0; i < count; ++i) {
-    if (state.stop.load() || interrupt_flag()->load()) continue;
-    try {
-      work(i);
-    } catch (const Interrupted&) {
+  Stop* const caller = &current_stop();  // a Python call's own, which the workers must poll
+#pragma omp parallel num_threads(jobs)
+  {
+    const StopScope scope(caller);
+#pragma omp for schedule(dynamic, 1)
+    for (long i = 0; i < count; ++i) {
+      if (state.stop.load() || interrupt_flag()->load()) continue;
+      try {
+        work(i);
+      } catch (const Interrupted&) {
 #pragma omp critical(sgfpt_suite_error)
-      state.interrupted = true;
-      state.stop = true;
-    } catch (...) {
+        state.interrupted = true;
+        state.stop = true;
+      } catch (...) {
 #pragma omp critical(sgfpt_suite_error)
-      if (!state.error) state.error = std::current_exception();
-      state.stop = true;
+        if (!state.error) state.error = std::current_exception();
+        state.stop = true;
+      }
     }
   }
 }
@@ -526,9 +538,9 @@ void run_batched(const Suite& suite, const SuiteOptions& o, const SuiteOutput& o
                  SuiteRunState& state) {
   const batch::Target& target = batch::best_target();
   std::vector<char> done;
-  state.complete += find_complete(suite, out.work_dir(), progress, done);
   BatchPlan plan;
   try {
+    state.complete += find_complete(suite, out.work_dir(), progress, done);
     plan = plan_batches(suite, target.lanes, [&](long i) { return !done[static_cast<std::size_t>(i)]; });
   } catch (const Interrupted&) {
     state.interrupted = true;
@@ -571,7 +583,13 @@ int run_suite(const Suite& suite, const SuiteOptions& o) {
   if (state.error) std::rethrow_exception(state.error);
   if (state.interrupted || interrupt_signal() != 0)
     throw_if_interrupted(interrupted_message(suite, out, state.complete.load()));
-  const long failures = assemble_summary(suite, out.work_dir());
+  long failures = 0;
+  try {
+    failures = assemble_summary(suite, out.work_dir());
+  } catch (const Interrupted&) {
+    throw_if_interrupted(interrupted_message(suite, out, state.complete.load()));
+    throw;
+  }
   out.commit();
   if (!o.quiet)
     fmt::print(stderr, "{}: {} runs on {} threads, {} not ok -> {}\n", suite.name(), n, jobs,

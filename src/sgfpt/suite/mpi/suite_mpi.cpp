@@ -2,7 +2,10 @@
 
 #include <mpi.h>
 
+#include <signal.h>
+
 #include <chrono>
+#include <exception>
 #include <cstdlib>
 #include <limits>
 #include <optional>
@@ -128,8 +131,10 @@ long dispatch(const Suite& suite, const std::vector<WorkItem>& items, const fs::
 
 // Ranks 1..R-1: each thread asks for a work item, runs it, reports it with its next request.
 void work(const Suite& suite, const std::vector<WorkItem>& items, const fs::path& dir, int threads) {
+  Stop* const caller = &current_stop();
 #pragma omp parallel num_threads(threads)
   {
+    const StopScope scope(caller);
     long msg[2] = {-1, kNone};
     for (;;) {
       long assign = -1;
@@ -177,12 +182,26 @@ int run_suite_mpi(const std::filesystem::path& suite_file, const SuiteOptions& o
   int length = 0;
   MPI_Get_library_version(library, &length);
   set_mpi(std::string(library, static_cast<std::size_t>(length)), size);  // every rank's outputs say so
+  // Every rank validates the suite, and they agree on how that ended before going on: a rank that
+  // a signal stopped (or, for another rank, may not have) leaves none waiting for it.
   std::optional<Suite> suite;
+  std::exception_ptr failure;
+  int failed = 0, worst = 0;  // 2: invalid (the same error on every rank), 128 + signal: stopped
   try {
     suite.emplace(Suite::load(suite_file, max_runs));
   } catch (const DescriptorError&) {
-    if (rank == 0) throw;  // the same error on every rank: reported once
-    return 2;
+    failure = std::current_exception();
+    failed = 2;
+  } catch (const Interrupted& e) {
+    failure = std::current_exception();
+    failed = 128 + e.signal();
+  }
+  MPI_Allreduce(&failed, &worst, 1, MPI_INT, MPI_MAX, MPI_COMM_WORLD);
+  if (worst != 0) {
+    if (rank != 0) return worst;
+    if (failure) std::rethrow_exception(failure);  // reported once
+    throw Interrupted(worst - 128, fmt::format("interrupted by {}: suite validation stopped on another rank; "
+                                               "nothing was written", worst - 128 == SIGINT ? "SIGINT" : "SIGTERM"));
   }
   if (size == 1) return run_suite(*suite, o);
 
@@ -248,6 +267,9 @@ int run_suite_mpi(const std::filesystem::path& suite_file, const SuiteOptions& o
           fmt::print(stderr, "{}: {} runs on {} ranks, {} not ok -> {}\n", suite->name(), suite->size(),
                      size, failures, (out.final_dir() / "summary.csv").string());
       }
+    } catch (const Interrupted& e) {  // while summary.csv was assembled
+      code = 128 + e.signal();
+      fmt::print(stderr, "interrupted: {}\n", interrupted_message(*suite, out, complete));
     } catch (const std::exception& e) {
       fmt::print(stderr, "error: {}\n", e.what());
       code = 1;

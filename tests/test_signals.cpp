@@ -1,0 +1,169 @@
+// Every step that can take more than a second stops on SIGINT / SIGTERM within about a second
+// (issue 33): a suite's validation, a study's set-up, report building, plotting and the gnuplot
+// it runs. End to end, each with a child process and a real signal, on an input that keeps the
+// step busy for a minute or more where it did not poll (the test then fails at its deadline); and
+// in process, the stop of a call (io::StopScope) that the suite's worker threads take over.
+#include <chrono>
+#include <filesystem>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <sgfpt/io/interrupt.hpp>
+#include <sgfpt/io/output_dir.hpp>
+#include <sgfpt/suite/suite.hpp>
+#include <sgfpt/suite/suite_runner.hpp>
+#include "signal_test_util.hpp"
+#include "suite_test_util.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+namespace io = sgfpt::io;
+namespace suite = sgfpt::suite;
+using nlohmann::json;
+using signal_test::Child;
+using suite_test::read_text;
+using suite_test::write_text;
+
+const fs::path kSource = SGFPT_SOURCE_DIR;
+// From the signal to the exit: about a second is the aim; the bound leaves room for a loaded
+// machine (CI shares its cores), far below the minute the unpolled steps take.
+constexpr double kDeadline = 10.0;
+
+std::string exe() { return std::string("'") + SGFPT_EXE + "'"; }
+
+// A grid of n x n runs of a short descriptor: validating 10^6 of them takes a minute and more.
+std::string grid_suite(int n) {
+  json lambda = json::array(), a = json::array();
+  for (int i = 0; i < n; ++i) {
+    lambda.push_back(2.0 + 0.001 * i);
+    a.push_back(-8.0 - 0.001 * i);
+  }
+  json s = {{"name", "big"},
+            {"grid", {{"name", "g"}, {"base", json::parse(suite_test::quick_base(0.05, 1000))},
+                      {"parameters", {{"/kinematics/lambda", lambda}, {"/controller/adaptation/A", a}}}}}};
+  return s.dump();
+}
+
+bool has_temporary(const fs::path& d) {
+  for (const auto& e : fs::directory_iterator(d))
+    if (io::is_temporary_name(e.path().filename().string())) return true;
+  return false;
+}
+
+const char* signal_name(int sig) { return sig == SIGINT ? "interrupted by SIGINT" : "interrupted by SIGTERM"; }
+
+class Signals : public ::testing::Test {
+ protected:
+  Signals() : t_(std::string("signals_") + ::testing::UnitTest::GetInstance()->current_test_info()->name()) {}
+  ~Signals() override { io::simulate_interrupt(0); }
+  fs::path dir() const { return t_.path; }
+  // A gnuplot that never draws: `sgfpt` waits for it until signalled.
+  fs::path stuck_gnuplot() const {
+    const fs::path p = dir() / "stuck-gnuplot";
+    write_text(p, "#!/bin/sh\nexec sleep 600\n");
+    fs::permissions(p, fs::perms::owner_all);
+    return p;
+  }
+  // A complete run directory (quick, with its series).
+  fs::path a_run() const {
+    write_text(dir() / "e.json", suite_test::quick_base(0.05, 10));
+    EXPECT_EQ(suite_test::sgfpt("run '" + (dir() / "e.json").string() + "' --out '" + (dir() / "r").string() + "' -q", dir()).code, 0);
+    return dir() / "r";
+  }
+  suite_test::TempDir t_;
+};
+
+}  // namespace
+
+TEST_F(Signals, ASuiteStopsWhileItsRunsAreValidated) {
+  write_text(dir() / "big.suite.json", grid_suite(1000));
+  for (const int sig : {SIGINT, SIGTERM}) {
+    Child c(exe() + " suite big.suite.json --out out -q", dir());
+    ASSERT_TRUE(signal_test::busy_for(c, 0.3));
+    ::kill(c.pid, sig);
+    EXPECT_EQ(c.wait_for(kDeadline), 128 + sig);
+    const std::string err = read_text(c.err);
+    EXPECT_NE(err.find(signal_name(sig)), std::string::npos) << err;
+    EXPECT_NE(err.find("suite big stopped while its runs were validated; nothing was written"), std::string::npos) << err;
+    EXPECT_FALSE(fs::exists(dir() / "out"));
+    EXPECT_FALSE(has_temporary(dir()));
+  }
+}
+
+// In process: the stop of the calling thread, as a Python call has its own.
+
+TEST_F(Signals, AStopScopeIsTheThreadsOwn) {
+  io::Stop mine;
+  {
+    const io::StopScope scope(&mine);
+    EXPECT_EQ(io::interrupt_flag(), &mine.flag);
+    mine.request(SIGINT);
+    EXPECT_THROW(io::throw_if_interrupted("x"), io::Interrupted);
+    std::thread other([] { EXPECT_NO_THROW(io::throw_if_interrupted("x")); });  // the process's: clear
+    other.join();
+  }
+  EXPECT_NE(io::interrupt_flag(), &mine.flag);
+  EXPECT_NO_THROW(io::throw_if_interrupted("x"));
+}
+
+TEST_F(Signals, LoadingASuitePollsTheStop) {
+  io::simulate_interrupt(SIGTERM);
+  try {
+    (void)suite::Suite::from_json(nlohmann::ordered_json::parse(grid_suite(2)), dir());
+    ADD_FAILURE() << "loaded while stopped";
+  } catch (const io::Interrupted& e) {
+    EXPECT_EQ(e.signal(), SIGTERM);
+    EXPECT_TRUE(std::string(e.what()).starts_with("interrupted by SIGTERM: while the suite's")) << e.what();
+  }
+}
+
+TEST_F(Signals, ASuitesWorkerThreadsPollTheirCallersStop) {
+  // Two long runs (half a minute each) on two OpenMP threads, this one and a worker; only this
+  // thread's stop is requested, the process's flag stays clear, and both stop all the same.
+  json s = {{"name", "long"},
+            {"grid", {{"name", "g"}, {"base", json::parse(suite_test::quick_base(60000.0, 100000))},
+                      {"parameters", {{"/kinematics/lambda", {2.0, 3.0}}}}}}};
+  const suite::Suite loaded = suite::Suite::from_json(nlohmann::ordered_json::parse(s.dump()), dir());
+  suite::SuiteOptions o;
+  o.out = dir() / "out";
+  o.jobs = 2;
+  o.quiet = true;
+  io::Stop mine;
+  const io::StopScope scope(&mine);
+  std::thread stopper([&] {
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));
+    mine.request(SIGINT);
+  });
+  const auto start = std::chrono::steady_clock::now();
+  EXPECT_THROW(suite::run_suite(loaded, o), io::Interrupted);
+  stopper.join();
+  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), kDeadline);
+  EXPECT_EQ(io::interrupt_signal(), SIGINT);  // this thread's stop
+  EXPECT_FALSE(has_temporary(dir() / "out"));
+  EXPECT_FALSE(fs::exists(dir() / "out" / "summary.csv"));
+  EXPECT_FALSE(fs::exists(dir() / "out" / "g-0000")) << "a run went on to its end";
+  EXPECT_FALSE(fs::exists(dir() / "out" / "g-0001")) << "a run went on to its end";
+}
+
+TEST_F(Signals, SummaryAssemblyStopsAndLeavesNoTemporaryFile) {
+  write_text(dir() / "s.suite.json", R"({"name": "s", "grid": {"name": "g", "base": )" +
+                                          suite_test::quick_base(0.05, 1000) +
+                                          R"(, "parameters": {"/kinematics/lambda": [2, 3]}}})");
+  ASSERT_EQ(suite_test::sgfpt("suite '" + (dir() / "s.suite.json").string() + "' --out '" + (dir() / "out").string() + "' -q", dir()).code, 0);
+  const suite::Suite s = suite::Suite::load(dir() / "s.suite.json");
+  const std::string before = read_text(dir() / "out" / "summary.csv");
+  io::simulate_interrupt(SIGINT);
+  EXPECT_THROW(suite::assemble_summary(s, dir() / "out"), io::Interrupted);
+  suite::SuiteProgress progress(s.size(), true);
+  std::vector<char> done;
+  EXPECT_THROW(suite::find_complete(s, dir() / "out", progress, done), io::Interrupted);
+  io::simulate_interrupt(0);
+  EXPECT_EQ(read_text(dir() / "out" / "summary.csv"), before);
+  for (const auto& e : fs::directory_iterator(dir() / "out"))
+    EXPECT_FALSE(e.path().filename().string().starts_with(".summary.csv.tmp")) << e.path();
+}
