@@ -14,6 +14,7 @@
 
 #include <sgfpt/io/interrupt.hpp>
 #include <sgfpt/io/output_dir.hpp>
+#include <sgfpt/plot/plot_data.hpp>
 #include <sgfpt/suite/suite.hpp>
 #include <sgfpt/suite/suite_runner.hpp>
 #include "signal_test_util.hpp"
@@ -95,6 +96,54 @@ TEST_F(Signals, ASuiteStopsWhileItsRunsAreValidated) {
   }
 }
 
+TEST_F(Signals, AStudyStopsWhileItsLaddersAreRead) {
+  // 20000 rungs, each an integrator parsed against the experiment: a minute of set-up.
+  json steps = json::array();
+  for (int k = 1; k <= 20000; ++k) steps.push_back(1e-3 / k);
+  const json study = {{"name", "ladder"},
+                      {"experiment", (kSource / "experiments/paper/fully_soft_adaptive.json").string()},
+                      {"candidates", {{{"kind", "euler"}, {"steps", steps}}}}};
+  write_text(dir() / "ladder.accuracy.json", study.dump());
+  Child c(exe() + " accuracy ladder.accuracy.json --out acc", dir());
+  ASSERT_TRUE(signal_test::busy_for(c, 0.3));
+  ::kill(c.pid, SIGINT);
+  EXPECT_EQ(c.wait_for(kDeadline), 130);
+  EXPECT_NE(read_text(c.err).find("interrupted by SIGINT: while the study's ladders were read"), std::string::npos)
+      << read_text(c.err);
+  EXPECT_FALSE(fs::exists(dir() / "acc"));
+  EXPECT_FALSE(has_temporary(dir()));
+}
+
+TEST_F(Signals, PlotStopsTheGnuplotItRuns) {
+  const fs::path run = a_run();
+  const fs::path gnuplot = stuck_gnuplot();
+  for (const int sig : {SIGINT, SIGTERM}) {
+    Child c(exe() + " plot r --gnuplot '" + gnuplot.string() + "'", dir());
+    std::vector<pid_t> drawing;
+    ASSERT_TRUE(signal_test::eventually([&] { return !(drawing = signal_test::children_of(c.pid)).empty(); }));
+    ::kill(c.pid, sig);  // to sgfpt alone, as `kill PID` does; Ctrl-C would signal gnuplot too
+    EXPECT_EQ(c.wait_for(kDeadline), 128 + sig);
+    EXPECT_NE(read_text(c.err).find(std::string(signal_name(sig)) + ": while gnuplot drew"), std::string::npos)
+        << read_text(c.err);
+    for (const pid_t p : drawing) EXPECT_TRUE(signal_test::stat_fields(p).empty()) << "gnuplot " << p << " left running";
+    EXPECT_FALSE(has_temporary(run));
+    for (const auto& e : fs::directory_iterator(run))
+      EXPECT_NE(e.path().extension(), ".png") << e.path();
+  }
+}
+
+TEST_F(Signals, AReportStopsAndWritesNothing) {
+  const fs::path run = a_run();
+  Child c(exe() + " report r --gnuplot '" + stuck_gnuplot().string() + "'", dir());
+  ASSERT_TRUE(signal_test::eventually([&] { return !signal_test::children_of(c.pid).empty(); }));
+  ::kill(c.pid, SIGTERM);
+  EXPECT_EQ(c.wait_for(kDeadline), 143);
+  EXPECT_NE(read_text(c.err).find("interrupted by SIGTERM"), std::string::npos) << read_text(c.err);
+  EXPECT_FALSE(fs::exists(run / "report.md"));
+  EXPECT_FALSE(fs::exists(run / "report.html"));
+  EXPECT_FALSE(has_temporary(run));
+}
+
 // In process: the stop of the calling thread, as a Python call has its own.
 
 TEST_F(Signals, AStopScopeIsTheThreadsOwn) {
@@ -166,4 +215,15 @@ TEST_F(Signals, SummaryAssemblyStopsAndLeavesNoTemporaryFile) {
   EXPECT_EQ(read_text(dir() / "out" / "summary.csv"), before);
   for (const auto& e : fs::directory_iterator(dir() / "out"))
     EXPECT_FALSE(e.path().filename().string().starts_with(".summary.csv.tmp")) << e.path();
+}
+
+TEST_F(Signals, ReadingATablePollsTheStop) {
+  std::string csv = "t,x\n";
+  for (int i = 0; i < 10000; ++i) csv += std::to_string(i) + ",1\n";
+  write_text(dir() / "big.csv", csv);
+  io::simulate_interrupt(SIGTERM);
+  EXPECT_THROW((void)sgfpt::plot::read_table(dir() / "big.csv"), io::Interrupted);
+  EXPECT_THROW((void)sgfpt::plot::time_span(dir() / "big.csv"), io::Interrupted);
+  EXPECT_THROW(sgfpt::plot::downsample_csv(dir() / "big.csv", dir() / "small.csv", 10), io::Interrupted);
+  EXPECT_FALSE(fs::exists(dir() / "small.csv"));
 }

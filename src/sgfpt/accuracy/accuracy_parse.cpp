@@ -15,6 +15,7 @@
 #include <sgfpt/io/descriptor.hpp>
 #include <sgfpt/io/descriptor_reader.hpp>
 #include <sgfpt/io/enum_names.hpp>
+#include <sgfpt/io/interrupt.hpp>
 #include <sgfpt/io/resolved.hpp>
 
 namespace sgfpt::accuracy {
@@ -154,6 +155,7 @@ struct Reader {
       return;
     }
     for (std::size_t j = 0; j < l.size(); ++j) {
+      throw_if_interrupted("while the study's ladders were read");  // a parse each: seconds for many
       const std::string rung = lptr + "/" + std::to_string(j);
       if (!l[j].is_number()) {
         add(rung, "expected a number, got " + type_name(l[j]));

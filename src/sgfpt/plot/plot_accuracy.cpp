@@ -6,6 +6,7 @@
 
 #include <fmt/format.h>
 
+#include <sgfpt/io/interrupt.hpp>
 #include <sgfpt/io/run_writer.hpp>
 #include <sgfpt/plot/plot.hpp>
 #include <sgfpt/plot/plot_studies.hpp>
@@ -209,6 +210,8 @@ std::string draw_accuracy_figures(const fs::path& staged, const fs::path& out,
   std::string figure_problem;
   try {
     plot::draw(d, plot::accuracy_figures(d), gnuplot, formats);
+  } catch (const io::Interrupted&) {
+    throw;  // the study stops: nothing of it is kept
   } catch (const plot::GnuplotMissing& e) {
     figure_problem = fmt::format("{} The data are written; draw the figure later with "
                                  "`sgfpt plot {}`.", e.what(), out.string());

@@ -9,6 +9,7 @@
 
 #include <sgfpt/io/descriptor_error.hpp>
 #include <sgfpt/io/input_file.hpp>
+#include <sgfpt/io/interrupt.hpp>
 #include <sgfpt/io/run_writer.hpp>
 #include <sgfpt/plot/plot_gnuplot.hpp>
 
@@ -18,13 +19,25 @@ namespace fs = std::filesystem;
 
 namespace {
 
+constexpr const char* kStopped = "while the data were read";
+
+// Polls the stop every 4096 lines (each a few hundred bytes).
+void poll(std::size_t line) {
+  if ((line & 4095) == 0) throw_if_interrupted(kStopped);
+}
+
+// In 1 MiB pieces, so that a signal stops the reading of a series of gigabytes.
 std::string read_text(const fs::path& file) {
   std::ifstream in(file, std::ios::binary);
   if (!in) throw PlotInputError(fmt::format("cannot read {}", file.string()));
-  std::ostringstream text;
-  text << in.rdbuf();
+  std::string text;
+  std::vector<char> piece(std::size_t{1} << 20);
+  while (in.read(piece.data(), static_cast<std::streamsize>(piece.size())) || in.gcount() > 0) {
+    text.append(piece.data(), static_cast<std::size_t>(in.gcount()));
+    throw_if_interrupted(kStopped);
+  }
   if (in.bad()) throw PlotInputError(fmt::format("cannot read {}", file.string()));
-  return text.str();
+  return text;
 }
 
 std::vector<std::string> split_fields(const std::string& line) {
@@ -72,7 +85,7 @@ Table read_table(const fs::path& file) {
   std::string line;
   size_t number = 0;
   while (std::getline(in, line)) {
-    ++number;
+    poll(++number);
     if (!line.empty() && line.back() == '\r') line.pop_back();
     if (line.empty()) continue;
     std::vector<std::string> fields = split_fields(line);
@@ -122,7 +135,8 @@ std::optional<std::pair<double, double>> time_span(const fs::path& file) {
   std::istringstream in(read_text(file));
   std::string line, first, last;
   bool header = true;
-  while (std::getline(in, line)) {
+  for (std::size_t number = 1; std::getline(in, line); ++number) {
+    poll(number);
     if (!line.empty() && line.back() == '\r') line.pop_back();
     if (line.empty()) continue;
     if (header) {
@@ -143,7 +157,8 @@ void downsample_csv(const fs::path& from, const fs::path& to, size_t every) {
   std::string out, line, last;
   size_t row = 0;
   bool header = true, last_written = false;
-  while (std::getline(in, line)) {
+  for (std::size_t number = 1; std::getline(in, line); ++number) {
+    poll(number);
     if (line.empty()) continue;
     if (header) {
       out += line + '\n';

@@ -1,16 +1,20 @@
 #include <sgfpt/plot/plot_gnuplot.hpp>
 
+#include <signal.h>
 #include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
 #include <cerrno>
+#include <chrono>
 #include <cstdlib>
 #include <cstring>
+#include <thread>
 
 #include <fmt/format.h>
 
+#include <sgfpt/io/interrupt.hpp>
 #include <sgfpt/io/run_writer.hpp>
 
 extern char** environ;
@@ -129,6 +133,30 @@ std::string find_gnuplot(const std::string& requested) {
 
 namespace {
 
+// gnuplot's exit status. A signal to us (a figure of a long series takes gnuplot minutes) stops
+// gnuplot too: SIGTERM, then SIGKILL half a second later.
+int wait_for(pid_t pid, const std::string& gnuplot) {
+  int status = 0;
+  auto nap = std::chrono::microseconds(500);  // short for the quick figures, 20 ms at most
+  auto killed_at = std::chrono::steady_clock::time_point();
+  for (;;) {
+    const pid_t r = ::waitpid(pid, &status, WNOHANG);
+    if (r == pid) return status;
+    if (r < 0 && errno != EINTR) throw IoError(fmt::format("waiting for {}: {}", gnuplot, std::strerror(errno)));
+    if (interrupt_flag()->load()) {
+      const auto now = std::chrono::steady_clock::now();
+      if (killed_at == std::chrono::steady_clock::time_point()) {
+        ::kill(pid, SIGTERM);
+        killed_at = now;
+      } else if (now - killed_at > std::chrono::milliseconds(500)) {
+        ::kill(pid, SIGKILL);
+      }
+    }
+    std::this_thread::sleep_for(nap);
+    nap = std::min(nap * 2, std::chrono::microseconds(20'000));
+  }
+}
+
 void render_one(const std::string& gnuplot, const fs::path& dir, const std::string& name,
                 const std::string& format) {
   const std::string image = name + "." + format;
@@ -150,12 +178,13 @@ void render_one(const std::string& gnuplot, const fs::path& dir, const std::stri
     throw GnuplotMissing(fmt::format("cannot start {}: {}. {}", gnuplot, std::strerror(rc),
                                      kInstallHint));
   }
-  int status = 0;
-  while (::waitpid(pid, &status, 0) < 0) {
-    if (errno != EINTR) throw IoError(fmt::format("waiting for {}: {}", gnuplot, std::strerror(errno)));
-  }
   const fs::path tmp_path = dir / tmp;
   std::error_code ec;
+  const int status = wait_for(pid, gnuplot);
+  if (interrupt_flag()->load()) {  // gnuplot stopped for our signal, or by it (Ctrl-C signals the group)
+    fs::remove(tmp_path, ec);
+    throw_if_interrupted(fmt::format("while gnuplot drew {}", (dir / image).string()));
+  }
   if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
     fs::remove(tmp_path, ec);
     const std::string how = WIFEXITED(status) ? fmt::format("exit status {}", WEXITSTATUS(status))

@@ -9,6 +9,7 @@
 
 #include <fmt/format.h>
 
+#include <sgfpt/io/interrupt.hpp>
 #include <sgfpt/io/output_dir.hpp>
 #include <sgfpt/io/provenance.hpp>
 #include <sgfpt/plot/plot.hpp>
@@ -53,6 +54,8 @@ std::string draw_figures_if_none(const fs::path& dir, const std::string& gnuplot
   try {
     draw(dir, prepare_directory(dir), gnuplot);
     return "";
+  } catch (const io::Interrupted&) {
+    throw;  // the report stops: nothing of it is written
   } catch (const std::exception& e) {  // GnuplotMissing, NothingToDraw, PlotInputError, IoError
     return fmt::format("The figures were not drawn: {}", e.what());
   }
