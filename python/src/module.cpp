@@ -6,6 +6,7 @@
 #include <chrono>
 #include <future>
 #include <mutex>
+#include <set>
 #include <thread>
 
 #include <pybind11/stl.h>
@@ -36,18 +37,29 @@ nlohmann::json Source::json(const std::string& what) const {
 
 namespace {
 
-// sgfpt's stop flag is the process's (io::interrupt_flag): set for one interrupted call, it
-// stops every call in flight; the last of them to end clears it.
-std::atomic<int> g_calls{0};
+// Each call has a stop of its own (io::StopScope on its worker thread, which the suite's OpenMP
+// threads take over): a Ctrl-C stops the calls in flight, and a call started after it runs.
+std::mutex g_calls_mutex;
+std::set<io::Stop*> g_calls;
 
 struct CallInFlight {
+  io::Stop stop;
   CallInFlight() {
-    if (g_calls.fetch_add(1) == 0) io::simulate_interrupt(0);  // a stale stop of no running call
+    const std::lock_guard lock(g_calls_mutex);
+    g_calls.insert(&stop);
   }
   ~CallInFlight() {
-    if (g_calls.fetch_sub(1) == 1) io::simulate_interrupt(0);
+    const std::lock_guard lock(g_calls_mutex);
+    g_calls.erase(&stop);
   }
+  CallInFlight(const CallInFlight&) = delete;
+  CallInFlight& operator=(const CallInFlight&) = delete;
 };
+
+void stop_calls_in_flight() {
+  const std::lock_guard lock(g_calls_mutex);
+  for (io::Stop* stop : g_calls) stop->request(SIGINT);
+}
 
 // The pending KeyboardInterrupt replaced by one that says where the work stopped.
 void raise_keyboard_interrupt(const std::string& message) {
@@ -84,7 +96,10 @@ WorkLimit::~WorkLimit() {
 
 void call_interruptibly(const std::function<void()>& work) {
   CallInFlight call;
-  std::packaged_task<void()> task(work);
+  std::packaged_task<void()> task([&] {
+    const io::StopScope scope(&call.stop);
+    work();
+  });
   std::future<void> done = task.get_future();
   std::thread worker(std::move(task));
   bool signalled = false;
@@ -97,7 +112,7 @@ void call_interruptibly(const std::function<void()>& work) {
     if (state == std::future_status::ready) break;
     if (PyErr_CheckSignals() != 0) {  // only the main thread runs handlers; elsewhere it is 0
       signalled = true;
-      io::simulate_interrupt(SIGINT);
+      stop_calls_in_flight();
       break;
     }
   }

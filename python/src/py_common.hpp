@@ -22,11 +22,14 @@ struct Source {
   nlohmann::json json(const std::string& what) const;  ///< the parsed text (strict, as files are)
 };
 
-/// Runs `work` on a thread of its own with the GIL released. The calling thread wakes every
-/// 50 ms, takes the GIL and runs Python's signal handlers (PyErr_CheckSignals); when they raise
-/// (Ctrl-C: KeyboardInterrupt), sgfpt's stop flag is set, the work stops at its next control
-/// cycle the way a signal stops the CLI (temporary directories removed, a suite resumable), and
-/// the exception is raised, carrying the work's own message. No signal handler is installed.
+/// Runs `work` on a thread of its own with the GIL released, under a stop of its own
+/// (io::StopScope). The calling thread wakes every 50 ms, takes the GIL and runs Python's signal
+/// handlers (PyErr_CheckSignals; only on the main thread); when they raise (Ctrl-C:
+/// KeyboardInterrupt), the stop of every call in flight is requested, the work stops at its next
+/// control cycle the way a signal stops the CLI (temporary directories removed, a suite
+/// resumable), and the exception is raised, carrying the work's own message; the other calls
+/// raise KeyboardInterrupt too. A call started afterwards has a fresh stop and runs. No signal
+/// handler is installed.
 void call_interruptibly(const std::function<void()>& work);
 
 /// The work limit (io::set_work_limit) for the length of one call: lifted while any call that

@@ -56,11 +56,13 @@ py::array_t<double> matrix(std::vector<double>&& v, std::size_t columns) {
 
 py::tuple run(const Source& source, std::optional<long> every, bool work_limit) {
   const WorkLimit limit(work_limit);
-  const ExperimentConfig c = load(source, every);  // DescriptorError before any work
+  std::optional<ExperimentConfig> config;
   std::vector<std::string> header;
   std::vector<double> data;
   std::string summary, experiment;
-  call_interruptibly([&] {
+  call_interruptibly([&] {  // the reading too: a large fuzzy file takes a while
+    config = load(source, every);  // DescriptorError before any work
+    const ExperimentConfig& c = *config;
     Simulation sim(c);
     header = sim.header();
     // output.format none keeps no series in memory either: a run timed or summarised only.
@@ -73,7 +75,7 @@ py::tuple run(const Source& source, std::optional<long> every, bool work_limit) 
     experiment = io::to_json(c).dump(2) + "\n";
   });
   std::vector<std::string> inputs;
-  for (const fs::path& p : io::input_files(c)) inputs.push_back(p.string());
+  for (const fs::path& p : io::input_files(*config)) inputs.push_back(p.string());
   if (source.is_path) inputs.push_back(source.text);  // as `sgfpt run`: to_dir never replaces it
   const std::size_t columns = header.size();
   return py::make_tuple(header, matrix(std::move(data), columns), summary, experiment, inputs);
@@ -96,20 +98,23 @@ void write_run(const std::string& out, bool force, const std::vector<std::string
   const io::OutputTarget target = io::check_output(out, io::OutputKind::run, force, input_paths);
   const double* a = values.data();
   const auto rows = series_file ? static_cast<std::size_t>(values.shape(0)) : 0, cols = header.size();
-  py::gil_scoped_release unlocked;  // `values` stays alive: the caller holds it
-  io::StagedDirectory dir(target.resolved, io::OutputKind::run, force);
-  io::write_file_atomically(dir.path() / "experiment.json", experiment);
-  if (const std::unique_ptr<io::SeriesWriter> series = io::open_series_writer(*format, dir.path(), header)) {
-    for (std::size_t i = 0; i < rows; ++i) {
-      Row r;
-      r.t = a[i * cols];
-      r.values = std::span<const double>(a + i * cols + 1, cols - 1);
-      series->row(r);
+  call_interruptibly([&] {  // `values` stays alive: the caller holds it
+    io::StagedDirectory dir(target.resolved, io::OutputKind::run, force);
+    io::write_file_atomically(dir.path() / "experiment.json", experiment);
+    if (const std::unique_ptr<io::SeriesWriter> series = io::open_series_writer(*format, dir.path(), header)) {
+      for (std::size_t i = 0; i < rows; ++i) {
+        // A long series takes seconds to write: Ctrl-C stops it, and the staged directory goes.
+        if ((i & 4095) == 0) io::throw_if_interrupted(fmt::format("{} was not written", out));
+        Row r;
+        r.t = a[i * cols];
+        r.values = std::span<const double>(a + i * cols + 1, cols - 1);
+        series->row(r);
+      }
+      series->close();
     }
-    series->close();
-  }
-  io::write_file_atomically(dir.path() / "summary.json", summary);
-  dir.commit();
+    io::write_file_atomically(dir.path() / "summary.json", summary);
+    dir.commit();
+  });
 }
 
 }  // namespace
@@ -120,7 +125,9 @@ void bind_run(py::module_& m) {
            py::arg("is_path"), py::arg("text"));
   m.def("validate", [](const Source& s, bool work_limit) {
     const WorkLimit limit(work_limit);
-    return io::to_json(load(s, std::nullopt)).dump();
+    std::string resolved;
+    call_interruptibly([&] { resolved = io::to_json(load(s, std::nullopt)).dump(); });
+    return resolved;
   }, py::arg("source"), py::arg("work_limit") = true);
   m.def("run", &run, py::arg("source"), py::arg("every") = py::none(), py::arg("work_limit") = true);
   m.def("write_run", &write_run, py::arg("out"), py::arg("force"), py::arg("header"),

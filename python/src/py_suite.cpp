@@ -61,14 +61,14 @@ std::vector<std::string> run_accuracy(const Source& source, const std::string& o
                                       const std::string& gnuplot, const std::string& formats) {
   const WorkLimit limit(work_limit);
   const std::vector<std::string> format_list = plot::parse_formats(formats, "formats");
-  const accuracy::AccuracyStudy study =
-      source.is_path ? accuracy::load_study(source.text)
-                     : accuracy::parse_study(source.json("accuracy study"), source.base());
-  std::vector<fs::path> inputs = io::input_files(study.experiment);
-  if (source.is_path) inputs.emplace_back(source.text);
-  const io::OutputTarget target = io::check_output(out, io::OutputKind::accuracy, force, inputs);
   std::vector<std::string> warnings;
-  call_interruptibly([&] {
+  call_interruptibly([&] {  // the reading too: a study's set-up can take a while
+    const accuracy::AccuracyStudy study =
+        source.is_path ? accuracy::load_study(source.text)
+                       : accuracy::parse_study(source.json("accuracy study"), source.base());
+    std::vector<fs::path> inputs = io::input_files(study.experiment);
+    if (source.is_path) inputs.emplace_back(source.text);
+    const io::OutputTarget target = io::check_output(out, io::OutputKind::accuracy, force, inputs);
     accuracy::AccuracyProgress progress;
     if (!quiet) progress = [](const std::string& line) { fmt::print(stderr, "{}\n", line); };
     accuracy::AccuracyResult result = accuracy::run_study(study, progress);

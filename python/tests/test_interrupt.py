@@ -79,3 +79,83 @@ def test_ctrl_c_stops_a_run(tmp_path):
     assert p.returncode == 7, (out, err)
     assert "KeyboardInterrupt: interrupted by SIGINT: run quick stopped at t = " in out, out
     assert "after: ok" in out, out
+
+
+def big_suite(n=1000):
+    """A grid of n x n short runs: validating 10^6 of them takes a minute and more."""
+    return {"name": "big", "grid": {"base": quick(0.05, 1000), "parameters": {
+        "/kinematics/lambda": [2 + 0.001 * i for i in range(n)],
+        "/controller/adaptation/A": [-8 - 0.001 * i for i in range(n)]}}}
+
+
+def cpu_seconds(pid):
+    """CPU seconds (user + system) the process has used: how far it is into its work."""
+    with open(f"/proc/{pid}/stat") as f:
+        fields = f.read().rsplit(")", 1)[1].split()
+    return (int(fields[11]) + int(fields[12])) / os.sysconf("SC_CLK_TCK")
+
+
+def test_ctrl_c_stops_a_suite_while_its_runs_are_validated(tmp_path):
+    (tmp_path / "big.json").write_text(json.dumps(big_suite()))
+    p = start(tmp_path, "suite", tmp_path / "big.json")
+    assert eventually(lambda: (tmp_path / "out.started").exists())
+    assert eventually(lambda: cpu_seconds(p.pid) > 0.5)  # imported, and well into the validation
+    p.send_signal(signal.SIGINT)
+    signalled = time.monotonic()
+    try:
+        out, err = p.communicate(timeout=10)  # about a second; it used to take a minute and more
+    finally:
+        p.kill()
+    assert time.monotonic() - signalled < 10
+    assert p.returncode == 7, (out, err)
+    assert "KeyboardInterrupt: interrupted by SIGINT: suite big stopped while its runs were validated; " \
+           "nothing was written" in out, out
+    assert not (tmp_path / "out").exists()
+
+
+# A Ctrl-C interrupts the calls in flight and no later one. The main thread's long run is
+# interrupted (Python runs signal handlers there); a second thread runs short runs meanwhile and
+# after: at most its call in flight at the interrupt stops, and every later call of either thread
+# runs to its end.
+TWO_THREADS = """
+import os, signal, sys, threading, time, json, sgfpt
+short, long_ = json.loads(sys.argv[1]), json.loads(sys.argv[2])
+interrupted, results, stop = threading.Event(), [], threading.Event()
+def other():
+    while not stop.is_set():
+        try:
+            sgfpt.run(short)
+            results.append(("ok", interrupted.is_set()))
+        except KeyboardInterrupt:
+            results.append(("KeyboardInterrupt", interrupted.is_set()))
+worker = threading.Thread(target=other, daemon=True)  # a failing main ends the process
+worker.start()
+threading.Timer(0.5, lambda: os.kill(os.getpid(), signal.SIGINT)).start()
+try:
+    sgfpt.run(long_)
+    print("the long run finished")
+except KeyboardInterrupt as e:
+    interrupted.set()
+    print("main:", e)
+later = [sgfpt.run(short).summary["status"] for _ in range(20)]
+print("main after:", set(later))
+time.sleep(0.5)
+stop.set()
+worker.join()
+after = [r for r, late in results if late]
+print("other after:", after.count("ok"), "ok,", after.count("KeyboardInterrupt"), "KeyboardInterrupt")
+"""
+
+
+def test_a_ctrl_c_interrupts_the_calls_in_flight_then_clears(tmp_path):
+    env = dict(os.environ)
+    env["PYTHONPATH"] = os.pathsep.join(p for p in sys.path if p)
+    r = subprocess.run([sys.executable, "-c", TWO_THREADS, json.dumps(quick(0.05, 100)),
+                        json.dumps(quick(20000.0, 10000))],
+                       capture_output=True, text=True, env=env, timeout=60)
+    assert r.returncode == 0, (r.stdout, r.stderr)
+    assert "main: interrupted by SIGINT: run quick stopped at t = " in r.stdout, r.stdout
+    assert "main after: {'ok'}" in r.stdout, r.stdout
+    line = next(x for x in r.stdout.splitlines() if x.startswith("other after:"))
+    ok, interrupts = int(line.split()[2]), int(line.split()[4])
+    assert ok >= 1 and interrupts <= 1, r.stdout
