@@ -10,8 +10,9 @@ class DescriptorError(SgfptError, ValueError):
     written.
 
     ``errors`` lists every problem found, in document order, as ``(pointer, message)`` pairs;
-    ``pointer`` is the RFC 6901 JSON pointer of the offending value (``""`` for the document
-    itself), e.g. ``("/controller/adaptation/A", "expected a number, got \\"x\\"")``.
+    ``pointer`` is the RFC 6901 JSON pointer of the offending value, written ``"/"`` for the
+    document itself as the CLI writes it, e.g. ``("/controller/adaptation/A", "expected a
+    number, got \\"x\\"")``. The message is one line ``"<pointer>: <message>"`` per problem.
     """
 
     def __init__(self, message, errors=()):

@@ -9,21 +9,39 @@ from . import _sgfpt as _core
 from ._errors import DescriptorError
 
 
-def _finite(value, pointer=""):
-    """The JSON pointer of the first NaN or infinity in ``value``, or None (JSON has neither)."""
+# Objects and arrays nest at most this deep (the root is level 1), as in files (docs/cli.md,
+# "Limits"); the check's recursion is bounded by it, so neither raises RecursionError.
+MAX_DEPTH = 64
+
+
+def _problem(value, pointer="", depth=0, within=None):
+    """The first value of ``value`` JSON cannot hold, as (pointer, message), or None: a NaN or
+    an infinity, a 65th level of nesting, or a dict or list inside itself."""
     if isinstance(value, float) and not math.isfinite(value):
-        return pointer
+        return pointer, "expected a finite number (JSON has no NaN or infinity)"
+    if not isinstance(value, (dict, list, tuple)):
+        return None
+    within = set() if within is None else within  # ids of the containers around this one
+    if id(value) in within:
+        return pointer, "a dict or list that contains itself (a circular reference); JSON cannot represent it"
+    if depth == MAX_DEPTH:
+        return pointer, f"objects and arrays nested deeper than {MAX_DEPTH} levels; expected at most {MAX_DEPTH}"
+    within.add(id(value))
     if isinstance(value, dict):
-        for k, v in value.items():
-            p = _finite(v, pointer + "/" + str(k).replace("~", "~0").replace("/", "~1"))
-            if p is not None:
-                return p
-    if isinstance(value, (list, tuple)):
-        for i, v in enumerate(value):
-            p = _finite(v, f"{pointer}/{i}")
-            if p is not None:
-                return p
+        items = ((str(k).replace("~", "~0").replace("/", "~1"), v) for k, v in value.items())
+    else:
+        items = enumerate(value)
+    for key, v in items:
+        found = _problem(v, f"{pointer}/{key}", depth + 1, within)
+        if found is not None:
+            return found
+    within.discard(id(value))
     return None
+
+
+def pointer_text(pointer):
+    """A JSON pointer as sgfpt's messages write it: the root as "/" (as the CLI does)."""
+    return pointer or "/"
 
 
 def path(obj, what):
@@ -50,15 +68,15 @@ def integer(value, what, lo, hi):
 def source(obj, what):
     """``obj`` (a dict, a path or JSON text) as the core's Source; ``what`` names it."""
     if isinstance(obj, dict):
-        bad = _finite(obj)
+        bad = _problem(obj)
         if bad is not None:
-            raise DescriptorError(f"{bad or '(root)'}: expected a finite number (JSON has no NaN or infinity)",
-                                  [(bad, "expected a finite number (JSON has no NaN or infinity)")])
+            pointer, message = pointer_text(bad[0]), bad[1]
+            raise DescriptorError(f"{pointer}: {message}", [(pointer, message)])
         try:
             text = json.dumps(obj, allow_nan=False)
         except (TypeError, ValueError) as e:
-            raise DescriptorError(f"(root): the {what} is not representable as JSON: {e}",
-                                  [("", f"the {what} is not representable as JSON: {e}")]) from None
+            message = f"the {what} is not representable as JSON: {e}"
+            raise DescriptorError(f"/: {message}", [("/", message)]) from None
         return _core.Source(False, text)
     if isinstance(obj, str) and obj.lstrip().startswith(("{", "[")):  # JSON text
         return _core.Source(False, obj)

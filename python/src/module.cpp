@@ -143,9 +143,15 @@ void register_errors(py::module_&) {
     try {
       if (p) std::rethrow_exception(p);
     } catch (const io::DescriptorError& e) {
+      // The pointers as the CLI prints them (main.cpp): the root as "/".
       py::list errors;
-      for (const io::Issue& i : e.issues()) errors.append(py::make_tuple(i.pointer, i.message));
-      py::object error = error_class("DescriptorError")(e.what(), errors);
+      std::string message;
+      for (const io::Issue& i : e.issues()) {
+        const std::string pointer = i.pointer.empty() ? "/" : i.pointer;
+        errors.append(py::make_tuple(pointer, i.message));
+        message += (message.empty() ? "" : "\n") + pointer + ": " + i.message;
+      }
+      py::object error = error_class("DescriptorError")(message, errors);
       PyErr_SetObject(error_class("DescriptorError").ptr(), error.ptr());
     } catch (const io::OutputRefused& e) {
       set_error("OutputRefused", e.what());

@@ -2,21 +2,23 @@
 
 import json
 import os
+import subprocess
 
 import numpy as np
 
 import pytest
 
 import sgfpt
-from conftest import quick
+from conftest import EXE, quick
 
 
 def errors_of(call, *args, **kw):
     with pytest.raises(sgfpt.DescriptorError) as e:
         call(*args, **kw)
     assert isinstance(e.value, ValueError)
-    assert e.value.errors and all(p == "" or p.startswith("/") for p, _ in e.value.errors)
-    assert all(m and m in str(e.value) for _, m in e.value.errors)  # what says every problem
+    assert e.value.errors and all(isinstance(p, str) and p.startswith("/") for p, _ in e.value.errors)
+    # One line "<pointer>: <message>" per problem, as the CLI prints them after "error: ".
+    assert str(e.value).split("\n") == [f"{p}: {m}" for p, m in e.value.errors]
     return e.value
 
 
@@ -60,7 +62,7 @@ def test_duplicate_keys_in_json_text_are_refused():
 
 def test_a_missing_file_is_a_descriptor_error(tmp_path):
     e = errors_of(sgfpt.run, str(tmp_path / "none.json"))
-    assert e.errors[0][0] == "" and "none.json" in e.errors[0][1]
+    assert e.errors[0][0] == "/" and "none.json" in e.errors[0][1]
 
 
 def test_nan_and_objects_json_cannot_hold():
@@ -72,7 +74,7 @@ def test_nan_and_objects_json_cannot_hold():
     d = quick()
     d["name"] = {1, 2}
     e = errors_of(sgfpt.validate, d)
-    assert e.errors[0][0] == "" and "not representable as JSON" in e.errors[0][1]
+    assert e.errors[0][0] == "/" and "not representable as JSON" in e.errors[0][1]
 
 
 def test_nul_in_a_path_is_refused(tmp_path):
@@ -145,6 +147,50 @@ def test_accuracy_and_sigmoid_errors(tmp_path):
     with pytest.raises(ValueError):
         sgfpt.run_accuracy({"name": "a", "experiment": quick(), "candidates": []}, tmp_path / "acc",
                            formats="gif")
+
+
+def test_the_root_pointer_is_written_as_the_cli_writes_it(tmp_path):
+    (tmp_path / "list.json").write_text("[1]")
+    e = errors_of(sgfpt.validate, tmp_path / "list.json")
+    assert e.errors[0][0] == "/" and str(e).startswith("/: ")
+    cli = subprocess.run([EXE, "run", str(tmp_path / "list.json"), "--out", str(tmp_path / "out")],
+                         capture_output=True, text=True)
+    assert cli.returncode == 2 and cli.stderr == f"error: {e}\n", cli.stderr
+
+
+def test_a_dict_nested_too_deep_is_refused_as_a_file_is(tmp_path):
+    deep = {}
+    cur = deep
+    for _ in range(5000):
+        cur["a"] = {}
+        cur = cur["a"]
+    e = errors_of(sgfpt.validate, deep)
+    expected = ("/a" * 64, "objects and arrays nested deeper than 64 levels; expected at most 64")
+    assert e.errors == [expected]
+    (tmp_path / "deep.json").write_text('{"a": ' * 5000 + "{}" + "}" * 5000)  # as a file
+    [(pointer, message)] = errors_of(sgfpt.validate, tmp_path / "deep.json").errors
+    assert pointer == expected[0] and message.endswith(expected[1])
+    errors_of(sgfpt.run, deep)
+    errors_of(sgfpt.run_suite, {"name": "s", "experiments": [deep]}, tmp_path / "out")
+    assert not (tmp_path / "out").exists()
+    deep = [[[]]]
+    for _ in range(100):
+        deep = [deep]
+    assert errors_of(sgfpt.validate, {"name": deep}).errors[0][0] == "/name" + "/0" * 63
+
+
+def test_a_circular_dict_is_refused():
+    d = quick()
+    d["controller"]["self"] = d["controller"]
+    e = errors_of(sgfpt.validate, d)
+    assert e.errors[0][0] == "/controller/self" and "circular reference" in e.errors[0][1]
+    lst = []
+    lst.append(lst)
+    assert errors_of(sgfpt.validate, {"name": lst}).errors[0][0] == "/name/0"
+    shared = {"offset": 0.9, "terms": []}  # the same dict twice is not a cycle
+    d = quick()
+    d["trajectory"] = {"q1": shared, "q2": shared}
+    assert sgfpt.validate(d)["trajectory"]["q1"] == sgfpt.validate(d)["trajectory"]["q2"]
 
 
 def test_the_interpreter_survives_a_hostile_descriptor():
