@@ -15,6 +15,8 @@
 #include <sgfpt/io/interrupt.hpp>
 #include <sgfpt/io/output_dir.hpp>
 #include <sgfpt/plot/plot_data.hpp>
+#include <sgfpt/plot/plot_suite_parts.hpp>
+#include <sgfpt/plot/report_internal.hpp>
 #include <sgfpt/suite/suite.hpp>
 #include <sgfpt/suite/suite_runner.hpp>
 #include "signal_test_util.hpp"
@@ -226,4 +228,24 @@ TEST_F(Signals, ReadingATablePollsTheStop) {
   EXPECT_THROW((void)sgfpt::plot::time_span(dir() / "big.csv"), io::Interrupted);
   EXPECT_THROW(sgfpt::plot::downsample_csv(dir() / "big.csv", dir() / "small.csv", 10), io::Interrupted);
   EXPECT_FALSE(fs::exists(dir() / "small.csv"));
+}
+
+TEST_F(Signals, MakingFiguresAndReportTablesPollsTheStop) {
+  // A summary.csv held in memory (reading one polls too): its figures' and the report's loops
+  // over the rows, each a second or more on a million rows.
+  sgfpt::plot::Table t;
+  t.file = "summary.csv";
+  t.header = {"run", "block", "sample", "status", "/kinematics/lambda", "/controller/adaptation/A", "max_abs_error_1", "rms_error_1"};
+  for (int i = 0; i < 100; ++i)
+    t.rows.push_back({"g-" + std::to_string(i), "g", std::to_string(i), "ok", std::to_string(i / 10), std::to_string(i % 10), "0.1", "0.1"});
+  const json suite = {{"grid", {{{"name", "g"}, {"parameters", {{"/kinematics/lambda", {0}}, {"/controller/adaptation/A", {0}}}}}}}};
+  namespace parts = sgfpt::plot::suite_parts;
+  const std::vector<parts::Block> blocks = parts::blocks_of(t, suite);
+  ASSERT_EQ(blocks.size(), 1u);
+  io::simulate_interrupt(SIGINT);
+  EXPECT_THROW((void)parts::blocks_of(t, suite), io::Interrupted);
+  EXPECT_THROW((void)parts::distinct(t, 4, blocks[0].rows), io::Interrupted);
+  EXPECT_THROW((void)parts::heatmap(dir(), t, blocks[0], "s"), io::Interrupted);
+  EXPECT_THROW((void)sgfpt::plot::csv_table(t, "summary.csv"), io::Interrupted);
+  EXPECT_TRUE(fs::is_empty(dir()));  // no figure data written
 }

@@ -13,6 +13,7 @@
 #include <sgfpt/plot/plot_compare_figures.hpp>
 #include <sgfpt/plot/plot_data.hpp>
 #include <sgfpt/io/csv.hpp>
+#include <sgfpt/io/interrupt.hpp>
 #include <sgfpt/stats/counter_rng.hpp>
 #include <sgfpt/stats/stats.hpp>
 
@@ -44,6 +45,7 @@ Comparison compare_suite(const fs::path& dir, const std::string& baseline, const
   std::vector<std::vector<std::size_t>> order_rows;  // every row of each block (the distributions)
   std::map<std::string, std::map<long, std::size_t>> samples;
   for (std::size_t r = 0; r < t.rows.size(); ++r) {
+    io::throw_if_interrupted(kDrawing);
     const std::string& b = t.rows[r][*block_col];
     if (!samples.count(b)) order.push_back(b), order_rows.emplace_back();
     order_rows[std::size_t(std::find(order.begin(), order.end(), b) - order.begin())].push_back(r);
@@ -107,6 +109,7 @@ Comparison compare_suite(const fs::path& dir, const std::string& baseline, const
       std::vector<double> x, y, ratios;  // x: the block, y: the baseline
       std::size_t failed_block = 0, failed_base = 0;  // shared samples lost to a failed run: counted
       for (const auto& [sample, r] : samples.at(b)) {
+        io::throw_if_interrupted(kDrawing);
         const auto it = base.find(sample);
         if (it == base.end()) continue;
         failed_block += ok(r) ? 0 : 1;

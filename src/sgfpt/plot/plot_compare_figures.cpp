@@ -9,6 +9,7 @@
 
 #include <fmt/format.h>
 
+#include <sgfpt/io/interrupt.hpp>
 #include <sgfpt/plot/plot_run_parts.hpp>
 #include <sgfpt/plot/plot_tics.hpp>
 #include <sgfpt/stats/stats.hpp>
@@ -160,9 +161,11 @@ Distributions distributions(const Table& t, std::size_t status_col, const std::v
       std::string block_rows;
       for (std::size_t k = 0; k < blocks.size(); ++k) {
         std::vector<double> v;
-        for (std::size_t r : rows[k])
+        for (std::size_t r : rows[k]) {
+          io::throw_if_interrupted(kDrawing);
           if (t.rows[r][status_col] == "ok")
             if (const auto x = to_number(t.rows[r][m.col])) v.push_back(*x);
+        }
         if (v.empty()) continue;
         std::sort(v.begin(), v.end());
         for (double x : v)

@@ -77,6 +77,10 @@ std::string find_gnuplot(const std::string& requested);
 void render(const std::string& gnuplot, const std::filesystem::path& dir, const std::string& name,
             const std::vector<std::string>& formats = {"png"});
 
+/// What a signal says when it stops the making of a figure's data (the loops over the rows of a
+/// large summary.csv or series poll io::throw_if_interrupted with it).
+inline constexpr const char* kDrawing = "while the figures' data were made";
+
 /// Helpers for writing scripts.
 std::string quote(std::string_view text);           ///< a gnuplot single-quoted string
 std::string number(double x);                        ///< shortest round-trip text

@@ -7,6 +7,7 @@
 
 #include <fmt/format.h>
 
+#include <sgfpt/io/interrupt.hpp>
 #include <sgfpt/io/run_writer.hpp>
 #include <sgfpt/plot/plot_data.hpp>
 #include <sgfpt/plot/plot_run_parts.hpp>
@@ -59,6 +60,7 @@ std::string overlay_data(const fs::path& series, int n) {
   s += "\n";
   const auto value = [](std::optional<double> x) { return x ? number(*x) : std::string("NaN"); };
   for (const auto& row : t.rows) {
+    io::throw_if_interrupted(kDrawing);  // a series of millions of rows
     s += value(to_number(row[time]));
     for (size_t j = 0; j < q.size(); ++j) {
       const auto a = to_number(row[nom[j]]), b = to_number(row[q[j]]);

@@ -8,6 +8,7 @@
 
 #include <fmt/format.h>
 
+#include <sgfpt/io/interrupt.hpp>
 #include <sgfpt/io/run_writer.hpp>
 #include <sgfpt/plot/plot_compare_figures.hpp>
 #include <sgfpt/plot/plot_studies.hpp>
@@ -63,8 +64,10 @@ bool ok(const Table& t, const std::vector<std::string>& row) {
 
 std::vector<std::string> distinct(const Table& t, size_t col, const std::vector<size_t>& rows) {
   std::vector<std::string> v;
-  for (size_t r : rows)
+  for (size_t r : rows) {
+    throw_if_interrupted(kDrawing);  // a million rows, a thousand values: seconds
     if (std::find(v.begin(), v.end(), t.rows[r][col]) == v.end()) v.push_back(t.rows[r][col]);
+  }
   if (std::all_of(v.begin(), v.end(), [](const std::string& s) { return to_number(s).has_value(); }))
     std::sort(v.begin(), v.end(), [](const std::string& a, const std::string& b) { return *to_number(a) < *to_number(b); });
   return v;
@@ -77,6 +80,7 @@ std::vector<Block> blocks_of(const Table& t, const nlohmann::json& suite) {
   const auto col = t.column("block");
   std::vector<Block> blocks;
   for (size_t r = 0; r < t.rows.size(); ++r) {
+    throw_if_interrupted(kDrawing);
     const std::string name = col ? t.rows[r][*col] : "all";
     auto it = std::find_if(blocks.begin(), blocks.end(), [&](const Block& b) { return b.name == name; });
     if (it == blocks.end()) {
@@ -122,6 +126,7 @@ Figure bars(const fs::path& dir, const Table& t, const Block& block, const std::
   size_t longest = 0;
   std::vector<std::string> labels;  // the x tics: the values "v1, v2", or the run id
   for (size_t i = 0; i < block.rows.size(); ++i) {
+    throw_if_interrupted(kDrawing);
     const auto& r = t.rows[block.rows[i]];
     std::string label;
     if (by_values)
@@ -184,8 +189,10 @@ Figure histograms(const fs::path& dir, const Table& t, const Block& block, const
   for (const Metric& metric : metrics) {
     const size_t c = t.require(metric.column);
     std::vector<double> logs;
-    for (size_t r : block.rows)
+    for (size_t r : block.rows) {
+      throw_if_interrupted(kDrawing);
       if (auto x = to_number(t.rows[r][c]); x && *x > 0.0 && ok(t, t.rows[r])) logs.push_back(std::log10(*x));
+    }
     if (logs.empty()) logs.push_back(0.0), data += "# no data\n";
     const auto [lo, hi] = std::minmax_element(logs.begin(), logs.end());
     const size_t bins = std::clamp<size_t>(size_t(std::sqrt(double(logs.size()))), 5, 40);

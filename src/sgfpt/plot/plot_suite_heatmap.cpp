@@ -7,6 +7,7 @@
 
 #include <fmt/format.h>
 
+#include <sgfpt/io/interrupt.hpp>
 #include <sgfpt/io/run_writer.hpp>
 #include <sgfpt/plot/plot_suite_parts.hpp>
 #include <sgfpt/plot/plot_tics.hpp>
@@ -112,6 +113,7 @@ Figure heatmap(const fs::path& dir, const Table& t, const Block& block, const st
   std::map<std::pair<size_t, size_t>, std::pair<std::string, std::string>> cells;
   double lo = INFINITY, hi = 0;
   for (size_t r : block.rows) {
+    io::throw_if_interrupted(kDrawing);
     const auto& row = t.rows[r];
     const size_t ix = size_t(std::find(xs.begin(), xs.end(), row[cx]) - xs.begin());
     const size_t iy = size_t(std::find(ys.begin(), ys.end(), row[cy]) - ys.begin());

@@ -8,6 +8,7 @@
 
 #include <fmt/format.h>
 
+#include <sgfpt/io/interrupt.hpp>
 #include <sgfpt/plot/plot_gnuplot.hpp>
 
 namespace sgfpt::plot {
@@ -15,6 +16,9 @@ namespace fs = std::filesystem;
 using nlohmann::json;
 
 namespace {
+
+// Blocks x rows of a large summary.csv: seconds, so a signal is polled at every row.
+constexpr const char* kReporting = "while the report was made";
 
 std::string scalar_text(const json& v) { return v.is_string() ? v.get<std::string>() : v.dump(); }
 
@@ -41,8 +45,10 @@ std::string name_or(const json& j, const std::string& fallback) {
 // The distinct values of a column in order of first appearance.
 std::vector<std::string> distinct(const Table& t, size_t column) {
   std::vector<std::string> out;
-  for (const auto& r : t.rows)
+  for (const auto& r : t.rows) {
+    io::throw_if_interrupted(kReporting);
     if (std::find(out.begin(), out.end(), r[column]) == out.end()) out.push_back(r[column]);
+  }
   return out;
 }
 
@@ -59,8 +65,10 @@ void tables_per_block(const Table& t, const std::string& what, std::vector<DocIt
 DocTable csv_table(const Table& t, const std::string& caption,
                    const std::function<bool(const std::vector<std::string>&)>& keep) {
   DocTable d{caption, t.header, {}};
-  for (const auto& r : t.rows)
+  for (const auto& r : t.rows) {
+    io::throw_if_interrupted(kReporting);
     if (!keep || keep(r)) d.rows.push_back(r);
+  }
   return d;
 }
 
@@ -147,8 +155,10 @@ ReportContent content_suite(const fs::path& dir) {
   auto count_row = [&](const std::string& label, const std::function<bool(const std::vector<std::string>&)>& in) {
     std::map<std::string, size_t> n;
     size_t all = 0;
-    for (const auto& r : summary.rows)
+    for (const auto& r : summary.rows) {
+      io::throw_if_interrupted(kReporting);
       if (in(r)) ++n[r[status]], ++all;
+    }
     std::vector<std::string> row{label, std::to_string(all)};
     for (const std::string& s : statuses) row.push_back(std::to_string(n[s]));
     counts.rows.push_back(std::move(row));
@@ -162,6 +172,7 @@ ReportContent content_suite(const fs::path& dir) {
   size_t n_failed = 0;
   const std::regex safe_id("[A-Za-z0-9_-][A-Za-z0-9._-]*");
   for (const auto& r : summary.rows) {
+    io::throw_if_interrupted(kReporting);
     if (r[status] == "ok" || ++n_failed > 20) continue;
     std::string message;
     const fs::path s = dir / r[run] / "summary.json";
