@@ -249,3 +249,15 @@ TEST_F(Signals, MakingFiguresAndReportTablesPollsTheStop) {
   EXPECT_THROW((void)sgfpt::plot::csv_table(t, "summary.csv"), io::Interrupted);
   EXPECT_TRUE(fs::is_empty(dir()));  // no figure data written
 }
+
+TEST_F(Signals, CopyingASuitesInputsPollsTheStop) {
+  write_text(dir() / "e.json", suite_test::quick_base(0.05, 1000));
+  write_text(dir() / "s.suite.json", R"({"name": "s", "experiments": ["e.json"]})");
+  const suite::Suite s = suite::Suite::load(dir() / "s.suite.json");
+  suite::SuiteOptions o;
+  o.out = dir() / "out";
+  io::simulate_interrupt(SIGTERM);
+  EXPECT_THROW((void)suite::prepare_output(s, o), io::Interrupted);
+  EXPECT_FALSE(fs::exists(dir() / "out"));
+  EXPECT_FALSE(has_temporary(dir()));
+}

@@ -139,6 +139,7 @@ void write_inputs(const fs::path& dir, const Suite& suite) {
   if (ec) throw IoError(fmt::format("cannot create {}: {}", inputs.string(), ec.message()));
   json list = json::array();
   for (const fs::path& f : files) {
+    throw_if_interrupted("while the suite's input files were copied");  // a suite may list 10^5 files
     const fs::path rel = f.lexically_relative(root);
     bool ok = false;
     const std::string bytes = read_bytes(f, ok);
@@ -167,6 +168,7 @@ void check_inputs_unchanged(const fs::path& dir, const Suite& suite) {
     if (e.is_object() && e.contains("path") && e.contains("copy") && e["path"].is_string() && e["copy"].is_string())
       copies[e["path"].get<std::string>()] = e["copy"].get<std::string>();
   for (const fs::path& f : suite.input_files()) {
+    throw_if_interrupted("while the suite's input files were compared with their copies");
     const auto it = copies.find(f.string());
     if (it == copies.end())
       throw SuiteUsageError(fmt::format("{} is read by the suite now but was not when it began; "
