@@ -71,8 +71,9 @@ def validate(descriptor, *, work_limit=True):
     filled in: what experiment.json holds).
 
     ``descriptor`` is a dict, a path or JSON text. Raises DescriptorError, whose ``errors``
-    list every problem as ``(pointer, message)``; nothing is run. ``work_limit=False`` lifts
-    the bound on a run's work (``--no-work-limit``).
+    list every problem as ``(pointer, message)`` (``"/"`` for the document itself, as the CLI
+    writes it); nothing is run. ``work_limit=False`` lifts the bound on a run's work
+    (``--no-work-limit``). The GIL is released while it reads; Ctrl-C stops it.
     """
     return json.loads(_core.validate(_source(descriptor, "descriptor"), bool(work_limit)))
 
@@ -82,8 +83,9 @@ def run(descriptor, *, every=None, work_limit=True):
 
     ``descriptor`` is a dict, a path or JSON text (see the package's help). ``every``, when
     given, replaces the descriptor's ``/output/every`` (a series row every this many control
-    cycles). The GIL is released while the simulation runs; Ctrl-C stops it at the next
-    control cycle and raises KeyboardInterrupt. A run that fails numerically is not an
+    cycles). The GIL is released while the descriptor is read and the simulation runs; Ctrl-C
+    stops it at the next control cycle and raises KeyboardInterrupt (in every thread with a
+    call in flight; a call started afterwards runs). A run that fails numerically is not an
     exception: its ``summary["status"]`` says why (``"diverged"``, …) and the series ends there.
 
     Raises DescriptorError for an invalid descriptor (nothing is run).
