@@ -159,3 +159,32 @@ def test_a_ctrl_c_interrupts_the_calls_in_flight_then_clears(tmp_path):
     line = next(x for x in r.stdout.splitlines() if x.startswith("other after:"))
     ok, interrupts = int(line.split()[2]), int(line.split()[4])
     assert ok >= 1 and interrupts <= 1, r.stdout
+
+
+TO_DIR = """
+import sys, json, numpy as np, pandas as pd, sgfpt
+r = sgfpt.run(json.loads(sys.argv[1]))
+r.series = pd.DataFrame(np.random.default_rng(1).random((300000, len(r.series.columns))), columns=r.series.columns)
+try:
+    r.to_dir(sys.argv[2])  # 100 MB of series.csv
+    print("written")
+except KeyboardInterrupt as e:
+    print("KeyboardInterrupt:", e)
+"""
+
+
+def test_ctrl_c_stops_to_dir_and_nothing_is_written(tmp_path):
+    env = dict(os.environ)
+    env["PYTHONPATH"] = os.pathsep.join(p for p in sys.path if p)
+    p = subprocess.Popen([sys.executable, "-c", TO_DIR, json.dumps(quick(0.05, 100)), str(tmp_path / "out")],
+                         stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=env)
+    staged = lambda: [e for e in os.listdir(tmp_path) if e.startswith(".out.tmp-")]
+    try:
+        assert eventually(lambda: staged() or p.poll() is not None)
+        p.send_signal(signal.SIGINT)  # while the series is written
+        out, err = p.communicate(timeout=60)
+    finally:
+        p.kill()
+    assert "KeyboardInterrupt: interrupted by SIGINT: " in out and "was not written" in out, (out, err)
+    assert not (tmp_path / "out").exists()
+    assert not staged()
