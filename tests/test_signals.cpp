@@ -261,3 +261,16 @@ TEST_F(Signals, CopyingASuitesInputsPollsTheStop) {
   EXPECT_FALSE(fs::exists(dir() / "out"));
   EXPECT_FALSE(has_temporary(dir()));
 }
+
+TEST_F(Signals, LayingOutALatinHypercubePollsTheStop) {
+  suite::SuiteBlock b;
+  b.kind = suite::SuiteBlock::Kind::monte_carlo;
+  b.design = suite::Design::latin_hypercube;
+  b.samples = 1000;
+  b.sampled.resize(3);
+  io::simulate_interrupt(SIGINT);
+  EXPECT_THROW(suite::prepare_design(b), io::Interrupted);
+  io::simulate_interrupt(0);
+  suite::prepare_design(b);
+  EXPECT_EQ(b.strata.size(), 3u);
+}

@@ -205,9 +205,11 @@ void prepare_design(SuiteBlock& block) {
   block.strata.clear();
   if (block.design != Design::latin_hypercube) return;
   block.strata.resize(block.sampled.size());
-  for (std::size_t k = 0; k < block.sampled.size(); ++k)
+  for (std::size_t k = 0; k < block.sampled.size(); ++k) {
+    throw_if_interrupted("while the suite's Latin hypercube was laid out");  // each a sort of every sample
     if (block.sampled[k].distribution != Distribution::index)
       block.strata[k] = latin_hypercube_permutation(block.seed, k, static_cast<std::uint64_t>(block.samples));
+  }
 }
 
 const char* distribution_name(Distribution d) {
