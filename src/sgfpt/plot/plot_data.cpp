@@ -8,6 +8,7 @@
 
 #include <sgfpt/io/descriptor_error.hpp>
 #include <sgfpt/io/input_file.hpp>
+#include <sgfpt/io/interrupt.hpp>
 #include <sgfpt/io/run_writer.hpp>
 #include <sgfpt/plot/plot_gnuplot.hpp>
 
@@ -33,6 +34,8 @@ class CsvReader {
   // The next record's fields (and, when asked, its text without the line break); false at the
   // end. Throws PlotInputError for a quoted field the file leaves open, or a read error.
   bool next(std::vector<std::string>& fields, std::string* raw = nullptr) {
+    // A series of gigabytes takes a while: a signal stops its reading (every 4096 records).
+    if ((++records_ & 4095) == 0) throw_if_interrupted("while the data were read");
     std::streambuf& sb = *in_.rdbuf();
     for (;;) {
       start_ = line_;
@@ -85,7 +88,7 @@ class CsvReader {
  private:
   std::istream& in_;
   std::string file_;
-  std::size_t line_ = 1, start_ = 1;
+  std::size_t line_ = 1, start_ = 1, records_ = 0;
 };
 
 }  // namespace

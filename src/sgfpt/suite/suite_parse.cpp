@@ -5,6 +5,7 @@
 #include <sgfpt/io/descriptor.hpp>
 #include <sgfpt/io/descriptor_reader.hpp>
 #include <sgfpt/io/input_file.hpp>
+#include <sgfpt/io/interrupt.hpp>
 #include <sgfpt/io/resolved.hpp>
 #include <sgfpt/suite/suite.hpp>
 #include <sgfpt/suite/suite_sampling.hpp>
@@ -316,7 +317,10 @@ struct Reader {
                 "a string with a NUL byte (\\u0000) cannot be a grid value: summary.csv holds it as "
                 "text, and CSV readers cut a field at NUL; expected a string without NUL");
         ordered_json values = v;
-        for (ordered_json& value : values) absolutize_grid_value(key, value);
+        for (ordered_json& value : values) {
+          throw_if_interrupted("while the suite's grid values were read");
+          absolutize_grid_value(key, value);
+        }
         block.grid.push_back({key, std::move(values)});
       }
     }
@@ -341,7 +345,10 @@ struct Reader {
     const ordered_json& v = j[key];
     const std::string ptr = std::string("/") + key;
     if (v.is_array())
-      for (std::size_t i = 0; i < v.size(); ++i) block(v[i], ptr + "/" + std::to_string(i), kind, out);
+      for (std::size_t i = 0; i < v.size(); ++i) {
+        throw_if_interrupted("while the suite's blocks were read");  // a descriptor parse each
+        block(v[i], ptr + "/" + std::to_string(i), kind, out);
+      }
     else
       block(v, ptr, kind, out);
   }
@@ -388,6 +395,7 @@ Suite Suite::from_json(const ordered_json& j, const fs::path& base_dir, long max
     const ordered_json& e = j["experiments"];
     if (!e.is_array()) r.add("/experiments", "expected an array of descriptor paths or descriptors");
     for (std::size_t i = 0; e.is_array() && i < e.size(); ++i) {
+      throw_if_interrupted("while the suite's experiments were read");  // a file and a parse each
       json d;
       ExperimentConfig c;
       if (!r.descriptor(e[i], "/experiments/" + std::to_string(i), d, c)) continue;
