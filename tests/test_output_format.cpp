@@ -3,13 +3,16 @@
 // NumPy's format description and not from our writer), "none" writes no series and the same
 // summary, a bad value is a descriptor error at /output/format, and the readers of series.csv
 // refuse such runs by name.
+#include <sys/resource.h>
 #include <unistd.h>
 
+#include <csignal>
 #include <cstdint>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <memory>
 #include <regex>
 #include <sstream>
 #include <string>
@@ -167,38 +170,76 @@ TEST_F(OutputFormatTest, AnEmptySeriesIsAValidNpy) {
   EXPECT_EQ(json::parse(slurp(dir_ / "series.json"))["rows"], 0);
 }
 
-TEST_F(OutputFormatTest, WriteFailuresAndWrongRowsAreReportedByClose) {
+// RLIMIT_FSIZE of this process for a scope, SIGXFSZ ignored meanwhile (so that a write past it
+// fails with EFBIG instead of ending the process).
+struct FileSizeLimit {
+  explicit FileSizeLimit(rlim_t bytes) {
+    ::getrlimit(RLIMIT_FSIZE, &old_);
+    old_handler_ = std::signal(SIGXFSZ, SIG_IGN);
+    rlimit r = old_;
+    r.rlim_cur = bytes;
+    ::setrlimit(RLIMIT_FSIZE, &r);
+  }
+  ~FileSizeLimit() {
+    ::setrlimit(RLIMIT_FSIZE, &old_);
+    std::signal(SIGXFSZ, old_handler_);
+  }
+  FileSizeLimit(const FileSizeLimit&) = delete;
+  FileSizeLimit& operator=(const FileSizeLimit&) = delete;
+
+ private:
+  rlimit old_{};
+  void (*old_handler_)(int) = nullptr;
+};
+
+// A failed write throws from row() at once, so that the run stops there (a full disk is not
+// found out at the end of a long run); so does a row of the wrong width.
+TEST_F(OutputFormatTest, WriteFailuresAndWrongRowsThrowFromTheRow) {
   const std::vector<std::string> header{"t", "q1", "q2"};
   const std::vector<double> values{1.0, 2.0};
   Row r;
   r.values = values;
-  // close() throws an IoError whose message holds `text`.
-  const auto expect_close_fails = [](io::SeriesWriter& w, const std::string& text) {
+  // row() throws, within `rows` rows, an IoError whose message holds `text`; so does close().
+  const auto expect_row_fails = [&r](io::SeriesWriter& w, long rows, const std::string& text) {
+    long written = 0;
     try {
-      w.close();
-      ADD_FAILURE() << "close() did not throw";
+      for (; written < rows; ++written) {
+        r.t = static_cast<double>(written);
+        w.row(r);
+      }
+      ADD_FAILURE() << "row() did not throw in " << rows << " rows";
     } catch (const io::IoError& e) {
       EXPECT_NE(std::string(e.what()).find(text), std::string::npos) << e.what();
     }
+    EXPECT_THROW(w.close(), io::IoError);
+    return written;
   };
-  {
-    io::NpySeriesWriter w("/dev/full", header);  // every write fails: ENOSPC
-    for (int i = 0; i < 100000; ++i) w.row(r);
-    expect_close_fails(w, "cannot write /dev/full: No space left on device");
+  // /dev/full: every write fails (ENOSPC), the header's already.
+  EXPECT_THROW(io::NpySeriesWriter("/dev/full", header), io::IoError);
+  EXPECT_THROW(io::CsvSeriesWriter("/dev/full", header), io::IoError);
+  // A file that may not grow past 64 KiB (RLIMIT_FSIZE; EFBIG, SIGXFSZ ignored): the first
+  // block (1 MiB) fails, after 43690 rows of 3 doubles or some 100000 rows of "t,1,2".
+  for (const bool npy : {true, false}) {
+    const FileSizeLimit limit(64 * 1024);
+    std::unique_ptr<io::SeriesWriter> w;
+    const fs::path file = dir_ / (npy ? "limited.npy" : "limited.csv");
+    if (npy) w = std::make_unique<io::NpySeriesWriter>(file, header);
+    else w = std::make_unique<io::CsvSeriesWriter>(file, header);
+    const long written = expect_row_fails(*w, 1000000, "cannot write " + file.string() + ": File too large; the run "
+                                                       "stopped there, at t = ");
+    EXPECT_LT(written, 200000) << npy;
   }
   io::NpySeriesWriter w(dir_ / "s.npy", header);
   const std::vector<double> short_row{1.0};
   r.values = short_row;
-  w.row(r);
-  expect_close_fails(w, "a row of 2 values, the header has 3 columns");
+  EXPECT_EQ(expect_row_fails(w, 1, "a row of 2 values, the header has 3 columns"), 0);
   EXPECT_FALSE(fs::exists(dir_ / "s.json"));  // no sidecar for a failed series
 
   // series.csv: a row wider than the header would overrun its text block; it is refused.
   io::CsvSeriesWriter c(dir_ / "s.csv", header);
   const std::vector<double> long_row(40, 1.0);
   r.values = long_row;
-  c.row(r);
-  expect_close_fails(c, "a row of 41 values, the header has 3 columns");
+  EXPECT_EQ(expect_row_fails(c, 1, "a row of 41 values, the header has 3 columns"), 0);
 }
 
 TEST(OutputFormatDescriptor, DefaultIsCsvAndBadValuesNameThePointer) {

@@ -47,7 +47,9 @@ struct Row {
 class RowSink {
  public:
   virtual ~RowSink() = default;
-  virtual void row(const Row& r) = 0;  ///< one row, valid during the call only
+  /// One row, valid during the call only. An exception (a failed write) stops the run there: it
+  /// leaves Simulation::step / run (and batch::run), and the simulation is not to be stepped on.
+  virtual void row(const Row& r) = 0;
 };
 
 /// The summary of a run (summary.json, docs/model.md §10).

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <cmath>
 #include <cstring>
 
 #include <fmt/format.h>
@@ -28,25 +29,34 @@ CsvSeriesWriter::CsvSeriesWriter(const fs::path& file, const std::vector<std::st
   std::string line;
   for (const std::string& h : header) line += (line.empty() ? "" : ",") + h;
   line += '\n';
-  if (std::fwrite(line.data(), 1, line.size(), f_) != line.size()) failed_ = true;
+  if (std::fwrite(line.data(), 1, line.size(), f_) != line.size()) {
+    const int err = errno;
+    std::fclose(f_);  // the destructor does not run for a constructor that throws
+    f_ = nullptr;
+    throw IoError(detail::write_failure(path_, err, std::nan("")));
+  }
 }
 
 CsvSeriesWriter::~CsvSeriesWriter() {
   if (f_) std::fclose(f_);
 }
 
-void CsvSeriesWriter::flush_block() {
-  if (!failed_ && std::fwrite(block_.data(), 1, used_, f_) != used_) failed_ = true;
+void CsvSeriesWriter::flush_block(double t) {
+  const std::size_t n = used_;
   used_ = 0;
+  if (std::fwrite(block_.data(), 1, n, f_) == n) return;
+  failed_ = true;
+  throw IoError(detail::write_failure(path_, errno, t));
 }
 
 void CsvSeriesWriter::row(const Row& r) {
-  if (1 + r.values.size() != columns_) {
-    if (bad_width_ == 0) bad_width_ = 1 + r.values.size();
+  if (failed_) throw IoError(fmt::format("cannot write {}: a row after a failed write", path_.string()));
+  if (1 + r.values.size() != columns_) {  // wider would overrun the block
     failed_ = true;
-    return;
+    throw IoError(fmt::format("cannot write {}: a row of {} values, the header has {} columns",
+                              path_.string(), 1 + r.values.size(), columns_));
   }
-  if (used_ + row_max_ > block_.size()) flush_block();
+  if (used_ + row_max_ > block_.size()) flush_block(r.t);
   char* const start = block_.data() + used_;
   char* p = start;
   auto put = [&p](double v) {  // fmt::format("{}", v)'s bytes (shortest.hpp)
@@ -61,16 +71,19 @@ void CsvSeriesWriter::row(const Row& r) {
 
 void CsvSeriesWriter::close() {
   if (!f_) return;
-  flush_block();
-  const bool flush_failed = std::fflush(f_) != 0 || std::ferror(f_);
-  const int err = errno;
-  const bool close_failed = std::fclose(f_) != 0;
+  if (failed_) throw IoError(fmt::format("cannot write {}: closed after a failed write", path_.string()));
+  flush_block(std::nan(""));
+  int err = 0;
+  if (std::fflush(f_) != 0 || std::ferror(f_)) err = errno != 0 ? errno : EIO;
+  if (std::fclose(f_) != 0 && err == 0) err = errno;
   f_ = nullptr;
-  if (bad_width_ != 0)
-    throw IoError(fmt::format("cannot write {}: a row of {} values, the header has {} columns",
-                              path_.string(), bad_width_, columns_));
-  if (failed_ || flush_failed || close_failed)
-    throw IoError(fmt::format("cannot write {}: {}", path_.string(), std::strerror(err)));
+  if (err != 0) throw IoError(detail::write_failure(path_, err, std::nan("")));
+}
+
+std::string detail::write_failure(const fs::path& file, int err, double t) {
+  std::string m = fmt::format("cannot write {}: {}", file.string(), std::strerror(err));
+  if (!std::isnan(t)) m += fmt::format("; the run stopped there, at t = {} s", t);
+  return m;
 }
 
 std::optional<std::string> series_file_name(OutputFormat format) {

@@ -27,12 +27,19 @@ inline constexpr const char* kSeriesHeader =
     "t,q1,q2,dq1,dq2,q1_nom,q2_nom,ddq1_des,ddq2_des,ddq1_def,ddq2_def,ddq1_real,ddq2_real,"
     "Q1,Q2,alpha1,alpha2,buffer1,buffer2";
 
-/// A run's series file: rows streamed in, completed by close().
+/// A run's series file: rows streamed in, completed by close(). A write that fails throws
+/// IoError from row() at once, so that the simulation stops there (on a full disk, not at the
+/// end of a run that can write nothing).
 class SeriesWriter : public RowSink {
  public:
   /// Completes the file; throws IoError if anything failed to be written.
   virtual void close() = 0;
 };
+
+namespace detail {
+/// "cannot write FILE: <strerror(err)>", and where the run stopped when t is not NaN.
+std::string write_failure(const std::filesystem::path& file, int err, double t);
+}  // namespace detail
 
 /// Streams rows to a CSV file; numbers in shortest round-trip form, formatted straight into a
 /// 1 MiB block that is written whole (stdio's buffer would be st_blksize, 4 KiB: a system call
@@ -45,17 +52,18 @@ class CsvSeriesWriter final : public SeriesWriter {
   CsvSeriesWriter(const CsvSeriesWriter&) = delete;
   CsvSeriesWriter& operator=(const CsvSeriesWriter&) = delete;
 
-  void row(const Row& r) override;  ///< writes one row (throws nothing: a failure is reported by close())
+  /// Writes one row; throws IoError when a block cannot be written or the row is not the
+  /// header's width.
+  void row(const Row& r) override;
   void close() override;  ///< flushes; throws IoError if anything failed to be written
 
  private:
-  void flush_block();
+  void flush_block(double t);  // t: the row that made it write (NaN: close())
 
   std::FILE* f_ = nullptr;
   std::filesystem::path path_;
   bool failed_ = false;
   std::size_t columns_ = 0;  // the header's
-  std::size_t bad_width_ = 0;  // the first row of another width (it would overrun row_max_)
   std::size_t row_max_ = 0;  // the longest row's text and write_shortest's slack
   std::vector<char> block_;  // rows not yet written
   std::size_t used_ = 0;     // bytes of block_ in use
@@ -74,11 +82,13 @@ class NpySeriesWriter final : public SeriesWriter {
   NpySeriesWriter(const NpySeriesWriter&) = delete;
   NpySeriesWriter& operator=(const NpySeriesWriter&) = delete;
 
-  void row(const Row& r) override;  ///< buffers one row (throws nothing: a failure is reported by close())
+  /// Buffers one row; throws IoError when a block cannot be written or the row is not the
+  /// header's width.
+  void row(const Row& r) override;
   void close() override;  ///< writes the rest, the final header and the sidecar; throws IoError on failure
 
  private:
-  void flush_block();
+  void flush_block(double t);  // t: the row that made it write (NaN: close())
   void fail(int err);
 
   std::FILE* f_ = nullptr;
@@ -90,7 +100,6 @@ class NpySeriesWriter final : public SeriesWriter {
   std::uint64_t rows_ = 0;
   bool failed_ = false;
   int errno_ = 0;                 // of the first failure
-  std::size_t bad_width_ = 0;     // a row's width when it was not the header's (0: none was)
 };
 
 /// The file name of a run's series in `format` ("series.csv", "series.npy"); nullopt for none.

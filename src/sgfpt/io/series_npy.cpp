@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <bit>
 #include <cerrno>
+#include <cmath>
 #include <cstring>
 #include <limits>
 
@@ -59,7 +60,12 @@ NpySeriesWriter::NpySeriesWriter(const fs::path& file, const std::vector<std::st
   if (!f_) throw IoError(fmt::format("cannot create {}: {}", file.string(), std::strerror(errno)));
   std::setvbuf(f_, nullptr, _IONBF, 0);  // the blocks are large already: no second copy
   const std::string h = npy_header(0, columns_.size(), header_bytes_);
-  if (std::fwrite(h.data(), 1, h.size(), f_) != h.size()) fail(errno);
+  if (std::fwrite(h.data(), 1, h.size(), f_) != h.size()) {
+    const int err = errno;
+    std::fclose(f_);  // the destructor does not run for a constructor that throws
+    f_ = nullptr;
+    throw IoError(detail::write_failure(path_, err, std::nan("")));
+  }
 }
 
 NpySeriesWriter::~NpySeriesWriter() {
@@ -71,7 +77,7 @@ void NpySeriesWriter::fail(int err) {
   failed_ = true;
 }
 
-void NpySeriesWriter::flush_block() {
+void NpySeriesWriter::flush_block(double t) {
   if (used_ == 0) return;
   if constexpr (std::endian::native == std::endian::big) {  // the file says '<f8'
     for (std::size_t i = 0; i < used_; ++i) {
@@ -80,18 +86,22 @@ void NpySeriesWriter::flush_block() {
       block_[i] = std::bit_cast<double>(u);
     }
   }
-  if (!failed_ && std::fwrite(block_.data(), sizeof(double), used_, f_) != used_) fail(errno);
+  const std::size_t n = used_;
   used_ = 0;
+  if (std::fwrite(block_.data(), sizeof(double), n, f_) == n) return;
+  fail(errno);
+  throw IoError(detail::write_failure(path_, errno_, t));
 }
 
 void NpySeriesWriter::row(const Row& r) {
+  if (failed_) throw IoError(fmt::format("cannot write {}: a row after a failed write", path_.string()));
   const std::size_t width = 1 + r.values.size();
   if (width != columns_.size()) {  // a row of another width would shift every later one
-    if (bad_width_ == 0) bad_width_ = width;
     failed_ = true;
-    return;
+    throw IoError(fmt::format("cannot write {}: a row of {} values, the header has {} columns", path_.string(),
+                              width, columns_.size()));
   }
-  if (used_ + width > block_.size()) flush_block();
+  if (used_ + width > block_.size()) flush_block(r.t);
   double* p = block_.data() + used_;
   *p = r.t;
   std::memcpy(p + 1, r.values.data(), r.values.size() * sizeof(double));
@@ -101,7 +111,8 @@ void NpySeriesWriter::row(const Row& r) {
 
 void NpySeriesWriter::close() {
   if (!f_) return;
-  flush_block();
+  if (failed_) throw IoError(fmt::format("cannot write {}: closed after a failed write", path_.string()));
+  flush_block(std::nan(""));
   if (!failed_) {
     const std::string h = npy_header(rows_, columns_.size(), header_bytes_);
     if (std::fseek(f_, 0, SEEK_SET) != 0 || std::fwrite(h.data(), 1, h.size(), f_) != h.size()) fail(errno);
@@ -109,9 +120,6 @@ void NpySeriesWriter::close() {
   if (std::fflush(f_) != 0 || std::ferror(f_)) fail(errno);
   if (std::fclose(f_) != 0) fail(errno);
   f_ = nullptr;
-  if (bad_width_ != 0)
-    throw IoError(fmt::format("cannot write {}: a row of {} values, the header has {} columns", path_.string(),
-                              bad_width_, columns_.size()));
   if (failed_) throw IoError(fmt::format("cannot write {}: {}", path_.string(), std::strerror(errno_)));
   const nlohmann::json sidecar = {{"file", path_.filename().string()}, {"columns", columns_}, {"rows", rows_}};
   write_file_atomically(fs::path(path_).replace_extension(".json"), sidecar.dump(2) + "\n");
