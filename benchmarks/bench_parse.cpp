@@ -1,12 +1,17 @@
 // Parsing and validation of a descriptor are linear in its size (issue: bounded input):
 // parse_strict + parse_descriptor over a trajectory of N terms, and over N terms that each carry
-// an unknown key nested to the depth limit (64 levels; every term is then an issue).
+// an unknown key nested to the depth limit (64 levels; every term is then an issue). And the
+// output estimate a suite makes of every run beside parsing it.
 #include <string>
 
 #include <benchmark/benchmark.h>
 
+#include "bench_inputs.hpp"
 #include <sgfpt/io/descriptor.hpp>
 #include <sgfpt/io/descriptor_reader.hpp>
+#include <sgfpt/io/resolved.hpp>
+#include <sgfpt/io/work_limit.hpp>
+#include <sgfpt/simulation.hpp>
 
 namespace {
 
@@ -56,5 +61,42 @@ void BM_ParseNestedTerms(benchmark::State& state) {
 }
 BENCHMARK(BM_ParseNestedTerms)->RangeMultiplier(4)->Range(1 << 5, 1 << 13)
     ->Unit(benchmark::kMillisecond)->Complexity(benchmark::oN);
+
+// What a suite's validation does per run, and what estimating its output adds (sgfpt suite,
+// validate: io::estimate_output for every run), on a paper descriptor: parse_descriptor alone,
+// then each part of the estimate.
+const nlohmann::json& paper_descriptor() {
+  static const nlohmann::json j = io::to_json(bench::paper_config("fully_soft_adaptive"));
+  return j;
+}
+
+void BM_ParsePaperDescriptor(benchmark::State& state) {
+  for (auto _ : state) {
+    const ExperimentConfig c = io::parse_descriptor(paper_descriptor());
+    benchmark::DoNotOptimize(c.name.data());
+  }
+}
+BENCHMARK(BM_ParsePaperDescriptor)->Unit(benchmark::kMicrosecond);
+
+void BM_EstimateOutput(benchmark::State& state) {
+  const ExperimentConfig c = io::parse_descriptor(paper_descriptor());
+  for (auto _ : state) {
+    const io::OutputEstimate o = io::estimate_output(c, io::estimate_work(c));
+    benchmark::DoNotOptimize(o.series);
+  }
+}
+BENCHMARK(BM_EstimateOutput)->Unit(benchmark::kMicrosecond);
+
+void BM_EstimateOutputHeader(benchmark::State& state) {
+  const ExperimentConfig c = io::parse_descriptor(paper_descriptor());
+  for (auto _ : state) benchmark::DoNotOptimize(Simulation(c).header().size());
+}
+BENCHMARK(BM_EstimateOutputHeader)->Unit(benchmark::kMicrosecond);
+
+void BM_EstimateOutputExperimentJson(benchmark::State& state) {
+  const ExperimentConfig c = io::parse_descriptor(paper_descriptor());
+  for (auto _ : state) benchmark::DoNotOptimize(io::to_json(c).dump(2).size());
+}
+BENCHMARK(BM_EstimateOutputExperimentJson)->Unit(benchmark::kMicrosecond);
 
 }  // namespace

@@ -321,10 +321,15 @@ TEST_F(OutputFormatTest, ASuiteOfNoneRunsHasTheSummaryAndStatsOfCsvRuns) {
 TEST(OutputFormatDescriptor, ValidateEstimatesTheFormatsFile) {
   ExperimentConfig c = io::load_descriptor(kPaper + "affine_adaptive.json");  // 10000 cycles
   c.output_format = OutputFormat::npy;
-  EXPECT_NE(io::describe_work(c, io::estimate_work(c)).find("estimated series.npy: 10000 rows (one per control cycle), about"),
+  io::OutputEstimate o = io::estimate_output(c, io::estimate_work(c));
+  EXPECT_NE(io::describe_work(c, io::estimate_work(c), o)
+                .find("estimated series.npy: 10000 rows (one per control cycle) of 19 numbers, "),
             std::string::npos);
-  EXPECT_EQ(io::estimate_work(c).series_bytes, 10000.0 * io::kNpyBytesPerRow);
+  // The data, its 128-byte header and series.json (the 19 column names, the row count).
+  EXPECT_GT(o.series, 10000.0 * 19 * 8 + 128 + 19 * 4);
+  EXPECT_LT(o.series, 10000.0 * 19 * 8 + 128 + 1000);
   c.output_format = OutputFormat::none;
-  EXPECT_NE(io::describe_work(c, io::estimate_work(c)).find("no series file (output.format none)"), std::string::npos);
-  EXPECT_EQ(io::estimate_work(c).series_bytes, 0.0);
+  o = io::estimate_output(c, io::estimate_work(c));
+  EXPECT_NE(io::describe_work(c, io::estimate_work(c), o).find("no series file (output.format none)"), std::string::npos);
+  EXPECT_EQ(o.series, 0.0);
 }

@@ -61,8 +61,8 @@ TEST(SuiteResume, AfterSigkillResumeGivesTheUninterruptedDirectory) {
   EXPECT_EQ(plain.code, 2);  // DIR exists: needs --resume
   const auto resumed = suite_test::sgfpt("suite " + suite + " --out " + out + " --resume -j 2", t.path);
   ASSERT_EQ(resumed.code, 0) << resumed.err;
-  // Only the missing runs ran: one progress line each.
-  EXPECT_EQ(std::count(resumed.err.begin(), resumed.err.end(), '\n'), kRuns - before + 1) << resumed.err;
+  // Only the missing runs ran: one progress line each, besides the estimate's and the last.
+  EXPECT_EQ(std::count(resumed.err.begin(), resumed.err.end(), '\n'), kRuns - before + 2) << resumed.err;
   const auto full = suite_test::sgfpt("suite " + suite + " --out " + (t / "full").string() + " -j 2 -q", t.path);
   ASSERT_EQ(full.code, 0) << full.err;
   EXPECT_EQ(suite_test::compare_dirs(t / "killed", t / "full"), "");

@@ -96,7 +96,7 @@ TEST_F(ValidateCli, RunAndWorkLimitsAsSuiteHasThem) {
   EXPECT_EQ(limited.status, 2) << limited.err;
   EXPECT_NE(limited.err.find("error: /grid/parameters/~1duration/1: run 'grid-0001'"), std::string::npos)
       << limited.err;
-  const Result free = sgfpt("validate --no-work-limit " + quoted(huge));
+  const Result free = sgfpt("validate --no-work-limit --max-output none " + quoted(huge));
   ASSERT_EQ(free.status, 0) << free.err;
   EXPECT_NE(free.err.find("1000000001000 control cycles in all"), std::string::npos) << free.err;
 }

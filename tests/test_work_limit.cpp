@@ -178,7 +178,7 @@ TEST_F(WorkLimitCli, HugeRunsExitTwoUnlessNoWorkLimit) {
     EXPECT_TRUE(r.out.empty()) << r.out;
     EXPECT_FALSE(fs::exists(out));
   }
-  const Result r = sgfpt("validate --no-work-limit " + file);
+  const Result r = sgfpt("validate --no-work-limit --max-output none " + file);
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_EQ(json::parse(r.out)["duration"], 1e9);  // stdout: the resolved descriptor only
   EXPECT_NE(r.err.find("estimated work: 1000000000000 control cycles x 10 substeps = "
@@ -201,7 +201,7 @@ TEST_F(WorkLimitCli, ValidatePrintsTheEstimateOnStderr) {
   EXPECT_NE(r.err.find("estimated work: 10000 control cycles x 2 substeps = 20000 integrator "
                        "steps, 80000 rhs evaluations (rk4)"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("estimated series.csv: 1430 rows (one per 7 control cycles, plus the "
-                       "header), about"), std::string::npos) << r.err;
+                       "header) of 19 numbers, at most"), std::string::npos) << r.err;
 }
 
 TEST_F(WorkLimitCli, SuiteAndAccuracyTakeTheFlag) {

@@ -9,6 +9,7 @@ import pandas as pd
 from . import _sgfpt as _core
 from ._source import integer as _integer
 from ._source import path as _path
+from ._source import size as _size
 from ._source import source as _source
 
 
@@ -41,7 +42,7 @@ class Run:
         return (f"<sgfpt.Run {self.experiment.get('name', '?')!r}: {self.summary.get('status')}, "
                 f"{len(self.series)} rows x {len(self.series.columns)} columns>")
 
-    def to_dir(self, path, force=False):
+    def to_dir(self, path, force=False, *, max_output=None):
         """Writes the series, summary.json and experiment.json into the directory ``path`` as
         ``sgfpt run --out path`` would: built beside it under a temporary name and renamed, so
         ``path`` holds the old run or the new one, whole. The series is written in the run's
@@ -50,6 +51,11 @@ class Run:
         ``path`` must not exist, unless ``force`` is true and it is a run directory sgfpt
         wrote and holds none of the run's input files (anything else raises OutputRefused and
         nothing is written). Returns ``path``.
+
+        ``max_output`` bounds the files' size, estimated from the rows as they are (series.csv
+        at 25 bytes a number at most): above it, OutputRefused and nothing is written. None:
+        1 GiB; an int: bytes, 0 for no limit; a str as ``sgfpt run --max-output``: ``"2G"``,
+        ``"500M"``, ``"none"``.
 
         The run is written as it was produced: ``series``' values as they are now (its columns
         must still be series.csv's, in order), summary.json and experiment.json as the core
@@ -61,8 +67,9 @@ class Run:
         summary, experiment = self._texts or (json.dumps(self.summary, indent=2) + "\n",
                                               json.dumps(self.experiment, indent=2) + "\n")
         values = np.ascontiguousarray(self.series.to_numpy(dtype=np.float64))
+        limit = _size(max_output, "max_output")
         _core.write_run(_path(path, "the run directory"), bool(force), columns,
-                        values, summary, experiment, self._inputs)
+                        values, summary, experiment, self._inputs, limit)
         return path
 
 
@@ -77,7 +84,7 @@ def validate(descriptor, *, work_limit=True):
     return json.loads(_core.validate(_source(descriptor, "descriptor"), bool(work_limit)))
 
 
-def run(descriptor, *, every=None, work_limit=True):
+def run(descriptor, *, every=None, work_limit=True, max_output=None):
     """Runs one experiment in process and returns its Run (series, summary, experiment).
 
     ``descriptor`` is a dict, a path or JSON text (see the package's help). ``every``, when
@@ -86,7 +93,10 @@ def run(descriptor, *, every=None, work_limit=True):
     control cycle and raises KeyboardInterrupt. A run that fails numerically is not an
     exception: its ``summary["status"]`` says why (``"diverged"``, …) and the series ends there.
 
-    Raises DescriptorError for an invalid descriptor (nothing is run).
+    Raises DescriptorError for an invalid descriptor (nothing is run), and for a run whose
+    files (what ``to_dir`` writes, as ``sgfpt run`` would) are estimated above ``max_output``:
+    None, 1 GiB; an int, bytes (0: no limit); a str as ``--max-output`` (``"2G"``, ``"none"``).
+    The series held in memory is at most 8 bytes a number of that estimate's rows.
 
     >>> r = sgfpt.run("experiments/paper/fully_soft_adaptive.json")
     >>> r.summary["status"], r.series["q1"].iloc[-1]
@@ -94,7 +104,7 @@ def run(descriptor, *, every=None, work_limit=True):
     if every is not None:
         every = _integer(every, "every", -(2**62), 2**62)  # its range: the descriptor's rules
     header, values, summary, experiment, inputs = _core.run(
-        _source(descriptor, "descriptor"), every, bool(work_limit))
+        _source(descriptor, "descriptor"), every, bool(work_limit), _size(max_output, "max_output"))
     series = pd.DataFrame(values, columns=header, copy=False)
     return Run(series, json.loads(summary), json.loads(experiment), _texts=(summary, experiment),
                _inputs=inputs)

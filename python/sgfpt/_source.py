@@ -47,6 +47,24 @@ def integer(value, what, lo, hi):
     return value
 
 
+def size(value, what):
+    """A byte limit (``max_output=``) as the core takes it, a float (inf: no limit). None: the
+    default (1 GiB); an int: bytes (0: no limit); a str: as ``--max-output`` (``"2G"``,
+    ``"500M"``, ``"none"``)."""
+    if value is None:
+        return _core.default_max_output()
+    if isinstance(value, str):
+        bytes_ = _core.parse_size(value)
+        if bytes_ is None:
+            raise ValueError(f"{what}: expected {_core.size_syntax()}, got {value!r}")
+        return bytes_
+    if isinstance(value, bool) or not isinstance(value, numbers.Integral):
+        raise TypeError(f"{what} must be None, an int (bytes) or a str such as '2G', not {type(value).__name__}")
+    if value < 0:
+        raise ValueError(f"{what} must be >= 0 bytes (0: no limit), got {value}")
+    return math.inf if value == 0 else float(value)
+
+
 def source(obj, what):
     """``obj`` (a dict, a path or JSON text) as the core's Source; ``what`` names it."""
     if isinstance(obj, dict):

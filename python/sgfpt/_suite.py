@@ -10,6 +10,7 @@ import pandas as pd
 from . import _sgfpt as _core
 from ._source import integer as _integer
 from ._source import path as _path
+from ._source import size as _size
 from ._source import source as _source
 
 # summary.csv's columns that are not numbers (docs/suites.md).
@@ -19,7 +20,7 @@ _NA = ["", "nan", "-nan", "NaN"]
 
 
 def run_suite(suite, out, *, jobs=None, resume=False, force=False, progress=True,
-              max_runs=None, work_limit=True, engine="scalar"):
+              max_runs=None, work_limit=True, engine="scalar", max_output=None):
     """Runs every experiment of a suite (a list, grid or Monte Carlo) into the directory ``out``,
     as ``sgfpt suite`` does, and returns its summary (load_suite(out)).
 
@@ -29,7 +30,11 @@ def run_suite(suite, out, *, jobs=None, resume=False, force=False, progress=True
     it, swapped in when complete). ``progress``: a line per finished run on the process's
     stderr. ``max_runs`` refuses larger suites (default 1e6). ``engine``: "scalar" (one run at a
     time per thread, the reference) or "batch" (runs of one structure in lockstep, one per SIMD
-    lane; the others on the scalar engine), as ``sgfpt suite --engine``.
+    lane; the others on the scalar engine), as ``sgfpt suite --engine``. ``max_output``: a run
+    whose files are estimated above it is refused (DescriptorError, before anything is
+    written), as ``sgfpt suite --max-output``: None, 1 GiB per run; an int, bytes (0: no
+    limit); a str, ``"2G"``, ``"500M"``, ``"none"``. With ``progress`` the estimate of the
+    whole suite is printed first.
 
     The GIL is released while the suite runs, so other Python threads go on. Ctrl-C stops it
     after the runs in flight have stopped and raises KeyboardInterrupt; the runs completed
@@ -45,8 +50,9 @@ def run_suite(suite, out, *, jobs=None, resume=False, force=False, progress=True
     max_runs = _core.default_max_runs() if max_runs is None else \
         _integer(max_runs, "max_runs", 1, _core.max_runs_ceiling())
     out = _path(out, "the suite directory")
+    limit = _size(max_output, "max_output")
     _core.run_suite(_source(suite, "suite"), out, jobs, bool(resume), bool(force),
-                    not progress, max_runs, bool(work_limit), engine)
+                    not progress, max_runs, bool(work_limit), engine, limit)
     return load_suite(out)
 
 

@@ -13,6 +13,7 @@
 #include <sgfpt/io/output_dir.hpp>
 #include <sgfpt/io/resolved.hpp>
 #include <sgfpt/io/run_writer.hpp>
+#include <sgfpt/io/work_limit.hpp>
 #include <sgfpt/simulation.hpp>
 
 namespace sgfpt::python {
@@ -54,9 +55,10 @@ py::array_t<double> matrix(std::vector<double>&& v, std::size_t columns) {
                              owned->data(), free_it);
 }
 
-py::tuple run(const Source& source, std::optional<long> every, bool work_limit) {
+py::tuple run(const Source& source, std::optional<long> every, bool work_limit, double max_output) {
   const WorkLimit limit(work_limit);
   const ExperimentConfig c = load(source, every);  // DescriptorError before any work
+  io::check_output_limit(c, max_output, "max_output=");
   std::vector<std::string> header;
   std::vector<double> data;
   std::string summary, experiment;
@@ -79,12 +81,25 @@ py::tuple run(const Source& source, std::optional<long> every, bool work_limit) 
   return py::make_tuple(header, matrix(std::move(data), columns), summary, experiment, inputs);
 }
 
+// The most bytes of a series of `rows` rows in `format`, with its sidecar (io::estimate_output's).
+double series_bound(OutputFormat format, const std::vector<std::string>& header, std::size_t rows) {
+  const auto numbers = static_cast<double>(rows) * static_cast<double>(header.size());
+  double names = 0;
+  for (const std::string& h : header) names += static_cast<double>(h.size() + 4);  // the sidecar quotes them too
+  switch (format) {
+    case OutputFormat::csv: return names + numbers * io::kCsvBytesPerNumber;
+    case OutputFormat::npy: return static_cast<double>(io::NpySeriesWriter::header_bytes(header.size())) + 8 * numbers + names + 128;
+    case OutputFormat::none: break;
+  }
+  return 0;
+}
+
 // The files of `sgfpt run` (io::run_experiment) from a run's data: staged, put in place whole,
 // the series in the format experiment.json names.
 void write_run(const std::string& out, bool force, const std::vector<std::string>& header,
                const py::array_t<double, py::array::c_style | py::array::forcecast>& values,
                const std::string& summary, const std::string& experiment,
-               const std::vector<std::string>& inputs) {
+               const std::vector<std::string>& inputs, double max_output) {
   const std::optional<OutputFormat> format =
       io::output_format_of(nlohmann::json::parse(experiment, nullptr, /*allow_exceptions=*/false));
   if (!format) throw py::value_error("the run's experiment.json names no known /output/format");
@@ -92,10 +107,15 @@ void write_run(const std::string& out, bool force, const std::vector<std::string
   if (series_file && (values.ndim() != 2 || static_cast<std::size_t>(values.shape(1)) != header.size() ||
                       header.empty()))
     throw py::value_error(fmt::format("the series must be a matrix of {} columns", header.size()));
+  const auto rows = series_file ? static_cast<std::size_t>(values.shape(0)) : 0, cols = header.size();
+  const double bytes = series_bound(*format, header, rows) + static_cast<double>(summary.size() + experiment.size());
+  if (bytes > max_output)
+    throw io::OutputRefused(fmt::format("the run's files would be up to {}, above the output limit of {} "
+                                        "(max_output=; a larger one, or 0 for no limit, writes them)",
+                                        io::byte_size(bytes), io::limit_size(max_output)));
   const std::vector<fs::path> input_paths(inputs.begin(), inputs.end());
   const io::OutputTarget target = io::check_output(out, io::OutputKind::run, force, input_paths);
   const double* a = values.data();
-  const auto rows = series_file ? static_cast<std::size_t>(values.shape(0)) : 0, cols = header.size();
   py::gil_scoped_release unlocked;  // `values` stays alive: the caller holds it
   io::StagedDirectory dir(target.resolved, io::OutputKind::run, force);
   io::write_file_atomically(dir.path() / "experiment.json", experiment);
@@ -122,9 +142,15 @@ void bind_run(py::module_& m) {
     const WorkLimit limit(work_limit);
     return io::to_json(load(s, std::nullopt)).dump();
   }, py::arg("source"), py::arg("work_limit") = true);
-  m.def("run", &run, py::arg("source"), py::arg("every") = py::none(), py::arg("work_limit") = true);
+  m.def("run", &run, py::arg("source"), py::arg("every") = py::none(), py::arg("work_limit") = true,
+        py::arg("max_output") = io::kDefaultMaxOutput);
   m.def("write_run", &write_run, py::arg("out"), py::arg("force"), py::arg("header"),
-        py::arg("values"), py::arg("summary"), py::arg("experiment"), py::arg("inputs"));
+        py::arg("values"), py::arg("summary"), py::arg("experiment"), py::arg("inputs"),
+        py::arg("max_output") = io::kDefaultMaxOutput);
+  // max_output= as --max-output reads it (sgfpt/_source.py).
+  m.def("parse_size", [](const std::string& text) { return io::parse_size(text); });
+  m.def("size_syntax", [] { return std::string(io::kSizeSyntax); });
+  m.def("default_max_output", [] { return io::kDefaultMaxOutput; });
 }
 
 }  // namespace sgfpt::python

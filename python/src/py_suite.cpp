@@ -20,14 +20,18 @@ namespace fs = std::filesystem;
 
 // As Suite::load does for a file: the strict checks first, then the document's own key order,
 // which orders grids and samples.
-suite::Suite load_suite(const Source& s, long max_runs) {
-  if (s.is_path) return suite::Suite::load(s.text, max_runs);
-  (void)io::parse_json_text(s.text, "suite (JSON text)");
-  return suite::Suite::from_json(nlohmann::ordered_json::parse(s.text), s.base(), max_runs);
+// Every run's output estimated too, and refused above max_output (suite::load_checked).
+suite::Suite load_suite(const Source& s, long max_runs, double max_output, suite::SuiteOutputEstimate& e) {
+  const auto load = [&](const suite::ConfigVisitor& visit) {
+    if (s.is_path) return suite::Suite::load(s.text, max_runs, visit);
+    (void)io::parse_json_text(s.text, "suite (JSON text)");
+    return suite::Suite::from_json(nlohmann::ordered_json::parse(s.text), s.base(), max_runs, visit);
+  };
+  return suite::load_checked(load, max_output, "max_output=", &e);
 }
 
 int run_suite(const Source& source, const std::string& out, int jobs, bool resume, bool force,
-              bool quiet, long max_runs, bool work_limit, const std::string& engine) {
+              bool quiet, long max_runs, bool work_limit, const std::string& engine, double max_output) {
   // resume/force and jobs are checked by the Python layer (_suite.py), the only caller.
   const WorkLimit limit(work_limit);
   suite::SuiteOptions o;
@@ -37,13 +41,17 @@ int run_suite(const Source& source, const std::string& out, int jobs, bool resum
   o.force = force;
   o.quiet = quiet;
   o.engine = engine == "batch" ? suite::Engine::batch : suite::Engine::scalar;  // _suite.py checked it
+  o.max_output = max_output;
   std::vector<fs::path> inputs;
   if (source.is_path) inputs.emplace_back(source.text);
   suite::check_suite_output(o, inputs);  // a refused DIR is said before a large suite is expanded
   int code = 0;
   call_interruptibly([&] {
     // Validating every run of a large suite takes a while: without the GIL too.
-    const suite::Suite s = load_suite(source, max_runs);
+    suite::SuiteOutputEstimate estimate;
+    const suite::Suite s = load_suite(source, max_runs, max_output, estimate);
+    if (!quiet)
+      fmt::print(stderr, "{}: {} runs, estimated output {}\n", s.name(), s.size(), suite::output_message(s, estimate));
     try {
       code = suite::run_suite(s, o);
     } catch (const io::Interrupted& e) {  // the CLI's advice, in this API's words
@@ -90,7 +98,7 @@ std::vector<std::string> run_accuracy(const Source& source, const std::string& o
 void bind_suite(py::module_& m) {
   m.def("run_suite", &run_suite, py::arg("source"), py::arg("out"), py::arg("jobs"),
         py::arg("resume"), py::arg("force"), py::arg("quiet"), py::arg("max_runs"),
-        py::arg("work_limit"), py::arg("engine"));
+        py::arg("work_limit"), py::arg("engine"), py::arg("max_output"));
   m.def("default_max_runs", [] { return suite::kDefaultMaxRuns; });
   m.def("max_runs_ceiling", [] { return suite::kMaxRunsCeiling; });
   m.def("run_accuracy", &run_accuracy, py::arg("source"), py::arg("out"), py::arg("force"),

@@ -8,6 +8,7 @@
 #include <fmt/ranges.h>
 
 #include "command.hpp"
+#include "max_output_option.hpp"
 #include <sgfpt/io/descriptor.hpp>
 #include <sgfpt/io/interrupt.hpp>
 #include <sgfpt/io/output_dir.hpp>
@@ -21,11 +22,13 @@ namespace {
 struct RunOptions {
   std::string file, out;
   bool force = false, quiet = false, no_work_limit = false;
+  double max_output = io::kDefaultMaxOutput;
 };
 
 int run(const RunOptions& o) {
   io::set_work_limit(!o.no_work_limit);
   const ExperimentConfig c = io::load_descriptor(o.file);  // validates before touching disk
+  io::check_output_limit(c, o.max_output, "--max-output");
   std::vector<std::filesystem::path> inputs = io::input_files(c);
   inputs.emplace_back(o.file);
   const io::OutputTarget out = io::check_output(o.out, io::OutputKind::run, o.force, inputs);
@@ -62,6 +65,7 @@ const Registrar run_command{{.order = 10,
   sub.add_flag("--force", o->force, "replace an existing run directory written by sgfpt (nothing else)");
   sub.add_flag("--quiet,-q", o->quiet, "print nothing on success");
   sub.add_flag("--no-work-limit", o->no_work_limit, kNoWorkLimitHelp);
+  add_max_output_option(sub, o->max_output);
   return [o] { return run(*o); };
 }}};
 

@@ -13,6 +13,7 @@
 #include <fmt/format.h>
 
 #include "command.hpp"
+#include "max_output_option.hpp"
 #include <sgfpt/io/io_error.hpp>
 #include <sgfpt/io/work_limit.hpp>
 #include <sgfpt/suite/suite.hpp>
@@ -67,7 +68,12 @@ int suite(SuiteCliOptions& o) {
       hand_over_to_mpi_executable();
       refuse_several_ranks();
     }
-    const suite::Suite s = suite::Suite::load(o.file, o.max_runs);  // validates every run before touching disk
+    // Validates every run, and its estimated output, before touching disk.
+    suite::SuiteOutputEstimate e;
+    const suite::Suite s = suite::load_checked(
+        [&](const suite::ConfigVisitor& v) { return suite::Suite::load(o.file, o.max_runs, v); }, o.run.max_output,
+        "--max-output", &e);
+    if (!o.run.quiet) fmt::print(stderr, "{}: {} runs, estimated output {}\n", s.name(), s.size(), suite::output_message(s, e));
     return suite::run_suite(s, o.run);
   } catch (const suite::SuiteUsageError& e) {
     fmt::print(stderr, "error: {}\n", e.what());
@@ -93,6 +99,7 @@ const Registrar suite_command{{.order = 30,
       ->transform(CLI::CheckedTransformer(std::map<std::string, suite::Engine>{{"scalar", suite::Engine::scalar},
                                                                                 {"batch", suite::Engine::batch}}));
   sub.add_flag("--no-work-limit", o->no_work_limit, kNoWorkLimitHelp);
+  add_max_output_option(sub, o->run.max_output);
   return [o] { return suite(*o); };
 }}};
 

@@ -1,10 +1,11 @@
-// `sgfpt validate FILE [--show N] [--max-runs N] [--no-work-limit]`: a descriptor, a suite or an
-// accuracy study, recognised by its top-level keys; the resolved form on stdout (one JSON
-// document), the estimated work on stderr. Writes nothing.
+// `sgfpt validate FILE [--show N] [--max-runs N] [--no-work-limit] [--max-output SIZE]`: a
+// descriptor, a suite or an accuracy study, recognised by its top-level keys; the resolved form
+// on stdout (one JSON document), the estimated work and output on stderr. Writes nothing.
 #include <algorithm>
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -12,6 +13,7 @@
 #include <fmt/ranges.h>
 
 #include "command.hpp"
+#include "max_output_option.hpp"
 #include <sgfpt/accuracy/accuracy.hpp>
 #include <sgfpt/io/descriptor.hpp>
 #include <sgfpt/io/descriptor_reader.hpp>
@@ -20,6 +22,7 @@
 #include <sgfpt/io/resolved.hpp>
 #include <sgfpt/io/work_limit.hpp>
 #include <sgfpt/suite/suite.hpp>
+#include <sgfpt/suite/suite_runner.hpp>
 
 namespace sgfpt::cli {
 namespace {
@@ -33,6 +36,7 @@ struct ValidateOptions {
   long show = 0;
   long max_runs = suite::kDefaultMaxRuns;
   bool no_work_limit = false;
+  double max_output = io::kDefaultMaxOutput;  // as run and suite refuse
 };
 
 // Keys only one kind has (name and description are everyone's). suites.md and accuracy.md
@@ -82,7 +86,7 @@ InputKind classify(const json& j, const fs::path& file) {
 // The estimates of many runs, summed (a suite's, a study's).
 struct WorkTotal {
   long runs = 0, fixed_step_runs = 0;
-  double cycles = 0, integrator_steps = 0, rhs_evaluations = 0, series_rows = 0, series_bytes = 0;
+  double cycles = 0, integrator_steps = 0, rhs_evaluations = 0, series_rows = 0;
   void add(const io::WorkEstimate& w) {
     ++runs;
     cycles += static_cast<double>(w.cycles);
@@ -92,7 +96,6 @@ struct WorkTotal {
       rhs_evaluations += w.rhs_evaluations.value_or(0.0);
     }
     series_rows += w.series_rows;
-    series_bytes += w.series_bytes;
   }
   std::string work_line() const {
     std::string out = fmt::format("estimated work: {} control cycles in all", io::count(cycles));
@@ -107,14 +110,14 @@ struct WorkTotal {
   }
 };
 
-// A suite run's files besides its series: summary.json, experiment.json, the marker, its
-// summary.csv row (2-4 kB on the paper's runs; high side, as kSeriesBytesPerRow).
-constexpr double kRunOverheadBytes = 5e3;
-
-int validate_descriptor(const json& j, const fs::path& file) {
+int validate_descriptor(const json& j, const fs::path& file, double max_output) {
   const ExperimentConfig c = io::parse_descriptor(j, file.parent_path());
+  const io::WorkEstimate w = io::estimate_work(c);
+  const io::OutputEstimate output = io::estimate_output(c, w);
+  if (std::optional<io::Issue> i = io::output_limit_issue(c, output, max_output, "--max-output"))
+    throw io::DescriptorError({std::move(*i)});  // as `sgfpt run` refuses it
   std::cout << io::to_json(c).dump(2) << "\n" << std::flush;
-  fmt::print(stderr, "{}", io::describe_work(c, io::estimate_work(c)));  // stdout stays JSON
+  fmt::print(stderr, "{}", io::describe_work(c, w, output));  // stdout stays JSON
   return kExitOk;
 }
 
@@ -123,10 +126,12 @@ int validate_suite(const ValidateOptions& o) {
   // one at a time; more than max_runs runs refused), summing the estimates as it goes: each run
   // is parsed once, and none is kept.
   WorkTotal total;
-  const suite::Suite s = suite::Suite::load(o.file, o.max_runs, [&](long i, const ExperimentConfig& c) {
+  suite::OutputCheck check(o.max_output, "--max-output");  // as `sgfpt suite` refuses it
+  const suite::Suite s = suite::Suite::load(o.file, o.max_runs, check.visitor([&](long i, const ExperimentConfig& c) {
     if (i % 4096 == 0) io::throw_if_interrupted("validate stopped");
     total.add(io::estimate_work(c));
-  });
+  }));
+  const suite::SuiteOutputEstimate output = check.finish(s);
   if (o.show > 0) {
     ordered_json doc = {{"suite", s.resolved()}, {"runs", ordered_json::array()}};
     for (long i = 0; i < std::min(o.show, s.size()); ++i)
@@ -135,16 +140,9 @@ int validate_suite(const ValidateOptions& o) {
   } else {
     std::cout << s.resolved().dump(2) << "\n" << std::flush;  // suite.json, byte for byte
   }
-  const double overhead = kRunOverheadBytes * static_cast<double>(total.runs);
   fmt::print(stderr, "suite '{}': {} runs\n{}", s.name(), s.size(), total.work_line());
-  fmt::print(stderr,
-             "estimated output: {} series rows in all, about {} (series.csv at an estimated {:.0f} "
-             "bytes per row, series.npy at 8 per number, nothing for output.format none), plus "
-             "about {} per run (summary.json, experiment.json, summary.csv): about {} in all, "
-             "besides inputs/\n",
-             io::count(total.series_rows), io::byte_size(total.series_bytes),
-             io::kSeriesBytesPerRow, io::byte_size(kRunOverheadBytes),
-             io::byte_size(total.series_bytes + overhead));
+  fmt::print(stderr, "estimated output: {} series rows in all, {}\n", io::count(total.series_rows),
+             suite::output_message(s, output));
   return kExitOk;
 }
 
@@ -218,7 +216,7 @@ int validate(const ValidateOptions& o) {
     fmt::print(stderr, "error: --show N applies to suites and studies; {} is a descriptor\n", o.file);
     return kExitBadInput;
   }
-  return validate_descriptor(j, o.file);
+  return validate_descriptor(j, o.file, o.max_output);
 }
 
 const Registrar validate_command{{.order = 20,
@@ -235,6 +233,7 @@ const Registrar validate_command{{.order = 20,
   sub.add_option("--max-runs", o->max_runs, "suites: refuse more runs than this (default 1e6)")
       ->check(CLI::Range(1L, suite::kMaxRunsCeiling));
   sub.add_flag("--no-work-limit", o->no_work_limit, kNoWorkLimitHelp);
+  add_max_output_option(sub, o->max_output);
   return [o] { return validate(*o); };
 }}};
 

@@ -86,6 +86,8 @@ class NpySeriesWriter final : public SeriesWriter {
   /// header's width.
   void row(const Row& r) override;
   void close() override;  ///< writes the rest, the final header and the sidecar; throws IoError on failure
+  /// The header's size for `columns` columns (the data starts there).
+  static std::size_t header_bytes(std::size_t columns);
 
  private:
   void flush_block(double t);  // t: the row that made it write (NaN: close())

@@ -48,6 +48,8 @@ std::size_t header_size(std::size_t columns) {
 
 }  // namespace
 
+std::size_t NpySeriesWriter::header_bytes(std::size_t columns) { return header_size(columns); }
+
 NpySeriesWriter::NpySeriesWriter(const fs::path& file, const std::vector<std::string>& header)
     : path_(file),
       columns_(header),

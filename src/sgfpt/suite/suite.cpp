@@ -368,6 +368,16 @@ std::string Suite::run_id(long index) const {
   throw std::out_of_range(fmt::format("run index {} of a suite of {} runs", index, total_));
 }
 
+std::string Suite::source_pointer(long index) const {
+  if (index < static_cast<long>(experiments_.size())) return "/experiments/" + std::to_string(index);
+  long local = index - static_cast<long>(experiments_.size());
+  for (const SuiteBlock& b : blocks_) {
+    if (local < b.run_count) return b.pointer;
+    local -= b.run_count;
+  }
+  throw std::out_of_range(fmt::format("run index {} of a suite of {} runs", index, total_));
+}
+
 SuiteRun Suite::run(long index) const {
   SuiteRun r;
   r.index = index;
@@ -422,6 +432,15 @@ Suite Suite::load(const std::filesystem::path& file, long max_runs, const Config
   } reset;
   t_visit = visit ? &visit : nullptr;
   return load(file, max_runs);
+}
+
+Suite Suite::from_json(const nlohmann::ordered_json& j, const std::filesystem::path& base_dir, long max_runs,
+                       const ConfigVisitor& visit) {
+  struct Reset {
+    ~Reset() { t_visit = nullptr; }
+  } reset;
+  t_visit = visit ? &visit : nullptr;
+  return from_json(j, base_dir, max_runs);
 }
 
 ExperimentConfig Suite::config(long index) const { return parse_descriptor(run(index).descriptor); }

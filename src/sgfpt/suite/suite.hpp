@@ -137,6 +137,9 @@ class Suite {
   /// As load(), from JSON already read; paths relative to `base_dir`.
   static Suite from_json(const nlohmann::ordered_json& j, const std::filesystem::path& base_dir,
                          long max_runs = kDefaultMaxRuns);
+  /// As from_json(), with `visit` as load()'s.
+  static Suite from_json(const nlohmann::ordered_json& j, const std::filesystem::path& base_dir,
+                         long max_runs, const ConfigVisitor& visit);
 
   const std::string& name() const { return name_; }  ///< the suite's name
   long size() const { return total_; }  ///< the number of runs
@@ -149,6 +152,8 @@ class Suite {
   std::vector<std::string> block_names() const;
   ExperimentConfig config(long index) const;  ///< parse_descriptor(run(index).descriptor)
   std::string run_id(long index) const;  ///< run `index`'s id
+  /// Where run `index` comes from in the suite file: "/experiments/3", its block's "/grid/1".
+  std::string source_pointer(long index) const;
   /// The resolved suite (DIR/suite.json): paths replaced by inline descriptors, every block an
   /// array with its name, seed and so on; loading it gives the same runs.
   const nlohmann::ordered_json& resolved() const { return resolved_; }

@@ -9,6 +9,7 @@
 #include <exception>
 #include <fstream>
 #include <map>
+#include <optional>
 #include <random>
 #include <sstream>
 
@@ -20,6 +21,7 @@
 #include <sgfpt/io/resolved.hpp>
 #include <sgfpt/io/run_writer.hpp>
 #include <sgfpt/io/csv.hpp>
+#include <sgfpt/io/work_limit.hpp>
 #include <sgfpt/stats/counter_rng.hpp>
 #include <sgfpt/stats/stats.hpp>
 
@@ -99,6 +101,103 @@ std::string summary_row(const Suite& suite, const SuiteRun& run, const json& s) 
   add(s.at("wall_time_s"));
   row.append("\n");
   return row;
+}
+
+namespace {
+
+// The most bytes of a number's cell in summary.csv and stats.csv ("{}": shortest, at most 24).
+constexpr double kNumberCell = 25;
+
+// Upper bounds on suite.json, inputs/, summary.csv, stats.csv and its sidecar, the marker.
+double suite_files_bytes(const Suite& suite) {
+  double b = static_cast<double>(suite_file_text(suite).size());  // suite.json
+  for (const fs::path& f : suite.input_files()) {  // inputs/: each copy and its manifest entry
+    std::error_code ec;
+    const std::uintmax_t size = fs::file_size(f, ec);
+    b += static_cast<double>(ec ? 0 : size) + 2.0 * static_cast<double>(f.string().size()) + 64;
+  }
+  b += 4096 + 2.0 * 4096;  // the manifest's root, the marker (and what sgfpt records beside it)
+  // summary.csv: per row the run id, block and sample, the longest status, the varied values,
+  // the metrics and the counts; the values per block, each grid value in its share of the runs.
+  const double joints = suite.joints(), columns = static_cast<double>(suite.columns().size());
+  const double numbers = std::size(kSummaryMetrics) * joints + 3;
+  const double per_row = 20 + 12 + numbers * kNumberCell + (4 + columns + numbers);  // + commas, newline
+  b += static_cast<double>(summary_header(suite).size()) + per_row * static_cast<double>(suite.size());
+  for (long i = 0; i < suite.size(); ++i) b += static_cast<double>(suite.run_id(i).size());
+  const nlohmann::ordered_json& r = suite.resolved();
+  double stats_rows = 0;
+  const auto block_rows = [&](const std::string& name, double runs) {
+    b += static_cast<double>(csv_field(name).size()) * runs;
+    stats_rows += static_cast<double>(csv_field(name).size()) + 40 + 9 * kNumberCell + 14 + 20;
+  };
+  if (!r["experiments"].empty()) block_rows(kExperimentsBlock, static_cast<double>(r["experiments"].size()));
+  for (const nlohmann::ordered_json& g : r["grid"]) {
+    double runs = 1;
+    for (const auto& [pointer, values] : g["parameters"].items()) runs *= static_cast<double>(values.size());
+    block_rows(g["name"].get<std::string>(), runs);
+    for (const auto& [pointer, values] : g["parameters"].items()) {
+      double cells = 0;
+      for (const nlohmann::ordered_json& v : values) cells += static_cast<double>(csv_value(json(v)).size());
+      b += cells * runs / static_cast<double>(values.size());
+    }
+  }
+  for (const nlohmann::ordered_json& m : r["monte_carlo"]) {
+    const auto runs = static_cast<double>(m["samples"].get<long>());
+    block_rows(m["name"].get<std::string>(), runs);
+    b += static_cast<double>(m["parameters"].size()) * kNumberCell * runs;
+  }
+  // stats.csv: a row per block, metric and joint; its sidecar.
+  b += 128 + stats_rows * std::size(kSummaryMetrics) * joints;
+  b += static_cast<double>(provenance_sidecar("stats.csv").size());
+  return b;
+}
+
+}  // namespace
+
+ConfigVisitor OutputCheck::visitor(ConfigVisitor also) {
+  return [this, also = std::move(also)](long i, const ExperimentConfig& c) {
+    if (also) also(i, c);
+    const io::OutputEstimate o = io::estimate_output(c, io::estimate_work(c));
+    ++e_.runs;
+    e_.run_bytes += o.total();
+    if (o.total() > e_.largest) {
+      e_.largest = o.total();
+      e_.largest_run = i;
+    }
+    if (std::optional<Issue> issue = io::output_limit_issue(c, o, limit_, option_))
+      if (++over_ <= 10) first_.emplace_back(i, std::move(*issue));
+  };
+}
+
+SuiteOutputEstimate OutputCheck::finish(const Suite& suite) const {
+  if (over_ > 0) {
+    std::vector<Issue> issues;
+    for (const auto& [i, issue] : first_)
+      issues.push_back({suite.source_pointer(i), "run '" + suite.run_id(i) + "': " + to_string(issue)});
+    if (over_ > static_cast<long>(first_.size()))
+      issues.push_back({"", fmt::format("... and {} more runs above the output limit", over_ - static_cast<long>(first_.size()))});
+    throw DescriptorError(std::move(issues));
+  }
+  SuiteOutputEstimate e = e_;
+  e.suite_files = suite_files_bytes(suite);
+  return e;
+}
+
+Suite load_checked(const std::function<Suite(const ConfigVisitor&)>& load, double limit, const std::string& option,
+                   SuiteOutputEstimate* estimate) {
+  OutputCheck check(limit, option);
+  Suite s = load(check.visitor());
+  const SuiteOutputEstimate e = check.finish(s);
+  if (estimate) *estimate = e;
+  return s;
+}
+
+std::string output_message(const Suite& suite, const SuiteOutputEstimate& e) {
+  std::string out = fmt::format("at most {} in all: {} run directories, {}", byte_size(e.total()), e.runs,
+                                byte_size(e.run_bytes));
+  if (e.largest_run >= 0)
+    out += fmt::format(" (the largest, {}: {})", suite.run_id(e.largest_run), byte_size(e.largest));
+  return out + fmt::format(", and {} of suite.json, inputs/, summary.csv and stats.csv", byte_size(e.suite_files));
 }
 
 namespace {

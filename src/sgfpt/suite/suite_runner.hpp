@@ -18,7 +18,9 @@
 
 #include <nlohmann/json.hpp>
 
+#include <sgfpt/io/descriptor_error.hpp>
 #include <sgfpt/io/output_dir.hpp>
+#include <sgfpt/io/work_limit.hpp>
 #include <sgfpt/suite/suite.hpp>
 #include <sgfpt/suite/suite_progress.hpp>
 
@@ -46,7 +48,49 @@ struct SuiteOptions {
   bool resume = false, quiet = false, force = false;
   /// @}
   Engine engine = Engine::scalar;  ///< --engine
+  /// --max-output: the most bytes one run's files may be estimated at (infinity: no limit);
+  /// checked as the suite is loaded (OutputCheck), before anything is written.
+  double max_output = io::kDefaultMaxOutput;
 };
+
+/// What a suite writes, estimated before it runs (docs/cli.md, "Limits on inputs and work"):
+/// upper bounds as io::estimate_output's, of the whole suite (a resume writes less).
+struct SuiteOutputEstimate {
+  long runs = 0;           ///< the runs estimated
+  double run_bytes = 0;    ///< their directories, summed
+  double largest = 0;      ///< the largest run directory's
+  long largest_run = -1;   ///< its index
+  double suite_files = 0;  ///< suite.json, inputs/, summary.csv, stats.csv and the sidecar, the marker
+  double total() const { return run_bytes + suite_files; }  ///< the suite directory
+};
+
+/// Estimates every run's output as a suite is loaded (the visitor of Suite::load / from_json:
+/// each run parsed once) and refuses runs above a limit.
+class OutputCheck {
+ public:
+  /// `limit`: bytes per run (infinity: none); `option` names it in the refusal ("--max-output").
+  OutputCheck(double limit, std::string option) : limit_(limit), option_(std::move(option)) {}
+  /// The visitor to load the suite with; it calls `also` too (`sgfpt validate` sums the work).
+  ConfigVisitor visitor(ConfigVisitor also = {});
+  /// After the load: throws io::DescriptorError naming the runs above the limit (the first ten,
+  /// at their place in the suite file), else returns the estimate with the suite's own files.
+  SuiteOutputEstimate finish(const Suite& suite) const;
+
+ private:
+  double limit_;
+  std::string option_;
+  SuiteOutputEstimate e_;
+  long over_ = 0;                                  // runs above the limit
+  std::vector<std::pair<long, io::Issue>> first_;  // the first ten of them
+};
+
+/// `load` (Suite::load or from_json with the visitor it is given) with an OutputCheck: the
+/// validated suite, every run within `limit`; its estimate into `estimate` when given.
+Suite load_checked(const std::function<Suite(const ConfigVisitor&)>& load, double limit, const std::string& option,
+                   SuiteOutputEstimate* estimate = nullptr);
+
+/// The stderr line of a suite's estimate ("estimated output: at most ... in all, ...").
+std::string output_message(const Suite& suite, const SuiteOutputEstimate& e);
 
 /// DIR's ownership for one suite process: the lock on it (and, with --force over an existing
 /// suite, on the old one), and the directory the runs go into: DIR itself, or with --force a

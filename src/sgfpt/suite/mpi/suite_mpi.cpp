@@ -178,12 +178,16 @@ int run_suite_mpi(const std::filesystem::path& suite_file, const SuiteOptions& o
   MPI_Get_library_version(library, &length);
   set_mpi(std::string(library, static_cast<std::size_t>(length)), size);  // every rank's outputs say so
   std::optional<Suite> suite;
+  SuiteOutputEstimate estimate;
   try {
-    suite.emplace(Suite::load(suite_file, max_runs));
+    suite.emplace(load_checked([&](const ConfigVisitor& v) { return Suite::load(suite_file, max_runs, v); },
+                               o.max_output, "--max-output", &estimate));
   } catch (const DescriptorError&) {
     if (rank == 0) throw;  // the same error on every rank: reported once
     return 2;
   }
+  if (rank == 0 && !o.quiet)
+    fmt::print(stderr, "{}: {} runs, estimated output {}\n", suite->name(), suite->size(), output_message(*suite, estimate));
   if (size == 1) return run_suite(*suite, o);
 
   // Rank 0 prepares DIR; the others wait for its verdict (0: go on, else the exit code), then
