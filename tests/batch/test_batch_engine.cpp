@@ -3,8 +3,10 @@
 // message, cycle counts and step counts, the final state within 1e-12 of its largest component,
 // the metrics within 1e-12 relative,
 // every series value within 1e-12 of its column's largest magnitude — for every batch plant, adaptation kind without the tuner, fixed-step
-// integrator and response kind; lanes that fail at different cycles are masked off with the
-// scalar engine's statuses while the others go on; with the tuner, the statuses agree.
+// integrator and response kind; with a sensor delay or saturation, within 10 times the scalar
+// run's own change under a one-ulp change of its initial state (or 1e-11); lanes that fail at
+// different cycles are masked off with the scalar engine's statuses while the others go on;
+// with the tuner, the statuses agree.
 #include <algorithm>
 #include <cmath>
 #include <string>
@@ -353,6 +355,84 @@ TEST_P(BatchLoopAgreement, EveryLaneEndsAsItsScalarRun) {
 void PrintTo(const LoopCase& c, std::ostream* os) { *os << c.name; }
 INSTANTIATE_TEST_SUITE_P(NonIdealLoops, BatchLoopAgreement, ::testing::ValuesIn(kLoopCases),
                          [](const auto& param) { return std::string(param.param.name); });
+
+// The largest difference of run a from run b, measured as expect_as_scalar measures it: the
+// final state relative to its largest component, the metrics relative (or to 1e-3 of the
+// vector's largest), every series value relative to its column's largest magnitude.
+double difference(const RunSummary& a, const Rows& rows, const Scalar& b) {
+  double worst = 0.0;
+  const auto vector = [&worst](const std::vector<double>& x, const std::vector<double>& y, double floor) {
+    double scale = 0.0;
+    for (double v : y) scale = std::max(scale, std::fabs(v));
+    for (std::size_t i = 0; i < x.size() && i < y.size(); ++i)
+      if (x[i] != y[i]) worst = std::max(worst, std::fabs(x[i] - y[i]) / std::max(std::fabs(y[i]), floor * scale));
+  };
+  vector(a.final_state, b.summary.final_state, 1.0);
+  for (const auto member : {&RunSummary::max_abs_error, &RunSummary::rms_error, &RunSummary::iae, &RunSummary::ise,
+                            &RunSummary::effort, &RunSummary::max_abs_torque, &RunSummary::torque_variation})
+    vector(a.*member, b.summary.*member, 1e-3);
+  if (rows.values.empty() || rows.values.size() != b.rows.values.size()) return worst;
+  for (std::size_t j = 0; j < b.rows.values.front().size(); ++j) {
+    double scale = 0.0;
+    for (const auto& r : b.rows.values) scale = std::max(scale, std::fabs(r[j]));
+    for (std::size_t i = 0; i < rows.values.size(); ++i)
+      if (rows.values[i][j] != b.rows.values[i][j])
+        worst = std::max(worst, std::fabs(rows.values[i][j] - b.rows.values[i][j]) / scale);
+  }
+  return worst;
+}
+
+// With a sensor delay or saturation a loop contracts less, and a last-bit difference (xsimd's
+// functions against glibc's) can grow far past 1e-12: the scalar engine's own run moves as much
+// when one coordinate of its initial state changes by one ulp. The bound docs/batch.md states
+// for such runs: a lane is within 10 times that change of its scalar run, or within 1e-11.
+TEST(BatchEngine, DelayedOrSaturatedLanesAgreeAsFarAsTheRunIsConditioned) {
+  struct Conditioned {
+    std::size_t base;  // in kCases
+    long delay;
+    bool saturated;  // every joint's torque within 6 + 0.5 l N m
+  };
+  const Conditioned cases[] = {{2, 2, false}, {3, 1, false}, {0, 20, true}, {2, 10, true}, {4, 20, true}, {6, 10, true}};
+  double largest = 0.0;
+  for (const batch::Target* t : runnable())
+    for (const Conditioned& k : cases) {
+      std::vector<ExperimentConfig> configs;
+      for (std::size_t l = 0; l < t->lanes; ++l) {
+        ExperimentConfig c = lane_config(kCases[k.base], l);
+        c.controller.sensor.delay = k.delay;
+        if (k.saturated) c.controller.actuator.saturation.assign(c.initial_q.size(), 6.0 + 0.5 * static_cast<double>(l));
+        configs.push_back(c);
+      }
+      std::vector<const ExperimentConfig*> pointers;
+      std::vector<Rows> rows(configs.size());
+      std::vector<RowSink*> sinks;
+      for (std::size_t l = 0; l < configs.size(); ++l) {
+        pointers.push_back(&configs[l]);
+        sinks.push_back(&rows[l]);
+      }
+      const std::vector<RunSummary> got = batch::run(*t, pointers, sinks);
+      for (std::size_t l = 0; l < configs.size(); ++l) {
+        SCOPED_TRACE(std::string(t->name) + " " + kCases[k.base].name + " delay " + std::to_string(k.delay) +
+                     (k.saturated ? " saturated" : "") + " lane " + std::to_string(l));
+        const Scalar s = scalar_run(configs[l]);
+        expect_as_scalar(got[l], rows[l], s, false);  // statuses, messages, counts
+        if (s.summary.status != RunStatus::ok) continue;
+        double sensitivity = 0.0;  // of the scalar run to one ulp of each initial coordinate
+        for (std::size_t i = 0; i < 2 * configs[l].initial_q.size(); ++i) {
+          ExperimentConfig moved = configs[l];
+          const std::size_t n = moved.initial_q.size();
+          double& x = i < n ? moved.initial_q[i] : moved.initial_qdot[i - n];
+          x = std::nextafter(x, 1e300);
+          const Scalar m = scalar_run(moved);
+          if (m.summary.status == RunStatus::ok) sensitivity = std::max(sensitivity, difference(m.summary, m.rows, s));
+        }
+        const double d = difference(got[l], rows[l], s);
+        EXPECT_LE(d, std::max(1e-11, 10 * sensitivity)) << "a one-ulp change moves the scalar run by " << sensitivity;
+        largest = std::max(largest, d);
+      }
+    }
+  EXPECT_GT(largest, 1e-8);  // here the ideal loop's 1e-12 does not hold
+}
 
 // The loop's effects are visible (the cases above test something): each case changes lane 0's
 // run, and a saturated torque stays within its limit, which the ideal run exceeds.
