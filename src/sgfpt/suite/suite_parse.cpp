@@ -1,5 +1,6 @@
 // Reading and validating suite files (see suite.hpp). Every problem is an Issue at its JSON
 // pointer into the suite file; all are collected before throwing.
+#include <algorithm>
 #include <string_view>
 
 #include <sgfpt/io/descriptor.hpp>
@@ -104,6 +105,12 @@ struct Reader {
   // A grid value that sets or holds a fuzzy slot's "file": relative to the suite file, like
   // every path written in it, and kept absolute (the runs are parsed without a directory).
   void absolutize_grid_value(const std::string& key, ordered_json& value) {
+    // Only a pointer on the way to a slot's file reaches one (and one through an array would
+    // build that array of nulls in the probe, for every value).
+    const auto on_the_way = [&key](std::string_view file) {
+      return file.starts_with(key) && (file.size() == key.size() || file[key.size()] == '/');
+    };
+    if (!on_the_way("/controller/model/fuzzy/sin/file") && !on_the_way("/controller/model/fuzzy/cos/file")) return;
     json probe;
     try {
       probe[json::json_pointer(key)] = json(value);
@@ -121,6 +128,44 @@ struct Reader {
     value = ordered_json(probe.at(json::json_pointer(key)));
   }
 
+  // Why `key` (a valid JSON pointer) names no value of `j` when one of its tokens is not an
+  // index of the array it meets: RFC 6901's indices are "0" or digits without a leading zero,
+  // "-" is past the end. "" when it is none of those (json::contains then answers; it throws
+  // for an index beyond size_t, which was an internal error).
+  static std::string bad_index(const json& j, const std::string& key) {
+    const json* at = &j;
+    std::string walked;
+    for (std::size_t from = 1; from <= key.size() && at != nullptr;) {
+      const std::size_t to = std::min(key.find('/', from), key.size());
+      const std::string token = key.substr(from, to - from);
+      if (at->is_array()) {
+        const std::string range = at->empty() ? "it is empty"
+                                              : "expected an index in [0, " + std::to_string(at->size() - 1) + "]";
+        const bool digits = !token.empty() && std::all_of(token.begin(), token.end(), [](char ch) { return ch >= '0' && ch <= '9'; });
+        std::string why;
+        if (token == "-") why = "'-' is past the end of the array " + walked;
+        else if (!digits) why = "'" + token + "' is not an index of the array " + walked;
+        else if (token.size() > 1 && token[0] == '0') why = "'" + token + "' has a leading zero (RFC 6901 array indices have none)";
+        else if (token.size() > 19 || std::stoull(token) >= at->size())
+          why = "'" + token + "' is past the end of the array " + walked + " (" + std::to_string(at->size()) +
+                (at->size() == 1 ? " element)" : " elements)");
+        if (!why.empty()) return "'" + key + "' does not exist in the base descriptor (with its defaults): " + why + "; " + range;
+        at = &(*at)[std::stoull(token)];
+      } else if (at->is_object()) {
+        std::string name;  // unescaped: the pointer was parsed, so only ~0 and ~1 occur
+        for (std::size_t i = 0; i < token.size(); ++i)
+          name += token[i] == '~' ? (token[++i] == '1' ? '/' : '~') : token[i];
+        const auto it = at->find(name);
+        at = it == at->end() ? nullptr : &*it;
+      } else {
+        at = nullptr;
+      }
+      walked = key.substr(0, to);
+      from = to + 1;
+    }
+    return "";
+  }
+
   // A parameter key: a JSON pointer that exists in the resolved base.
   bool pointer(const std::string& key, const std::string& ptr, const json& resolved_base) {
     json::json_pointer p;
@@ -132,6 +177,10 @@ struct Reader {
     }
     if (p.empty() || key == "/name") {
       add(ptr, "'" + key + "' cannot be varied (it would replace the descriptor or its name)");
+      return false;
+    }
+    if (const std::string why = bad_index(resolved_base, key); !why.empty()) {
+      add(ptr, why);
       return false;
     }
     if (!resolved_base.contains(p)) {

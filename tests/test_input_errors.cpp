@@ -1,0 +1,94 @@
+// Bad input that was an internal error or a vague message (issue 33, minor items): a grid or
+// Monte Carlo pointer whose array index is 2^64 or more, negative, with a leading zero, "-" or
+// past the end is exit 2 at the parameter (nlohmann's contains() threw, exit 1 "internal
+// error").
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "cli_test_util.hpp"
+#include <sgfpt/io/descriptor.hpp>
+#include <sgfpt/io/descriptor_reader.hpp>
+#include <sgfpt/suite/suite.hpp>
+
+namespace {
+
+namespace fs = std::filesystem;
+namespace io = sgfpt::io;
+namespace suite = sgfpt::suite;
+using cli_test::quoted;
+using cli_test::Result;
+using nlohmann::json;
+using nlohmann::ordered_json;
+
+json base() {
+  json j = json::parse(cli_test::slurp(fs::path(SGFPT_SOURCE_DIR) / "experiments/paper/affine_adaptive.json"));
+  j["duration"] = 0.01;
+  return j;
+}
+
+// A grid block (or a Monte Carlo one) over `pointer`.
+ordered_json suite_over(const std::string& pointer, bool monte_carlo) {
+  if (monte_carlo)
+    return {{"name", "s"},
+            {"monte_carlo", {{"name", "mc"}, {"base", base()}, {"samples", 2}, {"seed", 1},
+                             {"parameters", {{pointer, {{"uniform", {0.0, 1.0}}}}}}}}};
+  return {{"name", "s"}, {"grid", {{"name", "g"}, {"base", base()}, {"parameters", {{pointer, {1.0, 2.0}}}}}}};
+}
+
+// The issues of loading the suite (none when it loads).
+std::vector<io::Issue> issues_of(const ordered_json& s) {
+  try {
+    (void)suite::Suite::from_json(s, fs::current_path());
+  } catch (const io::DescriptorError& e) {
+    return e.issues();
+  }
+  return {};
+}
+
+TEST(SuitePointers, AnArrayIndexThatNamesNoElementIsRefusedAtTheParameter) {
+  const std::string q = "/initial_state/q/";
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {q + "18446744073709551616", "'18446744073709551616' is past the end of the array /initial_state/q (2 elements)"},
+      {q + "18446744073709551615", "'18446744073709551615' is past the end of the array /initial_state/q (2 elements)"},
+      {q + "99999999999999999999999", "'99999999999999999999999' is past the end of the array /initial_state/q"},
+      {q + "2", "'2' is past the end of the array /initial_state/q (2 elements)"},
+      {q + "-1", "'-1' is not an index of the array /initial_state/q"},
+      {q + "01", "'01' has a leading zero (RFC 6901 array indices have none)"},
+      {q + "-", "'-' is past the end of the array /initial_state/q"},
+      {"/trajectory/q1/terms/18446744073709551616/amplitude",
+       "'18446744073709551616' is past the end of the array /trajectory/q1/terms (1 element); expected an index in [0, 0]"},
+  };
+  for (const bool mc : {false, true})
+    for (const auto& [pointer, why] : cases) {
+      SCOPED_TRACE(pointer + (mc ? " (monte carlo)" : " (grid)"));
+      const std::vector<io::Issue> issues = issues_of(suite_over(pointer, mc));
+      ASSERT_EQ(issues.size(), 1u);
+      EXPECT_EQ(issues[0].pointer, std::string(mc ? "/monte_carlo" : "/grid") + "/parameters/" +
+                                       io::detail::pointer_token(pointer));
+      EXPECT_NE(issues[0].message.find("'" + pointer + "' does not exist in the base descriptor (with its defaults): " + why),
+                std::string::npos) << issues[0].message;
+    }
+  // The valid ones still work; an index of an object's key is a key.
+  EXPECT_TRUE(issues_of(suite_over(q + "1", false)).empty());
+  EXPECT_TRUE(issues_of(suite_over(q + "0", true)).empty());
+  EXPECT_TRUE(issues_of(suite_over("/trajectory/q1/terms/0/omega", false)).empty());
+}
+
+class InputErrorsCli : public cli_test::ScratchTest {};
+
+TEST_F(InputErrorsCli, AHugeIndexIsExitTwoNotAnInternalError) {
+  const fs::path file = write("s.suite.json", suite_over("/initial_state/q/18446744073709551616", false).dump());
+  for (const std::string& command : {"validate " + quoted(file), "suite " + quoted(file) + " --out " + quoted(dir_ / "out")}) {
+    const Result r = sgfpt(command);
+    EXPECT_EQ(r.status, 2) << command << ": " << r.err;
+    EXPECT_EQ(r.err.find("internal error"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("error: /grid/parameters/~1initial_state~1q~118446744073709551616: "), std::string::npos) << r.err;
+  }
+  EXPECT_FALSE(fs::exists(dir_ / "out"));
+}
+
+}  // namespace
