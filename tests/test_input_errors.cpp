@@ -1,7 +1,9 @@
 // Bad input that was an internal error or a vague message (issue 33, minor items): a grid or
 // Monte Carlo pointer whose array index is 2^64 or more, negative, with a leading zero, "-" or
 // past the end is exit 2 at the parameter (nlohmann's contains() threw, exit 1 "internal
-// error").
+// error"); a bad SGFPT_BATCH_TARGET is exit 2 naming the variable, its value and the valid ones
+// before anything is written.
+#include <cstdlib>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -89,6 +91,28 @@ TEST_F(InputErrorsCli, AHugeIndexIsExitTwoNotAnInternalError) {
     EXPECT_NE(r.err.find("error: /grid/parameters/~1initial_state~1q~118446744073709551616: "), std::string::npos) << r.err;
   }
   EXPECT_FALSE(fs::exists(dir_ / "out"));
+}
+
+TEST_F(InputErrorsCli, ABadBatchTargetIsExitTwoBeforeAnythingIsWritten) {
+  const fs::path file = write("s.suite.json", suite_over("/kinematics/lambda", false).dump());
+  const std::string suite = "suite " + quoted(file) + " --out " + quoted(dir_ / "out") + " -q";
+  const Result r = sgfpt(suite + " --engine batch");
+  ASSERT_EQ(r.status, 0) << r.err;  // the variable unset: the widest target
+  fs::remove_all(dir_ / "out");
+  const std::string bad = "env SGFPT_BATCH_TARGET=avx9000 " + quoted(SGFPT_EXE) + " " + suite + " --engine batch";
+  const fs::path err = dir_ / "err.txt";
+  const int raw = std::system((bad + " 2> " + quoted(err)).c_str());
+  ASSERT_TRUE(WIFEXITED(raw));
+  EXPECT_EQ(WEXITSTATUS(raw), 2);
+  const std::string text = cli_test::slurp(err);
+  EXPECT_EQ(text.find("internal error"), std::string::npos) << text;
+  EXPECT_NE(text.find("error: SGFPT_BATCH_TARGET='avx9000' is not a batch target this CPU runs; expected one of sse2"),
+            std::string::npos) << text;
+  EXPECT_NE(text.find("or leave it unset for the widest"), std::string::npos) << text;
+  EXPECT_FALSE(fs::exists(dir_ / "out"));
+  // The scalar engine does not read it.
+  const std::string scalar = "env SGFPT_BATCH_TARGET=avx9000 " + quoted(SGFPT_EXE) + " " + suite;
+  EXPECT_EQ(std::system(scalar.c_str()), 0);
 }
 
 }  // namespace

@@ -45,6 +45,7 @@ int run_suite(const Source& source, const std::string& out, int jobs, bool resum
   std::vector<fs::path> inputs;
   if (source.is_path) inputs.emplace_back(source.text);
   suite::check_suite_output(o, inputs);  // a refused DIR is said before a large suite is expanded
+  suite::check_engine(o);
   int code = 0;
   call_interruptibly([&] {
     // Validating every run of a large suite takes a while: without the GIL too.

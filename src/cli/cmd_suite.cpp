@@ -63,6 +63,7 @@ int suite(SuiteCliOptions& o) {
     // The cheap check first: a refused DIR is said before a large suite is expanded.
     const std::filesystem::path suite_file[] = {o.file};
     suite::check_suite_output(o.run, suite_file);
+    suite::check_engine(o.run);  // SGFPT_BATCH_TARGET, on every rank
     if (suite::mpi_launched()) {
       if (const suite::MpiSuiteRunner mpi = suite::mpi_suite_runner()) return mpi(o.file, o.run, o.max_runs);
       hand_over_to_mpi_executable();

@@ -535,18 +535,20 @@ bool cpu_runs(const Target& t) {
 const Target& best_target() {
   static const Target* chosen = [] {
     const char* wanted = std::getenv("SGFPT_BATCH_TARGET");
+    const bool named = wanted != nullptr && *wanted != '\0';
     const Target* best = nullptr;
+    std::string runs, other;  // the names of the targets this CPU runs, and of the others
     for (const Target* t : compiled_targets()) {
-      if (!cpu_runs(*t)) continue;
-      if (wanted != nullptr && *wanted != '\0') {
-        if (std::string_view(wanted) == t->name) return t;
-        continue;
-      }
-      best = t;  // baseline first, widest last
+      const bool runnable = cpu_runs(*t);
+      if (runnable && named && std::string_view(wanted) == t->name) return t;
+      if (runnable) best = t;  // baseline first, widest last
+      std::string& list = runnable ? runs : other;
+      list += (list.empty() ? "" : ", ") + std::string(t->name);
     }
-    if (wanted != nullptr && *wanted != '\0')
-      throw std::invalid_argument(std::string("SGFPT_BATCH_TARGET=") + wanted +
-                                  ": not a compiled target this CPU runs (sse2, fma3+avx2, avx512f)");
+    if (named)
+      throw TargetError("SGFPT_BATCH_TARGET='" + std::string(wanted) + "' is not a batch target this CPU runs; expected " +
+                        "one of " + runs + (other.empty() ? "" : " (this build has " + other + " too, which this CPU does not run)") +
+                        ", or leave it unset for the widest, " + best->name);
     return best;
   }();
   return *chosen;

@@ -12,6 +12,7 @@
 #include <cstddef>
 #include <memory>
 #include <span>
+#include <stdexcept>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -194,8 +195,15 @@ struct Target {
 std::span<const Target* const> compiled_targets();
 /// Whether this CPU runs target t (asked of code compiled without t's instruction set).
 bool cpu_runs(const Target& t);
+/// A SGFPT_BATCH_TARGET that names no target this build has and this CPU runs.
+class TargetError : public std::invalid_argument {
+ public:
+  using std::invalid_argument::invalid_argument;
+};
+
 /// The widest compiled target this CPU runs; the environment's SGFPT_BATCH_TARGET (a target's
-/// name) picks another.
+/// name) picks another; TargetError (the variable, its value and the valid ones) when it names
+/// none of them.
 const Target& best_target();
 
 /// Runs 1 … t.lanes configurations that may share a batch (same_batch; else

@@ -649,8 +649,18 @@ void run_batched(const Suite& suite, const SuiteOptions& o, const SuiteOutput& o
 
 }  // namespace
 
+void check_engine(const SuiteOptions& o) {
+  if (o.engine != Engine::batch) return;
+  try {
+    (void)batch::best_target();
+  } catch (const batch::TargetError& e) {
+    throw SuiteUsageError(e.what());  // the environment's, not an internal error: exit 2
+  }
+}
+
 int run_suite(const Suite& suite, const SuiteOptions& o) {
   throw_if_interrupted("before the suite started");
+  check_engine(o);
   SuiteOutput out = prepare_output(suite, o);
   const long n = suite.size();
   const int jobs = static_cast<int>(std::min<long>(resolve_jobs(o.jobs), n));

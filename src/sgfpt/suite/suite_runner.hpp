@@ -195,6 +195,10 @@ int resolve_jobs(int jobs);
 /// What Interrupted says when a signal stops a suite.
 std::string interrupted_message(const Suite& suite, const SuiteOutput& out, long complete);
 
+/// With --engine batch, that batch::best_target() has a target (SGFPT_BATCH_TARGET may name none):
+/// SuiteUsageError otherwise. run_suite checks it before DIR is touched.
+void check_engine(const SuiteOptions& o);
+
 /// prepare_output, every run on `jobs` OpenMP threads, assemble_summary, commit. Exit code 0
 /// when every run ended ok, 3 otherwise; Interrupted (completed runs stay for --resume, a staged
 /// --force suite is discarded and the old one kept) when a signal stops it.

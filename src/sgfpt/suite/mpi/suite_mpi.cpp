@@ -189,6 +189,7 @@ int run_suite_mpi(const std::filesystem::path& suite_file, const SuiteOptions& o
   if (rank == 0 && !o.quiet)
     fmt::print(stderr, "{}: {} runs, estimated output {}\n", suite->name(), suite->size(), output_message(*suite, estimate));
   if (size == 1) return run_suite(*suite, o);
+  check_engine(o);  // every rank its own environment's, before rank 0 touches DIR
 
   // Rank 0 prepares DIR; the others wait for its verdict (0: go on, else the exit code), then
   // for the directory the runs go into.
