@@ -2,10 +2,12 @@
 // Monte Carlo pointer whose array index is 2^64 or more, negative, with a leading zero, "-" or
 // past the end is exit 2 at the parameter (nlohmann's contains() threw, exit 1 "internal
 // error"); a bad SGFPT_BATCH_TARGET is exit 2 naming the variable, its value and the valid ones
-// before anything is written.
+// before anything is written; an integer out of range names both ends of the range (the type's
+// too: /output/every is an int).
 #include <cstdlib>
 #include <filesystem>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -113,6 +115,33 @@ TEST_F(InputErrorsCli, ABadBatchTargetIsExitTwoBeforeAnythingIsWritten) {
   // The scalar engine does not read it.
   const std::string scalar = "env SGFPT_BATCH_TARGET=avx9000 " + quoted(SGFPT_EXE) + " " + suite;
   EXPECT_EQ(std::system(scalar.c_str()), 0);
+}
+
+TEST_F(InputErrorsCli, AnIntegerOutOfRangeNamesBothEnds) {
+  const std::vector<std::tuple<std::string, json, std::string>> cases = {
+      {"/output/every", 2147483648LL, "/output/every: expected an integer in [1, 2147483647], got 2147483648"},
+      {"/output/every", 0, "/output/every: expected an integer in [1, 2147483647], got 0"},
+      {"/output/every", 2.5, "/output/every: expected an integer in [1, 2147483647], got 2.5"},
+      {"/controller/sensor/delay", 1000001, "/controller/sensor/delay: expected an integer in [0, 1000000], got 1000001"},
+      {"/controller/model/fuzzy/sin/rules", 1, "/controller/model/fuzzy/sin/rules: expected an integer in [2, 100000], got 1"},
+  };
+  for (const auto& [pointer, value, message] : cases) {
+    json j = base();
+    j[json::json_pointer(pointer)] = value;
+    const Result r = sgfpt("validate " + quoted(write("d.json", j.dump())));
+    EXPECT_EQ(r.status, 2) << pointer;
+    EXPECT_NE(r.err.find("error: " + message), std::string::npos) << r.err;
+  }
+  json cvode = base();
+  cvode["integrator"] = {{"kind", "cvode"}, {"max_steps", 1e20}};
+  const Result r = sgfpt("validate " + quoted(write("d.json", cvode.dump())));
+  EXPECT_NE(r.err.find("error: /integrator/max_steps: expected an integer in [1, 9223372036854775807], got 1e+20"),
+            std::string::npos) << r.err;
+  const fs::path file = write("s.suite.json", suite_over("/kinematics/lambda", false).dump());
+  const Result jobs = sgfpt("suite " + quoted(file) + " --out " + quoted(dir_ / "out") + " -j 99999999999");
+  EXPECT_EQ(jobs.status, 2);
+  EXPECT_NE(jobs.err.find("--jobs: Value 99999999999 not in range 0 to 4096"), std::string::npos) << jobs.err;
+  EXPECT_FALSE(fs::exists(dir_ / "out"));
 }
 
 }  // namespace

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstddef>
+#include <limits>
 #include <map>
 #include <set>
 #include <span>
@@ -129,7 +130,7 @@ const std::vector<KeyDoc>& key_docs() {
       {"/controller/actuator/rate_limit", "", "n numbers > 0", "R: the applied torque moves at most R·T from the previous applied torque (not at k = 0) [N·m/s]", "no rate limit", nullptr, false},
       {"/integrator/kind", "", "string", "the integrator (§8); its parameters are keys of `/integrator` (see [Integrators](#integrators))", "required", integrator_names},
       {"/metrics/from", "", "number >= 0", "the summary's metrics are taken over control instants t_k ≥ from [s]"},
-      {"/output/every", "", "integer >= 1", "the series holds every n-th control cycle"},
+      {"/output/every", "", "integer in [1, 2147483647]", "the series holds every n-th control cycle"},
       {"/output/format", "", "string", "the series' file (§10): `csv` series.csv; `npy` series.npy (float64, C order) with the sidecar series.json naming its columns; `none` no series file (summary.json and experiment.json only); experiment.json shows it only when not `csv`", "\"csv\"", enum_names<OutputFormat>, false},
   };
   return docs;
@@ -225,8 +226,9 @@ class SchemaCollector final : public FieldVisitor {
   void required_number(std::string_view k, double&, const Range& r) override {
     rows.push_back({std::string(k), "number", "required", r.text(), {}});
   }
-  void integer(std::string_view k, long& v, const Range& r) override {
-    rows.push_back({std::string(k), "integer", value_text(json(v)), r.text(), {}});
+  void integer(std::string_view k, long& v, const Range& r) override {  // a long: both ends
+    rows.push_back({std::string(k), "integer", value_text(json(v)),
+                    detail::integer_range(r, std::numeric_limits<long>::min(), std::numeric_limits<long>::max()), {}});
   }
   void choice(std::string_view k, std::size_t& index, std::span<const std::string_view> names,
               std::string_view) override {

@@ -145,16 +145,30 @@ bool Object::required_number(std::string_view key, double& out, const Range& ran
   return number(key, out, range);
 }
 
+std::string integer_range(const Range& range, long long lo, long long hi) {
+  // The range's ends as integers, where they are tighter than the type's.
+  if (range.lo > static_cast<double>(lo)) {
+    const double c = range.lo_open ? std::floor(range.lo) + 1 : std::ceil(range.lo);
+    if (c < 0x1p63) lo = std::max(lo, static_cast<long long>(c));
+  }
+  if (range.hi < static_cast<double>(hi)) {
+    const double f = range.hi_open ? std::ceil(range.hi) - 1 : std::floor(range.hi);
+    if (f >= -0x1p63) hi = std::min(hi, static_cast<long long>(f));
+  }
+  return "in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]";
+}
+
 namespace {
 
 // A JSON integer, or a float with an integral value, within `range` and [lo, hi]. JSON integers
-// are taken exactly (not through a double, which would round those above 2^53).
+// are taken exactly (not through a double, which would round those above 2^53). Messages name
+// both ends of what is accepted (the type's too: /output/every is an int).
 bool read_integer(const json& value, const std::string& pointer, const Range& range,
                   long long lo, long long hi, Issues& issues, long long& out) {
   double x = 0.0;
   Issues local;
   if (!check_number(value, pointer, any_finite, local, x) || std::floor(x) != x) {
-    issues.add(pointer, "expected an integer, got " +
+    issues.add(pointer, "expected an integer " + integer_range(range, lo, hi) + ", got " +
                             (value.is_number() ? value.dump() : type_name(value)));
     return false;
   }
@@ -173,9 +187,7 @@ bool read_integer(const json& value, const std::string& pointer, const Range& ra
     representable = representable && n >= lo && n <= hi;
   }
   if (!representable || !range.contains(x)) {
-    const std::string bound = range.text();
-    issues.add(pointer, "expected an integer" + (bound.empty() ? "" : " " + bound) + ", got " +
-                            value.dump());
+    issues.add(pointer, "expected an integer " + integer_range(range, lo, hi) + ", got " + value.dump());
     return false;
   }
   out = n;

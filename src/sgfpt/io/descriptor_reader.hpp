@@ -34,6 +34,8 @@ std::string pointer_token(std::string_view key);
 std::string type_name(const json& value);
 // Shortest text that parses back to the same double ("0", "-1", "1e-12").
 std::string number_text(double x);
+// The integers within `range` and [lo, hi] (the type's), both bounds: "in [1, 2147483647]".
+std::string integer_range(const Range& range, long long lo, long long hi);
 
 class Issues {
  public:
