@@ -177,7 +177,10 @@ TEST(OutputLimitSize, SizesAreBytesOrPowersOf1024Or1000) {
   EXPECT_EQ(io::parse_size("3GB"), 3e9);
   EXPECT_EQ(io::parse_size("1T"), 1099511627776.0);
   EXPECT_EQ(io::parse_size("0"), inf);
+  EXPECT_EQ(io::parse_size("0G"), inf);
   EXPECT_EQ(io::parse_size("none"), inf);
+  EXPECT_EQ(io::parse_size("0.5"), 1.0);  // a byte, not "no limit"
+  EXPECT_FALSE(io::parse_size(std::string(400, '9')));  // beyond a double
   for (const char* bad : {"", "-1", "1X", "G", "1.2.3", "0x10", "inf", "nan", "1e9", " 1", "1 G", "2g"})
     EXPECT_FALSE(io::parse_size(bad)) << bad;
   EXPECT_EQ(io::limit_size(io::kDefaultMaxOutput), "1 GiB");

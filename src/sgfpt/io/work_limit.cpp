@@ -1,5 +1,6 @@
 #include <sgfpt/io/work_limit.hpp>
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <cstdint>
@@ -182,9 +183,9 @@ std::optional<double> parse_size(std::string_view t) {
       {"MB", 1e6},   {"GB", 1e9},     {"TB", 1e12}};
   for (const auto& [name, factor] : units)
     if (t.substr(i) == name) {
-      const double bytes = std::floor(x * factor);
-      if (!std::isfinite(bytes)) return std::nullopt;
-      return bytes == 0 ? std::numeric_limits<double>::infinity() : bytes;
+      if (x == 0) return std::numeric_limits<double>::infinity();
+      const double bytes = std::max(1.0, std::floor(x * factor));  // "0.5" is a byte, not no limit
+      return std::isfinite(bytes) ? std::optional<double>(bytes) : std::nullopt;
     }
   return std::nullopt;
 }
