@@ -136,8 +136,8 @@ inline std::vector<BadCase> bad_cases() {
       set_case("PlantLengthZero", "/plant/L", 0, "/plant/L", "> 0"),
       set_case("DurationZero", "/duration", 0, "/duration", "> 0"),
       set_case("DurationBelowPeriod", "/duration", 5e-4, "/duration", "shorter than one"),
-      set_case("OneRule", sin + "/rules", 1, sin + "/rules", "in [2, 1e+05]"),
-      set_case("TooManyRules", sin + "/rules", 100001, sin + "/rules", "in [2, 1e+05]"),
+      set_case("OneRule", sin + "/rules", 1, sin + "/rules", "in [2, 100000]"),
+      set_case("TooManyRules", sin + "/rules", 100001, sin + "/rules", "in [2, 100000]"),
       set_case("FractionalRules", sin + "/rules", 9.5, sin + "/rules", "expected an integer"),
       set_case("EmptyRange", "/controller/model/fuzzy/cos/range", {1.0, 1.0},
                "/controller/model/fuzzy/cos/range", "empty"),
@@ -161,7 +161,7 @@ inline std::vector<BadCase> bad_cases() {
          set_at(j, tuner + "/alpha_max", {0.1, 2.0});
        },
        tuner + "/alpha_max", "must be >= alpha_min"},
-      set_case("OutputEveryZero", "/output/every", 0, "/output/every", ">= 1"),
+      set_case("OutputEveryZero", "/output/every", 0, "/output/every", "in [1, 2147483647]"),
       set_case("MetricsFromNegative", "/metrics/from", -1.0, "/metrics/from", ">= 0"),
       // missing required fields
       erase_case("MissingName", "/name", "required key 'name' is missing"),

@@ -140,7 +140,7 @@ TEST_F(InputErrorsCli, AnIntegerOutOfRangeNamesBothEnds) {
   const fs::path file = write("s.suite.json", suite_over("/kinematics/lambda", false).dump());
   const Result jobs = sgfpt("suite " + quoted(file) + " --out " + quoted(dir_ / "out") + " -j 99999999999");
   EXPECT_EQ(jobs.status, 2);
-  EXPECT_NE(jobs.err.find("--jobs: Value 99999999999 not in range 0 to 4096"), std::string::npos) << jobs.err;
+  EXPECT_NE(jobs.err.find("--jobs: Value 99999999999 not in range 0 to 2147483647"), std::string::npos) << jobs.err;
   EXPECT_FALSE(fs::exists(dir_ / "out"));
 }
 

@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
+#include <limits>
 #include <map>
 #include <memory>
 
@@ -89,10 +90,11 @@ const Registrar suite_command{{.order = 30,
   auto o = std::make_shared<SuiteCliOptions>();
   sub.add_option("suite", o->file, "suite file (JSON)")->required();
   sub.add_option("--out,-o", o->out, "output directory")->required();
-  // Read as a long and bounded as Python's jobs=, so that any integer out of range names the range.
+  // Read as a long, so that any integer out of an int's range names the range (never more
+  // threads than runs are started).
   sub.add_option_function<long>("-j,--jobs", [o](long jobs) { o->run.jobs = static_cast<int>(jobs); },
                                 "simulations at once (default: all cores)")
-      ->check(CLI::Range(0L, 4096L));
+      ->check(CLI::Range(0L, static_cast<long>(std::numeric_limits<int>::max())));
   auto* resume = sub.add_flag("--resume", o->run.resume, "complete an interrupted suite in DIR");
   sub.add_flag("--force", o->run.force, "replace an existing suite directory written by sgfpt (built beside it, swapped in when complete)")->excludes(resume);
   sub.add_option("--max-runs", o->max_runs, "refuse suites of more runs than this (default 1e6)")

@@ -570,7 +570,7 @@ const BadCase kBad[] = {
      [] { return pendulum({{"kind", "test_heum"}}); }},
     {"HeunWorkLimit", "/integrator/step", "more than the work limit of 1e10 integrator steps",
      [] { json d = pendulum({{"kind", "test_heun"}, {"step", 1e-9}}); d["duration"] = 2e4; return d; }},
-    {"MidpointSubstepsZero", "/integrator/substeps", ">= 1",
+    {"MidpointSubstepsZero", "/integrator/substeps", "in [1, 9223372036854775807]",
      [] { return pendulum({{"kind", "test_midpoint"}, {"substeps", 0}}); }},
     {"MidpointTakesNoStep", "/integrator/step", "does not apply to integrator 'test_midpoint'",
      [] { return pendulum({{"kind", "test_midpoint"}, {"step", 1e-4}}); }},
