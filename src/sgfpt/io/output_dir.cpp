@@ -370,6 +370,12 @@ StagedDirectory::StagedDirectory(fs::path final_dir, OutputKind kind, bool repla
   }
 }
 
+std::string StagedDirectory::as_final(std::string text) const {
+  const std::string from = tmp_.string(), to = final_.string();
+  for (std::size_t at = 0; (at = text.find(from, at)) != std::string::npos; at += to.size()) text.replace(at, from.size(), to);
+  return text;
+}
+
 StagedDirectory::~StagedDirectory() {
   if (!committed_) remove_recorded(tmp_);  // what sgfpt wrote into it, and it when nothing else is there
 }

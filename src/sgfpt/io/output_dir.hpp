@@ -138,6 +138,9 @@ class StagedDirectory {
   const std::filesystem::path& path() const { return tmp_; }
   /// Where commit() puts it.
   const std::filesystem::path& final_path() const { return final_; }
+  /// `text` (a message) with the temporary directory's path replaced by the final one: what a
+  /// user can look for once the temporary name is gone.
+  std::string as_final(std::string text) const;
   /// Puts the directory in place (see the class's description); at most once.
   void commit();
 

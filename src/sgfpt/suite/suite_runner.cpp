@@ -11,6 +11,7 @@
 #include <exception>
 #include <fstream>
 #include <map>
+#include <optional>
 #include <random>
 #include <sstream>
 
@@ -24,6 +25,7 @@
 #include <sgfpt/io/run_writer.hpp>
 #include <sgfpt/io/csv.hpp>
 #include <sgfpt/io/suite_files.hpp>
+#include <sgfpt/io/work_limit.hpp>
 #include <sgfpt/stats/counter_rng.hpp>
 #include <sgfpt/stats/stats.hpp>
 
@@ -103,6 +105,103 @@ std::string summary_row(const Suite& suite, const SuiteRun& run, const json& s) 
   add(s.at("wall_time_s"));
   row.append("\n");
   return row;
+}
+
+namespace {
+
+// The most bytes of a number's cell in summary.csv and stats.csv ("{}": shortest, at most 24).
+constexpr double kNumberCell = 25;
+
+// Upper bounds on suite.json, inputs/, summary.csv, stats.csv and its sidecar, the marker.
+double suite_files_bytes(const Suite& suite) {
+  double b = static_cast<double>(suite_file_text(suite).size());  // suite.json
+  for (const fs::path& f : suite.input_files()) {  // inputs/: each copy and its manifest entry
+    std::error_code ec;
+    const std::uintmax_t size = fs::file_size(f, ec);
+    b += static_cast<double>(ec ? 0 : size) + 2.0 * static_cast<double>(f.string().size()) + 64;
+  }
+  b += 4096 + 2.0 * 4096;  // the manifest's root, the marker (and what sgfpt records beside it)
+  // summary.csv: per row the run id, block and sample, the longest status, the varied values,
+  // the metrics and the counts; the values per block, each grid value in its share of the runs.
+  const double joints = suite.joints(), columns = static_cast<double>(suite.columns().size());
+  const double numbers = std::size(kSummaryMetrics) * joints + 3;
+  const double per_row = 20 + 12 + numbers * kNumberCell + (4 + columns + numbers);  // + commas, newline
+  b += static_cast<double>(summary_header(suite).size()) + per_row * static_cast<double>(suite.size());
+  for (long i = 0; i < suite.size(); ++i) b += static_cast<double>(suite.run_id(i).size());
+  const nlohmann::ordered_json& r = suite.resolved();
+  double stats_rows = 0;
+  const auto block_rows = [&](const std::string& name, double runs) {
+    b += static_cast<double>(csv_field(name).size()) * runs;
+    stats_rows += static_cast<double>(csv_field(name).size()) + 40 + 9 * kNumberCell + 14 + 20;
+  };
+  if (!r["experiments"].empty()) block_rows(kExperimentsBlock, static_cast<double>(r["experiments"].size()));
+  for (const nlohmann::ordered_json& g : r["grid"]) {
+    double runs = 1;
+    for (const auto& [pointer, values] : g["parameters"].items()) runs *= static_cast<double>(values.size());
+    block_rows(g["name"].get<std::string>(), runs);
+    for (const auto& [pointer, values] : g["parameters"].items()) {
+      double cells = 0;
+      for (const nlohmann::ordered_json& v : values) cells += static_cast<double>(csv_value(json(v)).size());
+      b += cells * runs / static_cast<double>(values.size());
+    }
+  }
+  for (const nlohmann::ordered_json& m : r["monte_carlo"]) {
+    const auto runs = static_cast<double>(m["samples"].get<long>());
+    block_rows(m["name"].get<std::string>(), runs);
+    b += static_cast<double>(m["parameters"].size()) * kNumberCell * runs;
+  }
+  // stats.csv: a row per block, metric and joint; its sidecar.
+  b += 128 + stats_rows * std::size(kSummaryMetrics) * joints;
+  b += static_cast<double>(provenance_sidecar("stats.csv").size());
+  return b;
+}
+
+}  // namespace
+
+ConfigVisitor OutputCheck::visitor(ConfigVisitor also) {
+  return [this, also = std::move(also)](long i, const ExperimentConfig& c) {
+    if (also) also(i, c);
+    const io::OutputEstimate o = io::estimate_output(c, io::estimate_work(c));
+    ++e_.runs;
+    e_.run_bytes += o.total();
+    if (o.total() > e_.largest) {
+      e_.largest = o.total();
+      e_.largest_run = i;
+    }
+    if (std::optional<Issue> issue = io::output_limit_issue(c, o, limit_, option_))
+      if (++over_ <= 10) first_.emplace_back(i, std::move(*issue));
+  };
+}
+
+SuiteOutputEstimate OutputCheck::finish(const Suite& suite) const {
+  if (over_ > 0) {
+    std::vector<Issue> issues;
+    for (const auto& [i, issue] : first_)
+      issues.push_back({suite.source_pointer(i), "run '" + suite.run_id(i) + "': " + to_string(issue)});
+    if (over_ > static_cast<long>(first_.size()))
+      issues.push_back({"", fmt::format("... and {} more runs above the output limit", over_ - static_cast<long>(first_.size()))});
+    throw DescriptorError(std::move(issues));
+  }
+  SuiteOutputEstimate e = e_;
+  e.suite_files = suite_files_bytes(suite);
+  return e;
+}
+
+Suite load_checked(const std::function<Suite(const ConfigVisitor&)>& load, double limit, const std::string& option,
+                   SuiteOutputEstimate* estimate) {
+  OutputCheck check(limit, option);
+  Suite s = load(check.visitor());
+  const SuiteOutputEstimate e = check.finish(s);
+  if (estimate) *estimate = e;
+  return s;
+}
+
+std::string output_message(const Suite& suite, const SuiteOutputEstimate& e) {
+  std::string out = fmt::format("at most {} in all: {} run directories, {}", byte_size(e.total()), e.runs,
+                                byte_size(e.run_bytes));
+  if (e.largest_run >= 0)
+    out += fmt::format(" (the largest, {}: {})", suite.run_id(e.largest_run), byte_size(e.largest));
+  return out + fmt::format(", and {} of suite.json, inputs/, summary.csv and stats.csv", byte_size(e.suite_files));
 }
 
 namespace {
@@ -399,37 +498,43 @@ std::vector<RunResult> execute_batch(const Suite& suite, std::span<const long> i
   configs.reserve(indices.size());
   for (const long i : indices) configs.push_back(suite.config(i));
   std::vector<std::unique_ptr<StagedDirectory>> dirs;
-  std::vector<std::unique_ptr<SeriesWriter>> writers;
-  std::vector<RowSink*> sinks;
-  std::vector<const ExperimentConfig*> pointers;
-  for (std::size_t l = 0; l < indices.size(); ++l) {
-    const ExperimentConfig& c = configs[l];
-    // As run_experiment: staged beside DIR/<id>, which an incomplete one is replaced by.
-    dirs.push_back(std::make_unique<StagedDirectory>(out / suite.run_id(indices[l]), OutputKind::run,
-                                                     /*replace=*/true, /*clean_stale=*/false, /*in_owner=*/true));
-    write_file_atomically(dirs.back()->path() / "experiment.json", to_json(c).dump(2) + "\n");
-    writers.push_back(open_series_writer(c.output_format, dirs.back()->path(), batch::header(c)));
-    sinks.push_back(writers.back().get());
-    pointers.push_back(&c);
+  try {
+    std::vector<std::unique_ptr<SeriesWriter>> writers;
+    std::vector<RowSink*> sinks;
+    std::vector<const ExperimentConfig*> pointers;
+    for (std::size_t l = 0; l < indices.size(); ++l) {
+      const ExperimentConfig& c = configs[l];
+      // As run_experiment: staged beside DIR/<id>, which an incomplete one is replaced by.
+      dirs.push_back(std::make_unique<StagedDirectory>(out / suite.run_id(indices[l]), OutputKind::run,
+                                                       /*replace=*/true, /*clean_stale=*/false, /*in_owner=*/true));
+      write_file_atomically(dirs.back()->path() / "experiment.json", to_json(c).dump(2) + "\n");
+      writers.push_back(open_series_writer(c.output_format, dirs.back()->path(), batch::header(c)));
+      sinks.push_back(writers.back().get());
+      pointers.push_back(&c);
+    }
+    const batch::Target& target = batch::best_target();
+    const std::vector<RunSummary> summaries = batch::run(target, pointers, sinks, interrupt_flag());
+    std::vector<RunResult> results;
+    for (std::size_t l = 0; l < indices.size(); ++l) {
+      const ExperimentConfig& c = configs[l];
+      const RunSummary& s = summaries[l];
+      if (s.status == RunStatus::ok && s.control_steps < control_cycle_count(c.duration, c.controller.period))
+        throw_if_interrupted(fmt::format("run {} stopped at t = {} s", c.name, s.t_end));
+    }
+    for (std::size_t l = 0; l < indices.size(); ++l) {
+      if (writers[l]) writers[l]->close();
+      json summary = summary_json(configs[l], summaries[l]);
+      summary["provenance"]["engine"] = fmt::format("batch ({}, {} lanes)", target.name, target.lanes);  // which digits
+      write_file_atomically(dirs[l]->path() / "summary.json", summary.dump(2) + "\n");
+      dirs[l]->commit();
+      results.push_back({suite.run_id(indices[l]), to_string(summaries[l].status), summaries[l].wall_time_s, false});
+    }
+    return results;
+  } catch (const IoError& e) {
+    std::string message = e.what();  // the files as the user knows them, not their staging directories
+    for (const auto& d : dirs) message = d->as_final(std::move(message));
+    throw IoError(message);
   }
-  const batch::Target& target = batch::best_target();
-  const std::vector<RunSummary> summaries = batch::run(target, pointers, sinks, interrupt_flag());
-  std::vector<RunResult> results;
-  for (std::size_t l = 0; l < indices.size(); ++l) {
-    const ExperimentConfig& c = configs[l];
-    const RunSummary& s = summaries[l];
-    if (s.status == RunStatus::ok && s.control_steps < control_cycle_count(c.duration, c.controller.period))
-      throw_if_interrupted(fmt::format("run {} stopped at t = {} s", c.name, s.t_end));
-  }
-  for (std::size_t l = 0; l < indices.size(); ++l) {
-    if (writers[l]) writers[l]->close();
-    json summary = summary_json(configs[l], summaries[l]);
-    summary["provenance"]["engine"] = fmt::format("batch ({}, {} lanes)", target.name, target.lanes);  // which digits
-    write_file_atomically(dirs[l]->path() / "summary.json", summary.dump(2) + "\n");
-    dirs[l]->commit();
-    results.push_back({suite.run_id(indices[l]), to_string(summaries[l].status), summaries[l].wall_time_s, false});
-  }
-  return results;
 }
 
 namespace {
@@ -606,8 +711,18 @@ void run_batched(const Suite& suite, const SuiteOptions& o, const SuiteOutput& o
 
 }  // namespace
 
+void check_engine(const SuiteOptions& o) {
+  if (o.engine != Engine::batch) return;
+  try {
+    (void)batch::best_target();
+  } catch (const batch::TargetError& e) {
+    throw SuiteUsageError(e.what());  // the environment's, not an internal error: exit 2
+  }
+}
+
 int run_suite(const Suite& suite, const SuiteOptions& o) {
   throw_if_interrupted("before the suite started");
+  check_engine(o);
   SuiteOutput out = prepare_output(suite, o);
   const long n = suite.size();
   const int jobs = static_cast<int>(std::min<long>(resolve_jobs(o.jobs), n));

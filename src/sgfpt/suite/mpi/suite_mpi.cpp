@@ -188,8 +188,10 @@ int run_suite_mpi(const std::filesystem::path& suite_file, const SuiteOptions& o
   std::optional<Suite> suite;
   std::exception_ptr failure;
   int failed = 0, worst = 0;  // 2: invalid (the same error on every rank), 128 + signal: stopped
+  SuiteOutputEstimate estimate;
   try {
-    suite.emplace(Suite::load(suite_file, max_runs));
+    suite.emplace(load_checked([&](const ConfigVisitor& v) { return Suite::load(suite_file, max_runs, v); },
+                               o.max_output, "--max-output", &estimate));
   } catch (const DescriptorError&) {
     failure = std::current_exception();
     failed = 2;
@@ -204,7 +206,10 @@ int run_suite_mpi(const std::filesystem::path& suite_file, const SuiteOptions& o
     throw Interrupted(worst - 128, fmt::format("interrupted by {}: suite validation stopped on another rank; "
                                                "nothing was written", worst - 128 == SIGINT ? "SIGINT" : "SIGTERM"));
   }
+  if (rank == 0 && !o.quiet)
+    fmt::print(stderr, "{}: {} runs, estimated output {}\n", suite->name(), suite->size(), output_message(*suite, estimate));
   if (size == 1) return run_suite(*suite, o);
+  check_engine(o);  // every rank its own environment's, before rank 0 touches DIR
 
   // Rank 0 prepares DIR; the others wait for its verdict (0: go on, else the exit code), then
   // for the directory the runs go into.
