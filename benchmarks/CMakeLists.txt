@@ -7,6 +7,7 @@ add_executable(sgfpt_bench
   bench_plant.cpp
   bench_run.cpp
   bench_fuzzy.cpp
+  bench_fuzzy_file.cpp
   bench_sigmoid.cpp
   bench_inputs.cpp
   bench_parse.cpp

@@ -173,4 +173,40 @@ TEST_F(FuzzyEvalCli, PlotDrawsTheSetsAndTheCurve) {
   EXPECT_FALSE(fs::exists(dir_ / "bad"));
 }
 
+// Issue 33: values that start with '-' (negative numbers, -inf, -nan) are values wherever they
+// stand in --at's list; a number too large for a double is refused, not read as inf; a grid
+// whose width overflows (HI - LO > 1.8e308) still has finite, evenly spaced points.
+TEST_F(FuzzyEvalCli, NegativeInfiniteAndHugeValues) {
+  const std::string file = cli_test::quoted(kSource / "experiments/fuzzy/mu_s.fll");
+  ASSERT_EQ(sgfpt("fuzzy eval " + file + " --at 1 -inf 2 -1 -nan -Infinity inf"), 0) << err();
+  std::vector<std::string> xs;
+  for (const auto& row : csv_rows(out())) xs.push_back(row.at(0));
+  EXPECT_EQ(xs, (std::vector<std::string>{"x", "1", "-inf", "2", "-1", "nan", "-inf", "inf"}));
+  ASSERT_EQ(sgfpt("fuzzy eval --at -inf -2 " + file), 0) << err();  // before the file too
+  EXPECT_EQ(csv_rows(out()).size(), 3u);
+  for (const std::string huge : {"1e999", "-1e999", "1e309"}) {
+    EXPECT_EQ(sgfpt("fuzzy eval " + file + " --at 0 " + huge), 2) << huge;
+    EXPECT_EQ(err(), "error: --at " + huge + ": out of the range of a double (magnitude above "
+                     "1.7976931348623157e308)\n");
+    EXPECT_EQ(out(), "");
+  }
+  EXPECT_EQ(sgfpt("fuzzy eval " + file + " --grid 0 1e999 3"), 2);
+  EXPECT_NE(err().find("--grid 1e999: out of the range of a double"), std::string::npos) << err();
+  EXPECT_EQ(sgfpt("fuzzy eval " + file + " --at 0 abc"), 2);
+  EXPECT_EQ(err(), "error: --at abc: expected a number\n");
+  EXPECT_EQ(sgfpt("fuzzy eval " + file + " -inf"), 2);  // a value with no --at before it
+  EXPECT_NE(err().find("-inf is not an option"), std::string::npos) << err();
+  EXPECT_EQ(sgfpt("fuzzy eval " + file + " --at 1e-400"), 0) << err();  // underflow rounds to 0
+  EXPECT_EQ(csv_rows(out()).at(1).at(0), "0");
+
+  ASSERT_EQ(sgfpt("fuzzy eval " + file + " --grid -1e308 1e308 5"), 0) << err();
+  xs.clear();
+  for (const auto& row : csv_rows(out())) xs.push_back(row.at(0));
+  EXPECT_EQ(xs, (std::vector<std::string>{"x", "-1e+308", "-5e+307", "0", "5e+307", "1e+308"}));
+  ASSERT_EQ(sgfpt("fuzzy eval " + file + " --grid -1.7976931348623157e308 1.7976931348623157e308 3"), 0) << err();
+  for (const auto& row : csv_rows(out()))
+    for (const std::string& cell : row) EXPECT_TRUE(cell.find("nan") == std::string::npos &&
+                                                    cell.find("inf") == std::string::npos) << out();
+}
+
 }  // namespace

@@ -254,26 +254,26 @@ TEST_F(RoundTrip, ReportShowsControlCharactersEscaped) {
   EXPECT_FALSE(has_raw_control(html));
   EXPECT_FALSE(has_raw_control(md));
   EXPECT_EQ(html.find("\xc2\x9b"), std::string::npos);
-  EXPECT_NE(html.find("d\\x00e\\x01\\x1B[2J\\x7F\\xC2\\x9B end"), std::string::npos);
-  EXPECT_NE(html.find("<h1>Run n\\x00m\\x1B]0;t\\x07</h1>"), std::string::npos);
-  EXPECT_NE(md.find("d\\\\x00e\\\\x01\\\\x1B\\[2J\\\\x7F\\\\xC2\\\\x9B end"), std::string::npos);  // \ and [ escaped
+  EXPECT_NE(html.find("d\\x00e\\x01\\x1b[2J\\x7f\\xc2\\x9b end"), std::string::npos);
+  EXPECT_NE(html.find("<h1>Run n\\x00m\\x1b]0;t\\x07</h1>"), std::string::npos);
+  EXPECT_NE(md.find("d\\\\x00e\\\\x01\\\\x1b\\[2J\\\\x7f\\\\xc2\\\\x9b end"), std::string::npos);  // \ and [ escaped
 }
 
 TEST(Printable, EscapesControlsAndInvalidUtf8AndKeepsTheRest) {
   using sgfpt::io::printable;
   EXPECT_EQ(printable("plain /a/b ~ \\x"), "plain /a/b ~ \\x");
-  EXPECT_EQ(printable(std::string("\x1b[2Jx\0\n\t\x7f", 9)), "\\x1B[2Jx\\x00\\x0A\\x09\\x7F");
+  EXPECT_EQ(printable(std::string("\x1b[2Jx\0\n\t\x7f", 9)), "\\x1b[2Jx\\x00\\x0a\\x09\\x7f");
   EXPECT_EQ(printable("\xc3\xa9 \xe2\x82\xac \xf0\x9f\x98\x80"), "\xc3\xa9 \xe2\x82\xac \xf0\x9f\x98\x80");  // é € 😀
-  EXPECT_EQ(printable("\xc2\x9b" "1m"), "\\xC2\\x9B1m");  // a C1 control (CSI), valid UTF-8
+  EXPECT_EQ(printable("\xc2\x9b" "1m"), "\\xc2\\x9b1m");  // a C1 control (CSI), valid UTF-8
   EXPECT_EQ(printable("\xc2\xa0"), "\xc2\xa0");           // U+00A0, just past the C1 controls
   EXPECT_EQ(printable("\x80"), "\\x80");                  // a lone continuation byte
-  EXPECT_EQ(printable("\xc0\xaf"), "\\xC0\\xAF");         // overlong '/'
-  EXPECT_EQ(printable("\xe0\x80\xaf"), "\\xE0\\x80\\xAF");  // overlong, three bytes
-  EXPECT_EQ(printable("\xed\xa0\x80"), "\\xED\\xA0\\x80");  // a surrogate
-  EXPECT_EQ(printable("\xf4\x90\x80\x80"), "\\xF4\\x90\\x80\\x80");  // above U+10FFFF
-  EXPECT_EQ(printable("\xf5"), "\\xF5");
-  EXPECT_EQ(printable("\xe2\x82"), "\\xE2\\x82");  // cut short
-  EXPECT_EQ(printable("\xe2\x82x"), "\\xE2\\x82x");
+  EXPECT_EQ(printable("\xc0\xaf"), "\\xc0\\xaf");         // overlong '/'
+  EXPECT_EQ(printable("\xe0\x80\xaf"), "\\xe0\\x80\\xaf");  // overlong, three bytes
+  EXPECT_EQ(printable("\xed\xa0\x80"), "\\xed\\xa0\\x80");  // a surrogate
+  EXPECT_EQ(printable("\xf4\x90\x80\x80"), "\\xf4\\x90\\x80\\x80");  // above U+10FFFF
+  EXPECT_EQ(printable("\xf5"), "\\xf5");
+  EXPECT_EQ(printable("\xe2\x82"), "\\xe2\\x82");  // cut short
+  EXPECT_EQ(printable("\xe2\x82x"), "\\xe2\\x82x");
   const std::string nasty("\x1b\xff\xc2\x9b\x80\xe2\x82", 7);
   EXPECT_EQ(printable(printable(nasty)), printable(nasty));
 }
@@ -287,8 +287,8 @@ TEST_F(RoundTrip, MessagesShowControlCharactersInKeysEscaped) {
   const cli_test::Result r = sgfpt("validate " + quoted(file));
   EXPECT_EQ(r.status, 2) << r.err;
   EXPECT_FALSE(has_raw_control(r.err)) << r.err;
-  EXPECT_NE(r.err.find("error: /\\x1B[2Jx: unknown key '\\x1B[2Jx'"), std::string::npos) << r.err;
-  EXPECT_NE(r.err.find("error: /plant/\\x1B]0;pwned\\x07: "), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("error: /\\x1b[2Jx: unknown key '\\x1b[2Jx'"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("error: /plant/\\x1b]0;pwned\\x07: "), std::string::npos) << r.err;
   // and a path given on the command line, in an error about it
   const cli_test::Result p = sgfpt("report " + quoted(dir_ / "no\x1b[2Jsuch"));
   EXPECT_EQ(p.status, 2) << p.err;

@@ -10,7 +10,10 @@ namespace sgfpt::cli {
 
 struct FuzzyEvalOptions {
   std::string file, fld, engine;
-  std::vector<double> at, grid;
+  std::vector<std::string> at;  // --at's values in command-line order, as written
+  std::vector<std::string> grid;
+  bool at_given = false;
+  std::string stray;  // a value like -inf given without --at before it
 };
 
 // Adds `eval` and its options to the `fuzzy` subcommand.

@@ -47,14 +47,16 @@ std::vector<DatasetRow> parse_dataset(const std::string& text, const std::string
   return rows;
 }
 
-std::string automatic_path(const std::string& text, FuzzyFormat format, const std::string& origin) {
-  return fuzzy_system_from_text(text, format, origin)->compiled ? "compiled" : "fuzzylite";
+std::string automatic_path(const std::string& text, FuzzyFormat format, const std::string& origin,
+                           const std::atomic<bool>* stop) {
+  return fuzzy_system_from_text(text, format, origin, stop)->compiled ? "compiled" : "fuzzylite";
 }
 
 std::function<double(double)> fuzzy_evaluator(const std::string& text, FuzzyFormat format,
-                                              const std::string& origin, EvalPath path) {
+                                              const std::string& origin, EvalPath path,
+                                              const std::atomic<bool>* stop) {
   // The descriptor's own loading first: same validation, same choice of path.
-  std::shared_ptr<const FuzzySystem> s = fuzzy_system_from_text(text, format, origin);
+  std::shared_ptr<const FuzzySystem> s = fuzzy_system_from_text(text, format, origin, stop);
   if (path == EvalPath::compiled && !s->compiled)
     throw FuzzyFileError(fmt::format("'{}' does not compile ({}); use --engine fuzzylite",
                                      origin, s->not_compiled_because));
@@ -65,7 +67,7 @@ std::function<double(double)> fuzzy_evaluator(const std::string& text, FuzzyForm
     return [e](double x) { return e->evaluate(x); };
   }
   // Forced Engine path of a compiled system: evaluated as the Engine path evaluates (fuzzy_file.cpp).
-  std::shared_ptr<fl::Engine> engine = import_fuzzy_engine(text, format, origin);
+  std::shared_ptr<fl::Engine> engine = import_fuzzy_engine(text, format, origin, stop);
   return [engine](double x) {
     engine->getInputVariable(0)->setValue(x);
     try {

@@ -4,6 +4,7 @@
 /// a forced one, and fuzzylite's datasets (.fld) to compare it with.
 #pragma once
 
+#include <atomic>
 #include <filesystem>
 #include <functional>
 #include <string>
@@ -34,12 +35,15 @@ std::vector<DatasetRow> parse_dataset(const std::string& text, const std::string
 
 /// x ↦ y of the system of `text` (a .fll/.fis of `format`, `origin` naming it) by `path`;
 /// NaN where no rule fires. Throws FuzzyFileError for a file the descriptor would refuse, and
-/// for `compiled` on a system that does not compile (saying why). Not thread-safe.
+/// for `compiled` on a system that does not compile (saying why); FuzzyLoadStopped as
+/// fuzzy_system_from_text. Not thread-safe.
 std::function<double(double)> fuzzy_evaluator(const std::string& text, FuzzyFormat format,
-                                              const std::string& origin, EvalPath path);
+                                              const std::string& origin, EvalPath path,
+                                              const std::atomic<bool>* stop = nullptr);
 
 /// "compiled" or "fuzzylite": the path `automatic` takes for the system of `text`.
-std::string automatic_path(const std::string& text, FuzzyFormat format, const std::string& origin);
+std::string automatic_path(const std::string& text, FuzzyFormat format, const std::string& origin,
+                           const std::atomic<bool>* stop = nullptr);
 
 /// Shortest round-trip form of y ("nan", "inf", "-inf" for non-finite values).
 std::string shortest(double y);

@@ -3,13 +3,18 @@
 #include <sgfpt/fuzzy_io/fuzzy_file.hpp>
 
 #include <algorithm>
+#include <atomic>
 #include <cctype>
 #include <cmath>
+#include <initializer_list>
 #include <mutex>
 #include <sstream>
+#include <unordered_map>
 
 #include <fl/Headers.h>
 #include <fmt/format.h>
+
+#include <sgfpt/fuzzy_io/fuzzy_import.hpp>
 
 namespace sgfpt::fuzzy_io {
 
@@ -156,55 +161,74 @@ void silence_fuzzylite() {
   });
 }
 
+void poll(const std::atomic<bool>* stop) {
+  if (stop != nullptr && stop->load(std::memory_order_relaxed))
+    throw FuzzyLoadStopped("loading the fuzzy system stopped");
+}
+
 // Line numbers of the parts of a file, found the way fuzzylite's importers read it (fuzzylite
-// reports none): 0 when not found.
+// reports none): 0 when not found. Indexed once, in one pass over the lines.
 class SourceLines {
  public:
-  SourceLines(const std::string& text, FuzzyFormat format) : fll_(format == FuzzyFormat::fll) {
+  SourceLines(const std::string& text, FuzzyFormat format, const std::atomic<bool>* stop)
+      : fll_(format == FuzzyFormat::fll) {
     std::istringstream in(text);
     std::size_t number = 0;
+    std::vector<Line> lines;
     for (std::string line; std::getline(in, line);) {
-      ++number;
+      if ((++number & 1023) == 0) poll(stop);
       if (fll_) line = line.substr(0, line.find('#'));
       const std::string t = trim(line);
       if (t.empty()) continue;
       const std::size_t sep = fll_ ? t.find(':') : t.find('=');
-      lines_.push_back({number, trim(t.substr(0, sep)),
-                        sep == std::string::npos ? "" : trim(t.substr(sep + 1))});
+      lines.push_back({number, trim(t.substr(0, sep)),
+                       sep == std::string::npos ? "" : trim(t.substr(sep + 1))});
+    }
+    // Rules: every "rule:" line (FLL), every line of a [Rules] section (FIS), over all blocks.
+    bool in_rules = fll_;
+    for (const Line& l : lines) {
+      if (!fll_ && l.key.rfind('[', 0) == 0) in_rules = l.key.rfind("[Rules]", 0) == 0;
+      else if (in_rules && (!fll_ || l.key == "rule")) rules_.push_back(l.number);
+    }
+    // Variable blocks: from the line that starts one to the next block's start; the first block
+    // of each name (FLL) or header (FIS: [Input<index + 1>]) is the variable's.
+    Block* current = nullptr;
+    for (const Line& l : lines) {
+      if (starts_block(l, fll_)) {
+        current = nullptr;
+        const std::string key = fll_ ? (l.key == "InputVariable"    ? "I " + fl::Op::validName(l.value)
+                                        : l.key == "OutputVariable" ? "O " + fl::Op::validName(l.value)
+                                                                    : std::string())
+                                     : l.key;
+        if (!key.empty() && blocks_.count(key) == 0) current = &blocks_[key];
+        continue;
+      }
+      if (current == nullptr) continue;
+      if (current->range == 0 && l.key == (fll_ ? "range" : "Range")) current->range = l.number;
+      if (fll_ ? l.key == "term" : l.key.rfind("MF", 0) == 0) current->terms.push_back(l.number);
     }
   }
   // The variable's "range" / "Range" line.
   std::size_t range(bool input, std::size_t index, const std::string& name) const {
-    const auto [begin, end] = block(input, index, name);
-    for (std::size_t i = begin; i < end; ++i)
-      if (lines_[i].key == (fll_ ? "range" : "Range")) return lines_[i].number;
-    return 0;
+    const Block* b = block(input, index, name);
+    return b ? b->range : 0;
   }
   // The line of the variable's term number `term`.
   std::size_t term(bool input, std::size_t index, const std::string& name, std::size_t term) const {
-    const auto [begin, end] = block(input, index, name);
-    std::size_t seen = 0;
-    for (std::size_t i = begin; i < end; ++i) {
-      const std::string& k = lines_[i].key;
-      if ((fll_ ? k == "term" : k.rfind("MF", 0) == 0) && seen++ == term) return lines_[i].number;
-    }
-    return 0;
+    const Block* b = block(input, index, name);
+    return b && term < b->terms.size() ? b->terms[term] : 0;
   }
   // The line of rule number `rule`, counted over all rule blocks.
-  std::size_t rule(std::size_t rule) const {
-    std::size_t seen = 0;
-    bool in_rules = fll_;
-    for (const Line& l : lines_) {
-      if (!fll_ && l.key.rfind('[', 0) == 0) in_rules = l.key.rfind("[Rules]", 0) == 0;
-      else if (in_rules && (!fll_ || l.key == "rule") && seen++ == rule) return l.number;
-    }
-    return 0;
-  }
+  std::size_t rule(std::size_t rule) const { return rule < rules_.size() ? rules_[rule] : 0; }
 
  private:
   struct Line {
     std::size_t number;
     std::string key, value;
+  };
+  struct Block {
+    std::size_t range = 0;
+    std::vector<std::size_t> terms;
   };
   static std::string trim(const std::string& s) {
     const std::size_t a = s.find_first_not_of(" \t\r");
@@ -214,30 +238,81 @@ class SourceLines {
     return fll ? l.key == "InputVariable" || l.key == "OutputVariable" || l.key == "RuleBlock"
                : l.key.rfind('[', 0) == 0;
   }
-  // [begin, end) of the lines of a variable's block (FLL: by name; FIS: [Input<index + 1>]).
-  std::pair<std::size_t, std::size_t> block(bool input, std::size_t index,
-                                            const std::string& name) const {
-    const std::string fis = fmt::format("[{}{}]", input ? "Input" : "Output", index + 1);
-    for (std::size_t i = 0; i < lines_.size(); ++i) {
-      const Line& l = lines_[i];
-      const bool start = fll_ ? l.key == (input ? "InputVariable" : "OutputVariable") &&
-                                    fl::Op::validName(l.value) == name
-                              : l.key == fis;
-      if (!start) continue;
-      std::size_t end = i + 1;
-      while (end < lines_.size() && !starts_block(lines_[end], fll_)) ++end;
-      return {i + 1, end};
-    }
-    return {0, 0};
+  const Block* block(bool input, std::size_t index, const std::string& name) const {
+    const std::string key = fll_ ? std::string(input ? "I " : "O ") + name
+                                 : fmt::format("[{}{}]", input ? "Input" : "Output", index + 1);
+    const auto it = blocks_.find(key);
+    return it == blocks_.end() ? nullptr : &it->second;
   }
   bool fll_;
-  std::vector<Line> lines_;
+  std::vector<std::size_t> rules_;
+  std::unordered_map<std::string, Block> blocks_;
 };
 
+std::string numbers_text(std::initializer_list<double> v) {
+  std::string s;
+  for (const double x : v) s += fmt::format("{}{}", s.empty() ? "" : " ", x);
+  return s;
+}
+
+// Whether the term is one of the kinds whose parameters are plain numbers read here directly;
+// then `finite` says that none is nan (as term->parameters() would print it) and `empty` that
+// there are none.
+bool numbers_are_finite(const fl::Term& t, bool& finite, bool& empty) {
+  const auto all = [&](std::initializer_list<double> v) {
+    finite = std::none_of(v.begin(), v.end(), [](double x) { return std::isnan(x); });
+    empty = false;
+    return true;
+  };
+  if (const auto* tri = dynamic_cast<const fl::Triangle*>(&t))
+    return all({tri->getVertexA(), tri->getVertexB(), tri->getVertexC(), tri->getHeight()});
+  if (const auto* c = dynamic_cast<const fl::Constant*>(&t)) return all({c->getValue()});
+  if (const auto* l = dynamic_cast<const fl::Linear*>(&t)) {
+    const std::vector<fl::scalar>& k = l->coefficients();
+    finite = std::none_of(k.begin(), k.end(), [](double x) { return std::isnan(x); });
+    empty = k.empty();
+    return true;
+  }
+  return false;
+}
+
+// A term fuzzylite evaluates without complaint but not as its kind says: vertices out of
+// order (it is then 0 or its height almost everywhere), a spread <= 0 (NaN at its centre, or a
+// negative spread read as its absolute value), a Linear term with coefficients beyond one per
+// input and a constant (fuzzylite ignores all but the last of the extra ones). "" when valid.
+std::string invalid_shape(const fl::Term& t, std::size_t inputs) {
+  if (const auto* tri = dynamic_cast<const fl::Triangle*>(&t)) {
+    const double a = tri->getVertexA(), b = tri->getVertexB(), c = tri->getVertexC();
+    if (!(a <= b && b <= c))
+      return fmt::format("vertices {}; expected a <= b <= c", numbers_text({a, b, c}));
+  } else if (const auto* tra = dynamic_cast<const fl::Trapezoid*>(&t)) {
+    const double a = tra->getVertexA(), b = tra->getVertexB(), c = tra->getVertexC(),
+                 d = tra->getVertexD();
+    if (!(a <= b && b <= c && c <= d))
+      return fmt::format("vertices {}; expected a <= b <= c <= d", numbers_text({a, b, c, d}));
+  } else if (const auto* g = dynamic_cast<const fl::Gaussian*>(&t)) {
+    if (!(g->getStandardDeviation() > 0))
+      return fmt::format("standard deviation {}; expected a number > 0", g->getStandardDeviation());
+  } else if (const auto* bell = dynamic_cast<const fl::Bell*>(&t)) {
+    if (!(bell->getWidth() > 0))
+      return fmt::format("width {}; expected a number > 0", bell->getWidth());
+  } else if (const auto* l = dynamic_cast<const fl::Linear*>(&t)) {
+    const std::vector<fl::scalar>& k = l->coefficients();
+    if (k.size() > inputs + 1) {
+      std::string list;
+      for (const double x : k) list += fmt::format("{}{}", list.empty() ? "" : " ", x);
+      return fmt::format("{} coefficients '{}'; expected at most {} (one per input variable and "
+                         "a constant)", k.size(), list, inputs + 1);
+    }
+  }
+  return "";
+}
+
 // What fuzzylite accepts silently but cannot evaluate: non-finite or empty ranges, terms
-// without (finite) parameters, rules it could not load. One line per problem.
+// without (finite) parameters or of an invalid shape, rules it could not load. One line per
+// problem.
 std::vector<std::string> check_engine(fl::Engine& e, const SourceLines& lines,
-                                      const std::string& origin) {
+                                      const std::string& origin, const std::atomic<bool>* stop) {
   std::vector<std::string> problems;
   const auto add = [&](std::size_t line, const std::string& what) {
     problems.push_back(line > 0 ? fmt::format("{}:{}: {}", origin, line, what)
@@ -251,20 +326,34 @@ std::vector<std::string> check_engine(fl::Engine& e, const SourceLines& lines,
           fmt::format("{} variable '{}' has range [{}, {}]; expected finite numbers lo < hi", kind,
                       v.getName(), fl::Op::str(lo), fl::Op::str(hi)));
     for (std::size_t t = 0; t < v.numberOfTerms(); ++t) {
+      if ((t & 1023) == 0) poll(stop);
       const fl::Term* term = v.getTerm(t);
-      const std::string parameters = term->parameters();
-      bool finite = true;  // a missing parameter reads as nan (a Function's are a formula)
-      if (dynamic_cast<const fl::Function*>(term) == nullptr) {
-        std::istringstream tokens(parameters);
-        for (std::string token; tokens >> token;) finite = finite && token != "nan";
+      // A missing parameter reads as nan (a Function's are a formula). The common kinds are
+      // checked by their values, without formatting them.
+      bool finite = true, empty = false;
+      std::string parameters;
+      if (!numbers_are_finite(*term, finite, empty)) {
+        parameters = term->parameters();
+        empty = parameters.empty();
+        if (dynamic_cast<const fl::Function*>(term) == nullptr) {
+          std::istringstream tokens(parameters);
+          for (std::string token; tokens >> token;) finite = finite && token != "nan";
+        }
       }
-      if (parameters.empty() || !finite)
+      const auto what = [&] {
+        return fmt::format("term '{}' ({}) of {} variable '{}' has ", term->getName(),
+                           term->className(), kind, v.getName());
+      };
+      if (empty || !finite) {
+        parameters = term->parameters();
         add(lines.term(input, index, v.getName(), t),
-            fmt::format("term '{}' ({}) of {} variable '{}' has {}", term->getName(),
-                        term->className(), kind, v.getName(),
-                        parameters.empty() ? std::string("no parameters; expected its parameters")
-                                           : "parameters '" + parameters +
-                                                 "'; expected numbers (a missing one reads as nan)"));
+            what() + (parameters.empty() ? std::string("no parameters; expected its parameters")
+                                         : "parameters '" + parameters +
+                                               "'; expected numbers (a missing one reads as nan)"));
+      } else if (const std::string shape = invalid_shape(*term, e.numberOfInputVariables());
+                 !shape.empty()) {
+        add(lines.term(input, index, v.getName(), t), what() + shape);
+      }
     }
   };
   for (std::size_t i = 0; i < e.numberOfInputVariables(); ++i)
@@ -272,13 +361,16 @@ std::vector<std::string> check_engine(fl::Engine& e, const SourceLines& lines,
   for (std::size_t i = 0; i < e.numberOfOutputVariables(); ++i)
     variable(*e.getOutputVariable(i), false, i);
   std::size_t number = 0;
+  std::unique_ptr<RuleLoader> loader;  // over the whole engine, built at the first unloaded rule
   for (std::size_t b = 0; b < e.numberOfRuleBlocks(); ++b) {
     for (fl::Rule* rule : e.getRuleBlock(b)->rules()) {
+      if ((number & 1023) == 0) poll(stop);
       const std::size_t line = lines.rule(number++);
       if (rule->isLoaded()) continue;
       std::string why = "fuzzylite could not load it";
       try {
-        rule->load(&e);  // again, for fuzzylite's reason
+        if (!loader) loader = std::make_unique<RuleLoader>(e);
+        loader->load(*rule);  // again, for fuzzylite's reason
       } catch (const std::exception& ex) {
         why = "fuzzylite: " + message_of(ex);
       }
@@ -309,13 +401,18 @@ std::optional<TakagiSugenoSystem> compile_takagi_sugeno(const fl::Engine& engine
   return ts;
 }
 
-std::unique_ptr<fl::Engine> import_fuzzy_engine(const std::string& text, FuzzyFormat format,
-                                                const std::string& origin) {
+namespace {
+
+// import_fuzzy_engine's work, its stop message without the origin.
+std::unique_ptr<fl::Engine> checked_engine(const std::string& text, FuzzyFormat format,
+                                           const std::string& origin,
+                                           const std::atomic<bool>* stop) {
   silence_fuzzylite();
   std::unique_ptr<fl::Engine> e;
   try {
-    e.reset(format == FuzzyFormat::fll ? fl::FllImporter().fromString(text)
-                                       : fl::FisImporter().fromString(text));
+    e = import_engine(text, format, stop);
+  } catch (const FuzzyLoadStopped&) {
+    throw;
   } catch (const std::exception& ex) {
     throw FuzzyFileError(fmt::format("cannot parse '{}' as {}: fuzzylite: {}", origin,
                                      fuzzy_format_name(format), message_of(ex)));
@@ -326,7 +423,8 @@ std::unique_ptr<fl::Engine> import_fuzzy_engine(const std::string& text, FuzzyFo
         "'{}' has {} and {}; a fuzzy approximator needs exactly one input and one output",
         origin, plural(ins, "input variable"), plural(outs, "output variable")));
   }
-  const std::vector<std::string> problems = check_engine(*e, SourceLines(text, format), origin);
+  const std::vector<std::string> problems =
+      check_engine(*e, SourceLines(text, format, stop), origin, stop);
   if (!problems.empty()) {
     std::string all;
     for (std::size_t i = 0; i < problems.size() && i < 10; ++i) all += (i ? "; " : "") + problems[i];
@@ -346,10 +444,23 @@ std::unique_ptr<fl::Engine> import_fuzzy_engine(const std::string& text, FuzzyFo
   return e;
 }
 
+}  // namespace
+
+std::unique_ptr<fl::Engine> import_fuzzy_engine(const std::string& text, FuzzyFormat format,
+                                                const std::string& origin,
+                                                const std::atomic<bool>* stop) {
+  try {
+    return checked_engine(text, format, origin, stop);
+  } catch (const FuzzyLoadStopped&) {
+    throw FuzzyLoadStopped(fmt::format("reading '{}' stopped", origin));
+  }
+}
+
 std::shared_ptr<const FuzzySystem> fuzzy_system_from_text(const std::string& text,
                                                           FuzzyFormat format,
-                                                          const std::string& origin) {
-  std::shared_ptr<const fl::Engine> engine = import_fuzzy_engine(text, format, origin);
+                                                          const std::string& origin,
+                                                          const std::atomic<bool>* stop) {
+  std::shared_ptr<const fl::Engine> engine = import_fuzzy_engine(text, format, origin, stop);
   auto s = std::make_shared<FuzzySystem>();
   s->origin = origin;
   s->input_range = {engine->getInputVariable(0)->getMinimum(),
@@ -359,7 +470,7 @@ std::shared_ptr<const FuzzySystem> fuzzy_system_from_text(const std::string& tex
     auto lock = std::make_shared<std::mutex>();
     s->make_evaluator = [engine, lock]() -> std::unique_ptr<ScalarEvaluator> {
       const std::lock_guard<std::mutex> guard(*lock);  // cloning reads the shared prototype
-      return std::make_unique<EngineEvaluator>(std::unique_ptr<fl::Engine>(engine->clone()));
+      return std::make_unique<EngineEvaluator>(clone_engine(*engine));
     };
   }
   return s;

@@ -5,7 +5,9 @@
 /// (`sgfpt fuzzy export`, `sgfpt plot --fuzzy`).
 #pragma once
 
+#include <atomic>
 #include <filesystem>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -20,8 +22,20 @@ namespace sgfpt::io {
 /// Reads, checks and compiles (or wraps) the system in `file` (fuzzy_system_from_text, the
 /// file's path naming it in FuzzySystem::origin). Throws FuzzyFileError for a missing or
 /// unreadable file, an extension other than .fll/.fis, and everything fuzzy_system_from_text
-/// refuses.
+/// refuses, its message printable (io/printable.hpp: the file's control characters escaped);
+/// Interrupted when a signal arrives meanwhile.
+///
+/// Loaded once per content: the system (or the error) is kept per (path, content) in a
+/// per-process cache of the 8 most recently used files (at most 64 MiB of their text besides
+/// the last one), so that every run of a suite naming the same file shares one load. The file
+/// is read on every call and compared with the cached text: a changed file is loaded anew.
+/// Thread-safe; concurrent calls for the same file wait for one load.
 std::shared_ptr<const FuzzySystem> load_fuzzy_system(const std::filesystem::path& file);
+
+/// Runs `work`, which calls fuzzy_io's loaders on a fuzzy file's text, with sgfpt's stop flag
+/// (interrupt_flag()) to pass them, the way load_fuzzy_system runs its own: a FuzzyFileError
+/// leaves with its message printable, a FuzzyLoadStopped as Interrupted.
+void fuzzy_file_work(const std::function<void(const std::atomic<bool>* stop)>& work);
 
 /// A fuzzy file's text and format.
 struct FuzzyFileText {

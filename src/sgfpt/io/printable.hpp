@@ -9,11 +9,11 @@
 namespace sgfpt::io {
 
 /// `text` with every byte below 0x20, 0x7f and every byte of invalid UTF-8 written as `\xNN`
-/// (two hex digits, upper case); valid UTF-8 is kept as it is, except the C1 controls U+0080 to
-/// U+009F, which some terminals obey as escape sequences (written as their two bytes, `\xC2\x9B`).
+/// (two hex digits, lower case, as Python and C write them); valid UTF-8 is kept as it is, except the C1 controls U+0080 to
+/// U+009F, which some terminals obey as escape sequences (written as their two bytes, `\xc2\x9b`).
 /// The result holds only printable characters, so printable(printable(s)) == printable(s).
 inline std::string printable(std::string_view text) {
-  static constexpr char kHex[] = "0123456789ABCDEF";
+  static constexpr char kHex[] = "0123456789abcdef";
   std::string out;
   out.reserve(text.size());
   const auto escape = [&out](unsigned char b) {

@@ -29,10 +29,12 @@ std::vector<Figure> prepare_fuzzy_file(const std::string& file, const fs::path& 
   std::unique_ptr<fl::Engine> engine;
   std::string path;
   try {
-    const io::FuzzyFileText f = io::read_fuzzy_file(file);
-    y = fuzzy_io::fuzzy_evaluator(f.text, f.format, file, fuzzy_io::EvalPath::automatic);
-    path = fuzzy_io::automatic_path(f.text, f.format, file);
-    engine = fuzzy_io::import_fuzzy_engine(f.text, f.format, file);  // its terms, for the sets
+    io::fuzzy_file_work([&](const std::atomic<bool>* stop) {
+      const io::FuzzyFileText f = io::read_fuzzy_file(file);
+      y = fuzzy_io::fuzzy_evaluator(f.text, f.format, file, fuzzy_io::EvalPath::automatic, stop);
+      path = fuzzy_io::automatic_path(f.text, f.format, file, stop);
+      engine = fuzzy_io::import_fuzzy_engine(f.text, f.format, file, stop);  // its terms, for the sets
+    });
   } catch (const fuzzy_io::FuzzyFileError& e) {
     throw PlotInputError(fmt::format("--fuzzy: {}", e.what()));
   }
