@@ -41,10 +41,14 @@ std::unique_ptr<fl::Engine> clone_engine(const fl::Engine& engine,
 /// except by adding variables, which sync() then takes in.
 class RuleLoader {
  public:
+  /// Indexes `engine`'s variables and terms (the first of each name, as fuzzylite finds them).
   explicit RuleLoader(const fl::Engine& engine);
-  ~RuleLoader();
+  ~RuleLoader();  ///< Releases the stand-in engine (it owns none of the engine's objects).
+  /// @{
+  /// One loader per engine.
   RuleLoader(const RuleLoader&) = delete;
   RuleLoader& operator=(const RuleLoader&) = delete;
+  /// @}
 
   /// Takes in the variables added to the engine since the last call (or construction).
   void sync();

@@ -7,7 +7,7 @@
 namespace sgfpt::io {
 
 std::string to_string(const Issue& issue) {
-  return (issue.pointer.empty() ? std::string("(root)") : issue.pointer) + ": " + issue.message;
+  return (issue.pointer.empty() ? std::string("/") : issue.pointer) + ": " + issue.message;
 }
 
 DescriptorError::DescriptorError(std::vector<Issue> issues) : issues_(std::move(issues)) {

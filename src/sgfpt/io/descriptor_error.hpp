@@ -21,9 +21,9 @@ class DescriptorError : public std::exception {
   explicit DescriptorError(std::vector<Issue> issues);
   /// Every problem found, in document order.
   const std::vector<Issue>& issues() const { return issues_; }
-  /// One line per issue, "<pointer>: <message>", the root pointer written as "(root)"; control
-  /// characters and invalid UTF-8 quoted from the input written as \xNN (printable.hpp), while
-  /// issues() keeps them as they are.
+  /// One line per issue, "<pointer>: <message>", the root pointer written as "/" (as the CLI
+  /// prints it); control characters and invalid UTF-8 quoted from the input written as `\xNN`
+  /// (printable.hpp), while issues() keeps them as they are.
   const char* what() const noexcept override { return what_.c_str(); }
 
  private:

@@ -17,8 +17,8 @@ namespace sgfpt::io {
 
 /// A request to stop: the flag long work polls and the signal that asked for it.
 struct Stop {
-  std::atomic<bool> flag{false};
-  std::atomic<int> signal{0};
+  std::atomic<bool> flag{false};  ///< set once a stop is requested; polled by the work
+  std::atomic<int> signal{0};     ///< the signal that asked (SIGINT, SIGTERM), or 0
   /// As if `sig` had been received (0 clears). Async-signal-safe.
   void request(int sig) {
     signal.store(sig);
@@ -36,10 +36,14 @@ Stop& current_stop();
 /// Makes `stop` this thread's stop for the scope's lifetime (the previous one after it).
 class StopScope {
  public:
+  /// This thread polls `stop` from now on.
   explicit StopScope(Stop* stop);
-  ~StopScope();
+  ~StopScope();  ///< Back to the stop this thread polled before.
+  /// @{
+  /// One scope, one place.
   StopScope(const StopScope&) = delete;
   StopScope& operator=(const StopScope&) = delete;
+  /// @}
 
  private:
   Stop* previous_;

@@ -75,6 +75,7 @@ void require_only_sgfpt_files(const std::filesystem::path& dir, std::string_view
 struct Removal {
   std::vector<std::string> kept;  ///< what was not sgfpt's and stayed (at most ten listed)
   std::string error;              ///< the first failure to remove something sgfpt wrote
+  /// Whether everything went (nothing kept, no failure).
   bool complete() const { return kept.empty() && error.empty(); }
 };
 /// Removes what DIR's manifest records, recursively (never following a link nor entering a mount

@@ -12,11 +12,11 @@ namespace sgfpt::io::suite_files {
 
 inline constexpr const char* kSuite = "suite.json";    ///< the resolved suite
 inline constexpr const char* kInputs = "inputs";       ///< the copies of the input files
-inline constexpr const char* kSummary = "summary.csv";
-inline constexpr const char* kStats = "stats.csv";
+inline constexpr const char* kSummary = "summary.csv";  ///< one row per run
+inline constexpr const char* kStats = "stats.csv";      ///< the blocks' statistics
 inline constexpr const char* kCompare = "compare.csv";  ///< sgfpt compare
 inline constexpr const char* kReportMarkdown = "report.md";  ///< sgfpt report (runs and studies too)
-inline constexpr const char* kReportHtml = "report.html";
+inline constexpr const char* kReportHtml = "report.html";  ///< sgfpt report, self-contained
 
 /// Every fixed name above.
 inline constexpr std::array<std::string_view, 7> kNames = {kSuite,   kInputs,         kSummary,   kStats,
