@@ -13,6 +13,9 @@
 
 namespace report_test {
 
+// The eight bytes every PNG file starts with.
+inline const std::string kPngSignature = "\x89PNG\r\n\x1a\n";
+
 // The first problem with the nesting of the tags that must be balanced, or "". Scanned by hand:
 // std::regex recurses per character and overflows the stack on an embedded image.
 inline std::string unbalanced(const std::string& html) {

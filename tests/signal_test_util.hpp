@@ -31,6 +31,26 @@ struct Child {
     const char* argv[] = {"/bin/sh", "-c", cmd.c_str(), nullptr};
     if (::posix_spawn(&pid, "/bin/sh", nullptr, nullptr, const_cast<char**>(argv), environ) != 0) pid = -1;
   }
+  // `sgfpt ARGS` (the executable under test).
+  static Child sgfpt(const std::string& args, const fs::path& cwd) {
+    return Child("'" + std::string(SGFPT_EXE) + "' " + args, cwd);
+  }
+  // The exit code (128 + the signal that killed it), once it has ended.
+  int wait() {
+    int status = 0;
+    if (pid > 0) ::waitpid(pid, &status, 0);
+    pid = -1;
+    return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+  }
+  // Bytes the process has read so far (its read(2) calls), -1 once it is gone.
+  long long bytes_read() const {
+    std::ifstream io("/proc/" + std::to_string(pid) + "/io");
+    std::string key;
+    long long value = -1;
+    while (io >> key >> value)
+      if (key == "rchar:") return value;
+    return -1;
+  }
   // The exit code (128 + the signal that killed it), or -1 when it has not ended `seconds` after
   // the call (it is then killed).
   int wait_for(double seconds) {

@@ -21,9 +21,8 @@
 #include <sgfpt/io/io_error.hpp>
 #include <sgfpt/io/manifest.hpp>
 #include <sgfpt/io/output_dir.hpp>
+#include "signal_test_util.hpp"
 #include "suite_test_util.hpp"
-
-extern char** environ;
 
 namespace {
 
@@ -48,40 +47,10 @@ suite_test::Result sh(const std::string& args, const fs::path& cwd, const std::s
   return r;
 }
 
-// A background `sgfpt ARGS` (exec'd by the shell, so the pid is sgfpt's), stderr to a file.
-struct Child {
-  pid_t pid = -1;
-  fs::path err;
-  Child(const std::string& args, const fs::path& cwd) : err(cwd / "child.err") {
-    const std::string cmd = "cd '" + cwd.string() + "' && exec '" + SGFPT_EXE + "' " + args +
-                            " >/dev/null 2>'" + err.string() + "'";
-    const char* argv[] = {"/bin/sh", "-c", cmd.c_str(), nullptr};
-    if (::posix_spawn(&pid, "/bin/sh", nullptr, nullptr, const_cast<char**>(argv), environ) != 0) pid = -1;
-  }
-  int wait() {
-    int status = 0;
-    if (pid > 0) ::waitpid(pid, &status, 0);
-    pid = -1;
-    return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-  }
-  ~Child() {
-    if (pid > 0) {
-      ::kill(pid, SIGKILL);
-      wait();
-    }
-  }
-};
+using signal_test::eventually;
 
-// Polls `ready` every 5 ms for up to 60 s.
-template <class F>
-bool eventually(F ready) {
-  const auto end = std::chrono::steady_clock::now() + std::chrono::seconds(60);
-  while (std::chrono::steady_clock::now() < end) {
-    if (ready()) return true;
-    std::this_thread::sleep_for(std::chrono::milliseconds(5));
-  }
-  return false;
-}
+// A background `sgfpt ARGS`, stderr to CWD/child.err.
+signal_test::Child child(const std::string& args, const fs::path& cwd) { return signal_test::Child::sgfpt(args, cwd); }
 
 std::vector<std::string> entries(const fs::path& d) {
   std::vector<std::string> out;
@@ -264,7 +233,7 @@ TEST_F(DataSafety, TemporariesOfDeadProcessesAreCleanedOnlyWhenTheyAreOurs) {
 TEST_F(DataSafety, SignalsStopARunAndLeaveNoTemporaryDirectory) {
   write_text(dir() / "long.json", descriptor(20000.0, 1000));
   for (const int sig : {SIGINT, SIGTERM}) {
-    Child c("run long.json --out out -q", dir());
+    signal_test::Child c = child("run long.json --out out -q", dir());
     ASSERT_TRUE(eventually([&] { return has_temporary(dir()); }));
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
     ::kill(c.pid, sig);
@@ -278,7 +247,7 @@ TEST_F(DataSafety, SignalsStopARunAndLeaveNoTemporaryDirectory) {
 
 TEST_F(DataSafety, SigtermStopsAnAccuracyStudy) {
   const fs::path study = kSource / "experiments/studies/fully_soft_adaptive.accuracy.json";
-  Child c("accuracy '" + study.string() + "' --out acc", dir());
+  signal_test::Child c = child("accuracy '" + study.string() + "' --out acc", dir());
   ASSERT_TRUE(eventually([&] { return !read_text(c.err).empty(); }));  // its first progress line
   ::kill(c.pid, SIGTERM);
   EXPECT_EQ(c.wait(), 143);
@@ -289,7 +258,7 @@ TEST_F(DataSafety, SigtermStopsAnAccuracyStudy) {
 
 TEST_F(DataSafety, SigintStopsASuiteThatResumeCompletes) {
   write_text(dir() / "slow.suite.json", staggered_suite("slow"));
-  Child c(suite_args(dir() / "out", "slow.suite.json"), dir());
+  signal_test::Child c = child(suite_args(dir() / "out", "slow.suite.json"), dir());
   ASSERT_TRUE(eventually([&] { return has_complete_run(dir() / "out"); }));
   ::kill(c.pid, SIGINT);
   EXPECT_EQ(c.wait(), 130);
@@ -308,7 +277,7 @@ TEST_F(DataSafety, ForcedSuiteKilledMidwayKeepsTheOldSuiteWhole) {
   const std::string before = read_text(dir() / "out" / "summary.csv");
   write_text(dir() / "slow.suite.json", staggered_suite("slow"));
   {
-    Child c(suite_args(dir() / "out", "slow.suite.json") + " --force", dir());
+    signal_test::Child c = child(suite_args(dir() / "out", "slow.suite.json") + " --force", dir());
     // The new suite is built beside the old one: wait for its first complete run there.
     ASSERT_TRUE(eventually([&] {
       for (const std::string& e : entries(dir()))
@@ -328,7 +297,7 @@ TEST_F(DataSafety, ForcedSuiteKilledMidwayKeepsTheOldSuiteWhole) {
 
 TEST_F(DataSafety, ASecondProcessOnALockedSuiteIsRefused) {
   write_text(dir() / "slow.suite.json", grid_suite("slow", 3000.0, 3));
-  Child c(suite_args(dir() / "out", "slow.suite.json"), dir());
+  signal_test::Child c = child(suite_args(dir() / "out", "slow.suite.json"), dir());
   ASSERT_TRUE(eventually([&] { return fs::exists(dir() / "out") && has_temporary(dir() / "out"); }));
   for (const char* flag : {" --resume", " --force"}) {
     const auto r = sh(suite_args(dir() / "out", "slow.suite.json") + flag, dir());
@@ -555,7 +524,7 @@ TEST_F(DataSafety, ReplacingNeverEntersAMountPoint) {
 
 TEST_F(DataSafety, TwoSigtermsAtOnceStillStopCleanly) {
   write_text(dir() / "slow.suite.json", grid_suite("slow", 1500.0, 4));
-  Child c("suite slow.suite.json --out out -q -j 2", dir());
+  signal_test::Child c = child("suite slow.suite.json --out out -q -j 2", dir());
   ASSERT_TRUE(eventually([&] { return fs::exists(dir() / "out") && has_temporary(dir() / "out"); }));
   ::kill(c.pid, SIGTERM);  // as `timeout` does: the process, then its group
   ::kill(c.pid, SIGTERM);

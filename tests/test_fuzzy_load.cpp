@@ -22,12 +22,12 @@
 
 #include "cli_test_util.hpp"
 #include "descriptor_cases.hpp"
+#include "signal_test_util.hpp"
 #include <sgfpt/fuzzy/membership.hpp>
 #include <sgfpt/fuzzy_io/fuzzy_export.hpp>
 #include <sgfpt/io/descriptor.hpp>
 #include <sgfpt/io/model_files.hpp>
 
-extern char** environ;
 
 namespace {
 
@@ -85,45 +85,6 @@ TEST_F(FuzzyLoad, TheCacheKeepsAFewFilesOnly) {
   EXPECT_NE(io::load_fuzzy_system(first).get(), kept.get());
 }
 
-// A background `sgfpt ARGS` (exec'd by the shell, so the pid is sgfpt's), stderr to a file.
-struct Child {
-  pid_t pid = -1;
-  fs::path err;
-  Child(const std::string& args, const fs::path& cwd) : err(cwd / "child.err") {
-    const std::string cmd = "cd '" + cwd.string() + "' && exec '" + SGFPT_EXE + "' " + args +
-                            " >/dev/null 2>'" + err.string() + "'";
-    const char* argv[] = {"/bin/sh", "-c", cmd.c_str(), nullptr};
-    if (::posix_spawn(&pid, "/bin/sh", nullptr, nullptr, const_cast<char**>(argv), environ) != 0) pid = -1;
-  }
-  // Bytes the process has read so far (its read(2) calls), -1 once it is gone.
-  long long bytes_read() const {
-    std::ifstream io("/proc/" + std::to_string(pid) + "/io");
-    std::string key;
-    long long value = -1;
-    while (io >> key >> value)
-      if (key == "rchar:") return value;
-    return -1;
-  }
-  // The exit status (128 + signal when killed), or -1 if it is still running after `seconds`.
-  int wait_for(double seconds) {
-    const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
-    int status = 0;
-    while (std::chrono::steady_clock::now() < end) {
-      if (::waitpid(pid, &status, WNOHANG) == pid) {
-        pid = -1;
-        return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-      }
-      std::this_thread::sleep_for(std::chrono::milliseconds(2));
-    }
-    return -1;
-  }
-  ~Child() {
-    if (pid > 0) {
-      ::kill(pid, SIGKILL);
-      ::waitpid(pid, nullptr, 0);
-    }
-  }
-};
 
 TEST_F(FuzzyLoad, ASignalDuringTheLoadOfABigFileStopsEveryCommand) {
   // 1e5 rules, 16 MB: the load takes a second or more; fuzzylite's own importer took minutes.
@@ -146,7 +107,7 @@ TEST_F(FuzzyLoad, ASignalDuringTheLoadOfABigFileStopsEveryCommand) {
                                    {"suite s.suite.json --out suite", SIGTERM}};
   for (const Case& c : cases) {
     SCOPED_TRACE(c.args);
-    Child child(c.args, dir_);
+    signal_test::Child child = signal_test::Child::sgfpt(c.args, dir_);
     ASSERT_GT(child.pid, 0);
     // Once the file is read, the parse begins: signal then.
     const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(30);

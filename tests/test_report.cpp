@@ -23,7 +23,7 @@ using cli_test::quoted;
 using cli_test::slurp;
 using nlohmann::json;
 
-const std::string kPngSignature = "\x89PNG\r\n\x1a\n";
+using report_test::kPngSignature;
 
 bool have_gnuplot() { return std::system("command -v gnuplot >/dev/null 2>&1") == 0; }
 

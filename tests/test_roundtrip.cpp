@@ -14,6 +14,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli_test_util.hpp"
+#include "report_test_util.hpp"
 #include "suite_test_util.hpp"
 #include <sgfpt/io/manifest.hpp>
 #include <sgfpt/io/printable.hpp>
@@ -28,7 +29,7 @@ using cli_test::quoted;
 using cli_test::slurp;
 using nlohmann::json;
 
-const std::string kPng = "\x89PNG\r\n\x1a\n";
+const std::string& kPng = report_test::kPngSignature;
 
 // The text values of the suite test: every character CSV must quote, control characters, and
 // the strings a type-guessing reader takes for numbers or missing values.

@@ -214,16 +214,23 @@ std::vector<const batch::Target*> runnable() {
   return out;
 }
 
-// Runs configs (at most a batch) on t and compares each lane with its scalar run.
-void compare(const batch::Target& t, const std::vector<ExperimentConfig>& configs, bool values) {
+// configs (at most a batch) on t, each lane's rows into rows.
+std::vector<RunSummary> run_batch(const batch::Target& t, const std::vector<ExperimentConfig>& configs,
+                                  std::vector<Rows>& rows) {
   std::vector<const ExperimentConfig*> pointers;
-  std::vector<Rows> rows(configs.size());
+  rows.assign(configs.size(), Rows());
   std::vector<RowSink*> sinks;
   for (std::size_t l = 0; l < configs.size(); ++l) {
     pointers.push_back(&configs[l]);
     sinks.push_back(&rows[l]);
   }
-  const std::vector<RunSummary> got = batch::run(t, pointers, sinks);
+  return batch::run(t, pointers, sinks);
+}
+
+// Runs configs (at most a batch) on t and compares each lane with its scalar run.
+void compare(const batch::Target& t, const std::vector<ExperimentConfig>& configs, bool values) {
+  std::vector<Rows> rows;
+  const std::vector<RunSummary> got = run_batch(t, configs, rows);
   ASSERT_EQ(got.size(), configs.size());
   for (std::size_t l = 0; l < configs.size(); ++l) {
     SCOPED_TRACE(std::string(t.name) + " lane " + std::to_string(l) + " " + configs[l].name);
@@ -403,14 +410,8 @@ TEST(BatchEngine, DelayedOrSaturatedLanesAgreeAsFarAsTheRunIsConditioned) {
         if (k.saturated) c.controller.actuator.saturation.assign(c.initial_q.size(), 6.0 + 0.5 * static_cast<double>(l));
         configs.push_back(c);
       }
-      std::vector<const ExperimentConfig*> pointers;
-      std::vector<Rows> rows(configs.size());
-      std::vector<RowSink*> sinks;
-      for (std::size_t l = 0; l < configs.size(); ++l) {
-        pointers.push_back(&configs[l]);
-        sinks.push_back(&rows[l]);
-      }
-      const std::vector<RunSummary> got = batch::run(*t, pointers, sinks);
+      std::vector<Rows> rows;
+      const std::vector<RunSummary> got = run_batch(*t, configs, rows);
       for (std::size_t l = 0; l < configs.size(); ++l) {
         SCOPED_TRACE(std::string(t->name) + " " + kCases[k.base].name + " delay " + std::to_string(k.delay) +
                      (k.saturated ? " saturated" : "") + " lane " + std::to_string(l));

@@ -126,7 +126,7 @@ void read_trajectory(const Object& root, std::vector<NominalCoordinate>& traject
                      std::size_t n) {
   trajectory.assign(n, NominalCoordinate{});
   std::vector<std::string> keys;
-  for (std::size_t j = 1; j <= n; ++j) keys.push_back("q" + std::to_string(j));
+  for (std::size_t j = 1; j <= n; ++j) keys.push_back(std::string("q").append(std::to_string(j)));  // not "q" + …: GCC 12 warns falsely (-Wrestrict)
   if (!root.has("trajectory")) {
     root.missing("trajectory", "an object with " +
                                    (n == 1 ? std::string("q1")

@@ -83,7 +83,7 @@ json to_json(const ExperimentConfig& c) {
   const PlantEntry* plant = find_plant(c.plant.kind);
   json trajectory = json::object();
   for (std::size_t j = 0; j < c.trajectory.size(); ++j)
-    trajectory["q" + std::to_string(j + 1)] = coordinate(c.trajectory[j]);
+    trajectory[std::string("q").append(std::to_string(j + 1))] = coordinate(c.trajectory[j]);  // not "q" + …: GCC 12 warns falsely (-Wrestrict)
   json controller = {{"law", c.controller.law},
                      {"period", c.controller.period},
                      {"model", model(c.controller.model, plant)}};
