@@ -9,7 +9,7 @@ target_link_libraries(sgfpt_io PUBLIC sgfpt_fuzzy_io sgfpt_core nlohmann_json::n
                                PRIVATE ${SGFPT_FMT} $<BUILD_INTERFACE:dragonbox::dragonbox>
                                        $<BUILD_INTERFACE:sgfpt_warnings>)
 # The version goes into output markers and --version.
-set_source_files_properties(output_dir.cpp PROPERTIES COMPILE_DEFINITIONS SGFPT_VERSION="${PROJECT_VERSION}")
+set_source_files_properties(output_marker.cpp PROPERTIES COMPILE_DEFINITIONS SGFPT_VERSION="${PROJECT_VERSION}")
 
 # provenance.cpp's build facts (cmake/BuildInfo.cmake): the git revision is the build's HEAD, so
 # the file is generated on every build, not at configure time; rewritten only when it changes.

@@ -14,7 +14,7 @@
 
 #include <sgfpt/io/interrupt.hpp>
 #include <sgfpt/io/io_error.hpp>
-#include <sgfpt/io/output_dir.hpp>
+#include <sgfpt/io/output_marker.hpp>
 
 namespace sgfpt::io {
 namespace fs = std::filesystem;

@@ -17,34 +17,14 @@
 #include <string>
 #include <string_view>
 
+#include <sgfpt/io/output_marker.hpp>
+
 namespace sgfpt::io {
-
-/// What an output directory holds, as its marker names it: one kind per command that writes one.
-enum class OutputKind { run, suite, accuracy, plot, fuzzy_export, paper };
-/// The kind's name in markers ("run", "suite", …, "fuzzy_export", "paper").
-std::string_view kind_name(OutputKind k);
-
-/// The marker file's name in every directory sgfpt creates.
-inline constexpr const char* kMarkerName = ".sgfpt-output.json";
-
-/// The sgfpt version written into markers and printed by --version.
-const char* version();
-
-/// A refused output path (exit 2): nothing was written.
-class OutputRefused : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
 
 /// Writes text to `file` through a temporary name (".NAME.tmp-PID-HEX") and a rename, recording
 /// it first in the manifest of the marked directory that owns it (claim_output, manifest.hpp):
 /// a file that exists and is not sgfpt's is refused (OutputRefused), never overwritten.
 void write_file_atomically(const std::filesystem::path& file, const std::string& text);
-
-/// Writes DIR/kMarkerName (through a temporary name and a rename).
-void write_marker(const std::filesystem::path& dir, OutputKind kind);
-/// The kind named by DIR's marker, or nullopt when DIR has no readable marker.
-std::optional<std::string> marker_kind(const std::filesystem::path& dir);
 
 /// An output path that check_output allowed.
 struct OutputTarget {
@@ -72,11 +52,6 @@ std::filesystem::path prepare_file_directory(const std::filesystem::path& dir, O
 /// creates anything): the real path; `fresh` when it does not exist yet and must be marked once
 /// created.
 std::filesystem::path check_file_directory(const std::filesystem::path& dir, OutputKind kind, bool& fresh);
-
-/// Whether `name` is one of sgfpt's temporary names (".X.tmp-PID-HEX", ".X.old-PID-HEX").
-bool is_temporary_name(std::string_view name);
-/// The PID embedded in a temporary name, or 0.
-long temporary_name_pid(std::string_view name);
 
 /// Removes `path` if it is an sgfpt temporary directory (a temporary name and a marker, or empty:
 /// what its manifest records, then itself) or the temporary of a file its directory's manifest
@@ -149,8 +124,5 @@ class StagedDirectory {
   OutputKind kind_;
   bool replace_, committed_ = false;
 };
-
-/// A unique suffix "PID-HEX" for temporary names.
-std::string unique_suffix();
 
 }  // namespace sgfpt::io

@@ -1,0 +1,50 @@
+/// @file
+/// The marks of sgfpt's output directories: the marker file that names a directory's kind, the
+/// temporary names sgfpt writes under, and writing a file through one of them. The layer below
+/// the manifests (manifest.hpp) and the directories' ownership (output_dir.hpp).
+#pragma once
+
+#include <filesystem>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+
+namespace sgfpt::io {
+
+/// What an output directory holds, as its marker names it: one kind per command that writes one.
+enum class OutputKind { run, suite, accuracy, plot, fuzzy_export, paper };
+/// The kind's name in markers ("run", "suite", …, "fuzzy_export", "paper").
+std::string_view kind_name(OutputKind k);
+
+/// The marker file's name in every directory sgfpt creates.
+inline constexpr const char* kMarkerName = ".sgfpt-output.json";
+
+/// The sgfpt version written into markers and printed by --version.
+const char* version();
+
+/// A refused output path (exit 2): nothing was written.
+class OutputRefused : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// Writes text to `file` through a temporary name (".NAME.tmp-PID-HEX") and a rename, recording
+/// it nowhere: the marker's own writer. The files of an output go through write_file_atomically
+/// (output_dir.hpp), which records them first.
+void write_bytes_atomically(const std::filesystem::path& file, const std::string& text);
+
+/// Writes DIR/kMarkerName (through a temporary name and a rename).
+void write_marker(const std::filesystem::path& dir, OutputKind kind);
+/// The kind named by DIR's marker, or nullopt when DIR has no readable marker.
+std::optional<std::string> marker_kind(const std::filesystem::path& dir);
+
+/// Whether `name` is one of sgfpt's temporary names (".X.tmp-PID-HEX", ".X.old-PID-HEX").
+bool is_temporary_name(std::string_view name);
+/// The PID embedded in a temporary name, or 0.
+long temporary_name_pid(std::string_view name);
+
+/// A unique suffix "PID-HEX" for temporary names.
+std::string unique_suffix();
+
+}  // namespace sgfpt::io
