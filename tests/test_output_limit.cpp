@@ -145,7 +145,7 @@ TEST_F(OutputLimit, ASuitesEstimateCountsTheStringsOfEveryFile) {
   json base = paper("affine_adaptive");
   base["duration"] = 0.2;
   json values = json::array();
-  for (int i = 0; i < 6; ++i) values.push_back(std::string(1'000'000, static_cast<char>('a' + i)) + "\"quoted\", and more");
+  for (int i = 0; i < 6; ++i) values.push_back(std::string(100'000, static_cast<char>('a' + i)) + "\"quoted\", and more");
   const fs::path file = descriptor(
       "s.suite.json", {{"name", "s"}, {"grid", {{"name", "g"}, {"base", base}, {"parameters", {{"/description", values}}}}}});
   suite::SuiteOutputEstimate e;
@@ -155,13 +155,17 @@ TEST_F(OutputLimit, ASuitesEstimateCountsTheStringsOfEveryFile) {
   EXPECT_EQ(e.runs, 6);
   const Result v = sgfpt("validate " + quoted(file));
   ASSERT_EQ(v.status, 0) << v.err;
-  EXPECT_NE(v.err.find("estimated output: 1206 series rows in all, " + suite::output_message(s, e)), std::string::npos)
-      << v.err;
+  // The CLI's summary.json records its command line (the in-process one does not): the same
+  // message but for the last digits of the run directories' sizes.
+  const std::string message = suite::output_message(s, e);
+  EXPECT_NE(v.err.find("estimated output: 1206 series rows in all, " + message.substr(0, message.find(" (the largest"))),
+            std::string::npos)
+      << v.err << "\nexpected: " << message;
   const Result r = sgfpt("suite " + quoted(file) + " --out " + quoted(dir_ / "out") + " -j 1");
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_NE(r.err.find("s: 6 runs, estimated output at most "), std::string::npos) << r.err;
   const double actual = bytes_below(dir_ / "out");
-  EXPECT_GT(actual, 6 * 4e6);  // each string in 4 files
+  EXPECT_GT(actual, 6 * 4e5);  // each string in 4 files
   EXPECT_GE(e.total(), actual);
   EXPECT_LE(e.total(), 2 * actual);
 }

@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <cmath>
 #include <string>
+#include <optional>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -401,37 +402,55 @@ TEST(BatchEngine, DelayedOrSaturatedLanesAgreeAsFarAsTheRunIsConditioned) {
   };
   const Conditioned cases[] = {{2, 2, false}, {3, 1, false}, {0, 20, true}, {2, 10, true}, {4, 20, true}, {6, 10, true}};
   double largest = 0.0;
-  for (const batch::Target* t : runnable())
-    for (const Conditioned& k : cases) {
-      std::vector<ExperimentConfig> configs;
-      for (std::size_t l = 0; l < t->lanes; ++l) {
-        ExperimentConfig c = lane_config(kCases[k.base], l);
-        c.controller.sensor.delay = k.delay;
-        if (k.saturated) c.controller.actuator.saturation.assign(c.initial_q.size(), 6.0 + 0.5 * static_cast<double>(l));
-        configs.push_back(c);
+  for (const Conditioned& k : cases) {
+    // The scalar runs, and their sensitivity to one ulp of each initial coordinate, per lane:
+    // the same for every target, so computed once (under ASan they are most of the test).
+    struct Reference {
+      Scalar run;
+      double sensitivity = 0.0;
+    };
+    std::vector<std::optional<Reference>> references;
+    const auto config = [&](std::size_t l) {
+      ExperimentConfig c = lane_config(kCases[k.base], l);
+      c.controller.sensor.delay = k.delay;
+      if (k.saturated) c.controller.actuator.saturation.assign(c.initial_q.size(), 6.0 + 0.5 * static_cast<double>(l));
+      return c;
+    };
+    const auto reference = [&](std::size_t l) -> const Reference& {
+      if (references.size() <= l) references.resize(l + 1);
+      if (!references[l]) {
+        const ExperimentConfig c = config(l);
+        Reference r{scalar_run(c), 0.0};
+        if (r.run.summary.status == RunStatus::ok)
+          for (std::size_t i = 0; i < 2 * c.initial_q.size(); ++i) {
+            ExperimentConfig moved = c;
+            const std::size_t n = moved.initial_q.size();
+            double& x = i < n ? moved.initial_q[i] : moved.initial_qdot[i - n];
+            x = std::nextafter(x, 1e300);
+            const Scalar m = scalar_run(moved);
+            if (m.summary.status == RunStatus::ok) r.sensitivity = std::max(r.sensitivity, difference(m.summary, m.rows, r.run));
+          }
+        references[l] = std::move(r);
       }
+      return *references[l];
+    };
+    for (const batch::Target* t : runnable()) {
+      std::vector<ExperimentConfig> configs;
+      for (std::size_t l = 0; l < t->lanes; ++l) configs.push_back(config(l));
       std::vector<Rows> rows;
       const std::vector<RunSummary> got = run_batch(*t, configs, rows);
       for (std::size_t l = 0; l < configs.size(); ++l) {
         SCOPED_TRACE(std::string(t->name) + " " + kCases[k.base].name + " delay " + std::to_string(k.delay) +
                      (k.saturated ? " saturated" : "") + " lane " + std::to_string(l));
-        const Scalar s = scalar_run(configs[l]);
-        expect_as_scalar(got[l], rows[l], s, false);  // statuses, messages, counts
-        if (s.summary.status != RunStatus::ok) continue;
-        double sensitivity = 0.0;  // of the scalar run to one ulp of each initial coordinate
-        for (std::size_t i = 0; i < 2 * configs[l].initial_q.size(); ++i) {
-          ExperimentConfig moved = configs[l];
-          const std::size_t n = moved.initial_q.size();
-          double& x = i < n ? moved.initial_q[i] : moved.initial_qdot[i - n];
-          x = std::nextafter(x, 1e300);
-          const Scalar m = scalar_run(moved);
-          if (m.summary.status == RunStatus::ok) sensitivity = std::max(sensitivity, difference(m.summary, m.rows, s));
-        }
-        const double d = difference(got[l], rows[l], s);
-        EXPECT_LE(d, std::max(1e-11, 10 * sensitivity)) << "a one-ulp change moves the scalar run by " << sensitivity;
+        const Reference& r = reference(l);
+        expect_as_scalar(got[l], rows[l], r.run, false);  // statuses, messages, counts
+        if (r.run.summary.status != RunStatus::ok) continue;
+        const double d = difference(got[l], rows[l], r.run);
+        EXPECT_LE(d, std::max(1e-11, 10 * r.sensitivity)) << "a one-ulp change moves the scalar run by " << r.sensitivity;
         largest = std::max(largest, d);
       }
     }
+  }
   EXPECT_GT(largest, 1e-8);  // here the ideal loop's 1e-12 does not hold
 }
 
