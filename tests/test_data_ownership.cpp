@@ -3,12 +3,15 @@
 // files inside a run, a suite, a report's directory; a foreign run kept by --resume), and the
 // manifest's own rules, each in a temporary directory of its own.
 #include <sys/ioctl.h>
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <fcntl.h>
 #include <linux/fs.h>
 #include <unistd.h>
 
+#include <chrono>
 #include <filesystem>
+#include <functional>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -154,8 +157,14 @@ TEST_F(Ownership, ResumeRefusesAForeignRunInPlaceOfTheSuitesOwn) {
   const std::string csv = read_text(dir() / "s1" / "summary.csv");
   nlohmann::json other = nlohmann::json::parse(suite_test::quick_base(0.07, 10));
   write_text(dir() / "other.json", other.dump());
-  ASSERT_EQ(sh("run other.json --out s1/g-0001 --force -q", dir()).code, 0);
-  const auto r = suite("s1", "--resume");
+  // sgfpt itself writes no run into a suite's directory (below); a user moves one in.
+  auto r = sh("run other.json --out s1/g-0001 --force -q", dir());
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_TRUE(contains(r.err, "inside the sgfpt suite directory")) << r.err;
+  ASSERT_EQ(sh("run other.json --out other -q", dir()).code, 0);
+  fs::remove_all(dir() / "s1" / "g-0001");  // the test's own
+  fs::rename(dir() / "other", dir() / "s1" / "g-0001");
+  r = suite("s1", "--resume");
   EXPECT_EQ(r.code, 2) << r.err;
   EXPECT_TRUE(contains(r.err, "g-0001")) << r.err;
   EXPECT_TRUE(contains(r.err, "experiment.json")) << r.err;
@@ -273,14 +282,21 @@ TEST_F(Ownership, ClaimRecordsBeforeWritingAndRefusesOthersFiles) {
   EXPECT_EQ(io::owner_of(d / "data" / "deep" / "c.dat")->rel, "data/deep/c.dat");
   io::write_file_atomically(d / "data" / "deep" / "c.dat", "c");
   // What is found: the user's b.dat and sub/, not sgfpt's files nor its temporaries.
-  write_text(d / (".a.dat.tmp-" + std::to_string(::getpid()) + "-abc"), "partial");
+  pid_t gone = ::fork();  // a killed writer's pid
+  if (gone == 0) ::_exit(0);
+  ::waitpid(gone, nullptr, 0);
+  write_text(d / (".a.dat.tmp-" + std::to_string(gone) + "-0123abcd"), "partial");  // sgfpt's pattern exactly
+  write_text(d / (".a.dat.tmp-" + std::to_string(gone) + "-abc"), "mine");  // only looks like one
   const auto found = io::foreign_entries(d);
   EXPECT_EQ(std::set<std::string>(found.begin(), found.end()),
-            (std::set<std::string>{(d / "b.dat").string(), (d / "sub").string()}));
+            (std::set<std::string>{(d / "b.dat").string(), (d / "sub").string(),
+                                   (d / (".a.dat.tmp-" + std::to_string(gone) + "-abc")).string()}));
   // Removal takes what is recorded and leaves the rest (and so the directory).
   const io::Removal r = io::remove_recorded(d);
   EXPECT_FALSE(r.complete());
   EXPECT_TRUE(fs::exists(d / "b.dat") && fs::exists(d / "sub"));
+  EXPECT_FALSE(fs::exists(d / (".a.dat.tmp-" + std::to_string(gone) + "-0123abcd")));
+  EXPECT_EQ(read_text(d / (".a.dat.tmp-" + std::to_string(gone) + "-abc")), "mine");
   EXPECT_FALSE(fs::exists(d / "a.dat") || fs::exists(d / "data"));
   // A file's name with a newline, and a line cut short by a kill, read back as they should.
   const fs::path e = dir() / "own2";
@@ -349,4 +365,144 @@ TEST_F(Ownership, AnOldRunThatCannotBeRemovedIsReported) {
   EXPECT_TRUE(kept);
   EXPECT_FALSE(hidden);
   EXPECT_TRUE(fs::exists(dir() / "c1" / "summary.json"));  // the new result
+}
+
+// A kept run is the suite's only if all of it is: its experiment.json (even one that is not JSON
+// at all), its summary.json (another run's copied in, or not an object) and its series file.
+TEST_F(Ownership, ResumeRefusesAKeptRunWhoseFilesAreNotItsOwn) {
+  ASSERT_EQ(suite("s1").code, 0);
+  const std::string exp = read_text(dir() / "s1" / "g-0000" / "experiment.json");
+  const std::string sum = read_text(dir() / "s1" / "g-0000" / "summary.json");
+  struct Damage {
+    const char* what;
+    std::function<void()> make;
+    const char* said;
+  };
+  const fs::path run = dir() / "s1" / "g-0000";
+  const std::vector<Damage> cases = {
+      {"experiment.json not JSON", [&] { write_text(run / "experiment.json", "x"); }, "experiment.json"},
+      {"experiment.json cut short", [&] { write_text(run / "experiment.json", "{\"a\":"); }, "experiment.json"},
+      {"another run's summary", [&] { fs::copy_file(dir() / "s1" / "g-0001" / "summary.json", run / "summary.json",
+                                                    fs::copy_options::overwrite_existing); }, "summary.json"},
+      {"summary.json an array", [&] { write_text(run / "summary.json", "[]"); }, "summary.json"},
+      {"series.csv gone", [&] { fs::remove(run / "series.csv"); }, "series.csv"}};
+  const std::string csv = read_text(dir() / "s1" / "summary.csv");
+  for (const Damage& d : cases) {
+    SCOPED_TRACE(d.what);
+    d.make();
+    const auto r = suite("s1", "--resume");
+    EXPECT_EQ(r.code, 2) << r.err;
+    EXPECT_TRUE(contains(r.err, "g-0000") && contains(r.err, d.said)) << r.err;
+    EXPECT_EQ(read_text(dir() / "s1" / "summary.csv"), csv);  // nothing written
+    write_text(run / "experiment.json", exp);
+    write_text(run / "summary.json", sum);
+    if (!fs::exists(run / "series.csv")) {  // put back by sgfpt: the run removed, resumed
+      fs::remove_all(run);
+      ASSERT_EQ(suite("s1", "--resume").code, 0);
+    }
+  }
+}
+
+// No other command writes into a suite's directory: a run, a study, a plot directory there would
+// stand for one of the suite's runs (or be taken for the user's).
+TEST_F(Ownership, NothingButTheSuiteWritesIntoItsDirectory) {
+  ASSERT_EQ(suite("s1").code, 0);
+  for (const std::string& args : {std::string("run e.json --out s1/new -q"), std::string("run e.json --out s1/g-0000 --force -q"),
+                                  std::string("plot --fixed-point '{\"kind\": \"tanh_generated\", \"K\": 0.5, \"D\": 0.6}' --out s1/fp -q"),
+                                  std::string("suite s.suite.json --out s1/inner -q")}) {
+    SCOPED_TRACE(args);
+    const auto r = sh(args, dir());
+    EXPECT_EQ(r.code, 2) << r.err;
+    EXPECT_TRUE(contains(r.err, "inside the sgfpt suite directory")) << r.err;
+  }
+  EXPECT_TRUE(io::foreign_entries(dir() / "s1").empty());
+}
+
+// Files of the user that look like sgfpt's temporaries are the user's: only the names a
+// manifest records exactly are sgfpt's.
+TEST_F(Ownership, FilesNamedLikeTemporariesAreNotTakenForSgfpts) {
+  ASSERT_EQ(run("t1").code, 0);
+  for (const char* name : {".series.csv.tmp-1-a", ".summary.json.old-12-ff", "..sgfpt-output.json.tmp-1-c"})
+    write_text(dir() / "t1" / name, "precious");
+  auto r = run("t1", "--force");
+  EXPECT_EQ(r.code, 2) << r.err;
+  for (const char* name : {".series.csv.tmp-1-a", ".summary.json.old-12-ff", "..sgfpt-output.json.tmp-1-c"})
+    EXPECT_EQ(read_text(dir() / "t1" / name), "precious") << name;
+  // In a suite: a file and an empty directory named like the suite's temporaries.
+  ASSERT_EQ(suite("s1").code, 0);
+  write_text(dir() / "s1" / ".summary.csv.tmp-1-a", "precious");
+  fs::create_directory(dir() / "s1" / ".g-0002.tmp-4-d");
+  r = suite("s1", "--resume");
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_EQ(read_text(dir() / "s1" / ".summary.csv.tmp-1-a"), "precious");
+  EXPECT_TRUE(fs::is_directory(dir() / "s1" / ".g-0002.tmp-4-d"));
+}
+
+// The refusal's list of paths is one path a line (it was printed as one line with \x0a).
+TEST_F(Ownership, TheListOfPathsIsOneALine) {
+  ASSERT_EQ(run("c1").code, 0);
+  write_text(dir() / "c1" / "a.txt", "a");
+  write_text(dir() / "c1" / "b\x1b[2J.txt", "b");  // a hostile name stays on its line, escaped
+  const auto r = run("c1", "--force");
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_TRUE(contains(r.err, "\n  " + (dir() / "c1" / "a.txt").string() + "\n") ||
+              contains(r.err, "\n  " + (dir() / "c1" / "a.txt").string()))
+      << r.err;
+  EXPECT_FALSE(contains(r.err, "\\x0a")) << r.err;
+  EXPECT_TRUE(contains(r.err, "b\\x1b[2J.txt")) << r.err;
+  EXPECT_FALSE(contains(r.err, "\x1b")) << r.err;
+}
+
+// A manifest that is a FIFO or a hard link to a user's file is not sgfpt's: nothing waits on it,
+// nothing is appended to the user's file.
+TEST_F(Ownership, AManifestThatIsAFifoOrAHardLinkIsRefusedAtOnce) {
+  ASSERT_EQ(run("r").code, 0);
+  fs::remove(dir() / "r" / io::kManifestName);
+  ASSERT_EQ(::mkfifo((dir() / "r" / io::kManifestName).c_str(), 0600), 0);
+  const auto start = std::chrono::steady_clock::now();
+  auto r = sh("plot r -q", dir());  // under `timeout` in ctest: a hang would fail it
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 30.0);
+  ASSERT_EQ(run("h").code, 0);
+  write_text(dir() / "mine.txt", "mine\n");
+  fs::remove(dir() / "h" / io::kManifestName);
+  fs::create_hard_link(dir() / "mine.txt", dir() / "h" / io::kManifestName);
+  r = sh("plot h -q", dir());
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_EQ(read_text(dir() / "mine.txt"), "mine\n");
+}
+
+// A user's file in the staging directory a killed sgfpt left beside the output: the next run
+// removes sgfpt's files there and brings the rest out of hiding, saying so.
+TEST_F(Ownership, AUsersFileInAKilledStagingDirectoryIsBroughtOutOfHiding) {
+  ASSERT_EQ(run("c1").code, 0);
+  pid_t gone = ::fork();
+  if (gone == 0) ::_exit(0);
+  ::waitpid(gone, nullptr, 0);
+  const fs::path left = dir() / (".c1.tmp-" + std::to_string(gone) + "-0123abcd");
+  fs::create_directory(left);
+  io::write_marker(left, io::OutputKind::run);
+  io::record_in_manifest(left, "series.csv");
+  write_text(left / "series.csv", "partial");
+  write_text(left / "mine.txt", "mine");
+  const auto r = run("c1", "--force");
+  EXPECT_EQ(r.code, 0) << r.err;
+  EXPECT_TRUE(contains(r.err, "warning:") && contains(r.err, "sgfpt did not write")) << r.err;
+  bool found = false;
+  for (const auto& e : fs::directory_iterator(dir()))
+    if (e.path().filename().string().starts_with("c1.kept-")) {
+      found = true;
+      EXPECT_EQ(read_text(e.path() / "mine.txt"), "mine");
+      EXPECT_FALSE(fs::exists(e.path() / "series.csv"));
+    }
+  EXPECT_TRUE(found);
+  EXPECT_FALSE(fs::exists(left));
+}
+
+TEST(TemporaryOf, OnlySgfptsExactPatternNamesATemporary) {
+  EXPECT_EQ(io::temporary_of(".summary.csv.tmp-123-0a1b2c3d"), "summary.csv");
+  EXPECT_EQ(io::temporary_of(".g-0001.old-9-ffffffff"), "g-0001");
+  for (const char* name : {".summary.csv.tmp-1-a", ".x.tmp-12-0a1b2c3", ".x.tmp-12-0a1b2c3d4", "x.tmp-1-0a1b2c3d",
+                           ".x.tmp--0a1b2c3d", ".tmp-1-0a1b2c3d"})
+    EXPECT_EQ(io::temporary_of(name), "") << name;
 }

@@ -215,19 +215,15 @@ TEST_F(DataSafety, TemporariesOfDeadProcessesAreCleanedOnlyWhenTheyAreOurs) {
   io::write_marker(ours, io::OutputKind::run);
   io::record_in_manifest(ours, "series.csv");  // as the killed run recorded it before writing
   write_text(ours / "series.csv", "partial");
-  write_text(ours / "mine.txt", "mine");  // not recorded: not sgfpt's, so it and its directory stay
+  const fs::path empty_ours = dir() / (".out.tmp-" + std::to_string(gone) + "-0123abcd");  // killed before its marker
+  fs::create_directories(empty_ours);
   fs::create_directories(foreign);
   write_text(foreign / "mine", "m");
   ASSERT_EQ(sh(run_args(dir() / "out"), dir()).code, 0);
-  EXPECT_FALSE(fs::exists(ours / "series.csv"));
-  EXPECT_EQ(read_text(ours / "mine.txt"), "mine");
-  EXPECT_EQ(read_text(foreign / "mine"), "m");
-  fs::remove(ours / "mine.txt");
-  const fs::path empty_ours = dir() / (".out.tmp-" + std::to_string(gone) + "-0123");  // killed before its marker
-  fs::create_directories(empty_ours);
-  ASSERT_EQ(sh(run_args(dir() / "out") + " --force", dir()).code, 0);
   EXPECT_FALSE(fs::exists(ours));
   EXPECT_FALSE(fs::exists(empty_ours));
+  EXPECT_EQ(read_text(foreign / "mine"), "m");  // unmarked and not empty: not sgfpt's
+  // (A file of the user's inside a marked one: Ownership.AUsersFileInAKilledStagingDirectory…)
 }
 
 TEST_F(DataSafety, SignalsStopARunAndLeaveNoTemporaryDirectory) {

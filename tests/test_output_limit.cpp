@@ -325,3 +325,24 @@ TEST_F(OutputLimit, ASuiteStopsAtTheFirstWriteThatFails) {
 }
 
 }  // namespace
+
+// The advice names what would shrink this run: not npy for a run already in npy, not a short
+// description when the files are small but the limit smaller still.
+TEST_F(OutputLimit, TheAdviceFitsTheRun) {
+  json j = huge_run();
+  j["output"] = {{"format", "npy"}};
+  const fs::path npy = descriptor("npy.json", j);
+  Result r = sgfpt("run " + quoted(npy) + " --out " + quoted(dir_ / "out"));
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_NE(r.err.find("error: /output: "), std::string::npos) << r.err;
+  EXPECT_EQ(r.err.find("\"npy\""), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("/output/format \"none\""), std::string::npos) << r.err;
+  json small = paper("affine_adaptive");
+  small["duration"] = 0.01;
+  small["output"] = {{"format", "none"}};
+  r = sgfpt("run " + quoted(descriptor("small.json", small)) + " --out " + quoted(dir_ / "out") + " --max-output 1");
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_NE(r.err.find("error: /output: "), std::string::npos) << r.err;
+  EXPECT_EQ(r.err.find("shorter strings"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir_ / "out"));
+}

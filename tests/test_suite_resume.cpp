@@ -56,10 +56,14 @@ TEST(SuiteResume, AfterSigkillResumeGivesTheUninterruptedDirectory) {
   // Runs are recorded in the suite's manifest before their staging directories appear.
   sgfpt::io::record_in_manifest(t / "killed", "mc-0099/");
   sgfpt::io::record_in_manifest(t / "killed", "mc-0098/");
-  fs::create_directory(t / "killed/.mc-0099.tmp-1-deadbeef");  // a half-written run
+  const pid_t gone = ::fork();  // the killed process's pid: one that has ended
+  if (gone == 0) ::_exit(0);
+  ::waitpid(gone, nullptr, 0);
+  const std::string killed = std::to_string(gone);
+  fs::create_directory(t / ("killed/.mc-0099.tmp-" + killed + "-deadbeef"));  // a half-written run
   // … and one killed while it wrote its marker: only the marker's temporary file inside.
-  fs::create_directory(t / "killed/.mc-0098.tmp-1-deadbeef");
-  suite_test::write_text(t / "killed/.mc-0098.tmp-1-deadbeef/..sgfpt-output.json.tmp-1-cafe", "{");
+  fs::create_directory(t / ("killed/.mc-0098.tmp-" + killed + "-deadbeef"));
+  suite_test::write_text(t / ("killed/.mc-0098.tmp-" + killed + "-deadbeef/..sgfpt-output.json.tmp-" + killed + "-cafe0000"), "{");
 
   const auto plain = suite_test::sgfpt("suite " + suite + " --out " + out, t.path);
   EXPECT_EQ(plain.code, 2);  // DIR exists: needs --resume

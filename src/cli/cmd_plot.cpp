@@ -92,6 +92,7 @@ int run(const PlotOptions& o) {
       // The paper's figure set: into a directory marked for it, or one that holds none of the
       // files it writes yet (it is then marked).
       dir = io::real_output_path(o.paper);
+      io::refuse_inside_a_suite(dir, o.paper);
       const std::optional<std::string> kind = io::marker_kind(dir);
       bool mark = false;
       if (fs::is_directory(dir) && kind != std::optional<std::string>("paper")) {

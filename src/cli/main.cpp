@@ -71,13 +71,13 @@ int main(int argc, char** argv) {
       fmt::print(stderr, "error: {}: {}\n", i.pointer.empty() ? "/" : io::printable(i.pointer), io::printable(i.message));
     return cli::kExitBadInput;
   } catch (const io::OutputRefused& e) {
-    fmt::print(stderr, "error: {}\n", io::printable(e.what()));
+    fmt::print(stderr, "error: {}\n", io::printable_lines(e.what()));  // a list of paths: one a line
     return cli::kExitBadInput;
   } catch (const io::Interrupted& e) {
     fmt::print(stderr, "{}\n", io::printable(e.what()));
     return 128 + e.signal();
   } catch (const io::IoError& e) {
-    fmt::print(stderr, "error: {}\n", io::printable(e.what()));
+    fmt::print(stderr, "error: {}\n", io::printable_lines(e.what()));
     return cli::kExitIo;
   } catch (const std::exception& e) {
     fmt::print(stderr, "internal error: {}\n", io::printable(e.what()));

@@ -1,6 +1,7 @@
 #include <sgfpt/io/manifest.hpp>
 
 #include <fcntl.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -15,6 +16,7 @@
 #include <sgfpt/io/interrupt.hpp>
 #include <sgfpt/io/io_error.hpp>
 #include <sgfpt/io/output_marker.hpp>
+#include <sgfpt/io/printable.hpp>
 
 namespace sgfpt::io {
 namespace fs = std::filesystem;
@@ -28,15 +30,6 @@ bool exists_no_follow(const fs::path& p, fs::file_status& st) {
   std::error_code ec;
   st = fs::symlink_status(p, ec);
   return st.type() != fs::file_type::not_found && st.type() != fs::file_type::none;
-}
-
-// "NAME" of sgfpt's temporary ".NAME.tmp-PID-HEX" / ".NAME.old-PID-HEX".
-std::string temporary_base(const std::string& name) {
-  for (const char* tag : {".tmp-", ".old-"}) {
-    const std::size_t at = name.rfind(tag);
-    if (at != std::string::npos && at > 1) return name.substr(1, at - 1);
-  }
-  return {};
 }
 
 // "\040" and the like of /proc/self/mountinfo back to bytes.
@@ -94,46 +87,52 @@ struct Walk {
   bool poll = false;  // checks stop for a signal; removals (which clean up after one) never do
   std::size_t polled = 0;
 
-  enum class Kind { skip, file, container, nested, staging, foreign };
+  enum class Kind { skip, file, container, nested, staging, busy, foreign };
 
+  // `marked`: whether the owned directory that `m` describes has its marker yet (only a
+  // staging directory killed before it has none, and then its marker's temporaries are sgfpt's).
   Kind classify(const std::unordered_set<std::string>& m, const std::string& prefix, const fs::path& p,
-                const std::string& name) {
+                const std::string& name, bool marked) {
     if (poll && (++polled & 1023) == 0) throw_if_interrupted("while an output directory was checked");
     if (prefix.empty()) {
       if (name == kMarkerName || name == kManifestName) return Kind::skip;
-      if (name.starts_with(std::string(".") + kMarkerName + ".tmp-") && is_temporary_name(name)) return Kind::file;
+      if (!marked && name.starts_with(std::string(".") + kMarkerName + ".tmp-") && is_temporary_name(name))
+        return Kind::file;
     }
     fs::file_status st;
     if (!exists_no_follow(p, st)) return Kind::skip;  // gone meanwhile
     if (std::find(mounts.begin(), mounts.end(), p) != mounts.end()) return Kind::foreign;
     const std::string rel = prefix + name;
-    const std::string base = is_temporary_name(name) ? temporary_base(name) : std::string();
+    // A temporary of a recorded name (sgfpt's exact pattern, ".NAME.tmp-PID-" and eight hex
+    // digits): a write in progress, a staging run, or one a killed process left. A live
+    // process's is in use: not foreign, and never removed.
+    const std::string base = temporary_of(name);
+    const bool in_use = !base.empty() && process_alive(temporary_name_pid(name));
     if (st.type() == fs::file_type::regular) {
       if (m.count(rel) != 0) return Kind::file;
-      if (!base.empty() && m.count(prefix + base) != 0) return Kind::file;  // a write in progress, or killed
+      if (!base.empty() && m.count(prefix + base) != 0) return in_use ? Kind::busy : Kind::file;
       return Kind::foreign;
     }
     if (st.type() == fs::file_type::directory) {
       if (m.count(rel + "/") != 0) return marker_kind(p) ? Kind::nested : Kind::container;
-      // A recorded run being staged (or killed while it was): marked, or not yet.
-      if (!base.empty() && m.count(prefix + base + "/") != 0 &&
-          (marker_kind(p) || empty_or_marker_temporaries(p)))
-        return Kind::staging;
+      if (!base.empty() && m.count(prefix + base + "/") != 0 && (marker_kind(p) || empty_or_marker_temporaries(p)))
+        return in_use ? Kind::busy : Kind::staging;
     }
     return Kind::foreign;  // a link, a device, a FIFO, anything unrecorded
   }
 
   // The foreign entries below `dir` (described by manifest `m`, entries under `prefix`).
   void find(const std::unordered_set<std::string>& m, const std::string& prefix, const fs::path& dir,
-            std::vector<std::string>& found, std::size_t limit) {
+            std::vector<std::string>& found, std::size_t limit, bool marked) {
     std::error_code ec;
     for (fs::directory_iterator it(dir, ec), end; !ec && it != end && found.size() <= limit; it.increment(ec)) {
       const fs::path p = it->path();
       const std::string name = p.filename().string();
-      switch (classify(m, prefix, p, name)) {
+      switch (classify(m, prefix, p, name, marked)) {
         case Kind::skip:
+        case Kind::busy:
         case Kind::file: break;
-        case Kind::container: find(m, prefix + name + "/", p, found, limit); break;
+        case Kind::container: find(m, prefix + name + "/", p, found, limit, marked); break;
         case Kind::nested:
         case Kind::staging: find_owned(p, found, limit); break;
         case Kind::foreign: found.push_back(p.string()); break;
@@ -143,12 +142,12 @@ struct Walk {
   }
 
   void find_owned(const fs::path& dir, std::vector<std::string>& found, std::size_t limit) {
-    find(read_manifest(dir), "", dir, found, limit);
+    find(read_manifest(dir), "", dir, found, limit, marker_kind(dir).has_value());
   }
 
   // Removes what is sgfpt's below `dir`; returns whether `dir` holds nothing else now.
   bool remove(const std::unordered_set<std::string>& m, const std::string& prefix, const fs::path& dir,
-              Removal& r) {
+              Removal& r, bool marked) {
     std::vector<fs::path> children;
     std::error_code ec;
     for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) children.push_back(it->path());
@@ -167,11 +166,15 @@ struct Walk {
     };
     for (const fs::path& p : children) {
       const std::string name = p.filename().string();
-      switch (classify(m, prefix, p, name)) {
+      switch (classify(m, prefix, p, name, marked)) {
         case Kind::skip: break;
+        case Kind::busy:  // another process's write in progress: not ours to take
+          all = false;
+          if (r.error.empty()) r.error = fmt::format("{} is being written by a running sgfpt", p.string());
+          break;
         case Kind::file: rm(p); break;
         case Kind::container:
-          if (remove(m, prefix + name + "/", p, r)) rm(p);
+          if (remove(m, prefix + name + "/", p, r, marked)) rm(p);
           else all = false;
           break;
         case Kind::nested:
@@ -190,7 +193,7 @@ struct Walk {
   // Removes the marked directory `dir`'s recorded content and, when nothing else is left, its
   // manifest, marker and itself. Returns whether it is gone.
   bool remove_owned(const fs::path& dir, Removal& r) {
-    if (!remove(read_manifest(dir), "", dir, r)) return false;
+    if (!remove(read_manifest(dir), "", dir, r, marker_kind(dir).has_value())) return false;
     std::error_code ec;
     fs::remove(dir / kManifestName, ec);
     fs::remove(dir / kMarkerName, ec);
@@ -206,16 +209,12 @@ struct Walk {
 
 std::unordered_set<std::string> read_manifest(const fs::path& dir) {
   std::unordered_set<std::string> entries;
-  const fs::path file = dir / kManifestName;
-  std::error_code ec;
-  const fs::file_status st = fs::symlink_status(file, ec);
-  if (ec || st.type() != fs::file_type::regular) return entries;  // never a link
-  if (fs::file_size(file, ec) > kManifestMaxBytes || ec) return entries;
-  std::ifstream in(file, std::ios::binary);
-  for (std::string line; std::getline(in, line);) {
-    if (in.eof()) break;  // a last line without its newline: a killed append
-    if (line.size() >= 2 && line.front() == '"' && line.back() == '"' && line.find('\\') == std::string::npos) {
-      entries.insert(line.substr(1, line.size() - 2));
+  const std::optional<std::string> text = read_regular_file(dir / kManifestName, kManifestMaxBytes);
+  if (!text) return entries;  // none, or not a file sgfpt wrote (a link, a FIFO, too large)
+  for (std::size_t at = 0, end; (end = text->find('\n', at)) != std::string::npos; at = end + 1) {
+    const std::string_view line(text->data() + at, end - at);  // a last line without its newline: a killed append
+    if (line.size() >= 2 && line.front() == '"' && line.back() == '"' && line.find('\\') == std::string_view::npos) {
+      entries.emplace(line.substr(1, line.size() - 2));
       continue;
     }
     const nlohmann::json j = nlohmann::json::parse(line, nullptr, /*allow_exceptions=*/false);
@@ -240,8 +239,20 @@ bool empty_or_marker_temporaries(const fs::path& dir) {
 void record_in_manifest(const fs::path& dir, std::string_view rel) {
   const std::string line = nlohmann::json(std::string(rel)).dump() + "\n";
   const fs::path file = dir / kManifestName;
-  const int fd = ::open(file.c_str(), O_WRONLY | O_APPEND | O_CREAT | O_CLOEXEC | O_NOFOLLOW, 0644);
+  // O_NONBLOCK: a FIFO in the manifest's place never blocks; a file with other hard links is
+  // someone else's too (appending would change it).
+  const int fd = ::open(file.c_str(), O_WRONLY | O_APPEND | O_CREAT | O_CLOEXEC | O_NOFOLLOW | O_NONBLOCK, 0644);
+  if (fd < 0 && (errno == ENXIO || errno == ELOOP))  // a FIFO without a reader, a symbolic link
+    throw OutputRefused(fmt::format("{} is not the manifest sgfpt wrote (not a regular file); nothing is recorded "
+                                    "in it", file.string()));
   if (fd < 0) throw IoError(fmt::format("cannot record {} in {}: {}", rel, file.string(), std::strerror(errno)));
+  struct stat st {};
+  if (::fstat(fd, &st) != 0 || !S_ISREG(st.st_mode) || st.st_nlink != 1) {
+    ::close(fd);
+    throw OutputRefused(fmt::format("{} is not the manifest sgfpt wrote (not a regular file of its own: {}); "
+                                    "nothing is recorded in it", file.string(),
+                                    S_ISREG(st.st_mode) ? "it has other hard links" : "another kind of file"));
+  }
   // One write of one line: O_APPEND keeps the lines of threads and ranks whole.
   const ssize_t n = ::write(fd, line.data(), line.size());
   const int err = errno;
@@ -327,7 +338,7 @@ std::vector<std::string> foreign_entries(const fs::path& dir, std::size_t limit)
 
 std::string foreign_message(const fs::path& dir, const std::vector<std::string>& found, std::string_view what) {
   std::string list;
-  for (std::size_t i = 0; i < found.size() && i < 10; ++i) list += "\n  " + found[i];
+  for (std::size_t i = 0; i < found.size() && i < 10; ++i) list += "\n  " + printable(found[i]);  // one a line
   if (found.size() > 10) list += "\n  …";
   std::error_code ec;
   const bool legacy = !fs::exists(dir / kManifestName, ec);

@@ -71,11 +71,6 @@ std::optional<fs::path> home_directory() {
   return resolved_path(home);
 }
 
-bool pid_alive(long pid) {
-  if (pid <= 0) return false;
-  if (pid == ::getpid()) return true;
-  return ::kill(static_cast<pid_t>(pid), 0) == 0 || errno == EPERM;
-}
 
 // Removes leftovers of killed sgfpt processes next to `final_dir`: ".NAME.tmp-PID-HEX" whose
 // process is gone and which are sgfpt temporaries (remove_temporary checks the marker).
@@ -85,9 +80,17 @@ void remove_stale_siblings(const fs::path& parent, const std::string& name) {
   for (fs::directory_iterator it(parent, ec), end; !ec && it != end; it.increment(ec)) {
     const std::string entry = it->path().filename().string();
     if (!entry.starts_with(prefix) || !is_temporary_name(entry)) continue;
-    if (pid_alive(temporary_name_pid(entry))) continue;
+    if (process_alive(temporary_name_pid(entry))) continue;
     std::error_code dir_ec;
-    if (fs::is_directory(fs::symlink_status(it->path(), dir_ec))) remove_temporary(it->path());
+    if (!fs::is_directory(fs::symlink_status(it->path(), dir_ec)) || remove_temporary(it->path())) continue;
+    // What sgfpt did not write stayed (a file put into a killed process's staging directory):
+    // out of hiding, and said.
+    if (!marker_kind(it->path()) && !fs::exists(it->path() / kManifestName, dir_ec)) continue;  // not ours at all
+    const fs::path kept = parent / fmt::format("{}.kept-{}", name, unique_suffix());
+    std::error_code mv;
+    fs::rename(it->path(), kept, mv);
+    fmt::print(stderr, "warning: {} (left by a killed sgfpt) held files sgfpt did not write; they are kept in {}\n",
+               it->path().string(), (mv ? it->path() : kept).string());
   }
 }
 
@@ -98,6 +101,15 @@ void write_file_atomically(const fs::path& file, const std::string& text) {
   write_bytes_atomically(file, text);
 }
 
+void refuse_inside_a_suite(const fs::path& resolved, const fs::path& given) {
+  const fs::path parent = resolved.parent_path();
+  if (parent.empty() || parent == resolved) return;
+  if (marker_kind(parent) == std::optional<std::string>("suite"))
+    throw OutputRefused(fmt::format("{} is inside the sgfpt suite directory {}, which holds only the suite's own runs "
+                                    "(a run written there by another command would stand for one of them); write "
+                                    "it elsewhere", given.string(), parent.string()));
+}
+
 OutputTarget check_output(const fs::path& out, OutputKind kind, bool replace,
                           std::span<const fs::path> inputs) {
   if (out.empty()) throw OutputRefused("the output path is empty");
@@ -105,6 +117,7 @@ OutputTarget check_output(const fs::path& out, OutputKind kind, bool replace,
   t.path = without_trailing_separators(out);
   const std::string shown = t.path.string();
   t.resolved = real_output_path(out);  // every check below is of the place itself
+  refuse_inside_a_suite(t.resolved, t.path);
   std::error_code ec;
   const fs::file_status st = fs::symlink_status(t.resolved, ec);
   if (st.type() == fs::file_type::symlink)
@@ -148,6 +161,7 @@ OutputTarget check_output(const fs::path& out, OutputKind kind, bool replace,
 
 fs::path check_file_directory(const fs::path& dir_given, OutputKind kind, bool& fresh) {
   const fs::path dir = real_output_path(dir_given);
+  refuse_inside_a_suite(dir, dir_given);
   std::error_code ec;
   const fs::file_status st = fs::symlink_status(dir, ec);
   fresh = false;
@@ -182,30 +196,29 @@ fs::path prepare_file_directory(const fs::path& dir_given, OutputKind kind) {
 
 bool remove_temporary(const fs::path& path) {
   const std::string name = path.filename().string();
-  if (!is_temporary_name(name)) return false;
+  const std::string base = temporary_of(name);  // sgfpt's exact pattern, eight hex digits and all
+  if (base.empty() || process_alive(temporary_name_pid(name))) return false;  // a live one is in use
   std::error_code ec;
   const fs::file_status st = fs::symlink_status(path, ec);
   if (ec) return false;
-  if (st.type() == fs::file_type::directory) {
-    // Ours: marked (its manifest says what to remove), or killed before its marker was in place.
-    if (!marker_kind(path) && !empty_or_marker_temporaries(path)) return false;  // not ours
-    return remove_recorded(path).complete();
+  const bool directory = st.type() == fs::file_type::directory;
+  if (!directory && st.type() != fs::file_type::regular) return false;
+  if (const std::optional<Owner> owner = owner_of(path)) {
+    // Inside an output directory: the temporary of a name its manifest records.
+    const std::string rel = owner->rel.substr(0, owner->rel.size() - name.size()) + base + (directory ? "/" : "");
+    if (read_manifest(owner->root).count(rel) == 0) return false;
+  } else if (!directory) {
+    return false;
   }
-  // A file: the temporary of a file sgfpt recorded in this directory, or of a marker.
-  if (st.type() != fs::file_type::regular) return false;
-  const std::string base = name.substr(1, std::min(name.rfind(".tmp-"), name.rfind(".old-")) - 1);
-  const fs::path target = path.parent_path() / base;
-  const bool marker = base == kMarkerName;
-  if (!marker) {
-    const std::optional<Owner> owner = owner_of(target);
-    if (!owner || read_manifest(owner->root).count(owner->rel) == 0) return false;
-  }
-  return fs::remove(path, ec) && !ec;
+  if (!directory) return fs::remove(path, ec) && !ec;
+  // A staging directory: ours when marked, or killed before its marker was in place.
+  if (!marker_kind(path) && !empty_or_marker_temporaries(path)) return false;
+  return remove_recorded(path).complete();
 }
 
 DirectoryLock::DirectoryLock(const fs::path& dir) {
   const fs::path file = dir / kMarkerName;
-  fd_ = ::open(file.c_str(), O_RDONLY | O_CLOEXEC | O_NOFOLLOW);
+  fd_ = ::open(file.c_str(), O_RDONLY | O_CLOEXEC | O_NOFOLLOW | O_NONBLOCK);  // a FIFO never blocks it
   if (fd_ < 0)
     throw OutputRefused(fmt::format("cannot lock {}: {}", dir.string(), std::strerror(errno)));
   if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
@@ -286,9 +299,14 @@ void remove_replaced(const fs::path& old, const fs::path& final_dir) {
   std::error_code ec;
   fs::rename(old, kept, ec);
   const fs::path where = ec ? old : kept;
-  std::string why = r.error;
+  const auto now = [&](std::string text) {  // its paths as they are now, under `where`
+    for (std::size_t at = 0; !ec && (at = text.find(old.string(), at)) != std::string::npos; at += kept.string().size())
+      text.replace(at, old.string().size(), kept.string());
+    return text;
+  };
+  std::string why = now(r.error);
   for (std::size_t i = 0; i < r.kept.size() && i < 10; ++i)
-    why += (why.empty() ? "" : "; ") + std::string("not sgfpt's: ") + r.kept[i];
+    why += (why.empty() ? "" : "; ") + std::string("not sgfpt's: ") + now(r.kept[i]);
   throw IoError(fmt::format("{} was replaced, but its old content could not all be removed ({}); what is left is "
                             "in {}", final_dir.string(), why, where.string()));
 }

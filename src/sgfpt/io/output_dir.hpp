@@ -26,6 +26,11 @@ namespace sgfpt::io {
 /// a file that exists and is not sgfpt's is refused (OutputRefused), never overwritten.
 void write_file_atomically(const std::filesystem::path& file, const std::string& text);
 
+/// Refuses (OutputRefused) an output `resolved` (given as `given`) whose parent is an sgfpt suite
+/// directory: a suite's directory holds its own runs only, each recorded in its manifest by the
+/// suite, so no other command writes there.
+void refuse_inside_a_suite(const std::filesystem::path& resolved, const std::filesystem::path& given);
+
 /// An output path that check_output allowed.
 struct OutputTarget {
   std::filesystem::path path;      ///< as given, without trailing separators

@@ -1,5 +1,8 @@
 #include <sgfpt/io/output_marker.hpp>
 
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <signal.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -40,6 +43,29 @@ std::string unique_suffix() {
   return fmt::format("{}-{:08x}", ::getpid(), rd());
 }
 
+std::optional<std::string> read_regular_file(const fs::path& file, std::uintmax_t max_bytes) {
+  // O_NONBLOCK: a FIFO put in a file's place never blocks the open; fstat then refuses it.
+  const int fd = ::open(file.c_str(), O_RDONLY | O_NONBLOCK | O_NOFOLLOW | O_CLOEXEC);
+  if (fd < 0) return std::nullopt;
+  struct stat st {};
+  std::string text;
+  bool ok = ::fstat(fd, &st) == 0 && S_ISREG(st.st_mode) && static_cast<std::uintmax_t>(st.st_size) <= max_bytes;
+  if (ok) {
+    text.resize(static_cast<std::size_t>(st.st_size));
+    std::size_t got = 0;
+    while (got < text.size()) {
+      const ssize_t n = ::read(fd, text.data() + got, text.size() - got);
+      if (n < 0 && errno == EINTR) continue;
+      if (n <= 0) break;
+      got += static_cast<std::size_t>(n);
+    }
+    text.resize(got);  // a file that shrank meanwhile: what it held
+  }
+  ::close(fd);
+  if (!ok) return std::nullopt;
+  return text;
+}
+
 void write_bytes_atomically(const fs::path& file, const std::string& text) {
   const fs::path tmp = file.parent_path() / fmt::format(".{}.tmp-{}", file.filename().string(), unique_suffix());
   {
@@ -70,15 +96,9 @@ void write_marker(const fs::path& dir, OutputKind kind) {
 }
 
 std::optional<std::string> marker_kind(const fs::path& dir) {
-  const fs::path file = dir / kMarkerName;
-  std::error_code ec;
-  const fs::file_status st = fs::symlink_status(file, ec);
-  if (ec || st.type() != fs::file_type::regular) return std::nullopt;  // never a link
-  if (fs::file_size(file, ec) > 4096 || ec) return std::nullopt;
-  std::ifstream in(file, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  const nlohmann::json j = nlohmann::json::parse(text.str(), nullptr, /*allow_exceptions=*/false);
+  const std::optional<std::string> text = read_regular_file(dir / kMarkerName, 4096);  // never a link
+  if (!text) return std::nullopt;
+  const nlohmann::json j = nlohmann::json::parse(*text, nullptr, /*allow_exceptions=*/false);
   if (!j.is_object() || !j.contains("sgfpt_output") || !j["sgfpt_output"].is_string())
     return std::nullopt;
   return j["sgfpt_output"].get<std::string>();
@@ -112,6 +132,24 @@ long temporary_name_pid(std::string_view name) {
     if (r.ec == std::errc() && r.ptr != rest.data()) return pid;
   }
   return 0;
+}
+
+std::string temporary_of(std::string_view name) {
+  if (!is_temporary_name(name)) return {};
+  for (std::string_view tag : {".tmp-", ".old-"}) {
+    const std::size_t at = name.rfind(tag);
+    if (at == std::string_view::npos || at < 2) continue;
+    const std::string_view rest = name.substr(at + tag.size());  // PID-HEX
+    const std::size_t dash = rest.find('-');
+    if (dash != std::string_view::npos && rest.size() - dash - 1 == 8) return std::string(name.substr(1, at - 1));
+  }
+  return {};
+}
+
+bool process_alive(long pid) {
+  if (pid <= 0) return false;
+  if (pid == ::getpid()) return true;
+  return ::kill(static_cast<pid_t>(pid), 0) == 0 || errno == EPERM;
 }
 
 }  // namespace sgfpt::io

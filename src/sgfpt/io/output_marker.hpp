@@ -4,6 +4,7 @@
 /// the manifests (manifest.hpp) and the directories' ownership (output_dir.hpp).
 #pragma once
 
+#include <cstdint>
 #include <filesystem>
 #include <optional>
 #include <stdexcept>
@@ -34,6 +35,10 @@ class OutputRefused : public std::runtime_error {
 /// (output_dir.hpp), which records them first.
 void write_bytes_atomically(const std::filesystem::path& file, const std::string& text);
 
+/// The content of `file` if it is a regular file (not a link, not a FIFO: opened without
+/// blocking) of at most `max_bytes`; nullopt otherwise.
+std::optional<std::string> read_regular_file(const std::filesystem::path& file, std::uintmax_t max_bytes);
+
 /// Writes DIR/kMarkerName (through a temporary name and a rename).
 void write_marker(const std::filesystem::path& dir, OutputKind kind);
 /// The kind named by DIR's marker, or nullopt when DIR has no readable marker.
@@ -43,6 +48,12 @@ std::optional<std::string> marker_kind(const std::filesystem::path& dir);
 bool is_temporary_name(std::string_view name);
 /// The PID embedded in a temporary name, or 0.
 long temporary_name_pid(std::string_view name);
+/// "NAME" when `name` is exactly what sgfpt names a temporary of NAME: ".NAME.tmp-PID-HEX" or
+/// ".NAME.old-PID-HEX" with the eight hex digits of unique_suffix(); "" otherwise (a file of the
+/// user's that only looks like one, ".NAME.tmp-1-a").
+std::string temporary_of(std::string_view name);
+/// Whether the process `pid` is alive (this one included).
+bool process_alive(long pid);
 
 /// A unique suffix "PID-HEX" for temporary names.
 std::string unique_suffix();

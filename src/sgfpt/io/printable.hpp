@@ -59,4 +59,17 @@ inline std::string printable(std::string_view text) {
   return out;
 }
 
+/// printable() of each line of `text`, its line breaks kept: a message sgfpt composed of several
+/// lines (a list of paths) whose parts from input were made printable where they were quoted.
+inline std::string printable_lines(std::string_view text) {
+  std::string out;
+  for (std::size_t at = 0;;) {
+    const std::size_t end = text.find('\n', at);
+    out += printable(text.substr(at, end == std::string_view::npos ? std::string_view::npos : end - at));
+    if (end == std::string_view::npos) return out;
+    out += '\n';
+    at = end + 1;
+  }
+}
+
 }  // namespace sgfpt::io

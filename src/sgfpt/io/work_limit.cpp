@@ -233,16 +233,21 @@ std::optional<Issue> output_limit_issue(const ExperimentConfig& c, const OutputE
   parts += fmt::format("{}experiment.json {}, summary.json {}", parts.empty() ? "" : "; ", byte_size(e.experiment),
                        byte_size(e.summary));
   std::string pointer = "/output", advice;
+  std::size_t size = 0;
+  std::string where;
+  longest_string(to_json(c), "", where, size);
   if (e.series >= e.experiment + e.summary) {
-    advice = "expected a shorter /duration, a larger /output/every, or /output/format \"npy\" (8 bytes a "
-             "number) or \"none\"";
-  } else {
-    std::size_t size = 0;
-    std::string where;
-    longest_string(to_json(c), "", where, size);
-    pointer = where;
+    // The ways to a smaller series that this run does not take already.
+    advice = c.output_format == OutputFormat::csv
+                 ? "expected a shorter /duration, a larger /output/every, or /output/format \"npy\" (8 bytes a "
+                   "number) or \"none\""
+                 : "expected a shorter /duration, a larger /output/every, or /output/format \"none\"";
+  } else if (2 * static_cast<double>(size) >= e.experiment + e.summary) {
+    pointer = where;  // a string is most of the files
     advice = fmt::format("expected shorter strings (the longest, {}, is {})", where.empty() ? "/" : where,
                          byte_size(static_cast<double>(size)));
+  } else {
+    advice = "even its smallest files are that large";  // no one part to shorten
   }
   return Issue{pointer, fmt::format("the run's files are estimated at up to {} ({}), above the output limit of "
                                     "{} per run; {}, or a higher limit ({} {}, or none)",

@@ -286,6 +286,28 @@ void check_inputs_unchanged(const fs::path& dir, const Suite& suite) {
                                       "needs the same inputs, --force starts over", copies.begin()->first));
 }
 
+// Why the complete run directory `run` is not run `c` of the suite as sgfpt wrote it, or "": its
+// experiment.json must be c's resolved descriptor (as JSON, provenance aside), its summary.json a
+// summary of a run of that name, and its series file (by c's format) in place.
+std::string kept_run_problem(const fs::path& run, const ExperimentConfig& c) {
+  bool ok = false;
+  json kept = json::parse(read_bytes(run / "experiment.json", ok), nullptr, false);
+  if (!ok || !kept.is_object()) return "its experiment.json is missing or not a JSON object";
+  kept.erase("provenance");
+  if (kept != json::parse(to_json(c).dump()))  // as the file holds it: through text
+    return "its experiment.json differs from the descriptor the suite generates for it";
+  const json summary = json::parse(read_bytes(run / "summary.json", ok), nullptr, false);
+  if (!ok || !summary.is_object() || summary.value("name", json()) != json(c.name) || !summary.contains("status") ||
+      !summary["status"].is_string() || !summary.contains("metrics") || !summary["metrics"].is_object() ||
+      !summary.contains("integrator") || !summary["integrator"].is_object())
+    return "its summary.json is not the summary of a run named '" + c.name + "'";
+  std::error_code ec;
+  if (const std::optional<std::string> series = series_file_name(c.output_format);
+      series && !fs::is_regular_file(fs::symlink_status(run / *series, ec)))
+    return "its " + *series + " is missing";
+  return "";
+}
+
 // --resume, before anything is written or removed: DIR holds nothing but what sgfpt wrote, every
 // directory at a run's id is an sgfpt run directory, and a complete one ran exactly the
 // descriptor the suite generates for that id (experiment.json, provenance aside).
@@ -304,16 +326,10 @@ void check_kept_runs(const fs::path& dir, const Suite& suite) {
                                         "move it away, or --force starts the suite over",
                                         run.string(), marker ? "it is a " + *marker + " directory" : std::string("no valid marker")));
     if (!fs::exists(run / "summary.json", ec)) continue;  // incomplete: run again (what sgfpt wrote in it goes)
-    bool ok = false;
-    const std::string text = read_bytes(run / "experiment.json", ok);
-    json kept = ok ? json::parse(text, nullptr, false) : json();
-    const json expected = json::parse(to_json(suite.config(i)).dump());  // as the file holds it: through text
-    if (kept.is_object()) kept.erase("provenance");
-    if (kept != expected)
-      throw SuiteUsageError(fmt::format("{} holds a run that is not the suite's run {}: its experiment.json {} "
-                                        "the descriptor the suite generates for it; --resume keeps only the suite's "
-                                        "own runs: move it away, or --force starts the suite over",
-                                        run.string(), id, ok && kept.is_object() ? "differs from" : "is missing or unreadable, not"));
+    if (const std::string why = kept_run_problem(run, suite.config(i)); !why.empty())
+      throw SuiteUsageError(fmt::format("{} holds a run that is not the suite's run {}: {}; --resume keeps only the "
+                                        "suite's own runs whole: move it away (the suite then runs it again), or --force "
+                                        "starts the suite over", run.string(), id, why));
   }
 }
 
@@ -329,6 +345,7 @@ fs::path check_suite_output(const SuiteOptions& o, std::span<const fs::path> inp
                                       "it (only an sgfpt suite directory is replaced)", o.out.string()));
     return check_output(o.out, OutputKind::suite, o.force, inputs).resolved;
   }
+  refuse_inside_a_suite(dir, o.out);
   // --resume never removes DIR, only its temporary leftovers: DIR must be absent (a fresh
   // start) or an sgfpt suite directory.
   if (st.type() == fs::file_type::not_found || st.type() == fs::file_type::none) return dir;
@@ -365,8 +382,12 @@ SuiteOutput prepare_output(const Suite& suite, const SuiteOptions& o) {
   if (exists) out.old_lock_ = DirectoryLock(out.final_);  // --force: nobody is running the old one
   auto staged = std::make_unique<StagedDirectory>(out.final_, OutputKind::suite, exists);
   out.lock_ = DirectoryLock(staged->path());  // moves with the directory
-  write_file_atomically(staged->path() / suite_files::kSuite, suite_file_text(suite));
-  write_inputs(staged->path(), suite);
+  try {
+    write_file_atomically(staged->path() / suite_files::kSuite, suite_file_text(suite));
+    write_inputs(staged->path(), suite);
+  } catch (const IoError& e) {
+    throw IoError(staged->as_final(e.what()));  // DIR's files as the user knows them
+  }
   if (!exists) {
     staged->commit();  // DIR appears marked, locked, with suite.json and inputs/
     out.work_ = out.final_;
@@ -385,13 +406,12 @@ void SuiteOutput::commit() {
 }
 
 json read_run_summary(const fs::path& run_dir) {
+  std::error_code ec;
+  if (!fs::is_regular_file(fs::symlink_status(run_dir / "summary.json", ec))) return json();  // never a FIFO's wait
   std::ifstream in(run_dir / "summary.json", std::ios::binary);
   if (!in) return json();
-  try {
-    return json::parse(in);
-  } catch (const json::exception&) {
-    return json();  // cannot happen for a renamed directory; treated as incomplete
-  }
+  const json s = json::parse(in, nullptr, /*allow_exceptions=*/false);
+  return s.is_object() ? s : json();  // anything else: incomplete (cannot happen for a renamed directory)
 }
 
 RunResult execute_run(const Suite& suite, long index, const fs::path& out) {
@@ -575,8 +595,7 @@ std::uint64_t stats_seed(const std::string& key) { return stats::seed_of(key); }
 long assemble_summary(const Suite& suite, const fs::path& out) {
   const fs::path file = out / suite_files::kSummary;
   claim_output(file);
-  std::random_device rd;
-  const fs::path tmp = out / fmt::format(".{}.tmp-{}-{:08x}", suite_files::kSummary, ::getpid(), rd());
+  const fs::path tmp = out / fmt::format(".{}.tmp-{}", suite_files::kSummary, unique_suffix());
   const auto joints = static_cast<std::size_t>(suite.joints());
   std::vector<BlockValues> blocks;
   for (const std::string& name : suite.block_names())
@@ -739,7 +758,13 @@ int run_suite(const Suite& suite, const SuiteOptions& o) {
     });
   }
   progress.close();
-  if (state.error) std::rethrow_exception(state.error);
+  if (state.error) {
+    try {
+      std::rethrow_exception(state.error);
+    } catch (const IoError& e) {
+      throw IoError(out.as_final(e.what()));  // a forced suite's files as they will be, not its staging name
+    }
+  }
   if (state.interrupted || interrupt_signal() != 0)
     throw_if_interrupted(interrupted_message(suite, out, state.complete.load()));
   long failures = 0;
@@ -748,6 +773,8 @@ int run_suite(const Suite& suite, const SuiteOptions& o) {
   } catch (const Interrupted&) {
     throw_if_interrupted(interrupted_message(suite, out, state.complete.load()));
     throw;
+  } catch (const IoError& e) {
+    throw IoError(out.as_final(e.what()));
   }
   out.commit();
   if (!o.quiet)

@@ -107,6 +107,8 @@ class SuiteOutput {
   bool staged() const { return staged_ != nullptr; }
   /// Swaps a staged directory in for DIR; nothing when not staged.
   void commit();
+  /// `text` with the staged directory's path replaced by DIR's (unchanged when not staged).
+  std::string as_final(std::string text) const { return staged_ ? staged_->as_final(std::move(text)) : text; }
 
  private:
   friend SuiteOutput prepare_output(const Suite&, const SuiteOptions&);
