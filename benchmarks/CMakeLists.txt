@@ -12,6 +12,7 @@ add_executable(sgfpt_bench
   bench_inputs.cpp
   bench_parse.cpp
   bench_output.cpp
+  bench_stats.cpp
 )
 add_subdirectory(process)  # whole-process baselines for scripts/bench-process.sh (issue 19)
 

@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <atomic>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -14,6 +16,7 @@
 #include <stdexcept>
 #include <string>
 #include <thread>
+#include <tuple>
 #include <vector>
 
 #include <unistd.h>
@@ -189,6 +192,84 @@ TEST(StatsBootstrap, ReproducibleAcrossCallsAndThreads) {
     differs = differs || ws.low != w0.low || ws.high != w0.high;
   }
   EXPECT_TRUE(differs);
+}
+
+namespace {
+
+// The interval as selection computes it, as the library did before it counted draws (issue 33):
+// each resample copied, its median by nth_element and min_element. The library's bytes must not
+// change (stats.csv and compare.csv are compared across versions).
+st::Interval bootstrap_by_selection(const std::vector<double>& v, std::uint64_t seed, std::size_t resamples,
+                                    double level) {
+  const std::size_t n = v.size();
+  std::vector<double> draw(n), medians(resamples);
+  for (std::size_t r = 0; r < resamples; ++r) {
+    for (std::size_t j = 0; j < n; ++j) {
+      __extension__ using u128 = unsigned __int128;
+      draw[j] = v[static_cast<std::size_t>((static_cast<u128>(st::counter_bits(seed, r, j, 0)) * n) >> 64)];
+    }
+    const double h = static_cast<double>(n - 1) * 0.5;
+    const auto k = static_cast<std::size_t>(h);
+    std::nth_element(draw.begin(), draw.begin() + static_cast<long>(k), draw.end());
+    const double lo = draw[k];
+    if (k + 1 == n || h == static_cast<double>(k)) {
+      medians[r] = lo;
+      continue;
+    }
+    const double hi = *std::min_element(draw.begin() + static_cast<long>(k) + 1, draw.end());
+    medians[r] = lo + (h - static_cast<double>(k)) * (hi - lo);
+  }
+  std::sort(medians.begin(), medians.end());
+  return {st::quantile_sorted(medians, (1.0 - level) / 2.0), st::quantile_sorted(medians, (1.0 + level) / 2.0)};
+}
+
+bool same_bits(const st::Interval& a, const st::Interval& b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+
+}  // namespace
+
+TEST(StatsBootstrap, TheSameBytesAsSelection) {
+  // Distinct values, heavy ties, negative values, zeros of one sign, odd and even n.
+  for (std::size_t n : {1u, 2u, 3u, 4u, 7u, 10u, 51u, 100u, 257u}) {
+    std::vector<std::vector<double>> samples{normal_sample(n, n, 2.0), {}, {}, {}};
+    for (std::size_t i = 0; i < n; ++i) {
+      samples[1].push_back(std::round(normal(3, i)));                 // few distinct values
+      samples[2].push_back(-std::fabs(normal(4, i)) * 1e-300);        // tiny negatives
+      samples[3].push_back(i % 3 == 0 ? 0.0 : std::fabs(normal(6, i)));  // +0.0 among positives
+    }
+    for (const std::vector<double>& v : samples)
+      for (const auto& [seed, resamples, level] : {std::tuple{1ull, 2000u, 0.95}, {77ull, 1u, 0.5}, {9ull, 333u, 0.9}})
+        EXPECT_TRUE(same_bits(st::bootstrap_median_interval(v, seed, resamples, level),
+                              bootstrap_by_selection(v, seed, resamples, level)))
+            << "n = " << n << ", seed " << seed;
+  }
+  // -0.0 and 0.0 together: which one selection leaves where decides the median's sign.
+  const std::vector<double> zeros = {0.0, -0.0, 0.0, -0.0, 1.0, -1.0, -0.0, 0.0};
+  for (std::uint64_t seed = 0; seed < 20; ++seed) {
+    const st::Interval got = st::bootstrap_median_interval(zeros, seed, 50, 0.5);
+    const st::Interval want = bootstrap_by_selection(zeros, seed, 50, 0.5);
+    EXPECT_TRUE(same_bits(got, want)) << seed << ": " << got.low << " " << want.low;
+  }
+}
+
+TEST(StatsBootstrap, StopsWhenAskedAndOtherwiseAgrees) {
+  const std::vector<double> v = normal_sample(12, 5000);
+  std::atomic<bool> stop{true};
+  EXPECT_FALSE(st::bootstrap_median_interval(v, 5, stop).has_value());
+  // Asked during the call: it returns within a resample (5000 draws), long before its 2000 are done.
+  stop = false;
+  std::thread asker([&] {
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    stop = true;
+  });
+  const auto start = std::chrono::steady_clock::now();
+  const std::optional<st::Interval> stopped = st::bootstrap_median_interval(v, 5, stop, 1'000'000);
+  asker.join();
+  EXPECT_FALSE(stopped.has_value());
+  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 5.0);
+  stop = false;
+  const std::optional<st::Interval> full = st::bootstrap_median_interval(v, 5, stop);
+  ASSERT_TRUE(full.has_value());
+  EXPECT_TRUE(same_bits(*full, st::bootstrap_median_interval(v, 5)));
 }
 
 TEST(StatsBootstrap, RejectsBadArguments) {

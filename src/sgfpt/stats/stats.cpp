@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <numeric>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -42,6 +43,36 @@ double median_in_place(std::vector<double>& v) {
 std::size_t index_below(std::uint64_t bits, std::size_t n) {
   __extension__ using u128 = unsigned __int128;
   return static_cast<std::size_t>((static_cast<u128>(bits) * static_cast<u128>(n)) >> 64);
+}
+
+// The type-7 median of n draws of the sample `values` counted in `drawn` (drawn[i]: how often
+// values[i] was drawn; they sum to n), `order` listing the indices by ascending value: the value
+// median_in_place gives for the draws themselves, as both take the same order statistics k and
+// k + 1.
+double median_of_counts(std::span<const std::uint32_t> drawn, std::span<const std::uint32_t> order,
+                        std::span<const double> values) {
+  const std::size_t n = values.size();
+  const double h = static_cast<double>(n - 1) * 0.5;
+  const auto k = static_cast<std::size_t>(h);
+  std::size_t pos = 0, below = drawn[order[0]];  // draws of the values at order[0 … pos]
+  while (below <= k) below += drawn[order[++pos]];
+  const double lo = values[order[pos]];
+  if (k + 1 == n || h == static_cast<double>(k)) return lo;
+  if (below == k + 1)  // order statistic k + 1 is the next value drawn
+    do ++pos;
+    while (drawn[order[pos]] == 0);
+  return lerp(lo, values[order[pos]], h - static_cast<double>(k));
+}
+
+// Counting draws per sorted position gives selection's bytes when every value equal to another
+// has its bits (only -0.0 and 0.0 are equal and differ: which one selection returns depends on
+// where it moved them) and the ranks fit 32 bits.
+bool counting_applies(std::span<const double> values) {
+  if (values.size() > std::numeric_limits<std::uint32_t>::max()) return false;
+  bool negative_zero = false, positive_zero = false;
+  for (double x : values)
+    if (x == 0.0) (std::signbit(x) ? negative_zero : positive_zero) = true;
+  return !(negative_zero && positive_zero);
 }
 
 }  // namespace
@@ -91,21 +122,45 @@ Summary summarize(std::span<const double> values) {
   return r;
 }
 
-Interval bootstrap_median_interval(std::span<const double> values, std::uint64_t seed,
-                                   std::size_t resamples, double level) {
+std::optional<Interval> bootstrap_median_interval(std::span<const double> values, std::uint64_t seed,
+                                                  const std::atomic<bool>& stop, std::size_t resamples,
+                                                  double level) {
   if (values.empty()) throw std::invalid_argument("bootstrap_median_interval: empty sample");
   if (resamples == 0) throw std::invalid_argument("bootstrap_median_interval: resamples must be >= 1");
   if (!(level > 0.0 && level < 1.0))
     throw std::invalid_argument("bootstrap_median_interval: level must be in (0, 1)");
   require_finite(values, "bootstrap_median_interval");
   const std::size_t n = values.size();
-  std::vector<double> draw(n), medians(resamples);
-  for (std::size_t r = 0; r < resamples; ++r) {
-    for (std::size_t j = 0; j < n; ++j) draw[j] = values[index_below(counter_bits(seed, r, j, 0), n)];
-    medians[r] = median_in_place(draw);
+  std::vector<double> medians(resamples);
+  const auto stopped = [&stop] { return stop.load(std::memory_order_relaxed); };
+  if (!counting_applies(values)) {
+    std::vector<double> draw(n);
+    for (std::size_t r = 0; r < resamples; ++r) {
+      if (stopped()) return std::nullopt;
+      for (std::size_t j = 0; j < n; ++j) draw[j] = values[index_below(counter_bits(seed, r, j, 0), n)];
+      medians[r] = median_in_place(draw);
+    }
+  } else {
+    // The same draws counted per value instead of copied and selected from: the resample's
+    // order statistics, hence its median, are the same values.
+    std::vector<std::uint32_t> order(n), drawn(n);
+    std::iota(order.begin(), order.end(), std::uint32_t{0});
+    std::sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) { return values[a] < values[b]; });
+    for (std::size_t r = 0; r < resamples; ++r) {
+      if (stopped()) return std::nullopt;
+      std::fill(drawn.begin(), drawn.end(), 0u);
+      for (std::size_t j = 0; j < n; ++j) ++drawn[index_below(counter_bits(seed, r, j, 0), n)];
+      medians[r] = median_of_counts(drawn, order, values);
+    }
   }
   std::sort(medians.begin(), medians.end());
-  return {quantile_sorted(medians, (1.0 - level) / 2.0), quantile_sorted(medians, (1.0 + level) / 2.0)};
+  return Interval{quantile_sorted(medians, (1.0 - level) / 2.0), quantile_sorted(medians, (1.0 + level) / 2.0)};
+}
+
+Interval bootstrap_median_interval(std::span<const double> values, std::uint64_t seed, std::size_t resamples,
+                                   double level) {
+  const std::atomic<bool> never{false};
+  return *bootstrap_median_interval(values, seed, never, resamples, level);
 }
 
 SignedRank wilcoxon_signed_rank(std::span<const double> x, std::span<const double> y) {

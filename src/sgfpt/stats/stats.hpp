@@ -7,8 +7,10 @@
 /// out of range, a non-finite value) throws std::invalid_argument.
 #pragma once
 
+#include <atomic>
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <span>
 
 namespace sgfpt::stats {
@@ -47,6 +49,11 @@ struct Interval {
 /// (docs/statistics.md §3). 0 < level < 1, resamples >= 1.
 Interval bootstrap_median_interval(std::span<const double> values, std::uint64_t seed,
                                    std::size_t resamples = 2000, double level = 0.95);
+/// The same interval, or nullopt once `stop` is seen true: it is polled before each resample
+/// (n draws: milliseconds for a million values), so that a signal stops a long one at once.
+std::optional<Interval> bootstrap_median_interval(std::span<const double> values, std::uint64_t seed,
+                                                  const std::atomic<bool>& stop, std::size_t resamples = 2000,
+                                                  double level = 0.95);
 
 /// The result of the two-sided Wilcoxon signed-rank test of paired samples x, y (d = x − y; zero differences
 /// dropped, ties given their average rank): the exact distribution of W+ when n <= 50 and no
