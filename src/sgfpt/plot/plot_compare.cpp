@@ -125,9 +125,11 @@ Comparison compare_suite(const fs::path& dir, const std::string& baseline, const
         c.csv += ",,,";
       } else {
         const stats::Summary s = stats::summarize(ratios);
-        const stats::Interval ci =
-            stats::bootstrap_median_interval(ratios, compare_seed(b, baseline, m.metric, m.joint));
-        c.csv += fmt::format(",{},{},{}", cell(s.median), cell(ci.low), cell(ci.high));
+        // Seconds for 10⁵ pairs: a signal stops it within a resample.
+        const std::optional<stats::Interval> ci = stats::bootstrap_median_interval(
+            ratios, compare_seed(b, baseline, m.metric, m.joint), *io::interrupt_flag());
+        if (!ci) io::throw_if_interrupted(kDrawing);
+        c.csv += fmt::format(",{},{},{}", cell(s.median), cell(ci->low), cell(ci->high));
       }
       if (x.empty()) {
         c.csv += ",,,";

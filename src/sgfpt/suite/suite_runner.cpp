@@ -561,8 +561,10 @@ std::string stats_text(const std::vector<BlockValues>& blocks, std::size_t joint
           continue;
         }
         const stats::Summary s = stats::summarize(v);
-        const stats::Interval ci = stats::bootstrap_median_interval(v, stats_seed(key));
-        for (double x : {s.median, s.q25, s.q75, s.mean, s.std, s.min, s.max, ci.low, ci.high}) t += stat_cell(x);
+        // Seconds for thousands of runs: a signal stops it within a resample.
+        const std::optional<stats::Interval> ci = stats::bootstrap_median_interval(v, stats_seed(key), *interrupt_flag());
+        if (!ci) throw_if_interrupted("while stats.csv was computed");
+        for (double x : {s.median, s.q25, s.q75, s.mean, s.std, s.min, s.max, ci->low, ci->high}) t += stat_cell(x);
         t += "\n";
       }
   return t;
@@ -625,10 +627,18 @@ long assemble_summary(const Suite& suite, const fs::path& out) {
       throw IoError(fmt::format("cannot write {}: {}", file.string(), std::strerror(err)));
     }
   }
+  std::string stats;
+  try {  // before summary.csv is replaced: a signal meanwhile leaves both files as they were
+    stats = stats_text(blocks, joints);
+  } catch (...) {
+    std::error_code rm;
+    fs::remove(tmp, rm);
+    throw;
+  }
   std::error_code ec;
   fs::rename(tmp, file, ec);
   if (ec) throw IoError(fmt::format("cannot rename {} to {}: {}", tmp.string(), file.string(), ec.message()));
-  write_file_atomically(out / suite_files::kStats, stats_text(blocks, joints));
+  write_file_atomically(out / suite_files::kStats, stats);
   // Beside it, not in it: stats.csv stays byte-identical across -j, ranks and machines.
   write_file_atomically(out / provenance_sidecar_name(suite_files::kStats), provenance_sidecar(suite_files::kStats));
   return failures;

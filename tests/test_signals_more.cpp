@@ -1,0 +1,148 @@
+// Stopping, continued (issue 33): the statistics of a suite's stats.csv and of `sgfpt compare`
+// (bootstrap intervals, seconds to minutes for big suites) stop on SIGINT within about a
+// second. End to end, each with a child process and a real signal.
+#include <signal.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdint>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <sgfpt/io/output_dir.hpp>
+#include "signal_test_util.hpp"
+#include "suite_test_util.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+using signal_test::Child;
+using suite_test::read_text;
+using suite_test::write_text;
+
+// From the signal to the exit: the aim is about a second; the bound leaves room for a loaded
+// machine, far below what these steps took without polling (a bootstrap of 3·10⁵ values, 9 s).
+constexpr double kStopWithin = 4.0;
+constexpr double kDeadline = 60.0;  // for the child to end at all
+
+std::string exe() { return std::string("'") + SGFPT_EXE + "'"; }
+
+// A run of 10 control cycles, every metric sampled, no series file: quick to run by thousands.
+json tiny_run() {
+  return json::parse(R"({"name": "tiny", "duration": 0.01,
+    "trajectory": {"q1": {"offset": 0.9, "terms": [{"amplitude": 0.3, "omega": 1.2}]},
+                   "q2": {"offset": 0.0, "terms": [{"amplitude": 0.5, "omega": 0.9}]}},
+    "initial_state": {"q": [0.95, -0.05], "qdot": [0.0, 0.0]},
+    "controller": {"model": {"kind": "fully_soft"},
+                   "adaptation": {"kind": "sgfpt", "A": -8.0, "tuner": {"kind": "forgetting_buffer"}}},
+    "integrator": {"kind": "euler", "step": 1e-3}, "output": {"format": "none"}})");
+}
+
+// A grid of n tiny runs.
+std::string grid_of(int n) {
+  json lambda = json::array();
+  for (int i = 0; i < n; ++i) lambda.push_back(2.0 + 0.001 * i);
+  return json{{"name", "many"}, {"grid", {{"name", "g"}, {"base", tiny_run()}, {"parameters", {{"/kinematics/lambda", lambda}}}}}}
+      .dump();
+}
+
+bool has_temporary(const fs::path& d) {
+  for (const auto& e : fs::directory_iterator(d))
+    if (sgfpt::io::is_temporary_name(e.path().filename().string())) return true;
+  return false;
+}
+
+// Seconds from now until the child ends (-1 if it has not within kDeadline), and its exit code.
+std::pair<double, int> time_to_exit(Child& c) {
+  const auto start = std::chrono::steady_clock::now();
+  const int code = c.wait_for(kDeadline);
+  return {std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), code};
+}
+
+class SignalsMore : public ::testing::Test {
+ protected:
+  SignalsMore() : t_(std::string("signals_more_") + ::testing::UnitTest::GetInstance()->current_test_info()->name()) {}
+  fs::path dir() const { return t_.path; }
+  fs::path script(const std::string& name, const std::string& text) const {
+    const fs::path p = dir() / name;
+    write_text(p, text);
+    fs::permissions(p, fs::perms::owner_all);
+    return p;
+  }
+  suite_test::TempDir t_;
+};
+
+}  // namespace
+
+TEST_F(SignalsMore, AResumeStopsWhileStatsCsvIsComputed) {
+  // 2500 complete runs: --resume re-assembles summary.csv (the same bytes) and stats.csv, whose
+  // 14 bootstrap intervals of 2500 values took 1.7 s that SIGINT did not interrupt.
+  write_text(dir() / "s.suite.json", grid_of(2500));
+  ASSERT_EQ(suite_test::sgfpt("suite '" + (dir() / "s.suite.json").string() + "' --out '" + (dir() / "out").string() + "' -q", dir()).code, 0);
+  const fs::path out = dir() / "out";
+  const std::string summary = read_text(out / "summary.csv"), stats = read_text(out / "stats.csv");
+  struct stat before{};
+  ASSERT_EQ(::stat((out / "summary.csv").c_str(), &before), 0);
+  // The statistics come once summary.csv's new text is complete: in its temporary file (or,
+  // where they came after it, once it has replaced summary.csv).
+  const auto summary_done = [&] {
+    struct stat now{};
+    if (::stat((out / "summary.csv").c_str(), &now) == 0 && now.st_ino != before.st_ino) return true;
+    std::error_code ec;
+    for (const auto& e : fs::directory_iterator(out, ec)) {
+      const std::string name = e.path().filename().string();
+      if (name.starts_with(".summary.csv.tmp") && fs::file_size(e.path(), ec) == summary.size()) return true;
+    }
+    return false;
+  };
+  Child c(exe() + " suite s.suite.json --out out -q --resume", dir());
+  ASSERT_TRUE(signal_test::eventually(summary_done));
+  ::kill(c.pid, SIGINT);
+  const auto [seconds, code] = time_to_exit(c);
+  EXPECT_EQ(code, 130) << read_text(c.err);
+  EXPECT_LT(seconds, kStopWithin);
+  EXPECT_NE(read_text(c.err).find("interrupted by SIGINT: suite many stopped with 2500 of 2500 runs complete"),
+            std::string::npos)
+      << read_text(c.err);
+  EXPECT_EQ(read_text(out / "summary.csv"), summary);  // both as they were
+  EXPECT_EQ(read_text(out / "stats.csv"), stats);
+  EXPECT_FALSE(has_temporary(out));
+}
+
+TEST_F(SignalsMore, CompareStopsWhileItsBootstrapRuns) {
+  // A suite directory whose summary.csv pairs 3·10⁵ samples of two blocks on two metrics: each
+  // ratio's bootstrap interval was 9 s (6·10⁸ draws) that SIGINT did not interrupt.
+  const std::string spec = R"("base": )" + tiny_run().dump() + R"(, "samples": 1, "parameters": {"/kinematics/lambda": {"uniform": [1, 4]}})";
+  write_text(dir() / "s.suite.json", R"({"name": "pairs", "monte_carlo": [{"name": "a", )" + spec + R"(}, {"name": "b", )" + spec + "}]}");
+  ASSERT_EQ(suite_test::sgfpt("suite '" + (dir() / "s.suite.json").string() + "' --out '" + (dir() / "big").string() + "' -q", dir()).code, 0);
+  constexpr long kPairs = 300000;
+  {
+    std::ofstream csv(dir() / "big" / "summary.csv", std::ios::binary | std::ios::trunc);
+    csv << "run,block,sample,status,max_abs_error_1,max_abs_error_2\n";
+    std::uint64_t x = 12345;
+    const auto next = [&x] {  // a value in [0.01, 1.01): a 64-bit LCG's top bits
+      x = x * 6364136223846793005ULL + 1442695040888963407ULL;
+      return 0.01 + static_cast<double>(x >> 11) * 0x1.0p-53;
+    };
+    for (const char* block : {"a", "b"})
+      for (long i = 0; i < kPairs; ++i) csv << block << "-" << i << "," << block << "," << i << ",ok," << next() << "," << next() << "\n";
+  }
+  const fs::path gnuplot = script("stuck-gnuplot", "#!/bin/sh\nexec sleep 600\n");  // never reached
+  Child c(exe() + " compare big --baseline a --gnuplot '" + gnuplot.string() + "'", dir());
+  // Reading and pairing 6·10⁵ rows is about a second of CPU; the two bootstraps take seconds more.
+  ASSERT_TRUE(signal_test::busy_for(c, 1.5));
+  ::kill(c.pid, SIGINT);
+  const auto [seconds, code] = time_to_exit(c);
+  EXPECT_EQ(code, 130) << read_text(c.err);
+  EXPECT_LT(seconds, kStopWithin);
+  EXPECT_NE(read_text(c.err).find("interrupted by SIGINT: while the figures' data were made"), std::string::npos)
+      << read_text(c.err);
+  EXPECT_FALSE(fs::exists(dir() / "big" / "compare.csv"));
+  EXPECT_FALSE(has_temporary(dir() / "big"));
+}
