@@ -1,15 +1,21 @@
 // Stopping, continued (issue 33): the statistics of a suite's stats.csv and of `sgfpt compare`
 // (bootstrap intervals, seconds to minutes for big suites) stop on SIGINT within about a
-// second. End to end, each with a child process and a real signal.
+// second; a closed stdout/stderr pipe (`| head -1`) does not kill the work. End to end, each
+// with a child process and a real signal or pipe.
+#include <fcntl.h>
 #include <signal.h>
+#include <spawn.h>
 #include <sys/stat.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -145,4 +151,55 @@ TEST_F(SignalsMore, CompareStopsWhileItsBootstrapRuns) {
       << read_text(c.err);
   EXPECT_FALSE(fs::exists(dir() / "big" / "compare.csv"));
   EXPECT_FALSE(has_temporary(dir() / "big"));
+}
+
+namespace {
+
+// COMMAND with stdout and stderr into a pipe whose reader takes `lines` lines and closes it, as
+// `COMMAND 2>&1 | head -1` does (0: `| true`); its exit code (128 + the signal that killed it).
+int into_pipe_read_for(int lines, const std::string& command, const fs::path& cwd) {
+  int p[2];
+  if (::pipe(p) != 0) return -1;
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_adddup2(&actions, p[1], STDOUT_FILENO);
+  posix_spawn_file_actions_adddup2(&actions, p[1], STDERR_FILENO);
+  posix_spawn_file_actions_addclose(&actions, p[0]);
+  posix_spawn_file_actions_addclose(&actions, p[1]);
+  const std::string cmd = "cd '" + cwd.string() + "' && exec " + command;
+  const char* argv[] = {"/bin/sh", "-c", cmd.c_str(), nullptr};
+  pid_t pid = -1;
+  const int rc = ::posix_spawn(&pid, "/bin/sh", &actions, nullptr, const_cast<char**>(argv), environ);
+  posix_spawn_file_actions_destroy(&actions);
+  ::close(p[1]);
+  if (rc != 0) {
+    ::close(p[0]);
+    return -1;
+  }
+  for (char ch = 0; lines > 0 && ::read(p[0], &ch, 1) == 1;) lines -= ch == '\n' ? 1 : 0;
+  ::close(p[0]);
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+}
+
+}  // namespace
+
+TEST_F(SignalsMore, AClosedPipeDoesNotStopASuite) {
+  // One progress line per run on a pipe: the reader is gone after the first; SIGPIPE killed the
+  // suite there (exit 141, the suite incomplete).
+  write_text(dir() / "s.suite.json", grid_of(40));
+  EXPECT_EQ(into_pipe_read_for(1, exe() + " suite s.suite.json --out out -j 1", dir()), 0);
+  const std::string summary = read_text(dir() / "out" / "summary.csv");
+  EXPECT_EQ(std::count(summary.begin(), summary.end(), '\n'), 41) << summary;
+  EXPECT_TRUE(fs::exists(dir() / "out" / "stats.csv"));
+  EXPECT_FALSE(has_temporary(dir() / "out"));
+  // A pipe closed from the start: --resume, a run (its result on stdout once it is written), an
+  // error (its exit code, not SIGPIPE's).
+  EXPECT_EQ(into_pipe_read_for(0, exe() + " suite s.suite.json --out out --resume", dir()), 0);
+  EXPECT_EQ(read_text(dir() / "out" / "summary.csv"), summary);
+  write_text(dir() / "e.json", tiny_run().dump());
+  EXPECT_EQ(into_pipe_read_for(0, exe() + " run e.json --out r", dir()), 0);
+  EXPECT_TRUE(fs::exists(dir() / "r" / "summary.json"));
+  EXPECT_EQ(into_pipe_read_for(0, exe() + " run missing.json --out r2", dir()), 2);
 }

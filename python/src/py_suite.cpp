@@ -5,6 +5,7 @@
 
 #include "py_common.hpp"
 #include <sgfpt/accuracy/accuracy.hpp>
+#include <sgfpt/io/console.hpp>
 #include <sgfpt/io/input_file.hpp>
 #include <sgfpt/io/interrupt.hpp>
 #include <sgfpt/io/output_dir.hpp>
@@ -52,7 +53,8 @@ int run_suite(const Source& source, const std::string& out, int jobs, bool resum
     suite::SuiteOutputEstimate estimate;
     const suite::Suite s = load_suite(source, max_runs, max_output, estimate);
     if (!quiet)
-      fmt::print(stderr, "{}: {} runs, estimated output {}\n", s.name(), s.size(), suite::output_message(s, estimate));
+      io::print_quietly(stderr, fmt::format("{}: {} runs, estimated output {}\n", s.name(), s.size(),
+                                            suite::output_message(s, estimate)));  // a closed stderr: dropped
     try {
       code = suite::run_suite(s, o);
     } catch (const io::Interrupted& e) {  // the CLI's advice, in this API's words
@@ -79,7 +81,7 @@ std::vector<std::string> run_accuracy(const Source& source, const std::string& o
     if (source.is_path) inputs.emplace_back(source.text);
     const io::OutputTarget target = io::check_output(out, io::OutputKind::accuracy, force, inputs);
     accuracy::AccuracyProgress progress;
-    if (!quiet) progress = [](const std::string& line) { fmt::print(stderr, "{}\n", line); };
+    if (!quiet) progress = [](const std::string& line) { io::print_quietly(stderr, line + "\n"); };
     accuracy::AccuracyResult result = accuracy::run_study(study, progress);
     if (!timings) accuracy::drop_timings(result);
     accuracy::StudyFigures draw;

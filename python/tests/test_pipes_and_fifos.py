@@ -1,4 +1,5 @@
-"""Ctrl-C during a resumed suite's statistics stops it at once."""
+"""A closed stderr does not stop a suite's progress; Ctrl-C during a resumed suite's
+statistics stops it at once."""
 
 import json
 import os
@@ -37,6 +38,15 @@ def grid(n):
     base["output"]["format"] = "none"
     return {"name": "many", "grid": {"name": "g", "base": base,
                                      "parameters": {"/kinematics/lambda": [2 + 0.001 * i for i in range(n)]}}}
+
+
+def test_a_closed_stderr_does_not_stop_run_suite(tmp_path):
+    # Python ignores SIGPIPE: the progress line on the closed pipe failed, and the suite with it.
+    (tmp_path / "s.json").write_text(json.dumps(grid(30)))
+    p = start(tmp_path / "s.json", tmp_path / "out", "run", stderr=subprocess.PIPE)
+    p.stderr.close()
+    out, _ = p.communicate(timeout=120)
+    assert p.returncode == 0 and "finished 30" in out, out
 
 
 def test_ctrl_c_stops_a_resume_while_its_statistics_are_computed(tmp_path):

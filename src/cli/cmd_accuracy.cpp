@@ -12,6 +12,7 @@
 #include "command.hpp"
 #include "format_option.hpp"
 #include <sgfpt/accuracy/accuracy.hpp>
+#include <sgfpt/io/console.hpp>
 #include <sgfpt/io/output_dir.hpp>
 #include <sgfpt/io/printable.hpp>
 #include <sgfpt/io/resolved.hpp>
@@ -33,12 +34,12 @@ int run(const AccuracyOptions& o) {
   inputs.emplace_back(o.file);
   const io::OutputTarget out = io::check_output(o.out, io::OutputKind::accuracy, o.force, inputs);  // before the work
   accuracy::AccuracyProgress progress;
-  if (!o.quiet) progress = [](const std::string& line) { fmt::print(stderr, "{}\n", io::printable(line)); };
+  if (!o.quiet) progress = [](const std::string& line) { io::print_quietly(stderr, io::printable(line) + "\n"); };
   accuracy::AccuracyResult result;
   try {
     result = accuracy::run_study(study, progress);
   } catch (const accuracy::ReferenceFailed& e) {
-    fmt::print(stderr, "{}: {}\n", study.name, io::printable(e.what()));
+    io::print_quietly(stderr, fmt::format("{}: {}\n", study.name, io::printable(e.what())));
     return kExitRunFailed;
   }
   const double wall_time_s = result.wall_time_s;  // still said on the terminal
@@ -47,13 +48,14 @@ int run(const AccuracyOptions& o) {
       study, result, out.resolved, o.force, [&](const std::filesystem::path& staged) {
         return plot::draw_accuracy_figures(staged, out.resolved, o.gnuplot, formats_of(o.format));
       });
-  for (const std::string& w : accuracy::reference_warnings(result)) fmt::print(stderr, "warning: {}\n", io::printable(w));
-  if (!figure.empty()) fmt::print(stderr, "warning: {}\n", io::printable(figure));
+  for (const std::string& w : accuracy::reference_warnings(result))
+    io::print_quietly(stderr, fmt::format("warning: {}\n", io::printable(w)));
+  if (!figure.empty()) io::print_quietly(stderr, fmt::format("warning: {}\n", io::printable(figure)));
   if (!o.quiet) {
     long failed = 0;
     for (const accuracy::AccuracyRow& r : result.rows) failed += r.error ? 0 : 1;
-    fmt::print("{}: {} candidate runs ({} failed) in {:.1f} s -> {}\n", study.name,
-               result.rows.size(), failed, wall_time_s, o.out);
+    io::print_quietly(stdout, fmt::format("{}: {} candidate runs ({} failed) in {:.1f} s -> {}\n", study.name,
+                                          result.rows.size(), failed, wall_time_s, o.out));
   }
   return kExitOk;
 }

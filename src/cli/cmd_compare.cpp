@@ -16,6 +16,7 @@
 
 #include "command.hpp"
 #include "format_option.hpp"
+#include <sgfpt/io/console.hpp>
 #include <sgfpt/io/manifest.hpp>
 #include <sgfpt/io/output_dir.hpp>
 #include <sgfpt/io/provenance.hpp>
@@ -72,7 +73,8 @@ int run(const CompareOptions& o) {
         throw io::OutputRefused(fmt::format("{}: --out FILE names a .csv file", o.out));
     }
     c = plot::compare_suite(dir, o.baseline, o.metric, fig_name, dist_name);
-    for (const std::string& why : c.unpaired) fmt::print(stderr, "note: left out, not paired: {}\n", io::printable(why));
+    for (const std::string& why : c.unpaired)  // before the files are written: a closed pipe must not stop it
+      io::print_quietly(stderr, fmt::format("note: left out, not paired: {}\n", io::printable(why)));
     io::write_file_atomically(csv, c.csv);
     // Beside it, not in it: compare.csv stays byte-identical across machines.
     io::write_file_atomically(fig_dir / io::provenance_sidecar_name(csv.filename().string()),

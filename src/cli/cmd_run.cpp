@@ -9,6 +9,7 @@
 
 #include "command.hpp"
 #include "max_output_option.hpp"
+#include <sgfpt/io/console.hpp>
 #include <sgfpt/io/descriptor.hpp>
 #include <sgfpt/io/interrupt.hpp>
 #include <sgfpt/io/output_dir.hpp>
@@ -35,22 +36,24 @@ int run(const RunOptions& o) {
   const io::OutputTarget out = io::check_output(o.out, io::OutputKind::run, o.force, inputs);
   io::throw_if_interrupted("before the run started");
   const RunSummary s = io::run_experiment(c, out.resolved, o.force);
-  if (!o.quiet) {
-    fmt::print("{}: {} (t_end = {} s, {} control cycles)\n", io::printable(c.name), to_string(s.status), s.t_end,
-               s.control_steps);
+  if (!o.quiet) {  // the run is written: a closed stdout changes nothing
+    std::string text = fmt::format("{}: {} (t_end = {} s, {} control cycles)\n", io::printable(c.name),
+                                   to_string(s.status), s.t_end, s.control_steps);
     if (s.metric_samples) {  // docs/model.md §10, §16
-      fmt::print("  max |e| = ({:.3e}) rad, rms = ({:.3e}) rad for t >= {} s\n",
-                 fmt::join(s.max_abs_error, ", "), fmt::join(s.rms_error, ", "), c.metrics_from);
-      fmt::print("  iae = ({:.3e}) rad s, ise = ({:.3e}) rad^2 s\n", fmt::join(s.iae, ", "),
-                 fmt::join(s.ise, ", "));
-      fmt::print("  effort = ({:.3e}) (N m)^2 s, max |Q| = ({:.3e}) N m, torque variation = ({:.3e}) N m\n",
-                 fmt::join(s.effort, ", "), fmt::join(s.max_abs_torque, ", "),
-                 fmt::join(s.torque_variation, ", "));
+      text += fmt::format("  max |e| = ({:.3e}) rad, rms = ({:.3e}) rad for t >= {} s\n",
+                          fmt::join(s.max_abs_error, ", "), fmt::join(s.rms_error, ", "), c.metrics_from);
+      text += fmt::format("  iae = ({:.3e}) rad s, ise = ({:.3e}) rad^2 s\n", fmt::join(s.iae, ", "),
+                          fmt::join(s.ise, ", "));
+      text += fmt::format("  effort = ({:.3e}) (N m)^2 s, max |Q| = ({:.3e}) N m, torque variation = ({:.3e}) N m\n",
+                          fmt::join(s.effort, ", "), fmt::join(s.max_abs_torque, ", "),
+                          fmt::join(s.torque_variation, ", "));
     }
-    fmt::print("  wall time {:.3f} ms -> {}\n", s.wall_time_s * 1e3, o.out);
+    text += fmt::format("  wall time {:.3f} ms -> {}\n", s.wall_time_s * 1e3, o.out);
+    io::print_quietly(stdout, text);
   }
   if (s.status != RunStatus::ok) {
-    fmt::print(stderr, "{}: {}: {}\n", io::printable(c.name), to_string(s.status), io::printable(s.message));
+    io::print_quietly(stderr, fmt::format("{}: {}: {}\n", io::printable(c.name), to_string(s.status),
+                                          io::printable(s.message)));
     return kExitRunFailed;
   }
   return kExitOk;

@@ -15,6 +15,7 @@
 
 #include "command.hpp"
 #include "max_output_option.hpp"
+#include <sgfpt/io/console.hpp>
 #include <sgfpt/io/io_error.hpp>
 #include <sgfpt/io/printable.hpp>
 #include <sgfpt/io/work_limit.hpp>
@@ -76,10 +77,11 @@ int suite(SuiteCliOptions& o) {
     const suite::Suite s = suite::load_checked(
         [&](const suite::ConfigVisitor& v) { return suite::Suite::load(o.file, o.max_runs, v); }, o.run.max_output,
         "--max-output", &e);
-    if (!o.run.quiet) fmt::print(stderr, "{}: {} runs, estimated output {}\n", s.name(), s.size(), suite::output_message(s, e));
+    if (!o.run.quiet)
+      io::print_quietly(stderr, fmt::format("{}: {} runs, estimated output {}\n", s.name(), s.size(), suite::output_message(s, e)));
     return suite::run_suite(s, o.run);
   } catch (const suite::SuiteUsageError& e) {
-    fmt::print(stderr, "error: {}\n", io::printable(e.what()));
+    io::print_quietly(stderr, fmt::format("error: {}\n", io::printable(e.what())));
     return kExitBadInput;
   }
 }

@@ -15,6 +15,7 @@
 #include "command.hpp"
 #include "max_output_option.hpp"
 #include <sgfpt/accuracy/accuracy.hpp>
+#include <sgfpt/io/console.hpp>
 #include <sgfpt/io/descriptor.hpp>
 #include <sgfpt/io/descriptor_reader.hpp>
 #include <sgfpt/io/input_file.hpp>
@@ -117,7 +118,7 @@ int validate_descriptor(const json& j, const fs::path& file, double max_output) 
   if (std::optional<io::Issue> i = io::output_limit_issue(c, output, max_output, "--max-output"))
     throw io::DescriptorError({std::move(*i)});  // as `sgfpt run` refuses it
   std::cout << io::to_json(c).dump(2) << "\n" << std::flush;
-  fmt::print(stderr, "{}", io::describe_work(c, w, output));  // stdout stays JSON
+  io::print_quietly(stderr, io::describe_work(c, w, output));  // stdout stays JSON
   return kExitOk;
 }
 
@@ -141,9 +142,9 @@ int validate_suite(const ValidateOptions& o) {
   } else {
     std::cout << s.resolved().dump(2) << "\n" << std::flush;  // suite.json, byte for byte
   }
-  fmt::print(stderr, "suite '{}': {} runs\n{}", s.name(), s.size(), total.work_line());
-  fmt::print(stderr, "estimated output: {} series rows in all, {}\n", io::count(total.series_rows),
-             suite::output_message(s, output));
+  io::print_quietly(stderr, fmt::format("suite '{}': {} runs\n{}", s.name(), s.size(), total.work_line()));
+  io::print_quietly(stderr, fmt::format("estimated output: {} series rows in all, {}\n", io::count(total.series_rows),
+                                        suite::output_message(s, output)));
   return kExitOk;
 }
 
@@ -199,13 +200,13 @@ int validate_study(const ValidateOptions& o) {
   // (about the size of study.json) and the work-precision figure (~100 kB).
   const double output_bytes = 2.0 * static_cast<double>(resolved.dump(2).size()) +
                               400.0 * static_cast<double>(runs.size()) + 100e3;
-  fmt::print(stderr,
-             "accuracy study '{}': {} runs (the reference, {} self-convergence, {} candidate "
-             "settings x {} modes)\n{}estimated output: about {} (tables, study.json, "
-             "reference.json, figure)\n",
-             study.name, runs.size(), study.modes.size(),
-             candidate_runs / static_cast<long>(std::max<std::size_t>(study.modes.size(), 1)),
-             study.modes.size(), total.work_line(), io::byte_size(output_bytes));
+  io::print_quietly(stderr,
+                    fmt::format("accuracy study '{}': {} runs (the reference, {} self-convergence, {} candidate "
+                                "settings x {} modes)\n{}estimated output: about {} (tables, study.json, "
+                                "reference.json, figure)\n",
+                                study.name, runs.size(), study.modes.size(),
+                                candidate_runs / static_cast<long>(std::max<std::size_t>(study.modes.size(), 1)),
+                                study.modes.size(), total.work_line(), io::byte_size(output_bytes)));
   return kExitOk;
 }
 
@@ -219,7 +220,7 @@ int validate(const ValidateOptions& o) {
     case InputKind::descriptor: break;
   }
   if (o.show > 0) {  // a descriptor generates no runs: say so rather than ignore the option
-    fmt::print(stderr, "error: --show N applies to suites and studies; {} is a descriptor\n", o.file);
+    io::print_quietly(stderr, fmt::format("error: --show N applies to suites and studies; {} is a descriptor\n", o.file));
     return kExitBadInput;
   }
   return validate_descriptor(j, o.file, o.max_output);

@@ -1,11 +1,14 @@
 // The `sgfpt` command: thin; each subcommand (cmd_*.cpp) parses its options and hands over to
 // the library. Errors at the edge become one clear message and an exit code.
 #include <algorithm>
+#include <csignal>
 #include <string_view>
+#include <system_error>
 
 #include <fmt/format.h>
 
 #include "command.hpp"
+#include <sgfpt/io/console.hpp>
 #include <sgfpt/io/descriptor_error.hpp>
 #include <sgfpt/io/interrupt.hpp>
 #include <sgfpt/io/output_dir.hpp>
@@ -63,24 +66,34 @@ int main(int argc, char** argv) {
     return rc == 0 ? cli::kExitOk : cli::kExitBadInput;
   }
   io::install_interrupt_handlers();
+  // A closed pipe (`sgfpt suite ... 2>&1 | head -1`) must not kill the work: writes to it fail
+  // with EPIPE instead, which progress and messages drop (io/console.hpp).
+  std::signal(SIGPIPE, SIG_IGN);
   try {
     for (auto& [sub, action] : actions)
       if (sub->parsed()) return action();
   } catch (const io::DescriptorError& e) {
     for (const io::Issue& i : e.issues())
-      fmt::print(stderr, "error: {}: {}\n", i.pointer.empty() ? "/" : io::printable(i.pointer), io::printable(i.message));
+      io::print_quietly(stderr, fmt::format("error: {}: {}\n", i.pointer.empty() ? "/" : io::printable(i.pointer),
+                                            io::printable(i.message)));
     return cli::kExitBadInput;
   } catch (const io::OutputRefused& e) {
-    fmt::print(stderr, "error: {}\n", io::printable(e.what()));
+    io::print_quietly(stderr, fmt::format("error: {}\n", io::printable(e.what())));
     return cli::kExitBadInput;
   } catch (const io::Interrupted& e) {
-    fmt::print(stderr, "{}\n", io::printable(e.what()));
+    io::print_quietly(stderr, io::printable(e.what()) + "\n");
     return 128 + e.signal();
   } catch (const io::IoError& e) {
-    fmt::print(stderr, "error: {}\n", io::printable(e.what()));
+    io::print_quietly(stderr, fmt::format("error: {}\n", io::printable(e.what())));
+    return cli::kExitIo;
+  } catch (const std::system_error& e) {
+    // A command's own output (a listing, a table) on a closed pipe: it ends there, as SIGPIPE
+    // ended it before, with nothing to say.
+    if (e.code() == std::errc::broken_pipe) return 128 + SIGPIPE;
+    io::print_quietly(stderr, fmt::format("internal error: {}\n", io::printable(e.what())));
     return cli::kExitIo;
   } catch (const std::exception& e) {
-    fmt::print(stderr, "internal error: {}\n", io::printable(e.what()));
+    io::print_quietly(stderr, fmt::format("internal error: {}\n", io::printable(e.what())));
     return cli::kExitIo;
   }
   return cli::kExitOk;

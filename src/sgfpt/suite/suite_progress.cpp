@@ -6,6 +6,8 @@
 
 #include <fmt/format.h>
 
+#include <sgfpt/io/console.hpp>
+
 namespace sgfpt::suite {
 
 using Clock = std::chrono::steady_clock;
@@ -29,7 +31,7 @@ void SuiteProgress::finished(const std::string& id, const std::string& status, d
   if (status != "ok") ++failures_;
   if (quiet_) return;
   if (tty_) draw(done_ == total_);
-  else fmt::print(stderr, "[{}/{}] {} {} ({:.3f} s)\n", done_, total_, id, status, wall_time_s);
+  else io::print_quietly(stderr, fmt::format("[{}/{}] {} {} ({:.3f} s)\n", done_, total_, id, status, wall_time_s));
 }
 
 void SuiteProgress::draw(bool force) {
@@ -43,9 +45,8 @@ void SuiteProgress::draw(bool force) {
   if (timed > 0) eta = fmt::format("{:.1f} s", elapsed / static_cast<double>(timed) * static_cast<double>(total_ - done_));
   constexpr int width = 30;
   const int filled = total_ > 0 ? static_cast<int>(width * done_ / total_) : width;
-  fmt::print(stderr, "\r[{:#<{}}{:.<{}}] {}/{}  failures {}  elapsed {:.1f} s  ETA {}\033[K", "",
-             filled, "", width - filled, done_, total_, failures_, elapsed, eta);
-  std::fflush(stderr);
+  io::print_quietly(stderr, fmt::format("\r[{:#<{}}{:.<{}}] {}/{}  failures {}  elapsed {:.1f} s  ETA {}\033[K",
+                                        "", filled, "", width - filled, done_, total_, failures_, elapsed, eta));
 }
 
 void SuiteProgress::close() {
@@ -53,7 +54,7 @@ void SuiteProgress::close() {
   if (closed_) return;
   if (tty_ && !quiet_) {
     draw(true);
-    fmt::print(stderr, "\n");
+    io::print_quietly(stderr, "\n");
   }
   closed_ = true;
 }

@@ -1,6 +1,7 @@
 /// @file
 /// Progress of a suite on stderr: a redrawn bar when stderr is a terminal (done/total, failures,
-/// elapsed, ETA), one line per finished run otherwise, nothing when quiet. Thread-safe.
+/// elapsed, ETA), one line per finished run otherwise, nothing when quiet. Thread-safe. A line
+/// that cannot be written (a closed pipe) is dropped: the suite goes on (io/console.hpp).
 #pragma once
 
 #include <chrono>

@@ -18,6 +18,7 @@
 #include <fmt/format.h>
 
 #include <sgfpt/batch/batch.hpp>
+#include <sgfpt/io/console.hpp>
 #include <sgfpt/io/interrupt.hpp>
 #include <sgfpt/io/manifest.hpp>
 #include <sgfpt/io/provenance.hpp>
@@ -706,7 +707,7 @@ void run_batched(const Suite& suite, const SuiteOptions& o, const SuiteOutput& o
     return;
   }
   if (!o.quiet)
-    fmt::print(stderr, "{}\n", plan_message(suite, plan, fmt::format("{}, {} lanes", target.name, target.lanes)));
+    print_quietly(stderr, plan_message(suite, plan, fmt::format("{}, {} lanes", target.name, target.lanes)) + "\n");
   run_items(static_cast<long>(plan.order.size()), jobs, state, [&](long w) {
     const auto [is_batch, at] = plan.order[static_cast<std::size_t>(w)];
     std::vector<RunResult> results;
@@ -761,8 +762,8 @@ int run_suite(const Suite& suite, const SuiteOptions& o) {
   }
   out.commit();
   if (!o.quiet)
-    fmt::print(stderr, "{}: {} runs on {} threads, {} not ok -> {}\n", suite.name(), n, jobs,
-               failures, (out.final_dir() / "summary.csv").string());
+    print_quietly(stderr, fmt::format("{}: {} runs on {} threads, {} not ok -> {}\n", suite.name(), n, jobs,
+                                      failures, (out.final_dir() / "summary.csv").string()));
   return failures == 0 ? 0 : 3;
 }
 
