@@ -123,7 +123,7 @@ TEST_F(Signals, PlotStopsTheGnuplotItRuns) {
     Child c(exe() + " plot r --gnuplot '" + gnuplot.string() + "'", dir());
     std::vector<pid_t> drawing;
     ASSERT_TRUE(signal_test::eventually([&] { return !(drawing = signal_test::children_of(c.pid)).empty(); }));
-    ::kill(c.pid, sig);  // to sgfpt alone, as `kill PID` does; Ctrl-C would signal gnuplot too
+    ::kill(c.pid, sig);  // to sgfpt alone, as `kill PID` and Ctrl-C do (gnuplot has a group of its own)
     EXPECT_EQ(c.wait_for(kDeadline), 128 + sig);
     EXPECT_NE(read_text(c.err).find(std::string(signal_name(sig)) + ": while gnuplot drew"), std::string::npos)
         << read_text(c.err);

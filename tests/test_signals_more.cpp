@@ -1,7 +1,8 @@
 // Stopping, continued (issue 33): the statistics of a suite's stats.csv and of `sgfpt compare`
 // (bootstrap intervals, seconds to minutes for big suites) stop on SIGINT within about a
-// second; a closed stdout/stderr pipe (`| head -1`) does not kill the work. End to end, each
-// with a child process and a real signal or pipe.
+// second; a closed stdout/stderr pipe (`| head -1`) does not kill the work; a signal stops what
+// gnuplot started too, not gnuplot alone. End to end, each with a child process and a real
+// signal or pipe.
 #include <fcntl.h>
 #include <signal.h>
 #include <spawn.h>
@@ -202,4 +203,31 @@ TEST_F(SignalsMore, AClosedPipeDoesNotStopASuite) {
   EXPECT_EQ(into_pipe_read_for(0, exe() + " run e.json --out r", dir()), 0);
   EXPECT_TRUE(fs::exists(dir() / "r" / "summary.json"));
   EXPECT_EQ(into_pipe_read_for(0, exe() + " run missing.json --out r2", dir()), 2);
+}
+
+TEST_F(SignalsMore, AStopEndsWhatGnuplotStarted) {
+  // A gnuplot that starts a program of its own and waits for it: SIGTERM to gnuplot alone left
+  // that program running.
+  json e = tiny_run();
+  e["output"]["format"] = "csv";  // a series to draw
+  write_text(dir() / "e.json", e.dump());
+  ASSERT_EQ(suite_test::sgfpt("run '" + (dir() / "e.json").string() + "' --out '" + (dir() / "r").string() + "' -q", dir()).code, 0);
+  const fs::path gnuplot = script("gnuplot-with-a-child", "#!/bin/sh\nsleep 600\nexit 0\n");
+  for (const int sig : {SIGINT, SIGTERM}) {
+    Child c(exe() + " plot r --gnuplot '" + gnuplot.string() + "'", dir());
+    std::vector<pid_t> started;  // gnuplot's children
+    ASSERT_TRUE(signal_test::eventually([&] {  // (a run's first figure)
+      for (const pid_t g : signal_test::children_of(c.pid))
+        if (!(started = signal_test::children_of(g)).empty()) return true;
+      return false;
+    }, 20));
+    ::kill(c.pid, sig);  // to sgfpt alone, as `kill PID` does
+    EXPECT_EQ(c.wait_for(kDeadline), 128 + sig);
+    for (const pid_t p : started)  // ended (a zombie until whoever inherited it reaps it)
+      EXPECT_TRUE(signal_test::eventually([p] {
+        const std::vector<std::string> f = signal_test::stat_fields(p);
+        return f.empty() || f[0] == "Z";
+      }, 5))
+          << "gnuplot's child " << p << " left running";
+  }
 }

@@ -1,5 +1,6 @@
 #include <sgfpt/plot/plot_gnuplot.hpp>
 
+#include <fcntl.h>
 #include <signal.h>
 #include <spawn.h>
 #include <sys/wait.h>
@@ -136,22 +137,30 @@ std::string find_gnuplot(const std::string& requested) {
 namespace {
 
 // gnuplot's exit status. A signal to us (a figure of a long series takes gnuplot minutes) stops
-// gnuplot too: SIGTERM, then SIGKILL half a second later.
+// gnuplot and what it started, its process group: SIGTERM, then SIGKILL half a second later; and
+// once gnuplot has ended, SIGKILL to what is left of the group before gnuplot is reaped (until
+// then its pid, the group's id, cannot be reused).
 int wait_for(pid_t pid, const std::string& gnuplot) {
-  int status = 0;
   auto nap = std::chrono::microseconds(500);  // short for the quick figures, 20 ms at most
   auto killed_at = std::chrono::steady_clock::time_point();
   for (;;) {
-    const pid_t r = ::waitpid(pid, &status, WNOHANG);
-    if (r == pid) return status;
+    siginfo_t info{};
+    const int r = ::waitid(P_PID, static_cast<id_t>(pid), &info, WEXITED | WNOHANG | WNOWAIT);
+    if (r == 0 && info.si_pid == pid) {
+      if (killed_at != std::chrono::steady_clock::time_point()) ::kill(-pid, SIGKILL);
+      int status = 0;
+      while (::waitpid(pid, &status, 0) < 0)
+        if (errno != EINTR) throw IoError(fmt::format("waiting for {}: {}", gnuplot, std::strerror(errno)));
+      return status;
+    }
     if (r < 0 && errno != EINTR) throw IoError(fmt::format("waiting for {}: {}", gnuplot, std::strerror(errno)));
     if (interrupt_flag()->load()) {
       const auto now = std::chrono::steady_clock::now();
       if (killed_at == std::chrono::steady_clock::time_point()) {
-        ::kill(pid, SIGTERM);
+        ::kill(-pid, SIGTERM);
         killed_at = now;
       } else if (now - killed_at > std::chrono::milliseconds(500)) {
-        ::kill(pid, SIGKILL);
+        ::kill(-pid, SIGKILL);
       }
     }
     std::this_thread::sleep_for(nap);
@@ -174,8 +183,21 @@ void render_one(const std::string& gnuplot, const fs::path& dir, const std::stri
   posix_spawn_file_actions_t actions;
   posix_spawn_file_actions_init(&actions);
   posix_spawn_file_actions_addchdir_np(&actions, dir.c_str());
+  // Its own process group, so that a stop reaches what it starts too (wait_for); outside the
+  // terminal's foreground group, reading the terminal would stop it, so it reads /dev/null.
+  // SIGPIPE as usual for it (the CLI ignores it, and exec keeps an ignored signal ignored).
+  posix_spawn_file_actions_addopen(&actions, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
+  posix_spawnattr_t attr;
+  posix_spawnattr_init(&attr);
+  posix_spawnattr_setpgroup(&attr, 0);
+  sigset_t defaults;
+  sigemptyset(&defaults);
+  sigaddset(&defaults, SIGPIPE);
+  posix_spawnattr_setsigdefault(&attr, &defaults);
+  posix_spawnattr_setflags(&attr, POSIX_SPAWN_SETPGROUP | POSIX_SPAWN_SETSIGDEF);
   pid_t pid = 0;
-  const int rc = ::posix_spawn(&pid, gnuplot.c_str(), &actions, nullptr, argv.data(), environ);
+  const int rc = ::posix_spawn(&pid, gnuplot.c_str(), &actions, &attr, argv.data(), environ);
+  posix_spawnattr_destroy(&attr);
   posix_spawn_file_actions_destroy(&actions);
   if (rc != 0) {
     throw GnuplotMissing(fmt::format("cannot start {}: {}. {}", gnuplot, std::strerror(rc),
@@ -184,7 +206,7 @@ void render_one(const std::string& gnuplot, const fs::path& dir, const std::stri
   const fs::path tmp_path = dir / tmp;
   std::error_code ec;
   const int status = wait_for(pid, gnuplot);
-  if (interrupt_flag()->load()) {  // gnuplot stopped for our signal, or by it (Ctrl-C signals the group)
+  if (interrupt_flag()->load()) {  // gnuplot stopped for our signal
     fs::remove(tmp_path, ec);
     throw_if_interrupted(fmt::format("while gnuplot drew {}", (dir / image).string()));
   }
