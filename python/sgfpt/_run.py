@@ -9,6 +9,7 @@ import pandas as pd
 from . import _sgfpt as _core
 from ._source import integer as _integer
 from ._source import path as _path
+from ._source import regular_file as _regular_file
 from ._source import size as _size
 from ._source import source as _source
 
@@ -114,7 +115,7 @@ def run(descriptor, *, every=None, work_limit=True, max_output=None):
 
 
 def _read_text(path):
-    with open(path, encoding="utf-8") as f:
+    with open(_regular_file(path), encoding="utf-8") as f:
         return f.read()
 
 
@@ -122,7 +123,7 @@ def _read_npy_series(path):
     """series.npy by numpy.load, its columns from the sidecar series.json (docs/model.md §10)."""
     sidecar = json.loads(_read_text(os.path.join(path, "series.json")))
     columns = [str(c) for c in sidecar["columns"]]
-    values = np.load(os.path.join(path, sidecar["file"]), allow_pickle=False)
+    values = np.load(_regular_file(os.path.join(path, sidecar["file"])), allow_pickle=False)
     if values.dtype != np.float64 or values.ndim != 2 or values.shape != (sidecar["rows"], len(columns)):
         raise ValueError(f"{os.path.join(path, sidecar['file'])}: a {values.dtype} array of shape "
                          f"{values.shape}, series.json says {sidecar['rows']} rows of {len(columns)} float64")
@@ -140,7 +141,7 @@ def load_run(path):
     output = resolved.get("output") if isinstance(resolved, dict) else None
     form = output.get("format", "csv") if isinstance(output, dict) else "csv"  # older runs: csv
     if form == "csv":
-        series = pd.read_csv(os.path.join(path, "series.csv"), float_precision="round_trip",
+        series = pd.read_csv(_regular_file(os.path.join(path, "series.csv")), float_precision="round_trip",
                              dtype=np.float64)
     elif form == "npy":
         series = _read_npy_series(path)

@@ -4,6 +4,7 @@ import json
 import math
 import numbers
 import os
+import stat
 
 from . import _sgfpt as _core
 from ._errors import DescriptorError
@@ -53,6 +54,19 @@ def path(obj, what):
     if "\0" in obj:
         raise ValueError(f"{what} contains a NUL character: {obj!r}")
     return obj
+
+
+def regular_file(file):
+    """``file`` when it is a regular file (a symbolic link followed), else OSError saying what it
+    is, as the CLI refuses it: reading a FIFO waits for a writer forever, a device never ends.
+    A missing file raises as open() would."""
+    mode = os.stat(file).st_mode
+    if not stat.S_ISREG(mode):
+        kind = ("a directory" if stat.S_ISDIR(mode) else "a FIFO (named pipe)" if stat.S_ISFIFO(mode)
+                else "a character device" if stat.S_ISCHR(mode) else "a block device" if stat.S_ISBLK(mode)
+                else "a socket" if stat.S_ISSOCK(mode) else "not a regular file")
+        raise OSError(f"cannot read '{file}': it is {kind}; expected a regular file")
+    return file
 
 
 def integer(value, what, lo, hi):

@@ -11,6 +11,7 @@ import pandas as pd
 from . import _sgfpt as _core
 from ._source import integer as _integer
 from ._source import path as _path
+from ._source import regular_file as _regular_file
 from ._source import size as _size
 from ._source import source as _source
 
@@ -74,8 +75,11 @@ def _is_number(value):
 def _varied(path):
     """suite.json's varied pointers: {pointer: (blocks varying it, every value a number, every
     value an integer)}, or None when suite.json cannot be read."""
+    file = os.path.join(path, "suite.json")
+    if os.path.lexists(file):
+        _regular_file(file)  # there but not a file (a FIFO would block): said, not guessed around
     try:
-        with open(os.path.join(path, "suite.json"), encoding="utf-8") as f:
+        with open(file, encoding="utf-8") as f:
             suite = json.load(f)
         varied = {}
         for kind in ("grid", "monte_carlo"):
@@ -120,7 +124,7 @@ def load_suite(path):
     and ``rhs_evaluations`` (Int64) and ``wall_time_s``. The doubles are exactly those written.
     """
     path = _path(path, "the suite directory")
-    file = os.path.join(path, "summary.csv")
+    file = _regular_file(os.path.join(path, "summary.csv"))
     with open(file, encoding="utf-8", newline="") as f:
         header = next(csv.reader(f))  # a quoted name stays whole
     varied = _varied(path) if "block" in header else None
@@ -156,13 +160,13 @@ class Accuracy:
 
     def __init__(self, path):
         self.path = _path(path, "the accuracy-study directory")
-        read = lambda name: pd.read_csv(os.path.join(self.path, name), float_precision="round_trip",
+        read = lambda name: pd.read_csv(_regular_file(os.path.join(self.path, name)), float_precision="round_trip",
                                         keep_default_na=False, na_values=_NA)
         self.accuracy = read("accuracy.csv")
         self.orders = read("orders.csv")
         self.failures = read("failures.csv")
         for name in ("reference", "study"):
-            with open(os.path.join(self.path, name + ".json"), encoding="utf-8") as f:
+            with open(_regular_file(os.path.join(self.path, name + ".json")), encoding="utf-8") as f:
                 setattr(self, name, json.load(f))
 
     def __repr__(self):

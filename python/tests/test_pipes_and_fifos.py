@@ -1,15 +1,70 @@
-"""A closed stderr does not stop a suite's progress; Ctrl-C during a resumed suite's
-statistics stops it at once."""
+"""Reading a FIFO where a file belongs is refused, not waited on; a closed stderr does not stop a
+suite's progress; Ctrl-C during a resumed suite's statistics stops it at once."""
 
 import json
 import os
 import signal
 import subprocess
 import sys
+import threading
 import time
+
+import pytest
 
 import sgfpt
 from conftest import quick
+
+
+class Unblocker:
+    """Opens `fifo` for writing as soon as a reader waits on it, and closes it (the reader then
+    sees an empty file): a read that blocks on the FIFO ends in ms instead of hanging the test."""
+
+    def __init__(self, fifo):
+        self.fifo, self.done = fifo, threading.Event()
+        self.thread = threading.Thread(target=self._run, daemon=True)
+
+    def _run(self):
+        while not self.done.is_set():
+            try:
+                os.close(os.open(self.fifo, os.O_WRONLY | os.O_NONBLOCK))
+            except OSError:  # ENXIO: nobody reads it
+                time.sleep(0.002)
+
+    def __enter__(self):
+        self.thread.start()
+        return self
+
+    def __exit__(self, *exc):
+        self.done.set()
+        self.thread.join()
+
+
+def fifo_instead_of(file):
+    os.remove(file)
+    os.mkfifo(file)
+    return file
+
+
+def test_load_suite_and_load_run_refuse_a_fifo(tmp_path):
+    suite = {"name": "s", "grid": {"name": "g", "base": quick(0.05, 10), "parameters": {"/kinematics/lambda": [2, 3]}}}
+    sgfpt.run_suite(suite, tmp_path / "s", progress=False)
+    for name in ("summary.csv", "suite.json"):
+        saved = (tmp_path / "s" / name).read_bytes()
+        fifo = fifo_instead_of(tmp_path / "s" / name)
+        with Unblocker(fifo), pytest.raises(OSError, match=f"cannot read '{fifo}': it is a FIFO \\(named pipe\\); "
+                                                           "expected a regular file"):
+            sgfpt.load_suite(tmp_path / "s")
+        os.remove(fifo)
+        (tmp_path / "s" / name).write_bytes(saved)
+    run = tmp_path / "s" / "g-0000"
+    for name in ("series.csv", "summary.json", "experiment.json"):
+        saved = (run / name).read_bytes()
+        fifo = fifo_instead_of(run / name)
+        with Unblocker(fifo), pytest.raises(OSError, match="it is a FIFO"):
+            sgfpt.load_run(run)
+        os.remove(fifo)
+        (run / name).write_bytes(saved)
+    assert sgfpt.load_run(run).summary["status"] == "ok"
 
 
 SCRIPT = """
