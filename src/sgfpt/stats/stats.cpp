@@ -64,9 +64,9 @@ double median_of_counts(std::span<const std::uint32_t> drawn, std::span<const st
   return lerp(lo, values[order[pos]], h - static_cast<double>(k));
 }
 
-// Counting draws per sorted position gives selection's bytes when every value equal to another
+// Counting the draws per value gives selection's bytes when every value equal to another
 // has its bits (only -0.0 and 0.0 are equal and differ: which one selection returns depends on
-// where it moved them) and the ranks fit 32 bits.
+// where it moved them) and the indices fit 32 bits.
 bool counting_applies(std::span<const double> values) {
   if (values.size() > std::numeric_limits<std::uint32_t>::max()) return false;
   bool negative_zero = false, positive_zero = false;
