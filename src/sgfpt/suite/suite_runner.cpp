@@ -18,6 +18,7 @@
 #include <fmt/format.h>
 
 #include <sgfpt/batch/batch.hpp>
+#include <sgfpt/io/console.hpp>
 #include <sgfpt/io/interrupt.hpp>
 #include <sgfpt/io/manifest.hpp>
 #include <sgfpt/io/provenance.hpp>
@@ -581,8 +582,10 @@ std::string stats_text(const std::vector<BlockValues>& blocks, std::size_t joint
           continue;
         }
         const stats::Summary s = stats::summarize(v);
-        const stats::Interval ci = stats::bootstrap_median_interval(v, stats_seed(key));
-        for (double x : {s.median, s.q25, s.q75, s.mean, s.std, s.min, s.max, ci.low, ci.high}) t += stat_cell(x);
+        // Seconds for thousands of runs: a signal stops it within a resample.
+        const std::optional<stats::Interval> ci = stats::bootstrap_median_interval(v, stats_seed(key), *interrupt_flag());
+        if (!ci) throw_if_interrupted("while stats.csv was computed");
+        for (double x : {s.median, s.q25, s.q75, s.mean, s.std, s.min, s.max, ci->low, ci->high}) t += stat_cell(x);
         t += "\n";
       }
   return t;
@@ -644,10 +647,18 @@ long assemble_summary(const Suite& suite, const fs::path& out) {
       throw IoError(fmt::format("cannot write {}: {}", file.string(), std::strerror(err)));
     }
   }
+  std::string stats;
+  try {  // before summary.csv is replaced: a signal meanwhile leaves both files as they were
+    stats = stats_text(blocks, joints);
+  } catch (...) {
+    std::error_code rm;
+    fs::remove(tmp, rm);
+    throw;
+  }
   std::error_code ec;
   fs::rename(tmp, file, ec);
   if (ec) throw IoError(fmt::format("cannot rename {} to {}: {}", tmp.string(), file.string(), ec.message()));
-  write_file_atomically(out / suite_files::kStats, stats_text(blocks, joints));
+  write_file_atomically(out / suite_files::kStats, stats);
   // Beside it, not in it: stats.csv stays byte-identical across -j, ranks and machines.
   write_file_atomically(out / provenance_sidecar_name(suite_files::kStats), provenance_sidecar(suite_files::kStats));
   return failures;
@@ -715,7 +726,7 @@ void run_batched(const Suite& suite, const SuiteOptions& o, const SuiteOutput& o
     return;
   }
   if (!o.quiet)
-    fmt::print(stderr, "{}\n", plan_message(suite, plan, fmt::format("{}, {} lanes", target.name, target.lanes)));
+    print_quietly(stderr, plan_message(suite, plan, fmt::format("{}, {} lanes", target.name, target.lanes)) + "\n");
   run_items(static_cast<long>(plan.order.size()), jobs, state, [&](long w) {
     const auto [is_batch, at] = plan.order[static_cast<std::size_t>(w)];
     std::vector<RunResult> results;
@@ -778,8 +789,8 @@ int run_suite(const Suite& suite, const SuiteOptions& o) {
   }
   out.commit();
   if (!o.quiet)
-    fmt::print(stderr, "{}: {} runs on {} threads, {} not ok -> {}\n", suite.name(), n, jobs,
-               failures, (out.final_dir() / "summary.csv").string());
+    print_quietly(stderr, fmt::format("{}: {} runs on {} threads, {} not ok -> {}\n", suite.name(), n, jobs,
+                                      failures, (out.final_dir() / "summary.csv").string()));
   return failures == 0 ? 0 : 3;
 }
 
