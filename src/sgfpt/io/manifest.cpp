@@ -8,6 +8,7 @@
 #include <cstring>
 #include <fstream>
 #include <sstream>
+#include <utility>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
@@ -270,7 +271,12 @@ std::optional<Owner> owner_of(const fs::path& path) {
   return std::nullopt;
 }
 
-void claim_output(const fs::path& path, bool directory) {
+namespace {
+
+// What claim_output records for `path`: its owner and manifest entry, or nothing when there is
+// nothing to record (it exists and is recorded, or no marked directory owns it). Throws
+// OutputRefused when `path` exists and is not sgfpt's.
+std::optional<std::pair<fs::path, std::string>> claim_entry(const fs::path& path, bool directory) {
   fs::file_status st;
   const bool exists = exists_no_follow(path, st);
   const std::optional<Owner> owner = owner_of(path);
@@ -278,7 +284,7 @@ void claim_output(const fs::path& path, bool directory) {
     if (exists)
       throw OutputRefused(fmt::format("{} exists and sgfpt did not write it (it is in no directory sgfpt "
                                       "made); sgfpt never overwrites a file it did not write", path.string()));
-    return;
+    return std::nullopt;
   }
   const std::string key = owner->rel + (directory ? "/" : "");
   if (exists) {
@@ -288,9 +294,17 @@ void claim_output(const fs::path& path, bool directory) {
       throw OutputRefused(fmt::format("{} exists and sgfpt did not write it (it is not in {}); sgfpt never "
                                       "overwrites what it did not write: move it away first",
                                       path.string(), (owner->root / kManifestName).string()));
-    return;
+    return std::nullopt;
   }
-  record_in_manifest(owner->root, key);
+  return std::make_pair(owner->root, key);
+}
+
+}  // namespace
+
+void check_claim(const fs::path& path, bool directory) { (void)claim_entry(path, directory); }
+
+void claim_output(const fs::path& path, bool directory) {
+  if (const auto entry = claim_entry(path, directory)) record_in_manifest(entry->first, entry->second);
 }
 
 void create_owned_directories(const fs::path& dir) {

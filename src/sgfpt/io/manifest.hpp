@@ -52,6 +52,10 @@ std::optional<Owner> owner_of(const std::filesystem::path& path);
 /// `path` exists and is not sgfpt's: unrecorded, or without an owner at all.
 void claim_output(const std::filesystem::path& path, bool directory = false);
 
+/// Whether claim_output would accept `path`, recording nothing: throws the OutputRefused it would
+/// throw. For a command that checks every name it will write before it writes the first.
+void check_claim(const std::filesystem::path& path, bool directory = false);
+
 /// Creates the directory `dir` (and its missing parents, each claimed) inside an owned directory.
 void create_owned_directories(const std::filesystem::path& dir);
 
