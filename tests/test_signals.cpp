@@ -245,7 +245,7 @@ TEST_F(Signals, MakingFiguresAndReportTablesPollsTheStop) {
   io::simulate_interrupt(SIGINT);
   EXPECT_THROW((void)parts::blocks_of(t, suite), io::Interrupted);
   EXPECT_THROW((void)parts::distinct(t, 4, blocks[0].rows), io::Interrupted);
-  EXPECT_THROW((void)parts::heatmap(dir(), t, blocks[0], "s"), io::Interrupted);
+  EXPECT_THROW((void)parts::heatmap(t, blocks[0], "s"), io::Interrupted);
   EXPECT_THROW((void)sgfpt::plot::csv_table(t, "summary.csv"), io::Interrupted);
   EXPECT_TRUE(fs::is_empty(dir()));  // no figure data written
 }

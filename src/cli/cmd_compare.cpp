@@ -72,11 +72,18 @@ int run(const CompareOptions& o) {
         throw io::OutputRefused(fmt::format("{}: --out FILE names a .csv file", o.out));
     }
     c = plot::compare_suite(dir, o.baseline, o.metric, fig_name, dist_name);
+    c.figure.data.push_back({fig_name + ".dat", std::move(c.data)});
+    c.distributions.data.push_back({dist_name + ".dat", std::move(c.distributions_data)});
+    const fs::path sidecar = fig_dir / io::provenance_sidecar_name(csv.filename().string());
+    // Every name it writes is checked before the first is written: exit 2 changes nothing.
+    std::vector<fs::path> outputs{csv, sidecar};
+    if (c.drawable > 0)
+      for (const fs::path& p : plot::figure_outputs(fig_dir, {c.figure, c.distributions}, formats)) outputs.push_back(p);
+    plot::check_outputs(outputs);
     for (const std::string& why : c.unpaired) fmt::print(stderr, "note: left out, not paired: {}\n", io::printable(why));
     io::write_file_atomically(csv, c.csv);
     // Beside it, not in it: compare.csv stays byte-identical across machines.
-    io::write_file_atomically(fig_dir / io::provenance_sidecar_name(csv.filename().string()),
-                              io::provenance_sidecar(csv.filename().string()));
+    io::write_file_atomically(sidecar, io::provenance_sidecar(csv.filename().string()));
     if (o.out.empty())  // the previous comparison's figure files (sgfpt's own, in its suite directory)
       for (const std::string& name : {fig_name, dist_name})
         for (std::string_view ext : io::suite_files::kFigureEndings) io::remove_owned_file(fig_dir / (name + std::string(ext)));
@@ -85,8 +92,6 @@ int run(const CompareOptions& o) {
                  io::printable(csv.string()));
       return kExitRunFailed;
     }
-    io::write_file_atomically(fig_dir / (fig_name + ".dat"), c.data);
-    io::write_file_atomically(fig_dir / (dist_name + ".dat"), c.distributions_data);
     plot::draw(fig_dir, {c.figure, c.distributions}, o.gnuplot, formats);
   } catch (const plot::PlotInputError& e) {
     fmt::print(stderr, "error: {}\n", io::printable(e.what()));

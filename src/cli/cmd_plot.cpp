@@ -24,20 +24,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// A directory plot makes: created and marked before its first file (each file is then recorded
-// in its manifest), removed again, with what was written into it, when the input is bad.
-struct FreshDirectory {
-  fs::path dir;
-  bool keep = false;
-  void make(const fs::path& d, io::OutputKind kind) {
-    io::prepare_file_directory(d, kind);
-    dir = d;
-  }
-  ~FreshDirectory() {
-    if (!dir.empty() && !keep) io::remove_recorded(dir);
-  }
-};
-
 struct PlotOptions {
   std::vector<std::string> dirs;
   std::string fixed_point, fuzzy, out, paper, gnuplot, format;
@@ -64,37 +50,38 @@ int run(const PlotOptions& o) {
     return kExitBadInput;
   }
   const std::vector<std::string> formats = formats_of(o.format);
-  FreshDirectory made;
   fs::path dir;
   std::vector<plot::Figure> figures;
   std::string table;
   try {
+    // Every figure is made in memory first and nothing is created or written until the input
+    // proved good and every name to be written was checked (draw): exit 2 changes nothing.
+    bool fresh = false;  // dir does not exist yet: created (with its missing parents) and marked at the end
+    io::OutputKind kind = io::OutputKind::plot;
+    std::vector<plot::DataFile> files;  // written beside the figures (the paper's)
     if (o.overlay) {
-      // As --fixed-point: a new directory (removed again if the runs are not valid) or a plot
-      // directory of sgfpt's own.
-      bool fresh = false;
+      // As --fixed-point: a new directory or a plot directory of sgfpt's own.
       dir = io::check_file_directory(o.out, io::OutputKind::plot, fresh);
-      if (fresh) made.make(dir, io::OutputKind::plot);
       std::vector<fs::path> runs(o.dirs.begin(), o.dirs.end());
-      figures = plot::prepare_overlay(runs, dir);
+      figures = plot::prepare_overlay(runs);
     } else if (!o.dirs.empty()) {
       // Figures go only into a directory sgfpt wrote (a run, a suite, a study).
       const std::string& in = o.dirs.front();
       dir = io::real_output_path(in);
-      const std::optional<std::string> kind = io::marker_kind(dir);
-      if (fs::is_directory(dir) && (!kind || (*kind != "run" && *kind != "suite" && *kind != "accuracy")))
+      const std::optional<std::string> marker = io::marker_kind(dir);
+      if (fs::is_directory(dir) && (!marker || (*marker != "run" && *marker != "suite" && *marker != "accuracy")))
         throw io::OutputRefused(fmt::format(
             "{} is not a run, suite or accuracy-study directory written by sgfpt ({}); plot writes "
-            "its figures only into those", in, kind ? "it is a " + *kind + " directory"
+            "its figures only into those", in, marker ? "it is a " + *marker + " directory"
                                                       : std::string("no valid sgfpt marker")));
       figures = plot::prepare_directory(dir);
     } else if (!o.paper.empty()) {
       // The paper's figure set: into a directory marked for it, or one that holds none of the
       // files it writes yet (it is then marked).
       dir = io::real_output_path(o.paper);
-      const std::optional<std::string> kind = io::marker_kind(dir);
-      bool mark = false;
-      if (fs::is_directory(dir) && kind != std::optional<std::string>("paper")) {
+      kind = io::OutputKind::paper;
+      const std::optional<std::string> marker = io::marker_kind(dir);
+      if (fs::is_directory(dir) && marker != std::optional<std::string>("paper")) {
         std::error_code ec;
         for (const auto& e : fs::directory_iterator(dir, ec)) {
           const std::string name = e.path().filename().string();
@@ -103,25 +90,26 @@ int run(const PlotOptions& o) {
                 "{} holds {} but no sgfpt paper marker; plot --paper writes only into a directory "
                 "it made (or one without its files)", o.paper, name));
         }
-        mark = !kind;
-        if (kind)
-          throw io::OutputRefused(fmt::format("{} is an sgfpt {} directory, not a paper figure set", o.paper, *kind));
+        if (marker)
+          throw io::OutputRefused(fmt::format("{} is an sgfpt {} directory, not a paper figure set", o.paper, *marker));
       }
-      if (!fs::exists(dir)) made.make(dir, io::OutputKind::paper);
-      else if (mark) io::write_marker(dir, io::OutputKind::paper);  // before its files: they are recorded
+      fresh = !fs::exists(dir);
       plot::PaperSet set = plot::prepare_paper(dir);
       figures = std::move(set.figures);
       table = std::move(set.table);
+      files = std::move(set.files);
     } else {
-      // A new directory (removed again if the input is not valid) or a plot directory of
-      // sgfpt's own: nothing else is written into.
-      bool fresh = false;
+      // A new directory or a plot directory of sgfpt's own: nothing else is written into.
       dir = io::check_file_directory(o.out, io::OutputKind::plot, fresh);
-      if (fresh) made.make(dir, io::OutputKind::plot);
-      figures = o.fuzzy.empty() ? plot::prepare_fixed_point(o.fixed_point, dir)
-                                : plot::prepare_fuzzy(o.fuzzy, dir);
+      figures = o.fuzzy.empty() ? plot::prepare_fixed_point(o.fixed_point) : plot::prepare_fuzzy(o.fuzzy);
     }
-    made.keep = true;  // the input was good: the data and scripts stay, whatever gnuplot does
+    std::vector<fs::path> outputs = plot::figure_outputs(dir, figures, formats);
+    for (const plot::DataFile& f : files) outputs.push_back(dir / f.name);
+    plot::check_outputs(outputs, files.empty() ? std::vector<fs::path>{} : std::vector<fs::path>{dir / "data"});
+    if (fresh) io::prepare_file_directory(dir, kind);  // creates and marks it
+    else if (kind == io::OutputKind::paper && !io::marker_kind(dir)) io::write_marker(dir, kind);  // before its files: they are recorded
+    if (!files.empty()) io::create_owned_directories(dir / "data");
+    for (const plot::DataFile& f : files) io::write_file_atomically(dir / f.name, f.text);
     if (!table.empty() && !o.quiet) fmt::print("{}\n", table);
     plot::draw(dir, figures, o.gnuplot, formats);
   } catch (const plot::PlotInputError& e) {

@@ -43,6 +43,8 @@ std::vector<Figure> prepare_directory(const fs::path& dir) {
 
 void draw(const fs::path& dir, const std::vector<Figure>& figures, const std::string& gnuplot,
           const std::vector<std::string>& formats) {
+  check_outputs(figure_outputs(dir, figures, formats));  // before the first write: a refusal changes nothing
+  write_data(dir, figures);
   write_scripts(dir, figures);
   const std::string program = find_gnuplot(gnuplot);
   for (const Figure& f : figures) render(program, dir, f.name, formats);

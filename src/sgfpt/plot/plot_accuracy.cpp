@@ -132,7 +132,6 @@ std::vector<Figure> accuracy_figures(const fs::path& dir) {
   for (const Guide& g : guides)
     data += fmt::format("# guide: order {0}, error = {1} * (rhs_evaluations / {2})^-{0}\n{3},{2},{1}\n{3},{4},{5}\n\n\n",
                         g.order, number(e0), number(n0), "NaN", number(g.n_end), number(g.e_end));
-  write_file_atomically(dir / "work_precision.dat", data);
   const std::vector<Floor> floors = reference_floors(dir, modes);
 
   // The legend: one entry per line, or with several modes one per integrator (colour, point)
@@ -201,7 +200,7 @@ std::vector<Figure> accuracy_figures(const fs::path& dir) {
   }
   b += "\n";
   b += "unset multiplot\n";
-  return {{"work_precision", b}};
+  return {{"work_precision", b, {{"work_precision.dat", std::move(data)}}}};
 }
 
 std::string draw_accuracy_figures(const fs::path& staged, const fs::path& out,

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
+#include <sstream>
 
 #include <fmt/format.h>
 
@@ -153,8 +154,9 @@ nlohmann::json read_json(const fs::path& file) {
   }
 }
 
-std::optional<std::pair<double, double>> time_span(const fs::path& file) {
-  std::ifstream in = open_text(file);
+namespace {
+
+std::optional<std::pair<double, double>> time_span_of(std::istream& in, const fs::path& file) {
   CsvReader records(in, file);
   std::vector<std::string> fields;
   if (!records.next(fields)) return std::nullopt;  // the header
@@ -169,7 +171,23 @@ std::optional<std::pair<double, double>> time_span(const fs::path& file) {
   return std::make_pair(*t0, *t1);
 }
 
+}  // namespace
+
+std::optional<std::pair<double, double>> time_span(const fs::path& file) {
+  std::ifstream in = open_text(file);
+  return time_span_of(in, file);
+}
+
+std::optional<std::pair<double, double>> time_span_of_text(const std::string& csv, const fs::path& file) {
+  std::istringstream in(csv);
+  return time_span_of(in, file);
+}
+
 void downsample_csv(const fs::path& from, const fs::path& to, size_t every) {
+  write_file_atomically(to, downsampled_csv(from, every));
+}
+
+std::string downsampled_csv(const fs::path& from, size_t every) {
   std::ifstream in = open_text(from);
   CsvReader records(in, from);
   std::vector<std::string> fields;
@@ -185,7 +203,7 @@ void downsample_csv(const fs::path& from, const fs::path& to, size_t every) {
     ++row;
   }
   if (!last_written && row > 0) out += last + '\n';
-  write_file_atomically(to, out);
+  return out;
 }
 
 }  // namespace sgfpt::plot

@@ -40,6 +40,9 @@ bool has_data_row(const std::filesystem::path& file);
 /// The first and last value of the first column (t) of a CSV file's data rows: the time span a
 /// time-axis figure of it draws. Nothing when it has no data row or those values are not numbers.
 std::optional<std::pair<double, double>> time_span(const std::filesystem::path& file);
+/// time_span of CSV text held in memory (`file` names it in messages).
+std::optional<std::pair<double, double>> time_span_of_text(const std::string& csv,
+                                                           const std::filesystem::path& file);
 
 /// A field as a number: nothing when empty, "null", not a number or not finite.
 std::optional<double> to_number(const std::string& field);
@@ -51,5 +54,7 @@ nlohmann::json read_json(const std::filesystem::path& file);
 /// plus the last row, atomically. Throws PlotInputError / IoError.
 void downsample_csv(const std::filesystem::path& from, const std::filesystem::path& to,
                     std::size_t every);
+/// The text downsample_csv writes. Throws PlotInputError.
+std::string downsampled_csv(const std::filesystem::path& from, std::size_t every);
 
 }  // namespace sgfpt::plot

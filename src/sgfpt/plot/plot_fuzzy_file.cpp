@@ -23,8 +23,7 @@ std::string fuzzy_csv_number(double x) { return std::isfinite(x) ? number(x) : "
 
 }  // namespace
 
-std::vector<Figure> prepare_fuzzy_file(const std::string& file, const fs::path& out,
-                                       const std::string& name) {
+std::vector<Figure> prepare_fuzzy_file(const std::string& file, const std::string& name) {
   std::function<double(double)> y;
   std::unique_ptr<fl::Engine> engine;
   std::string path;
@@ -42,9 +41,6 @@ std::vector<Figure> prepare_fuzzy_file(const std::string& file, const fs::path& 
   const fl::OutputVariable* outv = engine->getOutputVariable(0);
   const double a = in->getMinimum(), b = in->getMaximum();
 
-  std::error_code ec;
-  fs::create_directories(out, ec);
-  if (ec) throw io::IoError(fmt::format("cannot create {}: {}", out.string(), ec.message()));
   std::string data = "# x,y";
   for (std::size_t t = 0; t < in->numberOfTerms(); ++t) data += fmt::format(",{}", in->getTerm(t)->getName());
   data += "\n";
@@ -56,7 +52,6 @@ std::vector<Figure> prepare_fuzzy_file(const std::string& file, const fs::path& 
       data += fmt::format(",{}", fuzzy_csv_number(in->getTerm(t)->membership(x)));
     data += "\n";
   }
-  io::write_file_atomically(out / (name + ".dat"), data);
 
   const std::string d = quote(name + ".dat");
   std::string body = "set label 10 " +
@@ -73,7 +68,7 @@ std::vector<Figure> prepare_fuzzy_file(const std::string& file, const fs::path& 
           quote(outv->getName()) + " noenhanced\nset autoscale y\n";
   body += fmt::format("plot {} using 1:2 with lines lw 2.5 lc rgb '{}' title {}\nunset multiplot\n", d,
                       kColors[0], quote(outv->getName() + "(" + in->getName() + ")"));
-  return {{name, body}};
+  return {{name, body, {{name + ".dat", std::move(data)}}}};
 }
 
 }  // namespace sgfpt::plot

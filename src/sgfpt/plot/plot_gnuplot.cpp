@@ -109,6 +109,44 @@ std::string script_text(const Figure& f) {
       f.name, quote(f.name), f.body, terminal(1200, 800, "Sans,16", 2));
 }
 
+std::vector<fs::path> figure_outputs(const fs::path& dir, const std::vector<Figure>& figures,
+                                     const std::vector<std::string>& formats) {
+  std::vector<fs::path> out;
+  for (const Figure& f : figures) {
+    for (const DataFile& d : f.data) out.push_back(dir / d.name);
+    out.push_back(dir / (f.name + ".gp"));
+    for (const std::string& format : formats) out.push_back(dir / (f.name + "." + format));
+  }
+  return out;
+}
+
+void check_outputs(const std::vector<fs::path>& paths, const std::vector<fs::path>& directories) {
+  std::string first;
+  std::vector<std::string> more;
+  const auto check = [&](const fs::path& p, bool directory) {
+    try {
+      check_claim(p, directory);
+    } catch (const OutputRefused& e) {
+      if (first.empty()) first = e.what();
+      else if (std::find(more.begin(), more.end(), p.string()) == more.end()) more.push_back(p.string());
+    }
+  };
+  for (const fs::path& d : directories) check(d, true);
+  for (const fs::path& p : paths) check(p, false);
+  if (first.empty()) return;
+  std::string list;
+  for (std::size_t i = 0; i < more.size() && i < 9; ++i) list += "\n  " + more[i];
+  if (more.size() > 9) list += "\n  …";
+  throw OutputRefused(more.empty() ? first
+                                   : fmt::format("{}; the same for {} more of the files it would write:{}", first,
+                                                 more.size(), list));
+}
+
+void write_data(const fs::path& dir, const std::vector<Figure>& figures) {
+  for (const Figure& f : figures)
+    for (const DataFile& d : f.data) write_file_atomically(dir / d.name, d.text);
+}
+
 void write_scripts(const fs::path& dir, const std::vector<Figure>& figures) {
   for (const Figure& f : figures) write_file_atomically(dir / (f.name + ".gp"), script_text(f));
 }

@@ -50,12 +50,37 @@ std::vector<std::string> parse_formats(std::string_view list, std::string_view o
 /// inch for PDF, so that all three have one layout) and open `out`.
 std::string terminal(int width, int height, std::string_view font, double linewidth);
 
+/// A file sgfpt writes for a figure to read (its .dat), or beside the figures (the paper's
+/// data/ and summary.md): its path relative to the output directory and its text.
+struct DataFile {
+  std::string name;  ///< e.g. "g_metrics.dat", "data/affine_adaptive.csv"
+  std::string text;  ///< the whole file
+};
+
 /// One figure: NAME.png (NAME.svg, NAME.pdf) drawn by NAME.gp in a directory. `body` is the
 /// gnuplot text after the common preamble (terminal 1200x800, output, CSV separator, grid).
+/// The figures are made in memory, data included, and written only once every name they
+/// write has been checked (draw), so that a refusal leaves the directory as it was.
 struct Figure {
   std::string name;  ///< NAME: the files NAME.gp and NAME.png
   std::string body;  ///< the gnuplot text after the common preamble
+  std::vector<DataFile> data = {};  ///< what its script reads that sgfpt writes (none: it reads CSV in place)
 };
+
+/// The files that drawing `figures` in every one of `formats` writes into DIR: each figure's
+/// data, NAME.gp and NAME.F per format, in that order.
+std::vector<std::filesystem::path> figure_outputs(const std::filesystem::path& dir,
+                                                  const std::vector<Figure>& figures,
+                                                  const std::vector<std::string>& formats);
+
+/// Throws io::OutputRefused, listing up to ten of them, when any of `paths` exists and is not
+/// sgfpt's (io::check_claim: a file the manifest of its directory does not record); records
+/// and writes nothing. `directories` are claimed as directories.
+void check_outputs(const std::vector<std::filesystem::path>& paths,
+                   const std::vector<std::filesystem::path>& directories = {});
+
+/// Writes each figure's data files into DIR (atomically, each claimed in DIR's manifest).
+void write_data(const std::filesystem::path& dir, const std::vector<Figure>& figures);
 
 /// The complete script of a figure: a comment saying how to redraw it, the preamble, the body.
 /// The format is the variable `fmt` (default 'png') and the output file the variable `out`

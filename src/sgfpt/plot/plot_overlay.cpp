@@ -143,7 +143,7 @@ Figure torque_figure(const std::vector<std::string>& labels, int n, const std::s
 
 }  // namespace
 
-std::vector<Figure> prepare_overlay(const std::vector<fs::path>& dirs, const fs::path& out) {
+std::vector<Figure> prepare_overlay(const std::vector<fs::path>& dirs) {
   if (dirs.size() < 2)
     throw PlotInputError(fmt::format("--overlay draws two or more runs; {} given", dirs.size()));
   if (dirs.size() > 7)
@@ -163,12 +163,8 @@ std::vector<Figure> prepare_overlay(const std::vector<fs::path>& dirs, const fs:
           dirs[0].string(), runs[0].joints, runs[0].joints == 1 ? "" : "s", dirs[k].string(),
           runs[k].joints));
   const int n = runs[0].joints;
-  std::vector<std::string> data;
-  for (const fs::path& d : dirs) data.push_back(overlay_data(d / "series.csv", n));
-  std::error_code ec;
-  fs::create_directories(out, ec);
-  if (ec) throw IoError(fmt::format("cannot create {}: {}", out.string(), ec.message()));
-  for (size_t k = 0; k < data.size(); ++k) write_file_atomically(out / data_file(k), data[k]);
+  std::vector<DataFile> data;  // both figures read them: written with the first
+  for (size_t k = 0; k < dirs.size(); ++k) data.push_back({data_file(k), overlay_data(dirs[k] / "series.csv", n)});
   const std::vector<std::string> labels = overlay_labels(runs, dirs);
   // One time axis for all: from the earliest start to the latest end of the runs' data.
   RunPlot all;
@@ -179,7 +175,9 @@ std::vector<Figure> prepare_overlay(const std::vector<fs::path>& dirs, const fs:
     all.span->second = std::max(all.span->second, r.span->second);
   }
   const std::string xrange = parts::time_range(all);
-  return {error_figure(labels, n, xrange), torque_figure(labels, n, xrange)};
+  std::vector<Figure> figures{error_figure(labels, n, xrange), torque_figure(labels, n, xrange)};
+  figures.front().data = std::move(data);
+  return figures;
 }
 
 }  // namespace sgfpt::plot

@@ -24,12 +24,11 @@ std::vector<std::string> overlay_labels(const std::vector<RunPlot>& runs,
                                         const std::vector<std::filesystem::path>& dirs);
 
 /// Checks the run directories (each a run of a law plot knows, with data rows, all with the same
-/// joint count), writes OUT/overlay_K.csv (t, e1..en, Q1..Qn of run K, K from 1) and returns the
-/// figures overlay_error (e_j and |e_j| on a log scale, one row of panels per joint) and
-/// overlay_torque (Q_j, one panel per joint). Nothing is written when a check fails. Throws
+/// joint count) and returns the figures overlay_error (e_j and |e_j| on a log scale, one row of
+/// panels per joint) and overlay_torque (Q_j, one panel per joint), the first with the data both
+/// read, overlay_K.csv (t, e1..en, Q1..Qn of run K, K from 1). Writes nothing. Throws
 /// PlotInputError (fewer than two runs, not a run, another joint count, an unknown layout),
-/// NothingToDraw (a run without data rows), IoError.
-std::vector<Figure> prepare_overlay(const std::vector<std::filesystem::path>& runs,
-                                    const std::filesystem::path& out);
+/// NothingToDraw (a run without data rows).
+std::vector<Figure> prepare_overlay(const std::vector<std::filesystem::path>& runs);
 
 }  // namespace sgfpt::plot

@@ -5,7 +5,6 @@
 
 #include <fmt/format.h>
 
-#include <sgfpt/io/manifest.hpp>
 #include <sgfpt/io/run_writer.hpp>
 #include <sgfpt/plot/plot.hpp>
 #include <sgfpt/plot/plot_data.hpp>
@@ -94,12 +93,11 @@ std::string table(const fs::path& dir) {
 
 PaperSet prepare_paper(const fs::path& dir) {
   PaperSet set;
-  create_owned_directories(dir / "data");
 
   // Fig. 1: the tanh-generated F of the paper, K = 0.5, D = 0.6.
-  write_file_atomically(dir / "data" / "fig01_sigmoid.json",
-                        "{\"kind\": \"tanh_generated\", \"K\": 0.5, \"D\": 0.6}\n");
-  for (Figure& f : prepare_fixed_point((dir / "data" / "fig01_sigmoid.json").string(), dir, "fig01_fixed_points")) {
+  const std::string sigmoid = "{\"kind\": \"tanh_generated\", \"K\": 0.5, \"D\": 0.6}\n";
+  set.files.push_back({"data/fig01_sigmoid.json", sigmoid});
+  for (Figure& f : prepare_fixed_point(sigmoid, "fig01_fixed_points", "data/fig01_sigmoid.json")) {
     f.body = "# Fig. 1 of the paper\n" + f.body;
     set.figures.push_back(std::move(f));
   }
@@ -110,10 +108,10 @@ PaperSet prepare_paper(const fs::path& dir) {
     for (const char* variant : {"nonadaptive", "adaptive"}) {
       const std::string name = fmt::format("{}_{}", m.key, variant);
       const fs::path run = find_run(dir, name);
-      downsample_csv(run / "series.csv", dir / "data" / (name + ".csv"), kEvery);
       RunPlot r = run_plot_of(run);
       r.data = "data/" + name + ".csv";
-      r.span = time_span(dir / r.data);
+      set.files.push_back({r.data, downsampled_csv(run / "series.csv", kEvery)});
+      r.span = time_span_of_text(set.files.back().text, dir / r.data);
       const bool adaptive = std::string(variant) == "adaptive";
       r.label = name;
       const int n = m.first_figure;
@@ -134,7 +132,7 @@ PaperSet prepare_paper(const fs::path& dir) {
       add(n + 3, tuning_figure(r, fig(3, "tuning")), "tuned parameters and forgetting buffer");
       if (m.first_figure == 2) {  // Fig. 6 sits between the affine and the soft model's figures
         for (Figure& f : prepare_fuzzy((find_run(dir, "fully_soft_adaptive") / "experiment.json").string(),
-                                       dir, "fig06_fuzzy_sin_cos")) {
+                                       "fig06_fuzzy_sin_cos")) {
           f.body = "# Fig. 6 of the paper\n" + f.body;
           captions += "| fig06_fuzzy_sin_cos.png | Fig. 6: sin (black), μs (blue), cos (bluish "
                       "green, dashed), μc (vermillion) |\n";
@@ -144,13 +142,11 @@ PaperSet prepare_paper(const fs::path& dir) {
     }
   }
   set.table = table(dir);
-  write_file_atomically(
-      dir / "summary.md",
-      "# The paper's experiments, reproduced\n\n" + set.table +
-          "\n## Figures\n\n" + captions +
-          fmt::format("\nThe figures read `data/<run>.csv`, every {}th control cycle of the runs' "
-                      "series.csv; redraw one with `gnuplot figNN_*.gp` in this directory.\n",
-                      kEvery));
+  set.files.push_back(
+      {"summary.md", "# The paper's experiments, reproduced\n\n" + set.table + "\n## Figures\n\n" + captions +
+                         fmt::format("\nThe figures read `data/<run>.csv`, every {}th control cycle of the "
+                                     "runs' series.csv; redraw one with `gnuplot figNN_*.gp` in this "
+                                     "directory.\n", kEvery)});
   return set;
 }
 

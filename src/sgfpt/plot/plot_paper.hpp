@@ -18,14 +18,18 @@ inline constexpr const char* kPaperRuns[] = {"affine_nonadaptive",     "affine_a
                                              "soft_nonadaptive",       "soft_adaptive",
                                              "fully_soft_nonadaptive", "fully_soft_adaptive"};
 
-/// What `sgfpt plot --paper` draws: the figures and the table of tracking errors.
+/// What `sgfpt plot --paper` draws: the figures, the table of tracking errors and the files
+/// written beside them.
 struct PaperSet {
   std::vector<Figure> figures;  ///< fig01_fixed_points ... fig14_fully_soft_adaptive_tuning
   std::string table;            ///< the Markdown table also written to DIR/summary.md
+  /// data/fig01_sigmoid.json, data/<run>.csv (what the figures read) and summary.md, relative
+  /// to DIR (data/ is to be created first).
+  std::vector<DataFile> files;
 };
 
-/// Writes the data files and summary.md; the figures are then drawn by draw(dir, figures, ...).
-/// Throws PlotInputError when a run is missing.
+/// The figure set in memory (nothing is written): `files` are to be written into DIR, then the
+/// figures drawn by draw(dir, figures, ...). Throws PlotInputError when a run is missing.
 PaperSet prepare_paper(const std::filesystem::path& dir);
 
 }  // namespace sgfpt::plot

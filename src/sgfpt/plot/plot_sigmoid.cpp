@@ -56,8 +56,8 @@ ExperimentConfig fragment(const std::string& arg, std::string_view pointer, std:
 
 }  // namespace
 
-std::vector<Figure> prepare_fixed_point(const std::string& sigmoid, const fs::path& out,
-                                        const std::string& name, const std::string& option) {
+std::vector<Figure> prepare_fixed_point(const std::string& sigmoid, const std::string& name,
+                                        const std::string& option) {
   const SigmoidConfig s = fragment(sigmoid, "/controller/adaptation/sigmoid", "sigmoid", option)
                               .controller.adaptation.sigmoid;
   const Sigmoid F(s);
@@ -70,9 +70,6 @@ std::vector<Figure> prepare_fixed_point(const std::string& sigmoid, const fs::pa
   a = std::max(lo, a - margin);
   b = std::min(hi, b + margin);
 
-  std::error_code ec;
-  fs::create_directories(out, ec);
-  if (ec) throw IoError(fmt::format("cannot create {}: {}", out.string(), ec.message()));
   std::string data = "# x,F(x) (NaN where F is undefined)\n";
   constexpr int kSamples = 2000;
   for (int i = 0; i <= kSamples; ++i) {
@@ -81,11 +78,9 @@ std::vector<Figure> prepare_fixed_point(const std::string& sigmoid, const fs::pa
     const double y = F(x, in_domain);
     data += number(x) + "," + csv_number(in_domain ? y : std::nan("")) + "\n";
   }
-  write_file_atomically(out / (name + ".dat"), data);
   std::string fp = "# x*,F'(x*),contractive\n";
   for (const FixedPoint& p : points)
     fp += fmt::format("{},{},{}\n", number(p.x), number(p.slope), p.contractive() ? 1 : 0);
-  write_file_atomically(out / (name + "_points.dat"), fp);
 
   // The drawn ranges (the data keep the wider sampled range): the fixed points with a small
   // margin, and in y what F and the identity reach there (F clipped where it runs off towards a
@@ -130,21 +125,17 @@ std::vector<Figure> prepare_fixed_point(const std::string& sigmoid, const fs::pa
                           p.x, p.slope)));
   }
   body += "\n";
-  return {{name, body}};
+  return {{name, body, {{name + ".dat", std::move(data)}, {name + "_points.dat", std::move(fp)}}}};
 }
 
-std::vector<Figure> prepare_fuzzy(const std::string& model, const fs::path& out,
-                                  const std::string& name, const std::string& option) {
-  if (fuzzy_io::fuzzy_format_of(model)) return prepare_fuzzy_file(model, out, name);  // a .fll/.fis
+std::vector<Figure> prepare_fuzzy(const std::string& model, const std::string& name, const std::string& option) {
+  if (fuzzy_io::fuzzy_format_of(model)) return prepare_fuzzy_file(model, name);  // a .fll/.fis
   const ModelConfig m = fragment(model, "/controller/model", "model", option).controller.model;
   const FuzzyApproximator mus(m.fuzzy_sin, [](double x) { return std::sin(x); });
   const FuzzyApproximator muc(m.fuzzy_cos, [](double x) { return std::cos(x); });
   const double a = std::min(m.fuzzy_sin.range[0], m.fuzzy_cos.range[0]);
   const double b = std::max(m.fuzzy_sin.range[1], m.fuzzy_cos.range[1]);
 
-  std::error_code ec;
-  fs::create_directories(out, ec);
-  if (ec) throw IoError(fmt::format("cannot create {}: {}", out.string(), ec.message()));
   std::string data = "# x,sin,mu_s,cos,mu_c\n";
   constexpr int kSamples = 1200;
   for (int i = 0; i <= kSamples; ++i) {
@@ -152,14 +143,12 @@ std::vector<Figure> prepare_fuzzy(const std::string& model, const fs::path& out,
     data += fmt::format("{},{},{},{},{}\n", number(x), number(std::sin(x)), number(mus(x)),
                         number(std::cos(x)), number(muc(x)));
   }
-  write_file_atomically(out / (name + ".dat"), data);
   std::string nodes = "# rule nodes c_i,y_i: mu_s block, two blank lines, mu_c block\n";
   for (const FuzzyApproximator* f : {&mus, &muc}) {
     for (size_t i = 0; i < f->nodes().size(); ++i)
       nodes += number(f->nodes()[i]) + "," + number(f->consequents()[i]) + "\n";
     nodes += "\n\n";
   }
-  write_file_atomically(out / (name + "_nodes.dat"), nodes);
 
   auto describe = [](const FuzzyPartition& p) {
     return fmt::format("{} {} rules on [{:.3g}, {:.3g}]", p.rules, p.membership.kind,
@@ -183,7 +172,7 @@ std::vector<Figure> prepare_fuzzy(const std::string& model, const fs::path& out,
       "  {0} using 1:5 with lines lw 1.5 lc rgb '{5}' title 'μ_c(x)', \\\n"
       "  {1} index 1 using 1:2 with points pt 5 ps 1.2 lc rgb '{5}' title 'μ_c rule nodes'\n",
       d, n, kColors[6], kColors[0], kColors[2], kColors[1]);
-  return {{name, body}};
+  return {{name, body, {{name + ".dat", std::move(data)}, {name + "_nodes.dat", std::move(nodes)}}}};
 }
 
 }  // namespace sgfpt::plot

@@ -113,7 +113,7 @@ std::string counts(const Block& b) { return fmt::format("{} of {} runs ok", b.ok
 // The errors per run, log y. A grid's runs are labelled by their parameter values (the x label
 // names the parameters), the listed experiments by their run ids. Wall time is left out: it is
 // the machine's, not the controller's (summary.csv keeps it).
-Figure bars(const fs::path& dir, const Table& t, const Block& block, const std::string& suite) {
+Figure bars(const Table& t, const Block& block, const std::string& suite) {
   const std::string name = block.name + "_metrics";
   const size_t run = t.require("run");
   const std::vector<Metric> metrics = metrics_of(t);
@@ -141,7 +141,6 @@ Figure bars(const fs::path& dir, const Table& t, const Block& block, const std::
     for (const Metric& m : metrics) data += fmt::format(",{}", csv_value(to_number(r[t.require(m.column)])));
     data += "\n";
   }
-  write_file_atomically(dir / (name + ".dat"), data);
   const size_t n_runs = block.rows.size();
   const bool many = n_runs > 12 || longest * n_runs > 90;  // labels would collide side by side
   std::string tics;  // at each run's slot centre; every k-th one of many runs, so they do not overlap
@@ -173,11 +172,11 @@ Figure bars(const fs::path& dir, const Table& t, const Block& block, const std::
                      by_joint ? kColors[k % n] : kColors[k % 7], quote(metrics[k].title));
   }
   b += "\n";
-  return {name, b};
+  return {name, b, {{name + ".dat", std::move(data)}}};
 }
 
 // Histograms of the log10 of each metric over the block's ok runs; counts from 0.
-Figure histograms(const fs::path& dir, const Table& t, const Block& block, const std::string& suite) {
+Figure histograms(const Table& t, const Block& block, const std::string& suite) {
   const std::string name = block.name + "_histograms";
   const std::vector<Metric> metrics = metrics_of(t);
   std::string data = fmt::format("# block {}, per metric (index 0..{}): log10 bin centre,count,bin width\n",
@@ -213,7 +212,6 @@ Figure histograms(const fs::path& dir, const Table& t, const Block& block, const
       }
     ranges.push_back({*lo - width, *hi + width, step});
   }
-  write_file_atomically(dir / (name + ".dat"), data);
   std::string b = fmt::format(
       "set multiplot layout 2,{} title {} noenhanced font ',18'\n"
       "set style fill solid 0.85 border -1\nset ylabel 'runs'\nset yrange [0:*]\nset offsets 0, 0, graph 0.12, 0\n"
@@ -226,12 +224,12 @@ Figure histograms(const fs::path& dir, const Table& t, const Block& block, const
                      number(ranges[k].step), metrics[k].title, quote(name + ".dat"), k, kColors[k % 7],
                      quote(metrics[k].title));
   b += "unset multiplot\n";
-  return {name, b};
+  return {name, b, {{name + ".dat", std::move(data)}}};
 }
 
 // Box plots of a Monte Carlo block: the compare figure's distributions (type-7 quantiles) over
 // this block alone.
-Figure boxplots(const fs::path& dir, const Table& t, const Block& block, const std::string& suite) {
+Figure boxplots(const Table& t, const Block& block, const std::string& suite) {
   const std::string name = block.name + "_boxplots";
   std::vector<compare_parts::MetricColumn> columns;
   for (const compare_parts::MetricColumn& m : compare_parts::metric_columns(t))
@@ -240,7 +238,7 @@ Figure boxplots(const fs::path& dir, const Table& t, const Block& block, const s
       t, t.require("status"), {block.name}, {block.rows}, columns, name,
       fmt::format("{}, block {} ({}): box q25-q75, median, whiskers p5-p95, circles min and max", suite,
                   block.name, counts(block)));
-  write_file_atomically(dir / (name + ".dat"), d.data);
+  d.figure.data.push_back({name + ".dat", std::move(d.data)});
   return d.figure;
 }
 
@@ -284,19 +282,19 @@ std::vector<Figure> suite_figures(const fs::path& dir) {
     if (!values) continue;
     switch (b.kind) {
       case Block::Kind::experiments:
-        figures.push_back(bars(dir, t, b, name));
+        figures.push_back(bars(t, b, name));
         break;
       case Block::Kind::grid: {
         const bool two = b.parameters.size() == 2 && distinct(t, t.require(b.parameters[0]), b.rows).size() >= 2 &&
                          distinct(t, t.require(b.parameters[1]), b.rows).size() >= 2;
-        if (two) figures.push_back(heatmap(dir, t, b, name));
-        figures.push_back(bars(dir, t, b, name));
-        figures.push_back(histograms(dir, t, b, name));
+        if (two) figures.push_back(heatmap(t, b, name));
+        figures.push_back(bars(t, b, name));
+        figures.push_back(histograms(t, b, name));
         break;
       }
       case Block::Kind::monte_carlo:
-        figures.push_back(histograms(dir, t, b, name));
-        figures.push_back(boxplots(dir, t, b, name));
+        figures.push_back(histograms(t, b, name));
+        figures.push_back(boxplots(t, b, name));
         break;
     }
   }

@@ -103,7 +103,7 @@ std::string colour_bar(double lo, double hi) {
   return b + ")\nset mcbtics default\n";
 }
 
-Figure heatmap(const fs::path& dir, const Table& t, const Block& block, const std::string& suite) {
+Figure heatmap(const Table& t, const Block& block, const std::string& suite) {
   const std::string name = block.name + "_heatmap";
   const size_t cx = t.require(block.parameters[0]), cy = t.require(block.parameters[1]);
   const std::vector<std::string> xs = distinct(t, cx, block.rows), ys = distinct(t, cy, block.rows);
@@ -142,7 +142,6 @@ Figure heatmap(const fs::path& dir, const Table& t, const Block& block, const st
     }
     data += "\n";
   }
-  io::write_file_atomically(dir / (name + ".dat"), data);
   // Every value as a tick, or about ten of them on a large grid.
   auto tics = [](const std::vector<std::string>& vals) {
     const size_t every = std::max<size_t>(1, (vals.size() + 9) / 10);
@@ -168,7 +167,7 @@ Figure heatmap(const fs::path& dir, const Table& t, const Block& block, const st
   if (xs.size() * ys.size() <= 100)
     b += fmt::format(", \\\n  '' using 1:2:4 with labels boxed font ',13' tc rgb '{}'", kColors[6]);
   b += "\n";
-  return {name, b};
+  return {name, b, {{name + ".dat", std::move(data)}}};
 }
 
 }  // namespace sgfpt::plot::suite_parts

@@ -60,7 +60,7 @@ std::string parameter_label(const std::string& pointer);
 std::string colour_bar(double lo, double hi);
 
 /// The heat map of a two-parameter grid block: max over the joints of max_abs_error per grid
-/// point. Writes `<figure name>.dat` in dir.
-Figure heatmap(const std::filesystem::path& dir, const Table& t, const Block& b, const std::string& suite);
+/// point, with its data `<figure name>.dat`.
+Figure heatmap(const Table& t, const Block& b, const std::string& suite);
 
 }  // namespace sgfpt::plot::suite_parts
