@@ -54,6 +54,13 @@ int run(const CompareOptions& o) {
     } else {
       // Elsewhere, only new files: never one sgfpt did not write.
       csv = io::real_output_path(o.out);
+      // The name becomes the figures' names, in their scripts too: no line break, no control
+      // character (a newline would end a gnuplot comment and run what follows).
+      const std::string file = csv.filename().string();
+      if (!plot::is_figure_text(file))
+        throw plot::PlotInputError(fmt::format("--out '{}': the file name holds a control character, a line "
+                                               "or paragraph separator or invalid UTF-8 (shown as \\xNN); "
+                                               "expected a plain FILE.csv", plot::figure_text(file)));
       fig_dir = csv.parent_path();
       fig_name = csv.stem().string();
       dist_name = fig_name + "_distributions";

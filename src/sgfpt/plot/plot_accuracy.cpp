@@ -107,7 +107,7 @@ std::vector<Figure> accuracy_figures(const fs::path& dir) {
   std::string data = "# one block per line (index i): wall_time_s,rhs_evaluations,error_max\n";
   for (Line& l : lines) {
     std::sort(l.points.begin(), l.points.end(), [](auto& a, auto& b) { return a.rhs < b.rhs; });
-    data += "# " + l.key + "\n";
+    data += "# " + figure_text(l.key) + "\n";
     for (const Point& p : l.points)
       data += fmt::format("{},{},{}\n", number(p.wall), number(p.rhs), number(p.error));
     data += "\n\n";

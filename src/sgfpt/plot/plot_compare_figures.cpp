@@ -117,7 +117,7 @@ Figure scatter_figure(const std::string& name, const std::string& baseline,
     b += fmt::format("plot x with lines dt 2 lc rgb '{}' notitle", kColors[6]);
     for (const ScatterSeries& s : series)
       if (s.metric == m)
-        b += fmt::format(", \\\n  '{}.dat' index {} using 1:2 with points pt {} ps 0.7 lc rgb '{}' notitle", name,
+        b += fmt::format(", \\\n  {} index {} using 1:2 with points pt {} ps 0.7 lc rgb '{}' notitle", quote(name + ".dat"),
                          s.index, point_type(s.joint), colour(s));
     if (m == 0) {
       for (const auto& [block, joint] : keys) {
@@ -141,7 +141,7 @@ Distributions distributions(const Table& t, std::size_t status_col, const std::v
                             const std::string& title) {
   Distributions d;
   std::string names;
-  for (std::size_t k = 0; k < blocks.size(); ++k) names += fmt::format("{}{} {}", k ? "," : "", k, blocks[k]);
+  for (std::size_t k = 0; k < blocks.size(); ++k) names += fmt::format("{}{} {}", k ? "," : "", k, figure_text(blocks[k]));
   d.data = "# per metric and joint (index k): "
            "block_index,joint,x,n,min,p05,q25,median,q75,p95,max (type-7 quantiles of the block's ok runs)\n"
            "# blocks:" + names + "\n";

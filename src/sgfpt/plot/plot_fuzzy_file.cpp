@@ -42,7 +42,7 @@ std::vector<Figure> prepare_fuzzy_file(const std::string& file, const std::strin
   const double a = in->getMinimum(), b = in->getMaximum();
 
   std::string data = "# x,y";
-  for (std::size_t t = 0; t < in->numberOfTerms(); ++t) data += fmt::format(",{}", in->getTerm(t)->getName());
+  for (std::size_t t = 0; t < in->numberOfTerms(); ++t) data.append(",").append(figure_text(in->getTerm(t)->getName()));  // (GCC 12: no "," + s)
   data += "\n";
   constexpr int kSamples = 1200;
   for (int i = 0; i <= kSamples; ++i) {

@@ -17,6 +17,7 @@
 #include <sgfpt/io/interrupt.hpp>
 #include <sgfpt/io/manifest.hpp>
 #include <sgfpt/io/output_dir.hpp>
+#include <sgfpt/io/printable.hpp>
 #include <sgfpt/io/run_writer.hpp>
 
 extern char** environ;
@@ -39,11 +40,28 @@ bool executable_file(const fs::path& p) {
 
 }  // namespace
 
+std::string figure_text(std::string_view text) {
+  std::string s = printable(text);  // C0, DEL, C1 and invalid UTF-8 as \xNN; valid UTF-8 kept
+  // U+2028 and U+2029 (E2 80 A8, E2 80 A9): printable keeps them, cairo breaks the line there.
+  for (std::size_t at = s.find("\xe2\x80"); at != std::string::npos; at = s.find("\xe2\x80", at + 1))
+    if (at + 2 < s.size() && (s[at + 2] == '\xa8' || s[at + 2] == '\xa9'))
+      s.replace(at, 3, s[at + 2] == '\xa8' ? "\\xe2\\x80\\xa8" : "\\xe2\\x80\\xa9");
+  return s;
+}
+
+std::string dat_field(std::string_view text) {
+  std::string s = figure_text(text);
+  std::replace(s.begin(), s.end(), ',', ';');  // the .dat is CSV
+  std::replace(s.begin(), s.end(), '"', '\'');  // gnuplot reads a field from a '"' to the next as one
+  return s;
+}
+
+bool is_figure_text(std::string_view text) { return figure_text(text) == text; }
+
 std::string quote(std::string_view text) {
   std::string q = "'";
-  for (char c : text) {
+  for (char c : figure_text(text)) {
     if (c == '\'') q += "''";  // gnuplot's single-quoted strings double the quote
-    else if (c == '\n') q += ' ';
     else q += c;
   }
   return q + "'";
@@ -93,6 +111,8 @@ std::string terminal(int width, int height, std::string_view font, double linewi
 }
 
 std::string script_text(const Figure& f) {
+  // The name as a comment shows it (a line break would end the comment): sgfpt's own figure
+  // names are figure text already, and a name from the user is refused unless it is.
   return fmt::format(
       "# {0}.png, drawn by `sgfpt plot`. Restyle freely and redraw with `gnuplot {0}.gp`\n"
       "# in this directory (the data are read by relative path); `gnuplot -e \"fmt='svg'\" {0}.gp`\n"
@@ -106,7 +126,7 @@ std::string script_text(const Figure& f) {
       "set key box opaque spacing 1.3\n"
       "{2}"
       "unset output\n",
-      f.name, quote(f.name), f.body, terminal(1200, 800, "Sans,16", 2));
+      figure_text(f.name), quote(f.name), f.body, terminal(1200, 800, "Sans,16", 2));
 }
 
 std::vector<fs::path> figure_outputs(const fs::path& dir, const std::vector<Figure>& figures,

@@ -106,8 +106,25 @@ void render(const std::string& gnuplot, const std::filesystem::path& dir, const 
 /// large summary.csv or series poll io::throw_if_interrupted with it).
 inline constexpr const char* kDrawing = "while the figures' data were made";
 
+/// Text from data (a grid value, a run's or a block's name, a pointer, a file name) made safe
+/// for a figure: every C0 control (line breaks and tab included), DEL, C1 control (U+0080 to
+/// U+009F), U+2028, U+2029 and byte of invalid UTF-8 written as `\xNN` per byte
+/// (io::printable, plus the two separators). gnuplot ends a command or a comment at a raw line
+/// break, and cairo draws C1 controls and the separators as giant glyphs or breaks the line.
+/// Every label and title of a script (quote) and every text field of a .dat (dat_field) goes
+/// through it; figure_text(figure_text(s)) == figure_text(s).
+std::string figure_text(std::string_view text);
+/// A text field of a figure's .dat file (CSV read by gnuplot): figure_text with ',' written as
+/// ';' and '"' as '\'' (a field that starts with a quote would take in the rest of the row).
+std::string dat_field(std::string_view text);
+/// Whether `text` is as figure_text writes it: no control character, separator or invalid
+/// UTF-8 (a name that is to become a file and figure name must be).
+bool is_figure_text(std::string_view text);
+
 /// Helpers for writing scripts.
-std::string quote(std::string_view text);           ///< a gnuplot single-quoted string
+/// A gnuplot single-quoted string of figure_text(text) (no substitution happens inside one:
+/// neither backquotes nor macros; a quote is doubled).
+std::string quote(std::string_view text);
 std::string number(double x);                        ///< shortest round-trip text
 std::string title_line(std::string_view title);      ///< "set title '...' noenhanced\n"
 /// The line colours, one per curve in turn (the Okabe–Ito palette, readable by colour-blind readers).

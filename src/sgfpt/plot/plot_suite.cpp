@@ -134,10 +134,10 @@ Figure bars(const Table& t, const Block& block, const std::string& suite) {
     else
       label = r[run];
     if (!ok(t, r)) label += " (" + r[t.require("status")] + ")";
+    label = figure_text(label);  // as drawn: its length decides whether the labels are turned
     longest = std::max(longest, label.size());
     labels.push_back(label);
-    std::replace(label.begin(), label.end(), ',', ';');  // the .dat is CSV
-    data += fmt::format("{},{}", i, label);
+    data += fmt::format("{},{}", i, dat_field(label));  // one field of one row, whatever the value holds
     for (const Metric& m : metrics) data += fmt::format(",{}", csv_value(to_number(r[t.require(m.column)])));
     data += "\n";
   }
@@ -180,7 +180,7 @@ Figure histograms(const Table& t, const Block& block, const std::string& suite) 
   const std::string name = block.name + "_histograms";
   const std::vector<Metric> metrics = metrics_of(t);
   std::string data = fmt::format("# block {}, per metric (index 0..{}): log10 bin centre,count,bin width\n",
-                                 block.name, metrics.size() - 1);
+                                 figure_text(block.name), metrics.size() - 1);
   struct Range {
     double lo, hi, step;
   };

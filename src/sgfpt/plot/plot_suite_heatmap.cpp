@@ -130,10 +130,10 @@ Figure heatmap(const Table& t, const Block& block, const std::string& suite) {
     if (e && *e <= 0) e.reset();  // not on the log colour scale
     if (e) lo = std::min(lo, *e), hi = std::max(hi, *e);
     const auto status = t.column("status");
-    cells[{ix, iy}] = {e ? number(*e) : "NaN", e ? fmt::format("{:.1e}", *e) : status ? row[*status] : "no value"};
+    cells[{ix, iy}] = {e ? number(*e) : "NaN", e ? fmt::format("{:.1e}", *e) : status ? dat_field(row[*status]) : "no value"};
   }
   std::string data = fmt::format("# ix,iy,max over joints 1..{} of max_abs_error,label; x {}, y {}\n",
-                                 maxima.size(), block.parameters[0], block.parameters[1]);
+                                 maxima.size(), figure_text(block.parameters[0]), figure_text(block.parameters[1]));
   for (size_t ix = 0; ix < xs.size(); ++ix) {
     for (size_t iy = 0; iy < ys.size(); ++iy) {
       const auto it = cells.find({ix, iy});
