@@ -210,6 +210,25 @@ TEST(PlotSafety, ACompareOutNameWithControlCharactersIsRefused) {
   EXPECT_TRUE(fs::exists(d / "cmpo2" / "it's\\.dat"));
 }
 
+// A block named "-e" (letters, digits, '.', '_', '-' are a block name's) and a compare --out
+// name starting with '-': gnuplot gets their scripts as ./NAME.gp, not as an option.
+TEST(PlotSafety, ANameStartingWithADashIsAScriptNotAnOption) {
+  if (!have_gnuplot()) GTEST_SKIP() << "gnuplot not installed";
+  TempDir d("plot_safety_dash");
+  write_text(d / "dash.suite.json", R"({"name": "dash", "grid": [{"name": "-e", "base": )" +
+                                        suite_test::quick_base(0.6, 100) +
+                                        R"(, "parameters": {"/kinematics/lambda": [2.0, 4.0]}}]})");
+  ASSERT_EQ(in_dir(d.path, "suite dash.suite.json --out S -q").code, 0);
+  auto r = in_dir(d.path, "plot S -q");
+  EXPECT_EQ(r.code, 0) << r.err;
+  EXPECT_TRUE(fs::exists(d / "S" / "-e_metrics.png"));
+  mc_suite(d);
+  r = in_dir(d.path, "compare M --baseline a -q --out ./-persist.csv");
+  EXPECT_EQ(r.code, 0) << r.err;
+  EXPECT_TRUE(fs::exists(d / "-persist.png"));
+  EXPECT_TRUE(fs::exists(d / "-persist_distributions.png"));
+}
+
 // Grid values and run names with line breaks, ESC, C1 controls and separators: every .dat row
 // is whole (the header's field count; one row per run) and no .gp or .dat holds a control
 // character, for the suite's figures, a run's and an overlay's.

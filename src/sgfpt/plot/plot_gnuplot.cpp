@@ -224,7 +224,7 @@ void render_one(const std::string& gnuplot, const fs::path& dir, const std::stri
   const std::string tmp = fmt::format(".{}.tmp-{}", image, unique_suffix());
   const std::string script = name + ".gp";
   const std::string assign = "fmt=" + quote(format) + "; out=" + quote(tmp);
-  std::vector<std::string> args{gnuplot, "-e", assign, script};
+  std::vector<std::string> args{gnuplot, "-e", assign, "./" + script};  // a name "-x" is no option
   std::vector<char*> argv;
   for (std::string& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);
