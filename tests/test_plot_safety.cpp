@@ -298,6 +298,29 @@ TEST(PlotSafety, HostileGridValuesAndRunNamesKeepTheFiguresIntact) {
   EXPECT_NE(titles.find("'nel\\xc2\\x85name: trajectory tracking'"), std::string::npos);
 }
 
+// The paths plot and compare print (what they wrote) show a directory's control characters as
+// \xNN, as every message does: an --out DIR named with ESC [2J does not clear the terminal.
+TEST(PlotSafety, PrintedPathsHoldNoControlCharacters) {
+  TempDir d("plot_safety_printed");
+  const std::string dir = "o\x1b[2Jx";
+  const auto plot = [&](const std::string& gnuplot) {
+    const std::string cmd = "cd '" + d.path.string() + "' && '" + SGFPT_EXE + "' plot --fixed-point "
+                            "'{\"kind\": \"atanh_tanh\", \"D\": 0.3}' " + gnuplot + " --out '" + dir +
+                            "' > out.txt 2> err.txt";
+    const int status = std::system(cmd.c_str());
+    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  };
+  EXPECT_EQ(plot("--gnuplot /no/such/gnuplot"), 4);  // no gnuplot: the scripts are written and listed
+  const std::string err = read_text(d / "err.txt");
+  EXPECT_NE(err.find("o\\x1b[2Jx/fixed_point.gp"), std::string::npos) << err;
+  EXPECT_EQ(unsafe_byte(err), "");
+  if (!have_gnuplot()) return;
+  ASSERT_EQ(plot(""), 0) << read_text(d / "err.txt");
+  const std::string out = read_text(d / "out.txt");
+  EXPECT_NE(out.find("o\\x1b[2Jx/fixed_point.png"), std::string::npos) << out;
+  EXPECT_EQ(unsafe_byte(out), "");
+}
+
 // A file sgfpt did not write, of a name plot or compare would write, is exit 2 with nothing
 // changed (files, their contents and the manifest): every name is checked before the first
 // write. Bad input to a new --out directory leaves no directory, nor its missing parents.

@@ -109,9 +109,9 @@ int run(const CompareOptions& o) {
     return plot::kExitNoGnuplot;
   }
   if (!o.quiet) {
-    fmt::print("{}\n", csv.string());
+    fmt::print("{}\n", io::printable(csv.string()));
     for (const std::string& name : {fig_name, dist_name})
-      for (const std::string& format : formats) fmt::print("{}\n", (fig_dir / (name + "." + format)).string());
+      for (const std::string& format : formats) fmt::print("{}\n", io::printable((fig_dir / (name + "." + format)).string()));
   }
   return kExitOk;
 }

@@ -121,12 +121,12 @@ int run(const PlotOptions& o) {
   } catch (const plot::GnuplotMissing& e) {
     fmt::print(stderr, "error: {}\n", io::printable(e.what()));
     for (const plot::Figure& f : figures)
-      fmt::print(stderr, "  script written: {}\n", (dir / (f.name + ".gp")).string());
+      fmt::print(stderr, "  script written: {}\n", io::printable((dir / (f.name + ".gp")).string()));
     return plot::kExitNoGnuplot;
   }
   if (!o.quiet)
     for (const plot::Figure& f : figures)
-      for (const std::string& format : formats) fmt::print("{}\n", (dir / (f.name + "." + format)).string());
+      for (const std::string& format : formats) fmt::print("{}\n", io::printable((dir / (f.name + "." + format)).string()));
   return kExitOk;
 }
 
