@@ -332,13 +332,16 @@ TEST(PlotSafety, RefusalsChangeNothing) {
   ASSERT_EQ(in_dir(d.path, "suite h.suite.json --out H -q").code, 0);
   // The heat map's script comes first of the block's figures: plot wrote the others' .dat before.
   write_text(d / "H" / "g_heatmap.gp", "mine\n");
+  write_text(d / "H" / "g_histograms.dat", "mine too\n");
   auto before = snapshot(d / "H");
   auto r = in_dir(d.path, "plot H -q --gnuplot /no/such/gnuplot");
   EXPECT_EQ(r.code, 2) << r.err;
-  EXPECT_NE(r.err.find("g_heatmap.gp"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("g_heatmap.gp"), std::string::npos) << r.err;  // both named
+  EXPECT_NE(r.err.find("g_histograms.dat"), std::string::npos) << r.err;
   EXPECT_EQ(changes(before, snapshot(d / "H")), "");
   // An image of a format asked for is checked too.
   fs::remove(d / "H" / "g_heatmap.gp");
+  fs::remove(d / "H" / "g_histograms.dat");
   write_text(d / "H" / "g_histograms.svg", "mine\n");
   before = snapshot(d / "H");
   r = in_dir(d.path, "plot H -q --format png,svg --gnuplot /no/such/gnuplot");
