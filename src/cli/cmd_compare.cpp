@@ -55,6 +55,13 @@ int run(const CompareOptions& o) {
     } else {
       // Elsewhere, only new files: never one sgfpt did not write.
       csv = io::real_output_path(o.out);
+      // The name becomes the figures' names, in their scripts too: no line break, no control
+      // character (a newline would end a gnuplot comment and run what follows).
+      const std::string file = csv.filename().string();
+      if (!plot::is_figure_text(file))
+        throw plot::PlotInputError(fmt::format("--out '{}': the file name holds a control character, a line "
+                                               "or paragraph separator or invalid UTF-8 (shown as \\xNN); "
+                                               "expected a plain FILE.csv", plot::figure_text(file)));
       fig_dir = csv.parent_path();
       fig_name = csv.stem().string();
       dist_name = fig_name + "_distributions";
@@ -73,12 +80,19 @@ int run(const CompareOptions& o) {
         throw io::OutputRefused(fmt::format("{}: --out FILE names a .csv file", o.out));
     }
     c = plot::compare_suite(dir, o.baseline, o.metric, fig_name, dist_name);
+    c.figure.data.push_back({fig_name + ".dat", std::move(c.data)});
+    c.distributions.data.push_back({dist_name + ".dat", std::move(c.distributions_data)});
+    const fs::path sidecar = fig_dir / io::provenance_sidecar_name(csv.filename().string());
+    // Every name it writes is checked before the first is written: exit 2 changes nothing.
+    std::vector<fs::path> outputs{csv, sidecar};
+    if (c.drawable > 0)
+      for (const fs::path& p : plot::figure_outputs(fig_dir, {c.figure, c.distributions}, formats)) outputs.push_back(p);
+    plot::check_outputs(outputs);
     for (const std::string& why : c.unpaired)  // before the files are written: a closed pipe must not stop it
       io::print_quietly(stderr, fmt::format("note: left out, not paired: {}\n", io::printable(why)));
     io::write_file_atomically(csv, c.csv);
     // Beside it, not in it: compare.csv stays byte-identical across machines.
-    io::write_file_atomically(fig_dir / io::provenance_sidecar_name(csv.filename().string()),
-                              io::provenance_sidecar(csv.filename().string()));
+    io::write_file_atomically(sidecar, io::provenance_sidecar(csv.filename().string()));
     if (o.out.empty())  // the previous comparison's figure files (sgfpt's own, in its suite directory)
       for (const std::string& name : {fig_name, dist_name})
         for (std::string_view ext : io::suite_files::kFigureEndings) io::remove_owned_file(fig_dir / (name + std::string(ext)));
@@ -87,8 +101,6 @@ int run(const CompareOptions& o) {
                  io::printable(csv.string()));
       return kExitRunFailed;
     }
-    io::write_file_atomically(fig_dir / (fig_name + ".dat"), c.data);
-    io::write_file_atomically(fig_dir / (dist_name + ".dat"), c.distributions_data);
     plot::draw(fig_dir, {c.figure, c.distributions}, o.gnuplot, formats);
   } catch (const plot::PlotInputError& e) {
     fmt::print(stderr, "error: {}\n", io::printable(e.what()));
@@ -99,9 +111,9 @@ int run(const CompareOptions& o) {
     return plot::kExitNoGnuplot;
   }
   if (!o.quiet) {
-    fmt::print("{}\n", csv.string());
+    fmt::print("{}\n", io::printable(csv.string()));
     for (const std::string& name : {fig_name, dist_name})
-      for (const std::string& format : formats) fmt::print("{}\n", (fig_dir / (name + "." + format)).string());
+      for (const std::string& format : formats) fmt::print("{}\n", io::printable((fig_dir / (name + "." + format)).string()));
   }
   return kExitOk;
 }

@@ -18,6 +18,7 @@
 #include <sgfpt/io/interrupt.hpp>
 #include <sgfpt/io/manifest.hpp>
 #include <sgfpt/io/output_dir.hpp>
+#include <sgfpt/io/printable.hpp>
 #include <sgfpt/io/run_writer.hpp>
 
 extern char** environ;
@@ -40,11 +41,28 @@ bool executable_file(const fs::path& p) {
 
 }  // namespace
 
+std::string figure_text(std::string_view text) {
+  std::string s = printable(text);  // C0, DEL, C1 and invalid UTF-8 as \xNN; valid UTF-8 kept
+  // U+2028 and U+2029 (E2 80 A8, E2 80 A9): printable keeps them, cairo breaks the line there.
+  for (std::size_t at = s.find("\xe2\x80"); at != std::string::npos; at = s.find("\xe2\x80", at + 1))
+    if (at + 2 < s.size() && (s[at + 2] == '\xa8' || s[at + 2] == '\xa9'))
+      s.replace(at, 3, s[at + 2] == '\xa8' ? "\\xe2\\x80\\xa8" : "\\xe2\\x80\\xa9");
+  return s;
+}
+
+std::string dat_field(std::string_view text) {
+  std::string s = figure_text(text);
+  std::replace(s.begin(), s.end(), ',', ';');  // the .dat is CSV
+  std::replace(s.begin(), s.end(), '"', '\'');  // gnuplot reads a field from a '"' to the next as one
+  return s;
+}
+
+bool is_figure_text(std::string_view text) { return figure_text(text) == text; }
+
 std::string quote(std::string_view text) {
   std::string q = "'";
-  for (char c : text) {
+  for (char c : figure_text(text)) {
     if (c == '\'') q += "''";  // gnuplot's single-quoted strings double the quote
-    else if (c == '\n') q += ' ';
     else q += c;
   }
   return q + "'";
@@ -94,6 +112,8 @@ std::string terminal(int width, int height, std::string_view font, double linewi
 }
 
 std::string script_text(const Figure& f) {
+  // The name as a comment shows it (a line break would end the comment): sgfpt's own figure
+  // names are figure text already, and a name from the user is refused unless it is.
   return fmt::format(
       "# {0}.png, drawn by `sgfpt plot`. Restyle freely and redraw with `gnuplot {0}.gp`\n"
       "# in this directory (the data are read by relative path); `gnuplot -e \"fmt='svg'\" {0}.gp`\n"
@@ -107,7 +127,45 @@ std::string script_text(const Figure& f) {
       "set key box opaque spacing 1.3\n"
       "{2}"
       "unset output\n",
-      f.name, quote(f.name), f.body, terminal(1200, 800, "Sans,16", 2));
+      figure_text(f.name), quote(f.name), f.body, terminal(1200, 800, "Sans,16", 2));
+}
+
+std::vector<fs::path> figure_outputs(const fs::path& dir, const std::vector<Figure>& figures,
+                                     const std::vector<std::string>& formats) {
+  std::vector<fs::path> out;
+  for (const Figure& f : figures) {
+    for (const DataFile& d : f.data) out.push_back(dir / d.name);
+    out.push_back(dir / (f.name + ".gp"));
+    for (const std::string& format : formats) out.push_back(dir / (f.name + "." + format));
+  }
+  return out;
+}
+
+void check_outputs(const std::vector<fs::path>& paths, const std::vector<fs::path>& directories) {
+  std::string first;
+  std::vector<std::string> more;
+  const auto check = [&](const fs::path& p, bool directory) {
+    try {
+      check_claim(p, directory);
+    } catch (const OutputRefused& e) {
+      if (first.empty()) first = e.what();
+      else if (std::find(more.begin(), more.end(), p.string()) == more.end()) more.push_back(p.string());
+    }
+  };
+  for (const fs::path& d : directories) check(d, true);
+  for (const fs::path& p : paths) check(p, false);
+  if (first.empty()) return;
+  std::string list;
+  for (std::size_t i = 0; i < more.size() && i < 9; ++i) list += "\n  " + more[i];
+  if (more.size() > 9) list += "\n  …";
+  throw OutputRefused(more.empty() ? first
+                                   : fmt::format("{}; the same for {} more of the files it would write:{}", first,
+                                                 more.size(), list));
+}
+
+void write_data(const fs::path& dir, const std::vector<Figure>& figures) {
+  for (const Figure& f : figures)
+    for (const DataFile& d : f.data) write_file_atomically(dir / d.name, d.text);
 }
 
 void write_scripts(const fs::path& dir, const std::vector<Figure>& figures) {
@@ -175,7 +233,7 @@ void render_one(const std::string& gnuplot, const fs::path& dir, const std::stri
   const std::string tmp = fmt::format(".{}.tmp-{}", image, unique_suffix());
   const std::string script = name + ".gp";
   const std::string assign = "fmt=" + quote(format) + "; out=" + quote(tmp);
-  std::vector<std::string> args{gnuplot, "-e", assign, script};
+  std::vector<std::string> args{gnuplot, "-e", assign, "./" + script};  // a name "-x" is no option
   std::vector<char*> argv;
   for (std::string& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);
