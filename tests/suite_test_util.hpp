@@ -57,6 +57,23 @@ inline Result sgfpt(const std::string& args, const fs::path& scratch) {
   return r;
 }
 
+// `sgfpt ARGS` run by the shell in `cwd` (stdin /dev/null, stdout discarded), stderr captured
+// in a file outside `cwd`, so that what `cwd` holds is only what the command left.
+inline Result sgfpt_in(const fs::path& cwd, const std::string& args) {
+  static int calls = 0;
+  const fs::path err = fs::temp_directory_path() / ("sgfpt-test-stderr-" + std::to_string(::getpid()) + "-" + std::to_string(++calls));
+  const std::string cmd = "cd '" + cwd.string() + "' && '" + SGFPT_EXE + "' " + args + " >/dev/null 2>'" +
+                          err.string() + "' </dev/null";
+  const int status = std::system(cmd.c_str());
+  Result r;
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  r.err = read_text(err);
+  fs::remove(err);
+  return r;
+}
+
+inline bool have_gnuplot() { return std::system("command -v gnuplot >/dev/null 2>&1") == 0; }
+
 // summary.csv without its last column (wall_time_s).
 inline std::string without_wall_times(const std::string& csv) {
   std::istringstream in(csv);

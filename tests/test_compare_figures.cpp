@@ -233,7 +233,7 @@ TEST_F(CompareFigures, DistributionsHoldTheQuantilesOfEveryBlocksOkRuns) {
 }
 
 TEST_F(CompareFigures, GnuplotDrawsBothFigures) {
-  if (std::system("command -v gnuplot >/dev/null 2>&1") != 0) GTEST_SKIP() << "gnuplot not installed";
+  if (!suite_test::have_gnuplot()) GTEST_SKIP() << "gnuplot not installed";
   const auto r = suite_test::sgfpt("compare " + suite().string() + " --baseline none", dir_->path);
   ASSERT_EQ(r.code, 0) << r.err;
   for (const char* name : {"compare", "distributions"}) {

@@ -34,18 +34,6 @@ namespace io = sgfpt::io;
 using suite_test::read_text;
 using suite_test::write_text;
 
-// `sgfpt ARGS` in `cwd`, stderr captured.
-suite_test::Result sh(const std::string& args, const fs::path& cwd) {
-  const fs::path err = cwd / ".stderr.txt";
-  const std::string cmd = "cd '" + cwd.string() + "' && '" + SGFPT_EXE + "' " + args + " >/dev/null 2>'" + err.string() + "'";
-  const int status = std::system(cmd.c_str());
-  suite_test::Result r;
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  r.err = read_text(err);
-  fs::remove(err);
-  return r;
-}
-
 std::set<std::string> lines_of(const std::string& text) {
   std::set<std::string> out;
   std::istringstream in(text);
@@ -64,10 +52,10 @@ class Ownership : public ::testing::Test {
   }
   fs::path dir() const { return t_.path; }
   suite_test::Result run(const std::string& out, const std::string& extra = "") const {
-    return sh("run e.json --out " + out + " -q " + extra, dir());
+    return suite_test::sgfpt_in(dir(), "run e.json --out " + out + " -q " + extra);
   }
   suite_test::Result suite(const std::string& out, const std::string& extra = "") const {
-    return sh("suite s.suite.json --out " + out + " -q -j 1 " + extra, dir());
+    return suite_test::sgfpt_in(dir(), "suite s.suite.json --out " + out + " -q -j 1 " + extra);
   }
   suite_test::TempDir t_;
 };
@@ -129,7 +117,7 @@ TEST_F(Ownership, ForcedSuiteRefusesTheUsersFilesAtEveryDepth) {
   r = suite("s1", "--resume");
   EXPECT_EQ(r.code, 2) << r.err;
   EXPECT_TRUE(contains(r.err, "g-0001/mine.txt")) << r.err;
-  r = sh("report s1 -q", dir());
+  r = suite_test::sgfpt_in(dir(), "report s1 -q");
   EXPECT_EQ(r.code, 2) << r.err;
   EXPECT_FALSE(fs::exists(dir() / "s1" / "report.md"));
 }
@@ -158,10 +146,10 @@ TEST_F(Ownership, ResumeRefusesAForeignRunInPlaceOfTheSuitesOwn) {
   nlohmann::json other = nlohmann::json::parse(suite_test::quick_base(0.07, 10));
   write_text(dir() / "other.json", other.dump());
   // sgfpt itself writes no run into a suite's directory (below); a user moves one in.
-  auto r = sh("run other.json --out s1/g-0001 --force -q", dir());
+  auto r = suite_test::sgfpt_in(dir(), "run other.json --out s1/g-0001 --force -q");
   EXPECT_EQ(r.code, 2) << r.err;
   EXPECT_TRUE(contains(r.err, "inside the sgfpt suite directory")) << r.err;
-  ASSERT_EQ(sh("run other.json --out other -q", dir()).code, 0);
+  ASSERT_EQ(suite_test::sgfpt_in(dir(), "run other.json --out other -q").code, 0);
   fs::remove_all(dir() / "s1" / "g-0001");  // the test's own
   fs::rename(dir() / "other", dir() / "s1" / "g-0001");
   r = suite("s1", "--resume");
@@ -189,7 +177,7 @@ TEST_F(Ownership, ResumeChecksEveryRunBeforeRunningAny) {
 TEST_F(Ownership, ReportNeverOverwritesAReportTheUserWrote) {
   ASSERT_EQ(run("c1").code, 0);
   write_text(dir() / "c1" / "report.md", "my own report\n");
-  const auto r = sh("report c1 -q", dir());
+  const auto r = suite_test::sgfpt_in(dir(), "report c1 -q");
   EXPECT_EQ(r.code, 2) << r.err;
   EXPECT_TRUE(contains(r.err, "c1/report.md")) << r.err;
   EXPECT_EQ(read_text(dir() / "c1" / "report.md"), "my own report\n");
@@ -199,8 +187,8 @@ TEST_F(Ownership, ReportNeverOverwritesAReportTheUserWrote) {
 // sgfpt's own report, figures and their rewrites are recorded, so the run stays replaceable.
 TEST_F(Ownership, WhatPlotAndReportWriteIsRecordedAndReplaced) {
   ASSERT_EQ(run("c1").code, 0);
-  ASSERT_EQ(sh("report c1 -q", dir()).code, 0) << "report";
-  ASSERT_EQ(sh("report c1 -q", dir()).code, 0) << "a second report";
+  ASSERT_EQ(suite_test::sgfpt_in(dir(), "report c1 -q").code, 0) << "report";
+  ASSERT_EQ(suite_test::sgfpt_in(dir(), "report c1 -q").code, 0) << "a second report";
   const auto m = io::read_manifest(dir() / "c1");
   for (const char* f : {"experiment.json", "series.csv", "summary.json", "report.md", "report.html"})
     EXPECT_EQ(m.count(f), 1u) << f;
@@ -247,7 +235,7 @@ TEST_F(Ownership, ALinkInPlaceOfARecordedFileIsForeign) {
 // plot writes into a run directory only names that are free or its own.
 TEST_F(Ownership, PlotNeverOverwritesAFigureTheUserPutThere) {
   ASSERT_EQ(run("c1").code, 0);
-  ASSERT_EQ(sh("plot c1 -q", dir()).code, 0);
+  ASSERT_EQ(suite_test::sgfpt_in(dir(), "plot c1 -q").code, 0);
   // Which figures plot writes: the PNGs it recorded.
   std::string png;
   for (const std::string& e : io::read_manifest(dir() / "c1"))
@@ -255,7 +243,7 @@ TEST_F(Ownership, PlotNeverOverwritesAFigureTheUserPutThere) {
   ASSERT_FALSE(png.empty());
   ASSERT_EQ(run("c2").code, 0);
   write_text(dir() / "c2" / png, "my figure");
-  const auto r = sh("plot c2 -q", dir());
+  const auto r = suite_test::sgfpt_in(dir(), "plot c2 -q");
   EXPECT_EQ(r.code, 2) << r.err;
   EXPECT_TRUE(contains(r.err, "sgfpt did not write")) << r.err;
   EXPECT_EQ(read_text(dir() / "c2" / png), "my figure");
@@ -411,7 +399,7 @@ TEST_F(Ownership, NothingButTheSuiteWritesIntoItsDirectory) {
                                   std::string("plot --fixed-point '{\"kind\": \"tanh_generated\", \"K\": 0.5, \"D\": 0.6}' --out s1/fp -q"),
                                   std::string("suite s.suite.json --out s1/inner -q")}) {
     SCOPED_TRACE(args);
-    const auto r = sh(args, dir());
+    const auto r = suite_test::sgfpt_in(dir(), args);
     EXPECT_EQ(r.code, 2) << r.err;
     EXPECT_TRUE(contains(r.err, "inside the sgfpt suite directory")) << r.err;
   }
@@ -460,14 +448,14 @@ TEST_F(Ownership, AManifestThatIsAFifoOrAHardLinkIsRefusedAtOnce) {
   fs::remove(dir() / "r" / io::kManifestName);
   ASSERT_EQ(::mkfifo((dir() / "r" / io::kManifestName).c_str(), 0600), 0);
   const auto start = std::chrono::steady_clock::now();
-  auto r = sh("plot r -q", dir());  // under `timeout` in ctest: a hang would fail it
+  auto r = suite_test::sgfpt_in(dir(), "plot r -q");  // under `timeout` in ctest: a hang would fail it
   EXPECT_EQ(r.code, 2) << r.err;
   EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 30.0);
   ASSERT_EQ(run("h").code, 0);
   write_text(dir() / "mine.txt", "mine\n");
   fs::remove(dir() / "h" / io::kManifestName);
   fs::create_hard_link(dir() / "mine.txt", dir() / "h" / io::kManifestName);
-  r = sh("plot h -q", dir());
+  r = suite_test::sgfpt_in(dir(), "plot h -q");
   EXPECT_EQ(r.code, 2) << r.err;
   EXPECT_EQ(read_text(dir() / "mine.txt"), "mine\n");
 }

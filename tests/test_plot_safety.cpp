@@ -31,20 +31,8 @@ using suite_test::read_text;
 using suite_test::TempDir;
 using suite_test::write_text;
 
-bool have_gnuplot() { return std::system("command -v gnuplot >/dev/null 2>&1") == 0; }
+using suite_test::have_gnuplot;
 
-// `sgfpt ARGS` run by the shell in `cwd`, stdout discarded, stderr returned.
-suite_test::Result in_dir(const fs::path& cwd, const std::string& args) {
-  const fs::path err = cwd / "stderr.txt";
-  const std::string cmd = "cd '" + cwd.string() + "' && '" + SGFPT_EXE + "' " + args + " >/dev/null 2>'" +
-                          err.string() + "' </dev/null";
-  const int status = std::system(cmd.c_str());
-  suite_test::Result r;
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  r.err = read_text(err);
-  fs::remove(err);
-  return r;
-}
 
 // The hostile strings: line breaks, tab, backquotes, quotes, backslashes, ESC, DEL, NUL, C1
 // controls (NEL U+0085, CSI U+009B), the line and paragraph separators, invalid UTF-8.
@@ -123,7 +111,7 @@ fs::path mc_suite(const TempDir& d) {
   const std::string block = R"(, "samples": 3, "seed": 5, "parameters": {"/plant/m": {"uniform": [0.4, 0.6]}})";
   write_text(d / "mc.suite.json", R"({"name": "mc", "monte_carlo": [{"name": "a", "base": )" + base + block +
                                        R"(}, {"name": "b", "base": )" + base + block + "}]}");
-  EXPECT_EQ(in_dir(d.path, "suite mc.suite.json --out M -q").code, 0);
+  EXPECT_EQ(suite_test::sgfpt_in(d.path, "suite mc.suite.json --out M -q").code, 0);
   return d / "M";
 }
 
@@ -195,7 +183,7 @@ TEST(PlotSafety, ACompareOutNameWithControlCharactersIsRefused) {
   for (const std::string& name : {std::string("p\n`touch PWNED`"), std::string("esc\x1b[2J"),
                                   std::string("nel\xc2\x85"), std::string("ls\xe2\x80\xa8")}) {
     SCOPED_TRACE(::testing::PrintToString(name));
-    const auto r = in_dir(d.path, "compare M --baseline a -q --out 'cmpo2/" + name + ".csv'");
+    const auto r = suite_test::sgfpt_in(d.path, "compare M --baseline a -q --out 'cmpo2/" + name + ".csv'");
     EXPECT_EQ(r.code, 2) << r.err;
     EXPECT_NE(r.err.find("control character"), std::string::npos) << r.err;
     EXPECT_EQ(unsafe_byte(r.err), "") << "the message shows the name escaped";
@@ -203,7 +191,7 @@ TEST(PlotSafety, ACompareOutNameWithControlCharactersIsRefused) {
   }
   EXPECT_FALSE(found_below(d.path, "PWNED"));
   // A quote and a backslash are plain characters of a file name: drawn, read by its scripts.
-  const auto r = in_dir(d.path, "compare M --baseline a -q --gnuplot /no/such/gnuplot --out \"cmpo2/it's\\\\.csv\"");
+  const auto r = suite_test::sgfpt_in(d.path, "compare M --baseline a -q --gnuplot /no/such/gnuplot --out \"cmpo2/it's\\\\.csv\"");
   EXPECT_EQ(r.code, 4) << r.err;
   const std::string gp = read_text(d / "cmpo2" / "it's\\.gp");
   EXPECT_NE(gp.find("'it''s\\.dat'"), std::string::npos) << gp;
@@ -218,12 +206,12 @@ TEST(PlotSafety, ANameStartingWithADashIsAScriptNotAnOption) {
   write_text(d / "dash.suite.json", R"({"name": "dash", "grid": [{"name": "-e", "base": )" +
                                         suite_test::quick_base(0.6, 100) +
                                         R"(, "parameters": {"/kinematics/lambda": [2.0, 4.0]}}]})");
-  ASSERT_EQ(in_dir(d.path, "suite dash.suite.json --out S -q").code, 0);
-  auto r = in_dir(d.path, "plot S -q");
+  ASSERT_EQ(suite_test::sgfpt_in(d.path, "suite dash.suite.json --out S -q").code, 0);
+  auto r = suite_test::sgfpt_in(d.path, "plot S -q");
   EXPECT_EQ(r.code, 0) << r.err;
   EXPECT_TRUE(fs::exists(d / "S" / "-e_metrics.png"));
   mc_suite(d);
-  r = in_dir(d.path, "compare M --baseline a -q --out ./-persist.csv");
+  r = suite_test::sgfpt_in(d.path, "compare M --baseline a -q --out ./-persist.csv");
   EXPECT_EQ(r.code, 0) << r.err;
   EXPECT_TRUE(fs::exists(d / "-persist.png"));
   EXPECT_TRUE(fs::exists(d / "-persist_distributions.png"));
@@ -248,10 +236,10 @@ TEST(PlotSafety, HostileGridValuesAndRunNamesKeepTheFiguresIntact) {
                 {"experiments", {json::parse(experiment("esc\x1b[31mred\nx")), json::parse(experiment("nel\xc2\x85name"))}},
                 {"grid", {{{"name", "g"}, {"base", json::parse(experiment("g"))}, {"parameters", {{"/description", values}}}}}}};
   write_text(d / "l.suite.json", suite.dump());
-  const auto made = in_dir(d.path, "suite l.suite.json --out S -q");
+  const auto made = suite_test::sgfpt_in(d.path, "suite l.suite.json --out S -q");
   ASSERT_EQ(made.code, 0) << made.err;
   const fs::path s = d / "S";
-  auto r = in_dir(d.path, "plot S -q --gnuplot /no/such/gnuplot");
+  auto r = suite_test::sgfpt_in(d.path, "plot S -q --gnuplot /no/such/gnuplot");
   ASSERT_EQ(r.code, 4) << r.err;  // no gnuplot: the data and scripts are written all the same
 
   // g_metrics.dat: one whole row per grid run, each with the header's field count.
@@ -277,10 +265,10 @@ TEST(PlotSafety, HostileGridValuesAndRunNamesKeepTheFiguresIntact) {
       runs.push_back(e.path().filename().string());
   ASSERT_EQ(runs.size(), 2u);
   for (const std::string& run : runs) {
-    r = in_dir(d.path, "plot 'S/" + run + "' -q --gnuplot /no/such/gnuplot");
+    r = suite_test::sgfpt_in(d.path, "plot 'S/" + run + "' -q --gnuplot /no/such/gnuplot");
     EXPECT_EQ(r.code, 4) << r.err;
   }
-  r = in_dir(d.path, "plot 'S/" + runs[0] + "' 'S/" + runs[1] + "' --overlay --out O -q --gnuplot /no/such/gnuplot");
+  r = suite_test::sgfpt_in(d.path, "plot 'S/" + runs[0] + "' 'S/" + runs[1] + "' --overlay --out O -q --gnuplot /no/such/gnuplot");
   EXPECT_EQ(r.code, 4) << r.err;
 
   std::size_t scanned = 0;
@@ -329,12 +317,12 @@ TEST(PlotSafety, RefusalsChangeNothing) {
   const std::string base = suite_test::quick_base(0.6, 100);
   write_text(d / "h.suite.json", R"({"name": "h", "grid": [{"name": "g", "base": )" + base +
                                      R"(, "parameters": {"/controller/adaptation/A": [-4.0, -8.0], "/kinematics/lambda": [2.0, 4.0]}}]})");
-  ASSERT_EQ(in_dir(d.path, "suite h.suite.json --out H -q").code, 0);
+  ASSERT_EQ(suite_test::sgfpt_in(d.path, "suite h.suite.json --out H -q").code, 0);
   // The heat map's script comes first of the block's figures: plot wrote the others' .dat before.
   write_text(d / "H" / "g_heatmap.gp", "mine\n");
   write_text(d / "H" / "g_histograms.dat", "mine too\n");
   auto before = snapshot(d / "H");
-  auto r = in_dir(d.path, "plot H -q --gnuplot /no/such/gnuplot");
+  auto r = suite_test::sgfpt_in(d.path, "plot H -q --gnuplot /no/such/gnuplot");
   EXPECT_EQ(r.code, 2) << r.err;
   EXPECT_NE(r.err.find("g_heatmap.gp"), std::string::npos) << r.err;  // both named
   EXPECT_NE(r.err.find("g_histograms.dat"), std::string::npos) << r.err;
@@ -344,14 +332,14 @@ TEST(PlotSafety, RefusalsChangeNothing) {
   fs::remove(d / "H" / "g_histograms.dat");
   write_text(d / "H" / "g_histograms.svg", "mine\n");
   before = snapshot(d / "H");
-  r = in_dir(d.path, "plot H -q --format png,svg --gnuplot /no/such/gnuplot");
+  r = suite_test::sgfpt_in(d.path, "plot H -q --format png,svg --gnuplot /no/such/gnuplot");
   EXPECT_EQ(r.code, 2) << r.err;
   EXPECT_EQ(changes(before, snapshot(d / "H")), "");
 
   const fs::path m = mc_suite(d);
   write_text(m / "compare.png", "mine\n");
   before = snapshot(m);
-  r = in_dir(d.path, "compare M --baseline a -q --gnuplot /no/such/gnuplot");
+  r = suite_test::sgfpt_in(d.path, "compare M --baseline a -q --gnuplot /no/such/gnuplot");
   EXPECT_EQ(r.code, 2) << r.err;
   EXPECT_NE(r.err.find("compare.png"), std::string::npos) << r.err;
   EXPECT_EQ(changes(before, snapshot(m)), "");
@@ -360,7 +348,7 @@ TEST(PlotSafety, RefusalsChangeNothing) {
                                  std::string("--fuzzy '{\"kind\":\"nope\"}' --out newpar/a/b"),
                                  std::string("M M/a-0001 --overlay --out newpar/a/b")}) {
     SCOPED_TRACE(bad);
-    r = in_dir(d.path, "plot " + bad + " -q");
+    r = suite_test::sgfpt_in(d.path, "plot " + bad + " -q");
     EXPECT_EQ(r.code, 2) << r.err;
     EXPECT_FALSE(fs::exists(d / "newpar"));
   }
@@ -378,14 +366,14 @@ TEST(PlotSafety, PaperRefusalChangesNothing) {
       json e = json::parse(read_text(fs::path(SGFPT_SOURCE_DIR) / "experiments" / "paper" / (name + ".json")));
       e["duration"] = 0.05;
       write_text(d / (name + ".json"), e.dump());
-      ASSERT_EQ(in_dir(d.path, "run " + name + ".json --out paper/runs/" + name + " -q").code, 0);
+      ASSERT_EQ(suite_test::sgfpt_in(d.path, "run " + name + ".json --out paper/runs/" + name + " -q").code, 0);
     }
-  auto r = in_dir(d.path, "plot --paper paper -q --gnuplot /no/such/gnuplot");
+  auto r = suite_test::sgfpt_in(d.path, "plot --paper paper -q --gnuplot /no/such/gnuplot");
   ASSERT_EQ(r.code, 4) << r.err;
   write_text(paper / "summary.md", "edited by sgfpt's earlier run, recorded\n");  // rewritten on success
   write_text(paper / "fig03_affine_adaptive_tracking.pdf", "mine\n");
   const auto before = snapshot(paper);
-  r = in_dir(d.path, "plot --paper paper -q --format png,pdf --gnuplot /no/such/gnuplot");
+  r = suite_test::sgfpt_in(d.path, "plot --paper paper -q --format png,pdf --gnuplot /no/such/gnuplot");
   EXPECT_EQ(r.code, 2) << r.err;
   EXPECT_EQ(changes(before, snapshot(paper)), "");
 }

@@ -200,7 +200,7 @@ TEST_F(SuiteFigures, GridBarsShowParameterValuesAndNoWallTime) {
 }
 
 TEST_F(SuiteFigures, GnuplotDrawsEveryFigure) {
-  if (std::system("command -v gnuplot >/dev/null 2>&1") != 0) GTEST_SKIP() << "gnuplot not installed";
+  if (!suite_test::have_gnuplot()) GTEST_SKIP() << "gnuplot not installed";
   const auto r = suite_test::sgfpt("plot " + out().string(), dir_->path);
   ASSERT_EQ(r.code, 0) << r.err;
   for (const char* f : {"g_heatmap", "g_metrics", "g_histograms", "lam_metrics", "lam_histograms",

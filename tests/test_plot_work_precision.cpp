@@ -102,7 +102,7 @@ TEST(WorkPrecision, FloorSlopeGuidesAndCompactLegend) {
   for (std::sregex_iterator it(gp.begin(), gp.end(), rgb), end; it != end; ++it)
     EXPECT_TRUE(allowed.count((*it)[1])) << (*it)[1];
 
-  if (std::system("command -v gnuplot >/dev/null 2>&1") != 0) GTEST_SKIP() << "gnuplot not installed";
+  if (!suite_test::have_gnuplot()) GTEST_SKIP() << "gnuplot not installed";
   const auto p = suite_test::sgfpt("plot " + out.string(), dir.path);
   ASSERT_EQ(p.code, 0) << p.err;
   EXPECT_GT(fs::file_size(out / "work_precision.png"), 1000u);

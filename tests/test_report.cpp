@@ -25,7 +25,7 @@ using nlohmann::json;
 
 using report_test::kPngSignature;
 
-bool have_gnuplot() { return std::system("command -v gnuplot >/dev/null 2>&1") == 0; }
+using suite_test::have_gnuplot;
 
 // The files of a directory (names), to see that nothing was written.
 std::set<std::string> listing(const fs::path& dir) {

@@ -67,26 +67,34 @@ std::optional<std::string> read_regular_file(const fs::path& file, std::uintmax_
 }
 
 void write_bytes_atomically(const fs::path& file, const std::string& text) {
+  write_streamed_atomically(file, [&](std::ostream& o) { o << text; });
+}
+
+void write_streamed_atomically(const fs::path& file, const std::function<void(std::ostream&)>& produce) {
   const fs::path tmp = file.parent_path() / fmt::format(".{}.tmp-{}", file.filename().string(), unique_suffix());
+  const auto fail = [&](const std::string& what) {
+    std::error_code ec;
+    fs::remove(tmp, ec);
+    throw IoError(what);
+  };
   {
     errno = 0;
     std::ofstream o(tmp, std::ios::binary);
-    o << text;
-    o.close();  // flushes; a failed write (a full disk) or close shows as the failbit
-    if (!o) {
-      const int err = errno != 0 ? errno : EIO;
+    if (!o) fail(fmt::format("cannot write {}: {}", file.string(), std::strerror(errno != 0 ? errno : EIO)));
+    try {
+      produce(o);
+    } catch (...) {
+      o.close();
       std::error_code ec;
       fs::remove(tmp, ec);
-      throw IoError(fmt::format("cannot write {}: {}", file.string(), std::strerror(err)));
+      throw;
     }
+    o.close();  // flushes; a failed write (a full disk) or close shows as the failbit
+    if (!o) fail(fmt::format("cannot write {}: {}", file.string(), std::strerror(errno != 0 ? errno : EIO)));
   }
   std::error_code ec;
   fs::rename(tmp, file, ec);
-  if (ec) {
-    const std::string why = ec.message();
-    fs::remove(tmp, ec);
-    throw IoError(fmt::format("cannot rename {} to {}: {}", tmp.string(), file.string(), why));
-  }
+  if (ec) fail(fmt::format("cannot rename {} to {}: {}", tmp.string(), file.string(), ec.message()));
 }
 
 void write_marker(const fs::path& dir, OutputKind kind) {

@@ -6,6 +6,8 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <functional>
+#include <iosfwd>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -34,6 +36,11 @@ class OutputRefused : public std::runtime_error {
 /// it nowhere: the marker's own writer. The files of an output go through write_file_atomically
 /// (output_dir.hpp), which records them first.
 void write_bytes_atomically(const std::filesystem::path& file, const std::string& text);
+
+/// write_bytes_atomically for a file made piece by piece: what `produce` writes into the stream.
+/// A failed write, a failed rename or an exception from `produce` (a signal) removes the
+/// temporary and leaves `file` as it was; the exception goes on (IoError for a failed write).
+void write_streamed_atomically(const std::filesystem::path& file, const std::function<void(std::ostream&)>& produce);
 
 /// The content of `file` if it is a regular file (not a link, not a FIFO: opened without
 /// blocking) of at most `max_bytes`; nullopt otherwise.

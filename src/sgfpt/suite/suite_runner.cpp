@@ -598,25 +598,18 @@ std::uint64_t stats_seed(const std::string& key) { return stats::seed_of(key); }
 long assemble_summary(const Suite& suite, const fs::path& out) {
   const fs::path file = out / suite_files::kSummary;
   claim_output(file);
-  const fs::path tmp = out / fmt::format(".{}.tmp-{}", suite_files::kSummary, unique_suffix());
   const auto joints = static_cast<std::size_t>(suite.joints());
   std::vector<BlockValues> blocks;
   for (const std::string& name : suite.block_names())
     blocks.push_back({name, 0, std::vector<std::vector<double>>(std::size(kSummaryMetrics) * joints)});
   std::size_t block = 0;
   long failures = 0;
-  {
-    errno = 0;
-    std::ofstream o(tmp, std::ios::binary);
-    if (!o) throw IoError(fmt::format("cannot write {}: {}", file.string(), std::strerror(errno != 0 ? errno : EIO)));
+  std::string stats;
+  write_streamed_atomically(file, [&](std::ostream& o) {
     o << summary_header(suite);
     for (long i = 0; i < suite.size(); ++i) {
-      if (interrupt_flag()->load(std::memory_order_relaxed)) {  // a file read per run: seconds for many
-        o.close();
-        std::error_code ec;
-        fs::remove(tmp, ec);
+      if (interrupt_flag()->load(std::memory_order_relaxed))  // a file read per run: seconds for many
         throw_if_interrupted("while summary.csv was assembled");
-      }
       const SuiteRun run = suite.run(i);
       const json s = read_run_summary(out / run.id);
       if (s.is_null()) throw IoError(fmt::format("{} is missing its summary.json", (out / run.id).string()));
@@ -639,25 +632,9 @@ long assemble_summary(const Suite& suite, const fs::path& out) {
       }
       o << summary_row(suite, run, s);
     }
-    o.close();
-    if (!o) {
-      const int err = errno != 0 ? errno : EIO;
-      std::error_code rm;
-      fs::remove(tmp, rm);
-      throw IoError(fmt::format("cannot write {}: {}", file.string(), std::strerror(err)));
-    }
-  }
-  std::string stats;
-  try {  // before summary.csv is replaced: a signal meanwhile leaves both files as they were
-    stats = stats_text(blocks, joints);
-  } catch (...) {
-    std::error_code rm;
-    fs::remove(tmp, rm);
-    throw;
-  }
-  std::error_code ec;
-  fs::rename(tmp, file, ec);
-  if (ec) throw IoError(fmt::format("cannot rename {} to {}: {}", tmp.string(), file.string(), ec.message()));
+    o.flush();  // the rows complete on disk, then the statistics: before summary.csv is replaced,
+    stats = stats_text(blocks, joints);  // so that a signal meanwhile leaves both files as they were
+  });
   write_file_atomically(out / suite_files::kStats, stats);
   // Beside it, not in it: stats.csv stays byte-identical across -j, ranks and machines.
   write_file_atomically(out / provenance_sidecar_name(suite_files::kStats), provenance_sidecar(suite_files::kStats));
