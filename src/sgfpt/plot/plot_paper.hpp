@@ -23,7 +23,7 @@ inline constexpr const char* kPaperRuns[] = {"affine_nonadaptive",     "affine_a
 struct PaperSet {
   std::vector<Figure> figures;  ///< fig01_fixed_points ... fig14_fully_soft_adaptive_tuning
   std::string table;            ///< the Markdown table also written to DIR/summary.md
-  /// data/fig01_sigmoid.json, data/<run>.csv (what the figures read) and summary.md, relative
+  /// data/fig01_sigmoid.json, data/RUN.csv (what the figures read) and summary.md, relative
   /// to DIR (data/ is to be created first).
   std::vector<DataFile> files;
 };
