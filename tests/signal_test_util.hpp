@@ -133,6 +133,20 @@ bool eventually(F ready, double seconds = 60) {
   return false;
 }
 
+// How much more CPU a child's work takes under AddressSanitizer (-Og: reading and parsing a large
+// table, about 3x): a test that signals after a first stage waits that much longer there.
+#if defined(__SANITIZE_ADDRESS__)
+inline constexpr double kSanitizerStretch = 4.0;
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+inline constexpr double kSanitizerStretch = 4.0;
+#else
+inline constexpr double kSanitizerStretch = 1.0;
+#endif
+#else
+inline constexpr double kSanitizerStretch = 1.0;
+#endif
+
 // Waits until the child has used `cpu` seconds of CPU time (it is well into the step under test).
 inline bool busy_for(const Child& c, double cpu) {
   return eventually([&] { return cpu_seconds(c.pid) >= cpu; });

@@ -79,8 +79,12 @@ std::string laws_suite() {
       {"name": "sgfpt_a2", "base": )" + a2 + ", " + params + "}]}";
 }
 
+// The window's seven and the whole run's (these runs' metrics.from > 0, so they differ and are
+// drawn, docs/model.md §16.2).
 const std::vector<std::string> kMetrics = {"max_abs_error", "rms_error", "iae", "ise",
-                                           "effort", "max_abs_torque", "torque_variation"};
+                                           "effort", "max_abs_torque", "torque_variation",
+                                           "max_abs_error_run", "rms_error_run", "iae_run", "ise_run",
+                                           "effort_run", "max_abs_torque_run", "torque_variation_run"};
 
 class CompareFigures : public ::testing::Test {
  protected:
@@ -129,12 +133,13 @@ TEST_F(CompareFigures, ScatterHasAPanelPerMetricTheDiagonalAndOneLegend) {
   const auto r = suite_test::sgfpt("compare " + suite().string() + " --baseline none --gnuplot /no/such/gnuplot", dir_->path);
   ASSERT_EQ(r.code, 4) << r.err;
   const std::string gp = suite_test::read_text(suite() / "compare.gp");
-  EXPECT_NE(gp.find("set multiplot layout 3,3 "), std::string::npos) << gp;
-  EXPECT_EQ(count(gp, "\nplot "), 7u) << gp;
-  EXPECT_EQ(count(gp, "\nplot x with lines dt 2 "), 7u) << gp;  // the diagonal in each panel
+  EXPECT_NE(gp.find("set multiplot layout 5,3 "), std::string::npos) << gp;  // 14 panels
+  EXPECT_EQ(count(gp, "\nplot "), 14u) << gp;
+  EXPECT_EQ(count(gp, "\nplot x with lines dt 2 "), 14u) << gp;  // the diagonal in each panel
   EXPECT_EQ(count(gp, "set logscale xy\n"), 1u);
   for (const char* t : {"'max_abs_error (rad)'", "'rms_error (rad)'", "'iae (rad·s)'", "'ise (rad²·s)'",
-                        "'effort ((N·m)²·s)'", "'max_abs_torque (N·m)'", "'torque_variation (N·m)'"})
+                        "'effort ((N·m)²·s)'", "'max_abs_torque (N·m)'", "'torque_variation (N·m)'",
+                        "'max_abs_torque_run (N·m)'", "'ise_run (rad²·s)'"})
     EXPECT_EQ(count(gp, std::string("set title ") + t), 1u) << t;
   // One legend, below the panels: two blocks against the baseline, so a colour per block and a
   // point type per joint, each (block, joint) once, and the diagonal.
@@ -143,9 +148,9 @@ TEST_F(CompareFigures, ScatterHasAPanelPerMetricTheDiagonalAndOneLegend) {
   EXPECT_NE(gp.find("keyentry with points pt 7 ps 1.2 lc rgb '#0072b2' title 'sgfpt, joint 1'"), std::string::npos) << gp;
   EXPECT_NE(gp.find("keyentry with points pt 5 ps 1.2 lc rgb '#0072b2' title 'sgfpt, joint 2'"), std::string::npos) << gp;
   EXPECT_NE(gp.find("keyentry with points pt 7 ps 1.2 lc rgb '#d55e00' title 'sgfpt_a2, joint 1'"), std::string::npos) << gp;
-  // The data: 2 blocks x 7 metrics x 2 joints series, every one drawn once.
-  EXPECT_EQ(read_blocks(suite() / "compare.dat").size(), 28u);
-  for (int k = 0; k < 28; ++k) EXPECT_EQ(count(gp, "'compare.dat' index " + std::to_string(k) + " "), 1u) << k;
+  // The data: 2 blocks x 14 metrics x 2 joints series, every one drawn once.
+  EXPECT_EQ(read_blocks(suite() / "compare.dat").size(), 56u);
+  for (int k = 0; k < 56; ++k) EXPECT_EQ(count(gp, "'compare.dat' index " + std::to_string(k) + " "), 1u) << k;
 }
 
 TEST_F(CompareFigures, MetricKeepsOnePanelAndOutNamesTheFiguresAfterFile) {
@@ -202,7 +207,7 @@ TEST_F(CompareFigures, DistributionsHoldTheQuantilesOfEveryBlocksOkRuns) {
   const std::vector<std::string> blocks = {"experiments", "none", "sgfpt", "sgfpt_a2"};  // summary.csv's order
   const std::size_t blk = col(rows[0], "block"), status = col(rows[0], "status");
   const std::vector<std::vector<Row>> dist = read_blocks(suite() / "distributions.dat");
-  ASSERT_EQ(dist.size(), 14u);  // per metric, per joint
+  ASSERT_EQ(dist.size(), 28u);  // per metric, per joint
   for (std::size_t k = 0; k < dist.size(); ++k) {
     const std::string column = kMetrics[k / 2] + "_" + std::to_string(k % 2 + 1);
     const std::size_t c = col(rows[0], column);
@@ -224,10 +229,10 @@ TEST_F(CompareFigures, DistributionsHoldTheQuantilesOfEveryBlocksOkRuns) {
     }
   }
   const std::string gp = suite_test::read_text(suite() / "distributions.gp");
-  EXPECT_EQ(count(gp, "\nplot "), 7u) << gp;
+  EXPECT_EQ(count(gp, "\nplot "), 14u) << gp;
   EXPECT_EQ(count(gp, "set logscale y\n"), 1u);
   EXPECT_NE(gp.find("set xtics ('experiments' 0, 'none' 1, 'sgfpt' 2, 'sgfpt_a2' 3)"), std::string::npos) << gp;
-  EXPECT_EQ(count(gp, "with candlesticks whiskerbars"), 14u);
+  EXPECT_EQ(count(gp, "with candlesticks whiskerbars"), 28u);
   EXPECT_EQ(count(gp, "keyentry"), 2u);  // joint 1, joint 2: one legend
   EXPECT_EQ(count(gp, "set title 'effort ((N·m)²·s)'"), 1u);
 }
@@ -249,22 +254,45 @@ TEST_F(CompareFigures, GnuplotDrawsBothFigures) {
 
 // A one-joint plant (duffing) under two laws, paired by grid index: one box per block, centred on
 // its tic, one legend entry per figure for the joint.
-TEST(CompareFiguresOneJoint, OneBoxPerBlockAndOneJointInTheLegend) {
-  TempDir t("compare_figures_duffing");
-  auto grid = [](const std::string& name, const std::string& adaptation) {
+namespace {
+
+// Two laws on the one-joint duffing plant, paired by grid index, metrics over t >= from.
+std::string duffing_suite(double from) {
+  auto grid = [from](const std::string& name, const std::string& adaptation) {
     return R"({"name": ")" + name + R"(", "base": {"name": "d", "duration": 2.0, "plant": {"kind": "duffing"},
         "trajectory": {"q1": {"terms": [{"amplitude": 0.5, "omega": 1.0}]}},
         "initial_state": {"q": [0.05], "qdot": [0.0]},
         "controller": {"model": {"kind": "exact"}, "adaptation": )" + adaptation + R"(},
-        "integrator": {"kind": "euler", "step": 1e-3}, "metrics": {"from": 1.0}},
+        "integrator": {"kind": "euler", "step": 1e-3}, "metrics": {"from": )" + std::to_string(from) + R"(}},
       "parameters": {"/initial_state/q/0": [0.02, 0.05, 0.08]}})";
   };
-  suite_test::write_text(t / "d.suite.json", R"({"name": "duff", "grid": [)" + grid("fpt_none", R"({"kind": "none"})") +
-                                                 ", " + grid("fpt_sgfpt", R"({"kind": "sgfpt", "A": -8.0})") + "]}");
+  return R"({"name": "duff", "grid": [)" + grid("fpt_none", R"({"kind": "none"})") + ", " +
+         grid("fpt_sgfpt", R"({"kind": "sgfpt", "A": -8.0})") + "]}";
+}
+
+}  // namespace
+
+// With metrics.from = 0 the whole run's metrics are the window's numbers: compare.csv lists them,
+// the figures draw each metric once.
+TEST(CompareFiguresOneJoint, WholeRunPanelsOnlyWhereTheyDiffer) {
+  TempDir t("compare_figures_from0");
+  suite_test::write_text(t / "d.suite.json", duffing_suite(0.0));
+  ASSERT_EQ(suite_test::sgfpt("suite " + (t / "d.suite.json").string() + " --out " + (t / "o").string() + " -q", t.path).code, 0);
+  ASSERT_EQ(suite_test::sgfpt("compare " + (t / "o").string() + " --baseline fpt_none --gnuplot /no/such/gnuplot", t.path).code, 4);
+  EXPECT_EQ(read_blocks(t / "o" / "compare.csv").front().size(), 1u + 14);  // header + 14 metrics x 1 joint
+  const std::string gp = suite_test::read_text(t / "o" / "compare.gp");
+  EXPECT_EQ(count(gp, "\nplot x with lines dt 2 "), 7u) << gp;
+  EXPECT_EQ(gp.find("_run"), std::string::npos) << gp;
+  EXPECT_EQ(read_blocks(t / "o" / "distributions.dat").size(), 7u);
+}
+
+TEST(CompareFiguresOneJoint, OneBoxPerBlockAndOneJointInTheLegend) {
+  TempDir t("compare_figures_duffing");
+  suite_test::write_text(t / "d.suite.json", duffing_suite(1.0));
   ASSERT_EQ(suite_test::sgfpt("suite " + (t / "d.suite.json").string() + " --out " + (t / "o").string() + " -q", t.path).code, 0);
   ASSERT_EQ(suite_test::sgfpt("compare " + (t / "o").string() + " --baseline fpt_none --gnuplot /no/such/gnuplot", t.path).code, 4);
   const std::vector<std::vector<Row>> dist = read_blocks(t / "o" / "distributions.dat");
-  ASSERT_EQ(dist.size(), 7u);  // 7 metrics, joint 1 only
+  ASSERT_EQ(dist.size(), 14u);  // 14 metrics (from = 1 s: the whole run's differ), joint 1 only
   for (const std::vector<Row>& block : dist) {
     ASSERT_EQ(block.size(), 2u);
     for (std::size_t b = 0; b < 2; ++b) {

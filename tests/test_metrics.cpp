@@ -110,19 +110,23 @@ fs::path scratch(const std::string& name) {
 }
 
 
-// Every metric of summary.json against the sums over series.csv's rows (output.every = 1).
+// Every metric of summary.json against the sums over series.csv's rows (output.every = 1): the
+// window's over the rows with t >= from, the whole run's (`<key>_run`, docs/model.md §16.2) over
+// every row.
 void expect_metrics_match_series(const fs::path& run, double from, double T, int joints) {
   const json s = summary_of(run);
   const Series series = read_series(run / "series.csv");
   ASSERT_GT(series.rows.size(), 1u);
   for (int j = 1; j <= joints; ++j) {
-    const Recomputed r = recompute(series, j, from, T);
+    const Recomputed r = recompute(series, j, from, T), whole = recompute(series, j, 0.0, T);
     EXPECT_EQ(s["metrics"]["samples"].get<long>(), r.samples);
-    for (const std::string& key : kKeys) {
-      ASSERT_EQ(s["metrics"][key].size(), static_cast<std::size_t>(joints)) << key;
-      ASSERT_TRUE(s["metrics"][key][j - 1].is_number()) << key;
-      EXPECT_DOUBLE_EQ(s["metrics"][key][j - 1].get<double>(), r.get(key)) << key << "_" << j;
-    }
+    EXPECT_EQ(whole.samples, static_cast<long>(series.rows.size()));
+    for (const std::string& key : kKeys)
+      for (const auto& [name, expected] : {std::pair{key, r}, std::pair{key + "_run", whole}}) {
+        ASSERT_EQ(s["metrics"][name].size(), static_cast<std::size_t>(joints)) << name;
+        ASSERT_TRUE(s["metrics"][name][j - 1].is_number()) << name;
+        EXPECT_DOUBLE_EQ(s["metrics"][name][j - 1].get<double>(), expected.get(key)) << name << "_" << j;
+      }
   }
 }
 
@@ -196,6 +200,13 @@ TEST(OpenLoopMetrics, TorqueMetricsOfAKnownSequence) {
       EXPECT_TRUE(j["metrics"][key][0].is_number() && j["metrics"][key][1].is_number()) << key;
     }
     EXPECT_EQ(j["metrics"]["torque_variation"], json::array({7.0, 5.0}));
+    // Over the whole run (§16.2), all ten cycles: Q1 = −1, 0, 1, −1, 0, 1, −1, 0, 1, −1.
+    EXPECT_EQ(s.whole_run.metric_samples, 10) << from;
+    EXPECT_NEAR(s.whole_run.effort[0], 7 * T, 1e-15) << from;
+    EXPECT_NEAR(s.whole_run.effort[1], 10 * 0.25 * T, 1e-15) << from;
+    EXPECT_EQ(s.whole_run.max_abs_torque, (std::vector<double>{1.0, 0.5})) << from;
+    EXPECT_EQ(s.whole_run.torque_variation, (std::vector<double>{12.0, 9.0})) << from;  // 1+1+2 three times; nine steps of 1
+    EXPECT_EQ(j["metrics"]["torque_variation_run"], json::array({12.0, 9.0}));
   }
 }
 
@@ -243,6 +254,8 @@ TEST(ClosedLoopMetrics, ExactModelErrorIntegralsInClosedForm) {
   sgfpt::io::run_experiment(c, root / "run", false);
   const json s = summary_of(root / "run");
   ASSERT_EQ(s["status"], "ok");
+  // With from = 0 the window is the whole run: the *_run metrics are the same numbers (§16.2).
+  for (const std::string& key : kKeys) EXPECT_EQ(s["metrics"][key + "_run"], s["metrics"][key]) << key;
   const double L = 4.0, phi = std::numbers::phi;
   const Series series = read_series(root / "run" / "series.csv");
   for (int j = 0; j < 2; ++j) {
@@ -272,6 +285,9 @@ TEST(ClosedLoopMetrics, EmptyWindowWritesNulls) {
   const json s = summary_of(root / "run");
   EXPECT_EQ(s["metrics"]["samples"], 0);
   for (const std::string& key : kKeys) EXPECT_EQ(s["metrics"][key], json::array({nullptr, nullptr})) << key;
+  // The whole run has its 50 cycles (§16.2).
+  for (const std::string& key : kKeys)
+    EXPECT_TRUE(s["metrics"][key + "_run"][0].is_number() && s["metrics"][key + "_run"][1].is_number()) << key;
   fs::remove_all(root);
 }
 

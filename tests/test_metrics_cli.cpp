@@ -53,15 +53,18 @@ TEST_F(MetricsCli, SuiteColumnsAndStatsRows) {
   const cli_test::Result r = sgfpt("suite " + cli_test::quoted(file) + " --out " + cli_test::quoted(dir_ / "s") + " -q");
   ASSERT_EQ(r.status, 0) << r.err;
   const sgfpt::plot::Table t = sgfpt::plot::read_table(dir_ / "s" / "summary.csv");
+  // The window's seven, then the whole run's (docs/model.md §16.2).
+  std::vector<std::string> names = kKeys;
+  for (const std::string& key : kKeys) names.push_back(key + "_run");
   std::vector<std::string> expected = {"run", "block", "sample", "status", "/plant/m"};
-  for (const std::string& key : kKeys)
+  for (const std::string& key : names)
     for (int j = 1; j <= 2; ++j) expected.push_back(key + "_" + std::to_string(j));
   for (const char* c : {"integrator_steps", "rhs_evaluations", "wall_time_s"}) expected.emplace_back(c);
   EXPECT_EQ(t.header, expected);
   ASSERT_EQ(t.rows.size(), 2u);
   for (const auto& row : t.rows) {
     const json s = summary_of(dir_ / "s" / row[0]);
-    for (const std::string& key : kKeys)
+    for (const std::string& key : names)
       for (int j = 1; j <= 2; ++j) {
         const std::size_t col = static_cast<std::size_t>(std::find(t.header.begin(), t.header.end(),
                                                                    key + "_" + std::to_string(j)) - t.header.begin());
@@ -79,7 +82,7 @@ TEST_F(MetricsCli, SuiteColumnsAndStatsRows) {
     rows += line.substr(0, end - 1) + "\n";
   }
   std::string expected_rows;
-  for (const std::string& key : kKeys)
+  for (const std::string& key : names)
     for (int j = 1; j <= 2; ++j) expected_rows += "g," + key + "," + std::to_string(j) + ",2\n";
   EXPECT_EQ(rows, expected_rows);  // block, metric, joint, n_ok
 
@@ -87,6 +90,7 @@ TEST_F(MetricsCli, SuiteColumnsAndStatsRows) {
   const fs::path old = dir_ / "s" / t.rows[0][0] / "summary.json";
   json s = json::parse(cli_test::slurp(old));
   for (const char* key : {"iae", "ise", "effort", "max_abs_torque", "torque_variation"}) s["metrics"].erase(key);
+  for (const std::string& key : kKeys) s["metrics"].erase(key + "_run");
   std::ofstream(old) << s.dump(2);
   fs::remove(dir_ / "s" / "summary.csv");
   const cli_test::Result resumed =
@@ -97,6 +101,8 @@ TEST_F(MetricsCli, SuiteColumnsAndStatsRows) {
   EXPECT_EQ(again.rows[0][5 + 2 * 2], "");  // iae_1 of the old run
   EXPECT_NE(again.rows[0][5], "");          // its max_abs_error_1
   EXPECT_NE(again.rows[1][5 + 2 * 2], "");
+  EXPECT_EQ(again.rows[0][5 + 7 * 2], "");  // max_abs_error_run_1 of the old run
+  EXPECT_NE(again.rows[1][5 + 7 * 2], "");
   EXPECT_NE(cli_test::slurp(dir_ / "s" / "stats.csv").find("\ng,iae,1,1,0,"), std::string::npos);
 }
 

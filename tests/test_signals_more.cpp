@@ -143,7 +143,7 @@ TEST_F(SignalsMore, CompareStopsWhileItsBootstrapRuns) {
   const fs::path gnuplot = script("stuck-gnuplot", "#!/bin/sh\nexec sleep 600\n");  // never reached
   Child c(exe() + " compare big --baseline a --gnuplot '" + gnuplot.string() + "'", dir());
   // Reading and pairing 6·10⁵ rows is about a second of CPU; the two bootstraps take seconds more.
-  ASSERT_TRUE(signal_test::busy_for(c, 1.5));
+  ASSERT_TRUE(signal_test::busy_for(c, 1.5 * signal_test::kSanitizerStretch));
   ::kill(c.pid, SIGINT);
   const auto [seconds, code] = time_to_exit(c);
   EXPECT_EQ(code, 130) << read_text(c.err);

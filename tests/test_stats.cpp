@@ -494,3 +494,112 @@ TEST(StatsWilcoxon, AgreesWithSciPy) {
   std::printf("%zu cases, largest relative difference of p from SciPy's: %.3g\n", checked, max_rel);
   std::filesystem::remove_all(dir);
 }
+
+// Newcombe (1998), "Two-sided confidence intervals for the single proportion: comparison of
+// seven methods", Statistics in Medicine 17, table I, method 3 (the score interval without
+// continuity correction), to its four printed decimals.
+TEST(StatsWilson, NewcombesPublishedExamples) {
+  struct Example {
+    std::size_t r, n;
+    double low, high;
+  };
+  for (const Example& e : {Example{81, 263, 0.2553, 0.3662}, Example{15, 148, 0.0624, 0.1605},
+                           Example{0, 20, 0.0, 0.1611}, Example{1, 29, 0.0061, 0.1718}}) {
+    const st::Interval w = st::wilson_interval(e.r, e.n);
+    EXPECT_NEAR(w.low, e.low, 5e-5) << e.r << "/" << e.n;
+    EXPECT_NEAR(w.high, e.high, 5e-5) << e.r << "/" << e.n;
+  }
+}
+
+TEST(StatsWilson, EndsAndSymmetry) {
+  // 0 of n: the lower end is 0 exactly (the clamp), and n of n the upper end 1; the interval of
+  // F failures is that of n − F successes mirrored, to rounding.
+  for (std::size_t n : {1u, 2u, 7u, 100u, 100000u}) {
+    EXPECT_EQ(st::wilson_interval(0, n).low, 0.0) << n;
+    EXPECT_EQ(st::wilson_interval(n, n).high, 1.0) << n;
+    EXPECT_GT(st::wilson_interval(0, n).high, 0.0) << n;  // never the empty [0, 0] of the Wald interval
+    for (std::size_t f : {std::size_t{0}, n / 3, n / 2, n}) {
+      const st::Interval a = st::wilson_interval(f, n), b = st::wilson_interval(n - f, n);
+      EXPECT_NEAR(a.low, 1.0 - b.high, 1e-15) << f << "/" << n;
+      EXPECT_NEAR(a.high, 1.0 - b.low, 1e-15) << f << "/" << n;
+      EXPECT_LE(a.low, double(f) / double(n));
+      EXPECT_GE(a.high, double(f) / double(n));
+    }
+  }
+  EXPECT_THROW(st::wilson_interval(0, 0), std::invalid_argument);
+  EXPECT_THROW(st::wilson_interval(3, 2), std::invalid_argument);
+}
+
+namespace {
+
+// The sign test's tail summed apart from the engine: Σ_{i ≤ k} C(m, i) 2⁻ᵐ in long double, from
+// t₀ = 2⁻ᵐ by t_{i+1} = t_i (m − i)/(i + 1) (long double's exponent reaches 2⁻¹⁶³⁸²; the ratio's
+// rounding grows like i ulps of 1e-19).
+double sign_test_by_sum(std::size_t m, std::size_t b) {
+  if (m == 0) return 1.0;
+  const std::size_t k = std::min(b, m - b);
+  long double t = std::ldexp(1.0L, -static_cast<int>(m)), sum = 0;
+  for (std::size_t i = 0; i <= k; ++i) {
+    sum += t;
+    t = t * static_cast<long double>(m - i) / static_cast<long double>(i + 1);
+  }
+  return static_cast<double>(std::min(1.0L, 2 * sum));
+}
+
+}  // namespace
+
+TEST(StatsSignTest, AnalyticTailsAndTheSumForAnyM) {
+  EXPECT_EQ(st::sign_test_p(0, 0), 1.0);  // no untied pair: nothing to test
+  // b = 0 and b = 1: p = 2·2⁻ᵐ and 2(1 + m)2⁻ᵐ, also far past m ≈ 1030, where the plain sum in
+  // doubles overflows C(m, i).
+  for (std::size_t m : {1u, 2u, 10u, 100u, 1000u, 1020u}) {
+    const double two = std::ldexp(1.0, 1 - static_cast<int>(m));
+    EXPECT_NEAR(st::sign_test_p(m, 0), std::min(1.0, two), 1e-13 * two) << m;
+    EXPECT_NEAR(st::sign_test_p(m, m), std::min(1.0, two), 1e-13 * two) << m;  // two-sided: symmetric
+    if (m >= 3) {
+      const double one = two * static_cast<double>(1 + m);
+      EXPECT_NEAR(st::sign_test_p(m, 1), one, 1e-12 * one) << m;
+    }
+  }
+  // m = 10, b = 2: 2 (1 + 10 + 45)/1024 = 0.109375 exactly; b = 5: p = 1 (capped).
+  EXPECT_DOUBLE_EQ(st::sign_test_p(10, 2), 0.109375);
+  EXPECT_EQ(st::sign_test_p(10, 5), 1.0);
+  // Against the sum in long double, to 1e-12 relative, up to m = 16000 and deep in the tail.
+  for (std::size_t m : {7u, 50u, 1029u, 1031u, 2000u, 5001u, 16000u})
+    for (double share : {0.0, 0.01, 0.3, 0.45, 0.49, 0.5, 0.7, 1.0}) {
+      const auto b = static_cast<std::size_t>(share * static_cast<double>(m));
+      const double expected = sign_test_by_sum(m, b);
+      if (expected < 1e-300) continue;  // below doubles' normal range: both are 0 or subnormal
+      EXPECT_NEAR(st::sign_test_p(m, b), expected, 1e-12 * expected) << "m " << m << " b " << b;
+    }
+  EXPECT_THROW(st::sign_test_p(3, 4), std::invalid_argument);
+}
+
+TEST(StatsSignTest, AgreesWithSciPysBinomtest) {
+  if (std::system("/usr/bin/python3 -c 'import scipy.stats' >/dev/null 2>&1") != 0)
+    GTEST_SKIP() << "/usr/bin/python3 cannot import scipy (scripts/install-deps.sh installs python3-scipy)";
+  const std::vector<std::pair<std::size_t, std::size_t>> cases = {
+      {1, 0}, {9, 2}, {20, 6}, {100, 38}, {100, 62}, {1000, 460}, {1500, 700}, {5000, 2400}, {100000, 49500}, {300000, 150600}};
+  const std::string dir = scratch_dir();
+  {
+    std::ofstream in(dir + "/binom.txt");
+    for (const auto& [m, b] : cases) in << m << ' ' << b << '\n';
+    std::ofstream script(dir + "/binom.py");
+    script << "import sys\nfrom scipy.stats import binomtest\n"
+              "out = open(sys.argv[2], 'w')\n"
+              "for line in open(sys.argv[1]):\n"
+              "    m, b = map(int, line.split())\n"
+              "    out.write('%r\\n' % float(binomtest(b, m, 0.5, alternative='two-sided').pvalue))\n";
+  }
+  const std::string cmd = "/usr/bin/python3 " + dir + "/binom.py " + dir + "/binom.txt " + dir + "/binom_out.txt";
+  ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
+  std::ifstream out(dir + "/binom_out.txt");
+  for (const auto& [m, b] : cases) {
+    std::string text;
+    ASSERT_TRUE(out >> text) << m;
+    const double p = std::strtod(text.c_str(), nullptr);
+    // SciPy sums its pmf terms (each from its own betaln); 1e-10 covers their roundings.
+    EXPECT_NEAR(st::sign_test_p(m, b), p, 1e-10 * p) << "m " << m << " b " << b;
+  }
+  std::filesystem::remove_all(dir);
+}

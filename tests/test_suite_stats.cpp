@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <set>
 #include <sstream>
 
 #include "suite_test_util.hpp"
@@ -89,14 +90,15 @@ TEST(SuiteStats, BlockAndSampleColumnsAndStatsFromSummary) {
   // stats.csv against what summary.csv says.
   const std::vector<Row> st = read_csv(t / "j1/stats.csv");
   EXPECT_EQ(suite_test::read_text(t / "j1/stats.csv").substr(0, stats_text.find('\n')),
-            "block,metric,joint,n_ok,n_failed,median,q25,q75,mean,std,min,max,ci95_low,ci95_high");
-  ASSERT_EQ(st.size(), 1u + 3 * 7 * 2);  // (experiments, g, mc) x (max_abs_error, rms_error, iae, ise,
-                                          // effort, max_abs_torque, torque_variation) x 2 joints
+            "block,metric,joint,n_ok,n_failed,median,q25,q75,mean,std,min,max,ci95_low,ci95_high,"
+            "failure_rate,failure_ci95_low,failure_ci95_high");
+  ASSERT_EQ(st.size(), 1u + 3 * 14 * 2);  // (experiments, g, mc) x (max_abs_error, rms_error, iae, ise,
+                                           // effort, max_abs_torque, torque_variation, and each _run) x 2 joints
   const std::size_t blk = col(sum, "block"), status = col(sum, "status");
   int checked = 0;
   for (std::size_t r = 1; r < st.size(); ++r) {
     const Row& s = st[r];
-    ASSERT_EQ(s.size(), 14u);
+    ASSERT_EQ(s.size(), 17u);
     const std::size_t c = col(sum, s[1] + "_" + s[2]);
     std::vector<double> v;
     long failed = 0;
@@ -124,9 +126,18 @@ TEST(SuiteStats, BlockAndSampleColumnsAndStatsFromSummary) {
     expect_close(s[11], v.back(), what + " max");
     EXPECT_LE(std::stod(s[12]), std::stod(s[5])) << what;
     EXPECT_GE(std::stod(s[13]), std::stod(s[5])) << what;
+    // The block's failure rate and its Wilson score interval, the formula written out here.
+    const double n = static_cast<double>(v.size() + static_cast<std::size_t>(failed)), p = double(failed) / n;
+    const double z = 1.959963984540054, center = p + z * z / (2 * n), denominator = 1 + z * z / n;
+    const double half = z * std::sqrt(p * (1 - p) / n + z * z / (4 * n * n));
+    expect_close(s[14], p, what + " failure_rate");
+    EXPECT_NEAR(std::stod(s[15]), std::max(0.0, (center - half) / denominator), 1e-15) << what;
+    EXPECT_NEAR(std::stod(s[16]), std::min(1.0, (center + half) / denominator), 1e-15) << what;
     ++checked;
   }
-  EXPECT_EQ(checked, 42);
+  EXPECT_EQ(checked, 84);
+  // The grid's 2 diverged runs of 6: 1/3, in [0.0968, 0.7000] (Wilson); its rows all say so.
+  EXPECT_NE(stats_text.find("\ng,max_abs_torque_run,2,4,2,"), std::string::npos) << stats_text;
   EXPECT_NE(stats_text.find("\ng,max_abs_error,1,4,2,"), std::string::npos) << stats_text;
   EXPECT_NE(stats_text.find("\nexperiments,max_abs_error,1,1,0,"), std::string::npos) << stats_text;
 
@@ -178,8 +189,9 @@ TEST(SuiteCompare, PairedMonteCarloRatiosAndWilcoxon) {
   const std::vector<Row> sum = read_csv(dir / "summary.csv"), cmp = read_csv(dir / "compare.csv");
   EXPECT_EQ(suite_test::read_text(dir / "compare.csv").substr(0, suite_test::read_text(dir / "compare.csv").find('\n')),
             "block,baseline,metric,joint,n_pairs,ratio_median,ratio_ci95_low,ratio_ci95_high,fraction_better,"
-            "wilcoxon_statistic,wilcoxon_p_value,n_failed_block,n_failed_baseline");
-  ASSERT_EQ(cmp.size(), 1u + 14);  // sgfpt vs none: 7 metrics x 2 joints
+            "wilcoxon_statistic,wilcoxon_p_value,n_failed_block,n_failed_baseline,sign_test_p");
+  ASSERT_EQ(cmp.size(), 1u + 28);  // sgfpt vs none: 14 metrics (7 and their _run) x 2 joints
+  int untied_rows = 0;
   const std::size_t blk = col(sum, "block"), smp = col(sum, "sample");
   for (std::size_t k = 1; k < cmp.size(); ++k) {
     const Row& c = cmp[k];
@@ -202,9 +214,19 @@ TEST(SuiteCompare, PairedMonteCarloRatiosAndWilcoxon) {
     EXPECT_LE(std::stod(c[6]), std::stod(c[5]));
     EXPECT_GE(std::stod(c[7]), std::stod(c[5]));
     expect_close(c[8], better / 6.0, "fraction better");
-    // W+ and W- by ranks of |d| (no ties here); the statistic is the smaller one.
+    // The sign test over the untied pairs: 2 Σ_{i <= min(b, m − b)} C(m, i) / 2^m, m <= 6.
+    const int m_untied = static_cast<int>(std::count_if(d.begin(), d.end(), [](double x) { return x != 0; }));
+    const int k_tail = std::min(better, m_untied - better);
+    double tail = 0, binomial = 1;
+    for (int i = 0; i <= k_tail; ++i) tail += binomial, binomial = binomial * (m_untied - i) / (i + 1);
+    expect_close(c[13], std::min(1.0, 2.0 * tail / std::ldexp(1.0, m_untied)), c[2] + c[3] + " sign test");
+    // W+ and W- by ranks of |d| where no two differ by nothing or tie (the exact distribution);
+    // the statistic is the smaller one. (A whole-run torque peak at the first cycle can be the
+    // same for both laws.)
     std::vector<double> ad;
     for (double x : d) ad.push_back(std::abs(x));
+    if (m_untied < 6 || std::set<double>(ad.begin(), ad.end()).size() < 6) continue;
+    ++untied_rows;
     double wp = 0, wm = 0;
     for (double x : d) {
       const double rank = 1.0 + static_cast<double>(std::count_if(ad.begin(), ad.end(), [&](double y) { return y < std::abs(x); }));
@@ -222,6 +244,7 @@ TEST(SuiteCompare, PairedMonteCarloRatiosAndWilcoxon) {
     EXPECT_EQ(c[11], "0");
     EXPECT_EQ(c[12], "0");
   }
+  EXPECT_GE(untied_rows, 14);
 
   // --metric selects one; --out writes a new file only, never over an existing one.
   ASSERT_EQ(suite_test::sgfpt("compare " + dir.string() + " --baseline none --metric rms_error --out " +
@@ -275,7 +298,7 @@ TEST(SuiteCompare, OnlyTheSameSampledValuesPairAndFailuresAreCounted) {
   EXPECT_EQ(r.code, 4) << r.err;
   EXPECT_NE(r.err.find("note: left out, not paired: 'reseeded' sample 0 has /plant/m"), std::string::npos) << r.err;
   const std::vector<Row> cmp = read_csv(dir / "compare.csv");
-  ASSERT_EQ(cmp.size(), 1u + 28);  // sgfpt and stiff, 7 metrics x 2 joints each
+  ASSERT_EQ(cmp.size(), 1u + 56);  // sgfpt and stiff, 14 metrics x 2 joints each
   for (std::size_t k = 1; k < cmp.size(); ++k) {
     EXPECT_NE(cmp[k][0], "reseeded");
     if (cmp[k][0] != "stiff") continue;

@@ -39,15 +39,19 @@ int run(const RunOptions& o) {
   if (!o.quiet) {  // the run is written: a closed stdout changes nothing
     std::string text = fmt::format("{}: {} (t_end = {} s, {} control cycles)\n", io::printable(c.name),
                                    to_string(s.status), s.t_end, s.control_steps);
-    if (s.metric_samples) {  // docs/model.md §10, §16
-      text += fmt::format("  max |e| = ({:.3e}) rad, rms = ({:.3e}) rad for t >= {} s\n",
-                          fmt::join(s.max_abs_error, ", "), fmt::join(s.rms_error, ", "), c.metrics_from);
-      text += fmt::format("  iae = ({:.3e}) rad s, ise = ({:.3e}) rad^2 s\n", fmt::join(s.iae, ", "),
-                          fmt::join(s.ise, ", "));
-      text += fmt::format("  effort = ({:.3e}) (N m)^2 s, max |Q| = ({:.3e}) N m, torque variation = ({:.3e}) N m\n",
-                          fmt::join(s.effort, ", "), fmt::join(s.max_abs_torque, ", "),
-                          fmt::join(s.torque_variation, ", "));
-    }
+    // docs/model.md §10, §16 over the window, then over the whole run (§16.2).
+    const auto window = [&text](const MetricValues& m, const std::string& over) {
+      if (!m.metric_samples) return;
+      text += fmt::format("  {}:\n    max |e| = ({:.3e}) rad, rms = ({:.3e}) rad\n", over,
+                          fmt::join(m.max_abs_error, ", "), fmt::join(m.rms_error, ", "));
+      text += fmt::format("    iae = ({:.3e}) rad s, ise = ({:.3e}) rad^2 s\n", fmt::join(m.iae, ", "),
+                          fmt::join(m.ise, ", "));
+      text += fmt::format("    effort = ({:.3e}) (N m)^2 s, max |Q| = ({:.3e}) N m, torque variation = ({:.3e}) N m\n",
+                          fmt::join(m.effort, ", "), fmt::join(m.max_abs_torque, ", "),
+                          fmt::join(m.torque_variation, ", "));
+    };
+    window(s, fmt::format("for t >= {} s (metrics.from)", c.metrics_from));
+    window(s.whole_run, "over the whole run (the *_run metrics)");
     text += fmt::format("  wall time {:.3f} ms -> {}\n", s.wall_time_s * 1e3, o.out);
     io::print_quietly(stdout, text);
   }

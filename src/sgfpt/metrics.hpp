@@ -1,13 +1,40 @@
 /// @file
 /// Run metrics over the control cycles t_k >= from: the tracking error's (docs/model.md §10) and
-/// the applied torque's (docs/model.md §16).
+/// the applied torque's (docs/model.md §16); a run takes them over its window and over the whole
+/// run (§16.2).
 #pragma once
 
 #include <cmath>
+#include <utility>
+#include <vector>
 
 #include <sgfpt/types.hpp>
 
 namespace sgfpt {
+
+/// The per-joint metrics of one window of a run, as summary.json's `metrics` lists them.
+struct MetricValues {
+  std::vector<double> max_abs_error;  ///< one per joint
+  std::vector<double> rms_error;      ///< one per joint
+  std::vector<double> iae;  ///< Σ T |e_j| per joint (docs/model.md §16)
+  std::vector<double> ise;  ///< Σ T e_j² per joint
+  std::vector<double> effort;  ///< Σ T Q_j² per joint
+  std::vector<double> max_abs_torque;  ///< max |Q_j| per joint
+  std::vector<double> torque_variation;  ///< Σ |Q_j,k − Q_j,k−1| per joint, over pairs in the window
+  long metric_samples = 0;  ///< cycles the metrics are taken over
+};
+
+/// The metrics' names in summary.json with their members, in summary.json's and summary.csv's
+/// order: the one list every writer and reader goes through. The whole run's carry the names
+/// with kWholeRunSuffix (docs/model.md §16.2).
+inline constexpr std::pair<const char*, std::vector<double> MetricValues::*> kMetricFields[] = {
+    {"max_abs_error", &MetricValues::max_abs_error}, {"rms_error", &MetricValues::rms_error},
+    {"iae", &MetricValues::iae},                     {"ise", &MetricValues::ise},
+    {"effort", &MetricValues::effort},               {"max_abs_torque", &MetricValues::max_abs_torque},
+    {"torque_variation", &MetricValues::torque_variation}};
+
+/// The suffix of a metric taken over the whole run (every cycle, t_k >= 0), docs/model.md §16.2.
+inline constexpr const char* kWholeRunSuffix = "_run";
 
 /// The per-joint metrics of a run over the control cycles t_k >= from, accumulated cycle by
 /// cycle without allocating: of the tracking error e = qN − q, max |e| and RMS (docs/model.md
@@ -54,6 +81,11 @@ class TrackingMetrics {
   Vec<N> max_abs_torque() const { return max_abs_Q_; }
   /// Σ |Q_j,k − Q_j,k−1| per joint over consecutive counted cycles, N·m; zero before two cycles.
   Vec<N> torque_variation() const { return variation_; }
+  /// All of them, as a run's summary holds them.
+  MetricValues values() const {
+    const auto list = [](const Vec<N>& v) { return std::vector<double>(v.data(), v.data() + N); };
+    return {list(max_abs()), list(rms()), list(iae_), list(ise_), list(effort_), list(max_abs_Q_), list(variation_), count_};
+  }
 
  private:
   double from_, T_;

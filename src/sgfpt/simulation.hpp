@@ -12,6 +12,7 @@
 #include <vector>
 
 #include <sgfpt/config.hpp>
+#include <sgfpt/metrics.hpp>
 
 namespace sgfpt {
 
@@ -52,22 +53,16 @@ class RowSink {
   virtual void row(const Row& r) = 0;
 };
 
-/// The summary of a run (summary.json, docs/model.md §10).
-struct RunSummary {
+/// The summary of a run (summary.json, docs/model.md §10): its metrics (the MetricValues it is)
+/// over the window t_k >= metrics.from, and `whole_run` over every cycle (§16.2).
+struct RunSummary : MetricValues {
   RunStatus status = RunStatus::ok;  ///< how it ended
   std::string message;  ///< why, when not ok
   double t_end = 0.0;  ///< the time reached, s
   long control_steps = 0;  ///< control cycles run
   long integrator_steps = 0;  ///< integrator steps, summed
   long rhs_evaluations = 0;  ///< right-hand side evaluations
-  std::vector<double> max_abs_error;  ///< one per joint
-  std::vector<double> rms_error;      ///< one per joint
-  std::vector<double> iae;  ///< Σ T |e_j| per joint (docs/model.md §16)
-  std::vector<double> ise;  ///< Σ T e_j² per joint
-  std::vector<double> effort;  ///< Σ T Q_j² per joint
-  std::vector<double> max_abs_torque;  ///< max |Q_j| per joint
-  std::vector<double> torque_variation;  ///< Σ |Q_j,k − Q_j,k−1| per joint, over pairs in the window
-  long metric_samples = 0;  ///< cycles the metrics are taken over (t_k >= metrics.from)
+  MetricValues whole_run;  ///< the metrics over every cycle, t_k >= 0 (summary.json's `*_run`)
   std::vector<double> final_state;    ///< q1..qn, dq1..dqn
   double wall_time_s = 0.0;  ///< the run's wall time, s
 };

@@ -63,6 +63,7 @@ class SimulationOf final : public SimulationBase {
         nominal_(config.trajectory),
         law_(make_law(config, params_)),
         metrics_(config.metrics_from, config.controller.period),
+        run_metrics_(0.0, config.controller.period),
         rhs_(params_),
         N_(control_cycle_count(config.duration, config.controller.period)),
         T_(config.controller.period) {
@@ -174,6 +175,7 @@ class SimulationOf final : public SimulationBase {
       return fail(RunStatus::diverged, "the observed response is not finite" + at_time(k, t));
 
     metrics_.add(t, nominal.q - q, Q);
+    run_metrics_.add(t, nominal.q - q, Q);
     if (sink && k % c_.output_every == 0) {
       double* v = values_.data();
       for (int j = 0; j < N; ++j) {
@@ -237,16 +239,8 @@ class SimulationOf final : public SimulationBase {
       s.integrator_steps = integrator_steps_;
       s.rhs_evaluations = rhs_.evaluations;
     }
-    const V max_abs = metrics_.max_abs(), rms = metrics_.rms();
-    s.max_abs_error.assign(max_abs.data(), max_abs.data() + N);
-    s.rms_error.assign(rms.data(), rms.data() + N);
-    const auto assign = [](std::vector<double>& to, const V& v) { to.assign(v.data(), v.data() + N); };
-    assign(s.iae, metrics_.iae());
-    assign(s.ise, metrics_.ise());
-    assign(s.effort, metrics_.effort());
-    assign(s.max_abs_torque, metrics_.max_abs_torque());
-    assign(s.torque_variation, metrics_.torque_variation());
-    s.metric_samples = metrics_.count();
+    static_cast<MetricValues&>(s) = metrics_.values();
+    s.whole_run = run_metrics_.values();
     s.final_state.assign(x_.data(), x_.data() + 2 * N);
     return s;
   }
@@ -306,6 +300,7 @@ class SimulationOf final : public SimulationBase {
   NominalTrajectory<N> nominal_;
   std::unique_ptr<Law<N>> law_;
   TrackingMetrics<N> metrics_;
+  TrackingMetrics<N> run_metrics_;  // every cycle (docs/model.md §16.2)
   PlantRhs<P> rhs_;
   std::unique_ptr<Disturbance<N>> disturbance_;  // null: none
   std::unique_ptr<Sensor<N>> sensor_;            // null: the law receives the true values

@@ -139,7 +139,7 @@ struct Rows final : RowSink {
 
 // Each value within 1e-12 relative, or of `floor` times the vector's largest magnitude when it
 // is smaller (a component near zero carries the rounding of the larger ones it came from).
-void expect_close(const std::vector<double>& a, const std::vector<double>& b, const char* what, double floor = 1e-3) {
+void expect_close(const std::vector<double>& a, const std::vector<double>& b, const std::string& what, double floor = 1e-3) {
   ASSERT_EQ(a.size(), b.size()) << what;
   double scale = 0.0;
   for (double x : b) scale = std::max(scale, std::fabs(x));
@@ -175,13 +175,11 @@ void expect_as_scalar(const RunSummary& b, const Rows& rows, const Scalar& s, bo
   }
   if (!values || s.summary.status != RunStatus::ok) return;
   expect_close(b.final_state, s.summary.final_state, "final_state", 1.0);  // q and dq: the state's scale
-  expect_close(b.max_abs_error, s.summary.max_abs_error, "max_abs_error");
-  expect_close(b.rms_error, s.summary.rms_error, "rms_error");
-  expect_close(b.iae, s.summary.iae, "iae");
-  expect_close(b.ise, s.summary.ise, "ise");
-  expect_close(b.effort, s.summary.effort, "effort");
-  expect_close(b.max_abs_torque, s.summary.max_abs_torque, "max_abs_torque");
-  expect_close(b.torque_variation, s.summary.torque_variation, "torque_variation");
+  EXPECT_EQ(b.whole_run.metric_samples, s.summary.whole_run.metric_samples);
+  for (const auto& [name, member] : sgfpt::kMetricFields) {  // the window's and the whole run's
+    expect_close(b.*member, s.summary.*member, name);
+    expect_close(b.whole_run.*member, s.summary.whole_run.*member, std::string(name) + "_run");
+  }
   ASSERT_EQ(rows.values.size(), s.rows.values.size());
   if (rows.values.empty()) return;
   const std::size_t columns = s.rows.values.front().size();
@@ -376,9 +374,10 @@ double difference(const RunSummary& a, const Rows& rows, const Scalar& b) {
       if (x[i] != y[i]) worst = std::max(worst, std::fabs(x[i] - y[i]) / std::max(std::fabs(y[i]), floor * scale));
   };
   vector(a.final_state, b.summary.final_state, 1.0);
-  for (const auto member : {&RunSummary::max_abs_error, &RunSummary::rms_error, &RunSummary::iae, &RunSummary::ise,
-                            &RunSummary::effort, &RunSummary::max_abs_torque, &RunSummary::torque_variation})
-    vector(a.*member, b.summary.*member, 1e-3);
+  for (const auto& field : sgfpt::kMetricFields) {
+    vector(a.*field.second, b.summary.*field.second, 1e-3);
+    vector(a.whole_run.*field.second, b.summary.whole_run.*field.second, 1e-3);
+  }
   if (rows.values.empty() || rows.values.size() != b.rows.values.size()) return worst;
   for (std::size_t j = 0; j < b.rows.values.front().size(); ++j) {
     double scale = 0.0;

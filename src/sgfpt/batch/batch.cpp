@@ -134,6 +134,7 @@ template <int N>
 struct LaneBook<N>::Lane {
   std::unique_ptr<Model<N>> model;
   TrackingMetrics<N> metrics;
+  TrackingMetrics<N> run_metrics;  // every cycle (docs/model.md §16.2)
   RowSink* sink = nullptr;
   std::unique_ptr<Law<N>> law = {};  // a law run lane by lane (lane_law())
   std::vector<double> columns = {};  // its columns of this cycle: before, then after (and one spare)
@@ -182,7 +183,7 @@ LaneBook<N>::LaneBook(std::span<const ExperimentConfig* const> configs, std::siz
     const ExperimentConfig& c = *configs_[l];
     if (c.plant.kind != c0.plant.kind) throw std::invalid_argument("the runs of a batch share their plant kind");
     lanes_.push_back(Lane{make(c), TrackingMetrics<N>(c.metrics_from, c.controller.period),
-                          l < sinks.size() ? sinks[l] : nullptr});
+                          TrackingMetrics<N>(0.0, c.controller.period), l < sinks.size() ? sinks[l] : nullptr});
     std::size_t row_width = 9 * N;  // fpt's row
     if (lane_law_) {
       Lane& lane = lanes_.back();
@@ -428,6 +429,7 @@ void LaneBook<N>::record(long k, double t, const NominalSample<N>& nominal, cons
     if (!running_[l]) continue;
     Lane& lane = lanes_[l];
     lane.metrics.add(t, nominal.q - lane_of(q, l), lane_of(Q, l));
+    lane.run_metrics.add(t, nominal.q - lane_of(q, l), lane_of(Q, l));
     if (!row || lane.sink == nullptr) continue;
     // SimulationOf's columns: q, dq, q_nom, the law's before groups (fpt: ddq_des, ddq_def),
     // ddq_real, Q, the law's after groups (fpt: alpha, buffer).
@@ -494,15 +496,8 @@ RunSummary LaneBook<N>::summary(std::size_t l, const double* x) const {
   s.control_steps = k;
   s.integrator_steps = lane.steps;
   s.rhs_evaluations = lane.evaluations;
-  const auto assign = [](std::vector<double>& to, const Vec<N>& v) { to.assign(v.data(), v.data() + N); };
-  assign(s.max_abs_error, lane.metrics.max_abs());
-  assign(s.rms_error, lane.metrics.rms());
-  assign(s.iae, lane.metrics.iae());
-  assign(s.ise, lane.metrics.ise());
-  assign(s.effort, lane.metrics.effort());
-  assign(s.max_abs_torque, lane.metrics.max_abs_torque());
-  assign(s.torque_variation, lane.metrics.torque_variation());
-  s.metric_samples = lane.metrics.count();
+  static_cast<MetricValues&>(s) = lane.metrics.values();
+  s.whole_run = lane.run_metrics.values();
   if (parked_[l]) s.final_state = lane.final_state;
   else
     for (std::size_t i = 0; i < static_cast<std::size_t>(2 * N); ++i) s.final_state.push_back(x[i * width_ + l]);

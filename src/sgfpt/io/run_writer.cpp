@@ -116,11 +116,15 @@ std::optional<OutputFormat> output_format_of(const nlohmann::json& experiment) {
 
 nlohmann::json summary_json(const ExperimentConfig& c, const RunSummary& s) {
   using nlohmann::json;
-  auto pair = [&](const std::vector<double>& v) {  // one per joint; null without samples
-    json a = json::array();
-    for (double x : v) a.push_back(s.metric_samples ? json(x) : json(nullptr));
-    return a;
-  };
+  json metrics = {{"from", c.metrics_from}, {"samples", s.metric_samples}};
+  // One per joint, null without samples: the window's under their names, the whole run's with
+  // the suffix (docs/model.md §16.2).
+  for (const auto& [window, suffix] : {std::pair<const MetricValues*, std::string>{&s, ""}, {&s.whole_run, kWholeRunSuffix}})
+    for (const auto& [name, member] : kMetricFields) {
+      json a = json::array();
+      for (double x : window->*member) a.push_back(window->metric_samples ? json(x) : json(nullptr));
+      metrics[std::string(name) + suffix] = std::move(a);
+    }
   return json{
       {"name", c.name},
       {"status", to_string(s.status)},
@@ -130,15 +134,7 @@ nlohmann::json summary_json(const ExperimentConfig& c, const RunSummary& s) {
       {"integrator", {{"kind", c.integrator.kind},
                       {"steps", s.integrator_steps},
                       {"rhs_evaluations", s.rhs_evaluations}}},
-      {"metrics", {{"from", c.metrics_from},
-                   {"samples", s.metric_samples},
-                   {"max_abs_error", pair(s.max_abs_error)},
-                   {"rms_error", pair(s.rms_error)},
-                   {"iae", pair(s.iae)},
-                   {"ise", pair(s.ise)},
-                   {"effort", pair(s.effort)},
-                   {"max_abs_torque", pair(s.max_abs_torque)},
-                   {"torque_variation", pair(s.torque_variation)}}},
+      {"metrics", std::move(metrics)},
       {"final_state", json(s.final_state)},
       {"wall_time_s", s.wall_time_s},
       {"provenance", provenance()},

@@ -119,11 +119,10 @@ double summary_bytes_without_name(int joints, const std::string& integrator) {
   s.status = RunStatus::domain_error;
   s.message.assign(kMessageBytes, 'x');
   s.t_end = s.wall_time_s = kWidestDouble;
-  s.control_steps = s.integrator_steps = s.rhs_evaluations = s.metric_samples = kWidestLong;
+  s.control_steps = s.integrator_steps = s.rhs_evaluations = s.metric_samples = s.whole_run.metric_samples = kWidestLong;
   const auto n = static_cast<std::size_t>(joints);
-  for (std::vector<double>* v : {&s.max_abs_error, &s.rms_error, &s.iae, &s.ise, &s.effort, &s.max_abs_torque,
-                                 &s.torque_variation})
-    v->assign(n, kWidestDouble);
+  for (MetricValues* window : {static_cast<MetricValues*>(&s), &s.whole_run})
+    for (const auto& field : kMetricFields) (window->*field.second).assign(n, kWidestDouble);
   s.final_state.assign(2 * n, kWidestDouble);
   return known[key] = text_bytes(summary_json(c, s));
 }

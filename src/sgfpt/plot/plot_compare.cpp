@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <map>
 #include <optional>
+#include <string_view>
 #include <vector>
 
 #include <fmt/format.h>
@@ -14,6 +15,7 @@
 #include <sgfpt/plot/plot_data.hpp>
 #include <sgfpt/io/csv.hpp>
 #include <sgfpt/io/interrupt.hpp>
+#include <sgfpt/metrics.hpp>
 #include <sgfpt/stats/counter_rng.hpp>
 #include <sgfpt/stats/stats.hpp>
 
@@ -24,6 +26,25 @@ using compare_parts::MetricColumn;
 namespace {
 
 std::string cell(double x) { return std::isfinite(x) ? fmt::format("{}", x) : std::string(); }
+
+// The metrics the figures draw: a whole run's (docs/model.md §16.2) only where some run's value
+// differs from its window's. With metrics.from = 0 they are the same numbers, and every panel
+// would be drawn twice; compare.csv lists them all the same.
+std::vector<MetricColumn> drawn_metrics(const Table& t, const std::vector<MetricColumn>& metrics) {
+  const std::string_view suffix = kWholeRunSuffix;
+  std::map<std::string, bool> differs;  // per whole-run metric, over its joints
+  for (const MetricColumn& m : metrics) {
+    if (!m.metric.ends_with(suffix)) continue;
+    const std::optional<std::size_t> window =
+        t.column(fmt::format("{}_{}", m.metric.substr(0, m.metric.size() - suffix.size()), m.joint));
+    bool& d = differs[m.metric];
+    for (std::size_t r = 0; r < t.rows.size() && !d; ++r) d = !window || t.rows[r][*window] != t.rows[r][m.col];
+  }
+  std::vector<MetricColumn> out;
+  for (const MetricColumn& m : metrics)
+    if (!differs.count(m.metric) || differs.at(m.metric)) out.push_back(m);
+  return out;
+}
 
 }  // namespace
 
@@ -98,9 +119,10 @@ Comparison compare_suite(const fs::path& dir, const std::string& baseline, const
   Comparison c;
   c.unpaired = std::move(unpaired);
   c.csv = "block,baseline,metric,joint,n_pairs,ratio_median,ratio_ci95_low,ratio_ci95_high,"
-          "fraction_better,wilcoxon_statistic,wilcoxon_p_value,n_failed_block,n_failed_baseline\n";
+          "fraction_better,wilcoxon_statistic,wilcoxon_p_value,n_failed_block,n_failed_baseline,sign_test_p\n";
   c.data = "# per series (index k): baseline value,block value\n";
-  const std::vector<std::string> metric_list = compare_parts::metric_names(metrics);
+  const std::vector<MetricColumn> drawn = drawn_metrics(t, metrics);
+  const std::vector<std::string> metric_list = compare_parts::metric_names(drawn);
   std::vector<compare_parts::ScatterSeries> series;
   const auto ok = [&](std::size_t r) { return t.rows[r][*status_col] == "ok"; };
   for (std::size_t bi = 0; bi < blocks.size(); ++bi)
@@ -131,16 +153,19 @@ Comparison compare_suite(const fs::path& dir, const std::string& baseline, const
         if (!ci) io::throw_if_interrupted(kDrawing);
         c.csv += fmt::format(",{},{},{}", cell(s.median), cell(ci->low), cell(ci->high));
       }
+      std::string sign_test;  // after the failure counts: the older columns keep their places
       if (x.empty()) {
         c.csv += ",,,";
       } else {
-        std::size_t better = 0;
-        for (std::size_t i = 0; i < x.size(); ++i) better += x[i] < y[i] ? 1 : 0;
+        std::size_t better = 0, untied = 0;
+        for (std::size_t i = 0; i < x.size(); ++i) better += x[i] < y[i] ? 1 : 0, untied += x[i] != y[i] ? 1 : 0;
         const stats::SignedRank w = stats::wilcoxon_signed_rank(x, y);
         c.csv += fmt::format(",{},{},{}", cell(double(better) / double(x.size())), cell(w.statistic),
                              cell(w.p_value));
+        sign_test = cell(stats::sign_test_p(untied, better));  // docs/statistics.md §6.2
       }
-      c.csv += fmt::format(",{},{}\n", failed_block, failed_base);
+      c.csv += fmt::format(",{},{},{}\n", failed_block, failed_base, sign_test);
+      if (std::find(metric_list.begin(), metric_list.end(), m.metric) == metric_list.end()) continue;  // not drawn
       // The figure: points with both values > 0 (log axes).
       std::string points;
       std::size_t n = 0;
@@ -158,7 +183,7 @@ Comparison compare_suite(const fs::path& dir, const std::string& baseline, const
     }
   c.figure = compare_parts::scatter_figure(figure, baseline, blocks, metric_list, series);
   compare_parts::Distributions d =
-      compare_parts::distributions(t, *status_col, order, order_rows, metrics, distributions);
+      compare_parts::distributions(t, *status_col, order, order_rows, drawn, distributions);
   c.distributions = std::move(d.figure);
   c.distributions_data = std::move(d.data);
   return c;

@@ -10,6 +10,7 @@
 #include <fmt/format.h>
 
 #include <sgfpt/io/interrupt.hpp>
+#include <sgfpt/metrics.hpp>
 #include <sgfpt/plot/plot_run_parts.hpp>
 #include <sgfpt/plot/plot_tics.hpp>
 #include <sgfpt/stats/stats.hpp>
@@ -77,7 +78,10 @@ std::string metric_title(const std::string& metric) {
       {"max_abs_error", "rad"}, {"rms_error", "rad"},      {"iae", "rad·s"},
       {"ise", "rad²·s"},        {"effort", "(N·m)²·s"},    {"max_abs_torque", "N·m"},
       {"torque_variation", "N·m"}};
-  const auto it = units.find(metric);
+  // The whole run's (§16.2) in the units of their window's.
+  const std::string_view suffix = kWholeRunSuffix;
+  const std::string base = metric.ends_with(suffix) ? metric.substr(0, metric.size() - suffix.size()) : metric;
+  const auto it = units.find(base);
   return it == units.end() ? metric : fmt::format("{} ({})", metric, it->second);
 }
 

@@ -11,6 +11,8 @@
 #include <string>
 #include <vector>
 
+#include <boost/math/special_functions/beta.hpp>
+
 #include <sgfpt/stats/counter_rng.hpp>
 
 namespace sgfpt::stats {
@@ -214,6 +216,28 @@ SignedRank wilcoxon_signed_rank(std::span<const double> x, std::span<const doubl
   const double z = (out.w_plus - mean) / std::sqrt(var);
   out.p_value = std::min(1.0, std::erfc(std::fabs(z) * (std::numbers::sqrt2 / 2)));  // 2 Φ(−|z|)
   return out;
+}
+
+Interval wilson_interval(std::size_t count, std::size_t n, double z) {
+  if (n == 0 || count > n) throw std::invalid_argument("wilson_interval: needs 0 <= count <= n, n >= 1");
+  const double N = static_cast<double>(n), p = static_cast<double>(count) / N, z2 = z * z;
+  // (6.1), in its order of operations.
+  const double center = p + z2 / (2.0 * N);
+  const double half = z * std::sqrt(p * (1.0 - p) / N + z2 / (4.0 * N * N));
+  const double denominator = 1.0 + z2 / N;
+  // At p̂ = 0 (or 1) the end is 0 (or 1) but for a rounding of center − half: exact here.
+  const double low = count == 0 ? 0.0 : (center - half) / denominator;
+  const double high = count == n ? 1.0 : (center + half) / denominator;
+  return {std::clamp(low, 0.0, 1.0), std::clamp(high, 0.0, 1.0)};
+}
+
+double sign_test_p(std::size_t untied, std::size_t better) {
+  if (better > untied) throw std::invalid_argument("sign_test_p: better > untied");
+  if (untied == 0) return 1.0;
+  const std::size_t k = std::min(better, untied - better);
+  // P(X <= k) = I_{1/2}(m − k, k + 1) (6.2): the plain sum of C(m, i) 2⁻ᵐ overflows past m ≈ 1030.
+  const double tail = boost::math::ibeta(static_cast<double>(untied - k), static_cast<double>(k + 1), 0.5);
+  return std::min(1.0, 2.0 * tail);
 }
 
 }  // namespace sgfpt::stats

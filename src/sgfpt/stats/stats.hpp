@@ -75,4 +75,18 @@ struct SignedRank {
 /// The two-sided Wilcoxon signed-rank test of paired samples x, y (see SignedRank).
 SignedRank wilcoxon_signed_rank(std::span<const double> x, std::span<const double> y);
 
+/// The z of a two-sided 95 % interval, Φ⁻¹(0.975).
+inline constexpr double kZ95 = 1.959963984540054;
+
+/// The Wilson score interval of the proportion p̂ = count / n (docs/statistics.md §6.1):
+/// (p̂ + z²/(2n) ± z·√(p̂(1 − p̂)/n + z²/(4n²))) / (1 + z²/n), in [0, 1]; at p̂ = 0 the lower end
+/// is 0 and at p̂ = 1 the upper end 1 exactly (the formula's, but for a rounding). n >= 1, count <= n.
+Interval wilson_interval(std::size_t count, std::size_t n, double z = kZ95);
+
+/// The exact two-sided sign test of `better` successes in `untied` pairs against p = 1/2
+/// (docs/statistics.md §6.2): min(1, 2 P(X <= min(b, m − b))), X ~ Binomial(m, 1/2), from the
+/// regularised incomplete beta function (Boost.Math; relative error near 1e-15 for any m).
+/// m = 0 gives 1. better <= untied.
+double sign_test_p(std::size_t untied, std::size_t better);
+
 }  // namespace sgfpt::stats

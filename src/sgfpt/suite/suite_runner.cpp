@@ -18,6 +18,7 @@
 #include <fmt/format.h>
 
 #include <sgfpt/batch/batch.hpp>
+#include <sgfpt/metrics.hpp>
 #include <sgfpt/io/console.hpp>
 #include <sgfpt/io/interrupt.hpp>
 #include <sgfpt/io/manifest.hpp>
@@ -68,13 +69,23 @@ bool same_suite(const std::string& text, const Suite& suite) {
 
 // summary.json's per-joint values of a metric; none (empty cells) when the run's summary has no
 // such key: a run written by an sgfpt before the metric existed, kept by --resume.
-const json& metric_values(const json& metrics, const char* key) {
+const json& metric_values(const json& metrics, const std::string& key) {
   static const json none = json::array();
   const auto it = metrics.find(key);
   return it != metrics.end() && it->is_array() ? *it : none;
 }
 
 }  // namespace
+
+const std::vector<std::string>& summary_metrics() {
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> v;
+    for (const char* suffix : {"", kWholeRunSuffix})
+      for (const auto& field : kMetricFields) v.push_back(std::string(field.first) + suffix);
+    return v;
+  }();
+  return names;
+}
 
 std::string summary_header(const Suite& suite) {
   // block and sample follow the run id: the older columns keep their names and order.
@@ -83,7 +94,7 @@ std::string summary_header(const Suite& suite) {
   // One column per joint of the widest plant among the runs (a run with fewer leaves the rest
   // empty); the pendulum's suites keep their _1, _2 columns.
   const auto n = static_cast<std::size_t>(suite.joints());
-  for (const char* key : kSummaryMetrics)
+  for (const std::string& key : summary_metrics())
     for (std::size_t j = 1; j <= n; ++j) h += fmt::format(",{}_{}", key, j);
   return h + ",integrator_steps,rhs_evaluations,wall_time_s\n";
 }
@@ -97,7 +108,7 @@ std::string summary_row(const Suite& suite, const SuiteRun& run, const json& s) 
   add(s.value("status", json()));
   for (const json& v : run.values) add(v);
   const json& m = s.at("metrics");
-  for (const char* key : kSummaryMetrics) {
+  for (const std::string& key : summary_metrics()) {
     const json& v = metric_values(m, key);
     for (std::size_t j = 0; j < n; ++j) add(j < v.size() ? v.at(j) : json());
   }
@@ -125,7 +136,7 @@ double suite_files_bytes(const Suite& suite) {
   // summary.csv: per row the run id, block and sample, the longest status, the varied values,
   // the metrics and the counts; the values per block, each grid value in its share of the runs.
   const double joints = suite.joints(), columns = static_cast<double>(suite.columns().size());
-  const double numbers = std::size(kSummaryMetrics) * joints + 3;
+  const double numbers = static_cast<double>(summary_metrics().size()) * joints + 3;
   const double per_row = 20 + 12 + numbers * kNumberCell + (4 + columns + numbers);  // + commas, newline
   b += static_cast<double>(summary_header(suite).size()) + per_row * static_cast<double>(suite.size());
   for (long i = 0; i < suite.size(); ++i) b += static_cast<double>(suite.run_id(i).size());
@@ -133,7 +144,7 @@ double suite_files_bytes(const Suite& suite) {
   double stats_rows = 0;
   const auto block_rows = [&](const std::string& name, double runs) {
     b += static_cast<double>(csv_field(name).size()) * runs;
-    stats_rows += static_cast<double>(csv_field(name).size()) + 40 + 9 * kNumberCell + 14 + 20;
+    stats_rows += static_cast<double>(csv_field(name).size()) + 40 + 12 * kNumberCell + 17 + 20;
   };
   if (!r["experiments"].empty()) block_rows(kExperimentsBlock, static_cast<double>(r["experiments"].size()));
   for (const nlohmann::ordered_json& g : r["grid"]) {
@@ -152,7 +163,7 @@ double suite_files_bytes(const Suite& suite) {
     b += static_cast<double>(m["parameters"].size()) * kNumberCell * runs;
   }
   // stats.csv: a row per block, metric and joint; its sidecar.
-  b += 128 + stats_rows * std::size(kSummaryMetrics) * joints;
+  b += 128 + stats_rows * static_cast<double>(summary_metrics().size()) * joints;
   b += static_cast<double>(provenance_sidecar("stats.csv").size());
   return b;
 }
@@ -560,9 +571,10 @@ std::vector<RunResult> execute_batch(const Suite& suite, std::span<const long> i
 
 namespace {
 
-// A block's metric values of its ok runs, per (metric, joint), and its runs that did not end ok.
+// A block's metric values of its ok runs, per (metric, joint), its runs and those that did not end ok.
 struct BlockValues {
   std::string name;
+  long runs = 0;
   long failed = 0;
   std::vector<std::vector<double>> values;  // [metric * joints + joint]
 };
@@ -570,15 +582,22 @@ struct BlockValues {
 std::string stat_cell(double x) { return std::isfinite(x) ? fmt::format(",{}", x) : std::string(","); }
 
 std::string stats_text(const std::vector<BlockValues>& blocks, std::size_t joints) {
-  std::string t = "block,metric,joint,n_ok,n_failed,median,q25,q75,mean,std,min,max,ci95_low,ci95_high\n";
-  for (const BlockValues& b : blocks)
-    for (std::size_t m = 0; m < std::size(kSummaryMetrics); ++m)
+  std::string t = "block,metric,joint,n_ok,n_failed,median,q25,q75,mean,std,min,max,ci95_low,ci95_high,"
+                  "failure_rate,failure_ci95_low,failure_ci95_high\n";
+  for (const BlockValues& b : blocks) {
+    // The block's failure rate and its Wilson interval (docs/statistics.md §6.1), on each of its rows.
+    std::string failure = ",,,";
+    if (b.runs > 0) {
+      const stats::Interval w = stats::wilson_interval(static_cast<std::size_t>(b.failed), static_cast<std::size_t>(b.runs));
+      failure = stat_cell(double(b.failed) / double(b.runs)) + stat_cell(w.low) + stat_cell(w.high);
+    }
+    for (std::size_t m = 0; m < summary_metrics().size(); ++m)
       for (std::size_t j = 0; j < joints; ++j) {
-        const std::string key = fmt::format("{},{},{}", csv_field(b.name), kSummaryMetrics[m], j + 1);
+        const std::string key = fmt::format("{},{},{}", csv_field(b.name), summary_metrics()[m], j + 1);
         const std::vector<double>& v = b.values[m * joints + j];
         t += fmt::format("{},{},{}", key, v.size(), b.failed);
         if (v.empty()) {
-          t += ",,,,,,,,,\n";  // no ok run: no statistics
+          t += ",,,,,,,,," + failure + "\n";  // no ok run: no statistics
           continue;
         }
         const stats::Summary s = stats::summarize(v);
@@ -586,8 +605,9 @@ std::string stats_text(const std::vector<BlockValues>& blocks, std::size_t joint
         const std::optional<stats::Interval> ci = stats::bootstrap_median_interval(v, stats_seed(key), *interrupt_flag());
         if (!ci) throw_if_interrupted("while stats.csv was computed");
         for (double x : {s.median, s.q25, s.q75, s.mean, s.std, s.min, s.max, ci->low, ci->high}) t += stat_cell(x);
-        t += "\n";
+        t += failure + "\n";
       }
+  }
   return t;
 }
 
@@ -601,7 +621,7 @@ long assemble_summary(const Suite& suite, const fs::path& out) {
   const auto joints = static_cast<std::size_t>(suite.joints());
   std::vector<BlockValues> blocks;
   for (const std::string& name : suite.block_names())
-    blocks.push_back({name, 0, std::vector<std::vector<double>>(std::size(kSummaryMetrics) * joints)});
+    blocks.push_back({name, 0, 0, std::vector<std::vector<double>>(summary_metrics().size() * joints)});
   std::size_t block = 0;
   long failures = 0;
   std::string stats;
@@ -615,6 +635,7 @@ long assemble_summary(const Suite& suite, const fs::path& out) {
       if (s.is_null()) throw IoError(fmt::format("{} is missing its summary.json", (out / run.id).string()));
       while (blocks[block].name != run.block) ++block;  // blocks are contiguous, in run order
       BlockValues& b = blocks[block];
+      ++b.runs;
       if (s.value("status", "") != "ok") {
         ++failures;
         ++b.failed;
@@ -622,9 +643,9 @@ long assemble_summary(const Suite& suite, const fs::path& out) {
         // The numbers of summary.csv's cells: a cell left empty (no metric samples, a narrower
         // plant) gives no value.
         const json& m = s.at("metrics");
-        for (std::size_t k = 0; k < std::size(kSummaryMetrics); ++k)
+        for (std::size_t k = 0; k < summary_metrics().size(); ++k)
           for (std::size_t j = 0; j < joints; ++j) {
-            const json& v = metric_values(m, kSummaryMetrics[k]);
+            const json& v = metric_values(m, summary_metrics()[k]);
             const json* x = j < v.size() ? &v.at(j) : nullptr;
             if (x && x->is_number() && std::isfinite(x->get<double>()))
               b.values[k * joints + j].push_back(x->get<double>());

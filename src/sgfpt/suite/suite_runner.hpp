@@ -118,10 +118,10 @@ class SuiteOutput {
 };
 
 /// summary.csv's per-joint metrics (columns `<key>_<joint>`, from summary.json's "metrics"), in
-/// column order; stats.csv summarises each, so a key added here is summarised too. The tracking
-/// error's (docs/model.md §10, §16), then the applied torque's (§16).
-inline constexpr const char* kSummaryMetrics[] = {"max_abs_error", "rms_error", "iae", "ise",
-                                                  "effort", "max_abs_torque", "torque_variation"};
+/// column order: the window's (kMetricFields: the tracking error's, docs/model.md §10, §16, then
+/// the applied torque's), then the same over the whole run (`<key>_run`, §16.2). stats.csv
+/// summarises each, so a metric added to kMetricFields is summarised too.
+const std::vector<std::string>& summary_metrics();
 
 /// The first line of summary.csv.
 std::string summary_header(const Suite& suite);
