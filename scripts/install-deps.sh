@@ -18,6 +18,8 @@ packages=(
   # Monte Carlo designs (src/sgfpt/suite/suite.cpp): Boost.Math's inverse normal CDF, Boost.Random's Sobol sequence; header-only
   libboost-dev
   libopenmpi-dev openmpi-bin
+  # src/sgfpt/tune/: `sgfpt tune`'s optimizers (Nelder–Mead, Sbplx, BOBYQA, COBYLA, CRS2)
+  libnlopt-cxx-dev
   gnuplot-nox
   # tests/test_stats.cpp: scipy.stats.wilcoxon is the oracle of the signed-rank test
   python3-scipy

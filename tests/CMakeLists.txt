@@ -2,8 +2,8 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 # The libraries of a test follow from what it includes, itself and the local headers it includes
-# ("x.hpp" of tests/ or fuzz/): <sgfpt/L/...> links the layer sgfpt_L (fuzzy_io, io, suite,
-# suite/mpi, accuracy, plot); a test that includes only the core's and the integrators' headers
+# ("x.hpp" of tests/ or fuzz/): <sgfpt/L/...> links the layer sgfpt_L (SGFPT_LAYERS, and
+# suite/mpi); a test that includes only the core's and the integrators' headers
 # links sgfpt_core alone. Direct uses of fmt, nlohmann-json and fuzzylite link those.
 function(sgfpt_test_includes file out)
   set(todo ${file})
@@ -35,7 +35,7 @@ endfunction()
 function(sgfpt_test_libraries file out)
   sgfpt_test_includes(${file} text)
   set(libs "")
-  foreach(layer batch fuzzy_io io suite accuracy plot)
+  foreach(layer IN LISTS SGFPT_LAYERS)  # src/sgfpt/CMakeLists.txt
     if(text MATCHES "<sgfpt/${layer}/")
       list(APPEND libs sgfpt_${layer})
     endif()

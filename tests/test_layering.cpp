@@ -1,6 +1,6 @@
 // The layering of the libraries (README "Layout"): each folder of src/sgfpt/ includes only the
 // headers of the layers below it, so that each CMake target depends only downward:
-// core <- fuzzy_io <- io <- suite, accuracy <- plot. The core (src/sgfpt/ outside those folders)
+// core <- fuzzy_io <- io <- suite <- tune, accuracy <- plot. The core (src/sgfpt/ outside those folders)
 // includes none of them; a study never includes the plotter.
 #include <filesystem>
 #include <fstream>
@@ -22,8 +22,9 @@ const std::map<std::string, std::set<std::string>> kMayInclude = {
     {"fuzzy_io", {}},
     {"io", {"fuzzy_io"}},
     {"suite", {"fuzzy_io", "io"}},
+    {"tune", {"fuzzy_io", "io", "suite"}},
     {"accuracy", {"fuzzy_io", "io"}},
-    {"plot", {"fuzzy_io", "io", "suite", "accuracy"}},
+    {"plot", {"fuzzy_io", "io", "suite", "tune", "accuracy"}},
 };
 
 std::string layer_of(const fs::path& relative) {  // relative to src/sgfpt

@@ -34,6 +34,7 @@ std::string_view kind_name(OutputKind k) {
     case OutputKind::plot: return "plot";
     case OutputKind::fuzzy_export: return "fuzzy_export";
     case OutputKind::paper: return "paper";
+    case OutputKind::tune: return "tune";
   }
   return "?";
 }

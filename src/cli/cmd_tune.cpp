@@ -1,0 +1,138 @@
+// `sgfpt tune TUNE.json --out DIR [--force | --resume] [-j N] [--require-interior] [-q]`
+// (docs/tuning.md): a law's parameters tuned by one optimizer and budget over a suite of
+// scenarios. Exit codes: 0 the budget spent or the optimizer stopped; 3 no evaluation feasible,
+// or with --require-interior a best parameter at its bound; 2 bad input (nothing written); 1 a
+// file-system error; 130/143 a signal (history.csv keeps what was evaluated: --resume goes on).
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <optional>
+
+#include <fmt/format.h>
+
+#include "command.hpp"
+#include <sgfpt/io/console.hpp>
+#include <sgfpt/io/interrupt.hpp>
+#include <sgfpt/io/io_error.hpp>
+#include <sgfpt/io/manifest.hpp>
+#include <sgfpt/io/output_dir.hpp>
+#include <sgfpt/io/printable.hpp>
+#include <sgfpt/suite/suite_runner.hpp>
+#include <sgfpt/tune/tune.hpp>
+
+namespace sgfpt::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct TuneOptions {
+  std::string file, out;
+  bool force = false, resume = false, quiet = false, require_interior = false;
+  int jobs = 0;
+};
+
+constexpr const char* kHistory = "history.csv";
+
+int tune_command(const TuneOptions& o) {
+  const tune::TuneSpec spec = tune::load_tune(o.file);  // validates before touching disk
+  std::vector<fs::path> inputs = spec.scenarios.input_files();
+  inputs.emplace_back(o.file);
+  const int jobs = suite::resolve_jobs(o.jobs);
+
+  // DIR: new (created and marked here), or with --force a staged replacement that a complete
+  // tune swaps in (a stopped one leaves the old), or with --resume the interrupted one itself.
+  fs::path dir;
+  std::optional<io::StagedDirectory> staged;
+  io::DirectoryLock lock;
+  std::vector<tune::Evaluation> known;
+  if (o.resume) {
+    dir = io::real_output_path(o.out);
+    if (io::marker_kind(dir) != std::optional<std::string>("tune"))
+      throw io::OutputRefused(fmt::format("{} is not a tune directory written by sgfpt: nothing to resume", o.out));
+    lock = io::DirectoryLock(dir);
+    io::require_only_sgfpt_files(dir, "--resume");
+    const std::optional<std::string> kept = io::read_regular_file(dir / "tune.json", std::uintmax_t{1} << 30);
+    if (!kept || nlohmann::ordered_json::parse(*kept, nullptr, false) != spec.document)
+      throw io::OutputRefused(fmt::format("{}/tune.json is not this tune's descriptor: --resume continues the same tune only", o.out));
+    known = tune::read_history(spec, dir / kHistory);
+  } else {
+    const io::OutputTarget target = io::check_output(o.out, io::OutputKind::tune, o.force, inputs);
+    if (target.exists) {
+      staged.emplace(target.resolved, io::OutputKind::tune, /*replace=*/true);
+      dir = staged->path();
+    } else {
+      dir = io::prepare_file_directory(target.resolved, io::OutputKind::tune);
+      lock = io::DirectoryLock(dir);
+    }
+    io::write_file_atomically(dir / "tune.json", spec.document.dump(2) + "\n");
+  }
+  // history.csv: rewritten with the complete kept rows (a killed tune may have left half a
+  // line), then one row appended and flushed per evaluation.
+  std::string history = tune::history_header(spec);
+  for (std::size_t i = 0; i < known.size(); ++i) history += tune::history_row(spec, static_cast<long>(i), known[i]);
+  io::write_file_atomically(dir / kHistory, history);
+  std::ofstream out(dir / kHistory, std::ios::binary | std::ios::app);
+  if (!out) throw io::IoError(fmt::format("cannot append to {}", (fs::path(o.out) / kHistory).string()));
+  double best = std::numeric_limits<double>::infinity();
+  for (const tune::Evaluation& e : known) best = std::min(best, e.objective);
+  const tune::TuneResult r = tune::run_tune(
+      spec, jobs, known,
+      [&](long index, const tune::Evaluation& e) {
+        out << tune::history_row(spec, index, e);
+        out.flush();
+        if (!out) throw io::IoError(fmt::format("cannot write {}", (fs::path(o.out) / kHistory).string()));
+        best = std::min(best, e.objective);
+        if (!o.quiet)
+          io::print_quietly(stderr, fmt::format("{}: evaluation {}/{}: objective {} (best {}){}\n", spec.name, index + 1,
+                                                spec.evaluations, e.objective, best,
+                                                e.n_failed ? fmt::format(", {} scenarios failed", e.n_failed) : ""));
+      },
+      io::interrupt_flag());
+  out.close();
+  io::write_file_atomically(dir / "best.json", tune::best_json(spec, r).dump(2) + "\n");
+  if (r.best >= 0)
+    io::write_file_atomically(dir / "tuned.suite.json",
+                              tune::tuned_suite(spec, r.history[static_cast<std::size_t>(r.best)].values).dump(2) + "\n");
+  if (staged) staged->commit();
+
+  if (!o.quiet) {
+    std::string text = fmt::format("{}: {} evaluations -> {}\n", spec.name, r.history.size(), o.out);
+    if (r.best >= 0) {
+      const tune::Evaluation& b = r.history[static_cast<std::size_t>(r.best)];
+      text += fmt::format("  best: evaluation {}, objective {}\n", r.best + 1, b.objective);
+      for (std::size_t k = 0; k < spec.parameters.size(); ++k)
+        text += fmt::format("  {} = {}\n", io::printable(spec.parameters[k].pointer), b.values[k]);
+    }
+    io::print_quietly(stdout, text);
+  }
+  if (r.best < 0) {
+    io::print_quietly(stderr, fmt::format("{}: no evaluation was feasible\n", spec.name));
+    return kExitRunFailed;
+  }
+  for (const std::string& p : r.at_bound)
+    io::print_quietly(stderr, fmt::format("warning: {}: the best {} lies within 1 % of its range's bound: the optimum may "
+                                          "be outside the range, and a comparison using it is not yet fair\n",
+                                          spec.name, io::printable(p)));
+  return o.require_interior && !r.at_bound.empty() ? kExitRunFailed : kExitOk;
+}
+
+const Registrar tune_command_registrar{{.order = 33,
+                                        .name = "tune",
+                                        .description = "tune a law's parameters with one optimizer and budget over a suite of "
+                                                       "scenarios (history.csv, best.json, tuned.suite.json)",
+                                        .configure = [](CLI::App& sub) -> std::function<int()> {
+  auto o = std::make_shared<TuneOptions>();
+  sub.add_option("tune", o->file, "tune descriptor (JSON)")->required();
+  sub.add_option("--out,-o", o->out, "output directory (must not exist unless --force or --resume)")->required();
+  auto* force = sub.add_flag("--force", o->force, "replace an existing tune directory written by sgfpt (nothing else)");
+  auto* resume = sub.add_flag("--resume", o->resume, "continue an interrupted tune in DIR to the same result");
+  force->excludes(resume);
+  sub.add_option("--jobs,-j", o->jobs, "threads for an evaluation's scenarios (0: every core)")->check(CLI::NonNegativeNumber);
+  sub.add_flag("--require-interior", o->require_interior, "exit 3 when a best parameter lies at its bound");
+  sub.add_flag("--quiet,-q", o->quiet, "no progress lines");
+  return [o] { return tune_command(*o); };
+}}};
+
+}  // namespace
+}  // namespace sgfpt::cli

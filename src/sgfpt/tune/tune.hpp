@@ -1,0 +1,127 @@
+/// @file
+/// Tuning (docs/tuning.md): the parameters of a law at JSON pointers, chosen by one optimizer
+/// with one budget to minimise an objective over a set of scenarios (a suite's runs) under
+/// constraints, every one taken over metrics of summary.json. The same descriptor and seed give
+/// the same evaluations, bit for bit, on any number of threads.
+#pragma once
+
+#include <atomic>
+#include <cstdint>
+#include <filesystem>
+#include <functional>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include <sgfpt/suite/suite.hpp>
+
+namespace sgfpt::tune {
+
+/// How a parameter is searched: in its own units, or in its logarithm (then 0 < low).
+enum class Scale { linear, log };
+
+/// A tuned parameter: the number (or every entry of the array of numbers) at `pointer` of every
+/// scenario's resolved descriptor.
+struct Parameter {
+  std::string pointer;  ///< JSON pointer into a scenario's resolved descriptor
+  double low = 0, high = 1;  ///< bounds, low < high
+  Scale scale = Scale::linear;  ///< the optimizer's coordinates
+  double start = 0;  ///< where local optimizers start, in [low, high]
+};
+
+/// Over a run's joints.
+enum class JointAggregate { max, mean, sum };
+/// Over the scenarios' values.
+enum class ScenarioAggregate { max, mean, median };
+
+/// A metric of summary.json aggregated over joints, then scenarios; for a constraint, its bound.
+struct Criterion {
+  std::string metric;  ///< a key of summary.json's `metrics` (docs/model.md §10, §16, §16.2)
+  JointAggregate joints = JointAggregate::max;  ///< over the joints
+  ScenarioAggregate scenarios = ScenarioAggregate::max;  ///< over the scenarios
+  double at_most = 0;  ///< a constraint's bound: feasible when the value is <= at_most
+};
+
+/// The optimizers: NLopt's local ones from `start`, its global CRS2, and a full factorial grid.
+enum class Method { nelder_mead, sbplx, bobyqa, cobyla, crs2, grid };
+
+/// A tune descriptor, validated.
+struct TuneSpec {
+  std::string name;  ///< 1-64 characters of [A-Za-z0-9._-]
+  std::string description;  ///< free text
+  suite::Suite scenarios;  ///< one scenario per run
+  std::vector<nlohmann::json> resolved;  ///< every scenario's resolved descriptor (to_json(config))
+  std::vector<Parameter> parameters;  ///< at least one
+  Criterion objective;  ///< minimised
+  std::vector<Criterion> constraints;  ///< each at_most
+  Method method = Method::bobyqa;  ///< the optimizer
+  long evaluations = 0;  ///< the hard budget, >= 1
+  std::uint64_t seed = 0;  ///< CRS2's generator
+  nlohmann::ordered_json document;  ///< the descriptor with the scenarios resolved (DIR/tune.json)
+};
+
+/// Reads and validates a tune descriptor: every problem an Issue at its JSON pointer
+/// (io::DescriptorError), nothing run.
+TuneSpec load_tune(const std::filesystem::path& file);
+/// As load_tune, from JSON already read; relative paths from `base_dir`.
+TuneSpec tune_from_json(const nlohmann::ordered_json& j, const std::filesystem::path& base_dir);
+/// Whether a JSON object is a tune descriptor (it has "scenarios").
+bool is_tune_document(const nlohmann::json& j);
+
+/// One evaluation: the parameters' values and what the scenarios' runs gave.
+struct Evaluation {
+  std::vector<double> values;  ///< per parameter, in their own units
+  double objective = 0;  ///< +inf when infeasible
+  std::vector<double> constraints;  ///< per constraint; NaN when no scenario ran ok
+  long n_failed = 0;  ///< scenarios whose run did not end ok
+  bool feasible = false;  ///< every run ok and every constraint held
+  /// The objective whatever the constraints say (NaN when a run failed): what COBYLA, which sees
+  /// the constraints itself, is handed. Not in history.csv: a resumed COBYLA tune recomputes it.
+  double unconstrained = std::numeric_limits<double>::quiet_NaN();
+};
+
+/// The value of a scenario set for `values`: every scenario run with the values applied, on
+/// `jobs` threads (the result does not depend on them). Polls `stop` (null: never stops) and
+/// throws io::Interrupted when it is set.
+Evaluation evaluate(const TuneSpec& spec, const std::vector<double>& values, int jobs,
+                    const std::atomic<bool>* stop = nullptr);
+
+/// The descriptor of scenario `i` with `values` applied (a pointer to an array sets every entry).
+nlohmann::json apply(const TuneSpec& spec, std::size_t i, const std::vector<double>& values);
+
+/// What a tune found.
+struct TuneResult {
+  std::vector<Evaluation> history;  ///< every evaluation, in order
+  long best = -1;  ///< the feasible evaluation of least objective (the first of equals); -1: none
+  std::vector<std::string> at_bound;  ///< the best's parameters within 1 % of a bound (scaled)
+};
+
+/// Runs the optimizer. `known` (from a kept history.csv) replaces the first evaluations: the
+/// optimizer, deterministic, asks for the same points again, which is checked. `on_evaluation`
+/// sees every new one as it is made (history.csv is appended there).
+TuneResult run_tune(const TuneSpec& spec, int jobs, const std::vector<Evaluation>& known,
+                    const std::function<void(long, const Evaluation&)>& on_evaluation,
+                    const std::atomic<bool>* stop = nullptr);
+
+/// history.csv's header and one row.
+std::string history_header(const TuneSpec& spec);
+/// One row of history.csv for evaluation `index` (0-based; written 1-based).
+std::string history_row(const TuneSpec& spec, long index, const Evaluation& e);
+/// The evaluations of a history.csv written for `spec` (its header checked); throws
+/// io::OutputRefused naming the file when it is not one.
+std::vector<Evaluation> read_history(const TuneSpec& spec, const std::filesystem::path& file);
+
+/// best.json.
+nlohmann::ordered_json best_json(const TuneSpec& spec, const TuneResult& r);
+/// tuned.suite.json: the scenarios with the best values at every pointer of every block's base
+/// and every listed experiment.
+nlohmann::ordered_json tuned_suite(const TuneSpec& spec, const std::vector<double>& values);
+
+/// The optimizer's coordinate in [0, 1] of a value, and back (docs/tuning.md).
+double to_scaled(const Parameter& p, double x);
+/// The value at scaled coordinate u in [0, 1] (low at 0, high at 1, exactly).
+double from_scaled(const Parameter& p, double u);
+
+}  // namespace sgfpt::tune

@@ -1,0 +1,374 @@
+// Evaluating a tune's scenarios and driving the optimizers (tune.hpp, docs/tuning.md).
+#include <algorithm>
+#include <cmath>
+#include <exception>
+#include <limits>
+#include <sstream>
+#include <stdexcept>
+
+#include <fmt/format.h>
+#include <nlopt.hpp>
+#include <omp.h>
+
+#include <sgfpt/io/csv.hpp>
+#include <sgfpt/io/descriptor.hpp>
+#include <sgfpt/io/input_file.hpp>
+#include <sgfpt/io/interrupt.hpp>
+#include <sgfpt/io/output_marker.hpp>
+#include <sgfpt/metrics.hpp>
+#include <sgfpt/simulation.hpp>
+#include <sgfpt/stats/stats.hpp>
+#include <sgfpt/tune/tune.hpp>
+
+namespace sgfpt::tune {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+using nlohmann::ordered_json;
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+// What a local optimizer is handed for an infeasible point: +inf breaks BOBYQA's and COBYLA's
+// quadratic and linear models, so a finite value far above any metric (docs/tuning.md).
+constexpr double kPenalty = 1e30;
+
+// A metric of a run's summary per joint: the window's or, with the suffix, the whole run's.
+std::vector<double> metric_of(const RunSummary& s, const std::string& name) {
+  const std::string_view suffix = kWholeRunSuffix;
+  const bool whole = name.ends_with(suffix);
+  const std::string base = whole ? name.substr(0, name.size() - suffix.size()) : name;
+  const MetricValues& m = whole ? s.whole_run : static_cast<const MetricValues&>(s);
+  if (m.metric_samples == 0) return {};
+  for (const auto& [key, member] : kMetricFields)
+    if (base == key) return m.*member;
+  throw std::logic_error("unknown metric " + name);
+}
+
+double over_joints(const std::vector<double>& v, JointAggregate a) {
+  if (v.empty()) return kNaN;
+  double x = a == JointAggregate::max ? -kInf : 0.0;
+  for (double e : v) x = a == JointAggregate::max ? std::max(x, e) : x + e;
+  return a == JointAggregate::mean ? x / static_cast<double>(v.size()) : x;
+}
+
+// Over the scenarios that ran ok (in scenario order); NaN when none did, or one has no value.
+double over_scenarios(const std::vector<double>& v, ScenarioAggregate a) {
+  if (v.empty()) return kNaN;
+  for (double x : v)
+    if (std::isnan(x)) return kNaN;
+  switch (a) {
+    case ScenarioAggregate::max: return *std::max_element(v.begin(), v.end());
+    case ScenarioAggregate::mean: {
+      double s = 0;
+      for (double x : v) s += x;
+      return s / static_cast<double>(v.size());
+    }
+    case ScenarioAggregate::median: {
+      std::vector<double> sorted = v;
+      std::sort(sorted.begin(), sorted.end());
+      return stats::quantile_sorted(sorted, 0.5);
+    }
+  }
+  return kNaN;
+}
+
+std::string cell(double x) { return std::isnan(x) ? std::string() : fmt::format("{}", x); }
+
+}  // namespace
+
+double to_scaled(const Parameter& p, double x) {
+  if (p.scale == Scale::log) return (std::log(x) - std::log(p.low)) / (std::log(p.high) - std::log(p.low));
+  return (x - p.low) / (p.high - p.low);
+}
+
+double from_scaled(const Parameter& p, double u) {
+  if (u <= 0.0) return p.low;
+  if (u >= 1.0) return p.high;
+  if (p.scale == Scale::log) return std::clamp(std::exp(std::log(p.low) + u * (std::log(p.high) - std::log(p.low))), p.low, p.high);
+  return std::clamp(p.low + u * (p.high - p.low), p.low, p.high);
+}
+
+json apply(const TuneSpec& spec, std::size_t i, const std::vector<double>& values) {
+  json d = spec.resolved.at(i);
+  for (std::size_t k = 0; k < spec.parameters.size(); ++k) {
+    json& v = d.at(json::json_pointer(spec.parameters[k].pointer));
+    if (v.is_array())
+      for (json& e : v) e = values[k];
+    else
+      v = values[k];
+  }
+  return d;
+}
+
+Evaluation evaluate(const TuneSpec& spec, const std::vector<double>& values, int jobs, const std::atomic<bool>* stop) {
+  const std::size_t n = spec.resolved.size();
+  std::vector<RunSummary> runs(n);
+  std::exception_ptr error;
+  std::atomic<bool> failed_hard{false};
+#pragma omp parallel for schedule(dynamic, 1) num_threads(std::max(1, jobs))
+  for (long i = 0; i < static_cast<long>(n); ++i) {
+    if (failed_hard.load() || (stop && stop->load(std::memory_order_relaxed))) continue;
+    try {
+      Simulation sim(io::parse_descriptor(apply(spec, static_cast<std::size_t>(i), values)));
+      runs[static_cast<std::size_t>(i)] = sim.run(nullptr, stop);
+    } catch (...) {
+#pragma omp critical(sgfpt_tune_error)
+      if (!error) error = std::current_exception();
+      failed_hard = true;
+    }
+  }
+  if (error) std::rethrow_exception(error);
+  if (stop && stop->load()) io::throw_if_interrupted("while the scenarios ran");
+  Evaluation e;
+  e.values = values;
+  const auto aggregate = [&](const Criterion& c) {
+    std::vector<double> v;
+    for (const RunSummary& s : runs)
+      if (s.status == RunStatus::ok) v.push_back(over_joints(metric_of(s, c.metric), c.joints));
+    return over_scenarios(v, c.scenarios);
+  };
+  for (const RunSummary& s : runs) e.n_failed += s.status == RunStatus::ok ? 0 : 1;
+  const double objective = aggregate(spec.objective);
+  e.feasible = e.n_failed == 0 && !std::isnan(objective);
+  for (const Criterion& c : spec.constraints) {
+    e.constraints.push_back(aggregate(c));
+    e.feasible = e.feasible && e.constraints.back() <= c.at_most;  // NaN: not held
+  }
+  e.objective = e.feasible ? objective : kInf;
+  if (e.n_failed == 0) e.unconstrained = objective;
+  return e;
+}
+
+TuneResult run_tune(const TuneSpec& spec, int jobs, const std::vector<Evaluation>& known,
+                    const std::function<void(long, const Evaluation&)>& on_evaluation, const std::atomic<bool>* stop) {
+  TuneResult r;
+  const std::size_t n = spec.parameters.size();
+  // Evaluation of the point u (scaled): a kept one when resuming (the optimizer asks for the same
+  // points again: checked), else the scenarios run.
+  const auto evaluate_at = [&](const std::vector<double>& u) -> const Evaluation& {
+    std::vector<double> values(n);
+    for (std::size_t k = 0; k < n; ++k) values[k] = from_scaled(spec.parameters[k], u[k]);
+    const long index = static_cast<long>(r.history.size());
+    if (r.history.size() < known.size()) {
+      const Evaluation& kept = known[r.history.size()];
+      if (kept.values != values)
+        throw std::runtime_error(fmt::format("history.csv's evaluation {} has other values than the optimizer asks for "
+                                             "now: it is not this tune's (or the tune changed)", index + 1));
+      // COBYLA is handed the objective of a point that broke only a constraint, which
+      // history.csv does not keep (its objective is inf): that evaluation is made again.
+      if (spec.method == Method::cobyla && !kept.feasible && kept.n_failed == 0)
+        r.history.push_back(evaluate(spec, values, jobs, stop));
+      else
+        r.history.push_back(kept);
+    } else {
+      r.history.push_back(evaluate(spec, values, jobs, stop));
+      if (on_evaluation) on_evaluation(index, r.history.back());
+    }
+    return r.history.back();
+  };
+
+  if (spec.method == Method::grid) {
+    // m points per parameter, m the largest with m^p <= evaluations; the last parameter fastest.
+    long m = 1;
+    const auto fits = [&](long mm) {
+      long double t = 1;
+      for (std::size_t k = 0; k < n; ++k) t *= static_cast<long double>(mm);
+      return t <= static_cast<long double>(spec.evaluations);
+    };
+    while (fits(m + 1)) ++m;
+    long total = 1;
+    for (std::size_t k = 0; k < n; ++k) total *= m;
+    std::vector<double> u(n);
+    for (long idx = 0; idx < total; ++idx) {
+      long rest = idx;
+      for (std::size_t k = n; k-- > 0;) {
+        const long digit = rest % m;
+        rest /= m;
+        u[k] = m == 1 ? to_scaled(spec.parameters[k], spec.parameters[k].start) : double(digit) / double(m - 1);
+      }
+      (void)evaluate_at(u);
+    }
+  } else {
+    nlopt::algorithm a = nlopt::LN_BOBYQA;
+    switch (spec.method) {
+      case Method::nelder_mead: a = nlopt::LN_NELDERMEAD; break;
+      case Method::sbplx: a = nlopt::LN_SBPLX; break;
+      case Method::bobyqa: a = nlopt::LN_BOBYQA; break;
+      case Method::cobyla: a = nlopt::LN_COBYLA; break;
+      case Method::crs2: a = nlopt::GN_CRS2_LM; break;
+      case Method::grid: break;
+    }
+    nlopt::opt opt(a, static_cast<unsigned>(n));
+    opt.set_lower_bounds(std::vector<double>(n, 0.0));
+    opt.set_upper_bounds(std::vector<double>(n, 1.0));
+    opt.set_maxeval(static_cast<int>(spec.evaluations));
+    opt.set_xtol_rel(1e-8);
+    if (spec.method == Method::crs2) nlopt::srand(spec.seed);  // its only randomness
+    const bool native = spec.method == Method::cobyla;
+    struct Context {
+      const std::function<const Evaluation&(const std::vector<double>&)>* evaluate;
+      const TuneSpec* spec;
+      const TuneResult* result;
+      bool native;
+      std::size_t constraint;
+      std::exception_ptr error;
+    };
+    const std::function<const Evaluation&(const std::vector<double>&)> eval = evaluate_at;
+    Context ctx{&eval, &spec, &r, native, 0, nullptr};
+    // A C callback must not throw through NLopt's C code: the exception is kept and the
+    // optimization forced to stop.
+    const auto objective = [](unsigned dim, const double* x, double*, void* data) -> double {
+      auto* c = static_cast<Context*>(data);
+      // The budget is hard: CRS2 goes past NLopt's maxeval by a few.
+      if (static_cast<long>(c->result->history.size()) >= c->spec->evaluations) throw nlopt::forced_stop();
+      try {
+        const Evaluation& e = (*c->evaluate)(std::vector<double>(x, x + dim));
+        if (e.feasible) return e.objective;
+        // COBYLA sees the violations itself: the objective as if they held.
+        if (c->native && !std::isnan(e.unconstrained)) return e.unconstrained;
+        return kPenalty;
+      } catch (...) {
+        c->error = std::current_exception();
+        throw nlopt::forced_stop();
+      }
+    };
+    std::vector<std::unique_ptr<Context>> constraint_ctx;
+    if (native)
+      for (std::size_t k = 0; k < spec.constraints.size(); ++k) {
+        constraint_ctx.push_back(std::make_unique<Context>(ctx));
+        constraint_ctx.back()->constraint = k;
+        opt.add_inequality_constraint(
+            [](unsigned dim, const double* x, double*, void* data) -> double {
+              auto* c = static_cast<Context*>(data);
+              // The point's evaluation is the last one made: NLopt evaluates the objective first.
+              const Evaluation& e = c->result->history.back();
+              (void)dim, (void)x;
+              const double v = e.constraints[c->constraint];
+              return std::isnan(v) || e.n_failed > 0 ? kPenalty : v - c->spec->constraints[c->constraint].at_most;
+            },
+            constraint_ctx.back().get(), 0.0);
+      }
+    opt.set_min_objective(objective, &ctx);
+    std::vector<double> u(n);
+    for (std::size_t k = 0; k < n; ++k) u[k] = to_scaled(spec.parameters[k], spec.parameters[k].start);
+    double f = 0;
+    try {
+      (void)opt.optimize(u, f);
+    } catch (const nlopt::forced_stop&) {
+      if (ctx.error) std::rethrow_exception(ctx.error);
+    } catch (const nlopt::roundoff_limited&) {
+      // the optimizer's own end: what it has is the result
+    }
+    if (ctx.error) std::rethrow_exception(ctx.error);
+  }
+
+  for (std::size_t i = 0; i < r.history.size(); ++i)
+    if (r.history[i].feasible && (r.best < 0 || r.history[i].objective < r.history[static_cast<std::size_t>(r.best)].objective))
+      r.best = static_cast<long>(i);
+  if (r.best >= 0)
+    for (std::size_t k = 0; k < n; ++k) {
+      const double u = to_scaled(spec.parameters[k], r.history[static_cast<std::size_t>(r.best)].values[k]);
+      if (u <= 0.01 || u >= 0.99) r.at_bound.push_back(spec.parameters[k].pointer);
+    }
+  return r;
+}
+
+std::string history_header(const TuneSpec& spec) {
+  std::string h = "evaluation";
+  for (const Parameter& p : spec.parameters) h += "," + io::csv_field(p.pointer);
+  h += ",objective";
+  for (std::size_t k = 0; k < spec.constraints.size(); ++k)
+    h += fmt::format(",constraint_{}_{}", k + 1, spec.constraints[k].metric);
+  return h + ",n_failed,feasible\n";
+}
+
+std::string history_row(const TuneSpec& spec, long index, const Evaluation& e) {
+  std::string row = std::to_string(index + 1);
+  for (double v : e.values) row += "," + fmt::format("{}", v);
+  row += "," + fmt::format("{}", e.objective);
+  for (double c : e.constraints) row += "," + cell(c);
+  (void)spec;
+  return row + fmt::format(",{},{}\n", e.n_failed, e.feasible ? "true" : "false");
+}
+
+std::vector<Evaluation> read_history(const TuneSpec& spec, const fs::path& file) {
+  const std::optional<std::string> text = io::read_regular_file(file, std::uintmax_t{1} << 32);
+  if (!text) throw io::OutputRefused(fmt::format("{} is not a regular file sgfpt can read", file.string()));
+  // A killed tune may have left half a row: it is dropped (and evaluated again).
+  std::istringstream in(text->substr(0, text->rfind('\n') == std::string::npos ? 0 : text->rfind('\n') + 1));
+  std::string line;
+  const std::string header = history_header(spec);
+  if (!std::getline(in, line) || line + "\n" != header)
+    throw io::OutputRefused(fmt::format("{}: its header is not this tune's ({})", file.string(), header.substr(0, header.size() - 1)));
+  std::vector<Evaluation> out;
+  const std::size_t p = spec.parameters.size(), c = spec.constraints.size();
+  while (std::getline(in, line)) {
+    if (line.empty()) continue;
+    std::vector<std::string> f(1);
+    for (char ch : line)
+      if (ch == ',') f.emplace_back();
+      else f.back().push_back(ch);
+    const auto bad = [&] {
+      return io::OutputRefused(fmt::format("{}: row {} is not an evaluation of this tune: {}", file.string(), out.size() + 1, line));
+    };
+    if (f.size() != 1 + p + 1 + c + 2 || f[0] != std::to_string(out.size() + 1)) throw bad();
+    const auto num = [&](const std::string& s) {
+      if (s.empty()) return kNaN;
+      std::size_t used = 0;
+      double x = 0;
+      try {
+        x = std::stod(s, &used);
+      } catch (const std::exception&) {
+        throw bad();
+      }
+      if (used != s.size()) throw bad();
+      return x;
+    };
+    Evaluation e;
+    for (std::size_t k = 0; k < p; ++k) e.values.push_back(num(f[1 + k]));
+    e.objective = num(f[1 + p]);
+    for (std::size_t k = 0; k < c; ++k) e.constraints.push_back(num(f[2 + p + k]));
+    e.n_failed = static_cast<long>(num(f[2 + p + c]));
+    if (f[3 + p + c] != "true" && f[3 + p + c] != "false") throw bad();
+    e.feasible = f[3 + p + c] == "true";
+    out.push_back(std::move(e));
+  }
+  return out;
+}
+
+ordered_json best_json(const TuneSpec& spec, const TuneResult& r) {
+  ordered_json b;
+  ordered_json params = ordered_json::object();
+  const Evaluation* e = r.best >= 0 ? &r.history[static_cast<std::size_t>(r.best)] : nullptr;
+  for (std::size_t k = 0; k < spec.parameters.size(); ++k)
+    params[spec.parameters[k].pointer] = e ? ordered_json(e->values[k]) : ordered_json(nullptr);
+  b["parameters"] = params;
+  b["objective"] = e ? ordered_json(e->objective) : ordered_json(nullptr);
+  b["evaluations"] = r.history.size();
+  b["feasible"] = e != nullptr;
+  b["at_bound"] = r.at_bound;
+  return b;
+}
+
+ordered_json tuned_suite(const TuneSpec& spec, const std::vector<double>& values) {
+  ordered_json s = spec.scenarios.resolved();
+  // The shape each pointer has in the scenarios (a number or an array of n).
+  const auto write = [&](ordered_json& d) {
+    for (std::size_t k = 0; k < spec.parameters.size(); ++k) {
+      const json::json_pointer p(spec.parameters[k].pointer);
+      const json& shape = spec.resolved.front().at(p);
+      ordered_json v = values[k];
+      if (shape.is_array()) v = ordered_json(std::vector<double>(shape.size(), values[k]));
+      d[ordered_json::json_pointer(spec.parameters[k].pointer)] = v;
+    }
+  };
+  if (s.contains("experiments"))
+    for (ordered_json& d : s["experiments"]) write(d);
+  for (const char* kind : {"grid", "monte_carlo"})
+    if (s.contains(kind))
+      for (ordered_json& b : s[kind]) write(b["base"]);
+  return s;
+}
+
+}  // namespace sgfpt::tune

@@ -1,0 +1,302 @@
+// Reading and validating tune descriptors (tune.hpp, docs/tuning.md). Every problem is an Issue
+// at its JSON pointer into the tune file; all are collected before throwing.
+#include <algorithm>
+#include <cmath>
+#include <string_view>
+
+#include <fmt/format.h>
+
+#include <sgfpt/io/descriptor.hpp>
+#include <sgfpt/io/descriptor_error.hpp>
+#include <sgfpt/io/descriptor_reader.hpp>
+#include <sgfpt/io/input_file.hpp>
+#include <sgfpt/io/resolved.hpp>
+#include <sgfpt/suite/suite_runner.hpp>
+#include <sgfpt/tune/tune.hpp>
+
+namespace sgfpt::tune {
+namespace {
+
+namespace fs = std::filesystem;
+using io::Issue;
+using io::detail::pointer_token;
+using io::detail::type_name;
+using nlohmann::json;
+using nlohmann::ordered_json;
+
+const std::vector<std::string> kKeys = {"name", "description", "scenarios", "parameters",
+                                        "objective", "constraints", "optimizer"};
+const std::vector<std::string> kParameterKeys = {"low", "high", "scale", "start"};
+const std::vector<std::string> kObjectiveKeys = {"metric", "joints", "scenarios"};
+const std::vector<std::string> kConstraintKeys = {"metric", "joints", "scenarios", "at_most"};
+const std::vector<std::string> kOptimizerKeys = {"kind", "evaluations", "seed"};
+const std::vector<std::string> kMethods = {"nelder_mead", "sbplx", "bobyqa", "cobyla", "crs2", "grid"};
+const std::vector<std::string> kJointAggregates = {"max", "mean", "sum"};
+const std::vector<std::string> kScenarioAggregates = {"max", "mean", "median"};
+
+// The most evaluations a tune may ask for: each is a whole suite of runs.
+constexpr long kMaxEvaluations = 1'000'000;
+
+struct Reader {
+  std::vector<Issue> issues;
+
+  void add(std::string pointer, std::string message) { issues.push_back({std::move(pointer), std::move(message)}); }
+
+  void keys(const ordered_json& o, const std::string& at, const std::vector<std::string>& allowed) {
+    for (const auto& [key, value] : o.items()) {
+      if (std::find(allowed.begin(), allowed.end(), key) != allowed.end()) continue;
+      const std::string hint = io::did_you_mean(key, allowed);
+      add(at + "/" + pointer_token(key), "unknown key '" + key + "'" + (hint.empty() ? "" : "; did you mean '" + hint + "'?"));
+    }
+  }
+
+  // One of `names` at o[key] (default `fallback` when absent); its index.
+  std::size_t choice(const ordered_json& o, const std::string& at, const std::string& key,
+                     const std::vector<std::string>& names, std::size_t fallback) {
+    if (!o.contains(key)) return fallback;
+    const ordered_json& v = o[key];
+    const std::string p = at + "/" + key;
+    if (v.is_string()) {
+      const auto it = std::find(names.begin(), names.end(), v.get<std::string>());
+      if (it != names.end()) return static_cast<std::size_t>(it - names.begin());
+      const std::string hint = io::did_you_mean(v.get<std::string>(), names);
+      add(p, fmt::format("unknown {} '{}'; expected one of {}{}", key, v.get<std::string>(), fmt::join(names, ", "),
+                         hint.empty() ? "" : "; did you mean '" + hint + "'?"));
+    } else {
+      add(p, fmt::format("expected one of {} (a string), got {}", fmt::join(names, ", "), type_name(v)));
+    }
+    return fallback;
+  }
+
+  // A finite number at o[key]; nullopt (with an issue when `required`) otherwise.
+  std::optional<double> number(const ordered_json& o, const std::string& at, const std::string& key, bool required) {
+    if (!o.contains(key)) {
+      if (required) add(at, "missing '" + key + "' (a number)");
+      return std::nullopt;
+    }
+    const ordered_json& v = o[key];
+    if (!v.is_number() || !std::isfinite(v.get<double>())) {
+      add(at + "/" + key, fmt::format("expected a finite number, got {}", type_name(v)));
+      return std::nullopt;
+    }
+    return v.get<double>();
+  }
+
+  Criterion criterion(const ordered_json& o, const std::string& at, bool constraint) {
+    Criterion c;
+    if (!o.is_object()) {
+      add(at, fmt::format("expected an object {{\"metric\": ...}}, got {}", type_name(o)));
+      return c;
+    }
+    keys(o, at, constraint ? kConstraintKeys : kObjectiveKeys);
+    const std::vector<std::string>& metrics = suite::summary_metrics();
+    if (!o.contains("metric")) {
+      add(at, "missing 'metric' (a metric of summary.json, e.g. max_abs_error)");
+    } else if (!o["metric"].is_string()) {
+      add(at + "/metric", fmt::format("expected a metric name (a string), got {}", type_name(o["metric"])));
+    } else {
+      c.metric = o["metric"].get<std::string>();
+      if (std::find(metrics.begin(), metrics.end(), c.metric) == metrics.end()) {
+        const std::string hint = io::did_you_mean(c.metric, metrics);
+        add(at + "/metric", fmt::format("unknown metric '{}'; expected one of {}{}", c.metric, fmt::join(metrics, ", "),
+                                        hint.empty() ? "" : "; did you mean '" + hint + "'?"));
+      }
+    }
+    c.joints = static_cast<JointAggregate>(choice(o, at, "joints", kJointAggregates, 0));
+    c.scenarios = static_cast<ScenarioAggregate>(choice(o, at, "scenarios", kScenarioAggregates, 0));
+    if (constraint)
+      if (const auto v = number(o, at, "at_most", true)) c.at_most = *v;
+    return c;
+  }
+};
+
+// The number at `pointer` of a resolved descriptor, or of its array's first entry; nullopt
+// (with why) when it holds neither a number nor a non-empty array of numbers.
+std::optional<double> value_at(const json& d, const json::json_pointer& p, std::string& why) {
+  if (!d.contains(p)) {
+    why = "no such key";
+    return std::nullopt;
+  }
+  const json& v = d.at(p);
+  if (v.is_number()) return v.get<double>();
+  if (v.is_array() && !v.empty() && std::all_of(v.begin(), v.end(), [](const json& x) { return x.is_number(); }))
+    return v.front().get<double>();
+  why = "holds " + type_name(v) + ", not a number or an array of numbers";
+  return std::nullopt;
+}
+
+}  // namespace
+
+bool is_tune_document(const json& j) { return j.is_object() && j.contains("scenarios"); }
+
+TuneSpec tune_from_json(const ordered_json& j, const fs::path& base_dir) {
+  Reader r;
+  TuneSpec s;
+  if (!j.is_object()) throw io::DescriptorError({{"", fmt::format("expected a tune descriptor (a JSON object), got {}", type_name(j))}});
+  r.keys(j, "", kKeys);
+  if (!j.contains("name") || !j["name"].is_string() || !suite::is_valid_suite_name(j["name"].get<std::string>()))
+    r.add("/name", "expected a name of 1-64 characters of [A-Za-z0-9._-], not starting with a dot");
+  else
+    s.name = j["name"].get<std::string>();
+  if (j.contains("description")) {
+    if (j["description"].is_string()) s.description = j["description"].get<std::string>();
+    else r.add("/description", fmt::format("expected a string, got {}", type_name(j["description"])));
+  }
+
+  // The scenarios: a suite, inline or a path relative to the tune file.
+  bool have_scenarios = false;
+  if (!j.contains("scenarios")) {
+    r.add("", "missing 'scenarios' (a suite: a path or an inline object)");
+  } else {
+    try {
+      const ordered_json& v = j["scenarios"];
+      if (v.is_string()) {
+        const fs::path given = v.get<std::string>();
+        s.scenarios = suite::Suite::load(given.is_absolute() ? given : base_dir / given);
+      } else if (v.is_object()) {
+        s.scenarios = suite::Suite::from_json(v, base_dir);
+      } else {
+        throw io::DescriptorError({{"", fmt::format("expected a suite (a path or an object), got {}", type_name(v))}});
+      }
+      have_scenarios = s.scenarios.size() > 0;
+      if (!have_scenarios) r.add("/scenarios", "the suite has no runs");
+    } catch (const io::DescriptorError& e) {
+      const bool inline_suite = j["scenarios"].is_object();
+      for (const Issue& i : e.issues())
+        r.add(inline_suite ? "/scenarios" + i.pointer : "/scenarios", inline_suite ? i.message : io::to_string(i));
+    }
+  }
+  if (have_scenarios)
+    for (long i = 0; i < s.scenarios.size(); ++i) s.resolved.push_back(io::to_json(s.scenarios.config(i)));
+
+  // The parameters.
+  if (!j.contains("parameters") || !j["parameters"].is_object() || j["parameters"].empty()) {
+    r.add("/parameters", "expected an object of one or more {\"/pointer\": {\"low\": a, \"high\": b}}");
+  } else {
+    for (const auto& [pointer, spec] : j["parameters"].items()) {
+      const std::string at = "/parameters/" + pointer_token(pointer);
+      Parameter p;
+      p.pointer = pointer;
+      json::json_pointer ptr;
+      try {
+        ptr = json::json_pointer(pointer);
+        if (pointer.empty()) throw std::invalid_argument("empty");
+      } catch (const std::exception&) {
+        r.add(at, "expected a JSON pointer such as /kinematics/lambda");
+        continue;
+      }
+      if (!spec.is_object()) {
+        r.add(at, fmt::format("expected an object {{\"low\": a, \"high\": b}}, got {}", type_name(spec)));
+        continue;
+      }
+      r.keys(spec, at, kParameterKeys);
+      const auto low = r.number(spec, at, "low", true), high = r.number(spec, at, "high", true);
+      p.scale = static_cast<Scale>(r.choice(spec, at, "scale", {"linear", "log"}, 0));
+      if (low && high) {
+        p.low = *low, p.high = *high;
+        if (!(p.low < p.high)) r.add(at + "/high", fmt::format("expected high > low = {}, got {}", p.low, p.high));
+        if (p.scale == Scale::log && !(p.low > 0)) r.add(at + "/low", fmt::format("a log scale needs low > 0, got {}", p.low));
+      }
+      // A pointer the scenarios vary themselves would be overwritten: refused.
+      for (const std::string& c : s.scenarios.columns())
+        if (c == pointer || c.starts_with(pointer + "/") || pointer.starts_with(c + "/"))
+          r.add(at, fmt::format("the scenarios vary {} themselves; a tuned parameter must be the same in every scenario "
+                                "before it is tuned", c));
+      std::optional<double> base;
+      for (std::size_t i = 0; i < s.resolved.size(); ++i) {
+        std::string why;
+        const std::optional<double> v = value_at(s.resolved[i], ptr, why);
+        if (!v) {
+          r.add(at, fmt::format("scenario {} ({}): {} {}", i + 1, s.scenarios.run_id(static_cast<long>(i)), pointer, why));
+          break;
+        }
+        if (i == 0) base = v;
+      }
+      if (spec.contains("start")) {
+        if (const auto st = r.number(spec, at, "start", false)) {
+          p.start = *st;
+          if (low && high && !(p.start >= p.low && p.start <= p.high))
+            r.add(at + "/start", fmt::format("expected a start in [{}, {}], got {}", p.low, p.high, p.start));
+        }
+      } else if (low && high) {
+        // The first scenario's value when it lies in the range, else the (geometric) midpoint.
+        p.start = base && *base >= p.low && *base <= p.high
+                      ? *base
+                      : (p.scale == Scale::log && p.low > 0 ? std::sqrt(p.low) * std::sqrt(p.high) : p.low + 0.5 * (p.high - p.low));
+      }
+      s.parameters.push_back(p);
+    }
+  }
+
+  // Objective and constraints.
+  if (!j.contains("objective")) r.add("", "missing 'objective' ({\"metric\": ...})");
+  else s.objective = r.criterion(j["objective"], "/objective", false);
+  if (j.contains("constraints")) {
+    if (!j["constraints"].is_array()) {
+      r.add("/constraints", fmt::format("expected an array of {{\"metric\": ..., \"at_most\": x}}, got {}", type_name(j["constraints"])));
+    } else {
+      for (std::size_t k = 0; k < j["constraints"].size(); ++k)
+        s.constraints.push_back(r.criterion(j["constraints"][k], "/constraints/" + std::to_string(k), true));
+    }
+  }
+
+  // The optimizer.
+  if (!j.contains("optimizer") || !j["optimizer"].is_object()) {
+    r.add("/optimizer", "expected an object {\"kind\": ..., \"evaluations\": n}");
+  } else {
+    const ordered_json& o = j["optimizer"];
+    r.keys(o, "/optimizer", kOptimizerKeys);
+    if (!o.contains("kind")) r.add("/optimizer", fmt::format("missing 'kind' (one of {})", fmt::join(kMethods, ", ")));
+    s.method = static_cast<Method>(r.choice(o, "/optimizer", "kind", kMethods, 2));
+    if (!o.contains("evaluations") || !o["evaluations"].is_number_integer() || o["evaluations"].get<long long>() < 1 ||
+        o["evaluations"].get<long long>() > kMaxEvaluations)
+      r.add("/optimizer/evaluations", fmt::format("expected an integer from 1 to {}, the budget", kMaxEvaluations));
+    else
+      s.evaluations = o["evaluations"].get<long>();
+    if (o.contains("seed")) {
+      if (!o["seed"].is_number_unsigned()) r.add("/optimizer/seed", "expected an integer from 0 to 2^64 - 1");
+      else s.seed = o["seed"].get<std::uint64_t>();
+    }
+  }
+  if (!r.issues.empty()) throw io::DescriptorError(std::move(r.issues));
+
+  // Every bound and the start parse in every scenario: a value the descriptor refuses (a
+  // negative gain) is the parameter's error, not a failed run.
+  for (std::size_t k = 0; k < s.parameters.size(); ++k) {
+    const Parameter& p = s.parameters[k];
+    for (const auto& [key, x] : {std::pair{"low", p.low}, std::pair{"high", p.high}, std::pair{"start", p.start}}) {
+      std::vector<double> values;
+      for (const Parameter& q : s.parameters) values.push_back(q.start);
+      values[k] = x;
+      for (std::size_t i = 0; i < s.resolved.size(); ++i) {
+        try {
+          (void)io::parse_descriptor(apply(s, i, values));
+        } catch (const io::DescriptorError& e) {
+          r.add("/parameters/" + pointer_token(p.pointer) + "/" + key,
+                fmt::format("{} = {} in scenario {}: {}", p.pointer, x, s.scenarios.run_id(static_cast<long>(i)),
+                            io::to_string(e.issues().front())));
+          break;
+        }
+      }
+    }
+  }
+  if (!r.issues.empty()) throw io::DescriptorError(std::move(r.issues));
+
+  s.document = j;
+  s.document["scenarios"] = s.scenarios.resolved();
+  return s;
+}
+
+TuneSpec load_tune(const fs::path& file) {
+  const std::string text = io::read_input_file(file, "tune descriptor");
+  (void)io::parse_json_text(text, file);  // syntax, duplicate keys, depth, with pointers
+  ordered_json j;
+  try {
+    j = ordered_json::parse(text);
+  } catch (const json::exception& e) {
+    throw io::DescriptorError({{"", file.string() + ": invalid JSON: " + e.what()}});
+  }
+  return tune_from_json(j, file.parent_path());
+}
+
+}  // namespace sgfpt::tune

@@ -1,0 +1,245 @@
+// `sgfpt tune` (docs/tuning.md): every optimizer finds the known minimiser of an analytic
+// problem written as a descriptor; at_bound and --require-interior; infeasible and failing
+// scenarios; the same history bytes on -j 1 and -j 2 and after a resume; bad input exit 2 at its
+// pointer with nothing written.
+//
+// The problem: the computed-torque law with the exact model (adaptation none) started with the
+// nominal velocity and a position error e0 = qN(0) − q0 per joint. Its error obeys (3.5), linear
+// in e0: ise = 0.75 e0²/Λ per joint (test_metrics.cpp, in closed form), so ise summed over the
+// joints is a quadratic in q0 with its minimum at qN(0) = (0.9, 0), up to the discretisation
+// (the loop starts 4e-6 rad off the trajectory's ideal start).
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <csignal>
+#include <functional>
+#include <sstream>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include <sgfpt/io/resolved.hpp>
+#include <sgfpt/suite/suite.hpp>
+#include <sgfpt/tune/tune.hpp>
+
+#include "signal_test_util.hpp"
+#include "suite_test_util.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+using suite_test::read_text;
+using suite_test::write_text;
+
+json exact_base() {
+  json b = json::parse(read_text(fs::path(SGFPT_SOURCE_DIR) / "experiments/paper/fully_soft_nonadaptive.json"));
+  b["duration"] = 3.0;
+  b["output"] = {{"every", 1000}};
+  b["controller"]["model"] = {{"kind", "exact"}};
+  b["initial_state"] = {{"q", {0.9, 0.0}}, {"qdot", {0.36, 0.45}}};
+  b["metrics"] = {{"from", 0.0}};
+  return b;
+}
+
+json quadratic_tune(const std::string& kind, long evaluations, int dims = 1) {
+  json params = {{"/initial_state/q/0", {{"low", 0.5}, {"high", 1.3}, {"start", 0.7}}}};
+  if (dims == 2) params["/initial_state/q/1"] = {{"low", -0.4}, {"high", 0.3}, {"start", 0.2}};
+  return {{"name", "quad"},
+          {"scenarios", {{"name", "sc"}, {"experiments", {exact_base()}}}},
+          {"parameters", params},
+          {"objective", {{"metric", "ise"}, {"joints", "sum"}}},
+          {"optimizer", {{"kind", kind}, {"evaluations", evaluations}, {"seed", 3}}}};
+}
+
+class Tune : public ::testing::Test {
+ protected:
+  Tune() : t_(std::string("tune_") + ::testing::UnitTest::GetInstance()->current_test_info()->name()) {}
+  fs::path dir() const { return t_.path; }
+  suite_test::Result tune(const json& spec, const std::string& out, const std::string& extra = "") const {
+    write_text(dir() / (out + ".json"), spec.dump(1));
+    return suite_test::sgfpt_in(dir(), "tune " + out + ".json --out " + out + " -q " + extra);
+  }
+  json best(const std::string& out) const { return json::parse(read_text(dir() / out / "best.json")); }
+  suite_test::TempDir t_;
+};
+
+}  // namespace
+
+TEST_F(Tune, EveryOptimizerFindsTheMinimiserOfAQuadratic) {
+  // The local ones to 2e-4 in 150 evaluations; CRS2, a global random search, to 2e-3 in 400.
+  for (const char* kind : {"nelder_mead", "sbplx", "bobyqa", "cobyla", "crs2"}) {
+    SCOPED_TRACE(kind);
+    const bool global = std::string(kind) == "crs2";
+    const long budget = global ? 400 : 150;
+    const double tolerance = global ? 2e-3 : 2e-4;
+    const auto r = tune(quadratic_tune(kind, budget, 2), kind);
+    ASSERT_EQ(r.code, 0) << r.err;
+    const json b = best(kind);
+    EXPECT_TRUE(b["feasible"].get<bool>());
+    EXPECT_NEAR(b["parameters"]["/initial_state/q/0"].get<double>(), 0.9, tolerance);
+    EXPECT_NEAR(b["parameters"]["/initial_state/q/1"].get<double>(), 0.0, tolerance);
+    EXPECT_LE(b["evaluations"].get<long>(), budget);  // a hard budget
+    EXPECT_TRUE(b["at_bound"].empty()) << b;
+    // At the minimum the error integral is that of the discretisation alone: far below the
+    // 0.75 e0²/Λ of the start (e0 = 0.2 and −0.2).
+    EXPECT_LT(b["objective"].get<double>(), global ? 1e-4 : 1e-6);
+  }
+}
+
+// The grid: m = 41 points in [0.5, 1.3], 0.02 apart, bounds included: 0.9 is one of them.
+TEST_F(Tune, TheGridIsAFullFactorialWithItsBounds) {
+  ASSERT_EQ(tune(quadratic_tune("grid", 41), "g").code, 0);
+  std::istringstream h(read_text(dir() / "g" / "history.csv"));
+  std::string line;
+  std::getline(h, line);
+  EXPECT_EQ(line, "evaluation,/initial_state/q/0,objective,n_failed,feasible");
+  std::vector<double> xs;
+  while (std::getline(h, line)) xs.push_back(std::stod(line.substr(line.find(',') + 1)));
+  ASSERT_EQ(xs.size(), 41u);
+  EXPECT_EQ(xs.front(), 0.5);
+  EXPECT_EQ(xs.back(), 1.3);
+  EXPECT_EQ(best("g")["parameters"]["/initial_state/q/0"], 0.9);
+  // Two parameters, a budget of 50: m = 7 (49 points), the last parameter fastest.
+  ASSERT_EQ(tune(quadratic_tune("grid", 50, 2), "g2").code, 0);
+  EXPECT_EQ(best("g2")["evaluations"], 49);
+  std::istringstream h2(read_text(dir() / "g2" / "history.csv"));
+  std::getline(h2, line);
+  std::getline(h2, line);
+  EXPECT_EQ(line.substr(0, line.find(",", line.find(",", 2) + 1)), "1,0.5,-0.4");
+  std::getline(h2, line);
+  EXPECT_EQ(line.substr(0, 2), "2,");
+  EXPECT_NE(line.find(",0.5,"), std::string::npos) << line;  // the first parameter still at low
+}
+
+// Λ in [1, 5] with the tracking error as the objective: the error falls with Λ, so the best Λ is
+// the top of the range: at_bound, a warning, and exit 3 under --require-interior.
+TEST_F(Tune, AnOptimumAtItsBoundIsSaidAndRequireInteriorFails) {
+  json t = quadratic_tune("bobyqa", 30);
+  t["scenarios"]["experiments"][0]["initial_state"]["q"] = {0.8, 0.1};
+  t["parameters"] = {{"/kinematics/lambda", {{"low", 1.0}, {"high", 5.0}}}};
+  auto r = tune(t, "b1");
+  EXPECT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.err.find("within 1 % of its range's bound"), std::string::npos) << r.err;
+  EXPECT_EQ(best("b1")["at_bound"], json::array({"/kinematics/lambda"}));
+  r = tune(t, "b2", "--require-interior");
+  EXPECT_EQ(r.code, 3) << r.err;
+}
+
+// A constraint no point meets: every evaluation infeasible (objective inf), exit 3, and best.json
+// says so; a scenario that diverges makes its evaluation infeasible, counted in n_failed.
+TEST_F(Tune, InfeasibleAndFailingEvaluations) {
+  json t = quadratic_tune("nelder_mead", 10);
+  t["constraints"] = {{{"metric", "max_abs_torque_run"}, {"at_most", 1e-9}}};
+  const auto r = tune(t, "c1");
+  EXPECT_EQ(r.code, 3) << r.err;
+  const json b = best("c1");
+  EXPECT_FALSE(b["feasible"].get<bool>());
+  EXPECT_TRUE(b["objective"].is_null());
+  EXPECT_NE(read_text(dir() / "c1" / "history.csv").find(",inf,"), std::string::npos);
+  EXPECT_FALSE(fs::exists(dir() / "c1" / "tuned.suite.json"));
+  // Λ up to 1e4 diverges (test_faults.cpp: 1e3 within 0.05 s): those evaluations fail.
+  json d = quadratic_tune("grid", 3);
+  d["parameters"] = {{"/kinematics/lambda", {{"low", 2.0}, {"high", 1e4}, {"scale", "log"}}}};
+  ASSERT_EQ(tune(d, "c2").code, 0);
+  const std::string h = read_text(dir() / "c2" / "history.csv");
+  EXPECT_NE(h.find("\n3,10000,inf,1,false\n"), std::string::npos) << h;
+  EXPECT_NE(h.find("\n1,2,"), std::string::npos) << h;
+  EXPECT_TRUE(best("c2")["feasible"].get<bool>());  // of the ones that ran
+}
+
+// Two threads give the bytes of one; a tune cut short (history.csv with three rows and half a
+// fourth) resumed gives the bytes of the whole.
+TEST_F(Tune, SameHistoryOnAnyJobsAndAfterResume) {
+  const json t = quadratic_tune("sbplx", 25, 2);
+  ASSERT_EQ(tune(t, "j1", "-j 1").code, 0);
+  ASSERT_EQ(tune(t, "j2", "-j 2").code, 0);
+  const std::string whole = read_text(dir() / "j1" / "history.csv");
+  EXPECT_EQ(read_text(dir() / "j2" / "history.csv"), whole);
+  // Cut short as a killed tune leaves it.
+  std::size_t cut = 0;
+  for (int line = 0; line < 4; ++line) cut = whole.find('\n', cut) + 1;
+  write_text(dir() / "j2" / "history.csv", whole.substr(0, cut + 5));
+  fs::remove(dir() / "j2" / "best.json");
+  const auto r = suite_test::sgfpt_in(dir(), "tune j1.json --out j2 --resume -q");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(read_text(dir() / "j2" / "history.csv"), whole);
+  EXPECT_EQ(read_text(dir() / "j2" / "best.json"), read_text(dir() / "j1" / "best.json"));
+  // Another tune's directory is not resumed.
+  json other = t;
+  other["optimizer"]["evaluations"] = 26;
+  write_text(dir() / "other.json", other.dump());
+  EXPECT_EQ(suite_test::sgfpt_in(dir(), "tune other.json --out j2 --resume -q").code, 2);
+}
+
+// tuned.suite.json is the scenarios with the best values in place: its runs are the descriptors
+// the best evaluation ran.
+TEST_F(Tune, TheTunedSuiteRunsTheBestValues) {
+  ASSERT_EQ(tune(quadratic_tune("bobyqa", 40, 2), "t").code, 0);
+  const json b = best("t");
+  const sgfpt::suite::Suite s = sgfpt::suite::Suite::load(dir() / "t" / "tuned.suite.json");
+  ASSERT_EQ(s.size(), 1);
+  const json d = sgfpt::io::to_json(s.config(0));
+  EXPECT_EQ(d["initial_state"]["q"][0], b["parameters"]["/initial_state/q/0"]);
+  EXPECT_EQ(d["initial_state"]["q"][1], b["parameters"]["/initial_state/q/1"]);
+}
+
+TEST_F(Tune, BadInputIsExitTwoAtItsPointerWithNothingWritten) {
+  struct Case {
+    const char* what;
+    std::string pointer;
+    std::function<void(json&)> edit;
+  };
+  const std::vector<Case> cases = {
+      {"unknown pointer", "/parameters/~1controller~1nope", [](json& t) { t["parameters"]["/controller/nope"] = {{"low", 0}, {"high", 1}}; }},
+      {"not a number", "/parameters/~1name", [](json& t) { t["parameters"]["/name"] = {{"low", 0}, {"high", 1}}; }},
+      {"low >= high", "/parameters/~1initial_state~1q~10/high", [](json& t) { t["parameters"]["/initial_state/q/0"]["high"] = 0.5; }},
+      {"log with low <= 0", "/parameters/~1initial_state~1q~10/low",
+       [](json& t) { t["parameters"]["/initial_state/q/0"] = {{"low", 0.0}, {"high", 1.0}, {"scale", "log"}}; }},
+      {"start outside", "/parameters/~1initial_state~1q~10/start", [](json& t) { t["parameters"]["/initial_state/q/0"]["start"] = 2.0; }},
+      {"unknown metric", "/objective/metric", [](json& t) { t["objective"]["metric"] = "max_abs_eror"; }},
+      {"unknown optimizer", "/optimizer/kind", [](json& t) { t["optimizer"]["kind"] = "lbfgs"; }},
+      {"budget 0", "/optimizer/evaluations", [](json& t) { t["optimizer"]["evaluations"] = 0; }},
+      {"a bound the descriptor refuses", "/parameters/~1kinematics~1lambda/low",
+       [](json& t) { t["parameters"] = {{"/kinematics/lambda", {{"low", -1.0}, {"high", 5.0}}}}; }},
+      {"a pointer the scenarios vary", "/parameters/~1plant~1m",
+       [](json& t) {
+         t["scenarios"] = {{"name", "g"}, {"grid", {{"name", "g"}, {"base", exact_base()}, {"parameters", {{"/plant/m", {0.4, 0.5}}}}}}};
+         t["parameters"] = {{"/plant/m", {{"low", 0.3}, {"high", 0.6}}}};
+       }},
+      {"unknown key", "/optimiser", [](json& t) { t["optimiser"] = 1; }},
+  };
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.what);
+    json t = quadratic_tune("bobyqa", 10);
+    c.edit(t);
+    const auto r = tune(t, "bad");
+    EXPECT_EQ(r.code, 2) << r.err;
+    EXPECT_NE(r.err.find("error: " + c.pointer + ":"), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(dir() / "bad"));
+  }
+}
+
+// SIGINT while the scenarios run: exit 130, history.csv keeps the evaluations made (whole rows),
+// and --resume completes it to the bytes of a tune never stopped.
+TEST_F(Tune, AStoppedTuneKeepsItsHistoryAndResumesToTheSameResult) {
+  json t = quadratic_tune("nelder_mead", 30);
+  t["scenarios"]["experiments"][0]["duration"] = 20.0;  // tens of ms an evaluation
+  write_text(dir() / "s.json", t.dump());
+  ASSERT_EQ(suite_test::sgfpt_in(dir(), "tune s.json --out whole -q").code, 0);
+  signal_test::Child c = signal_test::Child::sgfpt("tune s.json --out cut -q", dir());
+  const auto rows = [&] {
+    const std::string h = read_text(dir() / "cut" / "history.csv");
+    return std::count(h.begin(), h.end(), '\n');
+  };
+  ASSERT_TRUE(signal_test::eventually([&] { return rows() >= 4; }));
+  ::kill(c.pid, SIGINT);
+  EXPECT_EQ(c.wait_for(30), 130);
+  const long kept = rows();
+  EXPECT_LT(kept, 31);  // stopped before the end
+  EXPECT_FALSE(fs::exists(dir() / "cut" / "best.json"));
+  ASSERT_EQ(suite_test::sgfpt_in(dir(), "tune s.json --out cut --resume -q").code, 0);
+  EXPECT_EQ(read_text(dir() / "cut" / "history.csv"), read_text(dir() / "whole" / "history.csv"));
+  EXPECT_EQ(read_text(dir() / "cut" / "best.json"), read_text(dir() / "whole" / "best.json"));
+}
