@@ -397,7 +397,12 @@ TEST_F(Ownership, NothingButTheSuiteWritesIntoItsDirectory) {
   ASSERT_EQ(suite("s1").code, 0);
   for (const std::string& args : {std::string("run e.json --out s1/new -q"), std::string("run e.json --out s1/g-0000 --force -q"),
                                   std::string("plot --fixed-point '{\"kind\": \"tanh_generated\", \"K\": 0.5, \"D\": 0.6}' --out s1/fp -q"),
-                                  std::string("suite s.suite.json --out s1/inner -q")}) {
+                                  std::string("suite s.suite.json --out s1/inner -q"),
+                                  // deeper: inside a run of the suite, inside its inputs/
+                                  std::string("run e.json --out s1/g-0000/x -q"), std::string("run e.json --out s1/inputs/sub/x -q"),
+                                  std::string("plot --fixed-point '{\"kind\": \"tanh_generated\", \"K\": 0.5, \"D\": 0.6}' --out s1/g-0001/fp -q"),
+                                  std::string("compare s1 --baseline g --out s1/inputs/c.csv -q"),
+                                  std::string("compare s1 --baseline g --out s1/g-0000/c.csv -q")}) {
     SCOPED_TRACE(args);
     const auto r = suite_test::sgfpt_in(dir(), args);
     EXPECT_EQ(r.code, 2) << r.err;
@@ -490,7 +495,65 @@ TEST_F(Ownership, AUsersFileInAKilledStagingDirectoryIsBroughtOutOfHiding) {
 TEST(TemporaryOf, OnlySgfptsExactPatternNamesATemporary) {
   EXPECT_EQ(io::temporary_of(".summary.csv.tmp-123-0a1b2c3d"), "summary.csv");
   EXPECT_EQ(io::temporary_of(".g-0001.old-9-ffffffff"), "g-0001");
+  EXPECT_EQ(io::temporary_of(".g-0001.tmp-4194304-ffffffff"), "g-0001");  // PID_MAX_LIMIT
+  // Process ids the kernel never writes: a leading zero, 0, beyond 2^22 (also past 2^32 and 2^64).
   for (const char* name : {".summary.csv.tmp-1-a", ".x.tmp-12-0a1b2c3", ".x.tmp-12-0a1b2c3d4", "x.tmp-1-0a1b2c3d",
-                           ".x.tmp--0a1b2c3d", ".tmp-1-0a1b2c3d"})
+                           ".x.tmp--0a1b2c3d", ".tmp-1-0a1b2c3d", ".series.csv.tmp-099999-deadbeef",
+                           ".series.csv.tmp-0-deadbeef", ".series.csv.tmp-4194305-deadbeef",
+                           ".series.csv.tmp-4294967297-deadbeef", ".series.csv.tmp-99999999999999999999-deadbeef"}) {
     EXPECT_EQ(io::temporary_of(name), "") << name;
+    EXPECT_FALSE(io::is_temporary_name(name)) << name;
+  }
+}
+
+// A user's file named like a temporary of a recorded name but with a PID sgfpt never writes
+// survives --force (it was deleted: "099999" parsed as the dead process 99999).
+TEST_F(Ownership, ATemporaryNameWithANonCanonicalPidIsTheUsers) {
+  ASSERT_EQ(run("t2").code, 0);
+  for (const char* name : {".series.csv.tmp-099999-deadbeef", ".series.csv.tmp-0-deadbeef",
+                           ".series.csv.tmp-99999999999999999999-deadbeef"})
+    write_text(dir() / "t2" / name, "precious");
+  const auto r = run("t2", "--force");
+  EXPECT_EQ(r.code, 2) << r.err;
+  for (const char* name : {".series.csv.tmp-099999-deadbeef", ".series.csv.tmp-0-deadbeef",
+                           ".series.csv.tmp-99999999999999999999-deadbeef"})
+    EXPECT_EQ(read_text(dir() / "t2" / name), "precious") << name;
+}
+
+// A zombie (killed, its parent not yet reaping it) writes nothing: its temporaries are stale.
+TEST(ProcessAlive, AZombieIsNotAWriter) {
+  const pid_t child = ::fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) ::_exit(0);
+  // Not reaped yet: a zombie once it has exited.
+  bool zombie = false;
+  for (int i = 0; i < 2000 && !zombie; ++i) {
+    std::ifstream in("/proc/" + std::to_string(child) + "/stat");
+    std::string stat;
+    std::getline(in, stat);
+    zombie = stat.size() > stat.rfind(')') + 2 && stat[stat.rfind(')') + 2] == 'Z';
+    if (!zombie) ::usleep(1000);
+  }
+  ASSERT_TRUE(zombie);
+  EXPECT_FALSE(io::process_alive(child));
+  EXPECT_TRUE(io::process_alive(::getppid()));  // a live one
+  int status = 0;
+  ::waitpid(child, &status, 0);
+}
+
+// An accuracy study's experiment file inside DIR is one of its inputs: --force must not remove
+// it with the old study (only the study file itself was checked).
+TEST_F(Ownership, AccuracyForceKeepsTheExperimentFileItReads) {
+  const std::string study = R"({"name": "a", "experiment": "EXP", "modes": ["closed_loop"],
+      "candidates": [{"kind": "euler", "steps": [1e-3, 5e-4]}]})";
+  write_text(dir() / "a.json", std::string(study).replace(study.find("EXP"), 3, "e.json"));
+  ASSERT_EQ(suite_test::sgfpt_in(dir(), "accuracy a.json --out a1 -q --no-timings").code, 0);
+  // The experiment copied into the study's directory and recorded there (a forged line: what
+  // sgfpt could have written), the study pointed at it.
+  fs::copy_file(dir() / "e.json", dir() / "a1" / "exp.json");
+  std::ofstream(dir() / "a1" / ".sgfpt-manifest.jsonl", std::ios::app) << "\"exp.json\"\n";
+  write_text(dir() / "b.json", std::string(study).replace(study.find("EXP"), 3, "a1/exp.json"));
+  const auto r = suite_test::sgfpt_in(dir(), "accuracy b.json --out a1 --force -q --no-timings");
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_TRUE(fs::exists(dir() / "a1" / "exp.json"));
 }

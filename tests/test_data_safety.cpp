@@ -550,10 +550,11 @@ TEST_F(DataSafety, StaleCleanupLeavesForeignFilesThatLookLikeTemporaries) {
 
 TEST(TemporaryNames, OnlySgfptsOwnPatternIsRecognised) {
   EXPECT_TRUE(io::is_temporary_name(".out.tmp-123-0a1b2c3d"));
-  EXPECT_TRUE(io::is_temporary_name(".summary.csv.tmp-9-ff"));
+  EXPECT_TRUE(io::is_temporary_name(".summary.csv.tmp-9-000000ff"));
   EXPECT_TRUE(io::is_temporary_name(".run.old-77-00000000"));
   EXPECT_EQ(io::temporary_name_pid(".out.tmp-123-0a1b2c3d"), 123);
   for (const char* name : {"out.tmp-123-0a", ".out.tmp-", ".out.tmp-12", ".out.tmp-x-0a", ".out.tmp-1-XYZ",
-                           ".git", ".bashrc.tmp-old", ".tmp-1-a"})
+                           ".git", ".bashrc.tmp-old", ".tmp-1-a",
+                           ".summary.csv.tmp-9-ff"})  // sgfpt writes eight hex digits, always
     EXPECT_FALSE(io::is_temporary_name(name)) << name;
 }

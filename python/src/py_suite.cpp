@@ -77,7 +77,7 @@ std::vector<std::string> run_accuracy(const Source& source, const std::string& o
     const accuracy::AccuracyStudy study =
         source.is_path ? accuracy::load_study(source.text)
                        : accuracy::parse_study(source.json("accuracy study"), source.base());
-    std::vector<fs::path> inputs = io::input_files(study.experiment);
+    std::vector<fs::path> inputs = accuracy::study_inputs(study);
     if (source.is_path) inputs.emplace_back(source.text);
     const io::OutputTarget target = io::check_output(out, io::OutputKind::accuracy, force, inputs);
     accuracy::AccuracyProgress progress;

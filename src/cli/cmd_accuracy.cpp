@@ -30,7 +30,7 @@ struct AccuracyOptions {
 int run(const AccuracyOptions& o) {
   io::set_work_limit(!o.no_work_limit);
   const accuracy::AccuracyStudy study = accuracy::load_study(o.file);  // validates before touching disk
-  std::vector<std::filesystem::path> inputs = io::input_files(study.experiment);
+  std::vector<std::filesystem::path> inputs = accuracy::study_inputs(study);  // a --force must not delete them
   inputs.emplace_back(o.file);
   const io::OutputTarget out = io::check_output(o.out, io::OutputKind::accuracy, o.force, inputs);  // before the work
   accuracy::AccuracyProgress progress;

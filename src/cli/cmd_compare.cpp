@@ -53,8 +53,10 @@ int run(const CompareOptions& o) {
       csv = dir / io::suite_files::kCompare;
       fig_dir = dir;
     } else {
-      // Elsewhere, only new files: never one sgfpt did not write.
+      // Elsewhere, only new files: never one sgfpt did not write, and outside every suite
+      // directory (a suite's files are its own; without --out compare writes its compare.csv).
       csv = io::real_output_path(o.out);
+      io::refuse_inside_a_suite(csv, o.out);
       // The name becomes the figures' names, in their scripts too: no line break, no control
       // character (a newline would end a gnuplot comment and run what follows).
       const std::string file = csv.filename().string();

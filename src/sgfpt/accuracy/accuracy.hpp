@@ -56,6 +56,7 @@ struct AccuracyStudy {
   IntegratorConfig reference;   ///< adaptive cvode or arkode
   std::vector<AccuracyCandidate> candidates;  ///< in study order
   std::vector<AccuracyMode> modes;  ///< closed_loop, open_loop or both
+  std::filesystem::path experiment_file;  ///< the experiment's descriptor file; empty when inline
 };
 
 /// The reference when the study names none (issue 3); absent rtol/atol/method of a given
@@ -79,6 +80,9 @@ inline constexpr double kResolutionFactor = 10.0;
 /// relative experiment paths start from.
 AccuracyStudy parse_study(const nlohmann::json& j, const std::filesystem::path& dir);
 AccuracyStudy load_study(const std::filesystem::path& file);  ///< reads `file` and parse_study()s it (experiment paths relative to its directory)
+/// The files a study reads besides the study file itself: the experiment's descriptor (when
+/// named by path) and what the experiment reads (fuzzy files): an output must not replace them.
+std::vector<std::filesystem::path> study_inputs(const AccuracyStudy& s);
 /// The resolved study (study.json): every default filled in; parse_study(to_json(s)) == s.
 nlohmann::json to_json(const AccuracyStudy& s);
 

@@ -55,6 +55,7 @@ struct Reader {
   std::vector<Issue> issues;
   json base;  // the resolved experiment, whose /integrator each setting replaces
   fs::path base_dir;  // what relative paths inside the experiment start from
+  fs::path experiment_file;  // the experiment's file, when named by path
 
   void add(std::string pointer, std::string message) {
     for (const Issue& i : issues)
@@ -77,6 +78,7 @@ struct Reader {
         const fs::path given = v.get<std::string>();
         const fs::path file = given.is_absolute() ? given : dir / given;
         base_dir = file.has_parent_path() ? file.parent_path() : fs::path(".");
+        experiment_file = file;
         c = load_descriptor(file);
       } else if (v.is_object()) {
         base_dir = dir;
@@ -303,7 +305,14 @@ AccuracyStudy parse_study(const json& j, const fs::path& dir) {
   r.modes(j.contains("modes") ? &j["modes"] : nullptr, s.modes);
   if (!r.issues.empty()) throw DescriptorError(std::move(r.issues));
   s.experiment.output_every = 1;  // every control instant is compared
+  s.experiment_file = r.experiment_file;
   return s;
+}
+
+std::vector<fs::path> study_inputs(const AccuracyStudy& s) {
+  std::vector<fs::path> inputs = input_files(s.experiment);
+  if (!s.experiment_file.empty()) inputs.push_back(s.experiment_file);
+  return inputs;
 }
 
 }  // namespace sgfpt::accuracy

@@ -102,12 +102,14 @@ void write_file_atomically(const fs::path& file, const std::string& text) {
 }
 
 void refuse_inside_a_suite(const fs::path& resolved, const fs::path& given) {
-  const fs::path parent = resolved.parent_path();
-  if (parent.empty() || parent == resolved) return;
-  if (marker_kind(parent) == std::optional<std::string>("suite"))
-    throw OutputRefused(fmt::format("{} is inside the sgfpt suite directory {}, which holds only the suite's own runs "
-                                    "(a run written there by another command would stand for one of them); write "
-                                    "it elsewhere", given.string(), parent.string()));
+  // Any ancestor, not only the parent: a suite's run directories and inputs/ are its own too.
+  for (fs::path parent = resolved.parent_path(); !parent.empty(); parent = parent.parent_path()) {
+    if (marker_kind(parent) == std::optional<std::string>("suite"))
+      throw OutputRefused(fmt::format("{} is inside the sgfpt suite directory {}, which holds only the suite's own "
+                                      "runs (a run written there by another command would stand for one of them); "
+                                      "write it elsewhere", given.string(), parent.string()));
+    if (parent == parent.parent_path()) break;
+  }
 }
 
 OutputTarget check_output(const fs::path& out, OutputKind kind, bool replace,
@@ -345,7 +347,7 @@ void StagedDirectory::commit() {
   }
   const int err = errno;
   if (err != EINVAL && err != ENOSYS)
-    throw IoError(fmt::format("cannot swap {} into {}: {}", tmp_.string(), final_.string(), std::strerror(err)));
+    throw IoError(fmt::format("cannot put the new {0} in place of the old {0}: {1}", final_.string(), std::strerror(err)));
   // No RENAME_EXCHANGE on this file system: move the old aside, then the new in (a kill between
   // the two renames leaves the old result whole under the .old- name).
   const fs::path old = final_.parent_path() / fmt::format(".{}.old-{}", final_.filename().string(), unique_suffix());

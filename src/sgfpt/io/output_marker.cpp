@@ -125,7 +125,13 @@ bool is_temporary_name(std::string_view name) {
         if (!(c >= '0' && c <= '9') && !(hex && ((c >= 'a' && c <= 'f'))) ) return false;
       return true;
     };
-    if (digits(rest.substr(0, dash), false) && digits(rest.substr(dash + 1), true)) return true;
+    // Only what unique_suffix writes: a process id as the kernel gives it (no leading zero, at
+    // most PID_MAX_LIMIT, 2^22) and 8 hex digits. A user's ".x.tmp-099999-deadbeef" is not ours.
+    const std::string_view pid = rest.substr(0, dash), hex = rest.substr(dash + 1);
+    if (!digits(pid, false) || pid.front() == '0' || pid.size() > 7 || !digits(hex, true) || hex.size() != 8) continue;
+    long value = 0;
+    (void)std::from_chars(pid.data(), pid.data() + pid.size(), value);
+    if (value <= 4194304) return true;
   }
   return false;
 }
@@ -157,7 +163,14 @@ std::string temporary_of(std::string_view name) {
 bool process_alive(long pid) {
   if (pid <= 0) return false;
   if (pid == ::getpid()) return true;
-  return ::kill(static_cast<pid_t>(pid), 0) == 0 || errno == EPERM;
+  if (::kill(static_cast<pid_t>(pid), 0) != 0 && errno != EPERM) return false;
+  // A zombie (killed, not yet reaped: its parent killed too, and PID 1 slow to reap it) writes
+  // nothing: /proc/PID/stat's state after the parenthesised name is Z (or X, dead).
+  std::ifstream in(fmt::format("/proc/{}/stat", pid));  // its size is 0 to stat(): read as a stream
+  std::string stat;
+  if (!std::getline(in, stat)) return true;
+  const std::size_t close = stat.rfind(')');
+  return close == std::string::npos || close + 2 >= stat.size() || (stat[close + 2] != 'Z' && stat[close + 2] != 'X');
 }
 
 }  // namespace sgfpt::io

@@ -51,7 +51,8 @@ void write_marker(const std::filesystem::path& dir, OutputKind kind);
 /// The kind named by DIR's marker, or nullopt when DIR has no readable marker.
 std::optional<std::string> marker_kind(const std::filesystem::path& dir);
 
-/// Whether `name` is one of sgfpt's temporary names (".X.tmp-PID-HEX", ".X.old-PID-HEX").
+/// Whether `name` is one of sgfpt's temporary names (".X.tmp-PID-HEX", ".X.old-PID-HEX"): PID as
+/// the kernel writes it (no leading zero, at most 2^22), HEX eight lowercase hex digits.
 bool is_temporary_name(std::string_view name);
 /// The PID embedded in a temporary name, or 0.
 long temporary_name_pid(std::string_view name);
