@@ -276,7 +276,7 @@ const char* to_string(AccuracyMode m) {
 }
 
 AccuracyStudy parse_study(const json& j, const fs::path& dir) {
-  Reader r{dir, {}, {}, dir};
+  Reader r{dir, {}, {}, dir, {}};
   AccuracyStudy s;
   if (!j.is_object()) throw DescriptorError({{"", "expected a study object, got " + type_name(j)}});
   r.check_keys(j, "", kStudyKeys);
