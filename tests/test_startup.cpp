@@ -46,7 +46,10 @@ TEST(Startup, TheStaticCommandNeedsOnlyGlibc) {
   GTEST_SKIP() << "built with SGFPT_STATIC_COMMAND=OFF";
 #else
   for (const std::string& l : needed_libraries(SGFPT_EXE))
-    EXPECT_TRUE(l == "libc.so.6" || l == "libm.so.6" || l.rfind("ld-linux", 0) == 0) << l << " (a shared library beside the static libstdc++)";
+    // libnlopt: NLopt's C library (tune's optimizers), of which Debian ships no archive; it needs
+    // only libm.
+    EXPECT_TRUE(l == "libc.so.6" || l == "libm.so.6" || l.rfind("ld-linux", 0) == 0 || l == "libnlopt.so.0")
+        << l << " (a shared library beside the static libstdc++)";
 #endif
 }
 
@@ -55,7 +58,7 @@ class StartupCli : public ScratchTest {};
 TEST_F(StartupCli, HelpListsEverySubcommandAndEachParsesItsOwnOptions) {
   const cli_test::Result top = sgfpt("--help");
   ASSERT_EQ(top.status, 0) << top.err;
-  for (const char* c : {"run", "validate", "schema", "suite", "compare", "accuracy", "plot", "report", "fuzzy"}) {
+  for (const char* c : {"run", "validate", "schema", "suite", "tune", "compare", "accuracy", "plot", "report", "fuzzy"}) {
     EXPECT_NE(top.out.find(std::string("\n  ") + c), std::string::npos) << c << "\n" << top.out;
     // Without its required arguments each one answers with its own usage, exit 2 (schema has
     // none: it prints the reference).

@@ -243,3 +243,17 @@ TEST_F(Tune, AStoppedTuneKeepsItsHistoryAndResumesToTheSameResult) {
   EXPECT_EQ(read_text(dir() / "cut" / "history.csv"), read_text(dir() / "whole" / "history.csv"));
   EXPECT_EQ(read_text(dir() / "cut" / "best.json"), read_text(dir() / "whole" / "best.json"));
 }
+
+// validate knows a tune descriptor by its keys: the resolved form on stdout, the planned work on
+// stderr; its errors at their pointers.
+TEST_F(Tune, ValidatePlansATune) {
+  write_text(dir() / "v.json", quadratic_tune("bobyqa", 150, 2).dump());
+  const auto r = suite_test::sgfpt_in(dir(), "validate v.json");
+  EXPECT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.err.find("tune 'quad': 2 parameters, 1 scenarios, at most 150 evaluations (150 runs)"), std::string::npos) << r.err;
+  json bad = quadratic_tune("bobyqa", 0);
+  write_text(dir() / "w.json", bad.dump());
+  const auto b = suite_test::sgfpt_in(dir(), "validate w.json");
+  EXPECT_EQ(b.code, 2);
+  EXPECT_NE(b.err.find("error: /optimizer/evaluations:"), std::string::npos) << b.err;
+}

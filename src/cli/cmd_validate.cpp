@@ -24,6 +24,7 @@
 #include <sgfpt/io/work_limit.hpp>
 #include <sgfpt/suite/suite.hpp>
 #include <sgfpt/suite/suite_runner.hpp>
+#include <sgfpt/tune/tune.hpp>
 
 namespace sgfpt::cli {
 namespace {
@@ -44,13 +45,14 @@ struct ValidateOptions {
 // list them; the descriptor's come from its reader.
 const std::vector<std::string> kSuiteKeys = {"experiments", "grid", "monte_carlo"};
 const std::vector<std::string> kStudyKeys = {"experiment", "reference", "candidates", "modes"};
+const std::vector<std::string> kTuneKeys = {"scenarios", "parameters", "objective", "optimizer"};
 std::vector<std::string> descriptor_keys() {
   std::vector<std::string> keys = io::detail::descriptor_key_lists().front().second;
   std::erase_if(keys, [](const std::string& k) { return k == "name" || k == "description"; });
   return keys;
 }
 
-enum class InputKind { descriptor, suite, study };
+enum class InputKind { descriptor, suite, study, tune };
 
 // The first kind whose own keys the object has: suite, then study, then descriptor (a file
 // mixing them is read as the first, whose parser names the others' keys as unknown).
@@ -63,6 +65,7 @@ InputKind classify(const json& j, const fs::path& file) {
     return std::any_of(keys.begin(), keys.end(), [&](const std::string& k) { return j.contains(k); });
   };
   const std::vector<std::string> descriptor = descriptor_keys();
+  if (has_any(kTuneKeys)) return InputKind::tune;  // before the suite's: its scenarios are one
   if (has_any(kSuiteKeys)) return InputKind::suite;
   if (has_any(kStudyKeys)) return InputKind::study;
   if (has_any(descriptor)) return InputKind::descriptor;
@@ -74,6 +77,7 @@ InputKind classify(const json& j, const fs::path& file) {
   std::vector<std::string> known = descriptor;
   known.insert(known.end(), kSuiteKeys.begin(), kSuiteKeys.end());
   known.insert(known.end(), kStudyKeys.begin(), kStudyKeys.end());
+  known.insert(known.end(), kTuneKeys.begin(), kTuneKeys.end());
   known.insert(known.end(), {"name", "description"});
   for (const auto& [key, value] : j.items()) {
     if (key == "name" || key == "description") continue;
@@ -210,6 +214,24 @@ int validate_study(const ValidateOptions& o) {
   return kExitOk;
 }
 
+// A tune descriptor: its resolved form (DIR/tune.json) on stdout, the planned work on stderr:
+// at most `evaluations` times every scenario.
+int validate_tune(const ValidateOptions& o) {
+  const tune::TuneSpec spec = tune::load_tune(o.file);
+  WorkTotal per_evaluation;
+  for (long i = 0; i < spec.scenarios.size(); ++i) {
+    io::throw_if_interrupted("validate stopped");
+    per_evaluation.add(io::estimate_work(spec.scenarios.config(i)));
+  }
+  std::cout << spec.document.dump(2) << "\n" << std::flush;
+  io::print_quietly(stderr, fmt::format("tune '{}': {} parameters, {} scenarios, at most {} evaluations ({} runs)\n"
+                                        "per evaluation, {}",
+                                        spec.name, spec.parameters.size(), spec.scenarios.size(), spec.evaluations,
+                                        io::count(static_cast<double>(spec.evaluations) * static_cast<double>(spec.scenarios.size())),
+                                        per_evaluation.work_line()));
+  return kExitOk;
+}
+
 int validate(const ValidateOptions& o) {
   io::set_work_limit(!o.no_work_limit);
   // Read once to decide (a regular file: the suite and study loaders read it again).
@@ -217,6 +239,7 @@ int validate(const ValidateOptions& o) {
   switch (classify(j, o.file)) {
     case InputKind::suite: return validate_suite(o);
     case InputKind::study: return validate_study(o);
+    case InputKind::tune: return validate_tune(o);
     case InputKind::descriptor: break;
   }
   if (o.show > 0) {  // a descriptor generates no runs: say so rather than ignore the option
@@ -228,7 +251,7 @@ int validate(const ValidateOptions& o) {
 
 const Registrar validate_command{{.order = 20,
                               .name = "validate",
-                              .description = "check a descriptor, suite or accuracy study (recognised by its keys): the "
+                              .description = "check a descriptor, suite, accuracy study or tune (recognised by its keys): the "
                   "resolved form on stdout, or its errors; the estimated work on stderr",
                               .configure = [](CLI::App& sub) -> std::function<int()> {
   auto o = std::make_shared<ValidateOptions>();

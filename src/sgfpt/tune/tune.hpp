@@ -26,7 +26,8 @@ enum class Scale { linear, log };
 /// scenario's resolved descriptor.
 struct Parameter {
   std::string pointer;  ///< JSON pointer into a scenario's resolved descriptor
-  double low = 0, high = 1;  ///< bounds, low < high
+  double low = 0;  ///< lower bound
+  double high = 1;  ///< upper bound, > low
   Scale scale = Scale::linear;  ///< the optimizer's coordinates
   double start = 0;  ///< where local optimizers start, in [low, high]
 };
