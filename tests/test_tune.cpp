@@ -166,6 +166,10 @@ TEST_F(Tune, SameHistoryOnAnyJobsAndAfterResume) {
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_EQ(read_text(dir() / "j2" / "history.csv"), whole);
   EXPECT_EQ(read_text(dir() / "j2" / "best.json"), read_text(dir() / "j1" / "best.json"));
+  // Rows past what the tune makes (added by hand) are refused, not kept.
+  write_text(dir() / "j2" / "history.csv", whole + "26,0.9,0,1,0,true\n");
+  EXPECT_EQ(suite_test::sgfpt_in(dir(), "tune j1.json --out j2 --resume -q").code, 2);
+  write_text(dir() / "j2" / "history.csv", whole);
   // Another tune's directory is not resumed.
   json other = t;
   other["optimizer"]["evaluations"] = 26;
@@ -209,6 +213,15 @@ TEST_F(Tune, BadInputIsExitTwoAtItsPointerWithNothingWritten) {
          t["parameters"] = {{"/plant/m", {{"low", 0.3}, {"high", 0.6}}}};
        }},
       {"unknown key", "/optimiser", [](json& t) { t["optimiser"] = 1; }},
+      // Values inside the range the descriptor refuses: an integer key, a step that must divide
+      // the period (its bounds do, 1e-4 and 1e-3; 4e-4 does not).
+      {"an integer key (its midpoint start 50.5)", "/parameters/~1output~1every/start", [](json& t) { t["parameters"] = {{"/output/every", {{"low", 1}, {"high", 100}}}}; }},
+      {"a step inside the range", "/parameters/~1integrator~1step",
+       [](json& t) { t["parameters"] = {{"/integrator/step", {{"low", 1e-4}, {"high", 1e-3}}}}; }},
+      {"overlapping pointers (named at the later)", "/parameters/~1initial_state~1q~10",
+       [](json& t) { t["parameters"]["/initial_state/q"] = {{"low", 0.5}, {"high", 1.3}}; }},
+      {"a range wider than a double", "/parameters/~1initial_state~1q~10/high",
+       [](json& t) { t["parameters"]["/initial_state/q/0"] = {{"low", -1.7e308}, {"high", 1.7e308}}; }},
   };
   for (const Case& c : cases) {
     SCOPED_TRACE(c.what);

@@ -3,9 +3,11 @@
 // scenarios. Exit codes: 0 the budget spent or the optimizer stopped; 3 no evaluation feasible,
 // or with --require-interior a best parameter at its bound; 2 bad input (nothing written); 1 a
 // file-system error; 130/143 a signal (history.csv keeps what was evaluated: --resume goes on).
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <memory>
 #include <optional>
 
@@ -38,13 +40,14 @@ int tune_command(const TuneOptions& o) {
   const tune::TuneSpec spec = tune::load_tune(o.file);  // validates before touching disk
   std::vector<fs::path> inputs = spec.scenarios.input_files();
   inputs.emplace_back(o.file);
-  const int jobs = suite::resolve_jobs(o.jobs);
+  // Never more threads than scenarios (OpenMP would start them all: -j 200000 ran out of memory).
+  const int jobs = static_cast<int>(std::min<long>(suite::resolve_jobs(o.jobs), spec.scenarios.size()));
 
   // DIR: new (created and marked here), or with --force a staged replacement that a complete
   // tune swaps in (a stopped one leaves the old), or with --resume the interrupted one itself.
   fs::path dir;
   std::optional<io::StagedDirectory> staged;
-  io::DirectoryLock lock;
+  io::DirectoryLock lock, old_lock;
   std::vector<tune::Evaluation> known;
   if (o.resume) {
     dir = io::real_output_path(o.out);
@@ -59,6 +62,7 @@ int tune_command(const TuneOptions& o) {
   } else {
     const io::OutputTarget target = io::check_output(o.out, io::OutputKind::tune, o.force, inputs);
     if (target.exists) {
+      old_lock = io::DirectoryLock(target.resolved);  // --force: nobody is running the old one
       staged.emplace(target.resolved, io::OutputKind::tune, /*replace=*/true);
       dir = staged->path();
     } else {
@@ -128,7 +132,11 @@ const Registrar tune_command_registrar{{.order = 33,
   auto* force = sub.add_flag("--force", o->force, "replace an existing tune directory written by sgfpt (nothing else)");
   auto* resume = sub.add_flag("--resume", o->resume, "continue an interrupted tune in DIR to the same result");
   force->excludes(resume);
-  sub.add_option("--jobs,-j", o->jobs, "threads for an evaluation's scenarios (0: every core)")->check(CLI::NonNegativeNumber);
+  // Read as a long, so that any integer out of an int's range names the range (never more
+  // threads than scenarios are started).
+  sub.add_option_function<long>("-j,--jobs", [o](long jobs) { o->jobs = static_cast<int>(jobs); },
+                                "threads for an evaluation's scenarios (default: all cores)")
+      ->check(CLI::Range(0L, static_cast<long>(std::numeric_limits<int>::max())));
   sub.add_flag("--require-interior", o->require_interior, "exit 3 when a best parameter lies at its bound");
   sub.add_flag("--quiet,-q", o->quiet, "no progress lines");
   return [o] { return tune_command(*o); };

@@ -7,11 +7,13 @@
 #include <stdexcept>
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 #include <nlopt.hpp>
 #include <omp.h>
 
 #include <sgfpt/io/csv.hpp>
 #include <sgfpt/io/descriptor.hpp>
+#include <sgfpt/io/descriptor_error.hpp>
 #include <sgfpt/io/input_file.hpp>
 #include <sgfpt/io/interrupt.hpp>
 #include <sgfpt/io/output_marker.hpp>
@@ -85,6 +87,7 @@ double to_scaled(const Parameter& p, double x) {
 double from_scaled(const Parameter& p, double u) {
   if (u <= 0.0) return p.low;
   if (u >= 1.0) return p.high;
+  if (u == to_scaled(p, p.start)) return p.start;  // the start as given, not its round trip
   if (p.scale == Scale::log) return std::clamp(std::exp(std::log(p.low) + u * (std::log(p.high) - std::log(p.low))), p.low, p.high);
   return std::clamp(p.low + u * (p.high - p.low), p.low, p.high);
 }
@@ -110,7 +113,15 @@ Evaluation evaluate(const TuneSpec& spec, const std::vector<double>& values, int
   for (long i = 0; i < static_cast<long>(n); ++i) {
     if (failed_hard.load() || (stop && stop->load(std::memory_order_relaxed))) continue;
     try {
-      Simulation sim(io::parse_descriptor(apply(spec, static_cast<std::size_t>(i), values)));
+      ExperimentConfig c;
+      try {
+        c = io::parse_descriptor(apply(spec, static_cast<std::size_t>(i), values));
+      } catch (const io::DescriptorError& e) {  // a value inside the range the descriptor refuses
+        throw io::DescriptorError({{"/parameters", fmt::format("the values ({}) make scenario {} invalid: {}",
+                                                               fmt::join(values, ", "), spec.scenarios.run_id(i),
+                                                               io::to_string(e.issues().front()))}});
+      }
+      Simulation sim(c);
       runs[static_cast<std::size_t>(i)] = sim.run(nullptr, stop);
     } catch (...) {
 #pragma omp critical(sgfpt_tune_error)
@@ -153,8 +164,8 @@ TuneResult run_tune(const TuneSpec& spec, int jobs, const std::vector<Evaluation
     if (r.history.size() < known.size()) {
       const Evaluation& kept = known[r.history.size()];
       if (kept.values != values)
-        throw std::runtime_error(fmt::format("history.csv's evaluation {} has other values than the optimizer asks for "
-                                             "now: it is not this tune's (or the tune changed)", index + 1));
+        throw io::OutputRefused(fmt::format("history.csv's evaluation {} has other values than the optimizer asks for "
+                                            "now: it is not this tune's (or it was edited)", index + 1));
       // COBYLA is handed the objective of a point that broke only a constraint, which
       // history.csv does not keep (its objective is inf): that evaluation is made again.
       if (spec.method == Method::cobyla && !kept.feasible && kept.n_failed == 0)
@@ -263,13 +274,16 @@ TuneResult run_tune(const TuneSpec& spec, int jobs, const std::vector<Evaluation
     if (ctx.error) std::rethrow_exception(ctx.error);
   }
 
+  if (r.history.size() < known.size())
+    throw io::OutputRefused(fmt::format("history.csv holds {} evaluations, and this tune ends after {}: it is not "
+                                        "this tune's (or rows were added)", known.size(), r.history.size()));
   for (std::size_t i = 0; i < r.history.size(); ++i)
     if (r.history[i].feasible && (r.best < 0 || r.history[i].objective < r.history[static_cast<std::size_t>(r.best)].objective))
       r.best = static_cast<long>(i);
   if (r.best >= 0)
     for (std::size_t k = 0; k < n; ++k) {
       const double u = to_scaled(spec.parameters[k], r.history[static_cast<std::size_t>(r.best)].values[k]);
-      if (u <= 0.01 || u >= 0.99) r.at_bound.push_back(spec.parameters[k].pointer);
+      if (u <= 0.01 + 1e-12 || u >= 0.99 - 1e-12) r.at_bound.push_back(spec.parameters[k].pointer);  // u's rounding: both ends alike
     }
   return r;
 }

@@ -195,8 +195,15 @@ TuneSpec tune_from_json(const ordered_json& j, const fs::path& base_dir) {
       if (low && high) {
         p.low = *low, p.high = *high;
         if (!(p.low < p.high)) r.add(at + "/high", fmt::format("expected high > low = {}, got {}", p.low, p.high));
+        else if (!std::isfinite(p.high - p.low))  // the scaled coordinates need the width
+          r.add(at + "/high", fmt::format("the range's width high - low = {} - ({}) is not a finite double", p.high, p.low));
         if (p.scale == Scale::log && !(p.low > 0)) r.add(at + "/low", fmt::format("a log scale needs low > 0, got {}", p.low));
       }
+      // Two parameters at one number (one pointer inside the other's array or object): the
+      // later would overwrite the earlier, which then has no effect.
+      for (const Parameter& q : s.parameters)
+        if (q.pointer.starts_with(pointer + "/") || pointer.starts_with(q.pointer + "/"))
+          r.add(at, fmt::format("overlaps the parameter {}: a number may be tuned once", q.pointer));
       // A pointer the scenarios vary themselves would be overwritten: refused.
       for (const std::string& c : s.scenarios.columns())
         if (c == pointer || c.starts_with(pointer + "/") || pointer.starts_with(c + "/"))
@@ -260,11 +267,14 @@ TuneSpec tune_from_json(const ordered_json& j, const fs::path& base_dir) {
   }
   if (!r.issues.empty()) throw io::DescriptorError(std::move(r.issues));
 
-  // Every bound and the start parse in every scenario: a value the descriptor refuses (a
-  // negative gain) is the parameter's error, not a failed run.
+  // Every bound, the start and points inside the range parse in every scenario: a value the
+  // descriptor refuses (a negative gain; a fraction where an integer belongs, a step that must
+  // divide the period) is the parameter's error, found before anything runs or is written.
   for (std::size_t k = 0; k < s.parameters.size(); ++k) {
     const Parameter& p = s.parameters[k];
-    for (const auto& [key, x] : {std::pair{"low", p.low}, std::pair{"high", p.high}, std::pair{"start", p.start}}) {
+    const double third = from_scaled(p, 1.0 / 3.0), two_thirds = from_scaled(p, 2.0 / 3.0);
+    for (const auto& [key, x] : {std::pair{"low", p.low}, std::pair{"high", p.high}, std::pair{"start", p.start},
+                                 std::pair{"", third}, std::pair{"", two_thirds}}) {
       std::vector<double> values;
       for (const Parameter& q : s.parameters) values.push_back(q.start);
       values[k] = x;
@@ -272,9 +282,10 @@ TuneSpec tune_from_json(const ordered_json& j, const fs::path& base_dir) {
         try {
           (void)io::parse_descriptor(apply(s, i, values));
         } catch (const io::DescriptorError& e) {
-          r.add("/parameters/" + pointer_token(p.pointer) + "/" + key,
-                fmt::format("{} = {} in scenario {}: {}", p.pointer, x, s.scenarios.run_id(static_cast<long>(i)),
-                            io::to_string(e.issues().front())));
+          const std::string where = "/parameters/" + pointer_token(p.pointer) + (*key ? std::string("/") + key : "");
+          r.add(where, fmt::format("{} = {}{} in scenario {}: {}", p.pointer, x,
+                                   *key ? "" : " (inside the range: it must take every value in it)",
+                                   s.scenarios.run_id(static_cast<long>(i)), io::to_string(e.issues().front())));
           break;
         }
       }
