@@ -19,7 +19,7 @@ packages=(
   libboost-dev
   libopenmpi-dev openmpi-bin
   gnuplot-nox
-  # tests/test_stats.cpp: scipy.stats.wilcoxon is the oracle of the signed-rank test
+  # tests/test_stats.cpp: scipy.stats.wilcoxon and binomtest are the oracles of the signed-rank and sign tests
   python3-scipy
   # python/ (docs/python.md): the extension module for Debian's python3, its tests and example
   pybind11-dev python3-dev python3-numpy python3-pandas python3-pytest python3-matplotlib
