@@ -139,6 +139,10 @@ TEST_F(Tune, InfeasibleAndFailingEvaluations) {
   EXPECT_TRUE(b["objective"].is_null());
   EXPECT_NE(read_text(dir() / "c1" / "history.csv").find(",inf,"), std::string::npos);
   EXPECT_FALSE(fs::exists(dir() / "c1" / "tuned.suite.json"));
+  if (suite_test::have_gnuplot()) {  // nothing feasible still draws (gnuplot cannot autoscale no points)
+    EXPECT_EQ(r.err.find("not drawn"), std::string::npos) << r.err;
+    EXPECT_TRUE(fs::exists(dir() / "c1" / "convergence.png"));
+  }
   // Λ up to 1e4 diverges (test_faults.cpp: 1e3 within 0.05 s): those evaluations fail.
   json d = quadratic_tune("grid", 3);
   d["parameters"] = {{"/kinematics/lambda", {{"low", 2.0}, {"high", 1e4}, {"scale", "log"}}}};
@@ -147,6 +151,69 @@ TEST_F(Tune, InfeasibleAndFailingEvaluations) {
   EXPECT_NE(h.find("\n3,10000,inf,1,false\n"), std::string::npos) << h;
   EXPECT_NE(h.find("\n1,2,"), std::string::npos) << h;
   EXPECT_TRUE(best("c2")["feasible"].get<bool>());  // of the ones that ran
+}
+
+// convergence.dat against history.csv, read apart: the objective only where feasible, the best
+// so far its running minimum, u by the scaled coordinates' formulas (docs/tuning.md); the
+// script names the infeasible count and the parameter at its bound; `sgfpt plot` redraws it.
+TEST_F(Tune, TheConvergenceFigureShowsTheHistory) {
+  json t = quadratic_tune("nelder_mead", 60, 2);
+  t["parameters"]["/initial_state/q/0"] = {{"low", 0.5}, {"high", 1.3}, {"start", 0.7}, {"scale", "log"}};
+  t["parameters"]["/initial_state/q/1"] = {{"low", 0.05}, {"high", 0.3}, {"start", 0.2}};  // the minimum, 0, outside
+  t["constraints"] = {{{"metric", "max_abs_torque_run"}, {"at_most", 9.0}}};
+  const auto r = tune(t, "f");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto rows = [](const std::string& text, char skip) {
+    std::vector<std::vector<std::string>> out;
+    std::istringstream in(text);
+    std::string line;
+    std::getline(in, line);  // the header
+    while (std::getline(in, line)) {
+      if (line.empty() || line[0] == skip) continue;
+      std::vector<std::string> fields;
+      std::istringstream l(line);
+      for (std::string f; std::getline(l, f, ',');) fields.push_back(f);
+      out.push_back(fields);
+    }
+    return out;
+  };
+  const auto history = rows(read_text(dir() / "f" / "history.csv"), '#');
+  const auto data = rows(read_text(dir() / "f" / "convergence.dat"), '#');
+  ASSERT_EQ(data.size(), history.size());
+  double least = INFINITY;
+  long infeasible = 0;
+  for (std::size_t i = 0; i < history.size(); ++i) {
+    SCOPED_TRACE(i);
+    ASSERT_EQ(data[i].size(), 6u);
+    EXPECT_EQ(data[i][0], history[i][0]);
+    const bool feasible = history[i][6] == "true";
+    infeasible += !feasible;
+    if (feasible) {
+      EXPECT_EQ(std::stod(data[i][1]), std::stod(history[i][3]));
+      least = std::min(least, std::stod(history[i][3]));
+    } else {
+      EXPECT_EQ(data[i][1], "NaN");
+      EXPECT_EQ(data[i][3], "1");
+    }
+    if (std::isfinite(least)) EXPECT_EQ(std::stod(data[i][2]), least);
+    else EXPECT_EQ(data[i][2], "NaN");
+    EXPECT_NEAR(std::stod(data[i][4]), std::log(std::stod(history[i][1]) / 0.5) / std::log(1.3 / 0.5), 1e-12);
+    EXPECT_NEAR(std::stod(data[i][5]), (std::stod(history[i][2]) - 0.05) / 0.25, 1e-12);
+  }
+  EXPECT_EQ(least, best("f")["objective"].get<double>());
+  ASSERT_GT(infeasible, 0) << "the constraint was meant to cut some evaluations";
+  const std::string gp = read_text(dir() / "f" / "convergence.gp");
+  EXPECT_NE(gp.find("infeasible (" + std::to_string(infeasible) + ")"), std::string::npos);
+  EXPECT_EQ(best("f")["at_bound"], json::array({"/initial_state/q/1"}));
+  EXPECT_NE(gp.find("[0.05, 0.3], at its bound"), std::string::npos);
+  EXPECT_NE(gp.find("[0.5, 1.3] log'"), std::string::npos);
+  if (suite_test::have_gnuplot()) {
+    EXPECT_EQ(read_text(dir() / "f" / "convergence.png").substr(1, 3), "PNG");
+    fs::remove(dir() / "f" / "convergence.png");
+    const auto p = suite_test::sgfpt_in(dir(), "plot f");
+    EXPECT_EQ(p.code, 0) << p.err;
+    EXPECT_TRUE(fs::exists(dir() / "f" / "convergence.png"));
+  }
 }
 
 // Two threads give the bytes of one; a tune cut short (history.csv with three rows and half a

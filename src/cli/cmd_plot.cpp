@@ -69,9 +69,9 @@ int run(const PlotOptions& o) {
       const std::string& in = o.dirs.front();
       dir = io::real_output_path(in);
       const std::optional<std::string> marker = io::marker_kind(dir);
-      if (fs::is_directory(dir) && (!marker || (*marker != "run" && *marker != "suite" && *marker != "accuracy")))
+      if (fs::is_directory(dir) && (!marker || (*marker != "run" && *marker != "suite" && *marker != "accuracy" && *marker != "tune")))
         throw io::OutputRefused(fmt::format(
-            "{} is not a run, suite or accuracy-study directory written by sgfpt ({}); plot writes "
+            "{} is not a run, suite, accuracy-study or tune directory written by sgfpt ({}); plot writes "
             "its figures only into those", in, marker ? "it is a " + *marker + " directory"
                                                       : std::string("no valid sgfpt marker")));
       figures = plot::prepare_directory(dir);

@@ -1,4 +1,5 @@
-// `sgfpt tune TUNE.json --out DIR [--force | --resume] [-j N] [--require-interior] [-q]`
+// `sgfpt tune TUNE.json --out DIR [--force | --resume] [-j N] [--require-interior] [-q]
+// [--gnuplot PATH] [--format png,svg,pdf]`
 // (docs/tuning.md): a law's parameters tuned by one optimizer and budget over a suite of
 // scenarios. Exit codes: 0 the budget spent or the optimizer stopped; 3 no evaluation feasible,
 // or with --require-interior a best parameter at its bound; 2 bad input (nothing written); 1 a
@@ -14,12 +15,14 @@
 #include <fmt/format.h>
 
 #include "command.hpp"
+#include "format_option.hpp"
 #include <sgfpt/io/console.hpp>
 #include <sgfpt/io/interrupt.hpp>
 #include <sgfpt/io/io_error.hpp>
 #include <sgfpt/io/manifest.hpp>
 #include <sgfpt/io/output_dir.hpp>
 #include <sgfpt/io/printable.hpp>
+#include <sgfpt/plot/plot_studies.hpp>
 #include <sgfpt/suite/suite_runner.hpp>
 #include <sgfpt/tune/tune.hpp>
 
@@ -29,7 +32,7 @@ namespace {
 namespace fs = std::filesystem;
 
 struct TuneOptions {
-  std::string file, out;
+  std::string file, out, gnuplot, format;
   bool force = false, resume = false, quiet = false, require_interior = false;
   int jobs = 0;
 };
@@ -98,7 +101,11 @@ int tune_command(const TuneOptions& o) {
   if (r.best >= 0)
     io::write_file_atomically(dir / "tuned.suite.json",
                               tune::tuned_suite(spec, r.history[static_cast<std::size_t>(r.best)].values).dump(2) + "\n");
+  // The convergence figure, as the last file (a figure that cannot be drawn is a warning).
+  const std::string figure = plot::draw_study_figures(dir, o.out, plot::tune_figures, "the convergence figure",
+                                                      o.gnuplot, formats_of(o.format));
   if (staged) staged->commit();
+  if (!figure.empty()) io::print_quietly(stderr, fmt::format("warning: {}\n", io::printable(figure)));
 
   if (!o.quiet) {
     std::string text = fmt::format("{}: {} evaluations -> {}\n", spec.name, r.history.size(), o.out);
@@ -124,7 +131,7 @@ int tune_command(const TuneOptions& o) {
 const Registrar tune_command_registrar{{.order = 33,
                                         .name = "tune",
                                         .description = "tune a law's parameters with one optimizer and budget over a suite of "
-                                                       "scenarios (history.csv, best.json, tuned.suite.json)",
+                                                       "scenarios (history.csv, best.json, tuned.suite.json, convergence.png)",
                                         .configure = [](CLI::App& sub) -> std::function<int()> {
   auto o = std::make_shared<TuneOptions>();
   sub.add_option("tune", o->file, "tune descriptor (JSON)")->required();
@@ -139,6 +146,8 @@ const Registrar tune_command_registrar{{.order = 33,
       ->check(CLI::Range(0L, static_cast<long>(std::numeric_limits<int>::max())));
   sub.add_flag("--require-interior", o->require_interior, "exit 3 when a best parameter lies at its bound");
   sub.add_flag("--quiet,-q", o->quiet, "no progress lines");
+  sub.add_option("--gnuplot", o->gnuplot, "the gnuplot program of convergence.png (default: gnuplot on PATH)");
+  add_format_option(&sub, o->format);
   return [o] { return tune_command(*o); };
 }}};
 

@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include <sgfpt/io/interrupt.hpp>
+
 #include <sgfpt/plot/plot_run.hpp>
 #include <sgfpt/plot/plot_studies.hpp>
 
@@ -18,6 +20,7 @@ std::vector<Figure> prepare_directory(const fs::path& dir) {
   if (is_run_dir(dir)) add(run_figures(dir));
   if (is_suite_dir(dir)) add(suite_figures(dir));
   if (is_accuracy_dir(dir)) add(accuracy_figures(dir));
+  if (is_tune_dir(dir)) add(tune_figures(dir));
   if (figures.empty()) {
     require_csv_series(dir);  // a whole run, written without series.csv
     // Part of a run: name what is missing.
@@ -36,7 +39,7 @@ std::vector<Figure> prepare_directory(const fs::path& dir) {
     }
     throw PlotInputError(fmt::format(
         "{} holds nothing to draw: expected a run (series.csv, summary.json, experiment.json), a "
-        "suite (summary.csv, suite.json) or an accuracy study (accuracy.csv)", dir.string()));
+        "suite (summary.csv, suite.json), an accuracy study (accuracy.csv) or a tune (history.csv, tune.json)", dir.string()));
   }
   return figures;
 }
@@ -48,6 +51,22 @@ void draw(const fs::path& dir, const std::vector<Figure>& figures, const std::st
   write_scripts(dir, figures);
   const std::string program = find_gnuplot(gnuplot);
   for (const Figure& f : figures) render(program, dir, f.name, formats);
+}
+
+std::string draw_study_figures(const fs::path& dir, const fs::path& out,
+                               const std::function<std::vector<Figure>(const fs::path&)>& figures,
+                               const std::string& what, const std::string& gnuplot,
+                               const std::vector<std::string>& formats) {
+  try {
+    draw(dir, figures(dir), gnuplot, formats);
+  } catch (const io::Interrupted&) {
+    throw;  // the study stops
+  } catch (const GnuplotMissing& e) {
+    return fmt::format("{} The data are written; draw the figure later with `sgfpt plot {}`.", e.what(), out.string());
+  } catch (const std::exception& e) {  // PlotInputError, NothingToDraw, IoError from gnuplot: keep the data
+    return fmt::format("{} was not drawn: {}", what, e.what());
+  }
+  return {};
 }
 
 }  // namespace sgfpt::plot

@@ -1,12 +1,10 @@
 // The work-precision figure of an accuracy study (docs/model.md §12, issue 5).
 #include <algorithm>
 #include <cmath>
-#include <exception>
 #include <limits>
 
 #include <fmt/format.h>
 
-#include <sgfpt/io/interrupt.hpp>
 #include <sgfpt/io/run_writer.hpp>
 #include <sgfpt/plot/plot.hpp>
 #include <sgfpt/plot/plot_studies.hpp>
@@ -205,19 +203,7 @@ std::vector<Figure> accuracy_figures(const fs::path& dir) {
 
 std::string draw_accuracy_figures(const fs::path& staged, const fs::path& out,
                                   const std::string& gnuplot, const std::vector<std::string>& formats) {
-  const fs::path& d = staged;
-  std::string figure_problem;
-  try {
-    plot::draw(d, plot::accuracy_figures(d), gnuplot, formats);
-  } catch (const io::Interrupted&) {
-    throw;  // the study stops: nothing of it is kept
-  } catch (const plot::GnuplotMissing& e) {
-    figure_problem = fmt::format("{} The data are written; draw the figure later with "
-                                 "`sgfpt plot {}`.", e.what(), out.string());
-  } catch (const std::exception& e) {  // PlotInputError, IoError from gnuplot: keep the data
-    figure_problem = fmt::format("the work-precision figure was not drawn: {}", e.what());
-  }
-  return figure_problem;
+  return draw_study_figures(staged, out, accuracy_figures, "the work-precision figure", gnuplot, formats);
 }
 
 }  // namespace sgfpt::plot

@@ -1,9 +1,10 @@
 /// @file
 /// Figures of studies that collect many runs: a suite (summary.csv + suite.json) and an accuracy
-/// study (accuracy.csv). They write small .dat files (CSV) beside summary.csv / accuracy.csv.
+/// study (accuracy.csv), a tune (history.csv). They write small .dat files (CSV) beside summary.csv / accuracy.csv.
 #pragma once
 
 #include <filesystem>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -30,6 +31,24 @@ bool is_accuracy_dir(const std::filesystem::path& dir);
 /// mode (reference.json's self-convergence) as a horizontal line, order-1 and order-4 slope
 /// guides on the evaluations panel, one compact legend below the panels.
 std::vector<Figure> accuracy_figures(const std::filesystem::path& dir);
+
+/// Whether dir holds a tune's output: history.csv and tune.json (docs/tuning.md).
+bool is_tune_dir(const std::filesystem::path& dir);
+/// convergence.png: the objective of every feasible evaluation and the best so far against the
+/// evaluation (log when positive; the infeasible ones as ticks along the top, the best marked),
+/// and one panel per parameter of its scaled coordinate u with the interior rule's band (a
+/// parameter best.json names at its bound in another colour); writes convergence.dat. A
+/// history without rows throws NothingToDraw.
+std::vector<Figure> tune_figures(const std::filesystem::path& dir);
+
+/// A study's figures drawn as its last step: draws figures(dir) in DIR (a study's directory,
+/// staged or final, that is written to `out`; `gnuplot` and `formats` as for `sgfpt plot`). A
+/// figure that cannot be drawn is not fatal: returns its message naming `what` (empty when
+/// drawn); a signal (io::Interrupted) is rethrown.
+std::string draw_study_figures(const std::filesystem::path& dir, const std::filesystem::path& out,
+                               const std::function<std::vector<Figure>(const std::filesystem::path&)>& figures,
+                               const std::string& what, const std::string& gnuplot,
+                               const std::vector<std::string>& formats = {"png"});
 
 /// `sgfpt accuracy`'s figures: draws accuracy_figures(staged) in the staged directory of a study
 /// being written to `out` (`gnuplot` as for `sgfpt plot --gnuplot`). A figure that cannot be
