@@ -13,6 +13,7 @@
 #include <algorithm>
 #include <cmath>
 #include <csignal>
+#include <cstdlib>
 #include <functional>
 #include <sstream>
 #include <string>
@@ -214,6 +215,59 @@ TEST_F(Tune, TheConvergenceFigureShowsTheHistory) {
     EXPECT_EQ(p.code, 0) << p.err;
     EXPECT_TRUE(fs::exists(dir() / "f" / "convergence.png"));
   }
+}
+
+// --engine batch: scenarios differing in the plant's mass share one batch; the history is the
+// same bytes on -j 1 and -j 2, and its objectives agree with the scalar engine's (docs/batch.md's
+// bound, amplified by at most a few orders through the metrics) while the points are the same.
+// A SGFPT_BATCH_TARGET naming no target is exit 2 with nothing written.
+TEST_F(Tune, TheBatchEngineAgreesWithTheScalarOneAndIsDeterministic) {
+  json t = quadratic_tune("sbplx", 15, 2);
+  json& list = t["scenarios"]["experiments"];
+  const json base = list[0];
+  list = json::array();
+  for (const double m : {0.5, 0.45, 0.55, 0.6}) {
+    json e = base;
+    e["name"] = "m" + std::to_string(static_cast<int>(m * 100));
+    e["plant"] = {{"kind", "pendulum"}, {"m", m}};
+    list.push_back(e);
+  }
+  ASSERT_EQ(tune(t, "s").code, 0);
+  write_text(dir() / "b1.json", t.dump(1));
+  const auto b = suite_test::sgfpt_in(dir(), "tune b1.json --out b1 --engine batch -j 1");
+  ASSERT_EQ(b.code, 0) << b.err;
+  EXPECT_NE(b.err.find("4 runs on the batch engine"), std::string::npos) << b.err;
+  ASSERT_EQ(tune(t, "b2", "--engine batch -j 2").code, 0);
+  const std::string batch_history = read_text(dir() / "b1" / "history.csv");
+  EXPECT_EQ(read_text(dir() / "b2" / "history.csv"), batch_history);
+  const auto rows = [](const std::string& text) {
+    std::vector<std::vector<std::string>> out;
+    std::istringstream in(text);
+    std::string line;
+    std::getline(in, line);
+    while (std::getline(in, line)) {
+      std::vector<std::string> f;
+      std::istringstream l(line);
+      for (std::string x; std::getline(l, x, ',');) f.push_back(x);
+      out.push_back(f);
+    }
+    return out;
+  };
+  const auto scalar = rows(read_text(dir() / "s" / "history.csv")), batched = rows(batch_history);
+  ASSERT_EQ(scalar.size(), batched.size());
+  std::size_t same = 0;
+  for (; same < scalar.size() && scalar[same][1] == batched[same][1] && scalar[same][2] == batched[same][2]; ++same) {
+    const double a = std::stod(scalar[same][3]), c = std::stod(batched[same][3]);
+    EXPECT_NEAR(c, a, 1e-9 * a) << "evaluation " << same + 1;
+  }
+  EXPECT_GE(same, 5u) << "the points were expected to agree for a while";
+
+  ::setenv("SGFPT_BATCH_TARGET", "avx9000", 1);
+  const auto bad = suite_test::sgfpt_in(dir(), "tune b1.json --out b3 --engine batch -q");
+  ::unsetenv("SGFPT_BATCH_TARGET");
+  EXPECT_EQ(bad.code, 2) << bad.err;
+  EXPECT_NE(bad.err.find("SGFPT_BATCH_TARGET"), std::string::npos) << bad.err;
+  EXPECT_FALSE(fs::exists(dir() / "b3"));
 }
 
 // Two threads give the bytes of one; a tune cut short (history.csv with three rows and half a

@@ -1,5 +1,5 @@
 // `sgfpt tune TUNE.json --out DIR [--force | --resume] [-j N] [--require-interior] [-q]
-// [--gnuplot PATH] [--format png,svg,pdf]`
+// [--engine batch] [--gnuplot PATH] [--format png,svg,pdf]`
 // (docs/tuning.md): a law's parameters tuned by one optimizer and budget over a suite of
 // scenarios. Exit codes: 0 the budget spent or the optimizer stopped; 3 no evaluation feasible,
 // or with --require-interior a best parameter at its bound; 2 bad input (nothing written); 1 a
@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <map>
 #include <memory>
 #include <optional>
 
@@ -16,7 +17,9 @@
 
 #include "command.hpp"
 #include "format_option.hpp"
+#include <sgfpt/batch/batch.hpp>
 #include <sgfpt/io/console.hpp>
+#include <sgfpt/io/descriptor.hpp>
 #include <sgfpt/io/interrupt.hpp>
 #include <sgfpt/io/io_error.hpp>
 #include <sgfpt/io/manifest.hpp>
@@ -35,16 +38,33 @@ struct TuneOptions {
   std::string file, out, gnuplot, format;
   bool force = false, resume = false, quiet = false, require_interior = false;
   int jobs = 0;
+  suite::Engine engine = suite::Engine::scalar;
 };
 
 constexpr const char* kHistory = "history.csv";
 
 int tune_command(const TuneOptions& o) {
   const tune::TuneSpec spec = tune::load_tune(o.file);  // validates before touching disk
+  try {
+    suite::check_engine(o.engine);  // SGFPT_BATCH_TARGET
+  } catch (const suite::SuiteUsageError& e) {
+    io::print_quietly(stderr, fmt::format("error: {}\n", io::printable(e.what())));
+    return kExitBadInput;
+  }
   std::vector<fs::path> inputs = spec.scenarios.input_files();
   inputs.emplace_back(o.file);
   // Never more threads than scenarios (OpenMP would start them all: -j 200000 ran out of memory).
   const int jobs = static_cast<int>(std::min<long>(suite::resolve_jobs(o.jobs), spec.scenarios.size()));
+
+  if (o.engine == suite::Engine::batch && !o.quiet) {  // which scenarios the lanes take (planned at the start values)
+    std::vector<double> start;
+    for (const tune::Parameter& p : spec.parameters) start.push_back(p.start);
+    const batch::Target& target = batch::best_target();
+    const suite::BatchPlan plan = suite::plan_batches(
+        spec.scenarios.size(), [&](long i) { return io::parse_descriptor(tune::apply(spec, static_cast<std::size_t>(i), start)); },
+        target.lanes, [](long) { return true; });
+    io::print_quietly(stderr, suite::plan_message(spec.scenarios, plan, fmt::format("{}, {} lanes", target.name, target.lanes)) + "\n");
+  }
 
   // DIR: new (created and marked here), or with --force a staged replacement that a complete
   // tune swaps in (a stopped one leaves the old), or with --resume the interrupted one itself.
@@ -95,7 +115,7 @@ int tune_command(const TuneOptions& o) {
                                                 spec.evaluations, e.objective, best,
                                                 e.n_failed ? fmt::format(", {} scenarios failed", e.n_failed) : ""));
       },
-      io::interrupt_flag());
+      io::interrupt_flag(), o.engine);
   out.close();
   io::write_file_atomically(dir / "best.json", tune::best_json(spec, r).dump(2) + "\n");
   if (r.best >= 0)
@@ -144,6 +164,10 @@ const Registrar tune_command_registrar{{.order = 33,
   sub.add_option_function<long>("-j,--jobs", [o](long jobs) { o->jobs = static_cast<int>(jobs); },
                                 "threads for an evaluation's scenarios (default: all cores)")
       ->check(CLI::Range(0L, static_cast<long>(std::numeric_limits<int>::max())));
+  sub.add_option("--engine", o->engine, "scalar (default) or batch: an evaluation's batch-compatible scenarios in SIMD "
+                                       "lanes, as sgfpt suite --engine batch (other digits: resume on the same engine)")
+      ->transform(CLI::CheckedTransformer(std::map<std::string, suite::Engine>{{"scalar", suite::Engine::scalar},
+                                                                                {"batch", suite::Engine::batch}}));
   sub.add_flag("--require-interior", o->require_interior, "exit 3 when a best parameter lies at its bound");
   sub.add_flag("--quiet,-q", o->quiet, "no progress lines");
   sub.add_option("--gnuplot", o->gnuplot, "the gnuplot program of convergence.png (default: gnuplot on PATH)");

@@ -467,15 +467,20 @@ std::string batch_key(const ExperimentConfig& c) {
 }
 
 BatchPlan plan_batches(const Suite& suite, std::size_t lanes, const std::function<bool(long)>& pending) {
+  return plan_batches(suite.size(), [&](long i) { return suite.config(i); }, lanes, pending);
+}
+
+BatchPlan plan_batches(long n, const std::function<ExperimentConfig(long)>& config, std::size_t lanes,
+                       const std::function<bool(long)>& pending) {
   BatchPlan plan;
   // key -> its batch that is not full yet, and that batch's first run (a run joins it only when
   // batch::same_batch agrees with the key).
   std::map<std::string, std::pair<std::size_t, ExperimentConfig>> open;
-  for (long i = 0; i < suite.size(); ++i) {
+  for (long i = 0; i < n; ++i) {
     // Planning a large suite takes a while (each run generated once more): a signal stops it.
     if ((i & 1023) == 0 && interrupt_flag()->load()) throw_if_interrupted("while the suite's batches were planned");
     if (!pending(i)) continue;
-    const ExperimentConfig c = suite.config(i);
+    const ExperimentConfig c = config(i);
     if (std::string why = batch::unsupported(c); !why.empty()) {
       plan.order.emplace_back(false, plan.scalar.size());
       plan.scalar.push_back(i);
@@ -739,8 +744,10 @@ void run_batched(const Suite& suite, const SuiteOptions& o, const SuiteOutput& o
 
 }  // namespace
 
-void check_engine(const SuiteOptions& o) {
-  if (o.engine != Engine::batch) return;
+void check_engine(const SuiteOptions& o) { check_engine(o.engine); }
+
+void check_engine(Engine engine) {
+  if (engine != Engine::batch) return;
   try {
     (void)batch::best_target();
   } catch (const batch::TargetError& e) {

@@ -170,6 +170,9 @@ struct BatchPlan {
 };
 /// The plan of the suite's pending runs.
 BatchPlan plan_batches(const Suite& suite, std::size_t lanes, const std::function<bool(long)>& pending);
+/// The same plan of `n` configurations given by `config(i)` (a tune's scenarios with its values).
+BatchPlan plan_batches(long n, const std::function<ExperimentConfig(long)>& config, std::size_t lanes,
+                       const std::function<bool(long)>& pending);
 
 /// The runs complete in DIR already (--resume): done[i] set and each reported to progress as
 /// skipped; returns how many.
@@ -200,6 +203,8 @@ std::string interrupted_message(const Suite& suite, const SuiteOutput& out, long
 /// With --engine batch, that batch::best_target() has a target (SGFPT_BATCH_TARGET may name none):
 /// SuiteUsageError otherwise. run_suite checks it before DIR is touched.
 void check_engine(const SuiteOptions& o);
+/// The same check of an engine alone (a tune's).
+void check_engine(Engine engine);
 
 /// prepare_output, every run on `jobs` OpenMP threads, assemble_summary, commit. Exit code 0
 /// when every run ended ok, 3 otherwise; Interrupted (completed runs stay for --resume, a staged

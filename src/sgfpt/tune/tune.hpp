@@ -16,6 +16,7 @@
 #include <nlohmann/json.hpp>
 
 #include <sgfpt/suite/suite.hpp>
+#include <sgfpt/suite/suite_runner.hpp>
 
 namespace sgfpt::tune {
 
@@ -84,10 +85,12 @@ struct Evaluation {
 };
 
 /// The value of a scenario set for `values`: every scenario run with the values applied, on
-/// `jobs` threads (the result does not depend on them). Polls `stop` (null: never stops) and
-/// throws io::Interrupted when it is set.
+/// `jobs` threads (the result does not depend on them), on the scalar engine or, with
+/// Engine::batch, the batch-compatible ones in SIMD lanes as `sgfpt suite --engine batch` (its
+/// digits agree with the scalar ones to docs/batch.md's bound, not to the bit). Polls `stop`
+/// (null: never stops) and throws io::Interrupted when it is set.
 Evaluation evaluate(const TuneSpec& spec, const std::vector<double>& values, int jobs,
-                    const std::atomic<bool>* stop = nullptr);
+                    const std::atomic<bool>* stop = nullptr, suite::Engine engine = suite::Engine::scalar);
 
 /// The descriptor of scenario `i` with `values` applied (a pointer to an array sets every entry).
 nlohmann::json apply(const TuneSpec& spec, std::size_t i, const std::vector<double>& values);
@@ -104,7 +107,7 @@ struct TuneResult {
 /// sees every new one as it is made (history.csv is appended there).
 TuneResult run_tune(const TuneSpec& spec, int jobs, const std::vector<Evaluation>& known,
                     const std::function<void(long, const Evaluation&)>& on_evaluation,
-                    const std::atomic<bool>* stop = nullptr);
+                    const std::atomic<bool>* stop = nullptr, suite::Engine engine = suite::Engine::scalar);
 
 /// history.csv's header and one row.
 std::string history_header(const TuneSpec& spec);

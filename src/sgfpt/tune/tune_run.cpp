@@ -11,6 +11,7 @@
 #include <nlopt.hpp>
 #include <omp.h>
 
+#include <sgfpt/batch/batch.hpp>
 #include <sgfpt/io/csv.hpp>
 #include <sgfpt/io/descriptor.hpp>
 #include <sgfpt/io/descriptor_error.hpp>
@@ -20,6 +21,7 @@
 #include <sgfpt/metrics.hpp>
 #include <sgfpt/simulation.hpp>
 #include <sgfpt/stats/stats.hpp>
+#include <sgfpt/suite/suite_runner.hpp>
 #include <sgfpt/tune/tune.hpp>
 
 namespace sgfpt::tune {
@@ -104,25 +106,30 @@ json apply(const TuneSpec& spec, std::size_t i, const std::vector<double>& value
   return d;
 }
 
-Evaluation evaluate(const TuneSpec& spec, const std::vector<double>& values, int jobs, const std::atomic<bool>* stop) {
-  const std::size_t n = spec.resolved.size();
-  std::vector<RunSummary> runs(n);
+namespace {
+
+// Scenario i's configuration with the values applied: a value inside the range that the
+// descriptor refuses is the tune's error, at /parameters.
+ExperimentConfig scenario_config(const TuneSpec& spec, std::size_t i, const std::vector<double>& values) {
+  try {
+    return io::parse_descriptor(apply(spec, i, values));
+  } catch (const io::DescriptorError& e) {
+    throw io::DescriptorError({{"/parameters", fmt::format("the values ({}) make scenario {} invalid: {}",
+                                                           fmt::join(values, ", "), spec.scenarios.run_id(static_cast<long>(i)),
+                                                           io::to_string(e.issues().front()))}});
+  }
+}
+
+// Work items 0 … count-1 on `jobs` threads; the first exception is rethrown after all stopped.
+template <class Work>
+void parallel_items(long count, int jobs, const std::atomic<bool>* stop, const Work& work) {
   std::exception_ptr error;
   std::atomic<bool> failed_hard{false};
 #pragma omp parallel for schedule(dynamic, 1) num_threads(std::max(1, jobs))
-  for (long i = 0; i < static_cast<long>(n); ++i) {
+  for (long w = 0; w < count; ++w) {
     if (failed_hard.load() || (stop && stop->load(std::memory_order_relaxed))) continue;
     try {
-      ExperimentConfig c;
-      try {
-        c = io::parse_descriptor(apply(spec, static_cast<std::size_t>(i), values));
-      } catch (const io::DescriptorError& e) {  // a value inside the range the descriptor refuses
-        throw io::DescriptorError({{"/parameters", fmt::format("the values ({}) make scenario {} invalid: {}",
-                                                               fmt::join(values, ", "), spec.scenarios.run_id(i),
-                                                               io::to_string(e.issues().front()))}});
-      }
-      Simulation sim(c);
-      runs[static_cast<std::size_t>(i)] = sim.run(nullptr, stop);
+      work(w);
     } catch (...) {
 #pragma omp critical(sgfpt_tune_error)
       if (!error) error = std::current_exception();
@@ -130,6 +137,42 @@ Evaluation evaluate(const TuneSpec& spec, const std::vector<double>& values, int
     }
   }
   if (error) std::rethrow_exception(error);
+}
+
+}  // namespace
+
+Evaluation evaluate(const TuneSpec& spec, const std::vector<double>& values, int jobs, const std::atomic<bool>* stop,
+                    suite::Engine engine) {
+  const std::size_t n = spec.resolved.size();
+  std::vector<RunSummary> runs(n);
+  if (engine == suite::Engine::batch) {
+    // As `sgfpt suite --engine batch`: the scenarios planned into batches in their order (so the
+    // lanes, and the digits, do not depend on the threads), the rest on the scalar engine.
+    std::vector<ExperimentConfig> configs;
+    configs.reserve(n);
+    for (std::size_t i = 0; i < n; ++i) configs.push_back(scenario_config(spec, i, values));
+    const batch::Target& target = batch::best_target();
+    const suite::BatchPlan plan = suite::plan_batches(
+        static_cast<long>(n), [&](long i) { return configs[static_cast<std::size_t>(i)]; }, target.lanes,
+        [](long) { return true; });
+    parallel_items(static_cast<long>(plan.order.size()), jobs, stop, [&](long w) {
+      const auto [is_batch, at] = plan.order[static_cast<std::size_t>(w)];
+      if (!is_batch) {
+        const auto i = static_cast<std::size_t>(plan.scalar[at]);
+        runs[i] = Simulation(configs[i]).run(nullptr, stop);
+        return;
+      }
+      std::vector<const ExperimentConfig*> lanes;
+      for (const long i : plan.batches[at]) lanes.push_back(&configs[static_cast<std::size_t>(i)]);
+      const std::vector<RunSummary> done = batch::run(target, lanes, {}, stop);  // no series: no sinks
+      for (std::size_t l = 0; l < done.size(); ++l) runs[static_cast<std::size_t>(plan.batches[at][l])] = done[l];
+    });
+  } else {
+    parallel_items(static_cast<long>(n), jobs, stop, [&](long i) {
+      const auto k = static_cast<std::size_t>(i);
+      runs[k] = Simulation(scenario_config(spec, k, values)).run(nullptr, stop);
+    });
+  }
   if (stop && stop->load()) io::throw_if_interrupted("while the scenarios ran");
   Evaluation e;
   e.values = values;
@@ -152,7 +195,8 @@ Evaluation evaluate(const TuneSpec& spec, const std::vector<double>& values, int
 }
 
 TuneResult run_tune(const TuneSpec& spec, int jobs, const std::vector<Evaluation>& known,
-                    const std::function<void(long, const Evaluation&)>& on_evaluation, const std::atomic<bool>* stop) {
+                    const std::function<void(long, const Evaluation&)>& on_evaluation, const std::atomic<bool>* stop,
+                    suite::Engine engine) {
   TuneResult r;
   const std::size_t n = spec.parameters.size();
   // Evaluation of the point u (scaled): a kept one when resuming (the optimizer asks for the same
@@ -165,15 +209,15 @@ TuneResult run_tune(const TuneSpec& spec, int jobs, const std::vector<Evaluation
       const Evaluation& kept = known[r.history.size()];
       if (kept.values != values)
         throw io::OutputRefused(fmt::format("history.csv's evaluation {} has other values than the optimizer asks for "
-                                            "now: it is not this tune's (or it was edited)", index + 1));
+                                            "now: it is not this tune's (or it was edited, or made on the other --engine)", index + 1));
       // COBYLA is handed the objective of a point that broke only a constraint, which
       // history.csv does not keep (its objective is inf): that evaluation is made again.
       if (spec.method == Method::cobyla && !kept.feasible && kept.n_failed == 0)
-        r.history.push_back(evaluate(spec, values, jobs, stop));
+        r.history.push_back(evaluate(spec, values, jobs, stop, engine));
       else
         r.history.push_back(kept);
     } else {
-      r.history.push_back(evaluate(spec, values, jobs, stop));
+      r.history.push_back(evaluate(spec, values, jobs, stop, engine));
       if (on_evaluation) on_evaluation(index, r.history.back());
     }
     return r.history.back();
@@ -290,7 +334,7 @@ TuneResult run_tune(const TuneSpec& spec, int jobs, const std::vector<Evaluation
 
 std::string history_header(const TuneSpec& spec) {
   std::string h = "evaluation";
-  for (const Parameter& p : spec.parameters) h += "," + io::csv_field(p.pointer);
+  for (const Parameter& p : spec.parameters) (h += ',') += io::csv_field(p.pointer);  // not "," + s: GCC 12's false -Wrestrict
   h += ",objective";
   for (std::size_t k = 0; k < spec.constraints.size(); ++k)
     h += fmt::format(",constraint_{}_{}", k + 1, spec.constraints[k].metric);
@@ -299,9 +343,9 @@ std::string history_header(const TuneSpec& spec) {
 
 std::string history_row(const TuneSpec& spec, long index, const Evaluation& e) {
   std::string row = std::to_string(index + 1);
-  for (double v : e.values) row += "," + fmt::format("{}", v);
-  row += "," + fmt::format("{}", e.objective);
-  for (double c : e.constraints) row += "," + cell(c);
+  for (double v : e.values) row += fmt::format(",{}", v);
+  row += fmt::format(",{}", e.objective);
+  for (double c : e.constraints) (row += ',') += cell(c);
   (void)spec;
   return row + fmt::format(",{},{}\n", e.n_failed, e.feasible ? "true" : "false");
 }
