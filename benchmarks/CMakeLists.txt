@@ -21,6 +21,12 @@ add_executable(sgfpt_bench_batch bench_batch.cpp)
 target_link_libraries(sgfpt_bench_batch PRIVATE sgfpt_suite sgfpt_batch benchmark::benchmark_main sgfpt_warnings)
 target_compile_definitions(sgfpt_bench_batch PRIVATE SGFPT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
+# The comparison's tuning problems, evaluations per second on both engines (issue 34):
+# scripts/bench-tune.sh.
+add_executable(sgfpt_bench_tune bench_tune.cpp)
+target_link_libraries(sgfpt_bench_tune PRIVATE sgfpt_tune sgfpt_batch benchmark::benchmark_main sgfpt_warnings)
+target_compile_definitions(sgfpt_bench_tune PRIVATE SGFPT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
 target_link_libraries(sgfpt_bench PRIVATE sgfpt_io fmt::fmt benchmark::benchmark_main PkgConfig::FUZZYLITE sgfpt_warnings)
 target_compile_definitions(sgfpt_bench PRIVATE SGFPT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # fuzzylite's headers are not -Wshadow/-Wconversion clean; they are a system dependency.
