@@ -133,11 +133,11 @@ if(SGFPT_STATIC_COMMAND)
 endif()
 if(SGFPT_MPI)
   # MPI only here: OpenMPI's dozen shared libraries were most of `sgfpt`'s start-up. `mpirun
-  # sgfpt suite` hands over to this executable beside it (src/cli/cmd_suite.cpp).
+  # sgfpt suite` and `mpirun sgfpt tune` hand over to this executable beside it (src/cli/mpi_handover.hpp).
   # sgfpt::cli_mpi: the registration alone, for a command of a user's own (docs/extending.md).
-  add_library(sgfpt_cli_mpi OBJECT src/cli/mpi/register_mpi.cpp)
+  add_library(sgfpt_cli_mpi OBJECT src/cli/mpi/register_mpi.cpp src/cli/mpi/tune_spread.cpp)
   add_library(sgfpt::cli_mpi ALIAS sgfpt_cli_mpi)
-  target_link_libraries(sgfpt_cli_mpi PUBLIC sgfpt_suite_mpi PRIVATE $<BUILD_INTERFACE:sgfpt_warnings>)
+  target_link_libraries(sgfpt_cli_mpi PUBLIC sgfpt_suite_mpi sgfpt_tune PRIVATE $<BUILD_INTERFACE:sgfpt_warnings>)
   add_executable(sgfpt-mpi)
   target_link_libraries(sgfpt-mpi PRIVATE sgfpt_cli sgfpt_cli_mpi)
   target_link_options(sgfpt-mpi PRIVATE -Wl,--as-needed)

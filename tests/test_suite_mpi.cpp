@@ -111,3 +111,85 @@ TEST(SuiteMpi, SigtermStopsTheRanksWhileTheyValidate) {
   EXPECT_FALSE(suite_test::fs::exists(t / "out"));
 #endif
 }
+
+namespace {
+
+// A tune over the plant's mass (4 scenarios), Λ tuned by `kind` with `evaluations`.
+std::string tune_text(const std::string& kind, int evaluations) {
+  return R"({"name": "t", "scenarios": {"name": "plants", "grid": {"base": )" + suite_test::quick_base(1.0, 1000) +
+         R"(, "parameters": {"/plant/m": [0.45, 0.5, 0.55, 0.6]}}},
+      "parameters": {"/kinematics/lambda": {"low": 2, "high": 30, "scale": "log"}},
+      "objective": {"metric": "max_abs_error"},
+      "optimizer": {"kind": ")" + kind + R"(", "evaluations": )" + std::to_string(evaluations) + "}}";
+}
+
+}  // namespace
+
+// `mpirun sgfpt tune`: each rank runs its share of an evaluation's scenarios and every rank gets
+// all the rows, so two or three ranks write one process's history.csv and best.json, on either
+// engine; a refused DIR is said once and every rank stops (no rank left waiting).
+TEST(TuneMpi, RanksWriteTheHistoryOfOneProcess) {
+#ifndef SGFPT_MPIEXEC
+  GTEST_SKIP() << "built without SGFPT_MPI";
+#else
+  TempDir t("tune_mpi");
+  suite_test::write_text(t / "t.json", tune_text("sbplx", 12));
+  for (const std::string engine : {"scalar", "batch"}) {
+    SCOPED_TRACE(engine);
+    const auto one = suite_test::sgfpt("tune " + (t / "t.json").string() + " --out " + (t / ("one_" + engine)).string() +
+                                           " -q -j 1 --engine " + engine, t.path);
+    ASSERT_EQ(one.code, 0) << one.err;
+    for (const int ranks : {2, 3}) {
+      const std::string out = (t / (engine + std::to_string(ranks))).string();
+      const int status = std::system((mpirun(ranks) + "tune " + (t / "t.json").string() + " --out " + out + " -q -j 1 --engine " +
+                                      engine + " >/dev/null 2>&1").c_str());
+      ASSERT_TRUE(WIFEXITED(status));
+      EXPECT_EQ(WEXITSTATUS(status), 0);
+      for (const char* f : {"history.csv", "best.json", "tuned.suite.json"})
+        EXPECT_EQ(suite_test::read_text(t / (engine + std::to_string(ranks)) / f), suite_test::read_text(t / ("one_" + engine) / f))
+            << f << " on " << ranks << " ranks";
+    }
+  }
+  signal_test::Child c("env " + mpirun(2) + "tune t.json --out scalar2 -q", t.path);
+  const int code = c.wait_for(60.0);
+  EXPECT_NE(code, -1) << "a rank was left waiting";
+  EXPECT_NE(code, 0);
+  const std::string err = suite_test::read_text(c.err);
+  const auto first = err.find("scalar2 exists");
+  ASSERT_NE(first, std::string::npos) << err;
+  EXPECT_EQ(err.find("scalar2 exists", first + 1), std::string::npos) << "said by one rank only: " << err;
+#endif
+}
+
+// SIGTERM to the ranks during a tune: they stop at the same evaluation, history.csv keeps what
+// was evaluated, and a resume over ranks ends with one process's bytes.
+TEST(TuneMpi, SigtermStopsTheRanksAndResumeEndsAsOneProcess) {
+#ifndef SGFPT_MPIEXEC
+  GTEST_SKIP() << "built without SGFPT_MPI";
+#else
+  TempDir t("tune_mpi_signal");
+  suite_test::write_text(t / "t.json", tune_text("crs2", 400));
+  const auto one = suite_test::sgfpt("tune " + (t / "t.json").string() + " --out " + (t / "one").string() + " -q -j 2", t.path);
+  ASSERT_EQ(one.code, 0) << one.err;
+  const std::string whole = suite_test::read_text(t / "one/history.csv");
+  signal_test::Child c("env " + mpirun(2) + "tune t.json --out out -q -j 1", t.path);
+  std::vector<pid_t> ranks;
+  ASSERT_TRUE(signal_test::eventually([&] {
+    ranks = signal_test::children_of(c.pid);
+    return ranks.size() == 2 && signal_test::cpu_seconds(ranks[0]) >= 0.5 && signal_test::cpu_seconds(ranks[1]) >= 0.5;
+  }));
+  for (const pid_t r : ranks) ::kill(r, SIGTERM);
+  EXPECT_NE(c.wait_for(20.0), -1);
+  for (const pid_t r : ranks)
+    if (!signal_test::stat_fields(r).empty()) ::kill(r, SIGKILL);
+  const std::string kept = suite_test::read_text(t / "out/history.csv");
+  ASSERT_LT(kept.size(), whole.size()) << "the tune ended before the signal: make it longer";
+  EXPECT_EQ(whole.substr(0, kept.size()), kept);
+  const int status = std::system((mpirun(2) + "tune " + (t / "t.json").string() + " --out " + (t / "out").string() +
+                                  " --resume -q -j 1 >/dev/null 2>&1").c_str());
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 0);
+  EXPECT_EQ(suite_test::read_text(t / "out/history.csv"), whole);
+  EXPECT_EQ(suite_test::read_text(t / "out/best.json"), suite_test::read_text(t / "one/best.json"));
+#endif
+}

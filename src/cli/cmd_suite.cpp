@@ -1,11 +1,6 @@
 // `sgfpt suite SUITE.json --out DIR [-j N] [--resume] [--quiet] [--force] [--engine batch]`: every run of a suite
 // (experiments, grids, Monte Carlo) into DIR, on N threads, or spread over MPI ranks when started
 // by mpirun (by `sgfpt-mpi`, built with SGFPT_MPI, which `sgfpt` hands the command line over to).
-#include <unistd.h>
-
-#include <cerrno>
-#include <cstdlib>
-#include <cstring>
 #include <filesystem>
 #include <limits>
 #include <map>
@@ -15,6 +10,7 @@
 
 #include "command.hpp"
 #include "max_output_option.hpp"
+#include "mpi_handover.hpp"
 #include <sgfpt/io/console.hpp>
 #include <sgfpt/io/io_error.hpp>
 #include <sgfpt/io/printable.hpp>
@@ -33,32 +29,6 @@ struct SuiteCliOptions {
   bool no_work_limit = false;
 };
 
-// Under mpirun, `sgfpt` (which has no MPI scheduler) replaces itself by `sgfpt-mpi` beside it,
-// with the same arguments (the launcher's environment, which MPI_Init reads, is kept). Only the
-// command itself: a command of a user's own (sgfpt::cli and their kinds) would lose the kinds,
-// and links sgfpt::cli_mpi instead. Returns when there is nothing to hand over to.
-constexpr const char* kHandedOver = "SGFPT_MPI_HANDED_OVER";  // at most one hand-over per process tree
-void hand_over_to_mpi_executable() {
-  std::error_code ec;
-  const std::filesystem::path self = std::filesystem::read_symlink("/proc/self/exe", ec);
-  if (ec || self.filename() != "sgfpt" || std::getenv(kHandedOver)) return;
-  const std::filesystem::path mpi = self.parent_path() / "sgfpt-mpi";
-  if (!std::filesystem::is_regular_file(mpi, ec) || std::filesystem::equivalent(self, mpi, ec)) return;
-  ::setenv(kHandedOver, "1", 1);
-  ::execv(mpi.c_str(), command_line_arguments());
-  throw io::IoError(fmt::format("cannot start {}: {}", mpi.string(), std::strerror(errno)));
-}
-
-// Under mpirun without a scheduler every rank would run the whole suite into the same DIR: one
-// rank runs it on threads, several are refused.
-void refuse_several_ranks() {
-  if (const long ranks = suite::launched_ranks(); ranks > 1)
-    throw suite::SuiteUsageError(fmt::format(
-        "started by mpirun with {} ranks, but this executable has no MPI scheduler: each rank would "
-        "run the whole suite. Use sgfpt-mpi (a build with -DSGFPT_MPI=ON), or link sgfpt::cli_mpi "
-        "into a command of your own (docs/extending.md)", ranks));
-}
-
 int suite(SuiteCliOptions& o) {
   io::set_work_limit(!o.no_work_limit);
   o.run.out = o.out;
@@ -70,7 +40,7 @@ int suite(SuiteCliOptions& o) {
     if (suite::mpi_launched()) {
       if (const suite::MpiSuiteRunner mpi = suite::mpi_suite_runner()) return mpi(o.file, o.run, o.max_runs);
       hand_over_to_mpi_executable();
-      refuse_several_ranks();
+      refuse_several_ranks("suite");
     }
     // Validates every run, and its estimated output, before touching disk.
     suite::SuiteOutputEstimate e;

@@ -17,9 +17,11 @@
 
 #include "command.hpp"
 #include "format_option.hpp"
+#include "mpi_handover.hpp"
 #include <sgfpt/batch/batch.hpp>
 #include <sgfpt/io/console.hpp>
 #include <sgfpt/io/descriptor.hpp>
+#include <sgfpt/io/descriptor_error.hpp>
 #include <sgfpt/io/interrupt.hpp>
 #include <sgfpt/io/io_error.hpp>
 #include <sgfpt/io/manifest.hpp>
@@ -43,6 +45,57 @@ struct TuneOptions {
 
 constexpr const char* kHistory = "history.csv";
 
+// The kept evaluations as numbers (rank 0 to the others under MPI), led by -1; a single number
+// >= 0 instead: the exit code rank 0 stops with before the tune began (it says why).
+std::vector<double> encode(const std::vector<tune::Evaluation>& known) {
+  std::vector<double> d{-1.0};
+  for (const tune::Evaluation& e : known) {
+    d.insert(d.end(), e.values.begin(), e.values.end());
+    d.push_back(e.objective);
+    d.insert(d.end(), e.constraints.begin(), e.constraints.end());
+    d.push_back(static_cast<double>(e.n_failed));
+    d.push_back(e.feasible ? 1.0 : 0.0);
+  }
+  return d;
+}
+
+std::vector<tune::Evaluation> decode(const tune::TuneSpec& spec, const std::vector<double>& d) {
+  const std::size_t p = spec.parameters.size(), k = spec.constraints.size(), width = p + k + 3;
+  std::vector<tune::Evaluation> known;
+  for (std::size_t at = 1; at + width <= d.size(); at += width) {
+    tune::Evaluation e;
+    e.values.assign(d.begin() + static_cast<long>(at), d.begin() + static_cast<long>(at + p));
+    e.objective = d[at + p];
+    e.constraints.assign(d.begin() + static_cast<long>(at + p + 1), d.begin() + static_cast<long>(at + p + 1 + k));
+    e.n_failed = static_cast<long>(d[at + p + 1 + k]);
+    e.feasible = d[at + p + 2 + k] != 0.0;
+    known.push_back(std::move(e));
+  }
+  return known;
+}
+
+int exit_code(const TuneOptions& o, const tune::TuneResult& r) {
+  if (r.best < 0) return kExitRunFailed;
+  return o.require_interior && !r.at_bound.empty() ? kExitRunFailed : kExitOk;
+}
+
+// A rank other than 0 under MPI: the same tune, its share of every evaluation's scenarios, no
+// files and nothing said (rank 0 writes and says everything); the same exit code.
+int follow(const tune::TuneSpec& spec, const TuneOptions& o, int jobs, const tune::ScenarioSpread& spread) {
+  std::vector<double> data;
+  spread.broadcast(data);
+  if (data.at(0) >= 0) return static_cast<int>(data[0]);
+  try {
+    return exit_code(o, tune::run_tune(spec, jobs, decode(spec, data), nullptr, io::interrupt_flag(), o.engine, &spread));
+  } catch (const io::Interrupted& e) {
+    return 128 + e.signal();
+  } catch (const io::OutputRefused&) {  // rank 0 meets it too and says it
+    return kExitBadInput;
+  } catch (const io::DescriptorError&) {
+    return kExitBadInput;
+  }
+}
+
 int tune_command(const TuneOptions& o) {
   const tune::TuneSpec spec = tune::load_tune(o.file);  // validates before touching disk
   try {
@@ -51,10 +104,27 @@ int tune_command(const TuneOptions& o) {
     io::print_quietly(stderr, fmt::format("error: {}\n", io::printable(e.what())));
     return kExitBadInput;
   }
+  // Under mpirun: the scenarios spread over the ranks (sgfpt-mpi), else handed over to it.
+  std::unique_ptr<tune::ScenarioSpread> spread;
+  if (suite::mpi_launched()) {
+    if (const tune::SpreadFactory make = tune::mpi_spread()) {
+      spread = make();
+    } else {
+      hand_over_to_mpi_executable();
+      try {
+        refuse_several_ranks("tune");
+      } catch (const suite::SuiteUsageError& e) {
+        io::print_quietly(stderr, fmt::format("error: {}\n", io::printable(e.what())));
+        return kExitBadInput;
+      }
+    }
+  }
   std::vector<fs::path> inputs = spec.scenarios.input_files();
   inputs.emplace_back(o.file);
   // Never more threads than scenarios (OpenMP would start them all: -j 200000 ran out of memory).
   const int jobs = static_cast<int>(std::min<long>(suite::resolve_jobs(o.jobs), spec.scenarios.size()));
+
+  if (spread && spread->rank() != 0) return follow(spec, o, jobs, *spread);
 
   if (o.engine == suite::Engine::batch && !o.quiet) {  // which scenarios the lanes take (planned at the start values)
     std::vector<double> start;
@@ -72,50 +142,78 @@ int tune_command(const TuneOptions& o) {
   std::optional<io::StagedDirectory> staged;
   io::DirectoryLock lock, old_lock;
   std::vector<tune::Evaluation> known;
-  if (o.resume) {
-    dir = io::real_output_path(o.out);
-    if (io::marker_kind(dir) != std::optional<std::string>("tune"))
-      throw io::OutputRefused(fmt::format("{} is not a tune directory written by sgfpt: nothing to resume", o.out));
-    lock = io::DirectoryLock(dir);
-    io::require_only_sgfpt_files(dir, "--resume");
-    const std::optional<std::string> kept = io::read_regular_file(dir / "tune.json", std::uintmax_t{1} << 30);
-    if (!kept || nlohmann::ordered_json::parse(*kept, nullptr, false) != spec.document)
-      throw io::OutputRefused(fmt::format("{}/tune.json is not this tune's descriptor: --resume continues the same tune only", o.out));
-    known = tune::read_history(spec, dir / kHistory);
-  } else {
-    const io::OutputTarget target = io::check_output(o.out, io::OutputKind::tune, o.force, inputs);
-    if (target.exists) {
-      old_lock = io::DirectoryLock(target.resolved);  // --force: nobody is running the old one
-      staged.emplace(target.resolved, io::OutputKind::tune, /*replace=*/true);
-      dir = staged->path();
-    } else {
-      dir = io::prepare_file_directory(target.resolved, io::OutputKind::tune);
+  std::ofstream out;
+  try {
+    if (o.resume) {
+      dir = io::real_output_path(o.out);
+      if (io::marker_kind(dir) != std::optional<std::string>("tune"))
+        throw io::OutputRefused(fmt::format("{} is not a tune directory written by sgfpt: nothing to resume", o.out));
       lock = io::DirectoryLock(dir);
+      io::require_only_sgfpt_files(dir, "--resume");
+      const std::optional<std::string> kept = io::read_regular_file(dir / "tune.json", std::uintmax_t{1} << 30);
+      if (!kept || nlohmann::ordered_json::parse(*kept, nullptr, false) != spec.document)
+        throw io::OutputRefused(fmt::format("{}/tune.json is not this tune's descriptor: --resume continues the same tune only", o.out));
+      known = tune::read_history(spec, dir / kHistory);
+    } else {
+      const io::OutputTarget target = io::check_output(o.out, io::OutputKind::tune, o.force, inputs);
+      if (target.exists) {
+        old_lock = io::DirectoryLock(target.resolved);  // --force: nobody is running the old one
+        staged.emplace(target.resolved, io::OutputKind::tune, /*replace=*/true);
+        dir = staged->path();
+      } else {
+        dir = io::prepare_file_directory(target.resolved, io::OutputKind::tune);
+        lock = io::DirectoryLock(dir);
+      }
+      io::write_file_atomically(dir / "tune.json", spec.document.dump(2) + "\n");
     }
-    io::write_file_atomically(dir / "tune.json", spec.document.dump(2) + "\n");
+    // history.csv: rewritten with the complete kept rows (a killed tune may have left half a
+    // line), then one row appended and flushed per evaluation.
+    std::string history = tune::history_header(spec);
+    for (std::size_t i = 0; i < known.size(); ++i) history += tune::history_row(spec, static_cast<long>(i), known[i]);
+    io::write_file_atomically(dir / kHistory, history);
+    out.open(dir / kHistory, std::ios::binary | std::ios::app);
+    if (!out) throw io::IoError(fmt::format("cannot append to {}", (fs::path(o.out) / kHistory).string()));
+  } catch (const std::exception& e) {  // the other ranks stop with this rank's code (it says why)
+    if (spread) {
+      const bool bad = dynamic_cast<const io::OutputRefused*>(&e) || dynamic_cast<const io::DescriptorError*>(&e);
+      const auto* stopped = dynamic_cast<const io::Interrupted*>(&e);
+      std::vector<double> code{static_cast<double>(stopped ? 128 + stopped->signal() : bad ? kExitBadInput : kExitIo)};
+      spread->broadcast(code);
+    }
+    throw;
   }
-  // history.csv: rewritten with the complete kept rows (a killed tune may have left half a
-  // line), then one row appended and flushed per evaluation.
-  std::string history = tune::history_header(spec);
-  for (std::size_t i = 0; i < known.size(); ++i) history += tune::history_row(spec, static_cast<long>(i), known[i]);
-  io::write_file_atomically(dir / kHistory, history);
-  std::ofstream out(dir / kHistory, std::ios::binary | std::ios::app);
-  if (!out) throw io::IoError(fmt::format("cannot append to {}", (fs::path(o.out) / kHistory).string()));
+  if (spread) {
+    std::vector<double> data = encode(known);
+    spread->broadcast(data);
+  }
   double best = std::numeric_limits<double>::infinity();
   for (const tune::Evaluation& e : known) best = std::min(best, e.objective);
-  const tune::TuneResult r = tune::run_tune(
-      spec, jobs, known,
-      [&](long index, const tune::Evaluation& e) {
-        out << tune::history_row(spec, index, e);
-        out.flush();
-        if (!out) throw io::IoError(fmt::format("cannot write {}", (fs::path(o.out) / kHistory).string()));
-        best = std::min(best, e.objective);
-        if (!o.quiet)
-          io::print_quietly(stderr, fmt::format("{}: evaluation {}/{}: objective {} (best {}){}\n", spec.name, index + 1,
-                                                spec.evaluations, e.objective, best,
-                                                e.n_failed ? fmt::format(", {} scenarios failed", e.n_failed) : ""));
-      },
-      io::interrupt_flag(), o.engine);
+  tune::TuneResult r;
+  try {
+    r = tune::run_tune(
+        spec, jobs, known,
+        [&](long index, const tune::Evaluation& e) {
+          out << tune::history_row(spec, index, e);
+          out.flush();
+          if (!out) throw io::IoError(fmt::format("cannot write {}", (fs::path(o.out) / kHistory).string()));
+          best = std::min(best, e.objective);
+          if (!o.quiet)
+            io::print_quietly(stderr, fmt::format("{}: evaluation {}/{}: objective {} (best {}){}\n", spec.name, index + 1,
+                                                  spec.evaluations, e.objective, best,
+                                                  e.n_failed ? fmt::format(", {} scenarios failed", e.n_failed) : ""));
+        },
+        io::interrupt_flag(), o.engine, spread.get());
+  } catch (const io::Interrupted&) {
+    throw;  // every rank stopped at the same evaluation
+  } catch (const io::OutputRefused&) {
+    throw;  // so did every rank (the same history, the same points)
+  } catch (const io::DescriptorError&) {
+    throw;
+  } catch (const std::exception& e) {
+    // This rank alone (history.csv could not be written): the others wait in the next evaluation.
+    if (spread && spread->size() > 1) spread->abort(fmt::format("error: {}", io::printable_lines(e.what())), kExitIo);
+    throw;
+  }
   out.close();
   io::write_file_atomically(dir / "best.json", tune::best_json(spec, r).dump(2) + "\n");
   if (r.best >= 0)
@@ -145,7 +243,7 @@ int tune_command(const TuneOptions& o) {
     io::print_quietly(stderr, fmt::format("warning: {}: the best {} lies within 1 % of its range's bound: the optimum may "
                                           "be outside the range, and a comparison using it is not yet fair\n",
                                           spec.name, io::printable(p)));
-  return o.require_interior && !r.at_bound.empty() ? kExitRunFailed : kExitOk;
+  return exit_code(o, r);
 }
 
 const Registrar tune_command_registrar{{.order = 33,

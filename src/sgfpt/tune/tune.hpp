@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <functional>
 #include <limits>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -84,13 +85,42 @@ struct Evaluation {
   double unconstrained = std::numeric_limits<double>::quiet_NaN();
 };
 
+/// Spreads an evaluation's scenarios over processes (`mpirun sgfpt tune`, mpi/tune_mpi.hpp):
+/// every process evaluates the same points, runs its share of the scenarios (work item w by
+/// process w mod size) and gets every scenario's row from the others, so that every process's
+/// optimizer takes the same path and a single process's history results.
+class ScenarioSpread {
+ public:
+  virtual ~ScenarioSpread() = default;
+  /// This process's index in [0, size()); 0 writes the files.
+  virtual int rank() const = 0;
+  /// The number of processes.
+  virtual int size() const = 0;
+  /// Makes `rows` (`width` doubles per scenario) whole on every process: scenario i's row is
+  /// that of process owner[i]. `status` this process's (0 ran, 128 + signal stopped, 1
+  /// failed); returns the largest over the processes.
+  virtual int exchange(std::vector<double>& rows, std::size_t width, const std::vector<int>& owner, int status) const = 0;
+  /// Process 0's `data` to every process (resized there).
+  virtual void broadcast(std::vector<double>& data) const = 0;
+  /// Ends every process with `code` after saying `message` (a failure of this process alone,
+  /// while the others wait in a collective).
+  [[noreturn]] virtual void abort(const std::string& message, int code) const = 0;
+};
+
+/// This executable's MPI spread (src/cli/mpi/tune_spread.cpp registers it in `sgfpt-mpi`): a
+/// factory that initialises MPI (finalised when the spread is destroyed); null without MPI.
+using SpreadFactory = std::unique_ptr<ScenarioSpread> (*)();
+SpreadFactory& mpi_spread();
+
 /// The value of a scenario set for `values`: every scenario run with the values applied, on
 /// `jobs` threads (the result does not depend on them), on the scalar engine or, with
 /// Engine::batch, the batch-compatible ones in SIMD lanes as `sgfpt suite --engine batch` (its
 /// digits agree with the scalar ones to docs/batch.md's bound, not to the bit). Polls `stop`
-/// (null: never stops) and throws io::Interrupted when it is set.
+/// (null: never stops) and throws io::Interrupted when it is set. With `spread`, this process
+/// runs only its share of the scenarios (ScenarioSpread).
 Evaluation evaluate(const TuneSpec& spec, const std::vector<double>& values, int jobs,
-                    const std::atomic<bool>* stop = nullptr, suite::Engine engine = suite::Engine::scalar);
+                    const std::atomic<bool>* stop = nullptr, suite::Engine engine = suite::Engine::scalar,
+                    const ScenarioSpread* spread = nullptr);
 
 /// The descriptor of scenario `i` with `values` applied (a pointer to an array sets every entry).
 nlohmann::json apply(const TuneSpec& spec, std::size_t i, const std::vector<double>& values);
@@ -107,7 +137,8 @@ struct TuneResult {
 /// sees every new one as it is made (history.csv is appended there).
 TuneResult run_tune(const TuneSpec& spec, int jobs, const std::vector<Evaluation>& known,
                     const std::function<void(long, const Evaluation&)>& on_evaluation,
-                    const std::atomic<bool>* stop = nullptr, suite::Engine engine = suite::Engine::scalar);
+                    const std::atomic<bool>* stop = nullptr, suite::Engine engine = suite::Engine::scalar,
+                    const ScenarioSpread* spread = nullptr);
 
 /// history.csv's header and one row.
 std::string history_header(const TuneSpec& spec);

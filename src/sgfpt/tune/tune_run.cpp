@@ -142,61 +142,116 @@ void parallel_items(long count, int jobs, const std::atomic<bool>* stop, const W
 }  // namespace
 
 Evaluation evaluate(const TuneSpec& spec, const std::vector<double>& values, int jobs, const std::atomic<bool>* stop,
-                    suite::Engine engine) {
+                    suite::Engine engine, const ScenarioSpread* spread) {
   const std::size_t n = spec.resolved.size();
-  std::vector<RunSummary> runs(n);
+  // Every scenario's configuration, on every process (a value the descriptor refuses is then
+  // the same error everywhere).
+  std::vector<ExperimentConfig> configs;
+  configs.reserve(n);
+  for (std::size_t i = 0; i < n; ++i) configs.push_back(scenario_config(spec, i, values));
+  // The work items: one per scenario, or as `sgfpt suite --engine batch` plans them over all
+  // the scenarios in their order (so the lanes, and the digits, depend on neither the threads
+  // nor the processes); item w is run by process w mod size.
+  std::vector<std::vector<std::size_t>> items;
+  std::vector<char> lanes;  // per item: a batch
+  const batch::Target* target = nullptr;
   if (engine == suite::Engine::batch) {
-    // As `sgfpt suite --engine batch`: the scenarios planned into batches in their order (so the
-    // lanes, and the digits, do not depend on the threads), the rest on the scalar engine.
-    std::vector<ExperimentConfig> configs;
-    configs.reserve(n);
-    for (std::size_t i = 0; i < n; ++i) configs.push_back(scenario_config(spec, i, values));
-    const batch::Target& target = batch::best_target();
+    target = &batch::best_target();
     const suite::BatchPlan plan = suite::plan_batches(
-        static_cast<long>(n), [&](long i) { return configs[static_cast<std::size_t>(i)]; }, target.lanes,
+        static_cast<long>(n), [&](long i) { return configs[static_cast<std::size_t>(i)]; }, target->lanes,
         [](long) { return true; });
-    parallel_items(static_cast<long>(plan.order.size()), jobs, stop, [&](long w) {
-      const auto [is_batch, at] = plan.order[static_cast<std::size_t>(w)];
-      if (!is_batch) {
-        const auto i = static_cast<std::size_t>(plan.scalar[at]);
-        runs[i] = Simulation(configs[i]).run(nullptr, stop);
+    for (const auto& [is_batch, at] : plan.order) {
+      std::vector<std::size_t> item;
+      if (is_batch) for (const long i : plan.batches[at]) item.push_back(static_cast<std::size_t>(i));
+      else item.push_back(static_cast<std::size_t>(plan.scalar[at]));
+      items.push_back(std::move(item));
+      lanes.push_back(is_batch ? 1 : 0);
+    }
+  } else {
+    for (std::size_t i = 0; i < n; ++i) items.push_back({i});
+    lanes.assign(n, 0);
+  }
+  const int rank = spread ? spread->rank() : 0, size = spread ? spread->size() : 1;
+  std::vector<std::size_t> mine;
+  std::vector<int> owner(n, 0);
+  for (std::size_t w = 0; w < items.size(); ++w) {
+    const int o = static_cast<int>(w % static_cast<std::size_t>(size));
+    for (const std::size_t i : items[w]) owner[i] = o;
+    if (o == rank) mine.push_back(w);
+  }
+
+  // A scenario's row: whether its run ended ok, then the objective's and each constraint's
+  // value over its joints — all an evaluation needs of it.
+  const std::size_t width = 2 + spec.constraints.size();
+  std::vector<double> rows(n * width, 0.0);
+  const auto record = [&](std::size_t i, const RunSummary& s) {
+    double* row = &rows[i * width];
+    row[0] = s.status == RunStatus::ok ? 1.0 : 0.0;
+    if (s.status != RunStatus::ok) return;
+    row[1] = over_joints(metric_of(s, spec.objective.metric), spec.objective.joints);
+    for (std::size_t k = 0; k < spec.constraints.size(); ++k)
+      row[2 + k] = over_joints(metric_of(s, spec.constraints[k].metric), spec.constraints[k].joints);
+  };
+  int status = 0;  // 0 ran, 128 + signal stopped, 1 failed
+  std::exception_ptr failure;
+  try {
+    parallel_items(static_cast<long>(mine.size()), jobs, stop, [&](long m) {
+      const std::size_t w = mine[static_cast<std::size_t>(m)];
+      if (!lanes[w]) {
+        const std::size_t i = items[w].front();
+        record(i, Simulation(configs[i]).run(nullptr, stop));
         return;
       }
-      std::vector<const ExperimentConfig*> lanes;
-      for (const long i : plan.batches[at]) lanes.push_back(&configs[static_cast<std::size_t>(i)]);
-      const std::vector<RunSummary> done = batch::run(target, lanes, {}, stop);  // no series: no sinks
-      for (std::size_t l = 0; l < done.size(); ++l) runs[static_cast<std::size_t>(plan.batches[at][l])] = done[l];
+      std::vector<const ExperimentConfig*> batch;
+      for (const std::size_t i : items[w]) batch.push_back(&configs[i]);
+      const std::vector<RunSummary> done = batch::run(*target, batch, {}, stop);  // no series: no sinks
+      for (std::size_t l = 0; l < done.size(); ++l) record(items[w][l], done[l]);
     });
-  } else {
-    parallel_items(static_cast<long>(n), jobs, stop, [&](long i) {
-      const auto k = static_cast<std::size_t>(i);
-      runs[k] = Simulation(scenario_config(spec, k, values)).run(nullptr, stop);
-    });
+    if (stop && stop->load()) io::throw_if_interrupted("while the scenarios ran");
+  } catch (const io::Interrupted& e) {
+    status = 128 + e.signal();
+    failure = std::current_exception();
+  } catch (...) {
+    status = 1;
+    failure = std::current_exception();
   }
-  if (stop && stop->load()) io::throw_if_interrupted("while the scenarios ran");
+  if (spread) {
+    const int worst = spread->exchange(rows, width, owner, status);
+    if (worst != 0 && !failure) {
+      if (worst >= 128) throw io::Interrupted(worst - 128, "the scenarios stopped on another process");
+      throw std::runtime_error("a scenario's run failed on another process");
+    }
+  }
+  if (failure) std::rethrow_exception(failure);
+
   Evaluation e;
   e.values = values;
-  const auto aggregate = [&](const Criterion& c) {
+  const auto aggregate = [&](std::size_t column, ScenarioAggregate how) {
     std::vector<double> v;
-    for (const RunSummary& s : runs)
-      if (s.status == RunStatus::ok) v.push_back(over_joints(metric_of(s, c.metric), c.joints));
-    return over_scenarios(v, c.scenarios);
+    for (std::size_t i = 0; i < n; ++i)
+      if (rows[i * width] == 1.0) v.push_back(rows[i * width + column]);
+    return over_scenarios(v, how);
   };
-  for (const RunSummary& s : runs) e.n_failed += s.status == RunStatus::ok ? 0 : 1;
-  const double objective = aggregate(spec.objective);
+  for (std::size_t i = 0; i < n; ++i) e.n_failed += rows[i * width] == 1.0 ? 0 : 1;
+  const double objective = aggregate(1, spec.objective.scenarios);
   e.feasible = e.n_failed == 0 && !std::isnan(objective);
-  for (const Criterion& c : spec.constraints) {
-    e.constraints.push_back(aggregate(c));
-    e.feasible = e.feasible && e.constraints.back() <= c.at_most;  // NaN: not held
+  for (std::size_t k = 0; k < spec.constraints.size(); ++k) {
+    e.constraints.push_back(aggregate(2 + k, spec.constraints[k].scenarios));
+    e.feasible = e.feasible && e.constraints.back() <= spec.constraints[k].at_most;  // NaN: not held
   }
   e.objective = e.feasible ? objective : kInf;
   if (e.n_failed == 0) e.unconstrained = objective;
   return e;
 }
 
+SpreadFactory& mpi_spread() {
+  static SpreadFactory factory = nullptr;
+  return factory;
+}
+
 TuneResult run_tune(const TuneSpec& spec, int jobs, const std::vector<Evaluation>& known,
                     const std::function<void(long, const Evaluation&)>& on_evaluation, const std::atomic<bool>* stop,
-                    suite::Engine engine) {
+                    suite::Engine engine, const ScenarioSpread* spread) {
   TuneResult r;
   const std::size_t n = spec.parameters.size();
   // Evaluation of the point u (scaled): a kept one when resuming (the optimizer asks for the same
@@ -213,11 +268,11 @@ TuneResult run_tune(const TuneSpec& spec, int jobs, const std::vector<Evaluation
       // COBYLA is handed the objective of a point that broke only a constraint, which
       // history.csv does not keep (its objective is inf): that evaluation is made again.
       if (spec.method == Method::cobyla && !kept.feasible && kept.n_failed == 0)
-        r.history.push_back(evaluate(spec, values, jobs, stop, engine));
+        r.history.push_back(evaluate(spec, values, jobs, stop, engine, spread));
       else
         r.history.push_back(kept);
     } else {
-      r.history.push_back(evaluate(spec, values, jobs, stop, engine));
+      r.history.push_back(evaluate(spec, values, jobs, stop, engine, spread));
       if (on_evaluation) on_evaluation(index, r.history.back());
     }
     return r.history.back();
