@@ -114,8 +114,10 @@ inline constexpr long kDefaultMaxRuns = 1'000'000;
 /// The structural bound, whatever --max-runs says (run ids, progress and summary.csv stay sane).
 inline constexpr long kMaxRunsCeiling = 1'000'000'000;
 
-/// A suite or block name (it becomes part of file names): 1-64 characters of [A-Za-z0-9._-],
-/// not starting with a dot.
+/// The rule of is_valid_suite_name, in words: for messages and references (a tune's name
+/// follows it too, docs/descriptor.md).
+inline constexpr const char* kSuiteNameRule = "1-64 characters of [A-Za-z0-9._-], not starting with a dot";
+/// A suite or block name (it becomes part of file names): kSuiteNameRule.
 bool is_valid_suite_name(const std::string& name);
 /// A run id that would be the name of one of the suite directory's own files.
 bool is_reserved_run_id(const std::string& id);

@@ -11,6 +11,7 @@
 #include <functional>
 #include <limits>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -48,9 +49,25 @@ struct Criterion {
 /// The optimizers: NLopt's local ones from `start`, its global CRS2, and a full factorial grid.
 enum class Method { nelder_mead, sbplx, bobyqa, cobyla, crs2, grid };
 
+/// The JSON names of Scale, in enum order. These tables are what the parser accepts and what
+/// the reference (tune_doc.hpp) lists: one copy, so the two cannot disagree.
+const std::vector<std::string>& scale_names();
+/// The JSON names of JointAggregate, in enum order.
+const std::vector<std::string>& joint_aggregate_names();
+/// The JSON names of ScenarioAggregate, in enum order.
+const std::vector<std::string>& scenario_aggregate_names();
+/// The JSON names of Method (`optimizer/kind`), in enum order.
+const std::vector<std::string>& method_names();
+/// The most evaluations a tune may ask for: each is a whole suite of runs.
+inline constexpr long kMaxEvaluations = 1'000'000;
+/// The keys the reader accepts, per object: `""` the top level, `"/parameters/<pointer>"` each
+/// parameter, `"/objective"`, `"/constraints/<k>"` each constraint, `"/optimizer"`. The
+/// reference must describe each (tune_doc.hpp).
+const std::vector<std::pair<std::string, std::vector<std::string>>>& tune_key_lists();
+
 /// A tune descriptor, validated.
 struct TuneSpec {
-  std::string name;  ///< 1-64 characters of [A-Za-z0-9._-]
+  std::string name;  ///< suite::kSuiteNameRule
   std::string description;  ///< free text
   suite::Suite scenarios;  ///< one scenario per run
   std::vector<nlohmann::json> resolved;  ///< every scenario's resolved descriptor (to_json(config))

@@ -2,6 +2,7 @@
 // at its JSON pointer into the tune file; all are collected before throwing.
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 #include <string_view>
 
 #include <fmt/format.h>
@@ -24,18 +25,17 @@ using io::detail::type_name;
 using nlohmann::json;
 using nlohmann::ordered_json;
 
-const std::vector<std::string> kKeys = {"name", "description", "scenarios", "parameters",
-                                        "objective", "constraints", "optimizer"};
-const std::vector<std::string> kParameterKeys = {"low", "high", "scale", "start"};
-const std::vector<std::string> kObjectiveKeys = {"metric", "joints", "scenarios"};
-const std::vector<std::string> kConstraintKeys = {"metric", "joints", "scenarios", "at_most"};
-const std::vector<std::string> kOptimizerKeys = {"kind", "evaluations", "seed"};
-const std::vector<std::string> kMethods = {"nelder_mead", "sbplx", "bobyqa", "cobyla", "crs2", "grid"};
-const std::vector<std::string> kJointAggregates = {"max", "mean", "sum"};
-const std::vector<std::string> kScenarioAggregates = {"max", "mean", "median"};
+// The key lists of tune_key_lists(), by object.
+const std::vector<std::string>& keys_of(std::string_view object) {
+  for (const auto& [o, keys] : tune_key_lists())
+    if (o == object) return keys;
+  throw std::logic_error("no key list for " + std::string(object));
+}
 
-// The most evaluations a tune may ask for: each is a whole suite of runs.
-constexpr long kMaxEvaluations = 1'000'000;
+template <class E>
+std::size_t index_of(E e) {
+  return static_cast<std::size_t>(e);
+}
 
 struct Reader {
   std::vector<Issue> issues;
@@ -88,7 +88,7 @@ struct Reader {
       add(at, fmt::format("expected an object {{\"metric\": ...}}, got {}", type_name(o)));
       return c;
     }
-    keys(o, at, constraint ? kConstraintKeys : kObjectiveKeys);
+    keys(o, at, keys_of(constraint ? "/constraints/<k>" : "/objective"));
     const std::vector<std::string>& metrics = suite::summary_metrics();
     if (!o.contains("metric")) {
       add(at, "missing 'metric' (a metric of summary.json, e.g. max_abs_error)");
@@ -102,8 +102,9 @@ struct Reader {
                                         hint.empty() ? "" : "; did you mean '" + hint + "'?"));
       }
     }
-    c.joints = static_cast<JointAggregate>(choice(o, at, "joints", kJointAggregates, 0));
-    c.scenarios = static_cast<ScenarioAggregate>(choice(o, at, "scenarios", kScenarioAggregates, 0));
+    // Absent: the struct's defaults, which the reference shows too.
+    c.joints = static_cast<JointAggregate>(choice(o, at, "joints", joint_aggregate_names(), index_of(c.joints)));
+    c.scenarios = static_cast<ScenarioAggregate>(choice(o, at, "scenarios", scenario_aggregate_names(), index_of(c.scenarios)));
     if (constraint)
       if (const auto v = number(o, at, "at_most", true)) c.at_most = *v;
     return c;
@@ -127,15 +128,41 @@ std::optional<double> value_at(const json& d, const json::json_pointer& p, std::
 
 }  // namespace
 
+const std::vector<std::string>& scale_names() {
+  static const std::vector<std::string> names = {"linear", "log"};
+  return names;
+}
+const std::vector<std::string>& joint_aggregate_names() {
+  static const std::vector<std::string> names = {"max", "mean", "sum"};
+  return names;
+}
+const std::vector<std::string>& scenario_aggregate_names() {
+  static const std::vector<std::string> names = {"max", "mean", "median"};
+  return names;
+}
+const std::vector<std::string>& method_names() {
+  static const std::vector<std::string> names = {"nelder_mead", "sbplx", "bobyqa", "cobyla", "crs2", "grid"};
+  return names;
+}
+const std::vector<std::pair<std::string, std::vector<std::string>>>& tune_key_lists() {
+  static const std::vector<std::pair<std::string, std::vector<std::string>>> lists = {
+      {"", {"name", "description", "scenarios", "parameters", "objective", "constraints", "optimizer"}},
+      {"/parameters/<pointer>", {"low", "high", "scale", "start"}},
+      {"/objective", {"metric", "joints", "scenarios"}},
+      {"/constraints/<k>", {"metric", "joints", "scenarios", "at_most"}},
+      {"/optimizer", {"kind", "evaluations", "seed"}}};
+  return lists;
+}
+
 bool is_tune_document(const json& j) { return j.is_object() && j.contains("scenarios"); }
 
 TuneSpec tune_from_json(const ordered_json& j, const fs::path& base_dir) {
   Reader r;
   TuneSpec s;
   if (!j.is_object()) throw io::DescriptorError({{"", fmt::format("expected a tune descriptor (a JSON object), got {}", type_name(j))}});
-  r.keys(j, "", kKeys);
+  r.keys(j, "", keys_of(""));
   if (!j.contains("name") || !j["name"].is_string() || !suite::is_valid_suite_name(j["name"].get<std::string>()))
-    r.add("/name", "expected a name of 1-64 characters of [A-Za-z0-9._-], not starting with a dot");
+    r.add("/name", fmt::format("expected a name of {}", suite::kSuiteNameRule));
   else
     s.name = j["name"].get<std::string>();
   if (j.contains("description")) {
@@ -189,9 +216,9 @@ TuneSpec tune_from_json(const ordered_json& j, const fs::path& base_dir) {
         r.add(at, fmt::format("expected an object {{\"low\": a, \"high\": b}}, got {}", type_name(spec)));
         continue;
       }
-      r.keys(spec, at, kParameterKeys);
+      r.keys(spec, at, keys_of("/parameters/<pointer>"));
       const auto low = r.number(spec, at, "low", true), high = r.number(spec, at, "high", true);
-      p.scale = static_cast<Scale>(r.choice(spec, at, "scale", {"linear", "log"}, 0));
+      p.scale = static_cast<Scale>(r.choice(spec, at, "scale", scale_names(), index_of(p.scale)));
       if (low && high) {
         p.low = *low, p.high = *high;
         if (!(p.low < p.high)) r.add(at + "/high", fmt::format("expected high > low = {}, got {}", p.low, p.high));
@@ -252,9 +279,9 @@ TuneSpec tune_from_json(const ordered_json& j, const fs::path& base_dir) {
     r.add("/optimizer", "expected an object {\"kind\": ..., \"evaluations\": n}");
   } else {
     const ordered_json& o = j["optimizer"];
-    r.keys(o, "/optimizer", kOptimizerKeys);
-    if (!o.contains("kind")) r.add("/optimizer", fmt::format("missing 'kind' (one of {})", fmt::join(kMethods, ", ")));
-    s.method = static_cast<Method>(r.choice(o, "/optimizer", "kind", kMethods, 2));
+    r.keys(o, "/optimizer", keys_of("/optimizer"));
+    if (!o.contains("kind")) r.add("/optimizer", fmt::format("missing 'kind' (one of {})", fmt::join(method_names(), ", ")));
+    s.method = static_cast<Method>(r.choice(o, "/optimizer", "kind", method_names(), index_of(s.method)));
     if (!o.contains("evaluations") || !o["evaluations"].is_number_integer() || o["evaluations"].get<long long>() < 1 ||
         o["evaluations"].get<long long>() > kMaxEvaluations)
       r.add("/optimizer/evaluations", fmt::format("expected an integer from 1 to {}, the budget", kMaxEvaluations));
