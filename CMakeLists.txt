@@ -142,8 +142,9 @@ if(SGFPT_MPI)
   target_link_libraries(sgfpt-mpi PRIVATE sgfpt_cli sgfpt_cli_mpi)
   target_link_options(sgfpt-mpi PRIVATE -Wl,--as-needed)
 endif()
-# docs/descriptor.md is `sgfpt schema`'s output (tests/test_docs.cpp checks it): written
-# beside and renamed, so an interrupted run leaves the old file whole.
+# docs/descriptor.md is `sgfpt schema`'s output, the experiment and the tune descriptors'
+# references (tests/test_docs.cpp checks it): written beside and renamed, so an interrupted run
+# leaves the old file whole.
 add_custom_target(descriptor-doc
   COMMAND sh -c "\"$<TARGET_FILE:sgfpt>\" schema > docs/descriptor.md.tmp && mv docs/descriptor.md.tmp docs/descriptor.md"
   WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}

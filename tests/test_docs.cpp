@@ -1,6 +1,7 @@
 // The reference pages stay true to the code: docs/descriptor.md is the output of `sgfpt schema`
-// (io::descriptor_reference, generated from the resolved descriptor and the registered kinds'
-// schemas) and describes every key the parser accepts; docs/cli.md names every subcommand and
+// (tune::schema_reference: io::descriptor_reference, generated from the resolved descriptor and
+// the registered kinds' schemas, then the tune descriptor's tune::tune_reference) and describes
+// every key the parsers accept; docs/cli.md names every subcommand and
 // option `sgfpt --help` lists; no page links a file that is not in the repository.
 #include <gtest/gtest.h>
 
@@ -23,6 +24,7 @@
 #include <sgfpt/io/resolved.hpp>
 #include <sgfpt/registry.hpp>
 #include <sgfpt/sigmoid/sigmoid_registry.hpp>
+#include <sgfpt/tune/tune_doc.hpp>
 
 namespace {
 
@@ -35,11 +37,18 @@ TEST(DescriptorDoc, EveryKeyAndParameterIsDescribed) {
   EXPECT_TRUE(missing.empty()) << "describe these in src/sgfpt/io/descriptor_doc.cpp:" << list;
 }
 
+TEST(DescriptorDoc, EveryTuneKeyIsDescribed) {
+  const std::vector<std::string> missing = sgfpt::tune::undocumented_tune_keys();
+  std::string list;
+  for (const std::string& m : missing) list += "\n  " + m;
+  EXPECT_TRUE(missing.empty()) << "describe these in src/sgfpt/tune/tune_doc.cpp:" << list;
+}
+
 TEST(DescriptorDoc, CommittedFileIsTheGeneratedOne) {
   const std::string path = std::string(SGFPT_SOURCE_DIR) + "/docs/descriptor.md";
   const std::string committed = cli_test::slurp(path);
   ASSERT_FALSE(committed.empty()) << path;
-  EXPECT_TRUE(committed == sgfpt::io::descriptor_reference())
+  EXPECT_TRUE(committed == sgfpt::tune::schema_reference())
       << path << " is stale: run `cmake --build --preset release --target descriptor-doc`";
 }
 
@@ -48,7 +57,10 @@ class DescriptorDocCli : public cli_test::ScratchTest {};
 TEST_F(DescriptorDocCli, SchemaCommandPrintsTheReference) {
   const cli_test::Result r = sgfpt("schema");
   EXPECT_EQ(r.status, 0) << r.err;
-  EXPECT_EQ(r.out, sgfpt::io::descriptor_reference());
+  EXPECT_EQ(r.out, sgfpt::tune::schema_reference());
+  // Both parts, the tune's after the experiment's.
+  EXPECT_EQ(r.out.find(sgfpt::io::descriptor_reference()), 0u);
+  EXPECT_NE(r.out.find("\n## The tune descriptor\n"), std::string::npos);
 }
 
 // Every key of a descriptor that sets every section (the fully soft adaptive example, with the
