@@ -63,11 +63,16 @@ TEST_F(StartupCli, HelpListsEverySubcommandAndEachParsesItsOwnOptions) {
     // Without its required arguments each one answers with its own usage, exit 2 (schema has
     // none: it prints the reference).
     const cli_test::Result bare = sgfpt(c);
-    if (std::string(c) == "schema") EXPECT_EQ(bare.status, 0) << bare.err;
-    else EXPECT_EQ(bare.status, 2) << c << ": " << bare.err;
+    if (std::string(c) == "schema") {  // braces: gtest's EXPECT_* is an if itself (-Wdangling-else)
+      EXPECT_EQ(bare.status, 0) << bare.err;
+    } else {
+      EXPECT_EQ(bare.status, 2) << c << ": " << bare.err;
+    }
     // Its own message: the one of its options (plot checks its arguments itself).
     const char* own = std::string(c) == "plot" ? "give exactly one of" : "required";
-    if (std::string(c) != "schema") EXPECT_NE(bare.err.find(own), std::string::npos) << c << ": " << bare.err;
+    if (std::string(c) != "schema") {
+      EXPECT_NE(bare.err.find(own), std::string::npos) << c << ": " << bare.err;
+    }
   }
   const cli_test::Result v = sgfpt("--version");
   EXPECT_EQ(v.status, 0);
