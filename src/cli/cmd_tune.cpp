@@ -3,30 +3,20 @@
 // scenarios. Exit codes: 0 the budget spent or the optimizer stopped; 3 no evaluation feasible,
 // or with --require-interior a best parameter at its bound; 2 bad input (nothing written); 1 a
 // file-system error; 130/143 a signal (history.csv keeps what was evaluated: --resume goes on).
-#include <algorithm>
-#include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <limits>
 #include <memory>
-#include <optional>
 
 #include <fmt/format.h>
 
 #include "command.hpp"
 #include <sgfpt/io/console.hpp>
 #include <sgfpt/io/interrupt.hpp>
-#include <sgfpt/io/io_error.hpp>
-#include <sgfpt/io/manifest.hpp>
-#include <sgfpt/io/output_dir.hpp>
 #include <sgfpt/io/printable.hpp>
-#include <sgfpt/suite/suite_runner.hpp>
 #include <sgfpt/tune/tune.hpp>
 
 namespace sgfpt::cli {
 namespace {
-
-namespace fs = std::filesystem;
 
 struct TuneOptions {
   std::string file, out;
@@ -34,71 +24,17 @@ struct TuneOptions {
   int jobs = 0;
 };
 
-constexpr const char* kHistory = "history.csv";
-
 int tune_command(const TuneOptions& o) {
   const tune::TuneSpec spec = tune::load_tune(o.file);  // validates before touching disk
-  std::vector<fs::path> inputs = spec.scenarios.input_files();
-  inputs.emplace_back(o.file);
-  // Never more threads than scenarios (OpenMP would start them all: -j 200000 ran out of memory).
-  const int jobs = static_cast<int>(std::min<long>(suite::resolve_jobs(o.jobs), spec.scenarios.size()));
-
-  // DIR: new (created and marked here), or with --force a staged replacement that a complete
-  // tune swaps in (a stopped one leaves the old), or with --resume the interrupted one itself.
-  fs::path dir;
-  std::optional<io::StagedDirectory> staged;
-  io::DirectoryLock lock, old_lock;
-  std::vector<tune::Evaluation> known;
-  if (o.resume) {
-    dir = io::real_output_path(o.out);
-    if (io::marker_kind(dir) != std::optional<std::string>("tune"))
-      throw io::OutputRefused(fmt::format("{} is not a tune directory written by sgfpt: nothing to resume", o.out));
-    lock = io::DirectoryLock(dir);
-    io::require_only_sgfpt_files(dir, "--resume");
-    const std::optional<std::string> kept = io::read_regular_file(dir / "tune.json", std::uintmax_t{1} << 30);
-    if (!kept || nlohmann::ordered_json::parse(*kept, nullptr, false) != spec.document)
-      throw io::OutputRefused(fmt::format("{}/tune.json is not this tune's descriptor: --resume continues the same tune only", o.out));
-    known = tune::read_history(spec, dir / kHistory);
-  } else {
-    const io::OutputTarget target = io::check_output(o.out, io::OutputKind::tune, o.force, inputs);
-    if (target.exists) {
-      old_lock = io::DirectoryLock(target.resolved);  // --force: nobody is running the old one
-      staged.emplace(target.resolved, io::OutputKind::tune, /*replace=*/true);
-      dir = staged->path();
-    } else {
-      dir = io::prepare_file_directory(target.resolved, io::OutputKind::tune);
-      lock = io::DirectoryLock(dir);
-    }
-    io::write_file_atomically(dir / "tune.json", spec.document.dump(2) + "\n");
-  }
-  // history.csv: rewritten with the complete kept rows (a killed tune may have left half a
-  // line), then one row appended and flushed per evaluation.
-  std::string history = tune::history_header(spec);
-  for (std::size_t i = 0; i < known.size(); ++i) history += tune::history_row(spec, static_cast<long>(i), known[i]);
-  io::write_file_atomically(dir / kHistory, history);
-  std::ofstream out(dir / kHistory, std::ios::binary | std::ios::app);
-  if (!out) throw io::IoError(fmt::format("cannot append to {}", (fs::path(o.out) / kHistory).string()));
-  double best = std::numeric_limits<double>::infinity();
-  for (const tune::Evaluation& e : known) best = std::min(best, e.objective);
-  const tune::TuneResult r = tune::run_tune(
-      spec, jobs, known,
-      [&](long index, const tune::Evaluation& e) {
-        out << tune::history_row(spec, index, e);
-        out.flush();
-        if (!out) throw io::IoError(fmt::format("cannot write {}", (fs::path(o.out) / kHistory).string()));
-        best = std::min(best, e.objective);
-        if (!o.quiet)
-          io::print_quietly(stderr, fmt::format("{}: evaluation {}/{}: objective {} (best {}){}\n", spec.name, index + 1,
-                                                spec.evaluations, e.objective, best,
-                                                e.n_failed ? fmt::format(", {} scenarios failed", e.n_failed) : ""));
-      },
+  tune::TuneProgress progress;
+  if (!o.quiet)
+    progress = [&](long index, const tune::Evaluation& e, double best) {
+      io::print_quietly(stderr, tune::progress_line(spec, index, e, best));
+    };
+  // The directory (check, staging, resume, lock, the files): tune_into, shared with Python.
+  const tune::TuneResult r = tune::tune_into(
+      spec, {.out = o.out, .force = o.force, .resume = o.resume, .jobs = o.jobs, .inputs = {o.file}}, progress,
       io::interrupt_flag());
-  out.close();
-  io::write_file_atomically(dir / "best.json", tune::best_json(spec, r).dump(2) + "\n");
-  if (r.best >= 0)
-    io::write_file_atomically(dir / "tuned.suite.json",
-                              tune::tuned_suite(spec, r.history[static_cast<std::size_t>(r.best)].values).dump(2) + "\n");
-  if (staged) staged->commit();
 
   if (!o.quiet) {
     std::string text = fmt::format("{}: {} evaluations -> {}\n", spec.name, r.history.size(), o.out);
@@ -111,13 +47,11 @@ int tune_command(const TuneOptions& o) {
     io::print_quietly(stdout, text);
   }
   if (r.best < 0) {
-    io::print_quietly(stderr, fmt::format("{}: no evaluation was feasible\n", spec.name));
+    io::print_quietly(stderr, tune::infeasible_message(spec) + "\n");
     return kExitRunFailed;
   }
   for (const std::string& p : r.at_bound)
-    io::print_quietly(stderr, fmt::format("warning: {}: the best {} lies within 1 % of its range's bound: the optimum may "
-                                          "be outside the range, and a comparison using it is not yet fair\n",
-                                          spec.name, io::printable(p)));
+    io::print_quietly(stderr, "warning: " + tune::at_bound_warning(spec, p) + "\n");
   return o.require_interior && !r.at_bound.empty() ? kExitRunFailed : kExitOk;
 }
 

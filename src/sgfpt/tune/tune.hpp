@@ -120,6 +120,36 @@ nlohmann::ordered_json best_json(const TuneSpec& spec, const TuneResult& r);
 /// and every listed experiment.
 nlohmann::ordered_json tuned_suite(const TuneSpec& spec, const std::vector<double>& values);
 
+/// Where and how tune_into writes a tune (what `sgfpt tune`'s options say).
+struct TuneOutput {
+  std::filesystem::path out;  ///< DIR, as given (the messages name it so)
+  bool force = false;  ///< replace a tune directory of sgfpt's (staged, swapped in when complete)
+  bool resume = false;  ///< continue the interrupted tune in DIR (excludes force)
+  int jobs = 0;  ///< threads for an evaluation's scenarios; 0: every core; capped at the scenarios
+  /// The descriptor's own file, when it has one: never inside what force replaces.
+  std::vector<std::filesystem::path> inputs;
+};
+
+/// Sees every new evaluation once its row is in history.csv: its index (0-based), the
+/// evaluation, and the least objective so far (kept rows included).
+using TuneProgress = std::function<void(long, const Evaluation&, double)>;
+
+/// A tune into DIR, as `sgfpt tune` makes it (docs/tuning.md, "Outputs"): DIR checked (new; with
+/// force a staged replacement; with resume the same tune's, its history replayed) and locked,
+/// tune.json, history.csv appended and flushed per evaluation, best.json and tuned.suite.json
+/// at the end. Stopped by `stop` (io::Interrupted), history.csv keeps the evaluations made and a
+/// forced replacement leaves the old directory. Throws io::OutputRefused for a DIR that may not
+/// be written (nothing written), io::IoError when a file cannot be.
+TuneResult tune_into(const TuneSpec& spec, const TuneOutput& output, const TuneProgress& progress,
+                     const std::atomic<bool>* stop);
+
+/// A progress line of `sgfpt tune` (with its newline): evaluation index (0-based) and the best.
+std::string progress_line(const TuneSpec& spec, long index, const Evaluation& e, double best);
+/// What is said when no evaluation was feasible (no newline).
+std::string infeasible_message(const TuneSpec& spec);
+/// The warning for a best parameter at its bound (no "warning: " prefix, no newline).
+std::string at_bound_warning(const TuneSpec& spec, const std::string& pointer);
+
 /// The optimizer's coordinate in [0, 1] of a value, and back (docs/tuning.md).
 double to_scaled(const Parameter& p, double x);
 /// The value at scaled coordinate u in [0, 1] (low at 0, high at 1, exactly).
