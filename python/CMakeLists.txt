@@ -5,13 +5,13 @@ set(SGFPT_PYTHON_DIR ${PROJECT_BINARY_DIR}/python/sgfpt)
 # NO_EXTRAS: no link-time optimisation (the core is in static libraries compiled without it; LTO
 # only lengthens the link) and no stripping.
 pybind11_add_module(sgfpt_python MODULE NO_EXTRAS
-  src/module.cpp src/py_run.cpp src/py_suite.cpp src/py_sigmoid.cpp)
+  src/module.cpp src/py_run.cpp src/py_suite.cpp src/py_sigmoid.cpp src/py_tune.cpp)
 # One translation unit: pybind11's templates are most of the compile time, paid once.
 set_target_properties(sgfpt_python PROPERTIES
   OUTPUT_NAME _sgfpt
   LIBRARY_OUTPUT_DIRECTORY ${SGFPT_PYTHON_DIR}
   UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 0)
-target_link_libraries(sgfpt_python PRIVATE sgfpt_plot sgfpt_accuracy sgfpt_suite sgfpt_io
+target_link_libraries(sgfpt_python PRIVATE sgfpt_tune sgfpt_plot sgfpt_accuracy sgfpt_suite sgfpt_io
                                            sgfpt_fuzzy_io fmt::fmt sgfpt_warnings)
 
 file(GLOB SGFPT_PYTHON_FILES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/sgfpt/*.py)

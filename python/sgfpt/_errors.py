@@ -6,8 +6,8 @@ class SgfptError(Exception):
 
 
 class DescriptorError(SgfptError, ValueError):
-    """An invalid descriptor (experiment, suite, accuracy study, sigmoid): nothing was run or
-    written.
+    """An invalid descriptor (experiment, suite, accuracy study, tune, sigmoid): nothing was run
+    or written.
 
     ``errors`` lists every problem found, in document order, as ``(pointer, message)`` pairs;
     ``pointer`` is the RFC 6901 JSON pointer of the offending value, written ``"/"`` for the
@@ -33,3 +33,13 @@ class UsageError(SgfptError, ValueError):
 class ReferenceFailed(SgfptError, RuntimeError):
     """The reference run of an accuracy study failed: there is nothing to compare with, and
     nothing was written."""
+
+
+class TuneAtBound(SgfptError, RuntimeError):
+    """``tune(..., require_interior=True)`` found a best parameter within 1 % of its range's
+    bound (the optimum may be outside the range). The tune directory is complete; ``result``
+    is its TuneResult (``result.at_bound`` names the parameters)."""
+
+    def __init__(self, message, result=None):
+        super().__init__(message)
+        self.result = result

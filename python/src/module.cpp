@@ -181,6 +181,7 @@ PYBIND11_MODULE(_sgfpt, m) {
   sp::bind_run(m);
   sp::bind_suite(m);
   sp::bind_sigmoid(m);
+  sp::bind_tune(m);
   m.def("provenance", [] { return sgfpt::io::provenance().dump(); },
         "The provenance of results made in this process (JSON text).");
   m.def("set_command_line", [](std::vector<std::string> argv) {

@@ -53,6 +53,7 @@ void register_errors(py::module_& m);
 void bind_run(py::module_& m);
 void bind_suite(py::module_& m);
 void bind_sigmoid(py::module_& m);
+void bind_tune(py::module_& m);
 /// @}
 
 }  // namespace sgfpt::python
