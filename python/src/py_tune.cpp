@@ -1,6 +1,7 @@
 // sgfpt.tune: the work of `sgfpt tune`, in process (tune::tune_into writes the directory for
 // both), with the GIL released and Ctrl-C stopping it as a signal stops the CLI.
 #include <filesystem>
+#include <system_error>
 
 #include <pybind11/stl.h>
 
@@ -38,14 +39,15 @@ std::vector<std::string> run_tune(const Source& source, const std::string& out, 
         io::print_quietly(stderr, tune::progress_line(spec, index, e, best));  // a closed stderr: dropped
       };
     // With force, an existing DIR is replaced only by a complete tune: a stopped one leaves it.
-    const bool replacing = force && std::filesystem::exists(out);
+    std::error_code unknown;  // an unreadable DIR: tune_into says why
+    const bool replacing = force && std::filesystem::exists(out, unknown);
     tune::TuneResult r;
     try {
       r = tune::tune_into(spec, o, progress, io::interrupt_flag());
     } catch (const io::Interrupted& e) {  // what is left, in this API's words
       const std::string left = replacing ? out + " is left as it was (a replacement is swapped in only when complete)"
                                      : out + "/history.csv keeps the evaluations made; tune(..., resume=True) continues it";
-      throw io::Interrupted(e.signal(), std::string(e.what()) + ": tune " + spec.name + " stopped; " + left);
+      throw io::Interrupted(e.signal(), std::string(e.what()) + "; tune " + spec.name + " stopped: " + left);
     }
     if (r.best < 0) warnings.push_back(tune::infeasible_message(spec));
     for (const std::string& p : r.at_bound) warnings.push_back(tune::at_bound_warning(spec, p));

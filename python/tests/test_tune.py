@@ -193,7 +193,7 @@ def test_resume_completes_a_cut_history_to_the_same_bytes(tmp_path):
 INTERRUPTED = """
 import sys, json, sgfpt
 try:
-    sgfpt.tune(json.loads(sys.argv[1]), sys.argv[2], jobs=1, progress=False)
+    sgfpt.tune(json.loads(sys.argv[1]), sys.argv[2], jobs=1, progress=False, force=sys.argv[3] == "force")
     print("finished")
 except KeyboardInterrupt as e:
     print("KeyboardInterrupt:", e)
@@ -205,22 +205,28 @@ def rows(file):
     return file.read_text().count("\n") if file.exists() else 0
 
 
-def test_ctrl_c_keeps_the_history_and_resume_gives_the_whole(tmp_path):
-    t = quad("nelder_mead", 30, duration=20.0)  # tens of ms an evaluation
+def interrupt(tmp_path, t, out, force, started):
+    """Runs tune(t, out) in a Python process, SIGINT once started() holds; its stdout."""
     env = dict(os.environ, PYTHONPATH=os.pathsep.join(p for p in sys.path if p))
-    p = subprocess.Popen([sys.executable, "-c", INTERRUPTED, json.dumps(t), str(tmp_path / "cut")],
+    p = subprocess.Popen([sys.executable, "-c", INTERRUPTED, json.dumps(t), str(out), "force" if force else "-"],
                          stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=env)
     try:
-        history = tmp_path / "cut" / "history.csv"
         end = time.monotonic() + 120
-        while rows(history) < 4 and time.monotonic() < end and p.poll() is None:
+        while not started() and time.monotonic() < end and p.poll() is None:
             time.sleep(0.005)
         p.send_signal(signal.SIGINT)
-        out, err = p.communicate(timeout=60)
+        stdout, stderr = p.communicate(timeout=60)
     finally:
         p.kill()
-    assert p.returncode == 7, (out, err)
-    assert "KeyboardInterrupt: interrupted by SIGINT" in out, out
+    assert p.returncode == 7, (stdout, stderr)
+    assert "KeyboardInterrupt: interrupted by SIGINT" in stdout, stdout
+    return stdout
+
+
+def test_ctrl_c_keeps_the_history_and_resume_gives_the_whole(tmp_path):
+    t = quad("nelder_mead", 30, duration=20.0)  # tens of ms an evaluation
+    history = tmp_path / "cut" / "history.csv"
+    out = interrupt(tmp_path, t, tmp_path / "cut", False, lambda: rows(history) >= 4)
     assert "history.csv keeps the evaluations made; tune(..., resume=True) continues it" in out, out
     kept = rows(history)
     assert 4 <= kept < 31  # the header and at least three rows; stopped before the end
@@ -230,6 +236,18 @@ def test_ctrl_c_keeps_the_history_and_resume_gives_the_whole(tmp_path):
     for f in FILES:
         assert (tmp_path / "cut" / f).read_bytes() == (tmp_path / "whole" / f).read_bytes(), f
     assert r.evaluations >= kept - 1
+
+
+def test_ctrl_c_of_a_forced_replacement_leaves_the_old_tune(tmp_path):
+    out = tmp_path / "o"
+    sgfpt.tune(quad("grid", 9), out, progress=False)
+    before = {f: (out / f).read_bytes() for f in FILES}
+    staged = lambda: any(e.startswith(".o.tmp-") and rows(tmp_path / e / "history.csv") >= 3
+                         for e in os.listdir(tmp_path))
+    said = interrupt(tmp_path, quad("nelder_mead", 30, duration=20.0), out, True, staged)
+    assert "is left as it was" in said, said
+    assert {f: (out / f).read_bytes() for f in FILES} == before
+    assert not [e for e in os.listdir(tmp_path) if ".tmp-" in e]  # the replacement removed
 
 
 def test_the_gil_is_released_while_a_tune_runs(tmp_path):
