@@ -1,17 +1,14 @@
-// `sgfpt tune TUNE.json --out DIR [--force | --resume] [-j N] [--require-interior] [-q]
-// [--engine batch] [--gnuplot PATH] [--format png,svg,pdf]`
-// (docs/tuning.md): a law's parameters tuned by one optimizer and budget over a suite of
-// scenarios. Exit codes: 0 the budget spent or the optimizer stopped; 3 no evaluation feasible,
-// or with --require-interior a best parameter at its bound; 2 bad input (nothing written); 1 a
-// file-system error; 130/143 a signal (history.csv keeps what was evaluated: --resume goes on).
+// `sgfpt tune TUNE.json --out DIR [--force | --resume] [-j N] [--engine batch] [--require-interior] [-q]
+// [--gnuplot PATH] [--format png,svg,pdf]` (docs/tuning.md): a law's parameters tuned by one
+// optimizer and budget over a suite of scenarios. Exit codes: 0 the budget spent or the optimizer
+// stopped; 3 no evaluation feasible, or with --require-interior a best parameter at its bound; 2
+// bad input (nothing written); 1 a file-system error; 130/143 a signal (history.csv keeps what
+// was evaluated: --resume goes on). Under mpirun each evaluation's scenarios spread over the ranks.
 #include <algorithm>
-#include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <limits>
 #include <map>
 #include <memory>
-#include <optional>
 
 #include <fmt/format.h>
 
@@ -24,8 +21,6 @@
 #include <sgfpt/io/descriptor_error.hpp>
 #include <sgfpt/io/interrupt.hpp>
 #include <sgfpt/io/io_error.hpp>
-#include <sgfpt/io/manifest.hpp>
-#include <sgfpt/io/output_dir.hpp>
 #include <sgfpt/io/printable.hpp>
 #include <sgfpt/plot/plot_studies.hpp>
 #include <sgfpt/suite/suite_runner.hpp>
@@ -34,16 +29,12 @@
 namespace sgfpt::cli {
 namespace {
 
-namespace fs = std::filesystem;
-
 struct TuneOptions {
   std::string file, out, gnuplot, format;
   bool force = false, resume = false, quiet = false, require_interior = false;
   int jobs = 0;
   suite::Engine engine = suite::Engine::scalar;
 };
-
-constexpr const char* kHistory = "history.csv";
 
 // The kept evaluations as numbers (rank 0 to the others under MPI), led by -1; a single number
 // >= 0 instead: the exit code rank 0 stops with before the tune began (it says why).
@@ -81,10 +72,11 @@ int exit_code(const TuneOptions& o, const tune::TuneResult& r) {
 
 // A rank other than 0 under MPI: the same tune, its share of every evaluation's scenarios, no
 // files and nothing said (rank 0 writes and says everything); the same exit code.
-int follow(const tune::TuneSpec& spec, const TuneOptions& o, int jobs, const tune::ScenarioSpread& spread) {
+int follow(const tune::TuneSpec& spec, const TuneOptions& o, const tune::ScenarioSpread& spread) {
   std::vector<double> data;
   spread.broadcast(data);
   if (data.at(0) >= 0) return static_cast<int>(data[0]);
+  const int jobs = static_cast<int>(std::min<long>(suite::resolve_jobs(o.jobs), spec.scenarios.size()));
   try {
     return exit_code(o, tune::run_tune(spec, jobs, decode(spec, data), nullptr, io::interrupt_flag(), o.engine, &spread));
   } catch (const io::Interrupted& e) {
@@ -96,35 +88,32 @@ int follow(const tune::TuneSpec& spec, const TuneOptions& o, int jobs, const tun
   }
 }
 
+// The exit code main gives an exception rank 0 stops with before the tune began.
+int code_of(const std::exception& e) {
+  if (const auto* stopped = dynamic_cast<const io::Interrupted*>(&e)) return 128 + stopped->signal();
+  if (dynamic_cast<const io::OutputRefused*>(&e) || dynamic_cast<const io::DescriptorError*>(&e)) return kExitBadInput;
+  return kExitIo;
+}
+
 int tune_command(const TuneOptions& o) {
   const tune::TuneSpec spec = tune::load_tune(o.file);  // validates before touching disk
+  std::unique_ptr<tune::ScenarioSpread> spread;
   try {
     suite::check_engine(o.engine);  // SGFPT_BATCH_TARGET
+    // Under mpirun: the scenarios spread over the ranks (sgfpt-mpi), else handed over to it.
+    if (suite::mpi_launched()) {
+      if (const tune::SpreadFactory make = tune::mpi_spread()) {
+        spread = make();
+      } else {
+        hand_over_to_mpi_executable();
+        refuse_several_ranks("tune");
+      }
+    }
   } catch (const suite::SuiteUsageError& e) {
     io::print_quietly(stderr, fmt::format("error: {}\n", io::printable(e.what())));
     return kExitBadInput;
   }
-  // Under mpirun: the scenarios spread over the ranks (sgfpt-mpi), else handed over to it.
-  std::unique_ptr<tune::ScenarioSpread> spread;
-  if (suite::mpi_launched()) {
-    if (const tune::SpreadFactory make = tune::mpi_spread()) {
-      spread = make();
-    } else {
-      hand_over_to_mpi_executable();
-      try {
-        refuse_several_ranks("tune");
-      } catch (const suite::SuiteUsageError& e) {
-        io::print_quietly(stderr, fmt::format("error: {}\n", io::printable(e.what())));
-        return kExitBadInput;
-      }
-    }
-  }
-  std::vector<fs::path> inputs = spec.scenarios.input_files();
-  inputs.emplace_back(o.file);
-  // Never more threads than scenarios (OpenMP would start them all: -j 200000 ran out of memory).
-  const int jobs = static_cast<int>(std::min<long>(suite::resolve_jobs(o.jobs), spec.scenarios.size()));
-
-  if (spread && spread->rank() != 0) return follow(spec, o, jobs, *spread);
+  if (spread && spread->rank() != 0) return follow(spec, o, *spread);
 
   if (o.engine == suite::Engine::batch && !o.quiet) {  // which scenarios the lanes take (planned at the start values)
     std::vector<double> start;
@@ -136,94 +125,41 @@ int tune_command(const TuneOptions& o) {
     io::print_quietly(stderr, suite::plan_message(spec.scenarios, plan, fmt::format("{}, {} lanes", target.name, target.lanes)) + "\n");
   }
 
-  // DIR: new (created and marked here), or with --force a staged replacement that a complete
-  // tune swaps in (a stopped one leaves the old), or with --resume the interrupted one itself.
-  fs::path dir;
-  std::optional<io::StagedDirectory> staged;
-  io::DirectoryLock lock, old_lock;
-  std::vector<tune::Evaluation> known;
-  std::ofstream out;
-  try {
-    if (o.resume) {
-      dir = io::real_output_path(o.out);
-      if (io::marker_kind(dir) != std::optional<std::string>("tune"))
-        throw io::OutputRefused(fmt::format("{} is not a tune directory written by sgfpt: nothing to resume", o.out));
-      lock = io::DirectoryLock(dir);
-      io::require_only_sgfpt_files(dir, "--resume");
-      const std::optional<std::string> kept = io::read_regular_file(dir / "tune.json", std::uintmax_t{1} << 30);
-      if (!kept || nlohmann::ordered_json::parse(*kept, nullptr, false) != spec.document)
-        throw io::OutputRefused(fmt::format("{}/tune.json is not this tune's descriptor: --resume continues the same tune only", o.out));
-      known = tune::read_history(spec, dir / kHistory);
-    } else {
-      const io::OutputTarget target = io::check_output(o.out, io::OutputKind::tune, o.force, inputs);
-      if (target.exists) {
-        old_lock = io::DirectoryLock(target.resolved);  // --force: nobody is running the old one
-        staged.emplace(target.resolved, io::OutputKind::tune, /*replace=*/true);
-        dir = staged->path();
-      } else {
-        dir = io::prepare_file_directory(target.resolved, io::OutputKind::tune);
-        lock = io::DirectoryLock(dir);
-      }
-      io::write_file_atomically(dir / "tune.json", spec.document.dump(2) + "\n");
-    }
-    // history.csv: rewritten with the complete kept rows (a killed tune may have left half a
-    // line), then one row appended and flushed per evaluation.
-    std::string history = tune::history_header(spec);
-    for (std::size_t i = 0; i < known.size(); ++i) history += tune::history_row(spec, static_cast<long>(i), known[i]);
-    io::write_file_atomically(dir / kHistory, history);
-    out.open(dir / kHistory, std::ios::binary | std::ios::app);
-    if (!out) throw io::IoError(fmt::format("cannot append to {}", (fs::path(o.out) / kHistory).string()));
-  } catch (const std::exception& e) {  // the other ranks stop with this rank's code (it says why)
-    if (spread) {
-      const bool bad = dynamic_cast<const io::OutputRefused*>(&e) || dynamic_cast<const io::DescriptorError*>(&e);
-      const auto* stopped = dynamic_cast<const io::Interrupted*>(&e);
-      std::vector<double> code{static_cast<double>(stopped ? 128 + stopped->signal() : bad ? kExitBadInput : kExitIo)};
-      spread->broadcast(code);
-    }
-    throw;
-  }
-  if (spread) {
+  tune::TuneProgress progress;
+  if (!o.quiet)
+    progress = [&](long index, const tune::Evaluation& e, double best) {
+      io::print_quietly(stderr, tune::progress_line(spec, index, e, best));
+    };
+  // The directory (check, staging, resume, lock, the files): tune_into, shared with Python.
+  bool began = false;
+  tune::TuneOutput output{.out = o.out, .force = o.force, .resume = o.resume, .jobs = o.jobs, .inputs = {o.file},
+                          .engine = o.engine, .spread = spread.get()};
+  output.prepared = [&](const std::vector<tune::Evaluation>& known) {
+    began = true;
+    if (!spread) return;
     std::vector<double> data = encode(known);
     spread->broadcast(data);
-  }
-  double best = std::numeric_limits<double>::infinity();
-  for (const tune::Evaluation& e : known) best = std::min(best, e.objective);
+  };
+  // The convergence figure, as the last file (a figure that cannot be drawn is a warning).
+  output.figures = [&](const std::filesystem::path& dir) {
+    return plot::draw_study_figures(dir, o.out, plot::tune_figures, "the convergence figure", o.gnuplot, formats_of(o.format));
+  };
   tune::TuneResult r;
   try {
-    r = tune::run_tune(
-        spec, jobs, known,
-        [&](long index, const tune::Evaluation& e) {
-          out << tune::history_row(spec, index, e);
-          out.flush();
-          if (!out) throw io::IoError(fmt::format("cannot write {}", (fs::path(o.out) / kHistory).string()));
-          best = std::min(best, e.objective);
-          if (!o.quiet)
-            io::print_quietly(stderr, fmt::format("{}: evaluation {}/{}: objective {} (best {}){}\n", spec.name, index + 1,
-                                                  spec.evaluations, e.objective, best,
-                                                  e.n_failed ? fmt::format(", {} scenarios failed", e.n_failed) : ""));
-        },
-        io::interrupt_flag(), o.engine, spread.get());
-  } catch (const io::Interrupted&) {
-    throw;  // every rank stopped at the same evaluation
-  } catch (const io::OutputRefused&) {
-    throw;  // so did every rank (the same history, the same points)
-  } catch (const io::DescriptorError&) {
-    throw;
+    r = tune::tune_into(spec, output, progress, io::interrupt_flag());
   } catch (const std::exception& e) {
-    // This rank alone (history.csv could not be written): the others wait in the next evaluation.
-    if (spread && spread->size() > 1) spread->abort(fmt::format("error: {}", io::printable_lines(e.what())), kExitIo);
+    if (spread && !began) {  // the other ranks stop with this rank's code (it says why)
+      std::vector<double> code{static_cast<double>(code_of(e))};
+      spread->broadcast(code);
+    } else if (spread && spread->size() > 1 && !dynamic_cast<const io::Interrupted*>(&e) &&
+               !dynamic_cast<const io::OutputRefused*>(&e) && !dynamic_cast<const io::DescriptorError*>(&e)) {
+      // This rank alone (history.csv could not be written): the others wait in the next
+      // evaluation. A stop, a history not this tune's or a refused value every rank meets.
+      spread->abort(fmt::format("error: {}", io::printable_lines(e.what())), kExitIo);
+    }
     throw;
   }
-  out.close();
-  io::write_file_atomically(dir / "best.json", tune::best_json(spec, r).dump(2) + "\n");
-  if (r.best >= 0)
-    io::write_file_atomically(dir / "tuned.suite.json",
-                              tune::tuned_suite(spec, r.history[static_cast<std::size_t>(r.best)].values).dump(2) + "\n");
-  // The convergence figure, as the last file (a figure that cannot be drawn is a warning).
-  const std::string figure = plot::draw_study_figures(dir, o.out, plot::tune_figures, "the convergence figure",
-                                                      o.gnuplot, formats_of(o.format));
-  if (staged) staged->commit();
-  if (!figure.empty()) io::print_quietly(stderr, fmt::format("warning: {}\n", io::printable(figure)));
+  if (!r.figure_problem.empty()) io::print_quietly(stderr, fmt::format("warning: {}\n", io::printable(r.figure_problem)));
 
   if (!o.quiet) {
     std::string text = fmt::format("{}: {} evaluations -> {}\n", spec.name, r.history.size(), o.out);
@@ -235,14 +171,8 @@ int tune_command(const TuneOptions& o) {
     }
     io::print_quietly(stdout, text);
   }
-  if (r.best < 0) {
-    io::print_quietly(stderr, fmt::format("{}: no evaluation was feasible\n", spec.name));
-    return kExitRunFailed;
-  }
-  for (const std::string& p : r.at_bound)
-    io::print_quietly(stderr, fmt::format("warning: {}: the best {} lies within 1 % of its range's bound: the optimum may "
-                                          "be outside the range, and a comparison using it is not yet fair\n",
-                                          spec.name, io::printable(p)));
+  if (r.best < 0) io::print_quietly(stderr, tune::infeasible_message(spec) + "\n");
+  for (const std::string& p : r.at_bound) io::print_quietly(stderr, "warning: " + tune::at_bound_warning(spec, p) + "\n");
   return exit_code(o, r);
 }
 
