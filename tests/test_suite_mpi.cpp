@@ -114,9 +114,9 @@ TEST(SuiteMpi, SigtermStopsTheRanksWhileTheyValidate) {
 
 namespace {
 
-// A tune over the plant's mass (4 scenarios), Λ tuned by `kind` with `evaluations`.
-std::string tune_text(const std::string& kind, int evaluations) {
-  return R"({"name": "t", "scenarios": {"name": "plants", "grid": {"base": )" + suite_test::quick_base(1.0, 1000) +
+// A tune over the plant's mass (4 scenarios of `duration` s), Λ tuned by `kind` with `evaluations`.
+std::string tune_text(const std::string& kind, int evaluations, double duration = 1.0) {
+  return R"({"name": "t", "scenarios": {"name": "plants", "grid": {"base": )" + suite_test::quick_base(duration, 1000) +
          R"(, "parameters": {"/plant/m": [0.45, 0.5, 0.55, 0.6]}}},
       "parameters": {"/kinematics/lambda": {"low": 2, "high": 30, "scale": "log"}},
       "objective": {"metric": "max_abs_error"},
@@ -168,7 +168,7 @@ TEST(TuneMpi, SigtermStopsTheRanksAndResumeEndsAsOneProcess) {
   GTEST_SKIP() << "built without SGFPT_MPI";
 #else
   TempDir t("tune_mpi_signal");
-  suite_test::write_text(t / "t.json", tune_text("crs2", 400));
+  suite_test::write_text(t / "t.json", tune_text("grid", 400, 3.0));  // the grid spends its budget: ~2 s of CPU
   const auto one = suite_test::sgfpt("tune " + (t / "t.json").string() + " --out " + (t / "one").string() + " -q -j 2", t.path);
   ASSERT_EQ(one.code, 0) << one.err;
   const std::string whole = suite_test::read_text(t / "one/history.csv");
@@ -176,7 +176,7 @@ TEST(TuneMpi, SigtermStopsTheRanksAndResumeEndsAsOneProcess) {
   std::vector<pid_t> ranks;
   ASSERT_TRUE(signal_test::eventually([&] {
     ranks = signal_test::children_of(c.pid);
-    return ranks.size() == 2 && signal_test::cpu_seconds(ranks[0]) >= 0.5 && signal_test::cpu_seconds(ranks[1]) >= 0.5;
+    return ranks.size() == 2 && signal_test::cpu_seconds(ranks[0]) >= 0.3 && signal_test::cpu_seconds(ranks[1]) >= 0.3;
   }));
   for (const pid_t r : ranks) ::kill(r, SIGTERM);
   EXPECT_NE(c.wait_for(20.0), -1);
@@ -191,5 +191,48 @@ TEST(TuneMpi, SigtermStopsTheRanksAndResumeEndsAsOneProcess) {
   EXPECT_EQ(WEXITSTATUS(status), 0);
   EXPECT_EQ(suite_test::read_text(t / "out/history.csv"), whole);
   EXPECT_EQ(suite_test::read_text(t / "out/best.json"), suite_test::read_text(t / "one/best.json"));
+#endif
+}
+
+// SIGTERM to the ranks while they read a tune of 20 000 scenarios (seconds of checks): each stops
+// there (the hand-over to sgfpt-mpi comes first, so no signal is lost with an exec), nothing is
+// written. And --engine batch over ranks of different SIMD targets is refused before DIR.
+TEST(TuneMpi, SigtermWhileTheRanksReadTheTuneStopsThemAndTargetsMustAgree) {
+#ifndef SGFPT_MPIEXEC
+  GTEST_SKIP() << "built without SGFPT_MPI";
+#else
+  TempDir t("tune_mpi_read");
+  nlohmann::json tune = nlohmann::json::parse(tune_text("bobyqa", 3));
+  tune["scenarios"] = {{"name", "many"},
+                       {"monte_carlo", {{"name", "mc"}, {"base", nlohmann::json::parse(suite_test::quick_base(0.01, 1000))},
+                                        {"samples", 20000}, {"seed", 1}, {"parameters", {{"/plant/m", {{"uniform", {0.4, 0.6}}}}}}}}};
+  suite_test::write_text(t / "big.json", tune.dump());
+  signal_test::Child c("env " + mpirun(2) + "tune big.json --out out -q", t.path);
+  std::vector<pid_t> ranks;
+  ASSERT_TRUE(signal_test::eventually([&] {
+    ranks = signal_test::children_of(c.pid);
+    return ranks.size() == 2 && signal_test::cpu_seconds(ranks[0]) >= 0.3 && signal_test::cpu_seconds(ranks[1]) >= 0.3;
+  }));
+  for (const pid_t r : ranks) ::kill(r, SIGTERM);
+  EXPECT_NE(c.wait_for(15.0), -1) << "the ranks went on";
+  for (const pid_t r : ranks)
+    if (!signal_test::stat_fields(r).empty()) ::kill(r, SIGKILL);
+  const std::string err = suite_test::read_text(c.err);
+  EXPECT_NE(err.find("interrupted by SIGTERM"), std::string::npos) << err;
+  EXPECT_FALSE(suite_test::fs::exists(t / "out"));
+
+  suite_test::write_text(t / "t.json", tune_text("sbplx", 4));
+  const std::string env = "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 '" + std::string(SGFPT_MPIEXEC) +
+                          "' --allow-run-as-root --oversubscribe ";
+  const std::string rank = " '" + std::string(SGFPT_EXE) + "' tune t.json --out mixed --engine batch -q";
+  const std::string cmd = "cd '" + t.path.string() + "' && " + env + "-n 1 -x SGFPT_BATCH_TARGET=sse2" + rank +
+                          " : -n 1 -x SGFPT_BATCH_TARGET=fma3+avx2" + rank + " 2>'" + (t / "mixed.err").string() + "' >/dev/null";
+  const int status = std::system(cmd.c_str());
+  ASSERT_TRUE(WIFEXITED(status));
+  const std::string mixed = suite_test::read_text(t / "mixed.err");
+  if (mixed.find("is not a batch target this CPU runs") != std::string::npos) GTEST_SKIP() << "this CPU has no AVX2";
+  EXPECT_EQ(WEXITSTATUS(status), 2) << mixed;
+  EXPECT_NE(mixed.find("needs one SIMD target on every rank"), std::string::npos) << mixed;
+  EXPECT_FALSE(suite_test::fs::exists(t / "mixed"));
 #endif
 }

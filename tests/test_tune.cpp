@@ -262,6 +262,17 @@ TEST_F(Tune, TheBatchEngineAgreesWithTheScalarOneAndIsDeterministic) {
   }
   EXPECT_GE(same, 5u) << "the points were expected to agree for a while";
 
+  // A resume on the other engine is refused before anything runs: the kept rows are the batch
+  // engine's digits (engine.json says so), which the scalar engine would go on from unseen.
+  const std::string cut = batch_history.substr(0, batch_history.find('\n', batch_history.find('\n') + 1) + 1);
+  write_text(dir() / "b1" / "history.csv", cut);
+  const auto other = suite_test::sgfpt_in(dir(), "tune b1.json --out b1 --resume -q");
+  EXPECT_EQ(other.code, 2) << other.err;
+  EXPECT_NE(other.err.find("resume it with the engine"), std::string::npos) << other.err;
+  EXPECT_EQ(read_text(dir() / "b1" / "history.csv"), cut);
+  ASSERT_EQ(suite_test::sgfpt_in(dir(), "tune b1.json --out b1 --resume --engine batch -q").code, 0);
+  EXPECT_EQ(read_text(dir() / "b1" / "history.csv"), batch_history);
+
   ::setenv("SGFPT_BATCH_TARGET", "avx9000", 1);
   const auto bad = suite_test::sgfpt_in(dir(), "tune b1.json --out b3 --engine batch -q");
   ::unsetenv("SGFPT_BATCH_TARGET");

@@ -96,22 +96,40 @@ int code_of(const std::exception& e) {
 }
 
 int tune_command(const TuneOptions& o) {
+  const auto usage_error = [](const std::string& what) {
+    io::print_quietly(stderr, fmt::format("error: {}\n", io::printable(what)));
+    return kExitBadInput;
+  };
+  // Under mpirun without MPI here: handed over to sgfpt-mpi first (a signal caught before the
+  // exec would be lost with this process's work).
+  if (suite::mpi_launched() && !tune::mpi_spread()) {
+    hand_over_to_mpi_executable();
+    try {
+      refuse_several_ranks("tune");
+    } catch (const suite::SuiteUsageError& e) {
+      return usage_error(e.what());
+    }
+  }
   const tune::TuneSpec spec = tune::load_tune(o.file);  // validates before touching disk
-  std::unique_ptr<tune::ScenarioSpread> spread;
   try {
     suite::check_engine(o.engine);  // SGFPT_BATCH_TARGET
-    // Under mpirun: the scenarios spread over the ranks (sgfpt-mpi), else handed over to it.
-    if (suite::mpi_launched()) {
-      if (const tune::SpreadFactory make = tune::mpi_spread()) {
-        spread = make();
-      } else {
-        hand_over_to_mpi_executable();
-        refuse_several_ranks("tune");
-      }
-    }
   } catch (const suite::SuiteUsageError& e) {
-    io::print_quietly(stderr, fmt::format("error: {}\n", io::printable(e.what())));
-    return kExitBadInput;
+    return usage_error(e.what());
+  }
+  // Under mpirun: the scenarios spread over the ranks.
+  std::unique_ptr<tune::ScenarioSpread> spread;
+  if (suite::mpi_launched() && tune::mpi_spread()) spread = tune::mpi_spread()();
+  if (spread && o.engine == suite::Engine::batch) {
+    // One SIMD target on every rank: a batch's digits are its target's, and a narrower rank could
+    // not run a batch planned for a wider one.
+    const batch::Target& target = batch::best_target();
+    const auto [least, greatest] = spread->extremes(static_cast<long>(target.lanes));
+    if (least != greatest) {
+      if (spread->rank() != 0) return kExitBadInput;
+      return usage_error(fmt::format("--engine batch under mpirun needs one SIMD target on every rank; the ranks' "
+                                     "targets have {} to {} lanes (this rank's: {}): set SGFPT_BATCH_TARGET to one "
+                                     "every rank's CPU runs", least, greatest, target.name));
+    }
   }
   if (spread && spread->rank() != 0) return follow(spec, o, *spread);
 

@@ -15,6 +15,7 @@
 #include <fmt/format.h>
 
 #include "command.hpp"
+#include <sgfpt/io/interrupt.hpp>
 #include <sgfpt/io/io_error.hpp>
 #include <sgfpt/suite/mpi_launch.hpp>
 #include <sgfpt/suite/suite_runner.hpp>
@@ -31,6 +32,7 @@ inline void hand_over_to_mpi_executable() {
   const std::filesystem::path mpi = self.parent_path() / "sgfpt-mpi";
   if (!std::filesystem::is_regular_file(mpi, ec) || std::filesystem::equivalent(self, mpi, ec)) return;
   ::setenv(kHandedOver, "1", 1);
+  io::throw_if_interrupted("before the hand-over to sgfpt-mpi");  // exec would lose the signal
   ::execv(mpi.c_str(), command_line_arguments());
   throw io::IoError(fmt::format("cannot start {}: {}", mpi.string(), std::strerror(errno)));
 }

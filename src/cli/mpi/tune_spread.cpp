@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <memory>
 #include <string>
+#include <utility>
 
 #include <sgfpt/io/console.hpp>
 #include <sgfpt/tune/tune.hpp>
@@ -46,6 +47,13 @@ class MpiSpread final : public tune::ScenarioSpread {
     io::print_quietly(stderr, message + "\n");
     MPI_Abort(MPI_COMM_WORLD, code);
     std::_Exit(code);  // MPI_Abort does not return
+  }
+
+  std::pair<long, long> extremes(long value) const override {
+    long least = 0, greatest = 0;
+    MPI_Allreduce(&value, &least, 1, MPI_LONG, MPI_MIN, MPI_COMM_WORLD);
+    MPI_Allreduce(&value, &greatest, 1, MPI_LONG, MPI_MAX, MPI_COMM_WORLD);
+    return {least, greatest};
   }
 
   void broadcast(std::vector<double>& data) const override {

@@ -119,6 +119,8 @@ class ScenarioSpread {
   virtual int exchange(std::vector<double>& rows, std::size_t width, const std::vector<int>& owner, int status) const = 0;
   /// Process 0's `data` to every process (resized there).
   virtual void broadcast(std::vector<double>& data) const = 0;
+  /// The least and the greatest of every process's `value`.
+  virtual std::pair<long, long> extremes(long value) const = 0;
   /// Ends every process with `code` after saying `message` (a failure of this process alone,
   /// while the others wait in a collective).
   [[noreturn]] virtual void abort(const std::string& message, int code) const = 0;

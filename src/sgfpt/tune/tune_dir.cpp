@@ -8,6 +8,7 @@
 
 #include <fmt/format.h>
 
+#include <sgfpt/batch/batch.hpp>
 #include <sgfpt/io/input_file.hpp>
 #include <sgfpt/io/io_error.hpp>
 #include <sgfpt/io/manifest.hpp>
@@ -20,6 +21,16 @@ namespace sgfpt::tune {
 namespace {
 namespace fs = std::filesystem;
 constexpr const char* kHistory = "history.csv";
+constexpr const char* kEngine = "engine.json";
+
+// engine.json: what made the history's digits (the batch engine's are its SIMD target's), which a
+// resume must use again: the kept rows are replayed as written, so another engine would go on
+// from them with other digits unseen.
+nlohmann::ordered_json engine_json(suite::Engine engine) {
+  if (engine == suite::Engine::scalar) return {{"engine", "scalar"}};
+  const batch::Target& t = batch::best_target();
+  return {{"engine", "batch"}, {"target", t.name}, {"lanes", t.lanes}};
+}
 }  // namespace
 
 TuneResult tune_into(const TuneSpec& spec, const TuneOutput& o, const TuneProgress& progress,
@@ -45,6 +56,13 @@ TuneResult tune_into(const TuneSpec& spec, const TuneOutput& o, const TuneProgre
     const std::optional<std::string> kept = io::read_regular_file(dir / "tune.json", std::uintmax_t{1} << 30);
     if (!kept || nlohmann::ordered_json::parse(*kept, nullptr, false) != spec.document)
       throw io::OutputRefused(fmt::format("{}/tune.json is not this tune's descriptor: --resume continues the same tune only", shown));
+    // A directory from before engine.json: the scalar engine's.
+    const std::optional<std::string> made = io::read_regular_file(dir / kEngine, std::uintmax_t{1} << 20);
+    const nlohmann::ordered_json was = made ? nlohmann::ordered_json::parse(*made, nullptr, false) : engine_json(suite::Engine::scalar);
+    const nlohmann::ordered_json now = engine_json(o.engine);
+    if (was != now)
+      throw io::OutputRefused(fmt::format("{} was tuned on {}, this resume would go on on {}: resume it with the engine (and "
+                                          "SIMD target) it began on", shown, io::printable(was.dump()), io::printable(now.dump())));
     known = read_history(spec, dir / kHistory);
   } else {
     const io::OutputTarget target = io::check_output(o.out, io::OutputKind::tune, o.force, inputs);
@@ -57,6 +75,7 @@ TuneResult tune_into(const TuneSpec& spec, const TuneOutput& o, const TuneProgre
       lock = io::DirectoryLock(dir);
     }
     io::write_file_atomically(dir / "tune.json", spec.document.dump(2) + "\n");
+    io::write_file_atomically(dir / kEngine, engine_json(o.engine).dump(2) + "\n");
   }
   // history.csv: rewritten with the complete kept rows (a killed tune may have left half a
   // line), then one row appended and flushed per evaluation.

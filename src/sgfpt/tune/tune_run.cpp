@@ -148,14 +148,18 @@ Evaluation evaluate(const TuneSpec& spec, const std::vector<double>& values, int
   // the same error everywhere).
   std::vector<ExperimentConfig> configs;
   configs.reserve(n);
-  for (std::size_t i = 0; i < n; ++i) configs.push_back(scenario_config(spec, i, values));
+  for (std::size_t i = 0; i < n; ++i) {
+    if (stop && stop->load(std::memory_order_relaxed)) break;  // said below, after the others agree
+    configs.push_back(scenario_config(spec, i, values));
+  }
+  const bool prepared = configs.size() == n;  // else stopped: nothing is planned or run
   // The work items: one per scenario, or as `sgfpt suite --engine batch` plans them over all
   // the scenarios in their order (so the lanes, and the digits, depend on neither the threads
   // nor the processes); item w is run by process w mod size.
   std::vector<std::vector<std::size_t>> items;
   std::vector<char> lanes;  // per item: a batch
   const batch::Target* target = nullptr;
-  if (engine == suite::Engine::batch) {
+  if (prepared && engine == suite::Engine::batch) {
     target = &batch::best_target();
     const suite::BatchPlan plan = suite::plan_batches(
         static_cast<long>(n), [&](long i) { return configs[static_cast<std::size_t>(i)]; }, target->lanes,
@@ -167,7 +171,7 @@ Evaluation evaluate(const TuneSpec& spec, const std::vector<double>& values, int
       items.push_back(std::move(item));
       lanes.push_back(is_batch ? 1 : 0);
     }
-  } else {
+  } else if (prepared) {
     for (std::size_t i = 0; i < n; ++i) items.push_back({i});
     lanes.assign(n, 0);
   }

@@ -9,6 +9,7 @@
 
 #include <sgfpt/io/descriptor.hpp>
 #include <sgfpt/io/descriptor_error.hpp>
+#include <sgfpt/io/interrupt.hpp>
 #include <sgfpt/io/descriptor_reader.hpp>
 #include <sgfpt/io/input_file.hpp>
 #include <sgfpt/io/resolved.hpp>
@@ -194,7 +195,10 @@ TuneSpec tune_from_json(const ordered_json& j, const fs::path& base_dir) {
     }
   }
   if (have_scenarios)
-    for (long i = 0; i < s.scenarios.size(); ++i) s.resolved.push_back(io::to_json(s.scenarios.config(i)));
+    for (long i = 0; i < s.scenarios.size(); ++i) {
+      io::throw_if_interrupted("while the tune's scenarios were read");  // 10^5 scenarios: seconds
+      s.resolved.push_back(io::to_json(s.scenarios.config(i)));
+    }
 
   // The parameters.
   if (!j.contains("parameters") || !j["parameters"].is_object() || j["parameters"].empty()) {
@@ -306,6 +310,7 @@ TuneSpec tune_from_json(const ordered_json& j, const fs::path& base_dir) {
       for (const Parameter& q : s.parameters) values.push_back(q.start);
       values[k] = x;
       for (std::size_t i = 0; i < s.resolved.size(); ++i) {
+        io::throw_if_interrupted("while the tune's parameters were checked in its scenarios");
         try {
           (void)io::parse_descriptor(apply(s, i, values));
         } catch (const io::DescriptorError& e) {
