@@ -27,6 +27,12 @@ add_executable(sgfpt_bench_tune bench_tune.cpp)
 target_link_libraries(sgfpt_bench_tune PRIVATE sgfpt_tune sgfpt_batch benchmark::benchmark_main sgfpt_warnings)
 target_compile_definitions(sgfpt_bench_tune PRIVATE SGFPT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
+# A suite's per-run bookkeeping (expansion, validation, the run files, summary.csv and stats.csv):
+# results/bench/suite/README.md.
+add_executable(sgfpt_bench_suite bench_suite.cpp)
+target_link_libraries(sgfpt_bench_suite PRIVATE sgfpt_suite benchmark::benchmark_main sgfpt_warnings)
+target_compile_definitions(sgfpt_bench_suite PRIVATE SGFPT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
 target_link_libraries(sgfpt_bench PRIVATE sgfpt_io fmt::fmt benchmark::benchmark_main PkgConfig::FUZZYLITE sgfpt_warnings)
 target_compile_definitions(sgfpt_bench PRIVATE SGFPT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # fuzzylite's headers are not -Wshadow/-Wconversion clean; they are a system dependency.
