@@ -7,6 +7,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include <sgfpt/io/descriptor_fuzzy.hpp>
@@ -225,11 +226,18 @@ std::optional<double> read_sigmoid(const Object& o, SigmoidConfig& s) {
   const std::size_t before = o.issues().size();
   detail::read_fields(o, s.params);
   if (o.issues().size() != before) return std::nullopt;
+  // x* is a pure function of the sigmoid (a kind is never re-registered), and its scan costs
+  // more than the rest of a parse: a suite's runs share one sigmoid, so the last one found is kept.
+  thread_local std::optional<std::pair<SigmoidConfig, double>> last;
+  if (last && last->first == s) return last->second;
   std::optional<double> x_star;
   std::string detail;  // the non-contractive fixed points, or why none could be computed
   try {
     const Sigmoid F(s);
-    if (const auto p = contractive_fixed_point(F)) x_star = p->x;
+    if (const auto p = contractive_fixed_point(F)) {
+      x_star = p->x;
+      last.emplace(s, p->x);
+    }
     if (!x_star) {
       double lo = 0.0, hi = 0.0;
       fixed_point_scan_range(s, lo, hi);
