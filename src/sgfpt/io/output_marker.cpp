@@ -40,8 +40,15 @@ std::string_view kind_name(OutputKind k) {
 }
 
 std::string unique_suffix() {
-  std::random_device rd;
-  return fmt::format("{}-{:08x}", ::getpid(), rd());
+  // A random_device per name cost microseconds (its cpuid traps in a VM; 4 names a suite run):
+  // one per thread seeds a generator instead. The PID in the name keeps processes apart, a
+  // forked child too.
+  thread_local std::mt19937 bits = [] {
+    std::random_device rd;
+    std::seed_seq seq{rd(), rd(), rd(), rd()};
+    return std::mt19937(seq);
+  }();
+  return fmt::format("{}-{:08x}", ::getpid(), static_cast<std::uint32_t>(bits()));
 }
 
 std::optional<std::string> read_regular_file(const fs::path& file, std::uintmax_t max_bytes) {
@@ -68,7 +75,36 @@ std::optional<std::string> read_regular_file(const fs::path& file, std::uintmax_
 }
 
 void write_bytes_atomically(const fs::path& file, const std::string& text) {
-  write_streamed_atomically(file, [&](std::ostream& o) { o << text; });
+  // write_streamed_atomically's steps without an ofstream (its construction and locale cost as
+  // much as the write); O_EXCL: a temporary name in use is never truncated.
+  const fs::path tmp = file.parent_path() / fmt::format(".{}.tmp-{}", file.filename().string(), unique_suffix());
+  const auto fail = [&](int err) {
+    std::error_code ec;
+    fs::remove(tmp, ec);
+    throw IoError(fmt::format("cannot write {}: {}", file.string(), std::strerror(err != 0 ? err : EIO)));
+  };
+  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC | O_NOFOLLOW, 0666);
+  if (fd < 0) {
+    const int err = errno;  // nothing of ours to remove
+    throw IoError(fmt::format("cannot write {}: {}", file.string(), std::strerror(err != 0 ? err : EIO)));
+  }
+  for (std::size_t done = 0; done < text.size();) {
+    const ssize_t n = ::write(fd, text.data() + done, text.size() - done);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) {
+      const int err = n < 0 ? errno : EIO;
+      ::close(fd);
+      fail(err);
+    }
+    done += static_cast<std::size_t>(n);
+  }
+  if (::close(fd) != 0) fail(errno);
+  std::error_code ec;
+  fs::rename(tmp, file, ec);
+  if (ec) {
+    fs::remove(tmp, ec);
+    throw IoError(fmt::format("cannot rename {} to {}: {}", tmp.string(), file.string(), ec.message()));
+  }
 }
 
 void write_streamed_atomically(const fs::path& file, const std::function<void(std::ostream&)>& produce) {
@@ -107,6 +143,13 @@ void write_marker(const fs::path& dir, OutputKind kind) {
 std::optional<std::string> marker_kind(const fs::path& dir) {
   const std::optional<std::string> text = read_regular_file(dir / kMarkerName, 4096);  // never a link
   if (!text) return std::nullopt;
+  // The bytes write_marker writes, of this version: read per file a run writes, so not parsed.
+  static const std::string prefix = "{\"sgfpt_output\":\"", suffix = fmt::format("\",\"version\":{}}}\n",
+                                                                                    nlohmann::json(version()).dump());
+  if (text->size() > prefix.size() + suffix.size() && text->starts_with(prefix) && text->ends_with(suffix)) {
+    const std::string_view kind(text->data() + prefix.size(), text->size() - prefix.size() - suffix.size());
+    if (kind.find_first_not_of("abcdefghijklmnopqrstuvwxyz_") == std::string_view::npos) return std::string(kind);
+  }
   const nlohmann::json j = nlohmann::json::parse(*text, nullptr, /*allow_exceptions=*/false);
   if (!j.is_object() || !j.contains("sgfpt_output") || !j["sgfpt_output"].is_string())
     return std::nullopt;
