@@ -390,13 +390,17 @@ std::string Suite::source_pointer(long index) const {
   throw std::out_of_range(fmt::format("run index {} of a suite of {} runs", index, total_));
 }
 
-SuiteRun Suite::run(long index) const {
+SuiteRun Suite::run(long index) const { return generate(index, /*with_descriptor=*/true); }
+
+SuiteRun Suite::row(long index) const { return generate(index, /*with_descriptor=*/false); }
+
+SuiteRun Suite::generate(long index, bool with_descriptor) const {
   SuiteRun r;
   r.index = index;
   r.id = run_id(index);
   r.values.assign(columns_.size(), json());
   if (index < static_cast<long>(experiments_.size())) {
-    r.descriptor = experiments_[static_cast<std::size_t>(index)];
+    if (with_descriptor) r.descriptor = experiments_[static_cast<std::size_t>(index)];
     r.block = kExperimentsBlock;
     return r;
   }
@@ -406,11 +410,11 @@ SuiteRun Suite::run(long index) const {
     if (local < blk.run_count) { b = &blk; break; }
     local -= blk.run_count;
   }
-  r.descriptor = b->base;
+  if (with_descriptor) r.descriptor = b->base;
   r.block = b->name;
   r.sample = local;
   auto set = [&](const std::string& pointer, const json& value) {
-    apply(r.descriptor, b->resolved_base, json::json_pointer(pointer), value);
+    if (with_descriptor) apply(r.descriptor, b->resolved_base, json::json_pointer(pointer), value);
     const auto col = std::find(columns_.begin(), columns_.end(), pointer) - columns_.begin();
     r.values[static_cast<std::size_t>(col)] = value;
   };
@@ -427,7 +431,7 @@ SuiteRun Suite::run(long index) const {
     const std::vector<json> v = monte_carlo_sample(*b, local);
     for (std::size_t k = 0; k < v.size(); ++k) set(b->sampled[k].pointer, v[k]);
   }
-  r.descriptor["name"] = b->base.at("name").get<std::string>() + "-" + r.id;
+  if (with_descriptor) r.descriptor["name"] = b->base.at("name").get<std::string>() + "-" + r.id;
   return r;
 }
 

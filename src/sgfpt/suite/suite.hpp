@@ -148,6 +148,9 @@ class Suite {
   /// The most joints of any run's plant: the per-joint metric columns of summary.csv.
   int joints() const { return joints_ > 0 ? joints_ : 2; }
   SuiteRun run(long index) const;  ///< run `index`, generated
+  /// run(index) without its descriptor (left null): the id, block, sample and values summary.csv
+  /// needs, without the cost of generating the descriptor.
+  SuiteRun row(long index) const;
   /// The blocks' names in run order (kExperimentsBlock first when the suite lists experiments).
   std::vector<std::string> block_names() const;
   ExperimentConfig config(long index) const;  ///< parse_descriptor(run(index).descriptor)
@@ -163,6 +166,7 @@ class Suite {
 
  private:
   void finish();  // columns, counts, run id checks, validation of every run
+  SuiteRun generate(long index, bool with_descriptor) const;  // run() and row()
   int joints_ = 0;
 
   std::string name_, description_;

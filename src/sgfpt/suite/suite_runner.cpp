@@ -10,6 +10,7 @@
 #include <cstring>
 #include <exception>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <optional>
 #include <random>
@@ -418,11 +419,12 @@ void SuiteOutput::commit() {
 }
 
 json read_run_summary(const fs::path& run_dir) {
-  std::error_code ec;
-  if (!fs::is_regular_file(fs::symlink_status(run_dir / "summary.json", ec))) return json();  // never a FIFO's wait
-  std::ifstream in(run_dir / "summary.json", std::ios::binary);
-  if (!in) return json();
-  const json s = json::parse(in, nullptr, /*allow_exceptions=*/false);
+  // A regular file only (never a link, never a FIFO's wait), read whole: parsing from a string
+  // is several times faster than from a stream, and summary.csv reads one per run.
+  const std::optional<std::string> text =
+      read_regular_file(run_dir / "summary.json", std::numeric_limits<std::uintmax_t>::max());
+  if (!text) return json();
+  const json s = json::parse(*text, nullptr, /*allow_exceptions=*/false);
   return s.is_object() ? s : json();  // anything else: incomplete (cannot happen for a renamed directory)
 }
 
@@ -635,7 +637,7 @@ long assemble_summary(const Suite& suite, const fs::path& out) {
     for (long i = 0; i < suite.size(); ++i) {
       if (interrupt_flag()->load(std::memory_order_relaxed))  // a file read per run: seconds for many
         throw_if_interrupted("while summary.csv was assembled");
-      const SuiteRun run = suite.run(i);
+      const SuiteRun run = suite.row(i);  // its descriptor is not needed
       const json s = read_run_summary(out / run.id);
       if (s.is_null()) throw IoError(fmt::format("{} is missing its summary.json", (out / run.id).string()));
       while (blocks[block].name != run.block) ++block;  // blocks are contiguous, in run order
