@@ -156,11 +156,10 @@ void BM_RunFiles(benchmark::State& state, const char* format) {
       const ExperimentConfig& c = configs[static_cast<std::size_t>(i)];
       benchmark::DoNotOptimize(suite::read_run_summary(out.work_dir() / s.run_id(i)).is_null());
       io::StagedDirectory d(out.work_dir() / s.run_id(i), io::OutputKind::run, true, false, true);
-      io::write_file_atomically(d.path() / "experiment.json", io::to_json(c).dump(2) + "\n");
+      d.write_file("experiment.json", io::to_json(c).dump(2) + "\n");
       const auto series = io::open_series_writer(c.output_format, d.path(), headers[static_cast<std::size_t>(i)]);
       if (series) series->close();
-      io::write_file_atomically(d.path() / "summary.json",
-                                io::summary_json(c, summaries[static_cast<std::size_t>(i)]).dump(2) + "\n");
+      d.write_file("summary.json", io::summary_json(c, summaries[static_cast<std::size_t>(i)]).dump(2) + "\n");
       d.commit();
     }
   }

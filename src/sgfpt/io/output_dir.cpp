@@ -285,6 +285,18 @@ std::string StagedDirectory::as_final(std::string text) const {
   return text;
 }
 
+void StagedDirectory::write_file(const std::string& name, const std::string& text) const {
+  const fs::path file = tmp_ / name;
+  std::error_code ec;
+  const fs::file_status st = fs::symlink_status(file, ec);
+  if (st.type() != fs::file_type::not_found || name.find('/') != std::string::npos) {
+    write_file_atomically(file, text);  // something is there (or a deeper name): the full claim decides
+    return;
+  }
+  record_in_manifest(tmp_, name);  // before the file exists, as claim_output
+  write_bytes_atomically(file, text);
+}
+
 StagedDirectory::~StagedDirectory() {
   if (!committed_) remove_recorded(tmp_);  // what sgfpt wrote into it, and it when nothing else is there
 }

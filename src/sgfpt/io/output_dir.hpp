@@ -123,6 +123,10 @@ class StagedDirectory {
   std::string as_final(std::string text) const;
   /// Puts the directory in place (see the class's description); at most once.
   void commit();
+  /// write_file_atomically(path() / name, text) for a name directly in the temporary directory:
+  /// the same record and checks, without looking for the owner (this directory, marked when
+  /// made), which cost a read of the marker per file.
+  void write_file(const std::string& name, const std::string& text) const;
 
  private:
   std::filesystem::path final_, tmp_;

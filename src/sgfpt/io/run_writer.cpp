@@ -145,13 +145,13 @@ RunSummary run_experiment(const ExperimentConfig& c, const fs::path& out, bool r
                           bool clean_stale, bool in_owner) {
   StagedDirectory dir(out, OutputKind::run, replace, clean_stale, in_owner);
   try {
-    write_file_atomically(dir.path() / "experiment.json", to_json(c).dump(2) + "\n");
+    dir.write_file("experiment.json", to_json(c).dump(2) + "\n");
     Simulation sim(c);
     const std::unique_ptr<SeriesWriter> series = open_series_writer(c.output_format, dir.path(), sim.header());
     RunSummary s = sim.run(series.get(), interrupt_flag());
     if (!sim.finished()) throw_if_interrupted(fmt::format("run {} stopped at t = {} s", c.name, s.t_end));
     if (series) series->close();
-    write_file_atomically(dir.path() / "summary.json", summary_json(c, s).dump(2) + "\n");
+    dir.write_file("summary.json", summary_json(c, s).dump(2) + "\n");
     dir.commit();
     return s;
   } catch (const IoError& e) {

@@ -546,7 +546,7 @@ std::vector<RunResult> execute_batch(const Suite& suite, std::span<const long> i
       // As run_experiment: staged beside DIR/<id>, which an incomplete one is replaced by.
       dirs.push_back(std::make_unique<StagedDirectory>(out / suite.run_id(indices[l]), OutputKind::run,
                                                        /*replace=*/true, /*clean_stale=*/false, /*in_owner=*/true));
-      write_file_atomically(dirs.back()->path() / "experiment.json", to_json(c).dump(2) + "\n");
+      dirs.back()->write_file("experiment.json", to_json(c).dump(2) + "\n");
       writers.push_back(open_series_writer(c.output_format, dirs.back()->path(), batch::header(c)));
       sinks.push_back(writers.back().get());
       pointers.push_back(&c);
@@ -564,7 +564,7 @@ std::vector<RunResult> execute_batch(const Suite& suite, std::span<const long> i
       if (writers[l]) writers[l]->close();
       json summary = summary_json(configs[l], summaries[l]);
       summary["provenance"]["engine"] = fmt::format("batch ({}, {} lanes)", target.name, target.lanes);  // which digits
-      write_file_atomically(dirs[l]->path() / "summary.json", summary.dump(2) + "\n");
+      dirs[l]->write_file("summary.json", summary.dump(2) + "\n");
       dirs[l]->commit();
       results.push_back({suite.run_id(indices[l]), to_string(summaries[l].status), summaries[l].wall_time_s, false});
     }
