@@ -9,7 +9,8 @@
 //   Simulation  Simulation(c) + run(nullptr): the run itself, not bookkeeping (subtracted)
 //   ExecuteRun  execute_run(suite, i, DIR): config + simulation + the run directory's files
 //   RunFiles    the files alone, as run_experiment writes them, from a RunSummary made once
-//   Assemble    assemble_summary: summary.csv and stats.csv from the runs' summary.json
+//   Assemble    assemble_summary: summary.csv and stats.csv from the runs' summary.json, with
+//               stats.csv's rows on 1 or 2 threads (jobs)
 //   Stats       the stats.csv part of Assemble alone (the bootstrap intervals)
 //
 // Files go to $SGFPT_BENCH_DIR, else /dev/shm (a tmpfs) when it exists, else /tmp.
@@ -183,7 +184,7 @@ const fs::path& complete_dir() {
 void BM_Assemble(benchmark::State& state) {
   const suite::Suite& s = the_suite("none");
   const fs::path& dir = complete_dir();
-  for (auto _ : state) benchmark::DoNotOptimize(suite::assemble_summary(s, dir));
+  for (auto _ : state) benchmark::DoNotOptimize(suite::assemble_summary(s, dir, static_cast<int>(state.range(0))));
   per_run(state, s.size());
 }
 
@@ -226,7 +227,7 @@ BENCHMARK_CAPTURE(BM_ExecuteRun, none, "none")->Unit(benchmark::kMillisecond)->U
 BENCHMARK_CAPTURE(BM_ExecuteRun, csv, "csv")->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK_CAPTURE(BM_RunFiles, none, "none")->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK_CAPTURE(BM_RunFiles, csv, "csv")->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK(BM_Assemble)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_Assemble)->ArgName("jobs")->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_Stats)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace

@@ -588,32 +588,54 @@ struct BlockValues {
 
 std::string stat_cell(double x) { return std::isfinite(x) ? fmt::format(",{}", x) : std::string(","); }
 
-std::string stats_text(const std::vector<BlockValues>& blocks, std::size_t joints) {
+// One row of stats.csv (its newline included); nullopt when a signal stopped its bootstrap.
+std::optional<std::string> stats_row(const BlockValues& b, std::size_t m, std::size_t j, std::size_t joints) {
+  // The block's failure rate and its Wilson interval (docs/statistics.md §6.1), on each of its rows.
+  std::string failure = ",,,";
+  if (b.runs > 0) {
+    const stats::Interval w = stats::wilson_interval(static_cast<std::size_t>(b.failed), static_cast<std::size_t>(b.runs));
+    failure = stat_cell(double(b.failed) / double(b.runs)) + stat_cell(w.low) + stat_cell(w.high);
+  }
+  const std::string key = fmt::format("{},{},{}", csv_field(b.name), summary_metrics()[m], j + 1);
+  const std::vector<double>& v = b.values[m * joints + j];
+  std::string t = fmt::format("{},{},{}", key, v.size(), b.failed);
+  if (v.empty()) return t + ",,,,,,,,," + failure + "\n";  // no ok run: no statistics
+  const stats::Summary s = stats::summarize(v);
+  // Seconds for thousands of runs: a signal stops it within a resample.
+  const std::optional<stats::Interval> ci = stats::bootstrap_median_interval(v, stats_seed(key), *interrupt_flag());
+  if (!ci) return std::nullopt;
+  for (double x : {s.median, s.q25, s.q75, s.mean, s.std, s.min, s.max, ci->low, ci->high}) t += stat_cell(x);
+  return t + failure + "\n";
+}
+
+// The rows are independent (each bootstrap has its own seed) and most of a suite's bookkeeping
+// per run: computed on `jobs` threads, written in order, so the bytes do not depend on jobs.
+std::string stats_text(const std::vector<BlockValues>& blocks, std::size_t joints, int jobs) {
+  const std::size_t per_block = summary_metrics().size() * joints;
+  const std::size_t count = blocks.size() * per_block;
+  std::vector<std::optional<std::string>> rows(count);
+  std::exception_ptr error;
+  Stop* const caller = &current_stop();  // a Python call's own, which the workers must poll
+#pragma omp parallel num_threads(std::max(1, jobs))
+  {
+    const StopScope scope(caller);
+#pragma omp for schedule(dynamic, 1)
+    for (std::size_t r = 0; r < count; ++r) {
+      try {
+        const std::size_t in_block = r % per_block;
+        rows[r] = stats_row(blocks[r / per_block], in_block / joints, in_block % joints, joints);
+      } catch (...) {
+#pragma omp critical(sgfpt_stats_error)
+        if (!error) error = std::current_exception();
+      }
+    }
+  }
+  if (error) std::rethrow_exception(error);
   std::string t = "block,metric,joint,n_ok,n_failed,median,q25,q75,mean,std,min,max,ci95_low,ci95_high,"
                   "failure_rate,failure_ci95_low,failure_ci95_high\n";
-  for (const BlockValues& b : blocks) {
-    // The block's failure rate and its Wilson interval (docs/statistics.md §6.1), on each of its rows.
-    std::string failure = ",,,";
-    if (b.runs > 0) {
-      const stats::Interval w = stats::wilson_interval(static_cast<std::size_t>(b.failed), static_cast<std::size_t>(b.runs));
-      failure = stat_cell(double(b.failed) / double(b.runs)) + stat_cell(w.low) + stat_cell(w.high);
-    }
-    for (std::size_t m = 0; m < summary_metrics().size(); ++m)
-      for (std::size_t j = 0; j < joints; ++j) {
-        const std::string key = fmt::format("{},{},{}", csv_field(b.name), summary_metrics()[m], j + 1);
-        const std::vector<double>& v = b.values[m * joints + j];
-        t += fmt::format("{},{},{}", key, v.size(), b.failed);
-        if (v.empty()) {
-          t += ",,,,,,,,," + failure + "\n";  // no ok run: no statistics
-          continue;
-        }
-        const stats::Summary s = stats::summarize(v);
-        // Seconds for thousands of runs: a signal stops it within a resample.
-        const std::optional<stats::Interval> ci = stats::bootstrap_median_interval(v, stats_seed(key), *interrupt_flag());
-        if (!ci) throw_if_interrupted("while stats.csv was computed");
-        for (double x : {s.median, s.q25, s.q75, s.mean, s.std, s.min, s.max, ci->low, ci->high}) t += stat_cell(x);
-        t += failure + "\n";
-      }
+  for (const std::optional<std::string>& row : rows) {
+    if (!row) throw_if_interrupted("while stats.csv was computed");
+    t += *row;
   }
   return t;
 }
@@ -622,7 +644,7 @@ std::string stats_text(const std::vector<BlockValues>& blocks, std::size_t joint
 
 std::uint64_t stats_seed(const std::string& key) { return stats::seed_of(key); }
 
-long assemble_summary(const Suite& suite, const fs::path& out) {
+long assemble_summary(const Suite& suite, const fs::path& out, int jobs) {
   const fs::path file = out / suite_files::kSummary;
   claim_output(file);
   const auto joints = static_cast<std::size_t>(suite.joints());
@@ -661,7 +683,7 @@ long assemble_summary(const Suite& suite, const fs::path& out) {
       o << summary_row(suite, run, s);
     }
     o.flush();  // the rows complete on disk, then the statistics: before summary.csv is replaced,
-    stats = stats_text(blocks, joints);  // so that a signal meanwhile leaves both files as they were
+    stats = stats_text(blocks, joints, jobs);  // so that a signal meanwhile leaves both files as they were
   });
   write_file_atomically(out / suite_files::kStats, stats);
   // Beside it, not in it: stats.csv stays byte-identical across -j, ranks and machines.
@@ -787,7 +809,7 @@ int run_suite(const Suite& suite, const SuiteOptions& o) {
     throw_if_interrupted(interrupted_message(suite, out, state.complete.load()));
   long failures = 0;
   try {
-    failures = assemble_summary(suite, out.work_dir());
+    failures = assemble_summary(suite, out.work_dir(), jobs);
   } catch (const Interrupted&) {
     throw_if_interrupted(interrupted_message(suite, out, state.complete.load()));
     throw;

@@ -190,9 +190,10 @@ std::vector<RunResult> execute_batch(const Suite& suite, std::span<const long> i
 /// fields as written, "<block>,<metric>,<joint>" (docs/suites.md, "Statistics").
 std::uint64_t stats_seed(const std::string& key);
 
-/// Writes DIR/summary.csv and DIR/stats.csv (one row per block, metric and joint); returns how
-/// many runs did not end ok.
-long assemble_summary(const Suite& suite, const std::filesystem::path& out);
+/// Writes DIR/summary.csv and DIR/stats.csv (one row per block, metric and joint; their
+/// statistics computed on `jobs` threads, the same bytes for any count); returns how many runs
+/// did not end ok.
+long assemble_summary(const Suite& suite, const std::filesystem::path& out, int jobs = 1);
 
 /// The threads for `-j`: jobs when > 0, else every processor (at least 1).
 int resolve_jobs(int jobs);

@@ -266,7 +266,7 @@ int run_suite_mpi(const std::filesystem::path& suite_file, const SuiteOptions& o
         code = 128 + (interrupt_signal() != 0 ? interrupt_signal() : 2);
         fmt::print(stderr, "interrupted: {}\n", interrupted_message(*suite, out, complete));
       } else {
-        const long failures = assemble_summary(*suite, dir);
+        const long failures = assemble_summary(*suite, dir, resolve_jobs(o.jobs));  // rank 0's threads are idle now
         out.commit();
         code = failures == 0 ? 0 : 3;
         if (!o.quiet)
