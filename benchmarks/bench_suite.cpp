@@ -13,7 +13,8 @@
 //               stats.csv's rows on 1 or 2 threads (jobs)
 //   Stats       the stats.csv part of Assemble alone (the bootstrap intervals)
 //
-// Files go to $SGFPT_BENCH_DIR, else /dev/shm (a tmpfs) when it exists, else /tmp.
+// Files go to $SGFPT_BENCH_DIR, else /dev/shm (a tmpfs) when it exists, else /tmp. Results and
+// the command: results/bench/suite/README.md.
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
