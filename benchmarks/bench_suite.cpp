@@ -169,16 +169,17 @@ void BM_RunFiles(benchmark::State& state, const char* format) {
   per_run(state, s.size());
 }
 
-// A suite directory with every run complete, made once.
+// A suite directory with every run complete, made once; removed at exit (never destroyed
+// before the handler that removes it runs).
 const fs::path& complete_dir() {
-  static const fs::path dir = [] {
+  static const fs::path& dir = *new fs::path([] {
     const suite::Suite& s = the_suite("none");
     const fs::path d = dir_of("complete");
     suite::SuiteOutput out = fresh_output(s, d);
     for (long i = 0; i < s.size(); ++i) suite::execute_run(s, i, out.work_dir());
     std::atexit([] { io::remove_recorded(complete_dir()); });
     return d;
-  }();
+  }());
   return dir;
 }
 
