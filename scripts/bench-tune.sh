@@ -65,7 +65,7 @@ for problem in dict.fromkeys(p for p, _ in rate):
     b, label = rate[(problem, "batch")]
     lines.append(f"| {problem} | {s:.1f} | {b:.1f} ({label}) | {b / s:.2f}x |")
 lines += ["", f"A whole `sgfpt tune` of Slotine–Li on the pendulum (8 plants of 10 s; Γ, λ, KD on log ranges a decade",
-          f"beyond the grid's; BOBYQA, 200 evaluations; every core):", "", "| engine | evaluations | wall time (s) |", "|---|---|---|"]
+          f"beyond the grid's; BOBYQA with a budget of 200 evaluations, the count it made below; every core):", "", "| engine | evaluations | wall time (s) |", "|---|---|---|"]
 for line in pathlib.Path(sys.argv[2]).read_text().split("\n"):
     if line:
         engine, ms, n = line.split()
