@@ -126,9 +126,10 @@ class ScenarioSpread {
   [[noreturn]] virtual void abort(const std::string& message, int code) const = 0;
 };
 
-/// This executable's MPI spread (src/cli/mpi/tune_spread.cpp registers it in `sgfpt-mpi`): a
-/// factory that initialises MPI (finalised when the spread is destroyed); null without MPI.
+/// A factory of a ScenarioSpread that initialises MPI (finalised when the spread is destroyed).
 using SpreadFactory = std::unique_ptr<ScenarioSpread> (*)();
+/// This executable's MPI spread (src/cli/mpi/tune_spread.cpp registers it in `sgfpt-mpi`); null
+/// without MPI.
 SpreadFactory& mpi_spread();
 
 /// The value of a scenario set for `values`: every scenario run with the values applied, on
