@@ -352,6 +352,8 @@ TEST_F(Tune, BadInputIsExitTwoAtItsPointerWithNothingWritten) {
        [](json& t) { t["parameters"] = {{"/integrator/step", {{"low", 1e-4}, {"high", 1e-3}}}}; }},
       {"overlapping pointers (named at the later)", "/parameters/~1initial_state~1q~10",
        [](json& t) { t["parameters"]["/initial_state/q"] = {{"low", 0.5}, {"high", 1.3}}; }},
+      {"an array index past size_t", "/parameters/~1initial_state~1qdot~118446744073709551616",
+       [](json& t) { t["parameters"] = {{"/initial_state/qdot/18446744073709551616", {{"low", 0.0}, {"high", 1.0}}}}; }},
       {"a range wider than a double", "/parameters/~1initial_state~1q~10/high",
        [](json& t) { t["parameters"]["/initial_state/q/0"] = {{"low", -1.7e308}, {"high", 1.7e308}}; }},
   };

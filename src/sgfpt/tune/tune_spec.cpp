@@ -115,7 +115,14 @@ struct Reader {
 // The number at `pointer` of a resolved descriptor, or of its array's first entry; nullopt
 // (with why) when it holds neither a number nor a non-empty array of numbers.
 std::optional<double> value_at(const json& d, const json::json_pointer& p, std::string& why) {
-  if (!d.contains(p)) {
+  bool there = false;
+  try {
+    there = d.contains(p);
+  } catch (const json::exception&) {  // an array index past size_t's range (nlohmann's 410)
+    why = "has an array index beyond any array";
+    return std::nullopt;
+  }
+  if (!there) {
     why = "no such key";
     return std::nullopt;
   }
