@@ -107,7 +107,9 @@ TEST_F(Signals, AStudyStopsWhileItsLaddersAreRead) {
                       {"candidates", {{{"kind", "euler"}, {"steps", steps}}}}};
   write_text(dir() / "ladder.accuracy.json", study.dump());
   Child c(exe() + " accuracy ladder.accuracy.json --out acc", dir());
-  ASSERT_TRUE(signal_test::busy_for(c, 0.3));
+  // Under AddressSanitizer the start-up before the handlers are installed took 0.3 s of CPU once
+  // (SIGINT's default then killed it, saying nothing): later, still well inside the ladders.
+  ASSERT_TRUE(signal_test::busy_for(c, 0.3 * signal_test::kSanitizerStretch));
   ::kill(c.pid, SIGINT);
   EXPECT_EQ(c.wait_for(kDeadline), 130);
   EXPECT_NE(read_text(c.err).find("interrupted by SIGINT: while the study's ladders were read"), std::string::npos)
